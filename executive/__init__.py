@@ -1,0 +1,1 @@
+"""errand's executive: protocols, messages, the sim clock, the tick runner and the CLI."""

@@ -1,0 +1,157 @@
+"""Messages exchanged between the executive and its backends.
+
+Frozen slotted dataclasses with units in the field names; world frame per REP-103
+(x east, y north, z up), angles in radians.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass(frozen=True, slots=True)
+class Pose2D:
+    x_m: float
+    y_m: float
+    yaw_rad: float = 0.0
+
+    def distance_to(self, other: Pose2D) -> float:
+        return math.hypot(other.x_m - self.x_m, other.y_m - self.y_m)
+
+    def as_list(self) -> list[float]:
+        return [self.x_m, self.y_m, self.yaw_rad]
+
+
+@dataclass(frozen=True, slots=True)
+class Rect:
+    """Axis-aligned rectangle in the world frame."""
+
+    x_min_m: float
+    y_min_m: float
+    x_max_m: float
+    y_max_m: float
+
+    @property
+    def center(self) -> tuple[float, float]:
+        return ((self.x_min_m + self.x_max_m) / 2.0, (self.y_min_m + self.y_max_m) / 2.0)
+
+    @property
+    def width_m(self) -> float:
+        return self.x_max_m - self.x_min_m
+
+    @property
+    def height_m(self) -> float:
+        return self.y_max_m - self.y_min_m
+
+    def contains(self, x_m: float, y_m: float, margin_m: float = 0.0) -> bool:
+        return (
+            self.x_min_m + margin_m <= x_m <= self.x_max_m - margin_m
+            and self.y_min_m + margin_m <= y_m <= self.y_max_m - margin_m
+        )
+
+
+@dataclass(frozen=True, slots=True)
+class Path2D:
+    """A planned base path: waypoints (x, y) in metres, start first."""
+
+    waypoints: tuple[tuple[float, float], ...]
+
+    @property
+    def length_m(self) -> float:
+        pts = np.asarray(self.waypoints, dtype=float)
+        if len(pts) < 2:
+            return 0.0
+        return float(np.linalg.norm(np.diff(pts, axis=0), axis=1).sum())
+
+
+class GoalStatus(enum.Enum):
+    """Lifecycle of a long-running goal (a base path, an arm trajectory, a head scan)."""
+
+    ACTIVE = "active"
+    SUCCEEDED = "succeeded"
+    FAILED = "failed"
+    CANCELLED = "cancelled"
+
+    @property
+    def done(self) -> bool:
+        return self is not GoalStatus.ACTIVE
+
+
+class NavFailure(str, enum.Enum):
+    """Why navigation failed; written to the blackboard so recovery branches can choose."""
+
+    NONE = "none"
+    UNKNOWN_TARGET = "unknown_target"
+    NO_GOAL_POSE = "no_goal_pose"
+    START_OCCUPIED = "start_occupied"
+    GOAL_OCCUPIED = "goal_occupied"
+    OUT_OF_MAP = "out_of_map"
+    NO_PATH = "no_path"
+    STUCK = "stuck"
+    TIMEOUT = "timeout"
+    CANCELLED = "cancelled"
+
+
+@dataclass(frozen=True, slots=True)
+class PlanResult:
+    path: Path2D | None
+    failure: NavFailure = NavFailure.NONE
+    message: str = ""
+    cost: float = math.inf
+    planning_time_s: float = 0.0
+
+    @property
+    def ok(self) -> bool:
+        return self.path is not None
+
+
+@dataclass(frozen=True, slots=True)
+class Place:
+    """A named place a command can refer to: a room or a piece of furniture."""
+
+    kind: str  # "room" | "furniture"
+    id: str
+    type: str
+    rect: Rect  # rooms: the room; furniture: its axis-aligned footprint
+    pose: Pose2D | None = None  # furniture only: centre and yaw
+    size_m: tuple[float, float, float] | None = None  # furniture only: length, width, height
+    room_id: str | None = None
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class OccupancyGrid:
+    """A 2-D occupancy grid.
+
+    ``occupied[row, col]`` with row 0 at the *lowest* y (unlike the Nav2 image, whose first row
+    is the top); ``origin_m`` is the world position of the lower-left corner of cell (0, 0).
+    """
+
+    occupied: np.ndarray  # bool, shape (rows, cols)
+    resolution_m: float
+    origin_m: tuple[float, float] = (0.0, 0.0)
+    unknown: np.ndarray | None = field(default=None)  # bool mask of unknown cells, optional
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.occupied.shape  # type: ignore[return-value]
+
+    def world_to_cell(self, x_m: float, y_m: float) -> tuple[int, int]:
+        """(row, col) of the cell containing the point; may lie outside the grid."""
+        col = int(math.floor((x_m - self.origin_m[0]) / self.resolution_m))
+        row = int(math.floor((y_m - self.origin_m[1]) / self.resolution_m))
+        return row, col
+
+    def cell_to_world(self, row: int, col: int) -> tuple[float, float]:
+        """Centre of a cell."""
+        return (
+            self.origin_m[0] + (col + 0.5) * self.resolution_m,
+            self.origin_m[1] + (row + 0.5) * self.resolution_m,
+        )
+
+    def in_bounds(self, row: int, col: int) -> bool:
+        rows, cols = self.occupied.shape
+        return 0 <= row < rows and 0 <= col < cols

@@ -1,0 +1,123 @@
+"""The interfaces behaviours use to reach the world.
+
+Implementations live in ``sim/`` (MuJoCo), ``perception/`` (grids, planning) and ``knowledge/``;
+fakes live in ``tests/``. Behaviours import only this module and ``messages``.
+"""
+
+from __future__ import annotations
+
+from typing import Protocol, runtime_checkable
+
+from executive.messages import (
+    GoalStatus,
+    NavFailure,
+    OccupancyGrid,
+    Path2D,
+    Place,
+    PlanResult,
+    Pose2D,
+    Rect,
+)
+
+
+@runtime_checkable
+class Clock(Protocol):
+    """Simulation time, the executive's only clock."""
+
+    @property
+    def now_s(self) -> float: ...
+
+
+@runtime_checkable
+class GoalHandle(Protocol):
+    """A long-running goal that a behaviour polls from ``update()``."""
+
+    @property
+    def status(self) -> GoalStatus: ...
+
+    @property
+    def failure(self) -> NavFailure: ...
+
+    @property
+    def feedback(self) -> str: ...
+
+    def cancel(self) -> None: ...
+
+
+@runtime_checkable
+class BaseController(Protocol):
+    """The holonomic base: where it is and how to drive it along a path."""
+
+    def pose(self) -> Pose2D: ...
+
+    @property
+    def odometer_m(self) -> float:
+        """Distance driven since the session started."""
+        ...
+
+    def follow(self, path: Path2D, final_yaw_rad: float) -> GoalHandle:
+        """Drive along ``path`` under the actuators, ending at ``final_yaw_rad``.
+
+        A new goal pre-empts the previous one (which becomes CANCELLED).
+        """
+        ...
+
+    def stop(self) -> None:
+        """Cancel any goal and bring the base to rest."""
+        ...
+
+
+@runtime_checkable
+class PathPlanner(Protocol):
+    def plan(self, start: Pose2D, goal: Pose2D) -> PlanResult: ...
+
+
+@runtime_checkable
+class GoalPoseSelector(Protocol):
+    """Chooses base goal poses that are free, reachable and sensible for the task."""
+
+    def pose_in_room(self, room: Rect, start: Pose2D) -> Pose2D | None:
+        """A free pose well inside ``room`` reachable from ``start``; None if there is none."""
+        ...
+
+    def pose_beside(self, furniture: Place, start: Pose2D) -> Pose2D | None:
+        """A free reachable pose beside ``furniture``, facing it; None if there is none."""
+        ...
+
+
+class UnknownPlaceError(LookupError):
+    """A command named a place that is not known; lists the nearest known names."""
+
+    def __init__(self, name: str, suggestions: list[str]) -> None:
+        self.name = name
+        self.suggestions = suggestions
+        hint = f"; did you mean {', '.join(repr(s) for s in suggestions)}?" if suggestions else ""
+        super().__init__(f"unknown place {name!r}{hint}")
+
+
+@runtime_checkable
+class PlaceIndex(Protocol):
+    """Resolves the words of a command to rooms and furniture."""
+
+    def find(self, name: str) -> Place:
+        """The place called ``name`` (an id, a type or a spoken form); raises UnknownPlaceError."""
+        ...
+
+    def places(self) -> list[Place]: ...
+
+
+@runtime_checkable
+class Simulation(Protocol):
+    """What the tick runner drives: physics time advances only through ``advance``."""
+
+    @property
+    def now_s(self) -> float: ...
+
+    def advance(self, duration_s: float) -> None: ...
+
+
+@runtime_checkable
+class MapSource(Protocol):
+    """Where the geometric map comes from (ray-cast from the scene, or loaded from disk)."""
+
+    def occupancy_grid(self, resolution_m: float) -> OccupancyGrid: ...
