@@ -1,0 +1,19 @@
+"""Recording why a mission failed, as data on the blackboard (first cause wins)."""
+
+from __future__ import annotations
+
+import py_trees
+
+from executive import blackboard_keys as keys
+from executive.services import MissionFailure
+
+
+def register_failure_key(client: py_trees.blackboard.Client) -> None:
+    client.register_key(key=keys.MISSION_FAILURE, access=py_trees.common.Access.WRITE)
+
+
+def record_failure(client: py_trees.blackboard.Client, *, code: str, message: str, behaviour: str) -> None:
+    """Write the failure unless an earlier cause is already recorded."""
+    if client.exists(keys.MISSION_FAILURE) and client.get(keys.MISSION_FAILURE) is not None:
+        return
+    client.set(keys.MISSION_FAILURE, MissionFailure(code=code, message=message, behaviour=behaviour))

@@ -1,0 +1,234 @@
+"""The ``errand`` command line: the composition root people use.
+
+Exit codes: 0 done; 1 the mission ran and failed; 2 bad input (command, world, map or mission
+file) or a missing dependency, with one message on stderr; never a traceback for user errors.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import os
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from executive.errors import ErrandError, UserInputError
+
+log = logging.getLogger("errand")
+
+
+def _parse_command(text: str):  # -> ParsedRequest
+    from executive.simple_parser import parse_go_to
+
+    return parse_go_to(text)
+
+
+# ---------------------------------------------------------------- run
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from executive.compose import load_world_or_exit, open_session
+    from executive.execute import execute_request
+    from executive.progress import ProgressLine
+    from executive.protocols import UnknownPlaceError
+    from sim.world_places import WorldPlaceIndex
+    from trees.mission import mission_tree
+
+    request = _parse_command(args.command)
+    mission_tree(request)  # an unsupported action is bad input, found before any simulation
+    world = load_world_or_exit(args.world)
+    places = WorldPlaceIndex(world)
+    for step in request.steps:
+        if step.action == "navigate" and step.target:
+            try:
+                places.find(step.target)
+            except UnknownPlaceError as error:
+                raise UserInputError(f"{error} (world {world.name})", code="unknown_place") from None
+    session = open_session(args.world, map_ref=args.map, seed=args.seed)
+    quiet = args.json or args.quiet
+    progress = None if quiet else ProgressLine()
+    try:
+        result = execute_request(
+            request, session, dump_dir=args.dump_dir, progress=progress, max_sim_time_s=args.max_sim_time
+        )
+    finally:
+        if progress is not None:
+            progress.close()
+    if args.json:
+        print(json.dumps(result))
+    else:
+        _print_result(result)
+    return 0 if result["status"] == "success" else 1
+
+
+def _print_result(result: dict[str, Any]) -> None:
+    x, y, yaw = result["final_pose"]
+    print(f"{result['status']}: {result['command']}")
+    if result["reason"]:
+        print(f"  reason: {result['reason']}")
+    print(
+        f"  sim {result['sim_time_s']:.1f} s, wall {result['wall_time_s']:.2f} s, "
+        f"driven {result['path_length_m']:.2f} m, {result['ticks']} ticks"
+    )
+    print(f"  final pose ({x:.2f}, {y:.2f}, {yaw:.2f}) in room {result.get('room')}")
+
+
+# ---------------------------------------------------------------- parse
+
+
+def cmd_parse(args: argparse.Namespace) -> int:
+    from executive.errors import CommandError
+
+    lines = sys.stdin.read().splitlines() if args.command == "-" else [args.command]
+    status = 0
+    for line in lines:
+        if args.command == "-" and not line.strip():
+            continue
+        try:
+            doc = _parse_command(line).to_json()
+        except CommandError as error:
+            status = 2
+            doc = {"error": {"code": error.code, "message": error.message}}
+            if not args.json:
+                print(f"errand: {error.message}", file=sys.stderr)
+                continue
+        if args.json or args.command == "-":
+            print(json.dumps(doc))
+        else:
+            steps = ", ".join(f"{s['action']}({s['target'] or ''})" for s in doc["steps"])
+            print(f"level {doc['level']}: {steps}")
+    return status
+
+
+# ---------------------------------------------------------------- tree
+
+
+def cmd_tree(args: argparse.Namespace) -> int:
+    from executive.tree_render import render_tree
+    from trees.mission import mission_tree
+
+    root = mission_tree(_parse_command(args.command))
+    data = render_tree(root, args.format)
+    if args.output:
+        from executive.atomic import write_bytes_atomic
+
+        write_bytes_atomic(args.output, data)
+    elif args.format == "png":
+        raise UserInputError("png output is binary; give -o FILE.png")
+    else:
+        sys.stdout.write(data.decode())
+    return 0
+
+
+# ---------------------------------------------------------------- world
+
+
+def cmd_world(args: argparse.Namespace) -> int:
+    from executive.compose import load_world_or_exit
+    from sim.world_file import embedded_world_names, embedded_world_text
+
+    if args.world_command == "list":
+        for name in embedded_world_names():
+            world = load_world_or_exit(name)
+            print(
+                f"{name:18s} {len(world.rooms):2d} rooms, {len(world.furniture):2d} furniture, "
+                f"{len(world.objects):3d} objects"
+            )
+        return 0
+    if args.name in embedded_world_names():
+        sys.stdout.write(embedded_world_text(args.name))
+        return 0
+    world = load_world_or_exit(args.name)  # validates a file and reports its problems
+    print(Path(args.name).read_text(), end="")
+    log.debug("world %s is valid", world.name)
+    return 0
+
+
+# ---------------------------------------------------------------- map
+
+
+def cmd_map(args: argparse.Namespace) -> int:
+    from executive.compose import GRID_RESOLUTION_M, load_world_or_exit
+    from executive.map_output import write_map_outputs
+    from sim.session import MujocoSession
+
+    world = load_world_or_exit(args.world)
+    sim = MujocoSession(world, seed=0)
+    grid = sim.occupancy_grid(GRID_RESOLUTION_M)
+    written = write_map_outputs(grid, json_path=Path(args.output), png_path=Path(args.png) if args.png else None)
+    for path in written:
+        print(path)
+    return 0
+
+
+# ---------------------------------------------------------------- main
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="errand", description="A behaviour-tree task executive for household robots.")
+    parser.add_argument("-v", "--verbose", action="count", default=0, help="log more (-vv for debug)")
+    sub = parser.add_subparsers(dest="subcommand", required=True, metavar="COMMAND")
+
+    run = sub.add_parser("run", help="run one command as a mission in the simulator")
+    run.add_argument("command", help='what to do, e.g. "go to the kitchen"')
+    run.add_argument("--world", default=None, help="world file or embedded world name (default seed_apartment)")
+    run.add_argument("--map", default=None, help="a Nav2 map.yaml (or semantic map JSON) instead of ray-casting")
+    run.add_argument("--strategy", default="errand", choices=["errand", "semantic", "nearest", "tsp", "random", "oracle"])
+    run.add_argument("--seed", type=int, default=0)
+    run.add_argument("--json", action="store_true", help="print one JSON result object on stdout")
+    run.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    run.add_argument("--dump-dir", default=None, help="write tree.svg, snapshots.txt, events.jsonl here")
+    run.add_argument("--max-sim-time", type=float, default=900.0, help="give up after this many sim seconds")
+    run.set_defaults(func=cmd_run)
+
+    parse = sub.add_parser("parse", help="parse a command into a task sequence")
+    parse.add_argument("command", help='the command, or "-" to read one per line from stdin (JSONL out)')
+    parse.add_argument("--world", default=None)
+    parse.add_argument("--json", action="store_true")
+    parse.set_defaults(func=cmd_parse)
+
+    tree = sub.add_parser("tree", help="render the mission tree of a command, without a simulator")
+    tree.add_argument("command")
+    tree.add_argument("--format", default="unicode", choices=["unicode", "ascii", "dot", "svg", "png"])
+    tree.add_argument("-o", "--output", default=None, help="file to write (stdout for text formats)")
+    tree.set_defaults(func=cmd_tree)
+
+    world = sub.add_parser("world", help="list or show worlds")
+    world_sub = world.add_subparsers(dest="world_command", required=True, metavar="ACTION")
+    world_sub.add_parser("list", help="the embedded worlds")
+    show = world_sub.add_parser("show", help="print a world's YAML (a starting point for your own)")
+    show.add_argument("name", help="embedded world name or a world file (validated)")
+    world.set_defaults(func=cmd_world)
+
+    map_cmd = sub.add_parser("map", help="build the occupancy grid of a world (Nav2 map_server format)")
+    map_cmd.add_argument("--world", default=None)
+    map_cmd.add_argument("-o", "--output", default="map.json", help="semantic map JSON; map.yaml/pgm beside it")
+    map_cmd.add_argument("--png", default=None, help="also draw the grid as a PNG")
+    map_cmd.set_defaults(func=cmd_map)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    level = logging.WARNING - 10 * min(args.verbose, 2)
+    logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s")
+    try:
+        return int(args.func(args))
+    except ErrandError as error:
+        if getattr(args, "json", False):
+            print(json.dumps({"error": {"code": error.code, "message": error.message}}))
+        print(f"errand: {error.message}", file=sys.stderr)
+        return error.exit_code
+    except KeyboardInterrupt:
+        print("errand: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

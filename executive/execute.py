@@ -1,0 +1,95 @@
+"""Running one parsed request as a mission tree against a live session, with optional dumps."""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import py_trees
+
+from executive import blackboard_keys as keys
+from executive.atomic import write_bytes_atomic, write_text_atomic
+from executive.compose import Session
+from executive.events import EventRecorder
+from executive.requests import ParsedRequest
+from executive.result import mission_result
+from executive.runner import RunOutcome, TickRunner
+from executive.services import MissionFailure
+from executive.tree_render import render_tree
+
+TICK_PERIOD_S = 0.1
+
+ProgressCallback = Callable[[int, float, str], None]
+
+
+def _mission_failure() -> MissionFailure | None:
+    storage = py_trees.blackboard.Blackboard.storage
+    value = storage.get(keys.MISSION_FAILURE)
+    return value if isinstance(value, MissionFailure) else None
+
+
+def execute_request(
+    request: ParsedRequest,
+    session: Session,
+    *,
+    dump_dir: str | os.PathLike[str] | None = None,
+    progress: ProgressCallback | None = None,
+    max_sim_time_s: float = 900.0,
+    should_stop: Callable[[], bool] | None = None,
+) -> dict[str, Any]:
+    """Build the mission tree, tick it to the end and return the result object."""
+    from trees.mission import mission_tree
+
+    py_trees.blackboard.Blackboard.clear()
+    root = mission_tree(request)
+    for node in root.iterate():
+        node.setup(services=session.services)
+    recorder = EventRecorder(root, snapshots=dump_dir is not None)
+    odometer_start = session.services.base.odometer_m
+    collisions_start = session.sim.robot_contact_steps
+
+    def on_tick(tick: int, sim_time_s: float) -> None:
+        if progress is not None:
+            progress(tick, sim_time_s, recorder.active_leaf())
+
+    runner = TickRunner(
+        root=root,
+        sim=session.sim,
+        period_s=TICK_PERIOD_S,
+        max_sim_time_s=max_sim_time_s,
+        recorder=recorder,
+        on_tick=on_tick,
+        should_stop=should_stop,
+    )
+    outcome: RunOutcome = runner.run()
+    session.services.base.stop()
+    final_pose = session.services.base.pose()
+    room = session.sim.room_at(final_pose.x_m, final_pose.y_m)
+    result = mission_result(
+        request=request,
+        outcome=outcome,
+        failure=_mission_failure(),
+        path_length_m=session.services.base.odometer_m - odometer_start,
+        final_pose=final_pose,
+        extra={
+            # Ground truth, for scoring only: the executive never reads these.
+            "room": room,
+            "collision_steps": session.sim.robot_contact_steps - collisions_start,
+        },
+    )
+    if dump_dir is not None:
+        write_dumps(Path(dump_dir), root, recorder, result)
+    return result
+
+
+def write_dumps(folder: Path, root: py_trees.behaviour.Behaviour, recorder: EventRecorder, result: dict) -> None:
+    """tree.svg coloured by final status, snapshots.txt, events.jsonl and result.json."""
+    folder.mkdir(parents=True, exist_ok=True)
+    write_text_atomic(folder / "events.jsonl", recorder.events_jsonl())
+    write_text_atomic(folder / "snapshots.txt", recorder.snapshots_text())
+    write_text_atomic(folder / "result.json", json.dumps(result, indent=2) + "\n")
+    write_bytes_atomic(folder / "tree.dot", render_tree(root, "dot", with_status=True))
+    write_bytes_atomic(folder / "tree.svg", render_tree(root, "svg", with_status=True))

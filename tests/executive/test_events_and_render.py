@@ -1,0 +1,72 @@
+from __future__ import annotations
+
+import json
+
+import py_trees
+import pytest
+from py_trees.common import Status
+
+from executive.errors import CommandError, UserInputError
+from executive.events import EventRecorder
+from executive.requests import ParsedRequest, TaskStep
+from executive.tree_render import render_tree
+from trees.mission import mission_tree
+
+
+def counting_tree() -> py_trees.behaviour.Behaviour:
+    return py_trees.composites.Sequence(
+        name="root",
+        memory=True,
+        children=[py_trees.behaviours.TickCounter(name="count", duration=2, completion_status=Status.SUCCESS)],
+    )
+
+
+def test_recorder_logs_every_status_change_once() -> None:
+    root = counting_tree()
+    recorder = EventRecorder(root)
+    for tick in range(1, 4):
+        root.tick_once()
+        recorder.record(tick, tick * 0.1)
+    changes = [(e.behaviour, e.old_status, e.new_status) for e in recorder.events]
+    assert changes == [
+        ("root", "INVALID", "RUNNING"),
+        ("count", "INVALID", "RUNNING"),
+        ("root", "RUNNING", "SUCCESS"),
+        ("count", "RUNNING", "SUCCESS"),
+    ]
+    lines = [json.loads(line) for line in recorder.events_jsonl().splitlines()]
+    assert lines[0]["tick"] == 1 and lines[-1]["tick"] == 3
+    assert len(recorder.snapshots) == 2
+    assert "--- tick 3" in recorder.snapshots_text()
+
+
+def go_to(*targets: str) -> ParsedRequest:
+    return ParsedRequest(command="go", level=1, steps=tuple(TaskStep("navigate", t) for t in targets))
+
+
+def test_mission_tree_has_one_subtree_per_step() -> None:
+    root = mission_tree(go_to("kitchen", "office"))
+    assert [c.name for c in root.children] == ["Go to kitchen", "Go to office"]
+
+
+def test_unsupported_action_is_a_command_error() -> None:
+    request = ParsedRequest(command="x", level=3, steps=(TaskStep("search", "glass"),))
+    with pytest.raises(CommandError, match="search"):
+        mission_tree(request)
+
+
+@pytest.mark.parametrize("fmt", ["unicode", "ascii", "dot", "svg"])
+def test_render_formats(fmt: str) -> None:
+    data = render_tree(mission_tree(go_to("kitchen")), fmt)
+    assert b"kitchen" in data
+    if fmt == "svg":
+        assert data.lstrip().startswith(b"<?xml") or b"<svg" in data
+
+
+def test_png_is_a_png() -> None:
+    assert render_tree(mission_tree(go_to("kitchen")), "png").startswith(b"\x89PNG")
+
+
+def test_unknown_format_is_bad_input() -> None:
+    with pytest.raises(UserInputError):
+        render_tree(mission_tree(go_to("kitchen")), "gif")
