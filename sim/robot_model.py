@@ -238,6 +238,8 @@ def add_robot(spec: mujoco.MjSpec, start: Pose2D, names: RobotNames = RobotNames
     # each joint's ref at the start pose, qpos of base_x/base_y/base_yaw reads the world pose.
     root = spec.worldbody.add_body()
     root.name = names.root_body
+    # The scene sleeps settled objects; the robot must never sleep, or ctrl would not move it.
+    root.sleep = mujoco.mjtSleepPolicy.mjSLEEP_NEVER
     root.pos = [start.x_m, start.y_m, 0.0]
     for joint_name, axis, ref in (
         (names.base_joints[0], (1, 0, 0), start.x_m),

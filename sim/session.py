@@ -21,7 +21,7 @@ from sim.world_file import World
 log = logging.getLogger(__name__)
 
 CONTROL_PERIOD_S = 0.02  # the base follower runs at 50 Hz of sim time
-SETTLE_S = 0.3  # objects come to rest on their furniture before the clock starts
+MAX_SETTLE_S = 3.0  # objects come to rest on their furniture before the clock starts
 
 
 class MujocoSession:
@@ -43,8 +43,20 @@ class MujocoSession:
         self._robot_geom_mask = np.zeros(self.model.ngeom, dtype=bool)
         self._robot_geom_mask[self.robot_geoms] = True
         self.robot_contact_steps = 0  # control periods in which the robot touched anything
-        self._step(round(SETTLE_S / self.model.opt.timestep))
+        self._settle()
         self._t0 = self.data.time
+
+    def _settle(self) -> None:
+        """Step until every object has fallen asleep (only the robot's tree awake), at most 3 s.
+
+        Sleeping objects cost nearly nothing per step: this is most of the headless speed.
+        """
+        chunk = round(0.1 / self.model.opt.timestep)
+        for _ in range(round(MAX_SETTLE_S / 0.1)):
+            self._step(chunk)
+            if self.data.ntree_awake <= 1:
+                return
+        log.debug("objects still awake after %.1f s of settling", MAX_SETTLE_S)
 
     # -- Simulation protocol ------------------------------------------------------------
 

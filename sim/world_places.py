@@ -1,0 +1,83 @@
+"""A PlaceIndex over a World: resolves the words of a command to rooms and furniture.
+
+    places = WorldPlaceIndex(world)
+    places.find("the living room")   # a room, by type label
+    places.find("table a")           # furniture, by id
+    places.find("fridge")            # the first furniture of that type
+
+Names are compared after normalising case, underscores, hyphens, spaces and a leading article.
+Precedence: room ids, then furniture ids, then room types and their labels (the first room of
+that type in the world file), then furniture types and their labels (the first piece of that
+type in the world file). So with two bedrooms "bedroom" is the first one; name the others by id.
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+
+from executive.messages import Place
+from executive.protocols import UnknownPlaceError
+from sim.catalog_loader import Catalog, load_catalog
+from sim.world_file import World, furniture_rect
+
+_ARTICLES = ("the", "a", "an", "my", "our", "your", "this", "that")
+_SEPARATORS = re.compile(r"[\s_\-]+")
+
+
+def normalise_place_name(name: str) -> str:
+    """Lower case, single spaces for ``_``/``-``/whitespace, no leading article or apostrophes."""
+    words = _SEPARATORS.sub(" ", name.lower().replace("'", "")).strip().split(" ")
+    while len(words) > 1 and words[0] in _ARTICLES:
+        words = words[1:]
+    return " ".join(words)
+
+
+class WorldPlaceIndex:
+    """Rooms and furniture of one world, found by id, type or spoken label."""
+
+    def __init__(self, world: World, *, catalog: Catalog | None = None) -> None:
+        catalog = catalog or load_catalog()
+        self._places: list[Place] = []
+        ids: dict[str, Place] = {}
+        room_words: dict[str, Place] = {}
+        furniture_words: dict[str, Place] = {}
+        for room in world.rooms:
+            place = Place(kind="room", id=room.id, type=room.type, rect=room.rect)
+            self._places.append(place)
+            ids.setdefault(normalise_place_name(room.id), place)
+            for word in (room.type, *catalog.room_types[room.type].labels):
+                room_words.setdefault(normalise_place_name(word), place)
+        for item in world.furniture:
+            place = Place(
+                kind="furniture",
+                id=item.id,
+                type=item.type,
+                rect=furniture_rect(item),
+                pose=item.pose,
+                size_m=item.size_m,
+                room_id=item.room,
+            )
+            self._places.append(place)
+            ids.setdefault(normalise_place_name(item.id), place)
+            for word in (item.type, *catalog.furniture_types[item.type].labels):
+                furniture_words.setdefault(normalise_place_name(word), place)
+        # Earlier tables win: ids over room words over furniture words.
+        self._lookup: dict[str, Place] = {**furniture_words, **room_words, **ids}
+
+    def find(self, name: str) -> Place:
+        """The place called ``name``; raises UnknownPlaceError with the closest known names."""
+        key = normalise_place_name(name)
+        place = self._lookup.get(key)
+        if place is None:
+            suggestions = difflib.get_close_matches(key, list(self._lookup), n=3, cutoff=0.6)
+            raise UnknownPlaceError(name, suggestions)
+        return place
+
+    def places(self) -> list[Place]:
+        """Every room, then every piece of furniture, in world-file order."""
+        return list(self._places)
+
+    def names(self) -> list[str]:
+        """Every normalised name ``find`` accepts."""
+        return sorted(self._lookup)

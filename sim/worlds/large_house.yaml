@@ -1,0 +1,117 @@
+# A larger house (20 x 15 m): a corridor along y 6-8.5 with four rooms south and five north;
+# a second bathroom opens off the office.
+schema: errand/world/v1
+name: large_house
+rooms:
+  - {id: hall, type: hallway, rect: [0.0, 6.0, 20.0, 8.5]}
+  - {id: kitchen, type: kitchen, rect: [0.0, 0.0, 5.0, 6.0]}
+  - {id: dining_room, type: dining_room, rect: [5.0, 0.0, 10.0, 6.0]}
+  - {id: living_room, type: living_room, rect: [10.0, 0.0, 16.0, 6.0]}
+  - {id: bathroom, type: bathroom, rect: [16.0, 0.0, 20.0, 6.0]}
+  - {id: office, type: office, rect: [0.0, 8.5, 4.0, 12.0]}
+  - {id: upstairs_bathroom, type: bathroom, rect: [0.0, 12.0, 4.0, 15.0]}
+  - {id: bedroom, type: bedroom, rect: [4.0, 8.5, 9.0, 15.0]}
+  - {id: playroom, type: playroom, rect: [9.0, 8.5, 13.0, 15.0]}
+  - {id: workshop, type: workshop, rect: [13.0, 8.5, 17.0, 15.0]}
+  - {id: guest_bedroom, type: bedroom, rect: [17.0, 8.5, 20.0, 15.0]}
+doors:
+  - {rooms: [kitchen, hall], center: [2.5, 6.0], width: 1.0}
+  - {rooms: [dining_room, hall], center: [7.5, 6.0], width: 1.0}
+  - {rooms: [kitchen, dining_room], center: [5.0, 3.0], width: 1.0}
+  - {rooms: [living_room, hall], center: [13.0, 6.0], width: 1.0}
+  - {rooms: [bathroom, hall], center: [18.0, 6.0], width: 0.9}
+  - {rooms: [office, hall], center: [2.0, 8.5], width: 0.9}
+  - {rooms: [office, upstairs_bathroom], center: [3.3, 12.0], width: 0.9}
+  - {rooms: [bedroom, hall], center: [6.5, 8.5], width: 0.9}
+  - {rooms: [playroom, hall], center: [11.0, 8.5], width: 1.0}
+  - {rooms: [workshop, hall], center: [15.0, 8.5], width: 1.0}
+  - {rooms: [guest_bedroom, hall], center: [18.5, 8.5], width: 0.9}
+furniture:
+  - {id: counter_1, type: counter, room: kitchen, pose: [2.5, 0.36, 3.1416], size: [2.4, 0.6, 0.9]}
+  - {id: dishwasher_1, type: dishwasher, room: kitchen, pose: [4.02, 0.36, 1.5708], size: [0.6, 0.6, 0.85]}
+  - {id: fridge_1, type: fridge, room: kitchen, pose: [0.41, 5.4, 0.0], size: [0.7, 0.7, 1.8]}
+  - {id: stove_1, type: stove, room: kitchen, pose: [0.36, 2.5, 0.0], size: [0.6, 0.6, 0.9]}
+  - {id: sink_1, type: sink, room: kitchen, pose: [0.36, 3.5, -1.5708], size: [0.8, 0.6, 0.9]}
+  - {id: kitchen_table, type: table, room: kitchen, pose: [2.6, 3.2, 0.0], size: [1.2, 0.8, 0.75]}
+  - {id: dining_table_1, type: dining_table, room: dining_room, pose: [7.5, 3.0, 0.0], size: [1.8, 0.9, 0.76]}
+  - {id: dining_chair_1, type: chair, room: dining_room, pose: [7.0, 2.1, 0.0], size: [0.45, 0.45, 0.9]}
+  - {id: dining_chair_2, type: chair, room: dining_room, pose: [8.0, 2.1, 0.0], size: [0.45, 0.45, 0.9]}
+  - {id: sideboard_1, type: cabinet, room: dining_room, pose: [9.7, 3.0, 1.5708], size: [1.2, 0.45, 0.9]}
+  - {id: sofa_1, type: sofa, room: living_room, pose: [13.0, 0.51, 0.0], size: [2.2, 0.9, 0.85]}
+  - {id: coffee_table_1, type: coffee_table, room: living_room, pose: [13.0, 2.2, 0.0], size: [1.0, 0.6, 0.45]}
+  - {id: tv_stand_1, type: tv_stand, room: living_room, pose: [15.72, 2.5, -1.5708], size: [1.6, 0.45, 0.5]}
+  - {id: armchair_1, type: armchair, room: living_room, pose: [10.6, 2.2, -1.5708], size: [0.8, 0.8, 0.9]}
+  - {id: side_table_1, type: side_table, room: living_room, pose: [11.2, 0.35, 0.0], size: [0.45, 0.45, 0.55]}
+  - {id: bathroom_sink, type: sink, room: bathroom, pose: [19.66, 3.0, 1.5708], size: [0.8, 0.55, 0.85]}
+  - {id: bathroom_cabinet, type: cabinet, room: bathroom, pose: [18.0, 0.3, 0.0], size: [0.8, 0.45, 0.9]}
+  - {id: hall_cabinet, type: cabinet, room: hall, pose: [19.7, 7.25, 1.5708], size: [0.8, 0.45, 0.9]}
+  - {id: desk_1, type: desk, room: office, pose: [1.5, 11.6, 0.0], size: [1.4, 0.7, 0.75]}
+  - {id: office_chair, type: chair, room: office, pose: [1.5, 10.9, 0.0], size: [0.45, 0.45, 0.9]}
+  - {id: bookshelf_1, type: bookshelf, room: office, pose: [0.25, 9.9, -1.5708], size: [1.0, 0.35, 1.8]}
+  - {id: office_table, type: table, room: office, pose: [2.7, 9.7, 0.0], size: [1.2, 0.8, 0.75]}
+  - {id: upstairs_sink, type: sink, room: upstairs_bathroom, pose: [0.36, 14.0, -1.5708], size: [0.8, 0.55, 0.85]}
+  - {id: linen_cabinet, type: cabinet, room: upstairs_bathroom, pose: [2.0, 14.72, 0.0], size: [0.8, 0.45, 0.9]}
+  - {id: bed_1, type: bed, room: bedroom, pose: [7.95, 12.0, 0.0], size: [2.0, 1.6, 0.55]}
+  - {id: bedside_table_1, type: bedside_table, room: bedroom, pose: [8.7, 13.3, 0.0], size: [0.45, 0.4, 0.55]}
+  - {id: wardrobe_1, type: wardrobe, room: bedroom, pose: [5.0, 14.63, 3.1416], size: [1.2, 0.6, 2.0]}
+  - {id: play_table, type: table, room: playroom, pose: [11.0, 12.0, 0.0], size: [1.0, 0.7, 0.5]}
+  - {id: toy_shelf, type: shelf, room: playroom, pose: [11.0, 14.74, 0.0], size: [1.2, 0.4, 1.2]}
+  - {id: workbench_1, type: workbench, room: workshop, pose: [16.58, 11.75, 1.5708], size: [1.6, 0.7, 0.9]}
+  - {id: workshop_table, type: table, room: workshop, pose: [14.8, 12.5, 0.0], size: [1.2, 0.8, 0.75]}
+  - {id: tool_shelf, type: shelf, room: workshop, pose: [14.5, 14.74, 0.0], size: [1.2, 0.4, 1.5]}
+  - {id: guest_bed, type: bed, room: guest_bedroom, pose: [18.5, 13.94, 1.5708], size: [2.0, 1.4, 0.55]}
+  - {id: guest_bedside_table, type: bedside_table, room: guest_bedroom, pose: [19.6, 14.59, 0.0], size: [0.45, 0.4, 0.55]}
+  - {id: guest_wardrobe, type: wardrobe, room: guest_bedroom, pose: [19.63, 10.5, 1.5708], size: [1.2, 0.6, 2.0]}
+objects:
+  - {id: glass_1, type: glass, support: kitchen_table}
+  - {id: mug_1, type: mug, support: kitchen_table}
+  - {id: bowl_1, type: bowl, support: kitchen_table}
+  - {id: knife_1, type: knife, support: kitchen_table}
+  - {id: kettle_1, type: kettle, support: counter_1}
+  - {id: pan_1, type: pan, support: counter_1}
+  - {id: cereal_box_1, type: cereal_box, support: counter_1}
+  - {id: milk_carton_1, type: milk_carton, support: counter_1}
+  - {id: plate_1, type: plate, support: dining_table_1}
+  - {id: glass_2, type: glass, support: dining_table_1}
+  - {id: water_bottle_1, type: water_bottle, support: dining_table_1}
+  - {id: juice_box_1, type: juice_box, support: dining_table_1}
+  - {id: banana_1, type: banana, support: dining_table_1}
+  - {id: orange_1, type: orange, support: dining_table_1}
+  - {id: chips_bag_1, type: chips_bag, support: sideboard_1}
+  - {id: cracker_box_1, type: cracker_box, support: sideboard_1}
+  - {id: soup_can_1, type: soup_can, support: sideboard_1}
+  - {id: remote_control_1, type: remote_control, support: coffee_table_1}
+  - {id: speaker_1, type: speaker, support: tv_stand_1}
+  - {id: pillow_1, type: pillow, support: sofa_1}
+  - {id: soap_1, type: soap, support: bathroom_cabinet}
+  - {id: toothbrush_1, type: toothbrush, support: bathroom_cabinet}
+  - {id: towel_1, type: towel, support: bathroom_cabinet}
+  - {id: cleaning_spray_1, type: cleaning_spray, support: bathroom_sink}
+  - {id: sponge_1, type: sponge, support: sink_1}
+  - {id: plant_1, type: plant, support: hall_cabinet}
+  - {id: basket_1, type: basket, support: hall_cabinet}
+  - {id: laptop_1, type: laptop, support: desk_1}
+  - {id: computer_mouse_1, type: computer_mouse, support: desk_1}
+  - {id: paper_stack_1, type: paper_stack, support: office_table}
+  - {id: stapler_1, type: stapler, support: office_table}
+  - {id: pen_1, type: pen, support: office_table}
+  - {id: tape_roll_1, type: tape_roll, support: office_table}
+  - {id: alarm_clock_1, type: alarm_clock, support: bedside_table_1}
+  - {id: phone_1, type: phone, support: bed_1}
+  - {id: teddy_bear_1, type: teddy_bear, support: play_table}
+  - {id: ball_1, type: ball, support: play_table}
+  - {id: toy_car_1, type: toy_car, support: play_table}
+  - {id: toy_blocks_1, type: toy_blocks, support: play_table}
+  - {id: rubiks_cube_1, type: rubiks_cube, support: toy_shelf}
+  - {id: hammer_1, type: hammer, support: workshop_table}
+  - {id: saw_1, type: saw, support: workshop_table}
+  - {id: drill_1, type: drill, support: workshop_table}
+  - {id: pliers_1, type: pliers, support: workbench_1}
+  - {id: screwdriver_1, type: screwdriver, support: workbench_1}
+  - {id: tape_measure_1, type: tape_measure, support: workbench_1}
+  - {id: lamp_1, type: lamp, support: guest_bedside_table}
+  - {id: soap_2, type: soap, support: upstairs_sink}
+  - {id: towel_2, type: towel, support: linen_cabinet}
+  - {id: tray_1, type: tray, support: dining_table_1}
+robot: {start: [9.0, 7.25, 0.0]}
+user: {pose: [8.0, 7.25, 0.0]}
