@@ -20,8 +20,9 @@ Geometry (base frame: x forward, z up, origin on the floor under the base centre
 - head camera ``head_rgbd`` 1.35 m above the floor, fovy 58 deg, looking along base +x at
   pan = tilt = 0; positive tilt looks down.
 
-All robot geoms: contype 2, conaffinity 1, group 2 (collide with the scene, never with
-themselves); decorations have contype = conaffinity = 0.
+All robot geoms: contype 2, conaffinity 0, group 2: they collide with whatever has bit 2 in its
+conaffinity (walls, furniture, objects; not the floor, which the base floats above) and never
+with themselves; decorations have contype = conaffinity = 0.
 """
 
 from __future__ import annotations
@@ -165,7 +166,7 @@ def _add_geom(
     geom.rgba = list(rgba)
     geom.group = ROBOT_GROUP
     if collide:
-        geom.contype, geom.conaffinity = 2, 1
+        geom.contype, geom.conaffinity = 2, 0
     else:
         geom.contype, geom.conaffinity = 0, 0
         geom.mass = 0.0

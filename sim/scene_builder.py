@@ -3,8 +3,10 @@
     spec, info = build_scene(world)        # or build_scene_spec(world) for the spec alone
     model = spec.compile()
 
-Collision bits the robot relies on: scene and objects contype=1, conaffinity=1; geom group 0
-for the static scene (floor, walls, furniture), 1 for objects. Floor tints are visual only.
+Collision bits the robot relies on: scene and objects contype=1; walls, furniture and objects
+conaffinity=1|2 (bit 2 is the robot's), the floor conaffinity=1 only, so the floating base never
+pays for floor contact tests. Geom group 0 for the static scene (floor, walls, furniture), 1 for
+objects. Floor tints are visual only.
 """
 
 from __future__ import annotations
@@ -28,7 +30,8 @@ TIMESTEP_S = 0.002
 SCENE_GROUP = 0
 OBJECT_GROUP = 1
 SCENE_CONTYPE = 1
-SCENE_CONAFFINITY = 1
+SCENE_CONAFFINITY = 1 | 2  # collides with objects (1) and with the robot (2)
+FLOOR_CONAFFINITY = 1  # objects rest on the floor; the robot floats above it
 OBJECT_DROP_M = 0.001  # objects start this far above their support, then settle
 OBJECT_FRICTION = (1.0, 0.01, 0.001)
 OBJECT_CONDIM = 4
@@ -109,7 +112,7 @@ def _add_floor(spec: mujoco.MjSpec, world: World, catalog: Catalog) -> None:
         pos=[cx, cy, 0.0],
         rgba=[0.45, 0.45, 0.45, 1.0],
         contype=SCENE_CONTYPE,
-        conaffinity=SCENE_CONAFFINITY,
+        conaffinity=FLOOR_CONAFFINITY,
         group=SCENE_GROUP,
     )
     light = spec.worldbody.add_light(name="sun")

@@ -21,7 +21,7 @@ from sim.world_file import World
 log = logging.getLogger(__name__)
 
 CONTROL_PERIOD_S = 0.02  # the base follower runs at 50 Hz of sim time
-MAX_SETTLE_S = 3.0  # objects come to rest on their furniture before the clock starts
+MAX_SETTLE_S = 8.0  # objects come to rest on their furniture before the clock starts
 
 
 class MujocoSession:
@@ -47,7 +47,7 @@ class MujocoSession:
         self._t0 = self.data.time
 
     def _settle(self) -> None:
-        """Step until every object has fallen asleep (only the robot's tree awake), at most 3 s.
+        """Step until every object has fallen asleep (only the robot's tree awake), at most MAX_SETTLE_S.
 
         Sleeping objects cost nearly nothing per step: this is most of the headless speed.
         """

@@ -40,11 +40,13 @@ def build_test_scene(start: Pose2D = Pose2D(0.0, 0.0, 0.0), *, degree: bool = Tr
     for name, (pos, size) in WALLS.items():
         wall = spec.worldbody.add_geom()
         wall.name, wall.type, wall.pos, wall.size = name, mujoco.mjtGeom.mjGEOM_BOX, list(pos), list(size)
+        wall.conaffinity = 1 | 2  # bit 2: the robot collides with it (the floor lacks it)
     box = spec.worldbody.add_body()
     box.name, box.pos = "box", [2.0, 1.5, 0.05]
     box.add_freejoint()
     geom = box.add_geom()
     geom.type, geom.size = mujoco.mjtGeom.mjGEOM_BOX, [0.05, 0.05, 0.05]
+    geom.conaffinity = 1 | 2
     add_robot(spec, start)
     add_robot_keyframes(spec)
     return spec.compile()
@@ -172,7 +174,7 @@ def test_robot_geoms_collide_with_scene_not_with_themselves() -> None:
         name = model.geom(geom_id).name
         if name.startswith("robot/"):
             assert model.geom_group[geom_id] == 2, name
-            assert (model.geom_contype[geom_id], model.geom_conaffinity[geom_id]) in {(2, 1), (0, 0)}
+            assert (model.geom_contype[geom_id], model.geom_conaffinity[geom_id]) in {(2, 0), (0, 0)}
 
 
 def test_adding_two_robots_is_an_error() -> None:

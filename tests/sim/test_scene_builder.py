@@ -50,12 +50,13 @@ def test_names_and_collision_bits() -> None:
     floor = model.geom("floor")
     assert floor.type == mujoco.mjtGeom.mjGEOM_PLANE
     assert info.wall_geoms == tuple(f"wall_{n}" for n in range(len(wall_segments(world))))
-    for name in ("floor", *info.wall_geoms, "table_d/top", "table_d/leg_1", "desk_1/top"):
+    assert (floor.contype, floor.conaffinity, floor.group) == (1, 1, SCENE_GROUP)
+    for name in (*info.wall_geoms, "table_d/top", "table_d/leg_1", "desk_1/top"):
         geom = model.geom(name)
-        assert (geom.contype, geom.conaffinity, geom.group) == (1, 1, SCENE_GROUP), name
+        assert (geom.contype, geom.conaffinity, geom.group) == (1, 3, SCENE_GROUP), name
     for name in ("glass_1/body", "mug_1/handle", "laptop_1/lid"):
         geom = model.geom(name)
-        assert (geom.contype, geom.conaffinity, geom.group) == (1, 1, OBJECT_GROUP), name
+        assert (geom.contype, geom.conaffinity, geom.group) == (1, 3, OBJECT_GROUP), name
         assert geom.condim in (3, 4)
     tint = model.geom("floor/kitchen")
     assert (tint.contype, tint.conaffinity) == (0, 0)
