@@ -26,10 +26,22 @@ class UserInputError(ErrandError):
     code = "bad_input"
 
 
-class CommandError(UserInputError):
-    """A command that could not be understood."""
+REJECTION_CODES = (
+    "EMPTY",  # nothing but blanks or punctuation
+    "NONSENSE",  # no words errand can make a request of
+    "UNKNOWN_ACTION",  # a verb errand cannot do ("sing", "cook")
+    "QUESTION",  # "where is the kitchen?" (but "could you bring me a cup?" is a request)
+    "NEGATION",  # "don't go to the kitchen"
+    "OUT_OF_SCOPE",  # people, counting, guiding, placing
+    "MISSING_TARGET",  # "bring me", "go to"
+    "TOO_LONG",
+)
 
-    code = "not_understood"
+
+class CommandError(UserInputError):
+    """A command that could not be understood; ``code`` is one of REJECTION_CODES."""
+
+    code = "NONSENSE"
 
 
 class MissingDependencyError(ErrandError):

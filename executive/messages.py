@@ -155,3 +155,35 @@ class OccupancyGrid:
     def in_bounds(self, row: int, col: int) -> bool:
         rows, cols = self.occupied.shape
         return 0 <= row < rows and 0 <= col < cols
+
+
+GROUNDING_KINDS = ("object", "furniture", "room", "need", "category", "unknown")
+
+
+@dataclass(frozen=True, slots=True)
+class Grounding:
+    """A word or phrase tied to an ontology class, or marked unknown with its nearest classes.
+
+    Class names are the catalog type names for rooms, furniture and objects ("living_room",
+    "bedside_table", "soda_can"), CamelCase for categories ("Drink") and snake_case for needs
+    ("thirst", "cleaning_spill").
+    """
+
+    term: str  # as said, normalised: lower-case, singular
+    kind: str  # one of GROUNDING_KINDS
+    ontology_class: str | None  # None when unknown
+    score: float  # 1.0 for a label match, cosine similarity for an embedding match
+    nearest: tuple[tuple[str, float], ...] = ()  # the best classes by similarity, best first
+
+    @property
+    def known(self) -> bool:
+        return self.ontology_class is not None
+
+
+@dataclass(frozen=True, slots=True)
+class RoomLabel:
+    """The room type inferred from what was seen in a room, with a confidence."""
+
+    label: str  # a room type, or "unknown"
+    confidence: float
+    distribution: tuple[tuple[str, float], ...] = ()  # room type -> probability, best first

@@ -8,8 +8,14 @@ from __future__ import annotations
 
 from typing import Protocol, runtime_checkable
 
+from collections.abc import Iterable
+
+import numpy as np
+
 from executive.messages import (
     GoalStatus,
+    Grounding,
+    RoomLabel,
     NavFailure,
     OccupancyGrid,
     Path2D,
@@ -121,3 +127,40 @@ class MapSource(Protocol):
     """Where the geometric map comes from (ray-cast from the scene, or loaded from disk)."""
 
     def occupancy_grid(self, resolution_m: float) -> OccupancyGrid: ...
+
+
+@runtime_checkable
+class Knowledge(Protocol):
+    """The household ontology and embeddings, with plain Python types in and out."""
+
+    def resolve(self, term: str, *, kinds: Iterable[str] | None = None) -> Grounding:
+        """The class a word or phrase names (label match, then embedding similarity)."""
+        ...
+
+    def labels(self) -> dict[str, tuple[str, str]]:
+        """Every spoken label (lower-case) -> (kind, class): for phrase matching."""
+        ...
+
+    def room_distribution(self, object_class: str) -> dict[str, float]:
+        """P(room type | object): the thesis' Algorithm 5 as a distribution summing to 1."""
+        ...
+
+    def furniture_distribution(self, object_class: str) -> dict[str, float]:
+        """P(furniture type | object), summing to 1."""
+        ...
+
+    def objects_for_need(self, need: str) -> list[tuple[str, float]]:
+        """Object classes that fulfil ``need``, best first, with scores in (0, 1]."""
+        ...
+
+    def room_label(self, object_labels: Iterable[str]) -> RoomLabel:
+        """The room type a multiset of seen object (and furniture) labels points to."""
+        ...
+
+    def embed(self, texts: list[str]) -> np.ndarray:
+        """Unit-norm sentence embeddings, one row per text."""
+        ...
+
+    def similarity(self, a: str, b: str) -> float:
+        """Cosine similarity of two phrases' embeddings."""
+        ...

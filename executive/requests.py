@@ -26,12 +26,15 @@ class TaskStep:
 
 @dataclass(frozen=True, slots=True)
 class Candidate:
+    """One grounding of a phrase of the command; ``ontology_class`` "unknown" when none fits."""
+
     term: str
+    kind: str  # "object" | "furniture" | "room" | "need"
     ontology_class: str
     score: float
 
     def to_json(self) -> dict[str, Any]:
-        return {"term": self.term, "class": self.ontology_class, "score": round(self.score, 4)}
+        return {"term": self.term, "kind": self.kind, "class": self.ontology_class, "score": round(self.score, 4)}
 
 
 @dataclass(frozen=True, slots=True)

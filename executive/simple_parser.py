@@ -36,18 +36,18 @@ def parse_go_to(command: str) -> ParsedRequest:
     """Parse a level-1 navigation command; raise CommandError naming what was not understood."""
     text = command.strip()
     if not text:
-        raise CommandError("empty command; try: go to the kitchen", code="empty")
+        raise CommandError("empty command; try: go to the kitchen", code="EMPTY")
     body = _POLITE.sub("", text, count=1).strip()
     match = _GO.match(body)
     if not match:
         raise CommandError(
             f"could not understand {text!r}; this version understands 'go to the ROOM' or "
             "'go to the FURNITURE' (e.g. 'go to the kitchen')",
-            code="not_understood",
+            code="NONSENSE",
         )
     rest = match.group("rest") or match.group("rest2") or ""
     targets = [t for t in (_clean_target(p) for p in _THEN.split(rest)) if t]
     if not targets:
-        raise CommandError(f"{text!r} names no place to go to", code="no_target")
+        raise CommandError(f"{text!r} names no place to go to", code="MISSING_TARGET")
     steps = tuple(TaskStep("navigate", t) for t in targets)
     return ParsedRequest(command=text, level=1, steps=steps, location=targets[-1])

@@ -10,7 +10,7 @@ from collections.abc import Callable
 
 import py_trees
 
-from executive.errors import CommandError
+from executive.errors import CommandError, UserInputError
 from executive.requests import ParsedRequest, TaskStep
 from trees.navigate import navigate_subtree
 
@@ -19,7 +19,7 @@ SubtreeFactory = Callable[[TaskStep], py_trees.behaviour.Behaviour]
 
 def _navigate(step: TaskStep) -> py_trees.behaviour.Behaviour:
     if not step.target:
-        raise CommandError("a navigate step needs a place to go to", code="no_target")
+        raise CommandError("a navigate step needs a place to go to", code="MISSING_TARGET")
     return navigate_subtree(step.target)
 
 
@@ -27,13 +27,13 @@ SUBTREE_FACTORIES: dict[str, SubtreeFactory] = {"navigate": _navigate}
 
 
 def mission_tree(request: ParsedRequest) -> py_trees.behaviour.Behaviour:
-    """Sequence of the steps' subtrees; CommandError when a step's action is not available yet."""
+    """Sequence of the steps' subtrees; UserInputError when a step's action is not available yet."""
     children = []
     for step in request.steps:
         factory = SUBTREE_FACTORIES.get(step.action)
         if factory is None:
             available = ", ".join(sorted(SUBTREE_FACTORIES))
-            raise CommandError(
+            raise UserInputError(
                 f"this version cannot '{step.action}' yet; available task types: {available}",
                 code="unsupported_action",
             )

@@ -6,7 +6,7 @@ import py_trees
 import pytest
 from py_trees.common import Status
 
-from executive.errors import CommandError, UserInputError
+from executive.errors import UserInputError
 from executive.events import EventRecorder
 from executive.requests import ParsedRequest, TaskStep
 from executive.tree_render import render_tree
@@ -49,9 +49,9 @@ def test_mission_tree_has_one_subtree_per_step() -> None:
     assert [c.name for c in root.children] == ["Go to kitchen", "Go to office"]
 
 
-def test_unsupported_action_is_a_command_error() -> None:
+def test_unsupported_action_is_bad_input() -> None:
     request = ParsedRequest(command="x", level=3, steps=(TaskStep("search", "glass"),))
-    with pytest.raises(CommandError, match="search"):
+    with pytest.raises(UserInputError, match="search"):
         mission_tree(request)
 
 
