@@ -16,14 +16,15 @@ from pathlib import Path
 from typing import Any
 
 from executive.errors import ErrandError, UserInputError
+from executive.requests import ParsedRequest
 
 log = logging.getLogger("errand")
 
 
-def _parse_command(text: str):  # -> ParsedRequest
-    from executive.simple_parser import parse_go_to
+def _parse_command(text: str) -> ParsedRequest:
+    from knowledge.parser import load_parser
 
-    return parse_go_to(text)
+    return load_parser().parse(text)
 
 
 # ---------------------------------------------------------------- run
@@ -80,22 +81,23 @@ def _print_result(result: dict[str, Any]) -> None:
 
 
 def cmd_parse(args: argparse.Namespace) -> int:
+    """One command, or "-": one command a line from stdin, one JSON object a line out (JSONL)."""
     from executive.errors import CommandError
+    from knowledge.parser import load_parser
 
-    lines = sys.stdin.read().splitlines() if args.command == "-" else [args.command]
+    batch = args.command == "-"
+    lines = [line for line in sys.stdin.read().splitlines() if line.strip()] if batch else [args.command]
     status = 0
-    for line in lines:
-        if args.command == "-" and not line.strip():
-            continue
-        try:
-            doc = _parse_command(line).to_json()
-        except CommandError as error:
+    for parsed in load_parser().parse_many(lines):
+        if isinstance(parsed, CommandError):
             status = 2
-            doc = {"error": {"code": error.code, "message": error.message}}
-            if not args.json:
-                print(f"errand: {error.message}", file=sys.stderr)
-                continue
-        if args.json or args.command == "-":
+            if args.json or batch:
+                print(json.dumps({"error": {"code": parsed.code, "message": parsed.message}}))
+            if not batch:
+                print(f"errand: {parsed.message}", file=sys.stderr)
+            continue
+        doc = parsed.to_json()
+        if args.json or batch:
             print(json.dumps(doc))
         else:
             steps = ", ".join(f"{s['action']}({s['target'] or ''})" for s in doc["steps"])

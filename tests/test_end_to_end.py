@@ -125,7 +125,7 @@ def test_unknown_room_is_exit_2_with_a_suggestion() -> None:
 def test_not_understood_is_exit_2() -> None:
     proc = errand("run", "sing me a song", "--json")
     assert proc.returncode == 2
-    assert json.loads(proc.stdout)["error"]["code"] == "NONSENSE"
+    assert json.loads(proc.stdout)["error"]["code"] == "UNKNOWN_ACTION"
 
 
 def test_unreachable_room_fails_with_exit_1_and_a_reason(tmp_path: Path) -> None:

@@ -1,0 +1,145 @@
+"""Language benchmark: per-level accuracy, rejection accuracy, parse latency and load time.
+
+    python bench/bench_language.py                      # the real knowledge (knowledge/)
+    python bench/bench_language.py --fake               # tests/knowledge/fake_knowledge.py
+    python bench/bench_language.py --split dev --show-failures
+
+A command counts as right when level, steps, object, location and need all match the corpus
+(bench/language_corpus.yaml); a bad command when it is rejected with the expected code. Failures
+are listed for the splits asked for with --show-failures (the holdout split is not for tuning).
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from executive.errors import CommandError  # noqa: E402
+from executive.requests import ParsedRequest  # noqa: E402
+
+
+def expand_steps(macro: str, knowledge) -> list[tuple[str, str]]:
+    """The corpus' step macros (see the corpus header) as (action, target) pairs."""
+    steps: list[tuple[str, str]] = []
+    for item in (s.strip() for s in macro.split(",")):
+        verb, _, rest = item.partition(" ")
+        if verb == "nav":
+            steps.append(("navigate", rest))
+            continue
+        if verb == "need":
+            objects = knowledge.objects_for_need(rest)
+            rest, verb = (objects[0][0] if objects else "?"), "bring"
+        target, _, destination = (part.strip() for part in rest.partition(">"))
+        chain = {"find": 2, "take": 3, "bring": 4}.get(verb)
+        if chain is None:
+            steps.append((verb, rest))
+            continue
+        for action in ("search", "approach", "grasp_ready", "return")[:chain]:
+            steps.append((action, (destination or "user") if action == "return" else target))
+    return steps
+
+
+def check(entry: dict, result: ParsedRequest | CommandError, knowledge) -> str | None:
+    """None when right, else what was wrong."""
+    if "reject" in entry:
+        if isinstance(result, CommandError):
+            return None if result.code == entry["reject"] else f"rejected {result.code}, expected {entry['reject']}"
+        return f"accepted (level {result.level}), expected rejection {entry['reject']}"
+    if isinstance(result, CommandError):
+        return f"rejected {result.code}: {result.message}"
+    problems = []
+    expected_steps = expand_steps(entry["steps"], knowledge)
+    got_steps = [(s.action, s.target) for s in result.steps]
+    if result.level != entry["level"]:
+        problems.append(f"level {result.level} != {entry['level']}")
+    if got_steps != expected_steps:
+        problems.append(f"steps {got_steps} != {expected_steps}")
+    for key in ("location", "object", "need"):
+        if getattr(result, key) != entry.get(key):
+            problems.append(f"{key} {getattr(result, key)!r} != {entry.get(key)!r}")
+    return "; ".join(problems) or None
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--corpus", type=Path, default=ROOT / "bench" / "language_corpus.yaml")
+    ap.add_argument("--fake", action="store_true", help="use the fake knowledge of the tests")
+    ap.add_argument("--split", choices=["dev", "holdout", "all"], default="all")
+    ap.add_argument("--show-failures", choices=["none", "dev", "holdout", "all"], default="dev")
+    args = ap.parse_args(argv)
+
+    started = time.perf_counter()
+    if args.fake:
+        from tests.knowledge.fake_knowledge import FakeKnowledge
+
+        knowledge = FakeKnowledge()
+    else:
+        from knowledge.household_knowledge import HouseholdKnowledge
+
+        knowledge = HouseholdKnowledge.load()
+    knowledge_s = time.perf_counter() - started
+    from knowledge.parser import CommandParser
+
+    parser = CommandParser(knowledge)
+    load_s = time.perf_counter() - started
+
+    entries = yaml.safe_load(args.corpus.read_text())["commands"]
+    if args.split != "all":
+        entries = [e for e in entries if e["split"] == args.split]
+    parser.parse("warm up the pipeline: go to the kitchen")
+    latencies: list[float] = []
+    results = []
+    for entry in entries:
+        t0 = time.perf_counter()
+        try:
+            result: ParsedRequest | CommandError = parser.parse(entry["text"])
+        except CommandError as error:
+            result = error
+        latencies.append((time.perf_counter() - t0) * 1000.0)
+        results.append(result)
+
+    table: dict[tuple[str, str], list[int]] = {}
+    failures: list[tuple[str, dict, str]] = []
+    for entry, result in zip(entries, results):
+        group = "reject" if "reject" in entry else f"L{entry['level']}"
+        problem = check(entry, result, knowledge)
+        for split in (entry["split"], "all"):
+            cell = table.setdefault((group, split), [0, 0])
+            cell[0] += problem is None
+            cell[1] += 1
+        if problem is not None:
+            failures.append((entry["split"], entry, problem))
+
+    splits = ["dev", "holdout", "all"] if args.split == "all" else [args.split]
+    print(f"{'group':8}" + "".join(f"{s:>18}" for s in splits))
+    for group in ("L1", "L2", "L3", "L4", "reject"):
+        row = f"{group:8}"
+        for split in splits:
+            ok, n = table.get((group, split), [0, 0])
+            row += f"{ok:>6}/{n:<4}{(100.0 * ok / n if n else 0):6.1f}%" if n else f"{'-':>18}"
+        print(row)
+    lat = sorted(latencies)
+    p95 = lat[min(len(lat) - 1, int(0.95 * len(lat)))]
+    print(f"\nparse latency: median {statistics.median(lat):.1f} ms, p95 {p95:.1f} ms, max {lat[-1]:.1f} ms "
+          f"({len(lat)} commands)")
+    slowest = sorted(zip(latencies, (e["text"] for e in entries)), reverse=True)[:5]
+    print("slowest: " + "; ".join(f"{t:.0f} ms {text!r}" for t, text in slowest))
+    print(f"load: knowledge {knowledge_s:.2f} s, knowledge + parser {load_s:.2f} s")
+    shown = [f for f in failures if args.show_failures in {"all", f[0]}]
+    if shown:
+        print(f"\nfailures ({args.show_failures}):")
+        for split, entry, problem in shown:
+            print(f"  [{split}] {entry['text']!r}: {problem}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,353 @@
+# errand language corpus: commands and the parse errand should give (or the rejection code).
+# Written before the parser was tuned. `split: holdout` rows (about 30 %, chosen by a hash of the
+# text, not by hand) are not looked at while tuning; bench_language.py reports both splits.
+# steps use macros expanded by bench_language.py:
+#   nav P -> navigate P;  find X -> search X, approach X;  take X -> find X, grasp_ready X;
+#   bring X -> take X, return user;  bring X > P -> take X, return P;
+#   need N -> bring B, B the best object class of knowledge.objects_for_need(N).
+schema: errand/language-corpus/v1
+commands:
+  - {text: "go to the kitchen", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout}
+  - {text: "Go to the Living Room.", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: dev}
+  - {text: "Robot, could you please go to the office?", level: 1, steps: "nav office", location: "office", object: null, need: null, split: dev}
+  - {text: "hey, navigate to the bedside table", level: 1, steps: "nav bedside table", location: "bedside table", object: null, need: null, split: dev}
+  - {text: "head into the bedroom", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: dev}
+  - {text: "enter the bathroom", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout}
+  - {text: "go to the kitchen and then the office", level: 1, steps: "nav kitchen, nav office", location: "kitchen", object: null, need: null, split: holdout}
+  - {text: "go to the kitchen, then go to the hallway", level: 1, steps: "nav kitchen, nav hallway", location: "kitchen", object: null, need: null, split: dev}
+  - {text: "please move to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: dev}
+  - {text: "drive to the workshop", level: 1, steps: "nav workshop", location: "workshop", object: null, need: null, split: holdout}
+  - {text: "walk over to the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: dev}
+  - {text: "can you head to the playroom", level: 1, steps: "nav playroom", location: "playroom", object: null, need: null, split: dev}
+  - {text: "I'd like you to go to the study", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout}
+  - {text: "would you mind going to the lounge", level: 1, steps: "nav lounge", location: "lounge", object: null, need: null, split: dev}
+  - {text: "visit the garage", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: dev}
+  - {text: "move to the fridge", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout}
+  - {text: "go over to the desk please", level: 1, steps: "nav desk", location: "desk", object: null, need: null, split: holdout}
+  - {text: "go to the bathroom and then to the bedroom", level: 1, steps: "nav bathroom, nav bedroom", location: "bathroom", object: null, need: null, split: holdout}
+  - {text: "first go to the hallway, then the kitchen, then the office", level: 1, steps: "nav hallway, nav kitchen, nav office", location: "hallway", object: null, need: null, split: holdout}
+  - {text: "robot go to the corridor", level: 1, steps: "nav corridor", location: "corridor", object: null, need: null, split: dev}
+  - {text: "hey robot, head over to the couch", level: 1, steps: "nav couch", location: "couch", object: null, need: null, split: dev}
+  - {text: "navigate to the kitchen counter", level: 1, steps: "nav kitchen counter", location: "kitchen counter", object: null, need: null, split: holdout}
+  - {text: "go into the nursery", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout}
+  - {text: "please go to the laundry room", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: dev}
+  - {text: "go to the balcony", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout}
+  - {text: "could you drive over to the bookshelf", level: 1, steps: "nav bookshelf", location: "bookshelf", object: null, need: null, split: holdout}
+  - {text: "make your way to the dining table", level: 1, steps: "nav dining table", location: "dining table", object: null, need: null, split: dev}
+  - {text: "proceed to the entrance", level: 1, steps: "nav entrance", location: "entrance", object: null, need: null, split: holdout}
+  - {text: "go to the wardrobe", level: 1, steps: "nav wardrobe", location: "wardrobe", object: null, need: null, split: dev}
+  - {text: "move over to the tv stand", level: 1, steps: "nav tv stand", location: "tv stand", object: null, need: null, split: dev}
+  - {text: "Go to the bed.", level: 1, steps: "nav bed", location: "bed", object: null, need: null, split: holdout}
+  - {text: "head to the stove", level: 1, steps: "nav stove", location: "stove", object: null, need: null, split: holdout}
+  - {text: "go to the sink", level: 1, steps: "nav sink", location: "sink", object: null, need: null, split: dev}
+  - {text: "travel to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: dev}
+  - {text: "go down to the basement", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: dev}
+  - {text: "get to the kitchen", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout}
+  - {text: "go back to the living room", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout}
+  - {text: "return to the office", level: 1, steps: "nav office", location: "office", object: null, need: null, split: dev}
+  - {text: "go to the pantry and then the garden", level: 1, steps: "nav pantry, nav garden", location: "pantry", object: null, need: null, split: holdout}
+  - {text: "okay, now go to the armchair", level: 1, steps: "nav armchair", location: "armchair", object: null, need: null, split: holdout}
+  - {text: "please navigate to the coffee table", level: 1, steps: "nav coffee table", location: "coffee table", object: null, need: null, split: holdout}
+  - {text: "roll over to the workbench", level: 1, steps: "nav workbench", location: "workbench", object: null, need: null, split: dev}
+  - {text: "go to the nightstand and then the wardrobe", level: 1, steps: "nav nightstand, nav wardrobe", location: "nightstand", object: null, need: null, split: dev}
+  - {text: "enter the kitchen and then go to the dining room", level: 1, steps: "nav kitchen, nav dining room", location: "kitchen", object: null, need: null, split: holdout}
+  - {text: "go to the cupboard", level: 1, steps: "nav cupboard", location: "cupboard", object: null, need: null, split: dev}
+  - {text: "hi, can you go to the washroom?", level: 1, steps: "nav washroom", location: "washroom", object: null, need: null, split: dev}
+  - {text: "Robot, go into the master bedroom", level: 1, steps: "nav master bedroom", location: "master bedroom", object: null, need: null, split: holdout}
+  - {text: "go to the guest room please", level: 1, steps: "nav guest room", location: "guest room", object: null, need: null, split: dev}
+  - {text: "move into the hall", level: 1, steps: "nav hall", location: "hall", object: null, need: null, split: dev}
+  - {text: "head towards the dishwasher", level: 1, steps: "nav dishwasher", location: "dishwasher", object: null, need: null, split: dev}
+  - {text: "go to the piano", level: 1, steps: "nav piano", location: "piano", object: null, need: null, split: holdout}
+  - {text: "go to the window", level: 1, steps: "nav window", location: "window", object: null, need: null, split: dev}
+  - {text: "head over to the front door", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout}
+  - {text: "could you please move to the side table", level: 1, steps: "nav side table", location: "side table", object: null, need: null, split: dev}
+  - {text: "walk into the kitchen", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout}
+  - {text: "go to the office, then the bedroom and then the bathroom", level: 1, steps: "nav office, nav bedroom, nav bathroom", location: "office", object: null, need: null, split: dev}
+  - {text: "go to the cabinet in the hallway", level: 1, steps: "nav cabinet", location: "cabinet", object: null, need: null, split: holdout}
+  - {text: "go and wait in the living room", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: dev}
+  - {text: "move to the kids room", level: 1, steps: "nav kids room", location: "kids room", object: null, need: null, split: dev}
+  - {text: "I want you to go to the kitchen", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: dev}
+  - {text: "go straight to the bedroom", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: dev}
+  - {text: "would you go to the family room", level: 1, steps: "nav family room", location: "family room", object: null, need: null, split: dev}
+  - {text: "go to the shelves", level: 1, steps: "nav shelf", location: "shelf", object: null, need: null, split: dev}
+  - {text: "Navigate to the Kitchen!", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: dev}
+  - {text: "drive into the garage and then to the workshop", level: 1, steps: "nav garage, nav workshop", location: "garage", object: null, need: null, split: dev}
+  - {text: "please head to the sitting room", level: 1, steps: "nav sitting room", location: "sitting room", object: null, need: null, split: dev}
+  - {text: "go to the porch", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: dev}
+  - {text: "hurry to the kitchen", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: dev}
+  - {text: "go to the kitchen and bring a glass", level: 2, steps: "nav kitchen, bring glass", location: "kitchen", object: "glass", need: null, split: dev}
+  - {text: "find the cola in the kitchen", level: 2, steps: "nav kitchen, find cola", location: "kitchen", object: "cola", need: null, split: dev}
+  - {text: "find the cola in the kitchen then bring it to me", level: 2, steps: "nav kitchen, bring cola", location: "kitchen", object: "cola", need: null, split: dev}
+  - {text: "take the mug from the office", level: 2, steps: "nav office, take mug", location: "office", object: "mug", need: null, split: holdout}
+  - {text: "bring me a glass of water from the kitchen", level: 2, steps: "nav kitchen, bring glass of water", location: "kitchen", object: "glass of water", need: null, split: dev}
+  - {text: "get the milk from the fridge", level: 2, steps: "nav fridge, take milk", location: "fridge", object: "milk", need: null, split: dev}
+  - {text: "could you fetch my book from the bedroom", level: 2, steps: "nav bedroom, bring book", location: "bedroom", object: "book", need: null, split: holdout}
+  - {text: "look for the remote in the living room", level: 2, steps: "nav living room, find remote", location: "living room", object: "remote", need: null, split: dev}
+  - {text: "go to the office and find the stapler", level: 2, steps: "nav office, find stapler", location: "office", object: "stapler", need: null, split: dev}
+  - {text: "pick up the toy car in the playroom", level: 2, steps: "nav playroom, take toy car", location: "playroom", object: "toy car", need: null, split: dev}
+  - {text: "grab the hammer from the workbench", level: 2, steps: "nav workbench, take hammer", location: "workbench", object: "hammer", need: null, split: dev}
+  - {text: "bring me the scissors from the desk", level: 2, steps: "nav desk, bring scissors", location: "desk", object: "scissors", need: null, split: dev}
+  - {text: "go to the bathroom and get me a towel", level: 2, steps: "nav bathroom, bring towel", location: "bathroom", object: "towel", need: null, split: dev}
+  - {text: "search the kitchen for a spoon", level: 2, steps: "nav kitchen, find spoon", location: "kitchen", object: "spoon", need: null, split: dev}
+  - {text: "locate the laptop in the study", level: 2, steps: "nav study, find laptop", location: "study", object: "laptop", need: null, split: dev}
+  - {text: "please bring me an apple from the kitchen", level: 2, steps: "nav kitchen, bring apple", location: "kitchen", object: "apple", need: null, split: dev}
+  - {text: "go to the living room and look for my phone", level: 2, steps: "nav living room, find phone", location: "living room", object: "phone", need: null, split: dev}
+  - {text: "fetch the pillow from the bed", level: 2, steps: "nav bed, bring pillow", location: "bed", object: "pillow", need: null, split: dev}
+  - {text: "get my keys from the hallway", level: 2, steps: "nav hallway, take key", location: "hallway", object: "key", need: null, split: holdout}
+  - {text: "could you grab the corkscrew from the kitchen counter", level: 2, steps: "nav kitchen counter, take corkscrew", location: "kitchen counter", object: "corkscrew", need: null, split: dev}
+  - {text: "bring me the charger from the office", level: 2, steps: "nav office, bring charger", location: "office", object: "charger", need: null, split: holdout}
+  - {text: "find my wallet in the bedroom and bring it to me", level: 2, steps: "nav bedroom, bring wallet", location: "bedroom", object: "wallet", need: null, split: dev}
+  - {text: "go to the garage and fetch the drill", level: 2, steps: "nav garage, bring drill", location: "garage", object: "drill", need: null, split: dev}
+  - {text: "take the plate from the dining table", level: 2, steps: "nav dining table, take plate", location: "dining table", object: "plate", need: null, split: holdout}
+  - {text: "look for the teddy bear in the nursery", level: 2, steps: "nav nursery, find teddy bear", location: "nursery", object: "teddy bear", need: null, split: holdout}
+  - {text: "robot, get me a soda from the fridge", level: 2, steps: "nav fridge, bring soda", location: "fridge", object: "soda", need: null, split: holdout}
+  - {text: "go to the kitchen and pick up the knife", level: 2, steps: "nav kitchen, take knife", location: "kitchen", object: "knife", need: null, split: holdout}
+  - {text: "bring the mug from the kitchen to the bedroom", level: 2, steps: "nav kitchen, bring mug > bedroom", location: "kitchen", object: "mug", need: null, split: dev}
+  - {text: "find the umbrella in the hallway", level: 2, steps: "nav hallway, find umbrella", location: "hallway", object: "umbrella", need: null, split: dev}
+  - {text: "get the blanket from the wardrobe", level: 2, steps: "nav wardrobe, take blanket", location: "wardrobe", object: "blanket", need: null, split: dev}
+  - {text: "could you please find the tape measure in the workshop", level: 2, steps: "nav workshop, find tape measure", location: "workshop", object: "tape measure", need: null, split: holdout}
+  - {text: "go to the bedroom and bring me my glasses", level: 2, steps: "nav bedroom, bring glass", location: "bedroom", object: "glass", need: null, split: dev}
+  - {text: "fetch a banana from the kitchen", level: 2, steps: "nav kitchen, bring banana", location: "kitchen", object: "banana", need: null, split: dev}
+  - {text: "take the candle from the shelf", level: 2, steps: "nav shelf, take candle", location: "shelf", object: "candle", need: null, split: dev}
+  - {text: "grab the headphones from the desk and bring them to me", level: 2, steps: "nav desk, bring headphones", location: "desk", object: "headphones", need: null, split: dev}
+  - {text: "look for the soap in the bathroom", level: 2, steps: "nav bathroom, find soap", location: "bathroom", object: "soap", need: null, split: dev}
+  - {text: "bring me the newspaper from the living room", level: 2, steps: "nav living room, bring newspaper", location: "living room", object: "newspaper", need: null, split: holdout}
+  - {text: "go to the pantry and get the crackers", level: 2, steps: "nav pantry, take cracker", location: "pantry", object: "cracker", need: null, split: holdout}
+  - {text: "pick up the ball from the playroom", level: 2, steps: "nav playroom, take ball", location: "playroom", object: "ball", need: null, split: holdout}
+  - {text: "find the screwdriver on the workbench", level: 2, steps: "nav workbench, find screwdriver", location: "workbench", object: "screwdriver", need: null, split: dev}
+  - {text: "get a clean towel from the cabinet", level: 2, steps: "nav cabinet, take towel", location: "cabinet", object: "towel", need: null, split: dev}
+  - {text: "bring me the red mug from the counter", level: 2, steps: "nav counter, bring mug", location: "counter", object: "mug", need: null, split: holdout}
+  - {text: "head to the kitchen and look for the kettle", level: 2, steps: "nav kitchen, find kettle", location: "kitchen", object: "kettle", need: null, split: holdout}
+  - {text: "go into the office and grab the notebook", level: 2, steps: "nav office, take notebook", location: "office", object: "notebook", need: null, split: dev}
+  - {text: "hey, fetch the remote control from the sofa", level: 2, steps: "nav sofa, bring remote control", location: "sofa", object: "remote control", need: null, split: dev}
+  - {text: "find the orange juice in the fridge", level: 2, steps: "nav fridge, find orange juice", location: "fridge", object: "orange juice", need: null, split: dev}
+  - {text: "get me a beer from the fridge", level: 2, steps: "nav fridge, bring beer", location: "fridge", object: "beer", need: null, split: holdout}
+  - {text: "go to the bedroom and find my slippers", level: 2, steps: "nav bedroom, find slipper", location: "bedroom", object: "slipper", need: null, split: dev}
+  - {text: "retrieve the tablet from the bedside table", level: 2, steps: "nav bedside table, bring tablet", location: "bedside table", object: "tablet", need: null, split: dev}
+  - {text: "bring the cereal from the kitchen", level: 2, steps: "nav kitchen, bring cereal", location: "kitchen", object: "cereal", need: null, split: dev}
+  - {text: "could you go to the dining room and bring me a fork", level: 2, steps: "nav dining room, bring fork", location: "dining room", object: "fork", need: null, split: dev}
+  - {text: "find the lamp in the living room then take it", level: 2, steps: "nav living room, take lamp", location: "living room", object: "lamp", need: null, split: dev}
+  - {text: "search for the toothbrush in the bathroom", level: 2, steps: "nav bathroom, find toothbrush", location: "bathroom", object: "toothbrush", need: null, split: dev}
+  - {text: "take the book from the bookshelf and bring it to me", level: 2, steps: "nav bookshelf, bring book", location: "bookshelf", object: "book", need: null, split: dev}
+  - {text: "please grab the pen from the office desk", level: 2, steps: "nav office desk, take pen", location: "office desk", object: "pen", need: null, split: holdout}
+  - {text: "go to the kitchen and fetch the cutting board", level: 2, steps: "nav kitchen, bring cutting board", location: "kitchen", object: "cutting board", need: null, split: holdout}
+  - {text: "bring me the sponge from the sink", level: 2, steps: "nav sink, bring sponge", location: "sink", object: "sponge", need: null, split: dev}
+  - {text: "look for the rubik's cube in the kids room", level: 2, steps: "nav kids room, find rubik's cube", location: "kids room", object: "rubik's cube", need: null, split: holdout}
+  - {text: "get the frying pan from the stove", level: 2, steps: "nav stove, take frying pan", location: "stove", object: "frying pan", need: null, split: dev}
+  - {text: "go to the lounge and get the magazine", level: 2, steps: "nav lounge, take magazine", location: "lounge", object: "magazine", need: null, split: dev}
+  - {text: "find the water bottle in the gym", level: 2, steps: "nav gym, find water bottle", location: "gym", object: "water bottle", need: null, split: dev}
+  - {text: "fetch the wrench from the garage", level: 2, steps: "nav garage, bring wrench", location: "garage", object: "wrench", need: null, split: holdout}
+  - {text: "could you look for my sunglasses in the car", level: 2, steps: "nav car, find sunglasses", location: "car", object: "sunglasses", need: null, split: dev}
+  - {text: "take the laundry basket from the bedroom", level: 2, steps: "nav bedroom, take laundry basket", location: "bedroom", object: "laundry basket", need: null, split: dev}
+  - {text: "bring the towel from the bathroom to the bedroom", level: 2, steps: "nav bathroom, bring towel > bedroom", location: "bathroom", object: "towel", need: null, split: holdout}
+  - {text: "go to the office and then bring me the phone", level: 2, steps: "nav office, bring phone", location: "office", object: "phone", need: null, split: dev}
+  - {text: "deliver the plate from the kitchen to the dining room", level: 2, steps: "nav kitchen, bring plate > dining room", location: "kitchen", object: "plate", need: null, split: dev}
+  - {text: "grab the chips from the cupboard", level: 2, steps: "nav cupboard, take chips", location: "cupboard", object: "chips", need: null, split: holdout}
+  - {text: "find the alarm clock on the nightstand", level: 2, steps: "nav nightstand, find alarm clock", location: "nightstand", object: "alarm clock", need: null, split: dev}
+  - {text: "please go to the kitchen, find a bowl and bring it here", level: 2, steps: "nav kitchen, bring bowl", location: "kitchen", object: "bowl", need: null, split: dev}
+  - {text: "get the cushion off the armchair", level: 2, steps: "nav armchair, take cushion", location: "armchair", object: "cushion", need: null, split: holdout}
+  - {text: "pick up the dice in the living room", level: 2, steps: "nav living room, take dice", location: "living room", object: "dice", need: null, split: dev}
+  - {text: "bring me a glass", level: 3, steps: "bring glass", location: null, object: "glass", need: null, split: dev}
+  - {text: "bring me a cup", level: 3, steps: "bring cup", location: null, object: "cup", need: null, split: dev}
+  - {text: "could you bring me a cup?", level: 3, steps: "bring cup", location: null, object: "cup", need: null, split: dev}
+  - {text: "find the keys", level: 3, steps: "find key", location: null, object: "key", need: null, split: dev}
+  - {text: "pick up the spoon", level: 3, steps: "take spoon", location: null, object: "spoon", need: null, split: dev}
+  - {text: "fetch the newspaper", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: dev}
+  - {text: "get me a soda", level: 3, steps: "bring soda", location: null, object: "soda", need: null, split: dev}
+  - {text: "grab the remote", level: 3, steps: "take remote", location: null, object: "remote", need: null, split: dev}
+  - {text: "look for my phone", level: 3, steps: "find phone", location: null, object: "phone", need: null, split: dev}
+  - {text: "locate the scissors", level: 3, steps: "find scissors", location: null, object: "scissors", need: null, split: dev}
+  - {text: "give me the book", level: 3, steps: "bring book", location: null, object: "book", need: null, split: dev}
+  - {text: "deliver the package", level: 3, steps: "bring package", location: null, object: "package", need: null, split: dev}
+  - {text: "take the mug", level: 3, steps: "take mug", location: null, object: "mug", need: null, split: holdout}
+  - {text: "please bring me some water", level: 3, steps: "bring water", location: null, object: "water", need: null, split: dev}
+  - {text: "Robot, could you please bring me the orange juice?", level: 3, steps: "bring orange juice", location: null, object: "orange juice", need: null, split: dev}
+  - {text: "hey, get me an apple", level: 3, steps: "bring apple", location: null, object: "apple", need: null, split: holdout}
+  - {text: "bring the mug to the bedroom", level: 3, steps: "bring mug > bedroom", location: null, object: "mug", need: null, split: dev}
+  - {text: "take the plate to the kitchen", level: 3, steps: "bring plate > kitchen", location: null, object: "plate", need: null, split: dev}
+  - {text: "find the cola and bring it to me", level: 3, steps: "bring cola", location: null, object: "cola", need: null, split: dev}
+  - {text: "look for the stapler", level: 3, steps: "find stapler", location: null, object: "stapler", need: null, split: dev}
+  - {text: "hand me the pliers", level: 3, steps: "bring pliers", location: null, object: "pliers", need: null, split: dev}
+  - {text: "pass me the salt", level: 3, steps: "bring salt", location: null, object: "salt", need: null, split: dev}
+  - {text: "can you grab me a banana", level: 3, steps: "bring banana", location: null, object: "banana", need: null, split: holdout}
+  - {text: "fetch my slippers", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: dev}
+  - {text: "I'd like you to bring me a blanket", level: 3, steps: "bring blanket", location: null, object: "blanket", need: null, split: holdout}
+  - {text: "would you mind fetching the laptop", level: 3, steps: "bring laptop", location: null, object: "laptop", need: null, split: dev}
+  - {text: "search for the teddy bear", level: 3, steps: "find teddy bear", location: null, object: "teddy bear", need: null, split: dev}
+  - {text: "bring me the tv remote", level: 3, steps: "bring tv remote", location: null, object: "tv remote", need: null, split: dev}
+  - {text: "get the hammer", level: 3, steps: "take hammer", location: null, object: "hammer", need: null, split: holdout}
+  - {text: "grasp the bottle", level: 3, steps: "take bottle", location: null, object: "bottle", need: null, split: dev}
+  - {text: "pick up the toy blocks", level: 3, steps: "take toy block", location: null, object: "toy block", need: null, split: dev}
+  - {text: "pick the pen up", level: 3, steps: "take pen", location: null, object: "pen", need: null, split: dev}
+  - {text: "bring me a fork and a knife", level: 3, steps: "bring fork, bring knife", location: null, object: "fork", need: null, split: dev}
+  - {text: "find the screwdriver and then take it", level: 3, steps: "take screwdriver", location: null, object: "screwdriver", need: null, split: holdout}
+  - {text: "bring me my glasses", level: 3, steps: "bring glass", location: null, object: "glass", need: null, split: dev}
+  - {text: "bring us some cookies", level: 3, steps: "bring cookie", location: null, object: "cookie", need: null, split: dev}
+  - {text: "get me a cup of tea", level: 3, steps: "bring cup of tea", location: null, object: "cup of tea", need: null, split: holdout}
+  - {text: "fetch me a pair of scissors", level: 3, steps: "bring scissors", location: null, object: "scissors", need: null, split: holdout}
+  - {text: "bring me a piece of paper", level: 3, steps: "bring paper", location: null, object: "paper", need: null, split: dev}
+  - {text: "find the corkscrew", level: 3, steps: "find corkscrew", location: null, object: "corkscrew", need: null, split: holdout}
+  - {text: "bring me the ketchup", level: 3, steps: "bring ketchup", location: null, object: "ketchup", need: null, split: dev}
+  - {text: "look for the flashlight", level: 3, steps: "find flashlight", location: null, object: "flashlight", need: null, split: holdout}
+  - {text: "get me the tape", level: 3, steps: "bring tape", location: null, object: "tape", need: null, split: holdout}
+  - {text: "bring the book to the office", level: 3, steps: "bring book > office", location: null, object: "book", need: null, split: dev}
+  - {text: "please fetch a towel", level: 3, steps: "bring towel", location: null, object: "towel", need: null, split: dev}
+  - {text: "bring the dirty dishes to the kitchen", level: 3, steps: "bring dish > kitchen", location: null, object: "dish", need: null, split: dev}
+  - {text: "give me the big blue ball", level: 3, steps: "bring ball", location: null, object: "ball", need: null, split: dev}
+  - {text: "take the toy car to the playroom", level: 3, steps: "bring toy car > playroom", location: null, object: "toy car", need: null, split: dev}
+  - {text: "carry the basket to the laundry room", level: 3, steps: "bring basket > laundry room", location: null, object: "basket", need: null, split: dev}
+  - {text: "could you find my wallet", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout}
+  - {text: "get the kitchen knife", level: 3, steps: "take kitchen knife", location: null, object: "kitchen knife", need: null, split: dev}
+  - {text: "bring me the computer mouse", level: 3, steps: "bring computer mouse", location: null, object: "computer mouse", need: null, split: dev}
+  - {text: "find a pencil", level: 3, steps: "find pencil", location: null, object: "pencil", need: null, split: dev}
+  - {text: "I want you to fetch the drill", level: 3, steps: "bring drill", location: null, object: "drill", need: null, split: dev}
+  - {text: "bring over the tablet", level: 3, steps: "bring tablet", location: null, object: "tablet", need: null, split: dev}
+  - {text: "retrieve my notebook", level: 3, steps: "bring notebook", location: null, object: "notebook", need: null, split: dev}
+  - {text: "grab the cereal box", level: 3, steps: "take cereal box", location: null, object: "cereal box", need: null, split: dev}
+  - {text: "go get the soap", level: 3, steps: "bring soap", location: null, object: "soap", need: null, split: holdout}
+  - {text: "go and get me a yogurt", level: 3, steps: "bring yogurt", location: null, object: "yogurt", need: null, split: dev}
+  - {text: "find me a candle", level: 3, steps: "find candle", location: null, object: "candle", need: null, split: dev}
+  - {text: "bring me the charger please", level: 3, steps: "bring charger", location: null, object: "charger", need: null, split: dev}
+  - {text: "collect the cups", level: 3, steps: "take cup", location: null, object: "cup", need: null, split: dev}
+  - {text: "get me the remote control", level: 3, steps: "bring remote control", location: null, object: "remote control", need: null, split: dev}
+  - {text: "bring me a coffee", level: 3, steps: "bring coffee", location: null, object: "coffee", need: null, split: holdout}
+  - {text: "pick up the sock", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: dev}
+  - {text: "fetch the toothbrush and bring it to the bathroom", level: 3, steps: "bring toothbrush > bathroom", location: null, object: "toothbrush", need: null, split: dev}
+  - {text: "bring me the hairbrush", level: 3, steps: "bring hairbrush", location: null, object: "hairbrush", need: null, split: dev}
+  - {text: "find the cat's ball", level: 3, steps: "find ball", location: null, object: "ball", need: null, split: dev}
+  - {text: "look for the vase", level: 3, steps: "find vase", location: null, object: "vase", need: null, split: dev}
+  - {text: "get my jacket", level: 3, steps: "take jacket", location: null, object: "jacket", need: null, split: dev}
+  - {text: "bring me the medicine", level: 3, steps: "bring medicine", location: null, object: "medicine", need: null, split: dev}
+  - {text: "could you please get me the chocolate bar", level: 3, steps: "bring chocolate bar", location: null, object: "chocolate bar", need: null, split: holdout}
+  - {text: "fetch the lego", level: 3, steps: "bring lego", location: null, object: "lego", need: null, split: holdout}
+  - {text: "bring me the sweater", level: 3, steps: "bring sweater", location: null, object: "sweater", need: null, split: holdout}
+  - {text: "I am thirsty", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: dev}
+  - {text: "I'm so thirsty", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout}
+  - {text: "I'm parched", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: dev}
+  - {text: "I would like something to drink", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: dev}
+  - {text: "get me something to drink", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout}
+  - {text: "I am hungry", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: dev}
+  - {text: "I'm starving", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout}
+  - {text: "I would like something to eat", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout}
+  - {text: "I feel a bit peckish", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: dev}
+  - {text: "can you bring me something to eat", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: dev}
+  - {text: "I want to cut a piece of paper", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout}
+  - {text: "I need to cut this string", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: dev}
+  - {text: "I need something to cut with", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout}
+  - {text: "I need something to write with", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: dev}
+  - {text: "I want to write a letter", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: dev}
+  - {text: "I have to take some notes", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout}
+  - {text: "I want to read", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: dev}
+  - {text: "I'd like to read something", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout}
+  - {text: "I need something to read", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: dev}
+  - {text: "I spilled my drink", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: dev}
+  - {text: "I spilt coffee on the table", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout}
+  - {text: "oops, I made a mess", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: dev}
+  - {text: "there is milk all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: dev}
+  - {text: "my hands are dirty", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: dev}
+  - {text: "I want to wash my hands", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: dev}
+  - {text: "my hands are sticky", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout}
+  - {text: "I want to brush my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout}
+  - {text: "I need to brush my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout}
+  - {text: "my hands are wet", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: dev}
+  - {text: "I need to dry my hands", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: dev}
+  - {text: "I just got out of the shower and I'm all wet", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout}
+  - {text: "I'm bored", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: dev}
+  - {text: "the kids are bored", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: dev}
+  - {text: "I want to play", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: dev}
+  - {text: "I'd like to play a game", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout}
+  - {text: "I want to listen to music", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout}
+  - {text: "I'd love some music", level: 4, steps: "need music", location: null, object: null, need: "music", split: dev}
+  - {text: "it's too quiet in here, play some music", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout}
+  - {text: "it's dark in here", level: 4, steps: "need light", location: null, object: null, need: "light", split: dev}
+  - {text: "I can't see anything, it's so dark", level: 4, steps: "need light", location: null, object: null, need: "light", split: dev}
+  - {text: "I need some light", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout}
+  - {text: "I'm cold", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: dev}
+  - {text: "I'm freezing", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: dev}
+  - {text: "it's chilly in here", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: dev}
+  - {text: "I need to tighten a screw", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: dev}
+  - {text: "there's a loose screw on this chair", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: dev}
+  - {text: "I want to fix the shelf", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: dev}
+  - {text: "I need to hammer a nail", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: dev}
+  - {text: "I want to hang a picture on the wall", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: dev}
+  - {text: "I need to measure the window", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: dev}
+  - {text: "how long is this table, I need to measure it", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: dev}
+  - {text: "I want to call my mom", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: dev}
+  - {text: "I need to make a phone call", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout}
+  - {text: "I have to check my email", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: dev}
+  - {text: "I need to work on my report", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: dev}
+  - {text: "I want to watch tv", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout}
+  - {text: "I'd like to watch the news", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout}
+  - {text: "I want to eat some soup", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: dev}
+  - {text: "I feel like having soup", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: dev}
+  - {text: "I'm really thirsty, robot", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: dev}
+  - {text: "I could use a drink", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: dev}
+  - {text: "robot, I'm hungry", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout}
+  - {text: "my stomach is growling", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout}
+  - {text: "I need something to clean up this spill", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: dev}
+  - {text: "I'm shivering", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: dev}
+  - {text: "I want to draw a picture", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: dev}
+  - {text: "we are thirsty", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: dev}
+  - {text: "I need to send an email", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: dev}
+  - {text: "it's so dark I can't read", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout}
+  - {text: "", reject: EMPTY, split: dev}
+  - {text: "   ", reject: EMPTY, split: dev}
+  - {text: "...", reject: EMPTY, split: holdout}
+  - {text: "?!", reject: EMPTY, split: holdout}
+  - {text: " , ; ", reject: EMPTY, split: dev}
+  - {text: "asdf jkl", reject: NONSENSE, split: holdout}
+  - {text: "blah blah blah", reject: NONSENSE, split: holdout}
+  - {text: "xyzzy", reject: NONSENSE, split: dev}
+  - {text: "qwertyuiop", reject: NONSENSE, split: dev}
+  - {text: "lorem ipsum dolor sit amet", reject: NONSENSE, split: dev}
+  - {text: "hmm", reject: NONSENSE, split: dev}
+  - {text: "thanks", reject: NONSENSE, split: dev}
+  - {text: "123 456", reject: NONSENSE, split: dev}
+  - {text: "sing me a song", reject: UNKNOWN_ACTION, split: holdout}
+  - {text: "cook dinner", reject: UNKNOWN_ACTION, split: holdout}
+  - {text: "dance for me", reject: UNKNOWN_ACTION, split: holdout}
+  - {text: "open the window", reject: UNKNOWN_ACTION, split: holdout}
+  - {text: "wash the dishes", reject: UNKNOWN_ACTION, split: dev}
+  - {text: "vacuum the living room", reject: UNKNOWN_ACTION, split: holdout}
+  - {text: "fold the laundry", reject: UNKNOWN_ACTION, split: dev}
+  - {text: "water the plants", reject: UNKNOWN_ACTION, split: dev}
+  - {text: "close the door", reject: UNKNOWN_ACTION, split: holdout}
+  - {text: "iron my shirt", reject: UNKNOWN_ACTION, split: dev}
+  - {text: "feed the cat", reject: UNKNOWN_ACTION, split: dev}
+  - {text: "paint the wall", reject: UNKNOWN_ACTION, split: dev}
+  - {text: "where is the kitchen?", reject: QUESTION, split: dev}
+  - {text: "what time is it?", reject: QUESTION, split: dev}
+  - {text: "is there milk in the fridge?", reject: QUESTION, split: dev}
+  - {text: "where did I leave my keys?", reject: QUESTION, split: holdout}
+  - {text: "do you know where the remote is?", reject: QUESTION, split: dev}
+  - {text: "what can you do", reject: QUESTION, split: holdout}
+  - {text: "have you seen my glasses?", reject: QUESTION, split: dev}
+  - {text: "which room is the bathroom?", reject: QUESTION, split: dev}
+  - {text: "why is the door open?", reject: QUESTION, split: holdout}
+  - {text: "don't go to the kitchen", reject: NEGATION, split: dev}
+  - {text: "do not bring me the knife", reject: NEGATION, split: holdout}
+  - {text: "never enter the bedroom", reject: NEGATION, split: holdout}
+  - {text: "please don't touch the laptop", reject: NEGATION, split: dev}
+  - {text: "don't pick up the glass", reject: NEGATION, split: dev}
+  - {text: "do not look for the remote", reject: NEGATION, split: dev}
+  - {text: "follow me", reject: OUT_OF_SCOPE, split: dev}
+  - {text: "guide the guest to the living room", reject: OUT_OF_SCOPE, split: dev}
+  - {text: "put the cup on the table", reject: OUT_OF_SCOPE, split: dev}
+  - {text: "place the book on the shelf", reject: OUT_OF_SCOPE, split: holdout}
+  - {text: "count the chairs in the kitchen", reject: OUT_OF_SCOPE, split: dev}
+  - {text: "find my wife", reject: OUT_OF_SCOPE, split: holdout}
+  - {text: "bring the glass to grandma", reject: OUT_OF_SCOPE, split: holdout}
+  - {text: "show me the way to the kitchen", reject: OUT_OF_SCOPE, split: dev}
+  - {text: "put the dishes in the sink", reject: OUT_OF_SCOPE, split: dev}
+  - {text: "look for the kids", reject: OUT_OF_SCOPE, split: dev}
+  - {text: "bring me", reject: MISSING_TARGET, split: dev}
+  - {text: "go to", reject: MISSING_TARGET, split: dev}
+  - {text: "go to the", reject: MISSING_TARGET, split: holdout}
+  - {text: "find", reject: MISSING_TARGET, split: dev}
+  - {text: "pick up", reject: MISSING_TARGET, split: dev}
+  - {text: "could you fetch", reject: MISSING_TARGET, split: dev}
+  - {text: "bring it to me", reject: MISSING_TARGET, split: dev}
+  - {text: "look for", reject: MISSING_TARGET, split: dev}
+  - {text: "bring me something", reject: MISSING_TARGET, split: holdout}
+  - {text: "so I was thinking that maybe at some point later this afternoon if it is not too much trouble and you have nothing else going on you could perhaps go over to the kitchen and have a look around for the blue mug that I think I left next to the sink this morning", reject: TOO_LONG, split: holdout}
+  - {text: "go to the kitchen and then the office and then the bedroom and then the bathroom and then the hallway and then the living room and then the dining room and then the garage and then the workshop and then the playroom and then the kitchen again and again and again", reject: TOO_LONG, split: dev}

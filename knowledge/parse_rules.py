@@ -1,0 +1,120 @@
+"""Word lists and surface rewrites the command parser applies before and during parsing.
+
+    strip_polite("Robot, could you please bring me a cup?")  # -> "bring me a cup"
+
+Politeness and filler are removed with regular expressions before spaCy sees the text, so the
+tagger parses a plain imperative (it tags "head into the bedroom" better than "hey, head ...").
+"""
+
+from __future__ import annotations
+
+import re
+
+_LEAD = re.compile(
+    r"^(?:(?:hey|hi|hello|ok|okay|oh|oops|so|um+|uh+|erm|well|alright|all right|right|now|yo|robot|errand|"
+    r"buddy|please|kindly|first(?: of all)?|and|then|also|just|quickly|actually|next|finally|"
+    r"dear robot|excuse me|sorry)\b[,!.:;]*\s*)+",
+    re.IGNORECASE,
+)
+_FRAME = re.compile(
+    r"^(?:would you mind(?: please)?\s+"
+    r"|(?:could|can|would|will|won't|wouldn't|cannot|can't) you(?: please| kindly| maybe| possibly| perhaps"
+    r"| just)*(?: be so kind as to| go ahead and| quickly)?\s+"
+    r"|(?:would you )?be so kind as to\s+"
+    r"|(?:i(?:'d| would) (?:like|love|want)|i want|i need|i would appreciate it if|i'd appreciate it if) "
+    r"(?:for )?you to\s+"
+    r"|i(?:'d| would) appreciate it if you could\s+"
+    r"|i wonder if you could\s+|do you think you could\s+|do me a favou?r and\s+|go ahead and\s+"
+    r"|(?:you should|you can|you could|you need to|you have to|you must|try to|please try to|make sure to)\s+"
+    r"|(?:can|could|may) (?:i|we) (?:please )?(?:ask you to|have you)\s+"
+    r"|i'm asking you to\s+|it would be great if you could\s+|if you could\s+|help me (?:and )?)",
+    re.IGNORECASE,
+)
+_ASK_FOR = re.compile(r"^(?:can|could|may) (?:i|we) (?:please )?(?:have|get)\b", re.IGNORECASE)
+_TRAIL = re.compile(
+    r"(?:[\s,]+(?:please|thanks|thank you|now|right now|asap|quickly|robot|errand|buddy|for me please|"
+    r"if you can|if you could|if possible|when you can|when you get a chance|ok|okay))+[\s.!?]*$"
+    r"|[\s.!]+$",
+    re.IGNORECASE,
+)
+_MAKE_WAY = re.compile(r"\bmake (?:your|my|its) way\b", re.IGNORECASE)
+_SPACES = re.compile(r"\s+")
+
+
+def strip_polite(text: str) -> str:
+    """The request without greetings, politeness frames and trailing 'please'; '?' is kept."""
+    body = _SPACES.sub(" ", text.strip().replace("’", "'"))
+    for _ in range(4):
+        before = body
+        body = _LEAD.sub("", body)
+        body = _ASK_FOR.sub("bring me", body)
+        body = _FRAME.sub("", body)
+        body = _TRAIL.sub("", body).strip()
+        if body == before:
+            break
+    return _MAKE_WAY.sub("go", body)
+
+
+def had_polite_frame(text: str) -> bool:
+    """Whether the text opens (after greetings) with 'could you', 'can you', 'would you' ..."""
+    body = _LEAD.sub("", _SPACES.sub(" ", text.strip().replace("’", "'")))
+    return bool(_FRAME.match(body) or _ASK_FOR.match(body))
+
+
+# Prepositions that introduce a place (source or destination) or an object.
+PLACE_PREPOSITIONS = frozenset(
+    "in on at from inside onto off under near by beside behind within outside below above".split()
+)
+DESTINATION_PREPOSITIONS = frozenset({"to", "into", "towards", "toward", "onto"})
+MULTIWORD_PREPOSITIONS = {
+    ("next", "to"): "near",
+    ("out", "of"): "from",
+    ("off", "of"): "from",
+    ("inside", "of"): "in",
+    ("in", "front", "of"): "near",
+    ("on", "top", "of"): "on",
+    ("close", "to"): "near",
+    ("back", "to"): "to",
+    ("over", "to"): "to",
+    ("up", "to"): "to",
+    ("down", "to"): "to",
+    ("back", "into"): "into",
+    ("over", "into"): "into",
+}
+# Words between a motion verb and its preposition ("walk over to", "go straight to").
+VERB_PARTICLES = frozenset("up over back down out along away around".split())
+MOTION_PARTICLES = frozenset("over back down up straight right directly across around out away along on".split())
+
+CLAUSE_BREAKS = frozenset({",", ";", "and", "then", "afterwards", "afterward", "after", "next", "finally", "also",
+                           "plus", "but", "&", ":"})
+CLAUSE_FILLERS = frozenset(
+    "then and also next finally first now please just quickly afterwards afterward after that so ok okay "
+    "then, immediately again".split()
+)
+
+USER_WORDS = frozenset({"me", "us", "myself", "ourselves", "here"})
+ANAPHORS = frozenset({"it", "them", "this", "that", "these", "those", "one", "ones"})
+INDEFINITES = frozenset({"something", "anything", "stuff", "things", "thing", "whatever", "somethin", "sth"})
+
+# "a piece of paper" names paper; "a glass of water" names a glass of water.
+PARTITIVES = frozenset("piece bit pair slice couple lot bunch handful some few set".split())
+CONTAINERS = frozenset("glass cup bottle can box bag carton jar tin mug bowl plate packet pack tube roll bar "
+                       "pot kettle jug pitcher flask basket tray".split())
+
+# Words naming a plural thing ("scissors"): kept plural instead of singularised.
+PLURALIA_TANTUM = frozenset(
+    """scissors pliers headphones earphones earbuds sunglasses binoculars tongs tweezers trousers jeans pants
+    shorts pajamas pyjamas clothes chips crisps dice lego goggles tights leggings shears clippers glasses_case
+    cutlery news""".split()
+)
+
+# Adjectives that describe an instance, not the kind of thing ("the red mug" is a mug).
+DESCRIPTIVE_ADJECTIVES = frozenset(
+    """red blue green yellow black white brown pink purple grey gray orange golden silver big small little
+    large tiny huge clean dirty empty full old new cold hot warm fresh nice favourite favorite other same
+    wooden plastic metal heavy long short whole entire cute broken open closed wet dry own last first second
+    third next usual spare extra good best lovely beautiful pretty clear sharp blunt round square tall
+    light dark""".split()
+)
+
+WANT_VERBS = frozenset("want need like love use fancy crave desire require prefer wish".split())

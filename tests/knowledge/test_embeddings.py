@@ -1,0 +1,83 @@
+"""The numpy MiniLM encoder against sentence-transformers, and the lazy cached embedder."""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import pytest
+
+from knowledge.embeddings import CachedEmbedder, MiniLMEncoder, default_model_path
+from knowledge.household_knowledge import HouseholdKnowledge
+
+PHRASES = [
+    "thirsty", "drink", "glass", "cup", "hammer", "screwdriver", "a glass of water", "pringles",
+    "dubbelfris", "chips bag", "I would like something to eat", "bring me the remote control",
+    "living room", "the kitchen", "bedside table", "nightstand", "refrigerator", "couch",
+    "my hands are dirty", "I spilled my drink", "something to write with", "cut a piece of paper",
+    "Robot, could you please go to the office?", "rubik's cube", "tape measure", "toothbrush",
+    "a very long sentence about the weather and many other things that are not household objects",
+    "coke", "", "ÄÖÜ café naïve",
+]
+
+
+@pytest.fixture(scope="module")
+def encoder() -> MiniLMEncoder:
+    return MiniLMEncoder.load()
+
+
+def test_numpy_encoder_matches_sentence_transformers(encoder: MiniLMEncoder) -> None:
+    os.environ.setdefault("HF_HUB_OFFLINE", "1")
+    sentence_transformers = pytest.importorskip("sentence_transformers")
+    reference = sentence_transformers.SentenceTransformer(str(default_model_path()), device="cpu")
+    expected = reference.encode(PHRASES, normalize_embeddings=True, convert_to_numpy=True)
+    ours = encoder.encode(PHRASES)
+    cosine = (ours * expected).sum(axis=1)
+    assert cosine.min() >= 0.999, dict(zip(PHRASES, cosine.round(5)))
+
+
+def test_vectors_are_unit_float32_and_batch_independent(encoder: MiniLMEncoder) -> None:
+    batch = encoder.encode(["a cup", "a much longer phrase about mugs and glasses"])
+    single = encoder.encode(["a cup"])
+    assert batch.dtype == np.float32 and batch.shape == (2, 384)
+    np.testing.assert_allclose(np.linalg.norm(batch, axis=1), 1.0, atol=1e-5)
+    np.testing.assert_allclose(batch[0], single[0], atol=1e-5)
+    assert encoder.encode([]).shape == (0, 384)
+
+
+def test_similarities_are_as_expected(encoder: MiniLMEncoder) -> None:
+    thirsty, drink, glass, cup = encoder.encode(["thirsty", "drink", "glass", "cup"])
+    assert thirsty @ drink == pytest.approx(0.66, abs=0.03)
+    assert glass @ cup == pytest.approx(0.50, abs=0.03)
+
+
+def test_precomputed_phrases_never_load_the_model() -> None:
+    def refuse() -> MiniLMEncoder:
+        raise AssertionError("the model should not be loaded for precomputed phrases")
+
+    vector = np.zeros(384, dtype=np.float32)
+    vector[0] = 1.0
+    embedder = CachedEmbedder(precomputed={"cup": vector}, encoder_factory=refuse)
+    np.testing.assert_array_equal(embedder.embed(["cup", "cup"]), np.stack([vector, vector]))
+    assert not embedder.model_loaded
+
+
+def test_unknown_phrases_are_encoded_once_and_cached(encoder: MiniLMEncoder) -> None:
+    calls = []
+
+    def factory() -> MiniLMEncoder:
+        calls.append(1)
+        return encoder
+
+    embedder = CachedEmbedder(precomputed={}, encoder_factory=factory, cache_size=2)
+    first = embedder.embed(["stapler"])
+    again = embedder.embed(["stapler"])
+    np.testing.assert_array_equal(first, again)
+    assert len(calls) == 1 and embedder.model_loaded
+
+
+def test_shipped_label_vectors_match_the_encoder(encoder: MiniLMEncoder) -> None:
+    knowledge = HouseholdKnowledge.load()
+    labels = ["couch", "something to drink", "soda can", "glasses"]
+    np.testing.assert_allclose(knowledge.embed(labels), encoder.encode(labels), atol=1e-4)
+    assert knowledge.similarity("thirsty", "drink") == pytest.approx(0.66, abs=0.03)

@@ -1,0 +1,114 @@
+from __future__ import annotations
+
+import pytest
+
+from executive.requests import ParsedRequest
+from knowledge.parser import CommandParser
+from tests.knowledge.fake_knowledge import FakeKnowledge
+
+
+@pytest.fixture(scope="module")
+def parser() -> CommandParser:
+    return CommandParser(FakeKnowledge())
+
+
+def _steps(request: ParsedRequest) -> list[str]:
+    return [f"{s.action}:{s.target}" for s in request.steps]
+
+
+FETCH = ["search:{0}", "approach:{0}", "grasp_ready:{0}", "return:user"]
+
+
+@pytest.mark.parametrize(
+    ("command", "level", "steps", "location", "obj"),
+    [
+        ("Go to the kitchen", 1, ["navigate:kitchen"], "kitchen", None),
+        ("go to the kitchen and then the office", 1, ["navigate:kitchen", "navigate:office"], "kitchen", None),
+        ("hey, navigate to the bedside table", 1, ["navigate:bedside table"], "bedside table", None),
+        ("Robot, could you please head into the living room?", 1, ["navigate:living room"], "living room", None),
+        ("Go to the kitchen and bring a glass", 2, ["navigate:kitchen"] + [s.format("glass") for s in FETCH],
+         "kitchen", "glass"),
+        ("find the cola in the kitchen", 2, ["navigate:kitchen", "search:cola", "approach:cola"], "kitchen", "cola"),
+        ("find the cola in the kitchen then bring it to me", 2,
+         ["navigate:kitchen"] + [s.format("cola") for s in FETCH], "kitchen", "cola"),
+        ("take the mug from the office", 2, ["navigate:office", "search:mug", "approach:mug", "grasp_ready:mug"],
+         "office", "mug"),
+        ("Bring me a glass", 3, [s.format("glass") for s in FETCH], None, "glass"),
+        ("could you bring me a cup?", 3, [s.format("cup") for s in FETCH], None, "cup"),
+        ("look for my keys", 3, ["search:key", "approach:key"], None, "key"),
+        ("pick up the toy car", 3, ["search:toy car", "approach:toy car", "grasp_ready:toy car"], None, "toy car"),
+        ("bring the mug to the bedroom", 3, ["search:mug", "approach:mug", "grasp_ready:mug", "return:bedroom"],
+         None, "mug"),
+        ("get me the orange juice", 3, [s.format("orange juice") for s in FETCH], None, "orange juice"),
+        ("bring me the red mugs", 3, [s.format("mug") for s in FETCH], None, "mug"),
+        ("fetch me a pair of scissors", 3, [s.format("scissors") for s in FETCH], None, "scissors"),
+    ],
+)
+def test_levels_one_to_three(
+    parser: CommandParser, command: str, level: int, steps: list[str], location: str | None, obj: str | None
+) -> None:
+    request = parser.parse(command)
+    assert (request.level, _steps(request), request.location, request.object, request.need) == (
+        level, steps, location, obj, None
+    )
+
+
+@pytest.mark.parametrize(
+    ("command", "need"),
+    [
+        ("I am thirsty", "thirst"),
+        ("I'm so cold", "keeping_warm"),
+        ("I need something to write with", "writing"),
+        ("I want to cut a piece of paper", "cutting"),
+        ("I would like something to eat", "hunger"),
+        ("my hands are dirty", "washing_hands"),
+        ("I spilled my drink", "cleaning_spill"),
+        ("get me something to drink", "thirst"),
+    ],
+)
+def test_needs_become_level_four(parser: CommandParser, command: str, need: str) -> None:
+    request = parser.parse(command)
+    best = FakeKnowledge().objects_for_need(need)[0][0]
+    assert request.level == 4
+    assert request.need == need
+    assert request.object is None and request.location is None
+    assert _steps(request) == [s.format(best) for s in FETCH]
+    assert request.candidates[0].kind == "need" and request.candidates[0].ontology_class == need
+    assert request.candidates[1].ontology_class == best
+
+
+def test_unknown_object_is_extracted_and_marked_unknown(parser: CommandParser) -> None:
+    request = parser.parse("bring me the corkscrew from the kitchen")
+    assert (request.level, request.object, request.location) == (2, "corkscrew", "kitchen")
+    unknown = [c for c in request.candidates if c.term == "corkscrew"]
+    assert unknown[0].ontology_class == "unknown" and unknown[0].score == 0.0
+    assert len(unknown) > 1  # followed by the nearest known classes
+    assert any(c.term == "kitchen" and c.ontology_class == "kitchen" and c.score == 1.0 for c in request.candidates)
+
+
+def test_known_phrase_is_grounded_with_its_class(parser: CommandParser) -> None:
+    request = parser.parse("go to the nightstand")
+    assert request.candidates[0].to_json() == {
+        "term": "nightstand", "kind": "furniture", "class": "bedside_table", "score": 1.0
+    }
+
+
+def test_parse_many_matches_parse(parser: CommandParser) -> None:
+    texts = ["go to the kitchen", "", "bring me a glass", "sing a song", "I am thirsty"]
+    batch = parser.parse_many(texts)
+    assert len(batch) == len(texts)
+    for text, result in zip(texts, batch):
+        try:
+            single: object = parser.parse(text)
+        except Exception as error:  # noqa: BLE001 - compared by code below
+            single = error
+        if isinstance(result, ParsedRequest):
+            assert result == single
+        else:
+            assert type(result) is type(single) and result.code == single.code  # type: ignore[attr-defined]
+
+
+def test_to_json_has_the_design_fields(parser: CommandParser) -> None:
+    data = parser.parse("find the cola in the kitchen").to_json()
+    assert set(data) == {"level", "steps", "location", "object", "need", "candidates"}
+    assert data["steps"][0] == {"action": "navigate", "target": "kitchen"}

@@ -1,0 +1,80 @@
+from __future__ import annotations
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from executive.errors import REJECTION_CODES, CommandError
+from executive.requests import ParsedRequest
+from knowledge.parser import CommandParser
+from tests.knowledge.fake_knowledge import FakeKnowledge
+
+
+@pytest.fixture(scope="module")
+def parser() -> CommandParser:
+    return CommandParser(FakeKnowledge())
+
+
+@pytest.mark.parametrize(
+    ("command", "code"),
+    [
+        ("", "EMPTY"),
+        ("  ?! ", "EMPTY"),
+        ("asdf jkl", "NONSENSE"),
+        ("thanks", "NONSENSE"),
+        ("sing me a song", "UNKNOWN_ACTION"),
+        ("open the window", "UNKNOWN_ACTION"),
+        ("where is the kitchen?", "QUESTION"),
+        ("is there milk in the fridge?", "QUESTION"),
+        ("don't go to the kitchen", "NEGATION"),
+        ("please do not bring me the knife", "NEGATION"),
+        ("follow me", "OUT_OF_SCOPE"),
+        ("put the cup on the table", "OUT_OF_SCOPE"),
+        ("bring the glass to grandma", "OUT_OF_SCOPE"),
+        ("bring me", "MISSING_TARGET"),
+        ("go to the", "MISSING_TARGET"),
+        ("bring it to me", "MISSING_TARGET"),
+        ("go to the kitchen " * 12, "TOO_LONG"),
+    ],
+)
+def test_rejection_codes(parser: CommandParser, command: str, code: str) -> None:
+    with pytest.raises(CommandError) as caught:
+        parser.parse(command)
+    assert caught.value.code == code
+    assert caught.value.exit_code == 2
+
+
+def test_polite_question_is_a_request(parser: CommandParser) -> None:
+    assert parser.parse("could you bring me a cup?").level == 3
+
+
+@pytest.mark.parametrize(
+    ("command", "words"),
+    [
+        ("bring me", ["bring", "mug"]),  # what was understood and an example of what is missing
+        ("sing me a song", ["sing", "cannot"]),
+        ("don't go to the kitchen", ["go", "kitchen"]),
+    ],
+)
+def test_messages_say_what_was_understood(parser: CommandParser, command: str, words: list[str]) -> None:
+    with pytest.raises(CommandError) as caught:
+        parser.parse(command)
+    assert all(w in caught.value.message for w in words)
+
+
+_WORDS = st.sampled_from(
+    "go to the kitchen bring me a glass find it them and then , ? don't I am thirsty pick up "
+    "from in on where please could you not sing 's of piece".split()
+)
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.one_of(st.text(max_size=80), st.lists(_WORDS, max_size=14).map(" ".join)))
+def test_any_text_gives_a_request_or_a_rejection(parser: CommandParser, text: str) -> None:
+    try:
+        result = parser.parse(text)
+    except CommandError as error:
+        assert error.code in REJECTION_CODES
+    else:
+        assert isinstance(result, ParsedRequest)
+        assert 1 <= result.level <= 4 and result.steps
