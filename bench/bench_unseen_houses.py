@@ -1,7 +1,7 @@
 """Unseen-houses benchmark: "go to the ROOM" for every room of randomly generated worlds.
 
 Usage: .venv/bin/python bench/bench_unseen_houses.py 50 [--first-seed 0] [--rooms 4-12]
-       [--json results.jsonl] [--keep-worlds DIR]
+       [--furniture 1-4] [--doors 0.9-1.1] [--passage 0.9] [--json results.jsonl] [--keep-worlds DIR]
 
 Seed s gets rooms = lo + s % (hi - lo + 1) (so consecutive seeds vary the house size). One
 session per world; the robot stays where the previous mission left it. A mission counts as a
@@ -46,8 +46,13 @@ def check(result: dict, room) -> list[str]:
     return problems
 
 
-def run_world(seed: int, rooms: int, folder: Path, log) -> dict:
-    data = generate_world(seed, rooms=rooms)
+def _range(text: str, kind=float) -> tuple:
+    lo, _, hi = text.partition("-")
+    return kind(lo), kind(hi or lo)
+
+
+def run_world(seed: int, rooms: int, folder: Path, log, **generator) -> dict:
+    data = generate_world(seed, rooms=rooms, **generator)
     path = folder / f"generated_{seed}.yaml"
     path.write_text(yaml.safe_dump(data, sort_keys=False))
     start = time.perf_counter()
@@ -91,11 +96,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("seeds", type=int, nargs="?", default=10, help="how many seeds")
     parser.add_argument("--first-seed", type=int, default=0)
     parser.add_argument("--rooms", default="4-12", help="room count range lo-hi (by seed)")
+    parser.add_argument("--furniture", default="1-4", help="furniture per room lo-hi")
+    parser.add_argument("--doors", default="0.9-1.1", help="door widths lo-hi (m)")
+    parser.add_argument("--passage", type=float, default=0.9, help="narrowest passage the house relies on (m)")
     parser.add_argument("--json", help="append one JSON line per mission to this file")
     parser.add_argument("--keep-worlds", help="write the generated world files here")
     args = parser.parse_args(argv)
-    lo, _, hi = args.rooms.partition("-")
-    lo, hi = int(lo), int(hi or lo)
+    lo, hi = _range(args.rooms, int)
+    generator = {"furniture_per_room": _range(args.furniture, int), "door_width_m": _range(args.doors),
+                 "min_passage_m": args.passage}
 
     import tempfile
 
@@ -109,7 +118,7 @@ def main(argv: list[str] | None = None) -> int:
     for seed in range(args.first_seed, args.first_seed + args.seeds):
         rooms = lo + seed % (hi - lo + 1)
         t0 = time.perf_counter()
-        world = run_world(seed, rooms, folder, log)
+        world = run_world(seed, rooms, folder, log, **generator)
         n_ok = sum(o["ok"] for o in world["outcomes"])
         total += len(world["outcomes"])
         ok += n_ok

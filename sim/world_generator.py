@@ -40,7 +40,8 @@ HALLWAY_WIDTH_M = (1.4, 2.0)
 DOOR_WIDTH_M = (0.9, 1.1)
 DOOR_CORNER_GAP_M = 0.3  # a door's edge keeps this far from the corners of its wall
 FAIR_CLEARANCE_M = 0.42  # free space shrunk by this stays connected: passages >= 0.84 m
-GRID_M = 0.05
+FAIR_SLACK_M = 0.03  # clearance threshold = min_passage_m / 2 - this
+GRID_M = 0.025
 GOAL_MARGIN_M = 0.3  # each room keeps a reachable fair cell this far inside its rectangle
 MAX_ATTEMPTS = 25
 _Q = 4  # decimals in the written file
@@ -119,8 +120,8 @@ def _split_rects(rng: np.random.Generator, n: int) -> list[tuple[Rect, bool]] | 
     width = max(2 * MIN_ROOM_SIDE_M, math.sqrt(area * aspect))
     height = max(2 * MIN_ROOM_SIDE_M, area / width)
     x0, y0 = rng.uniform(-6.0, 6.0), rng.uniform(-6.0, 6.0)
-    x0, y0 = round(x0 * 20) / 20, round(y0 * 20) / 20
-    width, height = round(width * 20) / 20, round(height * 20) / 20
+    x0, y0 = round(x0, 2), round(y0, 2)
+    width, height = round(width, 2), round(height, 2)
     rects: list[tuple[Rect, bool]] = [(Rect(x0, y0, x0 + width, y0 + height), False)]
     hallway_done = False
     for _ in range(200):
@@ -143,11 +144,11 @@ def _split_rects(rng: np.random.Generator, n: int) -> list[tuple[Rect, bool]] | 
         )
         if make_hall:
             # A corridor strip through the middle, splitting the rectangle in three.
-            hw = round(rng.uniform(*HALLWAY_WIDTH_M) * 20) / 20
+            hw = round(rng.uniform(*HALLWAY_WIDTH_M), 2)
             lo_max = side - hw - MIN_ROOM_SIDE_M
             if lo_max < MIN_ROOM_SIDE_M:
                 continue
-            a = round(rng.uniform(MIN_ROOM_SIDE_M, lo_max) * 20) / 20
+            a = round(rng.uniform(MIN_ROOM_SIDE_M, lo_max), 2)
             cuts = [a, a + hw]
             flags = [False, True, False]
             hallway_done = True
@@ -158,7 +159,7 @@ def _split_rects(rng: np.random.Generator, n: int) -> list[tuple[Rect, bool]] | 
                 if side < 2 * MIN_ROOM_SIDE_M:
                     continue
             a = rng.uniform(max(MIN_ROOM_SIDE_M, 0.3 * side), min(side - MIN_ROOM_SIDE_M, 0.7 * side))
-            a = round(a * 20) / 20
+            a = round(a, 2)
             if a < MIN_ROOM_SIDE_M - 1e-9 or side - a < MIN_ROOM_SIDE_M - 1e-9:
                 continue
             cuts = [a]
@@ -211,7 +212,7 @@ def _assign_types(rng: np.random.Generator, rects: list[tuple[Rect, bool]]) -> l
     return types
 
 
-def _layout(rng: np.random.Generator, n: int) -> _Layout | None:
+def _layout(rng: np.random.Generator, n: int, door_width_m: tuple[float, float]) -> _Layout | None:
     rects = _split_rects(rng, n + (1 if n >= 5 and rng.random() < 0.3 else 0))
     if rects is None:
         return None
@@ -267,7 +268,7 @@ def _layout(rng: np.random.Generator, n: int) -> _Layout | None:
     doors = []
     for a, b in chosen:
         axis, line, lo, hi = _shared(rooms[a].rect, rooms[b].rect)
-        width = round(rng.uniform(*DOOR_WIDTH_M) * 20) / 20
+        width = round(rng.uniform(*door_width_m), 2)
         lo_c, hi_c = lo + DOOR_CORNER_GAP_M + width / 2, hi - DOOR_CORNER_GAP_M - width / 2
         if hi_c < lo_c:
             return None
@@ -283,7 +284,7 @@ def _layout(rng: np.random.Generator, n: int) -> _Layout | None:
 
 
 def _door_candidates(rects: list[Rect]) -> list[tuple[int, int]]:
-    need = DOOR_WIDTH_M[1] + 2 * DOOR_CORNER_GAP_M
+    need = 1.2 + 2 * DOOR_CORNER_GAP_M
     edges = []
     for i in range(len(rects)):
         for j in range(i + 1, len(rects)):
@@ -313,8 +314,14 @@ def _connected(nodes: list[int], edges: list[tuple[int, int]]) -> bool:
 # Fairness grid: walls, furniture and the outside are obstacles.
 
 
+def _clearance(blocked: np.ndarray) -> np.ndarray:
+    """A lower bound of each free cell centre's distance to the obstacles' edges."""
+    return np.maximum(ndimage.distance_transform_edt(~blocked) * GRID_M - 0.71 * GRID_M, 0.0)
+
+
 class _FairGrid:
-    def __init__(self, layout: _Layout) -> None:
+    def __init__(self, layout: _Layout, clearance_m: float = FAIR_CLEARANCE_M) -> None:
+        self.clearance_m = clearance_m
         rects = [r.rect for r in layout.rooms]
         self.x0 = min(r.x_min_m for r in rects) - 0.3
         self.y0 = min(r.y_min_m for r in rects) - 0.3
@@ -355,19 +362,50 @@ class _FairGrid:
                 & (self.cy >= r.y_min_m) & (self.cy <= r.y_max_m))
 
     def polygon_mask(self, poly: list[tuple[float, float]]) -> np.ndarray:
-        mask = np.ones((self.ny, self.nx), dtype=bool)
+        mask = np.zeros((self.ny, self.nx), dtype=bool)
+        xs, ys = zip(*poly)
+        win = self.window(Rect(min(xs), min(ys), max(xs), max(ys)), GRID_M)
+        cx, cy = self.cx[win], self.cy[win]
+        inside = np.ones(cx.shape, dtype=bool)
         for i in range(len(poly)):
             (x0, y0), (x1, y1) = poly[i], poly[(i + 1) % len(poly)]
-            mask &= (x1 - x0) * (self.cy - y0) - (y1 - y0) * (self.cx - x0) >= -1e-9
+            inside &= (x1 - x0) * (cy - y0) - (y1 - y0) * (cx - x0) >= -1e-9
+        mask[win] = inside
         return mask
+
+    def window(self, r: Rect, pad_m: float) -> tuple[slice, slice]:
+        c0 = max(0, int((r.x_min_m - pad_m - self.x0) / GRID_M))
+        c1 = min(self.nx, int(math.ceil((r.x_max_m + pad_m - self.x0) / GRID_M)))
+        r0 = max(0, int((r.y_min_m - pad_m - self.y0) / GRID_M))
+        r1 = min(self.ny, int(math.ceil((r.y_max_m + pad_m - self.y0) / GRID_M)))
+        return slice(r0, r1), slice(c0, c1)
+
+    def room_fair(self, room: _Room, doors: list[tuple[float, float]], extra: np.ndarray) -> bool:
+        """Quick local check: within the room (and a little beyond its walls), the room's doors
+        and a spot well inside it lie in one component of the shrunk free space."""
+        win = self.window(room.rect, 0.7)
+        blocked = self.base[win] | self.furniture[win] | extra[win]
+        ok = _clearance(blocked) > self.clearance_m
+        labels, _ = ndimage.label(ok)
+        r = room.rect
+        inner = Rect(r.x_min_m + GOAL_MARGIN_M, r.y_min_m + GOAL_MARGIN_M,
+                     r.x_max_m - GOAL_MARGIN_M, r.y_max_m - GOAL_MARGIN_M)
+        cx, cy = self.cx[win], self.cy[win]
+        in_room = ((cx >= inner.x_min_m) & (cx <= inner.x_max_m)
+                   & (cy >= inner.y_min_m) & (cy <= inner.y_max_m))
+        ids = set(int(i) for i in np.unique(labels[in_room & ok])) - {0}
+        for dx, dy in doors:
+            near = (np.abs(cx - dx) <= 0.06) & (np.abs(cy - dy) <= 0.06)
+            ids &= set(int(i) for i in np.unique(labels[near & ok])) - {0}
+        return bool(ids)
 
     def fair(self, extra: np.ndarray | None = None) -> tuple[bool, np.ndarray]:
         """Whether every room has a reachable spot inside it, all in one component."""
         blocked = self.base | self.furniture
         if extra is not None:
             blocked = blocked | extra
-        clearance = ndimage.distance_transform_edt(~blocked) * GRID_M
-        ok = clearance > FAIR_CLEARANCE_M
+        clearance = _clearance(blocked)
+        ok = clearance > self.clearance_m
         labels, _ = ndimage.label(ok)
         component = None
         for room in self.rooms:
@@ -393,8 +431,12 @@ class _FairGrid:
 # Furniture and objects.
 
 
+LONG_PIECES = ("counter", "bookshelf", "shelf", "sofa", "workbench", "desk", "wardrobe", "cabinet",
+               "tv_stand")
+
+
 def _furniture(rng: np.random.Generator, layout: _Layout, grid: _FairGrid,
-               per_room: tuple[int, int]) -> list[dict[str, Any]]:
+               per_room: tuple[int, int], passage_m: float) -> list[dict[str, Any]]:
     catalog = load_catalog()
     placed: list[tuple[dict[str, Any], list[tuple[float, float]]]] = []
     counter: dict[str, int] = {}
@@ -405,23 +447,32 @@ def _furniture(rng: np.random.Generator, layout: _Layout, grid: _FairGrid,
         count = int(rng.integers(lo, hi + 1))
         area = room.rect.width_m * room.rect.height_m
         if room.type == "hallway":
-            count = min(count, 2)
-        count = min(count, max(1, int(area / 3.0)))
+            count = min(count, 3)
+        count = min(count, max(1, int(area / 2.5)))
+        doors = [d for d, door in zip(layout.door_centres, layout.doors) if room.id in door["rooms"]]
         for _ in range(count):
             kind, mode, _ = options[int(rng.choice(len(options), p=weights / weights.sum()))]
             size = catalog.furniture_types[kind].default_size_m
-            for _try in range(12):
-                pose = _furniture_pose(rng, room.rect, mode, size)
+            # Harder variants: a piece next to a door, a long piece sticking out of a wall (an
+            # L-shaped way round it), a piece pulled out from the wall (a passage behind it).
+            u = rng.random()
+            if mode == "wall" and u < 0.25 and doors:
+                mode = "door_flank"
+            elif mode == "wall" and kind in LONG_PIECES and u < 0.45:
+                mode = "peninsula"
+            elif mode in ("wall", "center") and u < 0.6:
+                mode = "pulled_out"
+            for _try in range(15):
+                pose = _furniture_pose(rng, room.rect, mode, size, doors, passage_m)
                 if pose is None:
                     continue
                 quad = footprint_corners(pose, size[0], size[1])
                 if not _fits(room.rect, quad, placed, layout.door_centres):
                     continue
                 mask = grid.polygon_mask(quad)
-                if room.type == "hallway" and not _hallway_clear(grid, mask, room.rect):
+                if room.type == "hallway" and not _hallway_clear(grid, mask, room.rect, passage_m):
                     continue
-                ok, _ = grid.fair(mask)
-                if not ok:
+                if not grid.room_fair(room, doors, mask):
                     continue
                 grid.furniture |= mask
                 counter[kind] = counter.get(kind, 0) + 1
@@ -432,46 +483,80 @@ def _furniture(rng: np.random.Generator, layout: _Layout, grid: _FairGrid,
     return [item for item, _ in placed]
 
 
-def _hallway_clear(grid: _FairGrid, mask: np.ndarray, rect: Rect) -> bool:
-    """Furniture in a hallway leaves at least 0.9 m of it clear across."""
+def _hallway_clear(grid: _FairGrid, mask: np.ndarray, rect: Rect, passage_m: float) -> bool:
+    """Furniture in a hallway leaves at least ``passage_m`` of it clear across."""
     ys, xs = np.nonzero(mask)
     if len(xs) == 0:
         return True
     if rect.width_m >= rect.height_m:
         depth = (ys.max() - ys.min() + 1) * GRID_M
-        return rect.height_m - WALL_THICKNESS_M - depth >= 0.9
+        return rect.height_m - WALL_THICKNESS_M - depth >= passage_m
     depth = (xs.max() - xs.min() + 1) * GRID_M
-    return rect.width_m - WALL_THICKNESS_M - depth >= 0.9
+    return rect.width_m - WALL_THICKNESS_M - depth >= passage_m
 
 
-def _furniture_pose(rng: np.random.Generator, rect: Rect, mode: str,
-                    size: tuple[float, float, float]) -> Pose2D | None:
+_WALL_YAW = (0.0, math.pi / 2, math.pi, -math.pi / 2)  # back to the south, east, north, west wall
+
+
+def _against(rect: Rect, side: int, along: float, depth_m: float, gap_m: float) -> tuple[float, float]:
+    """Centre of a piece ``depth_m`` deep standing ``gap_m`` off wall ``side`` at ``along``."""
+    inset = WALL_THICKNESS_M / 2 + 0.01 + gap_m + depth_m / 2
+    if side == 0:
+        return along, rect.y_min_m + inset
+    if side == 2:
+        return along, rect.y_max_m - inset
+    if side == 1:
+        return rect.x_max_m - inset, along
+    return rect.x_min_m + inset, along
+
+
+def _along_range(rect: Rect, side: int, half_m: float) -> tuple[float, float]:
+    inset = WALL_THICKNESS_M / 2 + 0.01 + half_m
+    if side in (0, 2):
+        return rect.x_min_m + inset, rect.x_max_m - inset
+    return rect.y_min_m + inset, rect.y_max_m - inset
+
+
+def _furniture_pose(rng: np.random.Generator, rect: Rect, mode: str, size: tuple[float, float, float],
+                    doors: list[tuple[float, float]], passage_m: float) -> Pose2D | None:
     length, width, _ = size
-    inset = WALL_THICKNESS_M / 2 + 0.01
-    if mode in ("wall", "bed"):
-        side = int(rng.integers(4))  # 0 south, 1 east, 2 north, 3 west
-        gap = rng.uniform(0.0, 0.04)
-        if mode == "wall":
-            along_len, depth = length, width
-            yaw = (0.0, math.pi / 2, math.pi, -math.pi / 2)[side]
-        else:  # headboard (+x) to the wall
-            along_len, depth = width, length
-            yaw = (-math.pi / 2, 0.0, math.pi / 2, math.pi)[side]
-        if side in (0, 2):
-            lo, hi = rect.x_min_m + inset + along_len / 2, rect.x_max_m - inset - along_len / 2
-            if hi < lo:
-                return None
-            x = rng.uniform(lo, hi)
-            y = (rect.y_min_m + inset + gap + depth / 2 if side == 0
-                 else rect.y_max_m - inset - gap - depth / 2)
+    side = int(rng.integers(4))  # 0 south, 1 east, 2 north, 3 west
+    if mode in ("wall", "bed", "pulled_out", "peninsula"):
+        if mode == "bed":  # headboard (+x) to the wall
+            along_half, depth = width / 2, length
+            yaw = _WALL_YAW[side] - math.pi / 2
+        elif mode == "peninsula":  # short end to the wall, sticking into the room
+            along_half, depth = width / 2, length
+            yaw = _WALL_YAW[side] + math.pi / 2
         else:
-            lo, hi = rect.y_min_m + inset + along_len / 2, rect.y_max_m - inset - along_len / 2
-            if hi < lo:
-                return None
-            y = rng.uniform(lo, hi)
-            x = (rect.x_max_m - inset - gap - depth / 2 if side == 1
-                 else rect.x_min_m + inset + gap + depth / 2)
-        return Pose2D(x, y, yaw)
+            along_half, depth = length / 2, width
+            yaw = _WALL_YAW[side]
+        gap = rng.uniform(passage_m, passage_m + 0.15) if mode == "pulled_out" else rng.uniform(0.0, 0.04)
+        lo, hi = _along_range(rect, side, along_half)
+        if hi < lo:
+            return None
+        x, y = _against(rect, side, rng.uniform(lo, hi), depth, gap)
+        return Pose2D(x, y, math.atan2(math.sin(yaw), math.cos(yaw)))
+    if mode == "door_flank":
+        # Along the wall of one of the room's doors, just clear of it (the loader's 0.6 m).
+        dx, dy = doors[int(rng.integers(len(doors)))]
+        candidates = []
+        for s, on in ((0, abs(dy - rect.y_min_m) < 1e-3), (2, abs(dy - rect.y_max_m) < 1e-3),
+                      (3, abs(dx - rect.x_min_m) < 1e-3), (1, abs(dx - rect.x_max_m) < 1e-3)):
+            if on:
+                candidates.append(s)
+        if not candidates:
+            return None
+        side = candidates[0]
+        along_door = dx if side in (0, 2) else dy
+        sign = 1.0 if rng.random() < 0.5 else -1.0
+        gap = rng.uniform(DOOR_CLEARANCE_M + 0.03, DOOR_CLEARANCE_M + 0.2)
+        along = along_door + sign * (gap + length / 2)
+        lo, hi = _along_range(rect, side, length / 2)
+        if not lo <= along <= hi:
+            return None
+        x, y = _against(rect, side, along, width, rng.uniform(0.0, 0.04))
+        return Pose2D(x, y, _WALL_YAW[side])
     if mode == "center":
         cx, cy = rect.center
         jx, jy = 0.25 * rect.width_m, 0.25 * rect.height_m
@@ -480,7 +565,7 @@ def _furniture_pose(rng: np.random.Generator, rect: Rect, mode: str,
             yaw = math.pi / 2 - yaw
         return Pose2D(cx + rng.uniform(-jx, jx), cy + rng.uniform(-jy, jy), yaw)
     # free: anywhere, any angle
-    r = math.hypot(length, width) / 2 + inset
+    r = math.hypot(length, width) / 2 + WALL_THICKNESS_M / 2 + 0.01
     if rect.width_m < 2 * r or rect.height_m < 2 * r:
         return None
     return Pose2D(rng.uniform(rect.x_min_m + r, rect.x_max_m - r),
@@ -529,13 +614,23 @@ def _objects(rng: np.random.Generator, furniture: list[dict[str, Any]], rooms: d
 
 
 def _free_pose(rng: np.random.Generator, grid: _FairGrid, reachable: np.ndarray,
-               furniture: list[dict[str, Any]]) -> Pose2D | None:
-    ys, xs = np.nonzero(reachable)
+               tight: bool) -> Pose2D | None:
+    """A cell of the fair component; ``tight``: one next to it with only 0.32-0.42 m clearance
+    (the robot's footprint is 0.275 m), e.g. squeezed beside furniture or in a corner."""
+    cells = reachable
+    if tight:
+        blocked = grid.base | grid.furniture
+        clearance = _clearance(blocked)
+        near = ndimage.binary_dilation(reachable, iterations=6)
+        squeezed = near & ~blocked & (clearance >= 0.32) & (clearance <= max(0.36, grid.clearance_m))
+        if squeezed.any():
+            cells = squeezed
+    ys, xs = np.nonzero(cells)
     if len(xs) == 0:
         return None
     k = int(rng.integers(len(xs)))
-    x = round(float(grid.cx[ys[k], xs[k]]), 2)
-    y = round(float(grid.cy[ys[k], xs[k]]), 2)
+    x = round(float(grid.cx[ys[k], xs[k]]), 3)
+    y = round(float(grid.cy[ys[k], xs[k]]), 3)
     return Pose2D(x, y, round(float(rng.uniform(-math.pi, math.pi)), 4))
 
 
@@ -548,28 +643,38 @@ def generate_world(
     rooms: int = 6,
     furniture_per_room: tuple[int, int] = (1, 4),
     objects_per_furniture: tuple[int, int] = (0, 3),
+    door_width_m: tuple[float, float] = DOOR_WIDTH_M,
+    tight_start: bool | None = None,
+    min_passage_m: float = 0.9,
 ) -> dict:
-    """A random valid world-file dict (schema errand/world/v1); the same for the same seed."""
+    """A random valid world-file dict (schema errand/world/v1); the same for the same seed.
+
+    ``door_width_m``: the range door widths are drawn from (the loader accepts 0.7 m and up).
+    ``tight_start``: start the robot squeezed next to an obstacle (None: for about a third of
+    the seeds). ``min_passage_m``: the narrowest clear passage the house may rely on (approximately:
+    checked on a 5 cm grid), furniture pulled out from a wall leaves about this much behind it.
+    """
     if rooms < 1:
         raise ValueError("rooms must be at least 1")
     rng = np.random.default_rng(seed)
     last_error: Exception | None = None
     for attempt in range(MAX_ATTEMPTS):
-        layout = _layout(rng, rooms)
+        layout = _layout(rng, rooms, door_width_m)
         if layout is None or len(layout.rooms) != rooms:
             continue
-        grid = _FairGrid(layout)
+        grid = _FairGrid(layout, min_passage_m / 2 - FAIR_SLACK_M)
         ok, _ = grid.fair()
         if not ok:
             continue
-        furniture = _furniture(rng, layout, grid, furniture_per_room)
+        furniture = _furniture(rng, layout, grid, furniture_per_room, min_passage_m)
         ok, reachable = grid.fair()
         if not ok:
             continue
         by_id = {r.id: r for r in layout.rooms}
         objects = _objects(rng, furniture, by_id, objects_per_furniture)
-        start = _free_pose(rng, grid, reachable, furniture)
-        user = _free_pose(rng, grid, reachable, furniture)
+        tight = rng.random() < 0.35 if tight_start is None else tight_start
+        start = _free_pose(rng, grid, reachable, tight)
+        user = _free_pose(rng, grid, reachable, False)
         if start is None or user is None:
             continue
         data = {
