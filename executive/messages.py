@@ -187,3 +187,43 @@ class RoomLabel:
     label: str  # a room type, or "unknown"
     confidence: float
     distribution: tuple[tuple[str, float], ...] = ()  # room type -> probability, best first
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class CameraFrame:
+    """One RGB-D frame from the head camera, with what is needed to put pixels in the world.
+
+    ``camera_to_world`` is a 4x4 transform in the optical convention (x right, y down,
+    z forward). ``instances`` holds class-agnostic instance ids per pixel (0 for the house's
+    structure — floor and walls — and for nothing; never a label), standing in for panoptic
+    segmentation.
+    """
+
+    rgb: np.ndarray  # (H, W, 3) uint8
+    depth_m: np.ndarray  # (H, W) float32, metres along the optical axis; 0 where nothing
+    instances: np.ndarray | None  # (H, W) int32
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+    camera_to_world: np.ndarray  # (4, 4) float64
+    stamp_s: float
+
+    @property
+    def size(self) -> tuple[int, int]:
+        """(width, height) in pixels."""
+        return int(self.rgb.shape[1]), int(self.rgb.shape[0])
+
+
+@dataclass(frozen=True, slots=True)
+class Detection:
+    """Something the detector found in one frame, in the world frame."""
+
+    label: str  # a catalog type name (or "unknown")
+    confidence: float  # the classifier's probability for ``label``
+    kind: str  # "object" | "furniture"
+    position_m: tuple[float, float, float]  # centroid of its points, world frame
+    size_m: tuple[float, float, float]  # extent of its points along world x, y, z
+    pixel_box: tuple[int, int, int, int]  # u_min, v_min, u_max, v_max
+    stamp_s: float
+    scores: tuple[tuple[str, float], ...] = ()  # the classifier's top labels, best first

@@ -13,6 +13,8 @@ from collections.abc import Iterable
 import numpy as np
 
 from executive.messages import (
+    CameraFrame,
+    Detection,
     GoalStatus,
     Grounding,
     RoomLabel,
@@ -164,3 +166,26 @@ class Knowledge(Protocol):
     def similarity(self, a: str, b: str) -> float:
         """Cosine similarity of two phrases' embeddings."""
         ...
+
+
+@runtime_checkable
+class Camera(Protocol):
+    """The head's RGB-D camera: renders what is really in view."""
+
+    def capture(self) -> CameraFrame: ...
+
+
+@runtime_checkable
+class Head(Protocol):
+    """The pan-tilt head; ``look`` returns a goal handle that succeeds once the head is there."""
+
+    def look(self, pan_rad: float, tilt_rad: float) -> GoalHandle: ...
+
+    def angles(self) -> tuple[float, float]: ...
+
+
+@runtime_checkable
+class Detector(Protocol):
+    """Frames in, world-frame detections out (the CNN, or the explicit oracle baseline)."""
+
+    def detect(self, frame: CameraFrame) -> list[Detection]: ...
