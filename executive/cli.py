@@ -21,10 +21,18 @@ from executive.requests import ParsedRequest
 log = logging.getLogger("errand")
 
 
-def _parse_command(text: str) -> ParsedRequest:
+def _world_places(world_ref: str | None) -> dict[str, tuple[str, str]]:
+    """The world's own place names (ids), which commands may use: "go to table_a"."""
+    from executive.compose import load_world_or_exit
+    from sim.world_places import WorldPlaceIndex
+
+    return WorldPlaceIndex(load_world_or_exit(world_ref)).spoken_ids()
+
+
+def _parse_command(text: str, places: dict[str, tuple[str, str]] | None = None) -> ParsedRequest:
     from knowledge.parser import load_parser
 
-    return load_parser().parse(text)
+    return load_parser().parse(text, places=places)
 
 
 # ---------------------------------------------------------------- run
@@ -38,10 +46,10 @@ def cmd_run(args: argparse.Namespace) -> int:
     from sim.world_places import WorldPlaceIndex
     from trees.mission import mission_tree
 
-    request = _parse_command(args.command)
-    mission_tree(request)  # an unsupported action is bad input, found before any simulation
     world = load_world_or_exit(args.world)
     places = WorldPlaceIndex(world)
+    request = _parse_command(args.command, places.spoken_ids())
+    mission_tree(request)  # an unsupported action is bad input, found before any simulation
     for step in request.steps:
         if step.action == "navigate" and step.target:
             try:
@@ -88,7 +96,8 @@ def cmd_parse(args: argparse.Namespace) -> int:
     batch = args.command == "-"
     lines = [line for line in sys.stdin.read().splitlines() if line.strip()] if batch else [args.command]
     status = 0
-    for parsed in load_parser().parse_many(lines):
+    places = _world_places(args.world) if args.world else None
+    for parsed in load_parser().parse_many(lines, places=places):
         if isinstance(parsed, CommandError):
             status = 2
             if args.json or batch:
@@ -112,7 +121,7 @@ def cmd_tree(args: argparse.Namespace) -> int:
     from executive.tree_render import render_tree
     from trees.mission import mission_tree
 
-    root = mission_tree(_parse_command(args.command))
+    root = mission_tree(_parse_command(args.command, _world_places(args.world)))
     data = render_tree(root, args.format)
     if args.output:
         from executive.atomic import write_bytes_atomic
@@ -194,6 +203,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     tree = sub.add_parser("tree", help="render the mission tree of a command, without a simulator")
     tree.add_argument("command")
+    tree.add_argument("--world", default=None, help="a world whose place names the command may use (default seed_apartment)")
     tree.add_argument("--format", default="unicode", choices=["unicode", "ascii", "dot", "svg", "png"])
     tree.add_argument("-o", "--output", default=None, help="file to write (stdout for text formats)")
     tree.set_defaults(func=cmd_tree)

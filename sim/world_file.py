@@ -42,6 +42,8 @@ MAX_FURNITURE_SIZE_M = 10.0
 _EPS = 1e-6
 _YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml when available
 _ID_PATTERN = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")
+_SPOKEN_SEPARATORS = re.compile(r"[_\-\s]+")
+_CLAUSE_WORDS = frozenset({"and", "then"})
 
 
 class WorldFileError(ValueError):
@@ -477,6 +479,7 @@ class _Parser:
         if not isinstance(name, str) or not name:
             raise self.fail("name", f"expected a non-empty string, got {_kind(name)}")
         self.ids: dict[str, str] = {}
+        self.spoken_ids: dict[str, str] = {}
         rooms = self.rooms(top["rooms"])
         doors = self.doors(top.get("doors"), rooms)
         furniture = self.furniture(top.get("furniture"), rooms, doors)
@@ -489,13 +492,27 @@ class _Parser:
             user = self.mapping(top["user"], "user", ("pose",), ("pose",))
             user_pose = self.pose(user["pose"], "user.pose")
             self.free_pose(user_pose, "user.pose", rooms, furniture, 0.0)
-        return World(name, source, rooms, doors, furniture, objects, robot_start, user_pose)
+        world = World(name, source, rooms, doors, furniture, objects, robot_start, user_pose)
+        from sim.world_navigability import navigability_problems  # it needs the World built
+
+        for problem in navigability_problems(world):
+            raise self.fail(problem.field, problem.message)
+        return world
 
     def claim_id(self, value: object, field: str) -> str:
         ident = self.identifier(value, field)
         if ident in self.ids:
             raise self.fail(field, f"duplicate id {ident!r} (already used by {self.ids[ident]})")
+        # Commands name places in words: ids must stay distinct, and splittable, when spoken.
+        spoken = _SPOKEN_SEPARATORS.sub(" ", ident.lower()).strip()
+        if _CLAUSE_WORDS & set(spoken.split()):
+            raise self.fail(field, f"id {ident!r} contains 'and' or 'then', which split a spoken command")
+        if spoken in self.spoken_ids:
+            raise self.fail(
+                field, f"id {ident!r} sounds the same as {self.spoken_ids[spoken]!r} when spoken ({spoken!r})"
+            )
         self.ids[ident] = field.rsplit(".", 1)[0]
+        self.spoken_ids[spoken] = ident
         return ident
 
     def rooms(self, value: object) -> tuple[RoomSpec, ...]:

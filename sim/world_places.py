@@ -81,3 +81,7 @@ class WorldPlaceIndex:
     def names(self) -> list[str]:
         """Every normalised name ``find`` accepts."""
         return sorted(self._lookup)
+
+    def spoken_ids(self) -> dict[str, tuple[str, str]]:
+        """Each place's id as spoken ("table a" for table_a) -> (kind, type): the parser's extra vocabulary."""
+        return {normalise_place_name(p.id): (p.kind, p.type) for p in self._places}

@@ -101,9 +101,22 @@ rooms:
   - {id: hall, type: hallway, rect: [0, 0, 4, 3]}
   - {id: closet, type: bedroom, rect: [4, 0, 7, 3]}
 doors: []
-furniture: []
-objects: []
 robot: {start: [1.5, 1.5, 0]}
+"""
+
+# The office is reachable, but the desk in its corner is boxed in by two shelves.
+BOXED_DESK = """schema: errand/world/v1
+name: boxed
+rooms:
+  - {id: hall, type: hallway, rect: [0, 0, 2, 6]}
+  - {id: office, type: office, rect: [2, 0, 8, 6]}
+doors:
+  - {rooms: [hall, office], center: [2, 4.5], width: 0.9}
+furniture:
+  - {id: desk_1, type: desk, room: office, pose: [2.65, 0.45, 0], size: [1.0, 0.7, 0.75]}
+  - {id: shelf_1, type: shelf, room: office, pose: [3.35, 0.7, 0], size: [0.4, 1.2, 1.0]}
+  - {id: shelf_2, type: shelf, room: office, pose: [2.625, 1.0, 0], size: [0.95, 0.4, 1.0]}
+robot: {start: [1.0, 1.0, 0]}
 """
 
 
@@ -128,14 +141,22 @@ def test_not_understood_is_exit_2() -> None:
     assert json.loads(proc.stdout)["error"]["code"] == "UNKNOWN_ACTION"
 
 
-def test_unreachable_room_fails_with_exit_1_and_a_reason(tmp_path: Path) -> None:
+def test_a_room_the_robot_cannot_enter_is_a_bad_world(tmp_path: Path) -> None:
     path = tmp_path / "sealed.yaml"
     path.write_text(SEALED_ROOM)
-    proc = errand("run", "go to the closet", "--world", str(path), "--json")
+    proc = errand("run", "go to the closet", "--world", str(path))
+    assert proc.returncode == 2
+    assert "rooms[1]" in proc.stderr and "no door" in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_unreachable_furniture_fails_with_exit_1_and_a_reason(tmp_path: Path) -> None:
+    path = tmp_path / "boxed.yaml"
+    path.write_text(BOXED_DESK)
+    proc = errand("run", "go to the desk", "--world", str(path), "--json")
     assert proc.returncode == 1, proc.stderr
     result = json.loads(proc.stdout)
     assert result["status"] == "failure" and result["reason_code"] == "no_goal_pose"
-    assert "Traceback" not in proc.stderr
+    assert "desk_1" in result["reason"] and "Traceback" not in proc.stderr
 
 
 def test_missing_graphviz_is_named(tmp_path: Path) -> None:

@@ -12,7 +12,7 @@ import yaml
 
 from executive.compose import open_session
 from executive.execute import execute_request
-from executive.simple_parser import parse_go_to
+from knowledge.parser import load_parser
 from sim.world_generator import generate_world
 
 pytestmark = pytest.mark.slow
@@ -35,7 +35,7 @@ def test_reaches_every_room_of_an_unseen_house(seed: int, rooms: int, options: d
     session = open_session(path)
     failures = []
     for room in session.world.rooms:
-        result = execute_request(parse_go_to(f"go to the {room.id}"), session)
+        result = execute_request(load_parser().parse(f"go to the {room.id}"), session)
         x, y, _ = result["final_pose"]
         problems = []
         if result["status"] != "success":

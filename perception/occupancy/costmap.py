@@ -1,6 +1,6 @@
 """Inflation and traversal costs over an occupancy grid for a circular holonomic base.
 
-Usage: ``cm = Costmap.from_grid(grid, robot_radius_m=0.28); cm.is_free(x, y)``.
+Usage: ``cm = Costmap.from_grid(grid, robot_radius_m=0.265); cm.is_free(x, y)``.
 
 A cell is *lethal* when the robot's centre cannot stand there: it lies within ``robot_radius_m``
 of an obstacle (occupied or unknown cell). Outside the lethal zone the cost is 1 in open space and
@@ -17,7 +17,9 @@ from scipy import ndimage
 
 from executive.messages import OccupancyGrid
 
-DEFAULT_ROBOT_RADIUS_M = 0.28
+# The base's colliding radius is 0.25 m; 1.5 cm more keeps it off walls while letting it through
+# 0.65 m passages, the narrowest a world file may have.
+DEFAULT_ROBOT_RADIUS_M = 0.265
 
 
 @dataclass(frozen=True, slots=True, eq=False)

@@ -54,8 +54,10 @@ class GridGoalPoseSelector:
     def pose_in_room(self, room: Rect, start: Pose2D) -> Pose2D | None:
         """The reachable free cell well inside ``room`` with the best clearance/centre/cost score.
 
-        Cells must lie at least robot radius + ``room_edge_margin_m`` inside the room's rectangle
-        (falling back to the bare rectangle for rooms too small for that). Yaw faces the room
+        Cells must lie at least robot radius + ``room_edge_margin_m`` inside the room's rectangle,
+        falling back to the robot radius (the whole footprint inside the room) when nothing
+        reachable is that far in — never to a pose on the door threshold, which would be a
+        success in name only. Yaw faces the room
         centre, or the travel direction when the pose is at the centre.
         """
         cm = self.planner.costmap
@@ -65,7 +67,7 @@ class GridGoalPoseSelector:
         xs = grid.origin_m[0] + (np.arange(cols) + 0.5) * grid.resolution_m
         ys = grid.origin_m[1] + (np.arange(rows) + 0.5) * grid.resolution_m
         cx, cy = room.center
-        for margin in (cm.robot_radius_m + self.room_edge_margin_m, 0.0):
+        for margin in (cm.robot_radius_m + self.room_edge_margin_m, cm.robot_radius_m):
             col_ok = (xs >= room.x_min_m + margin) & (xs <= room.x_max_m - margin)
             row_ok = (ys >= room.y_min_m + margin) & (ys <= room.y_max_m - margin)
             if not col_ok.any() or not row_ok.any():
