@@ -2,42 +2,52 @@
 
 from __future__ import annotations
 
-import json
+from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import numpy as np
-
-from executive.atomic import write_bytes_atomic, write_text_atomic
+from executive.atomic import write_bytes_atomic
 from executive.messages import OccupancyGrid
+from executive.protocols import Knowledge
+
+if TYPE_CHECKING:
+    from perception.semantic_map import SemanticMap
 
 SEMANTIC_MAP_SCHEMA = "errand/semantic-map/v1"
 
 
-def write_map_outputs(grid: OccupancyGrid, *, json_path: Path, png_path: Path | None = None) -> list[Path]:
-    """``map.yaml``/``map.pgm`` beside the semantic map JSON (rooms, furniture, objects: what is known)."""
-    from perception.occupancy.map_io import save_nav2_map
+def write_map_outputs(
+    grid: OccupancyGrid,
+    *,
+    json_path: Path,
+    png_path: Path | None = None,
+    semantic_map: SemanticMap | None = None,
+    knowledge: Knowledge | None = None,
+    path_xy: Sequence[Sequence[float]] | None = None,
+    title: str | None = None,
+) -> list[Path]:
+    """``map.yaml``/``map.pgm`` beside the semantic map JSON, and optionally the PNG.
 
-    yaml_path = json_path.with_suffix(".yaml")
-    save_nav2_map(grid, yaml_path)
-    doc = {
-        "schema": SEMANTIC_MAP_SCHEMA,
-        "occupancy": yaml_path.name,
-        # Rooms, furniture and objects come from the robot's own perception (a later issue);
-        # the geometric map alone knows none of them.
-        "rooms": [],
-        "furniture": [],
-        "objects": [],
-    }
-    write_text_atomic(json_path, json.dumps(doc, indent=2) + "\n")
-    written = [json_path, yaml_path, yaml_path.with_suffix(".pgm")]
+    Without ``semantic_map`` the map holds the rooms segmented from the grid (labelled by
+    shape only) and no furniture or objects. Rooms are (re)segmented and labelled here.
+    """
+    from perception.map_drawing import draw_semantic_map
+    from perception.semantic_map import SemanticMap
+    from perception.semantic_map_io import save_semantic_map
+
+    smap = semantic_map if semantic_map is not None else SemanticMap()
+    smap.update_rooms(grid, knowledge)
+    written = save_semantic_map(smap, json_path, grid=grid)
     if png_path is not None:
-        write_bytes_atomic(png_path, grid_png(grid))
-        written.append(png_path)
+        png = draw_semantic_map(grid, smap.to_json(), path_xy=path_xy, title=title)
+        write_bytes_atomic(png_path, png)
+        written.append(Path(png_path))
     return written
 
 
 def grid_png(grid: OccupancyGrid, scale: int = 2) -> bytes:
     import cv2
+    import numpy as np
 
     image = np.where(grid.occupied, 0, 254).astype(np.uint8)
     if grid.unknown is not None:
