@@ -351,3 +351,59 @@ commands:
   - {text: "bring me something", reject: MISSING_TARGET, split: holdout}
   - {text: "so I was thinking that maybe at some point later this afternoon if it is not too much trouble and you have nothing else going on you could perhaps go over to the kitchen and have a look around for the blue mug that I think I left next to the sink this morning", reject: TOO_LONG, split: holdout}
   - {text: "go to the kitchen and then the office and then the bedroom and then the bathroom and then the hallway and then the living room and then the dining room and then the garage and then the workshop and then the playroom and then the kitchen again and again and again", reject: TOO_LONG, split: dev}
+  - {text: "my shirt is wet", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout}
+  - {text: "the room is so dark", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout}
+  - {text: "I can't see a thing in here", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout}
+  - {text: "there's juice everywhere on the counter", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout}
+  - {text: "I knocked over my glass of water", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout}
+  - {text: "I have a lot of emails to answer", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout}
+  - {text: "my tummy is rumbling", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout}
+  - {text: "I haven't eaten all day", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout}
+  - {text: "my throat is so dry", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout}
+  - {text: "this chair is wobbly", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout}
+  - {text: "the kids have nothing to do", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout}
+  - {text: "it's freezing in the living room", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout}
+  - {text: "I'm so sleepy", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout}
+  - {text: "I have to get up early tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout}
+  - {text: "I want to know how wide this door is", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout}
+  - {text: "my teeth feel gross", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout}
+  - {text: "these loose pages keep falling apart", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout}
+  - {text: "I feel like watching a film", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout}
+  - {text: "the house is too quiet", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout}
+  - {text: "I have to ring the plumber", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout}
+  - {text: "my coffee went all over the desk", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout}
+  - {text: "I need to finish my presentation slides", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout}
+  - {text: "the weather is nice today", reject: NONSENSE, split: dev}
+  - {text: "my name is Alex", reject: NONSENSE, split: dev}
+  - {text: "I am a software engineer", reject: NONSENSE, split: holdout}
+  - {text: "it is Tuesday", reject: NONSENSE, split: dev}
+  - {text: "I love you", reject: NONSENSE, split: dev}
+  - {text: "the sky is blue", reject: NONSENSE, split: dev}
+  - {text: "I went to school yesterday", reject: NONSENSE, split: holdout}
+  - {text: "my brother is a doctor", reject: NONSENSE, split: holdout}
+  - {text: "there are three birds outside", reject: NONSENSE, split: dev}
+  - {text: "I think so", reject: NONSENSE, split: dev}
+  - {text: "we had a great time", reject: NONSENSE, split: dev}
+  - {text: "the train was late", reject: NONSENSE, split: dev}
+  - {text: "there is water all over the bathroom floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: dev}
+  - {text: "I dropped my juice on the carpet", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: dev}
+  - {text: "my fingers are covered in paint", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: dev}
+  - {text: "my hair is dripping wet", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: dev}
+  - {text: "I can barely see in here", level: 4, steps: "need light", location: null, object: null, need: "light", split: dev}
+  - {text: "I have homework to type up", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: dev}
+  - {text: "I haven't had anything to drink all day", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: dev}
+  - {text: "my mouth feels dry", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: dev}
+  - {text: "I skipped lunch", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: dev}
+  - {text: "it's boring here", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: dev}
+  - {text: "I'm shaking from the cold", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: dev}
+  - {text: "the door handle is loose", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: dev}
+  - {text: "the nail is sticking out of the wall", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: dev}
+  - {text: "I have a spreadsheet to finish", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: dev}
+  - {text: "the kitchen is big", reject: NONSENSE, split: dev}
+  - {text: "my cat is sleeping", reject: NONSENSE, split: dev}
+  - {text: "I had a nice day", reject: NONSENSE, split: dev}
+  - {text: "the movie was good", reject: NONSENSE, split: dev}
+  - {text: "I am happy", reject: NONSENSE, split: dev}
+  - {text: "it is raining outside", reject: NONSENSE, split: dev}
+  - {text: "my phone is new", reject: NONSENSE, split: dev}
+  - {text: "I read that book last year", reject: NONSENSE, split: dev}

@@ -3,12 +3,14 @@
 Each rejection is a ``CommandError`` with a code from ``executive.errors.REJECTION_CODES`` and a
 message that says what was understood and what is missing:
 
-    raise missing_target("bring", understood="bring (to you)")
+    raise missing_target("fetch", VerbClass.BRING)
+    # understood the action 'fetch' but not what to fetch: name an object (e.g. 'bring me a cup')
 """
 
 from __future__ import annotations
 
 from executive.errors import CommandError
+from knowledge.verb_classes import VerbClass
 
 MAX_WORDS = 40
 MAX_CHARS = 300
@@ -63,10 +65,9 @@ def question(text: str) -> CommandError:
     )
 
 
-def negation(verb: str, rest: str) -> CommandError:
-    about = f" {rest}" if rest else ""
+def negation(said: str) -> CommandError:
     return CommandError(
-        f"understood a negated request (not to {verb}{about}); errand only takes things to do, "
+        f"understood a negated request ({said!r}); errand only takes things to do, "
         "not things to avoid",
         code="NEGATION",
     )
@@ -78,6 +79,33 @@ def out_of_scope(what: str) -> CommandError:
                         code="OUT_OF_SCOPE")
 
 
-def missing_target(verb: str, *, needs: str = "an object") -> CommandError:
-    return CommandError(f"understood the action {verb!r} but not what to {verb}: name {needs} "
-                        f"(e.g. '{verb} the mug')", code="MISSING_TARGET")
+# An example of a whole request per verb class, for the message of a request that lacks its target.
+_EXAMPLE_OF: dict[VerbClass | None, str] = {
+    VerbClass.NAVIGATE: "'go to the kitchen'",
+    VerbClass.FIND: "'find the keys'",
+    VerbClass.TAKE: "'pick up the cup'",
+    VerbClass.BRING: "'bring me a cup'",
+}
+# The particle a verb needs before its object ("look for the keys", "pick up the cup").
+_PARTICLE = {"look": "look for", "pick": "pick up", "search": "search for", "hunt": "hunt for"}
+
+
+def missing_target(verb: str, verb_class: VerbClass | None = None, *, needs: str | None = None) -> CommandError:
+    """'bring me': the action was understood, its object (or place) was not."""
+    navigate = verb_class is VerbClass.NAVIGATE
+    said = verb if navigate else _PARTICLE.get(verb, verb)
+    needs = needs or ("name a place" if navigate else "name an object")
+    example = _EXAMPLE_OF.get(verb_class, "'go to the kitchen' or 'bring me a cup'")
+    return CommandError(f"understood the action {said!r} but not {'where' if navigate else 'what'} to {said}: "
+                        f"{needs} (e.g. {example})", code="MISSING_TARGET")
+
+
+def gerund(verb: str) -> str:
+    """'put' -> 'putting', 'place' -> 'placing', 'follow' -> 'following'."""
+    if verb.endswith("e") and not verb.endswith("ee") and len(verb) > 2:
+        return verb[:-1] + "ing"
+    vowels = "aeiou"
+    if (len(verb) in (3, 4) and verb[-1] not in vowels + "wxy" and verb[-2] in vowels
+            and verb[-3] not in vowels):
+        return verb + verb[-1] + "ing"
+    return verb + "ing"

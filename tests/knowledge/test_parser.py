@@ -2,6 +2,7 @@ from __future__ import annotations
 
 import pytest
 
+from executive.errors import CommandError
 from executive.requests import ParsedRequest
 from knowledge.parser import CommandParser
 from tests.knowledge.fake_knowledge import FakeKnowledge
@@ -112,3 +113,67 @@ def test_to_json_has_the_design_fields(parser: CommandParser) -> None:
     data = parser.parse("find the cola in the kitchen").to_json()
     assert set(data) == {"level", "steps", "location", "object", "need", "candidates"}
     assert data["steps"][0] == {"action": "navigate", "target": "kitchen"}
+
+
+WORLD = {
+    "table a": ("furniture", "table"),
+    "table_d": ("furniture", "table"),
+    "guest_bedroom": ("room", "bedroom"),
+    "upstairs bathroom": ("room", "bathroom"),
+    "mug": ("furniture", "shelf"),  # a world whose shelf is called "mug": a place name that is an object label
+}
+
+
+@pytest.mark.parametrize(
+    ("command", "target", "kind", "cls"),
+    [
+        ("go to table_a", "table a", "furniture", "table"),
+        ("go to table a", "table a", "furniture", "table"),
+        ("go to Table-A", "table a", "furniture", "table"),
+        ("go to the guest_bedroom", "guest bedroom", "room", "bedroom"),
+        ("go to the guest bedroom", "guest bedroom", "room", "bedroom"),
+        ("go to the upstairs bathroom", "upstairs bathroom", "room", "bathroom"),
+        ("go to the mug", "mug", "furniture", "shelf"),
+    ],
+)
+def test_world_place_names(parser: CommandParser, command: str, target: str, kind: str, cls: str) -> None:
+    request = parser.parse(command, places=WORLD)
+    assert (request.level, _steps(request), request.location) == (1, [f"navigate:{target}"], target)
+    assert (request.candidates[0].term, request.candidates[0].kind, request.candidates[0].ontology_class) == (
+        target, kind, cls
+    )
+
+
+def test_world_place_as_source(parser: CommandParser) -> None:
+    request = parser.parse("bring me the cup from table_d", places=WORLD)
+    assert (request.level, request.location, request.object) == (2, "table d", "cup")
+    assert _steps(request) == ["navigate:table d"] + [s.format("cup") for s in FETCH]
+    assert request.candidates[0].ontology_class == "table"
+
+
+def test_place_name_colliding_with_an_object_label(parser: CommandParser) -> None:
+    # as a place to go or to look in, "mug" is the world's shelf; as the thing to fetch, it is a mug
+    assert parser.parse("take the cup from the mug", places=WORLD).location == "mug"
+    fetch = parser.parse("bring me the mug", places=WORLD)
+    assert (fetch.level, fetch.object, _steps(fetch)) == (3, "mug", [s.format("mug") for s in FETCH])
+    assert fetch.candidates[0].kind == "object" and fetch.candidates[0].ontology_class == "mug"
+    without = parser.parse("go to table_a")  # no world: read as spoken, "a" is an article
+    assert _steps(without) == ["navigate:table"]
+
+
+def test_places_vocabulary_is_cached(parser: CommandParser) -> None:
+    parser.parse("go to table a", places=WORLD)
+    first = parser._vocabulary.with_places(dict(WORLD))
+    assert parser._vocabulary.with_places(dict(reversed(list(WORLD.items())))) is first
+    assert parser.parse_many(["go to table_a", "sing"], places=WORLD)[0].steps[0].target == "table a"
+
+
+@pytest.mark.parametrize(
+    ("command", "example"),
+    [("go to the", "go to the kitchen"), ("find", "find the keys"), ("bring me", "bring me a cup"),
+     ("look for", "find the keys")],
+)
+def test_missing_target_examples_fit_the_verb(parser: CommandParser, command: str, example: str) -> None:
+    with pytest.raises(CommandError) as caught:
+        parser.parse(command)
+    assert caught.value.code == "MISSING_TARGET" and example in caught.value.message

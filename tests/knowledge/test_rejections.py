@@ -51,7 +51,7 @@ def test_polite_question_is_a_request(parser: CommandParser) -> None:
 @pytest.mark.parametrize(
     ("command", "words"),
     [
-        ("bring me", ["bring", "mug"]),  # what was understood and an example of what is missing
+        ("bring me", ["bring", "cup"]),  # what was understood and an example of what is missing
         ("sing me a song", ["sing", "cannot"]),
         ("don't go to the kitchen", ["go", "kitchen"]),
     ],

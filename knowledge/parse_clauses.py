@@ -1,0 +1,159 @@
+"""Clauses of a command: where one ends, and what each is (a command, question, negation or statement).
+
+    for span in split_clauses(doc, label_at):
+        clause = reader.read(span, label_at, vocabulary)   # Clause(verb="bring", verb_class=BRING, phrases=[...])
+    clauses = inherit_verbs(clauses)                         # "go to X and then the office": "go" again
+
+A clause is split off on coordination and commas (but not inside a label: "salt and pepper").
+Its first word decides a question ("where ...", "is there ..."); a leading "don't"/"never" a
+negation; a first-person or subject-first sentence without an imperative verb a statement ("I
+am thirsty"); otherwise the verb, by lemma, gives the verb class, with embedding similarity as
+the fallback for verbs the word lists do not hold.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from spacy.tokens import Doc, Span, Token
+
+from knowledge import parse_rules as rules
+from knowledge import rejections
+from knowledge.parse_phrases import Phrase, PhraseReader
+from knowledge.parse_vocabulary import Vocabulary
+from knowledge.verb_classes import VerbClass, VerbClassifier
+
+_STATEMENT_OPENERS = frozenset({"i", "we", "i'm", "im", "my", "our", "it", "it's", "there", "everything", "oops", "ugh"})
+_ASKING_VERBS = frozenset({"tell", "know", "ask", "explain", "wonder"})
+
+
+@dataclass(slots=True)
+class Clause:
+    verb: str | None  # the verb lemma as said
+    verb_class: VerbClass | None
+    phrases: list[Phrase] = field(default_factory=list)
+    negated: bool = False
+    kind: str = "command"  # command | question | statement | empty
+    span: Span | None = None
+
+
+def split_clauses(doc: Doc, label_at: dict[int, Span]) -> list[Span]:
+    spans: list[Span] = []
+    start = 0
+    for tok in doc:
+        breaking = tok.lower_ in rules.CLAUSE_BREAKS and tok.i not in label_at
+        if tok.lower_ == "after" and not (tok.i + 1 < len(doc) and doc[tok.i + 1].lower_ == "that"):
+            breaking = False
+        if tok.lower_ == "next" and tok.i + 1 < len(doc) and doc[tok.i + 1].lower_ == "to":
+            breaking = False
+        if breaking:
+            if tok.i > start:
+                spans.append(doc[start : tok.i])
+            start = tok.i + 1
+    if start < len(doc):
+        spans.append(doc[start:])
+    return [s for s in spans if any(not t.is_punct for t in s)] or [doc[:]]
+
+
+def inherit_verbs(clauses: list[Clause]) -> list[Clause]:
+    """A verbless clause takes the verb of the clause before it ("go to X and then the office")."""
+    previous: Clause | None = None
+    for clause in clauses:
+        if clause.kind == "command" and clause.verb is None and not clause.negated and previous is not None:
+            clause.verb, clause.verb_class = previous.verb, previous.verb_class
+        if clause.kind == "command" and clause.verb is not None:
+            previous = clause
+    return clauses
+
+
+def is_statement(tokens: list[Token]) -> bool:
+    if tokens[0].lower_ in _STATEMENT_OPENERS:
+        return True
+    return any(t.dep_ in {"nsubj", "nsubjpass", "expl"} and t.i < t.head.i for t in tokens)
+
+
+def _is_question(tokens: list[Token]) -> bool:
+    lower = tokens[0].lower_
+    return lower in rejections.QUESTION_WORDS or (
+        lower in rejections.QUESTION_AUXILIARIES
+        and len(tokens) > 1
+        and tokens[1].lower_ not in rejections.NEGATIONS
+        and (tokens[1].pos_ in {"PRON", "DET", "PROPN", "NOUN"} or tokens[1].lower_ == "there")
+    )
+
+
+def _negation_length(tokens: list[Token]) -> int:
+    """How many leading tokens say "don't" (0 when the clause is not negated)."""
+    lower = tokens[0].lower_
+    if lower in {"do", "please"} and len(tokens) > 1 and tokens[1].lower_ in rejections.NEGATIONS:
+        return 2
+    if lower in rejections.NEGATIONS or lower in {"dont", "never"}:
+        return 1
+    if lower in {"you", "we"} and len(tokens) > 2 and tokens[2].lower_ in rejections.NEGATIONS:
+        return 3
+    return 0
+
+
+class ClauseReader:
+    """Reads one clause span: its kind, verb, verb class and phrases."""
+
+    def __init__(self, verbs: VerbClassifier, phrases: PhraseReader) -> None:
+        self._verbs = verbs
+        self._phrases = phrases
+
+    def phrases(self, tokens: list[Token], label_at: dict[int, Span], vocabulary: Vocabulary) -> list[Phrase]:
+        return self._phrases.read(tokens, label_at, vocabulary)
+
+    def read(self, span: Span, label_at: dict[int, Span], vocabulary: Vocabulary) -> Clause:
+        tokens = [t for t in span if not t.is_punct]
+        while tokens and tokens[0].lower_ in rules.CLAUSE_FILLERS:
+            tokens = tokens[1:]
+        # a politeness frame inside the command: "I'm hungry, could you bring me ..."
+        if len(tokens) > 2 and tokens[0].lower_ in {"could", "can", "would", "will"} and tokens[1].lower_ == "you":
+            tokens = tokens[2:]
+            while len(tokens) > 1 and tokens[0].lower_ in {"please", "kindly", "just", "maybe"}:
+                tokens = tokens[1:]
+        if not tokens:
+            return Clause(None, None, kind="empty", span=span)
+        span = span.doc[tokens[0].i : tokens[-1].i + 1]
+        if _is_question(tokens):
+            return Clause(None, None, kind="question", span=span)
+        i = _negation_length(tokens)
+        negated = i > 0
+        while i < len(tokens) and tokens[i].pos_ == "ADV" and tokens[i].lower_ not in rules.MOTION_PARTICLES:
+            i += 1
+        if i >= len(tokens):
+            return Clause(None, None, negated=negated, kind="command" if negated else "empty", span=span)
+        verb_tok = tokens[i]
+        verb = verb_tok.lemma_.lower() if verb_tok.pos_ in {"VERB", "AUX"} else verb_tok.lower_
+        listed = self._verbs.listed(verb) or self._verbs.listed(verb_tok.lower_)
+        if listed is None and not (verb_tok.pos_ == "VERB" and verb_tok.tag_ in {"VB", "VBP"} and i == 0):
+            if i == 0 and not negated and is_statement(tokens):
+                return Clause(None, None, kind="statement", span=span)
+            if verb_tok.pos_ != "VERB":
+                # no verb: a phrase continuing the previous clause ("... and then the office")
+                phrases = self._phrases.read(tokens[i:], label_at, vocabulary)
+                return Clause(None, None, phrases, negated=negated, kind="command", span=span)
+        if verb in _ASKING_VERBS and any(t.lower_ in rejections.QUESTION_WORDS for t in tokens[i + 1 :]):
+            return Clause(None, None, kind="question", span=span)  # "tell me where the kitchen is"
+        if negated:  # rejected whatever the verb is; no need to ground it
+            return Clause(verb, listed, self._phrases.read(tokens[i + 1 :], label_at, vocabulary),
+                          negated=True, span=span)
+        verb_class = listed if listed is not None else self._verbs.classify(verb)
+        rest = tokens[i + 1 :]
+        # "go get the soap": the motion verb gives way to the action verb that follows it
+        if verb_class is VerbClass.NAVIGATE and rest and rest[0].pos_ == "VERB":
+            following = self._verbs.listed(rest[0].lemma_.lower())
+            if following in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING}:
+                # "go get the soap" is a fetch: going to take something means bringing it back
+                if following is VerbClass.TAKE:
+                    following = VerbClass.BRING
+                verb, verb_class, rest = rest[0].lemma_.lower(), following, rest[1:]
+        if verb == "get" and rest and (rest[0].lower_ in {"to", "into", "back", "over"}):
+            verb_class = VerbClass.NAVIGATE
+        if verb_class is not VerbClass.NAVIGATE:
+            # "pick up the spoon", "bring over the tablet", "pick the pen up"
+            rest = [t for t in rest if not (t.lower_ in rules.VERB_PARTICLES and (t.dep_ == "prt" or t is rest[0]
+                                            or t is rest[-1]))]
+        phrases = self._phrases.read(rest, label_at, vocabulary)
+        return Clause(verb, verb_class, phrases, negated=negated, kind="command", span=span)

@@ -1,0 +1,194 @@
+"""Noun phrases of a clause, each with the preposition that introduced it.
+
+    reader = PhraseReader()
+    reader.read(tokens, label_at, vocabulary)   # "the mug from table a" -> [Phrase("mug"), Phrase("table a", "from")]
+
+Descriptive adjectives and determiners are dropped ("the red mug" -> "mug"), other modifiers kept
+("front door"); "a piece/pair of X" is X; "a glass of water" is kept whole; plurals are
+singularised unless the word names a plural thing ("scissors"). Me/us/here are the user, it/them
+an anaphor, something/anything an indefinite, and people a person (out of scope).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from spacy.tokens import Span, Token
+
+from knowledge import parse_rules as rules
+from knowledge import rejections
+from knowledge.parse_vocabulary import Vocabulary
+
+_NP_POS = frozenset({"DET", "ADJ", "NOUN", "PROPN", "NUM", "PART", "X"})
+
+
+@dataclass(slots=True)
+class Phrase:
+    """A noun phrase of a clause with the preposition that introduced it."""
+
+    text: str  # as said: lower-case, singular, no determiners or descriptive adjectives
+    prep: str | None
+    start: int
+    end: int
+    kind: str | None = None  # label kind when the phrase is an ontology label or a world place
+    ontology_class: str | None = None
+    role: str = "thing"  # thing | user | anaphor | indefinite | person
+    head_pos: str = "NOUN"
+    object_reading: tuple[str, str] | None = None  # a world place that is also an object label
+
+
+def singular(text: str) -> str:
+    if text.endswith("ies"):
+        return text[:-3] + "y"
+    if text.endswith(("ses", "xes", "ches", "shes")):
+        return text[:-2]
+    if text.endswith("s") and not text.endswith("ss"):
+        return text[:-1]
+    return text
+
+
+def _content(tokens: list[Token]) -> list[Token]:
+    return [t for t in tokens if t.pos_ not in {"DET", "NUM", "PART"} and t.tag_ != "PRP$"]
+
+
+def _multiword_prep(tokens: Sequence[Token], i: int) -> tuple[str, int] | None:
+    for words, prep in rules.MULTIWORD_PREPOSITIONS.items():
+        size = len(words)
+        if i + size <= len(tokens) and tuple(t.lower_ for t in tokens[i : i + size]) == words:
+            return prep, i + size
+    return None
+
+
+def _in_np(tokens: Sequence[Token], j: int, label_at: dict[int, Span]) -> bool:
+    tok = tokens[j]
+    return (
+        tok.i in label_at
+        or tok.pos_ in _NP_POS
+        or (tok.pos_ == "PRON" and tok.tag_ == "PRP$")
+        or (tok.pos_ == "VERB" and tok.tag_ in {"VBG", "VBN"} and j + 1 < len(tokens)
+            and tokens[j + 1].pos_ in {"NOUN", "PROPN"})
+    )
+
+
+class PhraseReader:
+    """Reads the phrases of a clause's tokens (after its verb)."""
+
+    def read(self, tokens: Sequence[Token], label_at: dict[int, Span], vocabulary: Vocabulary) -> list[Phrase]:
+        phrases: list[Phrase] = []
+        prep: str | None = None
+        i = 0
+        n = len(tokens)
+        while i < n:
+            tok = tokens[i]
+            low = tok.lower_
+            multi = _multiword_prep(tokens, i)
+            if multi is not None:
+                prep, i = multi
+                continue
+            if low in rules.MOTION_PARTICLES and i + 1 < n and (
+                tokens[i + 1].lower_ in rules.DESTINATION_PREPOSITIONS | rules.PLACE_PREPOSITIONS
+                or tokens[i + 1].lower_ in rules.MOTION_PARTICLES
+            ) and tok.i not in label_at:
+                i += 1
+                continue
+            if tok.i not in label_at and (tok.pos_ in {"ADP", "SCONJ"} or (tok.dep_ == "prep" and tok.pos_ != "NOUN")):
+                prep = low
+                i += 1
+                continue
+            role = self._word_role(tokens, i, label_at)
+            if role is not None:
+                phrases.append(Phrase(low, prep, tok.i, tok.i + 1, role=role))
+                prep = None
+                i += 1
+                continue
+            if _in_np(tokens, i, label_at):
+                j = i
+                while j < n and _in_np(tokens, j, label_at):
+                    if j > i and tokens[j].i not in label_at and tokens[j].pos_ == "DET":
+                        break
+                    j += 1
+                np_tokens = list(tokens[i:j])
+                # "X of Y": partitives name Y, containers keep "X of Y", other "of" phrases are X
+                if j + 1 < n and tokens[j].lower_ == "of" and tokens[j].i not in label_at:
+                    k = j + 1
+                    while k < n and (tokens[k].i in label_at or tokens[k].pos_ in _NP_POS
+                                     or (tokens[k].pos_ == "PRON" and tokens[k].tag_ == "PRP$")):
+                        k += 1
+                    of_tokens = list(tokens[j + 1 : k])
+                    head = _content(np_tokens)
+                    if of_tokens and head and head[-1].lemma_.lower() in rules.PARTITIVES:
+                        np_tokens, j = of_tokens, k
+                    elif of_tokens and head and head[-1].lemma_.lower() in rules.CONTAINERS:
+                        np_tokens, j = np_tokens + [tokens[j]] + of_tokens, k
+                phrase = self._make_phrase(np_tokens, prep, label_at, vocabulary)
+                if phrase is not None:
+                    phrases.append(phrase)
+                    prep = None
+                i = max(j, i + 1)
+                continue
+            i += 1
+        return phrases
+
+    @staticmethod
+    def _word_role(tokens: Sequence[Token], i: int, label_at: dict[int, Span]) -> str | None:
+        tok = tokens[i]
+        if tok.i in label_at:
+            return None
+        low = tok.lower_
+        if low in rules.USER_WORDS:
+            return "user"
+        if low in rules.ANAPHORS and (i + 1 >= len(tokens) or tokens[i + 1].pos_ not in {"NOUN", "PROPN", "ADJ"}):
+            return "anaphor"
+        if low in rules.INDEFINITES:
+            return "indefinite"
+        return None
+
+    @staticmethod
+    def _make_phrase(np_tokens: list[Token], prep: str | None, label_at: dict[int, Span],
+                     vocabulary: Vocabulary) -> Phrase | None:
+        # a possessor ("the cat's ball") is dropped with its determiners
+        for k in range(len(np_tokens) - 1, -1, -1):
+            if np_tokens[k].i in label_at:  # "rubik's cube" is a label, not a possessor
+                continue
+            if np_tokens[k].tag_ == "POS" or np_tokens[k].lower_ in {"'s", "’s"}:
+                np_tokens = np_tokens[k + 1 :]
+                break
+        kept = [
+            t for t in np_tokens
+            if t.i in label_at or not (
+                t.pos_ in {"DET", "NUM", "PART"} or t.tag_ == "PRP$"
+                or (t.lower_ in rules.DESCRIPTIVE_ADJECTIVES and t.pos_ in {"ADJ", "NOUN", "PROPN", "VERB"}
+                    and t is not np_tokens[-1])
+                or t.lower_ in {"some", "any", "my", "our", "your", "his", "her", "their", "its"}
+            )
+        ]
+        while len(kept) > 2 and kept[0].lemma_.lower() in rules.PARTITIVES and kept[1].lower_ == "of":
+            kept = kept[2:]  # a label such as "pair of scissors" still names scissors
+        if not kept:
+            return None
+        if len(kept) == 1 and kept[0].lower_ in rejections.PEOPLE:
+            return Phrase(kept[0].lower_, prep, kept[0].i, kept[0].i + 1, role="person")
+        words = [t.lower_ for t in kept]
+        last = kept[-1]
+        as_said = " ".join(words)
+        if (last.lower_ not in rules.PLURALIA_TANTUM and last.tag_ in {"NNS", "NNPS"}
+                and not vocabulary.is_place(as_said)):
+            lemma = last.lemma_.lower()
+            if lemma and lemma != last.lower_ and lemma.isalpha():
+                words[-1] = lemma
+        text = " ".join(words).replace(" 's", "'s").replace(" - ", "-")
+        hit = vocabulary.get(text) or vocabulary.get(" ".join(t.lower_ for t in kept))
+        if hit is None and last.i in label_at and label_at[last.i].end == last.i + 1:
+            label = label_at[last.i]
+            hit = vocabulary.get(label.text.lower()) or vocabulary.get(singular(label.text.lower()))
+        if hit is not None and hit[0] == "need":
+            hit = None  # a need's label named as a thing ("a coffee") is grounded as an object later
+        role = "thing"
+        if hit is None and last.pos_ == "PROPN" and last.lower_ in rejections.PEOPLE | {"john", "mary"}:
+            role = "person"
+        if hit is None and last.lower_ in rejections.PEOPLE:
+            role = "person"
+        return Phrase(text, prep, kept[0].i, last.i + 1,
+                      kind=hit[0] if hit else None, ontology_class=hit[1] if hit else None,
+                      role=role, head_pos=last.pos_, object_reading=vocabulary.object_reading(text))

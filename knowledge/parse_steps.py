@@ -1,0 +1,154 @@
+"""Task steps of the command clauses: the level 1-3 ``ParsedRequest``.
+
+    request = StepBuilder(grounder).request(text, clauses)
+
+Steps are synthesised per object along search -> approach -> grasp_ready -> return; a place to
+look in comes first as a navigate step. "it" and "them" refer back to the previous object, so
+"find the cola then bring it to me" continues the same chain. ``location`` is the first place
+named as a place to go or to look ("bring the mug to the bedroom" has location null: the bedroom
+is the destination, the return step's target); ``object`` is the first object named.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+from executive.requests import ParsedRequest, TaskStep
+from knowledge import parse_rules as rules
+from knowledge import rejections
+from knowledge.parse_clauses import Clause
+from knowledge.parse_grounding import OBJECT_GROUNDING, PLACE_GROUNDING, Grounder
+from knowledge.parse_phrases import Phrase
+from knowledge.parse_vocabulary import PLACE_KINDS, THING_KINDS
+from knowledge.verb_classes import VerbClass
+
+_CHAIN = ("search", "approach", "grasp_ready", "return")
+_GOAL_STAGE = {VerbClass.FIND: 2, VerbClass.TAKE: 3, VerbClass.BRING: 4}
+_NAVIGATION_PREPOSITIONS = frozenset({None, "to", "into", "towards", "toward", "in", "at", "inside", "onto",
+                                      "near", "by"})
+
+
+def as_object(phrase: Phrase) -> Phrase:
+    """A world place that is also an object label, read as the object ("bring me the plant")."""
+    if phrase.object_reading is None:
+        return phrase
+    kind, cls = phrase.object_reading
+    return dataclasses.replace(phrase, kind=kind, ontology_class=cls, object_reading=None)
+
+
+class StepBuilder:
+    """Turns command clauses into the request's steps, location, object and candidates."""
+
+    def __init__(self, grounder: Grounder) -> None:
+        self._grounder = grounder
+
+    def request(self, text: str, commands: list[Clause]) -> ParsedRequest:
+        steps: list[TaskStep] = []
+        location: str | None = None
+        first_object: str | None = None
+        previous: Phrase | None = None
+        stage: dict[str, int] = {}
+        grounded: list[tuple[Phrase, tuple[str, ...]]] = []
+        pending_navigation: str | None = None
+        for n, clause in enumerate(commands):
+            verb_class = clause.verb_class
+            phrases = clause.phrases
+            if verb_class is VerbClass.NAVIGATE:
+                things = [p for p in phrases if p.prep is None and p.role == "thing" and p.kind in THING_KINDS]
+                if clause.verb in {"return", "move"} and things:
+                    verb_class = VerbClass.BRING
+                else:
+                    targets = [p for p in phrases if p.role == "thing" and p.prep in _NAVIGATION_PREPOSITIONS]
+                    if not targets:
+                        if n + 1 < len(commands):
+                            continue
+                        raise rejections.missing_target(clause.verb or "go", VerbClass.NAVIGATE)
+                    target = targets[0]
+                    steps.append(TaskStep("navigate", target.text))
+                    location = location or target.text
+                    grounded.append((target, PLACE_GROUNDING))
+                    pending_navigation = target.text
+                    continue
+            if verb_class is None:
+                raise rejections.nonsense(text.strip())
+            obj, source, destination = self._roles(clause, verb_class)
+            if obj is None:
+                raise rejections.missing_target(clause.verb or "bring", verb_class)
+            if obj.role == "anaphor":
+                if previous is None:
+                    raise rejections.missing_target(clause.verb or "bring", verb_class,
+                                                    needs=f"say what {obj.text!r} is")
+                obj = previous
+            if destination is not None and verb_class is VerbClass.TAKE:
+                verb_class = VerbClass.BRING
+            if _dative(clause) and verb_class is VerbClass.TAKE:
+                verb_class = VerbClass.BRING
+            if source is not None:
+                if pending_navigation != source.text:
+                    steps.append(TaskStep("navigate", source.text))
+                    pending_navigation = source.text
+                location = location or source.text
+                grounded.append((source, PLACE_GROUNDING))
+            first_object = first_object or obj.text
+            if obj is not previous:
+                grounded.append((obj, OBJECT_GROUNDING))
+            goal = _GOAL_STAGE[verb_class]
+            if goal == 4 and stage.get(obj.text, 0) == 4 and destination is not None and destination.role != "user":
+                # "fetch the toothbrush and bring it to the bathroom": the later clause names the destination
+                steps = [TaskStep("return", destination.text) if s.action == "return" and s.target == "user"
+                         else s for s in steps]
+            for action in _CHAIN[stage.get(obj.text, 0) : goal]:
+                target = obj.text
+                if action == "return":
+                    target = "user" if destination is None or destination.role == "user" else destination.text
+                steps.append(TaskStep(action, target))
+            stage[obj.text] = max(stage.get(obj.text, 0), goal)
+            previous = obj
+        if not steps:
+            raise rejections.missing_target(commands[0].verb or "go", commands[0].verb_class,
+                                            needs="name a place or an object")
+        level = (2 if location else 3) if first_object else 1
+        return ParsedRequest(
+            command=text, level=level, steps=tuple(steps), location=location, object=first_object,
+            need=None, candidates=tuple(self._grounder.candidates(grounded)),
+        )
+
+    @staticmethod
+    def _roles(clause: Clause, verb_class: VerbClass) -> tuple[Phrase | None, Phrase | None, Phrase | None]:
+        obj = source = destination = None
+        for p in clause.phrases:
+            if p.role == "user":
+                if p.prep in rules.DESTINATION_PREPOSITIONS or p.text == "here" or p.prep is None:
+                    if p.prep is not None or p.text == "here":
+                        destination = destination or p
+                continue
+            if p.role == "person":
+                continue
+            if p.prep in {None, "for"} and obj is None and p.object_reading is not None:
+                p = as_object(p)  # the direct object of find/take/bring is a thing, not the place
+            is_place = p.kind in PLACE_KINDS
+            if p.prep is None or p.prep == "for":
+                if p.prep is None and is_place and verb_class is VerbClass.FIND and source is None:
+                    source = p  # "search the kitchen for a spoon"
+                elif obj is None:
+                    obj = p
+                continue
+            if p.prep in rules.DESTINATION_PREPOSITIONS:
+                if obj is None and not is_place:
+                    obj = p
+                elif verb_class in {VerbClass.BRING, VerbClass.TAKE}:
+                    destination = destination or p
+                continue
+            if p.prep in rules.PLACE_PREPOSITIONS or p.prep == "of":
+                if p.prep == "of":
+                    continue
+                if source is None and obj is not None:
+                    source = p
+                elif obj is None and not is_place:
+                    obj = p
+                continue
+        return obj, source, destination
+
+
+def _dative(clause: Clause) -> bool:
+    return any(p.role == "user" and (p.prep is None or p.prep == "for") for p in clause.phrases)
