@@ -14,7 +14,9 @@ import math
 import numpy as np
 
 from executive.messages import Place, Pose2D, Rect
+from perception.occupancy.costmap import Costmap
 from perception.occupancy.planner import GridPlanner
+from perception.room_segmentation import thin_walls
 
 
 def _wrap(angle: float) -> float:
@@ -41,6 +43,10 @@ class GridGoalPoseSelector:
         if not standoff_margins_m or min(standoff_margins_m) < 0.0:
             raise ValueError(f"standoff_margins_m must be non-empty and >= 0, got {standoff_margins_m}")
         self.planner = planner
+        grid = planner.costmap.grid
+        walls_x, walls_y = thin_walls(grid.occupied, grid.resolution_m)
+        # Walls block the view of furniture; chairs and low clutter in between do not.
+        self.walls = walls_x | walls_y
         self.room_edge_margin_m = room_edge_margin_m
         self.clearance_cap_m = clearance_cap_m
         self.centre_weight_per_m = centre_weight_per_m
@@ -118,6 +124,8 @@ class GridGoalPoseSelector:
                     continue
                 if _inside_footprint(furniture, pose.x_m, pose.y_m):
                     continue
+                if not _faces_unobstructed(cm, self.walls, furniture, pose):
+                    continue  # e.g. beside the furniture but on the far side of a wall
                 score = float(reach[cell]) + self.side_offset_weight_per_m * abs(offset_m)
                 if best is None or score < best[0]:
                     best = (score, pose)
@@ -167,9 +175,30 @@ def _footprint(furniture: Place) -> tuple[float, float, float, float, float]:
     return cx, cy, 0.0, furniture.rect.width_m, furniture.rect.height_m
 
 
-def _inside_footprint(furniture: Place, x: float, y: float) -> bool:
+def _inside_footprint(furniture: Place, x: float, y: float, grow_m: float = 0.0) -> bool:
     cx, cy, yaw, length, width = _footprint(furniture)
     dx, dy = x - cx, y - cy
     c, s = math.cos(yaw), math.sin(yaw)
     lx, ly = c * dx + s * dy, -s * dx + c * dy
-    return abs(lx) <= length / 2.0 and abs(ly) <= width / 2.0
+    return abs(lx) <= length / 2.0 + grow_m and abs(ly) <= width / 2.0 + grow_m
+
+
+# Cells this close to the furniture are its own (the ray-cast grid rounds footprints outwards).
+_OWN_CELLS_M = 0.06
+
+
+def _faces_unobstructed(cm: Costmap, walls: np.ndarray, furniture: Place, pose: Pose2D) -> bool:
+    """No wall lies on the way from the pose to the side of the furniture it faces."""
+    cx, cy, yaw, length, width = _footprint(furniture)
+    # Walk along the facing direction from the pose until inside the grown footprint.
+    dx, dy = math.cos(pose.yaw_rad), math.sin(pose.yaw_rad)
+    step = cm.grid.resolution_m / 4.0
+    reach = math.hypot(length, width) + 1.0
+    for i in range(1, int(reach / step)):
+        x, y = pose.x_m + dx * i * step, pose.y_m + dy * i * step
+        if _inside_footprint(furniture, x, y, grow_m=_OWN_CELLS_M):
+            return True
+        cell = cm.cell_of(x, y)
+        if cell is None or walls[cell]:
+            return False
+    return False

@@ -10,7 +10,7 @@ import pytest
 from executive.messages import OccupancyGrid, Place, Pose2D, Rect
 from executive.protocols import GoalPoseSelector
 from perception.occupancy.costmap import Costmap
-from perception.occupancy.goal_poses import GridGoalPoseSelector
+from perception.occupancy.goal_poses import GridGoalPoseSelector, _faces_unobstructed
 from perception.occupancy.planner import GridPlanner
 from tests.perception.test_planner import RES, ROOM_A, ROOM_B, TABLE, fill, two_rooms
 
@@ -140,3 +140,21 @@ def test_a_room_filled_with_furniture_gives_none() -> None:
     occ_open = np.array(occ)
     selector = selector_for(OccupancyGrid(occupied=occ_open, resolution_m=RES))
     assert selector.pose_in_room(ROOM_B, START_A) is None
+
+
+
+def test_pose_beside_never_faces_the_furniture_through_a_wall() -> None:
+    # A cabinet against the dividing wall, in room B (x > 5).
+    cabinet = Rect(5.15, 3.0, 5.75, 3.8)
+    grid = two_rooms(table=False)
+    occ = grid.occupied.copy()
+    fill(occ, cabinet.x_min_m, cabinet.y_min_m, cabinet.x_max_m, cabinet.y_max_m)
+    selector = selector_for(OccupancyGrid(occupied=occ, resolution_m=RES))
+    cm = selector.planner.costmap
+    behind_the_wall = Pose2D(4.5, 3.4, 0.0)  # free, in room A, facing the cabinet
+    in_its_room = Pose2D(6.2, 3.4, math.pi)
+    assert cm.is_free(behind_the_wall.x_m, behind_the_wall.y_m)
+    assert not _faces_unobstructed(cm, selector.walls, table_place(cabinet), behind_the_wall)
+    assert _faces_unobstructed(cm, selector.walls, table_place(cabinet), in_its_room)
+    pose = selector.pose_beside(table_place(cabinet), START_A)
+    assert pose is not None and pose.x_m > 5.05
