@@ -6,7 +6,9 @@
 
 A command counts as right when level, steps, object, location and need all match the corpus
 (bench/language_corpus.yaml); a bad command when it is rejected with the expected code. Failures
-are listed for the splits asked for with --show-failures (the holdout split is not for tuning).
+are listed for the splits asked for with --show-failures (the holdout splits are not for tuning;
+holdout2 was written before the need-situation reading was tuned). --split takes one split, a
+comma-separated list ("dev,holdout") or "all".
 """
 
 from __future__ import annotations
@@ -72,8 +74,9 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--corpus", type=Path, default=ROOT / "bench" / "language_corpus.yaml")
     ap.add_argument("--fake", action="store_true", help="use the fake knowledge of the tests")
-    ap.add_argument("--split", choices=["dev", "holdout", "all"], default="all")
-    ap.add_argument("--show-failures", choices=["none", "dev", "holdout", "all"], default="dev")
+    ap.add_argument("--split", default="all", help="dev, holdout, holdout2, a comma-separated list, or all")
+    ap.add_argument("--show-failures", default="dev",
+                    help="none, all, or the split(s) whose failures to list (comma-separated)")
     args = ap.parse_args(argv)
 
     started = time.perf_counter()
@@ -92,8 +95,13 @@ def main(argv: list[str] | None = None) -> int:
     load_s = time.perf_counter() - started
 
     entries = yaml.safe_load(args.corpus.read_text())["commands"]
-    if args.split != "all":
-        entries = [e for e in entries if e["split"] == args.split]
+    known_splits = list(dict.fromkeys(e["split"] for e in entries))
+    wanted = known_splits if args.split == "all" else [s.strip() for s in args.split.split(",")]
+    unknown = [s for s in wanted if s not in known_splits]
+    if unknown:
+        ap.error(f"unknown split(s) {unknown}; the corpus has {known_splits}")
+    entries = [e for e in entries if e["split"] in wanted]
+    show = set(known_splits) if args.show_failures == "all" else {s.strip() for s in args.show_failures.split(",")}
     parser.parse("warm up the pipeline: go to the kitchen")
     latencies: list[float] = []
     results = []
@@ -118,7 +126,7 @@ def main(argv: list[str] | None = None) -> int:
         if problem is not None:
             failures.append((entry["split"], entry, problem))
 
-    splits = ["dev", "holdout", "all"] if args.split == "all" else [args.split]
+    splits = wanted + (["all"] if len(wanted) > 1 else [])
     print(f"{'group':8}" + "".join(f"{s:>18}" for s in splits))
     for group in ("L1", "L2", "L3", "L4", "reject"):
         row = f"{group:8}"
@@ -133,7 +141,7 @@ def main(argv: list[str] | None = None) -> int:
     slowest = sorted(zip(latencies, (e["text"] for e in entries)), reverse=True)[:5]
     print("slowest: " + "; ".join(f"{t:.0f} ms {text!r}" for t, text in slowest))
     print(f"load: knowledge {knowledge_s:.2f} s, knowledge + parser {load_s:.2f} s")
-    shown = [f for f in failures if args.show_failures in {"all", f[0]}]
+    shown = [f for f in failures if f[0] in show]
     if shown:
         print(f"\nfailures ({args.show_failures}):")
         for split, entry, problem in shown:

@@ -407,3 +407,31 @@ commands:
   - {text: "it is raining outside", reject: NONSENSE, split: dev}
   - {text: "my phone is new", reject: NONSENSE, split: dev}
   - {text: "I read that book last year", reject: NONSENSE, split: dev}
+# holdout2: written before tuning the situation reading (need prototypes); not looked at while tuning.
+  - {text: "I've been working in the garden and my hands are filthy", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout2}
+  - {text: "I got caught in the rain and I'm soaking", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout2}
+  - {text: "the lights went out", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout2}
+  - {text: "I'd like to jot something down", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout2}
+  - {text: "the shelf is crooked and a screw fell out", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout2}
+  - {text: "I want to put a nail in the wall", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout2}
+  - {text: "my feet are ice cold", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout2}
+  - {text: "I'd like to sketch the garden", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout2}
+  - {text: "I'd like to hear my favourite song", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout2}
+  - {text: "I must phone the dentist", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout2}
+  - {text: "I have to reply to my boss by email", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout2}
+  - {text: "there's red wine on the rug", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout2}
+  - {text: "my mouth tastes awful after that garlic", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout2}
+  - {text: "I can hardly keep my eyes open", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout2}
+  - {text: "I need to know the length of this sofa", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout2}
+  - {text: "I want to see the football match on television", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout2}
+  - {text: "I haven't had breakfast yet", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout2}
+  - {text: "these papers need to be held together", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout2}
+  - {text: "I need to wrap a birthday present", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout2}
+  - {text: "I have too many things to carry", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout2}
+  - {text: "my sister lives in Paris", reject: NONSENSE, split: holdout2}
+  - {text: "the dog is barking", reject: NONSENSE, split: holdout2}
+  - {text: "I played football last weekend", reject: NONSENSE, split: holdout2}
+  - {text: "my uncle drinks too much coffee", reject: NONSENSE, split: holdout2}
+  - {text: "the book was really interesting", reject: NONSENSE, split: holdout2}
+  - {text: "my neighbour's car is red", reject: NONSENSE, split: holdout2}
+  - {text: "we watched a movie last night", reject: NONSENSE, split: holdout2}

@@ -1,7 +1,13 @@
-"""Build step: ``ontology_source.yaml`` -> ``household.owl`` (RDF/XML) + ``label_vectors.npz``.
+"""Build step: ``ontology_source.yaml`` -> ``household.owl`` (RDF/XML) + ``label_vectors.npz``
++ ``need_prototypes.npz``.
 
-    python -m knowledge.build_ontology            # regenerate both next to this file
+    python -m knowledge.build_ontology            # regenerate the three next to this file
     python -m knowledge.build_ontology --check    # fail if the shipped files are out of date
+
+``need_prototypes.npz`` holds the embedded situation sentences of the needs (``situations`` in
+the table; ``need`` = the need's name) and the table's ``statements`` (``need`` = ""), the
+negative prototypes, so that the parser compares a statement with them without encoding
+hundreds of sentences at load.
 
 Deterministic: the same table gives byte-identical files. The OWL file is what errand reads at
 run time; the table is only its readable source.
@@ -38,6 +44,7 @@ import yaml
 from knowledge.ontology import (
     ONTOLOGY_FILE,
     ONTOLOGY_IRI,
+    PROTOTYPES_FILE,
     SOURCE_FILE,
     UNCOUNTABLE,
     VECTORS_FILE,
@@ -59,7 +66,8 @@ _RELATION_KEYS = {
     "fulfills": ("fulfills", "need"),
     "partly": ("partlyFulfills", "need"),
 }
-_ENTRY_KEYS = {"labels", "cat", "parent", "irregular_plural", *_RELATION_KEYS}
+_ENTRY_KEYS = {"labels", "cat", "parent", "irregular_plural", "situations", *_RELATION_KEYS}
+_STATEMENTS = "statements"  # top-level list of sentences that state no need (negative prototypes)
 
 
 class SourceError(ValueError):
@@ -74,6 +82,7 @@ class SourceClass:
     plurals: list[str]
     parents: list[str] = field(default_factory=list)
     relations: dict[str, list[str]] = field(default_factory=dict)  # OWL property -> targets
+    situations: list[str] = field(default_factory=list)  # needs only: sentences describing the need
 
     @property
     def owl_name(self) -> str:
@@ -85,7 +94,7 @@ def read_source(path: Path) -> list[SourceClass]:
     data = yaml.safe_load(path.read_text("utf-8"))
     if not isinstance(data, dict):
         raise SourceError(f"{path}: expected a mapping with sections {sorted(_SECTIONS)}")
-    unknown_sections = set(data) - set(_SECTIONS)
+    unknown_sections = set(data) - set(_SECTIONS) - {_STATEMENTS}
     if unknown_sections:
         raise SourceError(f"{path}: unknown sections {sorted(unknown_sections)}; expected {sorted(_SECTIONS)}")
     classes: list[SourceClass] = []
@@ -117,9 +126,35 @@ def read_source(path: Path) -> list[SourceClass]:
             if entry.get("parent"):
                 parents.append(entry["parent"])
             relations = {prop: list(entry.get(key, [])) for key, (prop, _) in _RELATION_KEYS.items()}
-            classes.append(SourceClass(name, kind, labels, plurals, parents, relations))
+            situations = [_sentence(s, where) for s in entry.get("situations", [])]
+            if situations and kind != "need":
+                raise SourceError(f"{where}: only needs have 'situations'")
+            classes.append(SourceClass(name, kind, labels, plurals, parents, relations, situations))
     _validate(classes, path)
     return classes
+
+
+def read_statements(path: Path) -> list[str]:
+    """The table's ``statements``: sentences that state no need."""
+    data = yaml.safe_load(path.read_text("utf-8")) or {}
+    statements = data.get(_STATEMENTS) or []
+    if not isinstance(statements, list):
+        raise SourceError(f"{path.name}: {_STATEMENTS}: expected a list of sentences")
+    return [_sentence(s, f"{path.name}: {_STATEMENTS}") for s in statements]
+
+
+def _sentence(text: object, where: str) -> str:
+    if not isinstance(text, str) or not text.strip():
+        raise SourceError(f"{where}: expected a non-empty sentence, got {text!r}")
+    return " ".join(text.strip().lower().split())
+
+
+def prototype_rows(classes: list[SourceClass], statements: list[str]) -> tuple[list[str], list[str]]:
+    """(sentence, need name or "") rows of need_prototypes.npz, in table order."""
+    rows = [(s, c.name) for c in classes if c.kind == "need" for s in c.situations]
+    rows += [(s, "") for s in statements]
+    rows = list(dict.fromkeys(rows))
+    return [t for t, _ in rows], [n for _, n in rows]
 
 
 def _spaced(camel: str) -> str:
@@ -258,11 +293,12 @@ def compute_vectors(texts: list[str], batch_size: int = 64) -> np.ndarray:
     return np.concatenate(rows, axis=0).astype(np.float32)
 
 
-def vectors_npz(texts: list[str], vectors: np.ndarray) -> bytes:
+def vectors_npz(texts: list[str], vectors: np.ndarray, extra: dict[str, np.ndarray] | None = None) -> bytes:
     """An .npz readable by numpy.load, with fixed timestamps so that it is byte-stable."""
     buffer = io.BytesIO()
+    arrays = [("labels", np.array(texts, dtype=np.str_)), ("vectors", vectors), *(extra or {}).items()]
     with zipfile.ZipFile(buffer, "w", compression=zipfile.ZIP_DEFLATED) as archive:
-        for name, array in (("labels", np.array(texts, dtype=np.str_)), ("vectors", vectors)):
+        for name, array in arrays:
             member = io.BytesIO()
             np.lib.format.write_array(member, np.ascontiguousarray(array), allow_pickle=False)
             info = zipfile.ZipInfo(f"{name}.npy", date_time=(1980, 1, 1, 0, 0, 0))
@@ -272,18 +308,22 @@ def vectors_npz(texts: list[str], vectors: np.ndarray) -> bytes:
     return buffer.getvalue()
 
 
-def build(source: Path, out_dir: Path) -> tuple[Path, Path]:
+def build(source: Path, out_dir: Path) -> tuple[Path, Path, Path]:
     classes = read_source(source)
     owl_bytes = build_owl(classes)
     texts = label_texts(classes)
     npz_bytes = vectors_npz(texts, compute_vectors(texts))
+    sentences, owners = prototype_rows(classes, read_statements(source))
+    prototypes_bytes = vectors_npz(sentences, compute_vectors(sentences),
+                                   {"needs": np.array(owners, dtype=np.str_)})
     owl_path, npz_path = out_dir / ONTOLOGY_FILE, out_dir / VECTORS_FILE
-    for path, payload in ((owl_path, owl_bytes), (npz_path, npz_bytes)):
+    prototypes_path = out_dir / PROTOTYPES_FILE
+    for path, payload in ((owl_path, owl_bytes), (npz_path, npz_bytes), (prototypes_path, prototypes_bytes)):
         with tempfile.NamedTemporaryFile(dir=out_dir, delete=False, suffix=".tmp") as handle:
             handle.write(payload)
         Path(handle.name).chmod(0o644)
         Path(handle.name).replace(path)
-    return owl_path, npz_path
+    return owl_path, npz_path, prototypes_path
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -295,29 +335,36 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.check:
             with tempfile.TemporaryDirectory() as tmp:
-                owl_path, npz_path = build(args.source, Path(tmp))
+                owl_path, npz_path, prototypes_path = build(args.source, Path(tmp))
                 stale = []
                 if owl_path.read_bytes() != (args.out_dir / ONTOLOGY_FILE).read_bytes():
                     stale.append(ONTOLOGY_FILE)
                 # BLAS may round the last bit differently with another thread count: compare
-                # the vectors with a tolerance, the labels exactly.
-                with np.load(npz_path) as fresh, np.load(args.out_dir / VECTORS_FILE) as shipped:
-                    if list(fresh["labels"]) != list(shipped["labels"]) or not np.allclose(
-                        fresh["vectors"], shipped["vectors"], atol=1e-5
-                    ):
-                        stale.append(VECTORS_FILE)
+                # the vectors with a tolerance, the texts exactly.
+                for fresh_path, name in ((npz_path, VECTORS_FILE), (prototypes_path, PROTOTYPES_FILE)):
+                    shipped_path = args.out_dir / name
+                    if not shipped_path.is_file():
+                        stale.append(name)
+                        continue
+                    with np.load(fresh_path) as fresh, np.load(shipped_path) as shipped:
+                        if set(fresh.files) != set(shipped.files) or any(
+                            list(fresh[k]) != list(shipped[k]) for k in fresh.files if k != "vectors"
+                        ) or not np.allclose(fresh["vectors"], shipped["vectors"], atol=1e-5):
+                            stale.append(name)
             if stale:
                 print(f"out of date: {', '.join(stale)}; run python -m knowledge.build_ontology", file=sys.stderr)
                 return 1
-            print("household.owl and label_vectors.npz are up to date")
+            print(f"{ONTOLOGY_FILE}, {VECTORS_FILE} and {PROTOTYPES_FILE} are up to date")
             return 0
         classes = read_source(args.source)
-        owl_path, npz_path = build(args.source, args.out_dir)
+        owl_path, npz_path, prototypes_path = build(args.source, args.out_dir)
     except SourceError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
     kinds = {kind: sum(1 for c in classes if c.kind == kind) for kind in _SECTIONS.values()}
-    print(f"wrote {owl_path} ({kinds}) and {npz_path} ({len(label_texts(classes))} labels)")
+    prototypes = len(prototype_rows(classes, read_statements(args.source))[0])
+    print(f"wrote {owl_path} ({kinds}), {npz_path} ({len(label_texts(classes))} labels) and "
+          f"{prototypes_path} ({prototypes} prototype sentences)")
     return 0
 
 

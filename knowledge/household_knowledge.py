@@ -6,6 +6,7 @@ Implements ``executive.protocols.Knowledge`` with plain Python types in and out.
     knowledge.resolve("refrigerator")               # Grounding(kind="furniture", ontology_class="fridge", score=1.0)
     knowledge.room_distribution("glass")            # {"kitchen": 0.4, ...} over every room type
     knowledge.objects_for_need("thirst")            # [("water_bottle", 1.0), ("glass", 0.98), ...]
+    texts, needs, vectors = knowledge.need_prototypes()   # situation sentences per need ("" = no need)
 
 Loading reads the OWL file and the precomputed label vectors only; the MiniLM encoder is loaded
 the first time a phrase that is not a label must be embedded.
@@ -27,6 +28,7 @@ from knowledge import inference
 from knowledge.embeddings import EMBEDDING_DIM, CachedEmbedder, MiniLMEncoder
 from knowledge.ontology import (
     KINDS,
+    PROTOTYPES_FILE,
     VECTORS_FILE,
     Ontology,
     clean,
@@ -54,6 +56,7 @@ class HouseholdKnowledge:
         label_vectors: np.ndarray,
         encoder_factory: Callable[[], MiniLMEncoder] = MiniLMEncoder.load,
         grounding_threshold: float = GROUNDING_THRESHOLD,
+        need_prototypes: tuple[Sequence[str], Sequence[str], np.ndarray] | None = None,
     ) -> None:
         if label_vectors.shape != (len(label_texts), EMBEDDING_DIM):
             raise ValueError(
@@ -85,6 +88,7 @@ class HouseholdKnowledge:
         self._class_names = class_names
         self._class_kind = np.asarray([KINDS.index(ontology.classes[n].kind) for n in class_names])
         self._resolve_cache: OrderedDict[tuple[str, tuple[str, ...] | None], Grounding] = OrderedDict()
+        self._prototypes = _check_prototypes(need_prototypes, ontology)
 
     # -- construction -------------------------------------------------------------------------
 
@@ -96,7 +100,8 @@ class HouseholdKnowledge:
             started = time.perf_counter()
             ontology = load_ontology()
             texts, vectors = load_label_vectors()
-            _INSTANCE = cls(ontology=ontology, label_texts=texts, label_vectors=vectors)
+            _INSTANCE = cls(ontology=ontology, label_texts=texts, label_vectors=vectors,
+                            need_prototypes=load_need_prototypes())
             _log.debug("household knowledge loaded in %.3f s", time.perf_counter() - started)
         return _INSTANCE
 
@@ -128,6 +133,14 @@ class HouseholdKnowledge:
 
     def embed(self, texts: list[str]) -> np.ndarray:
         return self._embedder.embed([clean(t) or t for t in texts])
+
+    def need_prototypes(self) -> tuple[list[str], list[str], np.ndarray]:
+        """Situation sentences of the needs, the need each describes ("" for a sentence that
+        states no need), and their unit vectors (n, 384); empty when none were shipped."""
+        if self._prototypes is None:
+            return [], [], np.zeros((0, EMBEDDING_DIM), dtype=np.float32)
+        texts, needs, vectors = self._prototypes
+        return list(texts), list(needs), vectors
 
     def similarity(self, a: str, b: str) -> float:
         va, vb = self.embed([a, b])
@@ -224,6 +237,33 @@ def _check_kinds(kinds: Iterable[str] | None) -> tuple[str, ...] | None:
     if bad:
         raise ValueError(f"unknown grounding kinds {bad}; expected some of {list(KINDS)}")
     return wanted
+
+
+def _check_prototypes(
+    prototypes: tuple[Sequence[str], Sequence[str], np.ndarray] | None, ontology: Ontology
+) -> tuple[list[str], list[str], np.ndarray] | None:
+    if prototypes is None:
+        return None
+    texts, needs, vectors = list(prototypes[0]), list(prototypes[1]), np.asarray(prototypes[2], dtype=np.float32)
+    if vectors.shape != (len(texts), EMBEDDING_DIM) or len(needs) != len(texts):
+        raise ValueError(f"need prototypes: {len(texts)} texts, {len(needs)} needs, vectors {vectors.shape}")
+    unknown = sorted({n for n in needs if n and (n not in ontology.classes or ontology.classes[n].kind != "need")})
+    if unknown:
+        raise ValueError(f"need prototypes name needs the ontology does not have: {unknown}")
+    vectors.setflags(write=False)
+    return texts, needs, vectors
+
+
+def load_need_prototypes(path: Path | None = None) -> tuple[list[str], list[str], np.ndarray] | None:
+    """The precomputed need situation sentences (package data), or None when not shipped."""
+    source = path if path is not None else Path(str(importlib.resources.files("knowledge").joinpath(PROTOTYPES_FILE)))
+    if not source.is_file():
+        _log.warning("%s is missing: statements are read by need labels only; rebuild with "
+                     "python -m knowledge.build_ontology", source)
+        return None
+    with np.load(source, allow_pickle=False) as data:
+        return ([str(t) for t in data["labels"]], [str(n) for n in data["needs"]],
+                np.asarray(data["vectors"], dtype=np.float32))
 
 
 def load_label_vectors(path: Path | None = None) -> tuple[list[str], np.ndarray]:

@@ -26,6 +26,7 @@ _log = logging.getLogger(__name__)
 ONTOLOGY_IRI = "https://errand.example.org/ontology/household.owl"
 ONTOLOGY_FILE = "household.owl"
 VECTORS_FILE = "label_vectors.npz"
+PROTOTYPES_FILE = "need_prototypes.npz"
 SOURCE_FILE = "ontology_source.yaml"
 
 # The four disjoint top-level classes and the API kind of their descendants.

@@ -147,36 +147,115 @@ objects:
 
 # Needs (snake_case). `labels` are the words and phrases that state them: adjectives ("thirsty"),
 # wants ("something to drink") and situations ("dirty hands"). The parser matches them.
+# `situations` are short sentences describing a moment in which the need arises, written from
+# the meaning of the need; the build step embeds them (need_prototypes.npz) and the parser
+# compares a statement with no need word ("there is milk all over the floor") with them.
 needs:
-  thirst: {labels: [thirst, thirsty, something to drink, a drink, drink something, parched, dehydrated, dry mouth, quench my thirst, need a drink, want a drink, have a drink, get a drink, something cold to drink, have something to drink, dying of thirst]}
-  hunger: {labels: [hunger, hungry, starving, famished, peckish, something to eat, eat something, a bite to eat, a bite, have something to eat, get something to eat, grab a bite, starved, have a snack, snack on, my stomach is growling]}
-  eating_breakfast: {labels: [eating breakfast, breakfast, eat breakfast, have breakfast, make breakfast]}
-  eating_soup: {labels: [eating soup, eat soup, have soup, have some soup, eat some soup, bowl of soup, eat my soup]}
-  cooking: {labels: [cooking, cook, cook something, cook dinner, make dinner, make lunch, fry, fry an egg, prepare a meal, cook a meal, make a meal]}
-  making_tea: {labels: [making tea, make tea, make coffee, make some tea, boil water, boil some water, hot drink, cup of tea, tea, coffee, cuppa, something hot to drink, brew]}
-  cutting: {labels: [cutting, cut, cut something, something to cut with, cut a piece of paper, cut paper, slice, chop, cut the string, trim, cut open]}
-  writing: {labels: [writing, write, write something, something to write with, write down, write a note, jot down, take notes, take a note, note down, sign, write a letter, make a list]}
-  drawing: {labels: [drawing, draw, draw something, sketch, colour, color, doodle, paint a picture, something to draw with]}
-  reading: {labels: [reading, read, read something, something to read, read a book, a good read, bored of nothing to read]}
-  stapling: {labels: [stapling, staple, staple papers, staple these papers, staple the pages, fasten papers, bind papers]}
-  sticking: {labels: [sticking, stick, stick something, tape something, tape up, seal a box, wrap a present, fix a tear, glue]}
-  cleaning_spill: {labels: [cleaning a spill, cleaning spill, spill, spilled, spilt, spilled my drink, i spilled, a mess, made a mess, wipe, wipe up, wipe the table, clean up, clean the table, mop up, clean something, it is dirty, the table is dirty, something to clean with, cleaning]}
-  washing_hands: {labels: [washing hands, wash my hands, wash hands, dirty hands, hands are dirty, my hands are dirty, sticky hands, greasy hands, hands are sticky, wash up, clean my hands]}
-  brushing_teeth: {labels: [brushing teeth, brush my teeth, brush teeth, brush your teeth, bad breath, clean my teeth, teeth]}
-  drying: {labels: [drying, dry, dry my hands, dry off, dry myself, wet, wet hands, my hands are wet, i am wet, soaked, dripping, after a shower]}
-  sleeping: {labels: [sleeping, sleep, sleepy, tired, nap, take a nap, rest, exhausted, go to bed, lie down, drowsy]}
-  waking_up: {labels: [waking up, wake up, wake me up, alarm, set an alarm, the time, what time it is, know the time, oversleep, check the time]}
-  keeping_warm: {labels: [keeping warm, keep warm, cold, freezing, chilly, feel cold, so cold, shivering, get warm, warm up, warm me up, frozen, it is cold]}
-  light: {labels: [need light, some light, dark, too dark, it is dark, can't see, cannot see, lighting up, illuminate, more light, light up the room]}
-  playing: {labels: [playing, play, play a game, play with, something to play with, bored, boredom, entertain, have fun, entertainment, kill time, keep the kids busy]}
-  music: {labels: [music, listen to music, play music, play some music, some music, a song, songs, play a song, tunes, listen to something, podcast]}
-  watching_tv: {labels: [watching tv, watch tv, watch television, watch a movie, watch a film, watch something, change the channel, turn on the tv, switch the channel, watch the news, watch the game]}
-  calling: {labels: [calling someone, call, call someone, make a call, phone call, ring someone, call my mom, call my mother, call a friend, call a doctor, text someone, send a text, send a message, call for help, phone someone]}
-  computing: {labels: [working on a computer, work on the computer, use a computer, check my email, check email, email, browse the internet, surf the web, go online, type a document, do some work, get some work done, work from home, write an email, video call]}
-  fixing: {labels: [fixing, fix, fix something, repair, repair something, screw, tighten a screw, tighten, loosen, loose screw, unscrew, it is broken, broken, tighten a bolt, loosen a nut, screwing]}
-  hammering: {labels: [hammering, hammer a nail, hammer in a nail, nail, knock in a nail, hang a picture, put up a picture, bang in a nail]}
-  drilling: {labels: [drilling, drill a hole, make a hole, bore a hole, drill into the wall, put up a shelf]}
-  sawing: {labels: [sawing, saw wood, cut wood, cut a plank, cut a board, saw a plank, cut timber]}
-  measuring: {labels: [measuring, measure, measure something, how long, how wide, how tall, size of, length of, measure the table, measure the room, width of]}
-  carrying: {labels: [carrying, carry, carry things, carry stuff, collect things, put things in, hold things]}
-  serving: {labels: [serving, serve, serve drinks, serve food, serve the guests, bring drinks for everyone]}
+  thirst:
+    labels: [thirst, thirsty, something to drink, a drink, drink something, parched, dehydrated, dry mouth, quench my thirst, need a drink, want a drink, have a drink, get a drink, something cold to drink, have something to drink, dying of thirst]
+    situations: ["I am thirsty", "my mouth is dry", "I have not had anything to drink", "I need a drink of water", "I am dehydrated after running", "I want something to drink"]
+  hunger:
+    labels: [hunger, hungry, starving, famished, peckish, something to eat, eat something, a bite to eat, a bite, have something to eat, get something to eat, grab a bite, starved, have a snack, snack on, my stomach is growling]
+    situations: ["I am hungry", "I have not eaten anything", "I missed my meal", "my stomach is empty", "I want something to eat", "I could eat something"]
+  eating_breakfast:
+    labels: [eating breakfast, breakfast, eat breakfast, have breakfast, make breakfast]
+    situations: ["I want my breakfast", "it is breakfast time", "I am about to have breakfast", "I want cereal in the morning"]
+  eating_soup:
+    labels: [eating soup, eat soup, have soup, have some soup, eat some soup, bowl of soup, eat my soup]
+    situations: ["I want to eat soup", "I would like a bowl of soup", "my soup is getting cold"]
+  cooking:
+    labels: [cooking, cook, cook something, cook dinner, make dinner, make lunch, fry, fry an egg, prepare a meal, cook a meal, make a meal]
+    situations: ["I want to cook dinner", "I am making a meal", "I need to fry something", "I am preparing food on the stove"]
+  making_tea:
+    labels: [making tea, make tea, make coffee, make some tea, boil water, boil some water, hot drink, cup of tea, tea, coffee, cuppa, something hot to drink, brew]
+    situations: ["I want a cup of tea", "I would like a hot coffee", "I need to boil water for tea"]
+  cutting:
+    labels: [cutting, cut, cut something, something to cut with, cut a piece of paper, cut paper, slice, chop, cut the string, trim, cut open]
+    situations: ["I need to cut something", "I want to cut this paper", "this string needs cutting", "I need to open this package", "I want to slice this"]
+  writing:
+    labels: [writing, write, write something, something to write with, write down, write a note, jot down, take notes, take a note, note down, sign, write a letter, make a list]
+    situations: ["I need to write something down", "I want to take notes", "I have to sign this form", "I need to write a note", "I want to make a shopping list"]
+  drawing:
+    labels: [drawing, draw, draw something, sketch, colour, color, doodle, paint a picture, something to draw with]
+    situations: ["I want to draw a picture", "I want to make a drawing", "the kids want to colour", "I feel like doodling"]
+  reading:
+    labels: [reading, read, read something, something to read, read a book, a good read, bored of nothing to read]
+    situations: ["I want to read", "I have nothing to read", "I would like a book", "I want to read a story"]
+  stapling:
+    labels: [stapling, staple, staple papers, staple these papers, staple the pages, fasten papers, bind papers]
+    situations: ["I want to staple some pages", "I need to fasten these sheets", "the sheets keep coming apart"]
+  sticking:
+    labels: [sticking, stick, stick something, tape something, tape up, seal a box, wrap a present, fix a tear, glue]
+    situations: ["I need to tape this up", "I want to stick this together", "this box needs to be sealed", "the paper is torn"]
+  cleaning_spill:
+    labels: [cleaning a spill, cleaning spill, spill, spilled, spilt, spilled my drink, i spilled, a mess, made a mess, wipe, wipe up, wipe the table, clean up, clean the table, mop up, clean something, it is dirty, the table is dirty, something to clean with, cleaning]
+    situations: ["I spilled something", "something spilled on the floor", "a liquid made a mess", "the table is sticky", "there is a puddle on the floor", "I knocked over my drink", "the floor is wet and dirty", "I made a mess on the table"]
+  washing_hands:
+    labels: [washing hands, wash my hands, wash hands, dirty hands, hands are dirty, my hands are dirty, sticky hands, greasy hands, hands are sticky, wash up, clean my hands]
+    situations: ["my hands are dirty", "I need to wash my hands", "my hands are covered in mud", "my fingers are greasy", "my hands are sticky"]
+  brushing_teeth:
+    labels: [brushing teeth, brush my teeth, brush teeth, brush your teeth, bad breath, clean my teeth, teeth]
+    situations: ["I need to brush my teeth", "my breath smells bad", "my teeth feel dirty", "I have food stuck in my teeth"]
+  drying:
+    labels: [drying, dry, dry my hands, dry off, dry myself, wet, wet hands, my hands are wet, i am wet, soaked, dripping, after a shower]
+    situations: ["I am wet", "my hands are wet after washing", "I just had a shower", "my clothes are wet", "I need to dry myself"]
+  sleeping:
+    labels: [sleeping, sleep, sleepy, tired, nap, take a nap, rest, exhausted, go to bed, lie down, drowsy]
+    situations: ["I am tired", "I want to go to sleep", "I need a nap", "I cannot stay awake", "I am exhausted and want to rest"]
+  waking_up:
+    labels: [waking up, wake up, wake me up, alarm, set an alarm, the time, what time it is, know the time, oversleep, check the time]
+    situations: ["I need to wake up early", "I must not oversleep", "I need an alarm for the morning", "I want to know what time it is"]
+  keeping_warm:
+    labels: [keeping warm, keep warm, cold, freezing, chilly, feel cold, so cold, shivering, get warm, warm up, warm me up, frozen, it is cold]
+    situations: ["I am cold", "it is freezing in here", "I am shivering", "the room is chilly", "my hands are cold", "I need to warm up"]
+  light:
+    labels: [need light, some light, dark, too dark, it is dark, can't see, cannot see, lighting up, illuminate, more light, light up the room]
+    situations: ["it is dark", "I cannot see", "the room is too dark", "I need more light", "the light bulb is broken", "there is no light in here"]
+  playing:
+    labels: [playing, play, play a game, play with, something to play with, bored, boredom, entertain, have fun, entertainment, kill time, keep the kids busy]
+    situations: ["I am bored", "the children are bored", "I want to play a game", "there is nothing to do", "the kids want something to play with", "this is so boring"]
+  music:
+    labels: [music, listen to music, play music, play some music, some music, a song, songs, play a song, tunes, listen to something, podcast]
+    situations: ["I want to listen to music", "it is too quiet", "I want some music on", "I feel like dancing"]
+  watching_tv:
+    labels: [watching tv, watch tv, watch television, watch a movie, watch a film, watch something, change the channel, turn on the tv, switch the channel, watch the news, watch the game]
+    situations: ["I want to watch television", "I would like to watch a movie", "I want to watch the news", "I want to change the channel"]
+  calling:
+    labels: [calling someone, call, call someone, make a call, phone call, ring someone, call my mom, call my mother, call a friend, call a doctor, text someone, send a text, send a message, call for help, phone someone]
+    situations: ["I need to call someone", "I want to talk to a friend on the phone", "I have to make a phone call", "I need to ring the doctor", "I want to send a text message"]
+  computing:
+    labels: [working on a computer, work on the computer, use a computer, check my email, check email, email, browse the internet, surf the web, go online, type a document, do some work, get some work done, work from home, write an email, video call]
+    situations: ["I need to work on the computer", "I have to send an email", "I need to finish a document", "I have work to do on my laptop", "I want to go online", "I need to type something", "I have to write a report", "I have to do my homework"]
+  fixing:
+    labels: [fixing, fix, fix something, repair, repair something, screw, tighten a screw, tighten, loosen, loose screw, unscrew, it is broken, broken, tighten a bolt, loosen a nut, screwing]
+    situations: ["something is broken", "I need to fix this", "the screw is loose", "the handle came off", "I need to tighten a bolt"]
+  hammering:
+    labels: [hammering, hammer a nail, hammer in a nail, nail, knock in a nail, hang a picture, put up a picture, bang in a nail]
+    situations: ["I need to hammer a nail", "I want to hang a picture on the wall", "I need to knock a nail in"]
+  drilling:
+    labels: [drilling, drill a hole, make a hole, bore a hole, drill into the wall, put up a shelf]
+    situations: ["I need to drill a hole", "I want to put up a shelf on the wall", "I need a hole in the wall"]
+  sawing:
+    labels: [sawing, saw wood, cut wood, cut a plank, cut a board, saw a plank, cut timber]
+    situations: ["I need to cut a piece of wood", "this plank is too long", "I want to saw a board"]
+  measuring:
+    labels: [measuring, measure, measure something, how long, how wide, how tall, size of, length of, measure the table, measure the room, width of]
+    situations: ["I need to measure something", "I want to know how long this is", "how wide is this", "I need the size of the window"]
+  carrying:
+    labels: [carrying, carry, carry things, carry stuff, collect things, put things in, hold things]
+    situations: ["my arms are full", "I need a basket for the laundry", "I need something to put things in"]
+  serving:
+    labels: [serving, serve, serve drinks, serve food, serve the guests, bring drinks for everyone]
+    situations: ["I need to serve drinks to the guests", "I want to serve the food", "the guests are waiting for drinks"]
+
+# Statements that express no need: the negative prototypes of the situation reading. A statement
+# closer to these than to every need's situations is not read as a need.
+statements: ["my name is Sam", "nice weather we are having", "the sun is shining", "I like living here",
+  "we love our home", "I went shopping in town", "we travelled to Spain", "we had guests for dinner",
+  "the puppy is resting on the rug", "our parrot talks a lot", "my friend teaches maths", "my cousin is an architect",
+  "I feel great", "I am fine, thank you", "the garden is large", "this is a lovely flat", "the walls are white",
+  "the bike is brand new", "today is a holiday", "the concert was wonderful", "the story had a sad ending",
+  "I believe you", "that sounds good", "the neighbours are away", "the match ended in a draw",
+  "the postman came early", "there are clouds in the sky", "I work as a nurse", "he is my grandfather",
+  "my aunt enjoys gardening", "grandpa watches the news every evening", "we went swimming on Saturday",
+  "she finished her novel", "I remember that song from school", "we visited the museum"]

@@ -1,15 +1,26 @@
 """Needs stated in a command ("I am thirsty", "I want to cut paper", "my hands are dirty") -> a level-4 request.
 
-    needs = NeedReader(nlp, knowledge, labels)
+    needs = NeedReader(nlp, knowledge, labels, grounder)
     spans = needs.spans(doc)                       # the need labels in the text (by word and by lemma)
-    need = needs.need_in(clause_span, spans)       # ("thirsty", "thirst", 1.0) or None
-    need = need or needs.by_similarity(clause_span) or needs.by_situation(clause_span)
+    need = needs.need_in(clause_span, spans)       # ("thirsty", "thirst", 1.0) or None: any label inside
+    need = needs.in_statement(clause_span, spans)  # a statement's need, read as below
     request = needs.request(text, *need)           # search/approach/grasp_ready the best object, return
 
-A need is read from, in order: a need label inside the clause (longest wins); the whole clause
-grounded against the need labels by embedding similarity; and, for a statement with no need word
-("there is milk all over the floor"), the clause compared with short prototype sentences of each
-need built from the ontology's need labels ("I need <label>").
+A statement ("I am thirsty", "my cat is sleeping", "there is milk all over the floor") is read so:
+1. A statement about the past ("I read that book last year": a past-tense verb with a past time
+   such as "yesterday" or "last year") states no present need.
+2. A need label inside it that the grammar says is a need of the speaker wins (longest label):
+   a state word as predicate ("I am *thirsty*", "the kids are *bored*"), the object of a want
+   ("I want to *read*", "I could use *a drink*", "I have to *take notes*", "I feel like *having
+   soup*"), a label holding its own subject ("*my hands are dirty*"), a first-person present
+   verb ("I'm *shivering*"), or the whole clause ("*hungry*").
+3. Otherwise (no label, or one the grammar does not vouch for: "my cat is *sleeping*", "my *coffee*
+   went all over the desk") the clause is compared by embedding with the needs' situation
+   sentences (knowledge ``need_prototypes()``: a few per need, written from its meaning, plus
+   statements that state no need). The best need is taken when its best sentence is similar
+   enough (``SITUATION_SIMILARITY``) and beats the best no-need statement by ``SITUATION_MARGIN``.
+4. Without prototypes (a knowledge without ``need_prototypes``), the clause is grounded against
+   the need labels by embedding similarity.
 """
 
 from __future__ import annotations
@@ -17,19 +28,42 @@ from __future__ import annotations
 import logging
 from collections.abc import Mapping
 
+import numpy as np
 from spacy.language import Language
 from spacy.matcher import PhraseMatcher
-from spacy.tokens import Doc, Span
+from spacy.tokens import Doc, Span, Token
 from spacy.util import filter_spans
 
 from executive.errors import CommandError
 from executive.protocols import Knowledge
 from executive.requests import Candidate, ParsedRequest, TaskStep
+from knowledge import parse_rules as rules
 from knowledge.parse_grounding import Grounder
 
 _log = logging.getLogger(__name__)
 
 NEED_SIMILARITY = 0.5
+# A statement is a need's situation when its cosine similarity with one of the need's situation
+# sentences is at least SITUATION_SIMILARITY and beats every no-need statement by SITUATION_MARGIN.
+# Calibrated on the dev split: situations score 0.5-1.0 with margins 0.2-0.8; small talk scores
+# up to 0.5 with margins up to 0.2 (bench/bench_language.py).
+SITUATION_SIMILARITY = 0.5
+SITUATION_MARGIN = 0.15
+# A need label said as a predicate of something else ("my mouth feels *dry*") gives way to the
+# situation reading when that names another need with at least OVERRIDE_SIMILARITY and beats the
+# label's own need's situations by OVERRIDE_MARGIN ("dry" is drying; a dry mouth is thirst).
+OVERRIDE_SIMILARITY = 0.6
+OVERRIDE_MARGIN = 0.1
+DRINK_SCORE = 0.7  # objects_for_need("thirst") score above which an object is a drink
+
+_STATE_TAGS = frozenset({"JJ", "JJR", "JJS", "VBN"})
+_STATE_DEPS = frozenset({"acomp", "ROOT", "attr", "oprd", "conj", "xcomp", "ccomp"})
+_PRESENT_TAGS = frozenset({"VBG", "VBP", "VBZ", "VB"})
+_SPEAKER = frozenset({"i", "we"})
+_PAST_TIMES = frozenset({"yesterday", "ago", "earlier", "formerly", "once"})
+_PAST_UNITS = frozenset("night week weekend month year summer winter spring autumn fall time monday tuesday "
+                        "wednesday thursday friday saturday sunday christmas holiday holidays".split())
+_WANTING = rules.WANT_VERBS | {"have", "got", "gotta", "wanna", "must", "feel"}
 
 
 class NeedReader:
@@ -46,6 +80,13 @@ class NeedReader:
         self._lemma = PhraseMatcher(nlp.vocab, attr="LEMMA")
         self._lower.add("NEED", [nlp.make_doc(w) for w in need_labels])
         self._lemma.add("NEED", list(nlp.pipe(need_labels)))
+        self._prototypes = _Prototypes.of(knowledge)
+        # Labels of drinks, said as "liquid" in a second reading of a statement: "there is milk
+        # all over the floor" is a situation of liquid on the floor, whatever the liquid.
+        drinks = {cls for cls, score in knowledge.objects_for_need("thirst") if score >= DRINK_SCORE}
+        self._drink_labels = PhraseMatcher(nlp.vocab, attr="LOWER")
+        self._drink_labels.add("DRINK", [nlp.make_doc(w) for w, (kind, cls) in labels.items()
+                                         if kind == "object" and cls in drinks])
 
     def spans(self, doc: Doc) -> list[Span]:
         return filter_spans([doc[s:e] for _, s, e in self._lower(doc)] + [doc[s:e] for _, s, e in self._lemma(doc)])
@@ -66,6 +107,64 @@ class NeedReader:
                 return None
             return best.text.lower(), grounding.ontology_class, grounding.score
         return best.text.lower(), hit[1], 1.0
+
+    def in_statement(self, span: Span | None, need_spans: list[Span]) -> tuple[str, str, float] | None:
+        """The need a statement clause states (see the module docstring), or None."""
+        if span is None or _about_the_past(span):
+            return None
+        inside = [s for s in need_spans if s.start >= span.start and s.end <= span.end]
+        vouched = [s for s in inside if _speaker_needs(s, span)]
+        if vouched:
+            need = self.need_in(span, vouched)
+            if need is not None:
+                best = max(vouched, key=lambda s: (len(s), -s.start))
+                if self._prototypes is not None and len(best) == 1 and _said_of_something(best[0], span):
+                    scores = self._situation_scores(span)
+                    if scores is not None:
+                        other, score, _ = scores[0]
+                        own = next((sc for n, sc, _ in scores if n == need[1]), -1.0)
+                        if other != need[1] and score >= OVERRIDE_SIMILARITY and score - own >= OVERRIDE_MARGIN:
+                            return span.text.lower().strip(" .!?,"), other, round(score, 4)
+                return need
+        if self._prototypes is not None:
+            return self.by_situation(span)
+        return self.need_in(span, inside) or self.by_similarity(span)
+
+    def by_situation(self, span: Span) -> tuple[str, str, float] | None:
+        """The need whose situation sentences the clause is most like, when clearly so."""
+        scores = self._situation_scores(span)
+        if not scores:
+            return None
+        need, score, no_need = scores[0]
+        if score >= SITUATION_SIMILARITY and score - no_need >= SITUATION_MARGIN:
+            return span.text.lower().strip(" .!?,"), need, round(score, 4)
+        return None
+
+    def _situation_scores(self, span: Span) -> list[tuple[str, float, float]] | None:
+        """(need, best similarity, best no-need similarity) per need, best first."""
+        if self._prototypes is None:
+            return None
+        phrase = span.text.lower().strip(" .!?,")
+        if not any(ch.isalpha() for ch in phrase):
+            return None
+        readings = [phrase]
+        drinks = filter_spans([span.doc[a:b] for _, a, b in self._drink_labels(span.doc)
+                               if a >= span.start and b <= span.end])
+        if drinks:
+            words, at = [], span.start
+            for d in drinks:
+                words += [t.text_with_ws for t in span.doc[at : d.start]] + ["liquid" + d[-1].whitespace_]
+                at = d.end
+            words += [t.text_with_ws for t in span.doc[at : span.end]]
+            readings.append("".join(words).lower().strip(" .!?,"))
+        sims = (self._prototypes.matrix @ self._knowledge.embed(readings).T).max(axis=1)
+        per_need = np.full(len(self._prototypes.needs), -1.0, dtype=np.float32)
+        np.maximum.at(per_need, self._prototypes.owner, sims)
+        no_need = float(per_need[-1])
+        order = np.argsort(-per_need[:-1], kind="stable")
+        _log.debug("situation %r: %s %.3f, no-need %.3f", readings, self._prototypes.needs[order[0]],
+                   per_need[order[0]], no_need)
+        return [(self._prototypes.needs[i], float(per_need[i]), no_need) for i in order]
 
     def by_similarity(self, span: Span | None) -> tuple[str, str, float] | None:
         if span is None or not any(t.pos_ in {"ADJ", "VERB", "NOUN"} for t in span):
@@ -91,3 +190,78 @@ class NeedReader:
         candidates = [Candidate(term, "need", need, score)]
         candidates += [Candidate(cls, self._grounder.kind_of(cls), cls, s) for cls, s in objects]
         return ParsedRequest(command=text, level=4, steps=steps, need=need, candidates=tuple(candidates))
+
+
+class _Prototypes:
+    """The need situation sentences as a matrix: row i describes need ``needs[owner[i]]``, or no
+    need when ``negative[i]``."""
+
+    def __init__(self, texts: list[str], owners: list[str], vectors: np.ndarray) -> None:
+        self.needs = sorted({n for n in owners if n})
+        index = {n: i for i, n in enumerate(self.needs)}
+        self.negative = np.asarray([not n for n in owners], dtype=bool)
+        keep = ~self.negative
+        self.matrix = np.ascontiguousarray(vectors, dtype=np.float32)
+        self.owner = np.asarray([index.get(n, 0) for n in owners], dtype=np.int64)
+        # rows of no-need statements must not count for need 0: give them their own bucket
+        self.owner = np.where(keep, self.owner, len(self.needs))
+        self.needs = [*self.needs, ""]
+        self.texts = texts
+
+    @classmethod
+    def of(cls, knowledge: Knowledge) -> _Prototypes | None:
+        source = getattr(knowledge, "need_prototypes", None)
+        if source is None:
+            return None
+        texts, owners, vectors = source()
+        if not any(owners):
+            return None
+        return cls(list(texts), list(owners), np.asarray(vectors, dtype=np.float32))
+
+
+def _about_the_past(span: Span) -> bool:
+    """'I read that book last year', 'we went there yesterday': a past verb with a past time."""
+    past_verb = any(t.tag_ == "VBD" and t.dep_ in {"ROOT", "conj", "ccomp"} for t in span)
+    if not past_verb:
+        return False
+    for tok in span:
+        word = tok.lower_
+        since = any(a.lower_ in {"since", "for"} for a in tok.ancestors if a.i >= span.start)
+        if since:
+            continue
+        if word in _PAST_TIMES:
+            return True
+        if word == "last" and tok.head.lower_ in _PAST_UNITS:
+            return True
+    return False
+
+
+def _said_of_something(token: Token, clause: Span) -> bool:
+    """A predicate word with a subject that is not the speaker: "my mouth feels *dry*"."""
+    head = token.head if token.dep_ in {"acomp", "attr", "oprd"} else token
+    subjects = [c for c in head.children if c.dep_ in {"nsubj", "nsubjpass"} and clause.start <= c.i < clause.end]
+    return bool(subjects) and not any(c.lower_ in _SPEAKER for c in subjects)
+
+
+def _speaker_needs(label: Span, clause: Span) -> bool:
+    """Whether the grammar says the need label states a need of the speaker (module docstring, 2)."""
+    root = label.root
+    if len(label) == len([t for t in clause if not t.is_punct]):
+        return True  # the whole clause: "hungry", "something to drink"
+    if any(t.dep_ in {"nsubj", "nsubjpass", "expl"} and label.start <= t.head.i < label.end for t in label):
+        return True  # a situation with its subject: "my hands are dirty", "it is dark"
+    if root.tag_ in _STATE_TAGS and root.dep_ in _STATE_DEPS:
+        return True  # "I am thirsty", "the kids are bored", "I feel peckish"
+    for ancestor in root.ancestors:
+        if ancestor.i < clause.start or ancestor.i >= clause.end:
+            break
+        if ancestor.lemma_.lower() in _WANTING and ancestor.pos_ in {"VERB", "AUX"}:
+            return True  # "I want to read", "I could use a drink", "I have to take notes"
+    subjects = [c for c in root.children if c.dep_ in {"nsubj", "nsubjpass"}]
+    if subjects and all(c.lower_ in _SPEAKER for c in subjects) and root.tag_ in _PRESENT_TAGS:
+        return True  # "I'm shivering", "we are starving"
+    if root.dep_ == "dobj" and root.head.lemma_.lower() in {"have", "feel", "get"} and any(
+        c.dep_ == "nsubj" and c.lower_ in _SPEAKER for c in root.head.children
+    ):
+        return True  # "I have bad breath"
+    return False

@@ -108,6 +108,7 @@ class CommandParser:
         clauses = inherit_verbs([self._clauses.read(span, label_at, vocabulary)
                                  for span in split_clauses(doc, label_at)])
         hard: CommandError | None = None
+        hard_clause: Clause | None = None
         commands: list[Clause] = []
         statements: list[Clause] = []
         questions = 0
@@ -121,17 +122,21 @@ class CommandParser:
             elif clause.kind == "command":
                 error = _check_command(clause)
                 if error is not None:
-                    hard = hard or error
+                    if hard is None:
+                        hard, hard_clause = error, clause
                 else:
                     commands.append(clause)
         # a need stated inside a command: "get me something to drink"
         indefinite_need = [c for c in commands if _wants_indefinite(c)]
         if hard is not None:
+            served = self._need_behind(hard, hard_clause, statements, need_spans)
+            if served is not None:
+                return self._needs.request(text, *served)
             raise hard
         if indefinite_need:
             need = self._needs.need_in(indefinite_need[0].span, need_spans)
             for clause in statements:
-                need = need or self._needs.need_in(clause.span, need_spans)
+                need = need or self._needs.in_statement(clause.span, need_spans)
             if need is not None:
                 return self._needs.request(text, *need)
             raise rejections.missing_target(indefinite_need[0].verb or "bring", indefinite_need[0].verb_class,
@@ -142,7 +147,7 @@ class CommandParser:
             converted = self._want_as_command(clause, need_spans, vocabulary)
             if converted is not None:
                 return self._steps.request(text, [converted])
-            need = self._needs.need_in(clause.span, need_spans) or self._needs.by_similarity(clause.span)
+            need = self._needs.in_statement(clause.span, need_spans)
             if need is not None:
                 return self._needs.request(text, *need)
         if questions or text.strip().endswith("?"):
@@ -152,6 +157,21 @@ class CommandParser:
             if bare is not None:
                 return self._steps.request(text, [bare])
         raise rejections.nonsense(text.strip())
+
+    def _need_behind(self, error: CommandError, clause: Clause | None, statements: list[Clause],
+                     need_spans: list[Span]) -> tuple[str, str, float] | None:
+        """'it's too quiet in here, play some music': errand cannot play, but the statement and the
+        command state the same need (music), which an object fulfils."""
+        if error.code != "UNKNOWN_ACTION" or clause is None or clause.span is None:
+            return None
+        asked = self._needs.need_in(clause.span, need_spans)
+        if asked is None:
+            return None
+        for statement in statements:
+            stated = self._needs.in_statement(statement.span, need_spans)
+            if stated is not None and stated[1] == asked[1]:
+                return stated
+        return None
 
     def _want_as_command(self, clause: Clause, need_spans: list[Span], vocabulary: Vocabulary) -> Clause | None:
         """'I want an apple', 'I need the scissors from the office' are requests to bring."""

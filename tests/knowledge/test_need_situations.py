@@ -1,0 +1,82 @@
+"""Needs stated as situations: the shipped prototypes and the statement reading of the parser."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from executive.errors import CommandError
+from knowledge.build_ontology import SourceError, read_source, read_statements
+from knowledge.household_knowledge import HouseholdKnowledge
+from knowledge.parser import CommandParser
+
+SOURCE = Path(__file__).resolve().parents[2] / "knowledge" / "ontology_source.yaml"
+
+
+@pytest.fixture(scope="module")
+def knowledge() -> HouseholdKnowledge:
+    return HouseholdKnowledge.load()
+
+
+@pytest.fixture(scope="module")
+def parser(knowledge: HouseholdKnowledge) -> CommandParser:
+    return CommandParser(knowledge)
+
+
+def test_every_need_has_situations_and_the_table_has_no_need_statements(knowledge: HouseholdKnowledge) -> None:
+    texts, needs, vectors = knowledge.need_prototypes()
+    ontology_needs = {n for n, c in knowledge.ontology.classes.items() if c.kind == "need"}
+    assert set(needs) - {""} == ontology_needs
+    for need in ontology_needs:
+        assert needs.count(need) >= 3, need
+    assert needs.count("") >= 20
+    assert vectors.shape == (len(texts), 384)
+    assert np.allclose(np.linalg.norm(vectors, axis=1), 1.0, atol=1e-4)
+    assert len(read_statements(SOURCE)) == needs.count("")
+
+
+def test_situations_are_only_for_needs(tmp_path: Path) -> None:
+    bad = tmp_path / "source.yaml"
+    bad.write_text("rooms:\n  kitchen: {labels: [kitchen], situations: [\"I am in the kitchen\"]}\n")
+    with pytest.raises(SourceError, match="only needs"):
+        read_source(bad)
+
+
+@pytest.mark.parametrize(
+    ("command", "need"),
+    [
+        ("there is milk all over the floor", "cleaning_spill"),  # no need word: the situation
+        ("my mouth feels dry", "thirst"),                         # "dry" is drying; a dry mouth is thirst
+        ("my coffee went all over the desk", "cleaning_spill"),   # "coffee" is not the need here
+        ("I skipped lunch", "hunger"),
+        ("I'm parched", "thirst"),                                # a state label as predicate
+        ("I'd like to read something", "reading"),                # a label under a want
+        ("it's too quiet in here, play some music", "music"),     # errand cannot play; it serves the need
+    ],
+)
+def test_statements_state_needs(parser: CommandParser, command: str, need: str) -> None:
+    request = parser.parse(command)
+    assert (request.level, request.need) == (4, need)
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        "my cat is sleeping",           # a need label, but someone else's activity
+        "I read that book last year",   # a need label in a statement about the past
+        "the weather is nice today",
+        "my name is Alex",
+    ],
+)
+def test_small_talk_is_no_need(parser: CommandParser, command: str) -> None:
+    with pytest.raises(CommandError) as caught:
+        parser.parse(command)
+    assert caught.value.code == "NONSENSE"
+
+
+def test_a_command_errand_cannot_do_is_still_refused_without_a_stated_need(parser: CommandParser) -> None:
+    with pytest.raises(CommandError) as caught:
+        parser.parse("play some music")
+    assert caught.value.code == "UNKNOWN_ACTION"
