@@ -14,9 +14,8 @@ import time
 
 import py_trees
 
-from executive.compose import open_session
+from executive.compose import open_session, parse_command
 from executive.execute import execute_request
-from knowledge.parser import load_parser
 
 
 class TimedSim:
@@ -56,7 +55,7 @@ def main() -> None:
         timed = TimedSim(session.sim)
         session.sim = timed
         py_trees.blackboard.Blackboard.clear()
-        result = execute_request(load_parser().parse(f"go to the {room}"), session)
+        result = execute_request(parse_command(f"go to the {room}", session.world), session)
         tree_wall = result["wall_time_s"] - timed.physics_wall_s
         per_tick = 1000.0 * tree_wall / max(1, result["ticks"])
         ratio = result["sim_time_s"] / result["wall_time_s"]

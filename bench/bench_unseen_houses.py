@@ -23,9 +23,8 @@ import yaml
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from executive.compose import open_session  # noqa: E402
+from executive.compose import open_session, parse_command  # noqa: E402
 from executive.execute import execute_request  # noqa: E402
-from knowledge.parser import load_parser  # noqa: E402
 from sim.world_generator import generate_world  # noqa: E402
 
 GOAL_MARGIN_M = 0.2
@@ -63,7 +62,7 @@ def run_world(seed: int, rooms: int, folder: Path, log, **generator) -> dict:
         before = session.services.base.pose()
         t0 = time.perf_counter()
         try:
-            result = execute_request(load_parser().parse(f"go to the {room.id}"), session)
+            result = execute_request(parse_command(f"go to the {room.id}", session.world), session)
         except Exception as error:  # noqa: BLE001 - a crash is a failure to report, not to hide
             result = {"status": "crash", "reason": repr(error), "final_pose": [before.x_m, before.y_m, 0.0]}
         problems = check(result, room) if result["status"] != "crash" else ["crash"]

@@ -56,10 +56,12 @@ def cmd_run(args: argparse.Namespace) -> int:
                 places.find(step.target)
             except UnknownPlaceError as error:
                 raise UserInputError(f"{error} (world {world.name})", code="unknown_place") from None
-    session = open_session(args.world, map_ref=args.map, seed=args.seed)
     quiet = args.json or args.quiet
     progress = None if quiet else ProgressLine()
     try:
+        # With --places map and no --map, the world's cached map is used, explored the first time.
+        session = open_session(world, map_ref=args.map, seed=args.seed, detector=args.detector,
+                               places=_place_source(args), progress=progress)
         result = execute_request(
             request, session, dump_dir=args.dump_dir, progress=progress, max_sim_time_s=args.max_sim_time
         )
@@ -162,17 +164,46 @@ def cmd_world(args: argparse.Namespace) -> int:
 
 
 def cmd_map(args: argparse.Namespace) -> int:
-    from executive.compose import GRID_RESOLUTION_M, load_world_or_exit
-    from executive.map_output import write_map_outputs
-    from sim.session import MujocoSession
+    """Explore the world in the simulator; write the semantic map, the Nav2 grid and the PNG."""
+    from executive.compose import load_world_or_exit
+    from executive.mapping import build_map
+    from executive.progress import ProgressLine
 
     world = load_world_or_exit(args.world)
-    sim = MujocoSession(world, seed=0)
-    grid = sim.occupancy_grid(GRID_RESOLUTION_M)
-    written = write_map_outputs(grid, json_path=Path(args.output), png_path=Path(args.png) if args.png else None)
-    for path in written:
+    progress = None if args.quiet else ProgressLine()
+    try:
+        build = build_map(world, detector=args.detector or _default_detector(), seed=args.seed,
+                          json_path=Path(args.output), png_path=Path(args.png) if args.png else None,
+                          progress=progress)
+    finally:
+        if progress is not None:
+            progress.close()
+    for path in build.written:
         print(path)
-    return 0
+    print(build.summary(), file=sys.stderr)
+    return 0 if build.status == "success" else 1
+
+
+def _place_source(args: argparse.Namespace) -> str:
+    if args.places is not None:
+        return args.places
+    return "map" if args.map is not None and str(args.map).endswith(".json") else "world"
+
+
+def _default_detector() -> str:
+    from executive.compose import default_detector
+
+    return default_detector()
+
+
+# ---------------------------------------------------------------- train-detector
+
+
+def cmd_train_detector(args: argparse.Namespace) -> int:
+    from perception.train_detector import main as train_main
+
+    argv = [*(["--out", args.out] if args.out else []), "--seed", str(args.seed), *(["--quick"] if args.quick else [])]
+    return int(train_main(argv))
 
 
 # ---------------------------------------------------------------- main
@@ -186,7 +217,14 @@ def build_parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run one command as a mission in the simulator")
     run.add_argument("command", help='what to do, e.g. "go to the kitchen"')
     run.add_argument("--world", default=None, help="world file or embedded world name (default seed_apartment)")
-    run.add_argument("--map", default=None, help="a Nav2 map.yaml (or semantic map JSON) instead of ray-casting")
+    run.add_argument("--map", default=None,
+                     help="a semantic map JSON from `errand map` (default: the world's cached map, built if absent)")
+    run.add_argument("--detector", default=None, choices=["cnn", "oracle"],
+                     help="perception while the mission runs, and for building a map (default cnn)")
+    run.add_argument("--places", default=None, choices=["world", "map"],
+                     help="where places come from: the world file (default without --map), or the robot's "
+                     "semantic map (default with a --map JSON; without one, the world's cached map, "
+                     "explored first when absent)")
     run.add_argument("--strategy", default="errand", choices=["errand", "semantic", "nearest", "tsp", "random", "oracle"])
     run.add_argument("--seed", type=int, default=0)
     run.add_argument("--json", action="store_true", help="print one JSON result object on stdout")
@@ -215,11 +253,19 @@ def build_parser() -> argparse.ArgumentParser:
     show.add_argument("name", help="embedded world name or a world file (validated)")
     world.set_defaults(func=cmd_world)
 
-    map_cmd = sub.add_parser("map", help="build the occupancy grid of a world (Nav2 map_server format)")
+    map_cmd = sub.add_parser("map", help="explore a world and write its semantic map (+ Nav2 map files)")
     map_cmd.add_argument("--world", default=None)
     map_cmd.add_argument("-o", "--output", default="map.json", help="semantic map JSON; map.yaml/pgm beside it")
-    map_cmd.add_argument("--png", default=None, help="also draw the grid as a PNG")
+    map_cmd.add_argument("--png", default=None, help="also draw the map (rooms, furniture, objects, path) as a PNG")
+    map_cmd.add_argument("--detector", default=None, choices=["cnn", "oracle"], help="default cnn")
+    map_cmd.add_argument("--seed", type=int, default=0)
+    map_cmd.add_argument("--quiet", action="store_true", help="no progress on stderr")
     map_cmd.set_defaults(func=cmd_map)
+    train = sub.add_parser("train-detector", help="render crops in the simulator and train the CNN (minutes)")
+    train.add_argument("--out", default=None, help="folder for the weights (default: the package's own)")
+    train.add_argument("--seed", type=int, default=0)
+    train.add_argument("--quick", action="store_true", help="a small run, to check the pipeline")
+    train.set_defaults(func=cmd_train_detector)
     return parser
 
 

@@ -44,7 +44,7 @@ def execute_request(
     from trees.mission import mission_tree
 
     py_trees.blackboard.Blackboard.clear()
-    root = mission_tree(request)
+    root = mission_tree(request, mapping=session.services.camera is not None)
     for node in root.iterate():
         node.setup(services=session.services)
     recorder = EventRecorder(root, snapshots=dump_dir is not None)

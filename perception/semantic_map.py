@@ -449,6 +449,55 @@ class SemanticMap:
         for obj in self._objects.values():
             self._attach(obj)
 
+    def merge_furniture(self, *, same_label_gap_m: float = 0.15, any_label_overlap: float = 0.5) -> list[str]:
+        """Fuse pieces that are one thing seen in parts; returns the ids merged away.
+
+        Partial views of one piece (a fridge's front, then its side) give footprints that barely
+        overlap, so ``integrate`` may map them apart. Two pieces are fused when they share their
+        best label and their footprints are within ``same_label_gap_m``, or when their footprints
+        overlap by ``any_label_overlap`` of the smaller whatever the labels. The most seen piece
+        keeps its id; votes, extents and counts are combined and objects re-attached.
+        """
+        def gap(a: MappedFurniture, b: MappedFurniture) -> float:
+            ax0, ay0, ax1, ay1 = a.footprint
+            bx0, by0, bx1, by1 = b.footprint
+            dx = max(bx0 - ax1, ax0 - bx1, 0.0)
+            dy = max(by0 - ay1, ay0 - by1, 0.0)
+            return math.hypot(dx, dy)
+
+        gone: list[str] = []
+        changed = True
+        while changed:
+            changed = False
+            items = sorted(self._furniture.values(), key=lambda f: (-f.seen, f.id))
+            for i, keep in enumerate(items):
+                for other in items[i + 1:]:
+                    same = keep.label == other.label and gap(keep, other) <= same_label_gap_m
+                    if not same and _overlap_ratio(keep.footprint, other.footprint) < any_label_overlap:
+                        continue
+                    for label, v in other.votes.votes.items():
+                        keep.votes.votes[label] = keep.votes.votes.get(label, 0.0) + v
+                    keep.votes.sightings += other.votes.sightings
+                    keep.lo_m = np.minimum(keep.lo_m, other.lo_m)
+                    keep.hi_m = np.maximum(keep.hi_m, other.hi_m)
+                    keep.seen += other.seen
+                    keep.first_seen_s = min(keep.first_seen_s, other.first_seen_s)
+                    keep.last_seen_s = max(keep.last_seen_s, other.last_seen_s)
+                    del self._furniture[other.id]
+                    if self.memory is not None:
+                        self.memory.forget(other.id)
+                    gone.append(other.id)
+                    changed = True
+                    break
+                if changed:
+                    break
+        if gone:
+            for item in self._furniture.values():
+                x, y, _ = item.pose
+                item.room = self.room_at(x, y) or item.room
+            self.reattach()
+        return gone
+
     def forget_missing(self, *, after_misses: int = 3) -> list[str]:
         """Drop objects not re-seen on ``after_misses`` views of their surface in a row."""
         gone = [oid for oid, obj in self._objects.items() if obj.missed >= after_misses]

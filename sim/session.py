@@ -7,6 +7,7 @@ Physics, the base controller and ground truth for scoring; implements the execut
 from __future__ import annotations
 
 import logging
+from collections.abc import Callable
 
 import mujoco
 import numpy as np
@@ -43,6 +44,9 @@ class MujocoSession:
         self._robot_geom_mask = np.zeros(self.model.ngeom, dtype=bool)
         self._robot_geom_mask[self.robot_geoms] = True
         self.robot_contact_steps = 0  # control periods in which the robot touched anything
+        self.controllers: list[Callable[[float], None]] = []  # e.g. HeadController.control
+        self._head = None
+        self._camera = None
         self._settle()
         self._t0 = self.data.time
 
@@ -69,7 +73,10 @@ class MujocoSession:
         steps = max(1, round(duration_s / self.model.opt.timestep))
         while steps > 0:
             chunk = min(self.control_steps, steps)
-            self.base.control(self.now_s)
+            now = self.now_s
+            self.base.control(now)
+            for control in self.controllers:
+                control(now)
             self._step(chunk)
             if self._robot_touches_something():
                 self.robot_contact_steps += 1
@@ -77,6 +84,24 @@ class MujocoSession:
 
     def _step(self, nstep: int) -> None:
         mujoco.mj_step(self.model, self.data, nstep=nstep)
+
+    # -- head and camera (created on first use; the head's controller then runs every period)
+
+    @property
+    def head(self):  # -> sim.head.HeadController
+        if self._head is None:
+            from sim.head import HeadController
+
+            self._head = HeadController(self.model, self.data, self.names)
+            self.controllers.append(self._head.control)
+        return self._head
+
+    def camera(self, *, width: int = 320, height: int = 240):  # -> sim.camera.HeadCamera
+        if self._camera is None:
+            from sim.camera import HeadCamera
+
+            self._camera = HeadCamera(self.model, self.data, clock=self, width=width, height=height)
+        return self._camera
 
     # -- ground truth (scoring only) ----------------------------------------------------
 

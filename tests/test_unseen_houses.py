@@ -10,9 +10,8 @@ from __future__ import annotations
 import pytest
 import yaml
 
-from executive.compose import open_session
+from executive.compose import open_session, parse_command
 from executive.execute import execute_request
-from knowledge.parser import load_parser
 from sim.world_generator import generate_world
 
 pytestmark = pytest.mark.slow
@@ -35,7 +34,7 @@ def test_reaches_every_room_of_an_unseen_house(seed: int, rooms: int, options: d
     session = open_session(path)
     failures = []
     for room in session.world.rooms:
-        result = execute_request(load_parser().parse(f"go to the {room.id}"), session)
+        result = execute_request(parse_command(f"go to the {room.id}", session.world), session)
         x, y, _ = result["final_pose"]
         problems = []
         if result["status"] != "success":

@@ -1,7 +1,9 @@
 """The mission tree for a parsed request: one subtree per task step, in order.
 
 Later task types (search, approach, grasp_ready, return) register their factories in
-``SUBTREE_FACTORIES``; the mission tree itself does not change.
+``SUBTREE_FACTORIES``; the mission tree itself does not change. With ``mapping=True`` the task
+runs in a Parallel beside ``MapWhileMoving``, so every mission maps as it goes (the 2018 paper's
+passive learning); the Parallel ends when the task does.
 """
 
 from __future__ import annotations
@@ -11,6 +13,7 @@ from collections.abc import Callable
 import py_trees
 
 from executive.errors import CommandError, UserInputError
+from behaviours.map_while_moving import MapWhileMoving
 from executive.requests import ParsedRequest, TaskStep
 from trees.navigate import navigate_subtree
 
@@ -26,7 +29,16 @@ def _navigate(step: TaskStep) -> py_trees.behaviour.Behaviour:
 SUBTREE_FACTORIES: dict[str, SubtreeFactory] = {"navigate": _navigate}
 
 
-def mission_tree(request: ParsedRequest) -> py_trees.behaviour.Behaviour:
+def with_mapping(task: py_trees.behaviour.Behaviour, *, every_ticks: int = 3) -> py_trees.behaviour.Behaviour:
+    """Parallel(task, MapWhileMoving): its status is the task's; the mapper stops with it."""
+    return py_trees.composites.Parallel(
+        name=f"{task.name} (mapping)",
+        policy=py_trees.common.ParallelPolicy.SuccessOnSelected(children=[task], synchronise=False),
+        children=[task, MapWhileMoving(every_ticks=every_ticks)],
+    )
+
+
+def mission_tree(request: ParsedRequest, *, mapping: bool = False) -> py_trees.behaviour.Behaviour:
     """Sequence of the steps' subtrees; UserInputError when a step's action is not available yet."""
     children = []
     for step in request.steps:
@@ -38,4 +50,5 @@ def mission_tree(request: ParsedRequest) -> py_trees.behaviour.Behaviour:
                 code="unsupported_action",
             )
         children.append(factory(step))
-    return py_trees.composites.Sequence(name=f"Mission: {request.command}", memory=True, children=children)
+    task = py_trees.composites.Sequence(name=f"Mission: {request.command}", memory=True, children=children)
+    return with_mapping(task) if mapping else task

@@ -192,7 +192,8 @@ class GridPlanner:
             while j < n:
                 # Never closer to obstacles than the search path was along this stretch.
                 needed = max(cm.robot_radius_m, min(wanted, float(path_clearance[i : j + 1].min())))
-                if cm.segment_is_free(points[i], points[j], min_clearance_m=needed - 1e-9):
+                # The tolerance may forgive rounding above the radius, never a lethal cell.
+                if self._shortcut_is_free(points[i], points[j], max(cm.robot_radius_m, needed - 1e-9)):
                     best = j
                     j += 1
                 else:
@@ -201,6 +202,13 @@ class GridPlanner:
             i = best
         smoothed = [points[k] for k in keep]
         return _densify(smoothed, self.max_waypoint_spacing_m)
+
+    def _shortcut_is_free(self, p: tuple[float, float], q: tuple[float, float], clearance_m: float) -> bool:
+        """Checked piece by piece as it will be returned (densified), so sampling agrees with users."""
+        pieces = _densify([p, q], self.max_waypoint_spacing_m)
+        return all(
+            self.costmap.segment_is_free(a, b, min_clearance_m=clearance_m) for a, b in zip(pieces, pieces[1:])
+        )
 
 
 def _densify(points: list[tuple[float, float]], spacing_m: float) -> list[tuple[float, float]]:

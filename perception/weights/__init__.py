@@ -1,0 +1,1 @@
+"""Trained CNN weights (package data), written by errand train-detector."""
