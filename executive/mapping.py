@@ -28,7 +28,7 @@ import py_trees
 
 log = logging.getLogger(__name__)
 
-MAP_CACHE_VERSION = 1
+MAP_CACHE_VERSION = 2  # 2: objects need a supporting surface
 TICK_PERIOD_S = 0.1
 
 

@@ -218,6 +218,7 @@ class SemanticMap:
         furniture_overlap: float = 0.4,
         support_tolerance_m: float = 0.1,
         memory: SurfaceMemory | None = None,
+        objects_need_support: bool = True,
     ) -> None:
         if not object_eps_m > 0.0:
             raise ValueError(f"object_eps_m must be > 0, got {object_eps_m}")
@@ -229,6 +230,10 @@ class SemanticMap:
         self.relabel_eps_m = relabel_eps_m
         self.furniture_overlap = furniture_overlap
         self.support_tolerance_m = support_tolerance_m
+        # The 2018 paper's cognitive attention: objects are looked for on known surfaces, so a
+        # small thing seen where no mapped furniture holds it (a door jamb, a wall's edge) is a
+        # proposal error, not an object.
+        self.objects_need_support = objects_need_support
         self.memory = memory
         self._objects: dict[str, MappedObject] = {}
         self._furniture: dict[str, MappedFurniture] = {}
@@ -325,6 +330,9 @@ class SemanticMap:
         on_surface: dict[str, list[Detection]] = {}
         for det in good:
             if det.kind == "object":
+                if self.objects_need_support and self._unsupported(det):
+                    skipped += 1
+                    continue
                 oid, new = self._integrate_object(det, now_s)
                 object_ids.append(oid)
                 if new:
@@ -346,6 +354,10 @@ class SemanticMap:
                     if obj.id not in seen:
                         obj.missed += 1
         return IntegrateResult(tuple(object_ids), tuple(furniture_ids), tuple(created), skipped)
+
+    def _unsupported(self, det: Detection) -> bool:
+        position = np.asarray(det.position_m, dtype=float)
+        return self.support_for(position, float(position[2] - det.size_m[2] / 2.0)) is None
 
     def _integrate_object(self, det: Detection, now_s: float) -> tuple[str, bool]:
         position = np.asarray(det.position_m, dtype=float)

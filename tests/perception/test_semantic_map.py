@@ -43,7 +43,7 @@ def test_oracle_detections_of_a_whole_house_map_one_item_each() -> None:
 
 
 def test_repeated_sightings_fuse_and_a_different_label_votes() -> None:
-    smap = SemanticMap()
+    smap = SemanticMap(objects_need_support=False)  # fusion alone, no furniture
     smap.integrate([det("cup", (1.0, 1.0, 0.8))], now_s=0.0)
     smap.integrate([det("cup", (1.06, 1.0, 0.8))], now_s=1.0)
     smap.integrate([det("mug", (1.03, 1.02, 0.8), conf=0.6)], now_s=2.0)  # mislabel at the same place
@@ -59,13 +59,13 @@ def test_repeated_sightings_fuse_and_a_different_label_votes() -> None:
 
 
 def test_two_objects_a_little_apart_stay_two() -> None:
-    smap = SemanticMap()
+    smap = SemanticMap(objects_need_support=False)  # fusion alone, no furniture
     smap.integrate([det("fork", (1.0, 1.0, 0.8)), det("spoon", (1.12, 1.0, 0.8)), det("fork", (1.3, 1.0, 0.8))], now_s=0.0)
     assert sorted(o.label for o in smap.objects) == ["fork", "fork", "spoon"]
 
 
 def test_classifier_scores_vote() -> None:
-    smap = SemanticMap()
+    smap = SemanticMap(objects_need_support=False)  # fusion alone, no furniture
     smap.integrate([det("cup", (0, 0, 1), conf=0.5, scores=(("cup", 0.5), ("mug", 0.4)))], now_s=0.0)
     smap.integrate([det("mug", (0, 0, 1), conf=0.5, scores=(("mug", 0.5), ("cup", 0.3)))], now_s=1.0)
     assert smap.objects[0].label == "mug" and smap.objects[0].confidence == pytest.approx(0.45)
@@ -82,7 +82,9 @@ def test_furniture_partial_views_grow_the_footprint_and_objects_attach() -> None
     assert table.pose == pytest.approx((2.0, 2.0, 0.0)) and table.size == pytest.approx((1.2, 0.8, 0.75))
     res = smap.integrate([det("glass", (2.2, 1.9, 0.81)), det("ball", (2.2, 1.9, 0.05)), det("kite", (5, 5, 1.5))], now_s=3.0)
     on = {smap.object(i).label: smap.object(i).on for i in res.objects}
-    assert on == {"glass": table.id, "ball": None, "kite": None}
+    # Only the glass rests on mapped furniture; the ball on the floor and the kite in the air
+    # are proposals nothing holds, skipped and counted.
+    assert on == {"glass": table.id} and res.skipped == 2
 
 
 def test_sofa_seat_counts_as_support_below_the_backrest_top() -> None:
