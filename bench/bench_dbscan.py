@@ -61,7 +61,7 @@ def time_dbscan(count: int, repeat: int) -> dict[str, float]:
 def time_integrate(repeat: int) -> dict[str, float]:
     rng = np.random.default_rng(0)
     truth = rng.uniform(0, 20, (200, 2))
-    smap = SemanticMap()
+    smap = SemanticMap(objects_need_support=False)  # synthetic frames carry no furniture
     frames = []
     for f in range(100):
         pick = rng.choice(len(truth), 25, replace=False)
