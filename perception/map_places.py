@@ -20,12 +20,11 @@ A room's ``rect`` is the axis-aligned box of its polygon.
 
 from __future__ import annotations
 
-import difflib
 import re
 from collections.abc import Iterable, Mapping
 
 from executive.messages import Place, Pose2D, Rect
-from executive.protocols import UnknownPlaceError
+from executive.place_lookup import find_place
 from perception.semantic_map import SemanticMap
 
 _ARTICLES = ("the", "a", "an", "my", "our", "your", "this", "that")
@@ -104,12 +103,7 @@ class MapPlaceIndex:
         self._lookup: dict[str, Place] = {**furniture_lookup, **room_lookup, **alias_lookup, **by_id}
 
     def find(self, name: str) -> Place:
-        key = normalise(name)
-        place = self._lookup.get(key)
-        if place is None:
-            suggestions = difflib.get_close_matches(key, list(self._lookup), n=3, cutoff=0.6)
-            raise UnknownPlaceError(name, suggestions)
-        return place
+        return find_place(self._lookup, normalise(name), name)
 
     def places(self) -> list[Place]:
         return list(self._places)

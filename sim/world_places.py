@@ -13,11 +13,10 @@ type in the world file). So with two bedrooms "bedroom" is the first one; name t
 
 from __future__ import annotations
 
-import difflib
 import re
 
 from executive.messages import Place
-from executive.protocols import UnknownPlaceError
+from executive.place_lookup import find_place
 from sim.catalog_loader import Catalog, load_catalog
 from sim.world_file import World, furniture_rect
 
@@ -67,12 +66,7 @@ class WorldPlaceIndex:
 
     def find(self, name: str) -> Place:
         """The place called ``name``; raises UnknownPlaceError with the closest known names."""
-        key = normalise_place_name(name)
-        place = self._lookup.get(key)
-        if place is None:
-            suggestions = difflib.get_close_matches(key, list(self._lookup), n=3, cutoff=0.6)
-            raise UnknownPlaceError(name, suggestions)
-        return place
+        return find_place(self._lookup, normalise_place_name(name), name)
 
     def places(self) -> list[Place]:
         """Every room, then every piece of furniture, in world-file order."""
