@@ -8,7 +8,8 @@ to the passive-learning memory only when the head has not moved since the previo
 frame taken mid-pan is still good for detections, not for "nothing is on that table". Writes
 ``path_key`` (where the robot was at each capture, for the map picture) and ``frames_key``.
 Every ``merge_every_frames`` frames, pieces of furniture mapped apart from partial views are
-fused (``SemanticMap.merge_furniture``). Each update costs at most one render and one
+fused (``SemanticMap.merge_furniture``) and minor object duplicates folded
+(``SemanticMap.merge_objects``). Each update costs at most one render and one
 detection; it returns RUNNING and never blocks.
 """
 
@@ -75,6 +76,7 @@ class MapWhileMoving(py_trees.behaviour.Behaviour):
         self.frames += 1
         if self.merge_every_frames and self.frames % self.merge_every_frames == 0:
             smap.merge_furniture()  # partial views of one piece, mapped apart, become one
+            smap.merge_objects()  # fragments and misreadings beside a real object fold into it
         pose = services.base.pose()
         self.bb.get(self.path_key).append((pose.x_m, pose.y_m))
         self.bb.set(self.frames_key, self.frames)

@@ -174,7 +174,9 @@ def open_session(
     rng = np.random.default_rng(seed)
     knowledge = _knowledge()
     memory = SurfaceMemory(knowledge)
-    smap = SemanticMap(memory=memory)
+    smap = SemanticMap(memory=memory, confirm_seen=4, confirm_confidence=0.8,
+                       confirm_furniture_seen=2, confirm_min_confidence=0.15,
+                       room_context=True)
     if semantic_json and places == "map":
         where = str(map_ref)
         try:

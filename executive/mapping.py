@@ -28,7 +28,7 @@ import py_trees
 
 log = logging.getLogger(__name__)
 
-MAP_CACHE_VERSION = 2  # 2: objects need a supporting surface
+MAP_CACHE_VERSION = 3  # 2: objects need a supporting surface; 3: confirmed, merged objects only
 TICK_PERIOD_S = 0.1
 
 
@@ -113,6 +113,7 @@ def build_map(
     path_xy = list(storage.get(keys.PERCEPTION_PATH, []))
     smap = services.semantic_map
     smap.merge_furniture()
+    smap.merge_objects()
     written = write_map_outputs(session.grid, json_path=Path(json_path), png_path=png_path, semantic_map=smap,
                                 knowledge=services.knowledge, path_xy=path_xy,
                                 title=f"{world.name}: explored in {outcome.sim_time_s:.0f} s sim ({detector})")
@@ -121,7 +122,7 @@ def build_map(
         written=tuple(written), status=status, sim_time_s=outcome.sim_time_s, wall_time_s=outcome.wall_time_s,
         frames=mapper.frames, perception_wall_s=mapper.detect_wall_s,
         path_length_m=services.base.odometer_m - odometer_start,
-        rooms=len(smap.rooms), furniture=len(smap.furniture), objects=len(smap.objects),
+        rooms=len(smap.rooms), furniture=len(smap.furniture), objects=len(smap.confirmed_objects),
         semantic_map=smap, session=session,
     )
     log.info("map of %s: %s", world.name, build.summary())

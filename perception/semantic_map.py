@@ -39,6 +39,8 @@ logger = logging.getLogger(__name__)
 SEMANTIC_MAP_SCHEMA = "errand/semantic-map/v1"
 KINDS = ("object", "furniture")
 MIN_SUPPORT_HEIGHT_M = 0.1
+CONTEXT_MAX_CONFIDENCE = 0.5  # objects read less surely than this take the room's type into account
+CONTEXT_FLOOR = 0.05  # added to P(label | room), so evidence can still name an unusual thing
 
 
 # ------------------------------------------------------------------------------ map items
@@ -82,14 +84,26 @@ class MappedObject:
     on: str | None = None
     room: str | None = None
     missed: int = 0
+    room_prior: dict[str, float] | None = None  # P(label | this room's type), set with the rooms
+
+    @property
+    def best(self) -> tuple[str, float]:
+        """The votes' best label; when unsure, the room's type breaks the tie among the candidates
+        (a "cracker box" read on a workshop bench is far likelier the pliers it half resembles)."""
+        label, p = self.votes.best
+        if self.room_prior is None or p >= CONTEXT_MAX_CONFIDENCE or len(self.votes.votes) < 2:
+            return label, p
+        n = max(self.votes.sightings, 1.0)
+        label = max(self.votes.votes, key=lambda k: (self.votes.votes[k] * (self.room_prior.get(k, 0.0) + CONTEXT_FLOOR), k))
+        return label, min(1.0, self.votes.votes[label] / n)
 
     @property
     def label(self) -> str:
-        return self.votes.best[0]
+        return self.best[0]
 
     @property
     def confidence(self) -> float:
-        return self.votes.best[1]
+        return self.best[1]
 
     @property
     def bottom_z_m(self) -> float:
@@ -219,6 +233,11 @@ class SemanticMap:
         support_tolerance_m: float = 0.1,
         memory: SurfaceMemory | None = None,
         objects_need_support: bool = True,
+        confirm_seen: int = 1,
+        confirm_confidence: float = 1.0,
+        confirm_furniture_seen: int = 1,
+        confirm_min_confidence: float = 0.0,
+        room_context: bool = False,
     ) -> None:
         if not object_eps_m > 0.0:
             raise ValueError(f"object_eps_m must be > 0, got {object_eps_m}")
@@ -234,6 +253,16 @@ class SemanticMap:
         # small thing seen where no mapped furniture holds it (a door jamb, a wall's edge) is a
         # proposal error, not an object.
         self.objects_need_support = objects_need_support
+        # Confirmation: a one-off proposal (a fragment, a glimpse mislabelled) stays internal until
+        # seen ``confirm_seen`` times or once with ``confirm_confidence``; only confirmed objects
+        # are written, drawn and used to label rooms.
+        if confirm_seen < 1:
+            raise ValueError(f"confirm_seen must be >= 1, got {confirm_seen}")
+        self.confirm_seen = confirm_seen
+        self.confirm_confidence = confirm_confidence
+        self.confirm_furniture_seen = confirm_furniture_seen
+        self.confirm_min_confidence = confirm_min_confidence  # below it, the label is a guess
+        self.room_context = room_context
         self.memory = memory
         self._objects: dict[str, MappedObject] = {}
         self._furniture: dict[str, MappedFurniture] = {}
@@ -247,6 +276,17 @@ class SemanticMap:
     @property
     def objects(self) -> list[MappedObject]:
         return list(self._objects.values())
+
+    def is_confirmed(self, obj: MappedObject) -> bool:
+        confidence = obj.confidence
+        if confidence < self.confirm_min_confidence:
+            return False
+        return obj.seen >= self.confirm_seen or confidence >= self.confirm_confidence
+
+    @property
+    def confirmed_objects(self) -> list[MappedObject]:
+        """The objects seen often enough (or once surely enough) to count as mapped."""
+        return [o for o in self._objects.values() if self.is_confirmed(o)]
 
     @property
     def furniture(self) -> list[MappedFurniture]:
@@ -510,14 +550,48 @@ class SemanticMap:
             self.reattach()
         return gone
 
+    def merge_objects(self, *, radius_m: float = 0.2, max_seen_ratio: float = 0.3, min_host_seen: int = 5) -> list[str]:
+        """Fold minor duplicates into the object they are a part or a misreading of; returns the ids gone.
+
+        One object split into proposals (a mug's handle, a spoon's ends) or read under another
+        label from a few viewpoints becomes a second, rarely seen entry beside the real one. An
+        object on the same support within ``radius_m`` of a much more often seen one (at most
+        ``max_seen_ratio`` of its sightings, and the host seen ``min_host_seen`` times) is folded
+        into it whatever the labels. Its votes are dropped, not added: a fragment's label is noise
+        (a mug's handle read as a spoon) and adding it could outvote the whole object's. Two real
+        neighbours are seen from the same viewpoints, so their counts are alike and they stay apart.
+        """
+        gone: list[str] = []
+        items = sorted(self._objects.values(), key=lambda o: (-o.seen, o.id))
+        kept: list[MappedObject] = []
+        for obj in items:
+            host = None
+            for big in kept:
+                if big.on != obj.on or big.seen < min_host_seen or obj.seen > max_seen_ratio * big.seen:
+                    continue
+                if float(np.linalg.norm(big.position_m - obj.position_m)) <= radius_m:
+                    host = big
+                    break
+            if host is None:
+                kept.append(obj)
+                continue
+            host.first_seen_s = min(host.first_seen_s, obj.first_seen_s)
+            host.last_seen_s = max(host.last_seen_s, obj.last_seen_s)
+            self._remove_object(obj.id)
+            gone.append(obj.id)
+        return gone
+
+    def _remove_object(self, oid: str) -> None:
+        obj = self._objects.pop(oid)
+        bucket = self._buckets.get(self._bucket(obj.position_m), [])
+        if oid in bucket:
+            bucket.remove(oid)
+
     def forget_missing(self, *, after_misses: int = 3) -> list[str]:
         """Drop objects not re-seen on ``after_misses`` views of their surface in a row."""
         gone = [oid for oid, obj in self._objects.items() if obj.missed >= after_misses]
         for oid in gone:
-            obj = self._objects.pop(oid)
-            bucket = self._buckets.get(self._bucket(obj.position_m), [])
-            if oid in bucket:
-                bucket.remove(oid)
+            self._remove_object(oid)
         return gone
 
     # ------------------------------------------------------------------ views and rooms
@@ -556,18 +630,40 @@ class SemanticMap:
         self.reattach()
         things: list[tuple[str, tuple[float, ...]]] = []
         for item in self._furniture.values():
-            things.append((item.label, item.pose))
-        for obj in self._objects.values():
+            if item.seen >= self.confirm_furniture_seen:
+                things.append((item.label, item.pose))
+        for obj in self.confirmed_objects:
             if obj.on is not None:  # an object's room is its support's, even at the back edge
-                things.append((obj.label, self._furniture[obj.on].pose))
+                things.append((obj.votes.best[0], self._furniture[obj.on].pose))
             else:
-                things.append((obj.label, tuple(obj.position_m)))
+                things.append((obj.votes.best[0], tuple(obj.position_m)))
         labels = label_rooms(seg, things, knowledge)
         self._rooms = [
             MappedRoom(f"area_{a.index}", lab.label, lab.confidence, a.polygon, a.mbr, lab.distribution, a.index)
             for a, lab in zip(seg.areas, labels)
         ]
+        if self.room_context and knowledge is not None:
+            self._apply_room_context(knowledge)
         return self.rooms
+
+    def _apply_room_context(self, knowledge: Knowledge) -> None:
+        """Give each object the prior of its room's type over its candidate labels."""
+        room_type = {r.id: r.label for r in self._rooms}
+        cache: dict[str, dict[str, float]] = {}
+        for obj in self._objects.values():
+            kind = room_type.get(obj.room or "", "unknown")
+            if kind == "unknown":
+                obj.room_prior = None
+                continue
+            prior = {}
+            for label in obj.votes.votes:
+                if label not in cache:
+                    try:
+                        cache[label] = knowledge.room_distribution(label)
+                    except Exception:  # a label the ontology does not know: no prior
+                        cache[label] = {}
+                prior[label] = float(cache[label].get(kind, 0.0))
+            obj.room_prior = prior
 
     def set_rooms(self, rooms: Iterable[MappedRoom]) -> None:
         self._rooms = list(rooms)
@@ -575,8 +671,12 @@ class SemanticMap:
     # ------------------------------------------------------------------ serialisation
 
     def to_json(self, *, occupancy: str = "map.yaml") -> dict[str, object]:
+        objects = self.confirmed_objects
+        holding = {o.on for o in objects if o.on is not None}
         furniture = []
         for item in self._furniture.values():
+            if item.seen < self.confirm_furniture_seen and item.id not in holding:
+                continue  # a one-off fragment (an edge seen past a door) stays internal
             entry = item.to_json()
             if self.memory is not None:
                 entry.update(self.memory.to_json(item.id))
@@ -587,7 +687,7 @@ class SemanticMap:
             "occupancy": occupancy,
             "rooms": [r.to_json() for r in self._rooms],
             "furniture": furniture,
-            "objects": [o.to_json() for o in self._objects.values()],
+            "objects": [o.to_json() for o in objects],
         }
 
     def add_loaded(

@@ -123,3 +123,56 @@ def test_integrate_is_cheap_per_frame() -> None:
     per_frame = (time.perf_counter() - t0) / len(frames)
     assert len(smap.objects) == len(world.objects)
     assert per_frame < 0.02  # 50 objects a frame, well under a tick
+
+
+def test_only_confirmed_objects_and_furniture_are_written() -> None:
+    smap = SemanticMap(confirm_seen=3, confirm_confidence=0.95, confirm_furniture_seen=2, confirm_min_confidence=0.2)
+    table = det("table", (1.0, 1.0, 0.375), kind="furniture", size=(1.0, 1.0, 0.75))
+    for t in range(3):
+        smap.integrate([table, det("cup", (1.0, 1.0, 0.8))], now_s=float(t))
+    smap.integrate([det("shelf", (4.0, 4.0, 0.5), kind="furniture", size=(0.5, 0.1, 1.0)),
+                    det("fork", (0.8, 0.8, 0.8), conf=0.5),        # once, unsure: internal
+                    det("plant", (1.2, 1.2, 0.8), conf=0.99),      # once, sure: written
+                    det("pen", (0.8, 1.2, 0.8), conf=0.1)], now_s=3.0)
+    for t in range(3):
+        smap.integrate([det("pen", (0.8, 1.2, 0.8), conf=0.1)], now_s=4.0 + t)  # often, but a guess
+    doc = smap.to_json()
+    assert sorted(o["label"] for o in doc["objects"]) == ["cup", "plant"]
+    assert [f["label"] for f in doc["furniture"]] == ["table"]
+    assert len(smap.objects) == 4 and len(smap.furniture) == 2  # the rest stays internal
+
+
+def test_merge_objects_folds_a_rare_neighbour_into_the_often_seen_object() -> None:
+    smap = SemanticMap(objects_need_support=False)
+    for t in range(10):
+        smap.integrate([det("mug", (1.0, 1.0, 0.8)), det("plate", (2.0, 1.0, 0.8))], now_s=float(t))
+        if t < 8:
+            smap.integrate([det("bowl", (2.18, 1.0, 0.8))], now_s=float(t))  # a real neighbour
+    smap.integrate([det("spoon", (1.12, 1.0, 0.8))], now_s=11.0)  # the mug's handle, mislabelled
+    smap.integrate([det("spoon", (1.12, 1.0, 0.8))], now_s=12.0)
+    gone = smap.merge_objects()
+    assert len(gone) == 1
+    assert sorted(o.label for o in smap.objects) == ["bowl", "mug", "plate"]
+    mug = next(o for o in smap.objects if o.label == "mug")
+    assert mug.seen == 10 and mug.last_seen_s == 12.0 and "spoon" not in mug.votes.votes
+
+
+def test_room_context_decides_between_an_unsure_objects_candidate_labels() -> None:
+    from perception.semantic_map import MappedRoom
+
+    class Rooms:
+        def room_distribution(self, label: str) -> dict[str, float]:
+            return {"pliers": {"workshop": 0.9}, "cracker_box": {"kitchen": 0.9}, "mug": {"kitchen": 0.9}}[label]
+
+    smap = SemanticMap(objects_need_support=False, room_context=True)
+    for t in range(4):
+        smap.integrate([det("cracker_box", (1.0, 1.0, 0.8), conf=0.3, scores=(("cracker_box", 0.3), ("pliers", 0.25))),
+                        det("mug", (2.0, 1.0, 0.8), conf=0.9, scores=(("mug", 0.9), ("pliers", 0.05)))], now_s=float(t))
+    unsure, sure = sorted(smap.objects, key=lambda o: o.position_m[0])
+    assert unsure.label == "cracker_box"
+    for obj in smap.objects:
+        obj.room = "area_0"
+    smap.set_rooms([MappedRoom("area_0", "workshop", 0.9, ((0, 0), (3, 0), (3, 3)), None, ())])  # type: ignore[arg-type]
+    smap._apply_room_context(Rooms())  # type: ignore[arg-type]
+    assert unsure.label == "pliers" and unsure.confidence == pytest.approx(0.25)
+    assert sure.label == "mug"  # read surely: the evidence stands, even where it is unusual
