@@ -18,6 +18,7 @@ import importlib.resources
 import logging
 import re
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -122,16 +123,21 @@ def singularise_word(word: str) -> str:
     return word
 
 
-def singularise(phrase: str) -> str:
-    """Singular of a noun phrase: the head noun (before 'of', else the last word) is changed."""
+def _on_head_noun(phrase: str, change: Callable[[str], str]) -> str:
+    """``change`` applied to the head noun of a phrase: the word before 'of', else the last."""
     words = phrase.split()
     if not words:
         return phrase
     head = words.index("of") - 1 if "of" in words[1:] else len(words) - 1
     if head < 0:
         return phrase
-    words[head] = singularise_word(words[head])
+    words[head] = change(words[head])
     return " ".join(words)
+
+
+def singularise(phrase: str) -> str:
+    """Singular of a noun phrase ('cups of tea' -> 'cup of tea')."""
+    return _on_head_noun(phrase, singularise_word)
 
 
 def pluralise_word(word: str) -> str:
@@ -148,14 +154,7 @@ def pluralise_word(word: str) -> str:
 
 def pluralise(phrase: str) -> str:
     """Plural of a noun phrase ('cup of tea' -> 'cups of tea', 'soda can' -> 'soda cans')."""
-    words = phrase.split()
-    if not words:
-        return phrase
-    head = words.index("of") - 1 if "of" in words[1:] else len(words) - 1
-    if head < 0:
-        return phrase
-    words[head] = pluralise_word(words[head])
-    return " ".join(words)
+    return _on_head_noun(phrase, pluralise_word)
 
 
 def normalise_variants(term: str) -> list[str]:

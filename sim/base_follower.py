@@ -28,6 +28,7 @@ import numpy as np
 from ruckig import InputParameter, Result, Ruckig, Trajectory
 
 from executive.messages import GoalStatus, NavFailure, Path2D, Pose2D
+from sim.limits import require_positive
 from sim.motion_goal import MotionGoal
 from sim.robot_model import RobotNames
 
@@ -114,16 +115,13 @@ class BaseFollower:
         timeout_factor: float = 2.0,
         timeout_margin_s: float = 10.0,
     ) -> None:
-        positive = {
-            "max_speed_mps": max_speed_mps, "max_accel_mps2": max_accel_mps2,
-            "max_jerk_mps3": max_jerk_mps3, "max_yaw_rate_rps": max_yaw_rate_rps,
-            "max_yaw_accel_rps2": max_yaw_accel_rps2, "max_yaw_jerk_rps3": max_yaw_jerk_rps3,
-            "goal_tolerance_m": goal_tolerance_m, "yaw_tolerance_rad": yaw_tolerance_rad,
-            "stuck_window_s": stuck_window_s, "max_tracking_error_m": max_tracking_error_m,
-        }
-        for key, value in positive.items():
-            if not value > 0.0:
-                raise ValueError(f"BaseFollower: {key} must be > 0, got {value}")
+        require_positive(
+            "BaseFollower", max_speed_mps=max_speed_mps, max_accel_mps2=max_accel_mps2,
+            max_jerk_mps3=max_jerk_mps3, max_yaw_rate_rps=max_yaw_rate_rps,
+            max_yaw_accel_rps2=max_yaw_accel_rps2, max_yaw_jerk_rps3=max_yaw_jerk_rps3,
+            goal_tolerance_m=goal_tolerance_m, yaw_tolerance_rad=yaw_tolerance_rad,
+            stuck_window_s=stuck_window_s, max_tracking_error_m=max_tracking_error_m,
+        )
         self._model, self._data, self._names = model, data, names
         self._qpos_adr = [int(model.joint(j).qposadr[0]) for j in names.base_joints]
         self._qvel_adr = [int(model.joint(j).dofadr[0]) for j in names.base_joints]

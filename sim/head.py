@@ -23,6 +23,7 @@ import numpy as np
 from ruckig import InputParameter, Result, Ruckig, Trajectory
 
 from executive.messages import GoalStatus, NavFailure
+from sim.limits import require_positive
 from sim.motion_goal import MotionGoal
 from sim.robot_model import RobotNames
 
@@ -45,12 +46,11 @@ class HeadController:
         settle_rate_rps: float = 0.05,
         timeout_margin_s: float = 3.0,
     ) -> None:
-        positive = {"max_rate_rps": max_rate_rps, "max_accel_rps2": max_accel_rps2,
-                    "max_jerk_rps3": max_jerk_rps3, "tolerance_rad": tolerance_rad,
-                    "settle_rate_rps": settle_rate_rps, "timeout_margin_s": timeout_margin_s}
-        for key, value in positive.items():
-            if not value > 0.0:
-                raise ValueError(f"HeadController: {key} must be > 0, got {value}")
+        require_positive(
+            "HeadController", max_rate_rps=max_rate_rps, max_accel_rps2=max_accel_rps2,
+            max_jerk_rps3=max_jerk_rps3, tolerance_rad=tolerance_rad,
+            settle_rate_rps=settle_rate_rps, timeout_margin_s=timeout_margin_s,
+        )
         self._model, self._data = model, data
         self._qpos_adr = [int(model.joint(j).qposadr[0]) for j in names.head_joints]
         self._qvel_adr = [int(model.joint(j).dofadr[0]) for j in names.head_joints]
