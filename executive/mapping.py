@@ -29,7 +29,6 @@ import py_trees
 log = logging.getLogger(__name__)
 
 MAP_CACHE_VERSION = 3  # 2: objects need a supporting surface; 3: confirmed, merged objects only
-TICK_PERIOD_S = 0.1
 
 
 @dataclass(frozen=True, slots=True)
@@ -89,6 +88,7 @@ def build_map(
     from executive import blackboard_keys as keys
     from executive.compose import open_session
     from executive.map_output import write_map_outputs
+    from executive.execute import TICK_PERIOD_S
     from executive.runner import TickRunner
     from trees.explore import explore_subtree
     from trees.mission import with_mapping
