@@ -6,10 +6,23 @@ Shared by every PlaceIndex (the world file's, the semantic map's) so they fail a
 from __future__ import annotations
 
 import difflib
+import re
 from collections.abc import Mapping
 
 from executive.messages import Place
 from executive.protocols import UnknownPlaceError
+
+
+_ARTICLES = ("the", "a", "an", "my", "our", "your", "this", "that")
+_SEPARATORS = re.compile(r"[\s_\-]+")
+
+
+def normalise_place_name(name: str) -> str:
+    """Lower case, single spaces for ``_``/``-``/whitespace, no leading article or apostrophes."""
+    words = _SEPARATORS.sub(" ", name.lower().replace("'", "")).strip().split(" ")
+    while len(words) > 1 and words[0] in _ARTICLES:
+        words = words[1:]
+    return " ".join(words)
 
 
 def find_place(lookup: Mapping[str, Place], key: str, said: str) -> Place:

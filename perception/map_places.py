@@ -20,22 +20,13 @@ A room's ``rect`` is the axis-aligned box of its polygon.
 
 from __future__ import annotations
 
-import re
 from collections.abc import Iterable, Mapping
 
 from executive.messages import Place, Pose2D, Rect
 from executive.place_lookup import find_place
+from executive.place_lookup import normalise_place_name as normalise
 from perception.semantic_map import SemanticMap
 
-_ARTICLES = ("the", "a", "an", "my", "our", "your", "this", "that")
-_SEPARATORS = re.compile(r"[\s_\-]+")
-
-
-def normalise(name: str) -> str:
-    words = _SEPARATORS.sub(" ", name.lower().replace("'", "")).strip().split(" ")
-    while len(words) > 1 and words[0] in _ARTICLES:
-        words = words[1:]
-    return " ".join(words)
 
 
 def point_in_polygon(x: float, y: float, polygon: Iterable[tuple[float, float]]) -> bool:

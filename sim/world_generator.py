@@ -33,6 +33,7 @@ from sim.world_file import (
     parse_world,
     point_to_polygon_m,
     rects_overlap,
+    shared_wall,
 )
 
 MIN_ROOM_SIDE_M = 2.2
@@ -176,21 +177,6 @@ def _split_rects(rng: np.random.Generator, n: int) -> list[tuple[Rect, bool]] | 
     return rects if len(rects) >= n else None
 
 
-def _shared(a: Rect, b: Rect) -> tuple[str, float, float, float] | None:
-    eps = 1e-6
-    for la, lb in ((a.x_max_m, b.x_min_m), (a.x_min_m, b.x_max_m)):
-        if abs(la - lb) < eps:
-            lo, hi = max(a.y_min_m, b.y_min_m), min(a.y_max_m, b.y_max_m)
-            if hi - lo > eps:
-                return ("x", la, lo, hi)
-    for la, lb in ((a.y_max_m, b.y_min_m), (a.y_min_m, b.y_max_m)):
-        if abs(la - lb) < eps:
-            lo, hi = max(a.x_min_m, b.x_min_m), min(a.x_max_m, b.x_max_m)
-            if hi - lo > eps:
-                return ("y", la, lo, hi)
-    return None
-
-
 def _assign_types(rng: np.random.Generator, rects: list[tuple[Rect, bool]]) -> list[str]:
     order = sorted(range(len(rects)), key=lambda i: -rects[i][0].width_m * rects[i][0].height_m)
     types = [""] * len(rects)
@@ -267,7 +253,7 @@ def _layout(rng: np.random.Generator, n: int, door_width_m: tuple[float, float])
     chosen.extend(extra[: int(rng.integers(0, 1 + max(1, len(rooms) // 3)))])
     doors = []
     for a, b in chosen:
-        axis, line, lo, hi = _shared(rooms[a].rect, rooms[b].rect)
+        axis, line, lo, hi = shared_wall(rooms[a].rect, rooms[b].rect)
         width = round(rng.uniform(*door_width_m), 2)
         lo_c, hi_c = lo + DOOR_CORNER_GAP_M + width / 2, hi - DOOR_CORNER_GAP_M - width / 2
         if hi_c < lo_c:
@@ -288,7 +274,7 @@ def _door_candidates(rects: list[Rect]) -> list[tuple[int, int]]:
     edges = []
     for i in range(len(rects)):
         for j in range(i + 1, len(rects)):
-            wall = _shared(rects[i], rects[j])
+            wall = shared_wall(rects[i], rects[j])
             if wall is not None and wall[3] - wall[2] >= need:
                 edges.append((i, j))
     return edges
@@ -348,7 +334,7 @@ class _FairGrid:
         for door in layout.doors:
             a = next(r for r in layout.rooms if r.id == door["rooms"][0]).rect
             b = next(r for r in layout.rooms if r.id == door["rooms"][1]).rect
-            axis, line, _, _ = _shared(a, b)
+            axis, line, _, _ = shared_wall(a, b)
             cx, cy = door["center"]
             w = door["width"] / 2
             hole = (Rect(line - half - 0.01, cy - w, line + half + 0.01, cy + w) if axis == "x"

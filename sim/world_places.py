@@ -13,23 +13,12 @@ type in the world file). So with two bedrooms "bedroom" is the first one; name t
 
 from __future__ import annotations
 
-import re
 
 from executive.messages import Place
-from executive.place_lookup import find_place
+from executive.place_lookup import find_place, normalise_place_name
 from sim.catalog_loader import Catalog, load_catalog
 from sim.world_file import World, furniture_rect
 
-_ARTICLES = ("the", "a", "an", "my", "our", "your", "this", "that")
-_SEPARATORS = re.compile(r"[\s_\-]+")
-
-
-def normalise_place_name(name: str) -> str:
-    """Lower case, single spaces for ``_``/``-``/whitespace, no leading article or apostrophes."""
-    words = _SEPARATORS.sub(" ", name.lower().replace("'", "")).strip().split(" ")
-    while len(words) > 1 and words[0] in _ARTICLES:
-        words = words[1:]
-    return " ".join(words)
 
 
 class WorldPlaceIndex:
