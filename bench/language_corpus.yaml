@@ -435,3 +435,329 @@ commands:
   - {text: "the book was really interesting", reject: NONSENSE, split: holdout2}
   - {text: "my neighbour's car is red", reject: NONSENSE, split: holdout2}
   - {text: "we watched a movie last night", reject: NONSENSE, split: holdout2}
+# holdout3: written blind by a separate author (parser code not read, parser not run), 170 commands.
+# First measured: L1 65.7 %, L2 91.4 %, L3 97.1 %, L4 50 %, rejections 100 %. Its L1-L3 failures
+# were then looked at to find grammar rules (path verbs, 'look in P for X'), so it is no longer blind.
+  - {text: "head over to the kitchenette", level: 1, steps: "nav kitchenette", location: "kitchenette", object: null, need: null, split: holdout3}
+  - {text: "pop into the den for a sec", level: 1, steps: "nav den", location: "den", object: null, need: null, split: holdout3}
+  - {text: "swing by the foyer", level: 1, steps: "nav foyer", location: "foyer", object: null, need: null, split: holdout3}
+  - {text: "get yourself to the home office", level: 1, steps: "nav home office", location: "home office", object: null, need: null, split: holdout3}
+  - {text: "return to the nursery", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout3}
+  - {text: "could you nip over to the settee", level: 1, steps: "nav settee", location: "settee", object: null, need: null, split: holdout3}
+  - {text: "Please proceed to the dining area.", level: 1, steps: "nav dining area", location: "dining area", object: null, need: null, split: holdout3}
+  - {text: "scoot over to the bookcase", level: 1, steps: "nav bookcase", location: "bookcase", object: null, need: null, split: holdout3}
+  - {text: "wander over to the chest of drawers", level: 1, steps: "nav chest of drawers", location: "chest of drawers", object: null, need: null, split: holdout3}
+  - {text: "make your way into the tv room", level: 1, steps: "nav tv room", location: "tv room", object: null, need: null, split: holdout3}
+  - {text: "off you go to the loo", level: 1, steps: "nav loo", location: "loo", object: null, need: null, split: holdout3}
+  - {text: "roll on over to the refrigerator", level: 1, steps: "nav refrigerator", location: "refrigerator", object: null, need: null, split: holdout3}
+  - {text: "go and stand by the cooker", level: 1, steps: "nav cooker", location: "cooker", object: null, need: null, split: holdout3}
+  - {text: "head to the lavatory, please", level: 1, steps: "nav lavatory", location: "lavatory", object: null, need: null, split: holdout3}
+  - {text: "drive up to the washbasin", level: 1, steps: "nav washbasin", location: "washbasin", object: null, need: null, split: holdout3}
+  - {text: "move yourself over to the easy chair", level: 1, steps: "nav easy chair", location: "easy chair", object: null, need: null, split: holdout3}
+  - {text: "would you kindly go to the games room", level: 1, steps: "nav games room", location: "games room", object: null, need: null, split: holdout3}
+  - {text: "go to the entryway, then come back to the lounge", level: 1, steps: "nav entryway, nav lounge", location: "entryway", object: null, need: null, split: holdout3}
+  - {text: "pop over to the end table and then the armoire", level: 1, steps: "nav end table, nav armoire", location: "end table", object: null, need: null, split: holdout3}
+  - {text: "first swing by the kitchen, after that the garage", level: 1, steps: "nav kitchen, nav garage", location: "kitchen", object: null, need: null, split: holdout3}
+  - {text: "hey there, go to the work bench", level: 1, steps: "nav work bench", location: "work bench", object: null, need: null, split: holdout3}
+  - {text: "Robot, head to the Study Room!", level: 1, steps: "nav study room", location: "study room", object: null, need: null, split: holdout3}
+  - {text: "I'd like you to pop into the sitting room", level: 1, steps: "nav sitting room", location: "sitting room", object: null, need: null, split: holdout3}
+  - {text: "can you get over to the night table", level: 1, steps: "nav night table", location: "night table", object: null, need: null, split: holdout3}
+  - {text: "travel over to the worktop, please", level: 1, steps: "nav worktop", location: "worktop", object: null, need: null, split: holdout3}
+  - {text: "go on into the children's room", level: 1, steps: "nav children's room", location: "children's room", object: null, need: null, split: holdout3}
+  - {text: "head for the dishwasher", level: 1, steps: "nav dishwasher", location: "dishwasher", object: null, need: null, split: holdout3}
+  - {text: "head out to the shed", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout3}
+  - {text: "go visit the wardrobe and then the double bed", level: 1, steps: "nav wardrobe, nav double bed", location: "wardrobe", object: null, need: null, split: holdout3}
+  - {text: "navigate over to the media console", level: 1, steps: "nav media console", location: "media console", object: null, need: null, split: holdout3}
+  - {text: "please go round to the sideboard", level: 1, steps: "nav sideboard", location: "sideboard", object: null, need: null, split: holdout3}
+  - {text: "move along to the entrance hall", level: 1, steps: "nav entrance hall", location: "entrance hall", object: null, need: null, split: holdout3}
+  - {text: "return to the workroom, then to the tool room", level: 1, steps: "nav workroom, nav tool room", location: "workroom", object: null, need: null, split: holdout3}
+  - {text: "get over to the countertop, then to the hob and then to the kitchen sink", level: 1, steps: "nav countertop, nav hob, nav kitchen sink", location: "countertop", object: null, need: null, split: holdout3}
+  - {text: "pop upstairs to the master bedroom", level: 1, steps: "nav master bedroom", location: "master bedroom", object: null, need: null, split: holdout3}
+  - {text: "look for the spanner in the shed", level: 2, steps: "nav shed, find spanner", location: "shed", object: "spanner", need: null, split: holdout3}
+  - {text: "hunt for the clicker on the settee", level: 2, steps: "nav settee, find clicker", location: "settee", object: "clicker", need: null, split: holdout3}
+  - {text: "can you track down my headset in the study", level: 2, steps: "nav study, find headset", location: "study", object: "headset", need: null, split: holdout3}
+  - {text: "search the cupboard for the tinned soup", level: 2, steps: "nav cupboard, find tinned soup", location: "cupboard", object: "tinned soup", need: null, split: holdout3}
+  - {text: "see if you can find the biro on the writing desk", level: 2, steps: "nav writing desk, find biro", location: "writing desk", object: "biro", need: null, split: holdout3}
+  - {text: "find a teaspoon in the kitchenette", level: 2, steps: "nav kitchenette, find teaspoon", location: "kitchenette", object: "teaspoon", need: null, split: holdout3}
+  - {text: "locate my mobile in the lounge", level: 2, steps: "nav lounge, find mobile", location: "lounge", object: "mobile", need: null, split: holdout3}
+  - {text: "check the nightstand for the alarm clock", level: 2, steps: "nav nightstand, find alarm clock", location: "nightstand", object: "alarm clock", need: null, split: holdout3}
+  - {text: "go into the den and look for the ipad", level: 2, steps: "nav den, find ipad", location: "den", object: "ipad", need: null, split: holdout3}
+  - {text: "grab the mallet off the workbench", level: 2, steps: "nav workbench, take mallet", location: "workbench", object: "mallet", need: null, split: holdout3}
+  - {text: "pick up the building blocks in the play room", level: 2, steps: "nav play room, take building block", location: "play room", object: "building block", need: null, split: holdout3}
+  - {text: "fetch the tea towel from the worktop", level: 2, steps: "nav worktop, bring tea towel", location: "worktop", object: "tea towel", need: null, split: holdout3}
+  - {text: "bring me a tangerine from the kitchen", level: 2, steps: "nav kitchen, bring tangerine", location: "kitchen", object: "tangerine", need: null, split: holdout3}
+  - {text: "get me a can of coke out of the fridge", level: 2, steps: "nav fridge, bring can of coke", location: "fridge", object: "can of coke", need: null, split: holdout3}
+  - {text: "could you grab me the notepad from the office", level: 2, steps: "nav office, bring notepad", location: "office", object: "notepad", need: null, split: holdout3}
+  - {text: "take the skillet off the hob", level: 2, steps: "nav hob, take skillet", location: "hob", object: "skillet", need: null, split: holdout3}
+  - {text: "collect the soft toy from the nursery", level: 2, steps: "nav nursery, take soft toy", location: "nursery", object: "soft toy", need: null, split: holdout3}
+  - {text: "nip to the bathroom and fetch me the hand towel", level: 2, steps: "nav bathroom, bring hand towel", location: "bathroom", object: "hand towel", need: null, split: holdout3}
+  - {text: "head to the garage and grab the power drill", level: 2, steps: "nav garage, take power drill", location: "garage", object: "power drill", need: null, split: holdout3}
+  - {text: "retrieve the smartphone from the bedside table", level: 2, steps: "nav bedside table, bring smartphone", location: "bedside table", object: "smartphone", need: null, split: holdout3}
+  - {text: "pop into the kitchen and get the electric kettle", level: 2, steps: "nav kitchen, take electric kettle", location: "kitchen", object: "electric kettle", need: null, split: holdout3}
+  - {text: "go to the study and get me the stapler", level: 2, steps: "nav study, bring stapler", location: "study", object: "stapler", need: null, split: holdout3}
+  - {text: "take the bowls from the dining room to the kitchen", level: 2, steps: "nav dining room, bring bowl > kitchen", location: "dining room", object: "bowl", need: null, split: holdout3}
+  - {text: "carry the laundry basket from the bedroom to the hallway", level: 2, steps: "nav bedroom, bring laundry basket > hallway", location: "bedroom", object: "laundry basket", need: null, split: holdout3}
+  - {text: "fetch the cushion off the couch and bring it to me", level: 2, steps: "nav couch, bring cushion", location: "couch", object: "cushion", need: null, split: holdout3}
+  - {text: "find the highlighter on the desk and take it", level: 2, steps: "nav desk, take highlighter", location: "desk", object: "highlighter", need: null, split: holdout3}
+  - {text: "look in the wardrobe for my bath towel", level: 2, steps: "nav wardrobe, find bath towel", location: "wardrobe", object: "bath towel", need: null, split: holdout3}
+  - {text: "search the living room for the bluetooth speaker", level: 2, steps: "nav living room, find bluetooth speaker", location: "living room", object: "bluetooth speaker", need: null, split: holdout3}
+  - {text: "get the granola from the cupboard", level: 2, steps: "nav cupboard, take granola", location: "cupboard", object: "granola", need: null, split: holdout3}
+  - {text: "bring the tray from the kitchen to the dining area", level: 2, steps: "nav kitchen, bring tray > dining area", location: "kitchen", object: "tray", need: null, split: holdout3}
+  - {text: "go to the washroom and find the bar of soap", level: 2, steps: "nav washroom, find bar of soap", location: "washroom", object: "bar of soap", need: null, split: holdout3}
+  - {text: "please grab me a bottle of water from the refrigerator", level: 2, steps: "nav refrigerator, bring bottle of water", location: "refrigerator", object: "bottle of water", need: null, split: holdout3}
+  - {text: "pick up the pliers from the tool room", level: 2, steps: "nav tool room, take pliers", location: "tool room", object: "pliers", need: null, split: holdout3}
+  - {text: "fetch my paperback from the bookcase", level: 2, steps: "nav bookcase, bring paperback", location: "bookcase", object: "paperback", need: null, split: holdout3}
+  - {text: "head to the coffee table and collect the dice", level: 2, steps: "nav coffee table, take dice", location: "coffee table", object: "dice", need: null, split: holdout3}
+  - {text: "fetch me the ballpoint pen", level: 3, steps: "bring ballpoint pen", location: null, object: "ballpoint pen", need: null, split: holdout3}
+  - {text: "pass me a teacup", level: 3, steps: "bring teacup", location: null, object: "teacup", need: null, split: holdout3}
+  - {text: "grab the handsaw", level: 3, steps: "take handsaw", location: null, object: "handsaw", need: null, split: holdout3}
+  - {text: "pick up the markers", level: 3, steps: "take marker", location: null, object: "marker", need: null, split: holdout3}
+  - {text: "could you get me the spray bottle", level: 3, steps: "bring spray bottle", location: null, object: "spray bottle", need: null, split: holdout3}
+  - {text: "hunt down the tape measure", level: 3, steps: "find tape measure", location: null, object: "tape measure", need: null, split: holdout3}
+  - {text: "find my cellphone", level: 3, steps: "find cellphone", location: null, object: "cellphone", need: null, split: holdout3}
+  - {text: "get hold of the adjustable wrench", level: 3, steps: "take adjustable wrench", location: null, object: "adjustable wrench", need: null, split: holdout3}
+  - {text: "bring the frying pan to the kitchen", level: 3, steps: "bring frying pan > kitchen", location: null, object: "frying pan", need: null, split: holdout3}
+  - {text: "take the mugs back to the kitchenette", level: 3, steps: "bring mug > kitchenette", location: null, object: "mug", need: null, split: holdout3}
+  - {text: "carry the hamper to the bathroom", level: 3, steps: "bring hamper > bathroom", location: null, object: "hamper", need: null, split: holdout3}
+  - {text: "give me the stuffed animal", level: 3, steps: "bring stuffed animal", location: null, object: "stuffed animal", need: null, split: holdout3}
+  - {text: "locate the scented candle", level: 3, steps: "find scented candle", location: null, object: "scented candle", need: null, split: holdout3}
+  - {text: "look around for the puzzle cube", level: 3, steps: "find puzzle cube", location: null, object: "puzzle cube", need: null, split: holdout3}
+  - {text: "get the dinner fork", level: 3, steps: "take dinner fork", location: null, object: "dinner fork", need: null, split: holdout3}
+  - {text: "grab me a pepsi", level: 3, steps: "bring pepsi", location: null, object: "pepsi", need: null, split: holdout3}
+  - {text: "bring over the computer keyboard", level: 3, steps: "bring computer keyboard", location: null, object: "computer keyboard", need: null, split: holdout3}
+  - {text: "fetch the screwdriver and bring it to the garage", level: 3, steps: "bring screwdriver > garage", location: null, object: "screwdriver", need: null, split: holdout3}
+  - {text: "go and find the clock", level: 3, steps: "find clock", location: null, object: "clock", need: null, split: holdout3}
+  - {text: "go fetch the loudspeaker", level: 3, steps: "bring loudspeaker", location: null, object: "loudspeaker", need: null, split: holdout3}
+  - {text: "pick the teddy up", level: 3, steps: "take teddy", location: null, object: "teddy", need: null, split: holdout3}
+  - {text: "would you bring me the laptop computer", level: 3, steps: "bring laptop computer", location: null, object: "laptop computer", need: null, split: holdout3}
+  - {text: "hand over the felt tip", level: 3, steps: "bring felt tip", location: null, object: "felt tip", need: null, split: holdout3}
+  - {text: "search for my jotter", level: 3, steps: "find jotter", location: null, object: "jotter", need: null, split: holdout3}
+  - {text: "could you get me a tumbler", level: 3, steps: "bring tumbler", location: null, object: "tumbler", need: null, split: holdout3}
+  - {text: "bring me a knife and a chopping board", level: 3, steps: "bring knife, bring chopping board", location: null, object: "knife", need: null, split: holdout3}
+  - {text: "find the football and then pick it up", level: 3, steps: "take football", location: null, object: "football", need: null, split: holdout3}
+  - {text: "get me a carton of milk", level: 3, steps: "bring carton of milk", location: null, object: "carton of milk", need: null, split: holdout3}
+  - {text: "please fetch the desk lamp", level: 3, steps: "bring desk lamp", location: null, object: "desk lamp", need: null, split: holdout3}
+  - {text: "bring the potted plant to the living room", level: 3, steps: "bring potted plant > living room", location: null, object: "potted plant", need: null, split: holdout3}
+  - {text: "take the soup bowl to the dining room", level: 3, steps: "bring soup bowl > dining room", location: null, object: "soup bowl", need: null, split: holdout3}
+  - {text: "grab the bag of crisps", level: 3, steps: "take bag of crisps", location: null, object: "bag of crisps", need: null, split: holdout3}
+  - {text: "find the headphones and bring them to me", level: 3, steps: "bring headphones", location: null, object: "headphones", need: null, split: holdout3}
+  - {text: "grab the pencils and take them to the playroom", level: 3, steps: "bring pencil > playroom", location: null, object: "pencil", need: null, split: holdout3}
+  - {text: "bring us a couple of green apples", level: 3, steps: "bring green apple", location: null, object: "green apple", need: null, split: holdout3}
+  - {text: "I'm gasping for something to sip on", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout3}
+  - {text: "after that long run I really need to rehydrate", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout3}
+  - {text: "I could eat a horse", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout3}
+  - {text: "I've had nothing since dawn and I'm ravenous", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout3}
+  - {text: "I just woke up and I'd like my morning meal", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout3}
+  - {text: "I'm in the mood for some chicken noodle soup", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout3}
+  - {text: "I'm about to make spaghetti for the whole family", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout3}
+  - {text: "I'd like to brew a pot of green tea", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout3}
+  - {text: "I need to snip the price tag off my new shirt", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout3}
+  - {text: "I need to scribble down this address before I forget it", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout3}
+  - {text: "my daughter wants to make a colourful picture", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout3}
+  - {text: "I'd like to curl up with a good story", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout3}
+  - {text: "these handouts need clipping together at the corner", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout3}
+  - {text: "I want to glue these two pieces of card together", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout3}
+  - {text: "there's a sticky puddle of syrup on the counter", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout3}
+  - {text: "I splashed gravy all over the tablecloth", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout3}
+  - {text: "my palms are covered in engine grease", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout3}
+  - {text: "there's spinach stuck between my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout3}
+  - {text: "my jacket got drenched in the downpour", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout3}
+  - {text: "I'm knackered and want to crash for a bit", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout3}
+  - {text: "I keep yawning, I could do with forty winks", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout3}
+  - {text: "I have an early flight, so I must be up by five", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout3}
+  - {text: "brrr, my toes are numb", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout3}
+  - {text: "the heating is off and it's nippy in the bedroom", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout3}
+  - {text: "the bulb in the hallway just blew", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout3}
+  - {text: "it's pitch black in here", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout3}
+  - {text: "the grandkids are restless and need entertaining", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout3}
+  - {text: "I'd love to hear some jazz", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout3}
+  - {text: "my favourite show starts in five minutes", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout3}
+  - {text: "I need to phone a taxi", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout3}
+  - {text: "I have to submit my tax return online", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout3}
+  - {text: "I need to update my blog", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout3}
+  - {text: "the hinge on this cupboard door has come loose", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout3}
+  - {text: "the bolt on my bike seat is wobbly", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout3}
+  - {text: "I want to put up a framed photo in the hall", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout3}
+  - {text: "I have to make holes in the brick for wall plugs", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout3}
+  - {text: "I need to shorten this wooden beam by half a metre", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout3}
+  - {text: "I want to work out how high the ceiling is", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout3}
+  - {text: "my arms are loaded with clothes and I need something to hold them in", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout3}
+  - {text: "I have to hand out canapes to the visitors", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout3}
+  - {text: "  !  ", reject: EMPTY, split: holdout3}
+  - {text: ". . .", reject: EMPTY, split: holdout3}
+  - {text: "flim flam zorp", reject: NONSENSE, split: holdout3}
+  - {text: "my grandmother knits scarves", reject: NONSENSE, split: holdout3}
+  - {text: "the fridge is white", reject: NONSENSE, split: holdout3}
+  - {text: "we moved here two years ago", reject: NONSENSE, split: holdout3}
+  - {text: "mow the lawn", reject: UNKNOWN_ACTION, split: holdout3}
+  - {text: "make the bed", reject: UNKNOWN_ACTION, split: holdout3}
+  - {text: "tidy up the playroom", reject: UNKNOWN_ACTION, split: holdout3}
+  - {text: "polish the dining table", reject: UNKNOWN_ACTION, split: holdout3}
+  - {text: "how many cups are in the cupboard?", reject: QUESTION, split: holdout3}
+  - {text: "is the oven still on?", reject: QUESTION, split: holdout3}
+  - {text: "where's the nearest loo?", reject: QUESTION, split: holdout3}
+  - {text: "who left the lamp on in the study?", reject: QUESTION, split: holdout3}
+  - {text: "please don't go into the nursery", reject: NEGATION, split: holdout3}
+  - {text: "never grab the kitchen knife", reject: NEGATION, split: holdout3}
+  - {text: "do not fetch the drill from the garage", reject: NEGATION, split: holdout3}
+  - {text: "put the mug in the sink", reject: OUT_OF_SCOPE, split: holdout3}
+  - {text: "bring the remote to my dad", reject: OUT_OF_SCOPE, split: holdout3}
+  - {text: "escort the plumber to the bathroom", reject: OUT_OF_SCOPE, split: holdout3}
+  - {text: "find my son", reject: OUT_OF_SCOPE, split: holdout3}
+  - {text: "grab", reject: MISSING_TARGET, split: holdout3}
+  - {text: "head over to the", reject: MISSING_TARGET, split: holdout3}
+  - {text: "take it", reject: MISSING_TARGET, split: holdout3}
+  - {text: "okay so here's the thing, my sister is coming over later this evening with her three kids and I would really appreciate it if, whenever you have a spare moment and nothing more pressing to attend to, you could wander over to the playroom and maybe have a little rummage around on the shelves for the teddy bear that my youngest nephew left behind the last time they all came to visit us", reject: TOO_LONG, split: holdout3}
+# holdout4: written blind by another author as transcripts of real speakers, 150 commands.
+# First measured (after the holdout3 rules): L1 80 %, L2 80 %, L3 80 %, L4 47.5 %, rejections 90 %.
+# Its failures were then looked at (antecedents of 'it', 'have a look', vocatives): no longer blind.
+  - {text: "pop into the kitchen for me, would you", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: "holdout4"}
+  - {text: "nip down to the shed", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: "holdout4"}
+  - {text: "Robot, you go to kitchenette now.", level: 1, steps: "nav kitchenette", location: "kitchenette", object: null, need: null, split: "holdout4"}
+  - {text: "head on over to the settee, love", level: 1, steps: "nav settee", location: "settee", object: null, need: null, split: "holdout4"}
+  - {text: "come to the den", level: 1, steps: "nav den", location: "den", object: null, need: null, split: "holdout4"}
+  - {text: "could you wheel yourself into the dining area", level: 1, steps: "nav dining area", location: "dining area", object: null, need: null, split: "holdout4"}
+  - {text: "off you go to the games room", level: 1, steps: "nav games room", location: "games room", object: null, need: null, split: "holdout4"}
+  - {text: "go and wait by the entryway", level: 1, steps: "nav entryway", location: "entryway", object: null, need: null, split: "holdout4"}
+  - {text: "I need you in the foyer", level: 1, steps: "nav foyer", location: "foyer", object: null, need: null, split: "holdout4"}
+  - {text: "scoot over to the worktop", level: 1, steps: "nav worktop", location: "worktop", object: null, need: null, split: "holdout4"}
+  - {text: "Please, you go in the children's room.", level: 1, steps: "nav children's room", location: "children's room", object: null, need: null, split: "holdout4"}
+  - {text: "toddle off to the tool room", level: 1, steps: "nav tool room", location: "tool room", object: null, need: null, split: "holdout4"}
+  - {text: "go over by the cooker", level: 1, steps: "nav cooker", location: "cooker", object: null, need: null, split: "holdout4"}
+  - {text: "get yourself to the lavatory", level: 1, steps: "nav lavatory", location: "lavatory", object: null, need: null, split: "holdout4"}
+  - {text: "drive to the bedside cabinet", level: 1, steps: "nav bedside cabinet", location: "bedside cabinet", object: null, need: null, split: "holdout4"}
+  - {text: "go to the garage then come back to the hall", level: 1, steps: "nav garage, nav hall", location: "garage", object: null, need: null, split: "holdout4"}
+  - {text: "go to the study and after that the tv room", level: 1, steps: "nav study, nav tv room", location: "study", object: null, need: null, split: "holdout4"}
+  - {text: "run to the workroom, quick", level: 1, steps: "nav workroom", location: "workroom", object: null, need: null, split: "holdout4"}
+  - {text: "Move to sitting room, please.", level: 1, steps: "nav sitting room", location: "sitting room", object: null, need: null, split: "holdout4"}
+  - {text: "go park yourself next to the armoire", level: 1, steps: "nav armoire", location: "armoire", object: null, need: null, split: "holdout4"}
+  - {text: "roll into the home office", level: 1, steps: "nav home office", location: "home office", object: null, need: null, split: "holdout4"}
+  - {text: "trundle over to the chest of drawers", level: 1, steps: "nav chest of drawers", location: "chest of drawers", object: null, need: null, split: "holdout4"}
+  - {text: "head up to the master bedroom", level: 1, steps: "nav master bedroom", location: "master bedroom", object: null, need: null, split: "holdout4"}
+  - {text: "Quick, get over to the dishwasher!", level: 1, steps: "nav dishwasher", location: "dishwasher", object: null, need: null, split: "holdout4"}
+  - {text: "go to the play room, then the kitchen, then back to the lounge", level: 1, steps: "nav play room, nav kitchen, nav lounge", location: "play room", object: null, need: null, split: "holdout4"}
+  - {text: "mosey on over to the family room", level: 1, steps: "nav family room", location: "family room", object: null, need: null, split: "holdout4"}
+  - {text: "go on through to the restroom", level: 1, steps: "nav restroom", location: "restroom", object: null, need: null, split: "holdout4"}
+  - {text: "could you wander over to the work bench", level: 1, steps: "nav work bench", location: "work bench", object: null, need: null, split: "holdout4"}
+  - {text: "go and stand by the washbasin", level: 1, steps: "nav washbasin", location: "washbasin", object: null, need: null, split: "holdout4"}
+  - {text: "right, I'm off out to the garden for a bit, so you go and wait for me in the hallway", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: "holdout4"}
+  - {text: "the remote's gone walkabout again, have a look down the side of the couch for it", level: 2, steps: "nav couch, find remote", location: "couch", object: "remote", need: null, split: "holdout4"}
+  - {text: "fetch me the biro off the desk", level: 2, steps: "nav desk, bring biro", location: "desk", object: "biro", need: null, split: "holdout4"}
+  - {text: "grab the spanner from the shed", level: 2, steps: "nav shed, take spanner", location: "shed", object: "spanner", need: null, split: "holdout4"}
+  - {text: "could you nip to the fridge and get me a can of coke", level: 2, steps: "nav fridge, bring can of coke", location: "fridge", object: "can of coke", need: null, split: "holdout4"}
+  - {text: "my mobile's on the nightstand, bring it here please", level: 2, steps: "nav nightstand, bring mobile", location: "nightstand", object: "mobile", need: null, split: "holdout4"}
+  - {text: "Please bring for me the towel from bathroom.", level: 2, steps: "nav bathroom, bring towel", location: "bathroom", object: "towel", need: null, split: "holdout4"}
+  - {text: "look in the cupboard for the tinned soup", level: 2, steps: "nav cupboard, find tinned soup", location: "cupboard", object: "tinned soup", need: null, split: "holdout4"}
+  - {text: "hunt around the playroom for the lego", level: 2, steps: "nav playroom, find lego", location: "playroom", object: "lego", need: null, split: "holdout4"}
+  - {text: "pick up the teddy off the bed", level: 2, steps: "nav bed, take teddy", location: "bed", object: "teddy", need: null, split: "holdout4"}
+  - {text: "go to the kitchenette and grab me a mandarin", level: 2, steps: "nav kitchenette, bring mandarin", location: "kitchenette", object: "mandarin", need: null, split: "holdout4"}
+  - {text: "I left the tablet on the coffee table, can you fetch it", level: 2, steps: "nav coffee table, bring tablet", location: "coffee table", object: "tablet", need: null, split: "holdout4"}
+  - {text: "search the den for the clicker", level: 2, steps: "nav den, find clicker", location: "den", object: "clicker", need: null, split: "holdout4"}
+  - {text: "take the chopping board from the worktop", level: 2, steps: "nav worktop, take chopping board", location: "worktop", object: "chopping board", need: null, split: "holdout4"}
+  - {text: "get me the bath towel from the washroom", level: 2, steps: "nav washroom, bring bath towel", location: "washroom", object: "bath towel", need: null, split: "holdout4"}
+  - {text: "find the measuring tape in the tool room", level: 2, steps: "nav tool room, find measuring tape", location: "tool room", object: "measuring tape", need: null, split: "holdout4"}
+  - {text: "go into the study and look for the highlighter", level: 2, steps: "nav study, find highlighter", location: "study", object: "highlighter", need: null, split: "holdout4"}
+  - {text: "the claw hammer's on the workbench, fetch it for me would you", level: 2, steps: "nav workbench, bring claw hammer", location: "workbench", object: "claw hammer", need: null, split: "holdout4"}
+  - {text: "pick up the football in the hall", level: 2, steps: "nav hall, take football", location: "hall", object: "football", need: null, split: "holdout4"}
+  - {text: "carry the tray from the kitchen to the lounge", level: 2, steps: "nav kitchen, bring tray > lounge", location: "kitchen", object: "tray", need: null, split: "holdout4"}
+  - {text: "grab the saucepan off the hob", level: 2, steps: "nav hob, take saucepan", location: "hob", object: "saucepan", need: null, split: "holdout4"}
+  - {text: "robot, in the kitchen there is an apple, bring it to me please", level: 2, steps: "nav kitchen, bring apple", location: "kitchen", object: "apple", need: null, split: "holdout4"}
+  - {text: "look on the bookshelf for my paperback", level: 2, steps: "nav bookshelf, find paperback", location: "bookshelf", object: "paperback", need: null, split: "holdout4"}
+  - {text: "go to the garage and get me the cordless drill", level: 2, steps: "nav garage, bring cordless drill", location: "garage", object: "cordless drill", need: null, split: "holdout4"}
+  - {text: "can you fetch my soft toy from the nursery please", level: 2, steps: "nav nursery, bring soft toy", location: "nursery", object: "soft toy", need: null, split: "holdout4"}
+  - {text: "find the earbuds on my desk", level: 2, steps: "nav desk, find earbuds", location: "desk", object: "earbuds", need: null, split: "holdout4"}
+  - {text: "have a look on the kitchen table for my phone", level: 2, steps: "nav kitchen table, find phone", location: "kitchen table", object: "phone", need: null, split: "holdout4"}
+  - {text: "take the scented candle from the sideboard", level: 2, steps: "nav sideboard, take scented candle", location: "sideboard", object: "scented candle", need: null, split: "holdout4"}
+  - {text: "pick up the dice on the low table", level: 2, steps: "nav low table, take dice", location: "low table", object: "dice", need: null, split: "holdout4"}
+  - {text: "bring the pillow from the bed to the settee", level: 2, steps: "nav bed, bring pillow > settee", location: "bed", object: "pillow", need: null, split: "holdout4"}
+  - {text: "sorry to be a pain, I'm up to my elbows in washing up, could you fetch the tea towel from the kitchen for me?", level: 2, steps: "nav kitchen, bring tea towel", location: "kitchen", object: "tea towel", need: null, split: "holdout4"}
+  - {text: "the remote's done a runner again, can you find it?", level: 3, steps: "find remote", location: null, object: "remote", need: null, split: "holdout4"}
+  - {text: "Bring spanner.", level: 3, steps: "bring spanner", location: null, object: "spanner", need: null, split: "holdout4"}
+  - {text: "hand me the sticky tape", level: 3, steps: "bring sticky tape", location: null, object: "sticky tape", need: null, split: "holdout4"}
+  - {text: "pass us the tea towel", level: 3, steps: "bring tea towel", location: null, object: "tea towel", need: null, split: "holdout4"}
+  - {text: "Bring for me one banana please.", level: 3, steps: "bring banana", location: null, object: "banana", need: null, split: "holdout4"}
+  - {text: "could you grab me the clicker, I'm stuck under the sleeping baby", level: 3, steps: "bring clicker", location: null, object: "clicker", need: null, split: "holdout4"}
+  - {text: "pick up the teddy bear before the dog gets it", level: 3, steps: "take teddy bear", location: null, object: "teddy bear", need: null, split: "holdout4"}
+  - {text: "find my mobile, I'm running late", level: 3, steps: "find mobile", location: null, object: "mobile", need: null, split: "holdout4"}
+  - {text: "take these dirty plates back to the kitchen", level: 3, steps: "bring plate > kitchen", location: null, object: "plate", need: null, split: "holdout4"}
+  - {text: "get me a fizzy drink", level: 3, steps: "bring fizzy drink", location: null, object: "fizzy drink", need: null, split: "holdout4"}
+  - {text: "I can't find the tape measure anywhere, have a look for it", level: 3, steps: "find tape measure", location: null, object: "tape measure", need: null, split: "holdout4"}
+  - {text: "grab the skillet", level: 3, steps: "take skillet", location: null, object: "skillet", need: null, split: "holdout4"}
+  - {text: "bring me a tumbler", level: 3, steps: "bring tumbler", location: null, object: "tumbler", need: null, split: "holdout4"}
+  - {text: "carry the hamper up to the bedroom", level: 3, steps: "bring hamper > bedroom", location: null, object: "hamper", need: null, split: "holdout4"}
+  - {text: "Please, the notepad, bring it to me.", level: 3, steps: "bring notepad", location: null, object: "notepad", need: null, split: "holdout4"}
+  - {text: "get me a tangerine, love", level: 3, steps: "bring tangerine", location: null, object: "tangerine", need: null, split: "holdout4"}
+  - {text: "give us the ipad", level: 3, steps: "bring ipad", location: null, object: "ipad", need: null, split: "holdout4"}
+  - {text: "find the pliers and bring them over to me", level: 3, steps: "bring pliers", location: null, object: "pliers", need: null, split: "holdout4"}
+  - {text: "fetch the pot plant", level: 3, steps: "bring pot plant", location: null, object: "pot plant", need: null, split: "holdout4"}
+  - {text: "pick up the sharpie", level: 3, steps: "take sharpie", location: null, object: "sharpie", need: null, split: "holdout4"}
+  - {text: "I want you to bring me the muesli", level: 3, steps: "bring muesli", location: null, object: "muesli", need: null, split: "holdout4"}
+  - {text: "bring the wicker basket to the hall", level: 3, steps: "bring wicker basket > hall", location: null, object: "wicker basket", need: null, split: "holdout4"}
+  - {text: "robot, get me my stuffed animal", level: 3, steps: "bring stuffed animal", location: null, object: "stuffed animal", need: null, split: "holdout4"}
+  - {text: "could you locate the bluetooth speaker", level: 3, steps: "find bluetooth speaker", location: null, object: "bluetooth speaker", need: null, split: "holdout4"}
+  - {text: "take the cereal bowl to the dining room", level: 3, steps: "bring cereal bowl > dining room", location: null, object: "cereal bowl", need: null, split: "holdout4"}
+  - {text: "my puzzle cube's gone missing, can you look for it", level: 3, steps: "find puzzle cube", location: null, object: "puzzle cube", need: null, split: "holdout4"}
+  - {text: "go and fetch the handsaw", level: 3, steps: "bring handsaw", location: null, object: "handsaw", need: null, split: "holdout4"}
+  - {text: "bring me a plate and a fork", level: 3, steps: "bring plate, bring fork", location: null, object: "plate", need: null, split: "holdout4"}
+  - {text: "I'm halfway through changing the baby's nappy, could you be a darling and bring me the hand towel", level: 3, steps: "bring hand towel", location: null, object: "hand towel", need: null, split: "holdout4"}
+  - {text: "retrieve the headset for me", level: 3, steps: "bring headset", location: null, object: "headset", need: null, split: "holdout4"}
+  - {text: "I've been weeding in the sun for hours and haven't had a sip of anything", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: "holdout4"}
+  - {text: "my throat feels like sandpaper", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: "holdout4"}
+  - {text: "the kids just got home from footy and they're ravenous", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: "holdout4"}
+  - {text: "I haven't had a bite since this morning", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: "holdout4"}
+  - {text: "I fancy some brekkie", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: "holdout4"}
+  - {text: "I've heated up some soup and I'm ready to tuck in", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: "holdout4"}
+  - {text: "I'm about to fry some eggs for the kids' dinner", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: "holdout4"}
+  - {text: "time for a cuppa, I reckon", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: "holdout4"}
+  - {text: "I need to snip this loose thread off my sleeve", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: "holdout4"}
+  - {text: "I've got to sign my son's permission slip for school", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: "holdout4"}
+  - {text: "the plumber's about to give me his number and I've nothing to write it down with", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: "holdout4"}
+  - {text: "my little girl wants to do some colouring in", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: "holdout4"}
+  - {text: "I'd like to curl up with a good story", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: "holdout4"}
+  - {text: "I need to staple my homework pages together", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: "holdout4"}
+  - {text: "the birthday card I made for gran ripped right down the middle", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: "holdout4"}
+  - {text: "ugh, the baby just flung her porridge all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: "holdout4"}
+  - {text: "I just dropped a whole pot of yoghurt on the tiles", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: "holdout4"}
+  - {text: "could you bring me something to mop this up with", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: "holdout4"}
+  - {text: "my hands are all floury from baking", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: "holdout4"}
+  - {text: "there's a bit of spinach stuck between my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: "holdout4"}
+  - {text: "the kids just climbed out of the paddling pool and they're soaked", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: "holdout4"}
+  - {text: "I've just stepped out of the bath", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: "holdout4"}
+  - {text: "I've been up since four and I'm knackered", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: "holdout4"}
+  - {text: "I've got a flight at six tomorrow and can't risk sleeping through it", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: "holdout4"}
+  - {text: "my toes have gone numb from the cold", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: "holdout4"}
+  - {text: "this room's like an icebox", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: "holdout4"}
+  - {text: "the power's gone off and it's pitch black", level: 4, steps: "need light", location: null, object: null, need: "light", split: "holdout4"}
+  - {text: "the twins are driving me up the wall, they need something to keep them busy", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: "holdout4"}
+  - {text: "my nephew keeps whining that he's bored stiff", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: "holdout4"}
+  - {text: "it's dead silent in here, I want something to listen to", level: 4, steps: "need music", location: null, object: null, need: "music", split: "holdout4"}
+  - {text: "I want to see the cricket match, it starts in five minutes", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: "holdout4"}
+  - {text: "I have to let my daughter know I'll be late home", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: "holdout4"}
+  - {text: "I've got to book our holiday online tonight", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: "holdout4"}
+  - {text: "the wheel's come off the pram", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: "holdout4"}
+  - {text: "I'd like to hang granddad's painting above the fireplace", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: "holdout4"}
+  - {text: "I need to make some holes in the wall for the curtain rail", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: "holdout4"}
+  - {text: "this fence post is too tall, I need to saw a bit off the top", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: "holdout4"}
+  - {text: "I need to find out how tall my son has grown", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: "holdout4"}
+  - {text: "I've got a pile of washing to take upstairs and only two hands", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: "holdout4"}
+  - {text: "the guests have arrived and I need to hand round the drinks", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: "holdout4"}
+  - {text: "  ...  ", reject: "EMPTY", split: "holdout4"}
+  - {text: " - ! - ", reject: "EMPTY", split: "holdout4"}
+  - {text: "ta very much, love", reject: "NONSENSE", split: "holdout4"}
+  - {text: "my granddaughter turns seven on Sunday", reject: "NONSENSE", split: "holdout4"}
+  - {text: "walk the dog round the block", reject: "UNKNOWN_ACTION", split: "holdout4"}
+  - {text: "tie my shoelaces, please", reject: "UNKNOWN_ACTION", split: "holdout4"}
+  - {text: "load the dishwasher", reject: "UNKNOWN_ACTION", split: "holdout4"}
+  - {text: "where's the loo?", reject: "QUESTION", split: "holdout4"}
+  - {text: "have you any idea where I put my mobile?", reject: "QUESTION", split: "holdout4"}
+  - {text: "is the kettle still hot?", reject: "QUESTION", split: "holdout4"}
+  - {text: "please don't go in the nursery, the baby's asleep", reject: "NEGATION", split: "holdout4"}
+  - {text: "no no, don't fetch the scissors", reject: "NEGATION", split: "holdout4"}
+  - {text: "go and find grandpa for me", reject: "OUT_OF_SCOPE", split: "holdout4"}
+  - {text: "take our visitor through to the sitting room", reject: "OUT_OF_SCOPE", split: "holdout4"}
+  - {text: "count the mugs in the cupboard", reject: "OUT_OF_SCOPE", split: "holdout4"}
+  - {text: "put the milk back in the fridge", reject: "OUT_OF_SCOPE", split: "holdout4"}
+  - {text: "fetch me the", reject: "MISSING_TARGET", split: "holdout4"}
+  - {text: "could you go and grab", reject: "MISSING_TARGET", split: "holdout4"}
+  - {text: "now listen, dear, I know you're very busy and I don't like to be a bother, but my daughter rang this morning and said she might pop round after work with the little ones, and I was wondering whether, when you have a spare moment and only if it's no trouble, you could possibly go into the kitchen and fetch me the big blue teapot from the cupboard above the kettle", reject: "TOO_LONG", split: "holdout4"}
+  - {text: "okay so what I need you to do, and this is a bit complicated so pay attention, is go to the garage, and then the shed, and then look for the drill, and if it isn't there go to the workshop and check the workbench and the shelves and the cabinet, and then bring whatever you find back to me here in the kitchen, alright?", reject: "TOO_LONG", split: "holdout4"}

@@ -127,7 +127,10 @@ class ClauseReader:
         verb_tok = tokens[i]
         verb = verb_tok.lemma_.lower() if verb_tok.pos_ in {"VERB", "AUX"} else verb_tok.lower_
         listed = self._verbs.listed(verb) or self._verbs.listed(verb_tok.lower_)
-        if listed is None and not (verb_tok.pos_ == "VERB" and verb_tok.tag_ in {"VB", "VBP"} and i == 0):
+        said_as_verb = verb_tok.pos_ == "VERB" and verb_tok.tag_ in {"VB", "VBP"} and i == 0
+        if listed is None and not said_as_verb and not negated and _leads_a_path(tokens, i, label_at):
+            said_as_verb = True  # "swing by the foyer": the tagger took "swing" for a noun
+        if listed is None and not said_as_verb:
             if i == 0 and not negated and is_statement(tokens):
                 return Clause(None, None, kind="statement", span=span)
             if verb_tok.pos_ != "VERB":
@@ -140,7 +143,9 @@ class ClauseReader:
             return Clause(verb, listed, self._phrases.read(tokens[i + 1 :], label_at, vocabulary),
                           negated=True, span=span)
         verb_class = listed if listed is not None else self._verbs.classify(verb)
-        rest = tokens[i + 1 :]
+        rest = [t for t in tokens[i + 1 :] if t.lower_ not in rules.REFLEXIVES]  # "get yourself to ..."
+        if verb_class is VerbClass.TAKE and len(rest) > 1 and rest[0].lower_ == "hold" and rest[1].lower_ == "of":
+            rest = rest[2:]  # "get hold of the wrench"
         # "go get the soap": the motion verb gives way to the action verb that follows it
         if verb_class is VerbClass.NAVIGATE and rest and rest[0].pos_ == "VERB":
             following = self._verbs.listed(rest[0].lemma_.lower())
@@ -156,4 +161,32 @@ class ClauseReader:
             rest = [t for t in rest if not (t.lower_ in rules.VERB_PARTICLES and (t.dep_ == "prt" or t is rest[0]
                                             or t is rest[-1]))]
         phrases = self._phrases.read(rest, label_at, vocabulary)
+        if (verb_class is None or (verb_class is VerbClass.CANNOT and verb in rules.POSTURE_VERBS)) \
+                and _goes_to_a_place(phrases, posture=verb in rules.POSTURE_VERBS):
+            verb_class = VerbClass.NAVIGATE  # "pop into the den", "go and stand by the cooker"
         return Clause(verb, verb_class, phrases, negated=negated, kind="command", span=span)
+
+
+def _leads_a_path(tokens: list[Token], i: int, label_at: dict[int, Span]) -> bool:
+    """Whether the clause's first word, not a label, is followed (after motion particles) by a path
+    preposition: then it is a verb whatever its tag ("swing by the foyer", "nip over to the den")."""
+    if i != 0 or tokens[i].i in label_at or not tokens[i].is_alpha:
+        return False
+    j = i + 1
+    while j < len(tokens) and tokens[j].lower_ in rules.MOTION_PARTICLES:
+        j += 1
+    return j < len(tokens) and j > i and tokens[j].lower_ in rules.PATH_PREPOSITIONS and j + 1 < len(tokens)
+
+
+def _goes_to_a_place(phrases: list[Phrase], *, posture: bool) -> bool:
+    """The phrases say where to go and nothing else to act on: a place first, introduced by a path
+    preposition (or, after a verb of being somewhere, any place preposition: "wait at the door")."""
+    if not phrases:
+        return False
+    first = phrases[0]
+    allowed = rules.PATH_PREPOSITIONS | (rules.PLACE_PREPOSITIONS if posture else frozenset())
+    if first.role != "thing" or first.prep not in allowed:
+        return False
+    if first.kind is not None and first.kind not in {"room", "furniture"}:
+        return False
+    return not any(p.prep is None and p.role == "thing" for p in phrases)

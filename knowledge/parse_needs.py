@@ -54,6 +54,14 @@ SITUATION_MARGIN = 0.15
 # label's own need's situations by OVERRIDE_MARGIN ("dry" is drying; a dry mouth is thirst).
 OVERRIDE_SIMILARITY = 0.6
 OVERRIDE_MARGIN = 0.1
+# A statement about the speaker or their surroundings ("my toes are numb", "it's pitch black in
+# here") is a situation at a lower similarity, when its best need also leads the second best.
+SPEAKER_SITUATION_SIMILARITY = 0.4
+SPEAKER_SITUATION_MARGIN = 0.12
+SPEAKER_SITUATION_LEAD = 0.05
+# The action a speaker wants to do ("I need to jot this down") names a need when it, or its verb,
+# is at least this similar to one of the need's labels.
+WANTED_ACTION_SIMILARITY = 0.6
 DRINK_SCORE = 0.7  # objects_for_need("thirst") score above which an object is a drink
 
 _STATE_TAGS = frozenset({"JJ", "JJR", "JJS", "VBN"})
@@ -126,9 +134,39 @@ class NeedReader:
                         if other != need[1] and score >= OVERRIDE_SIMILARITY and score - own >= OVERRIDE_MARGIN:
                             return span.text.lower().strip(" .!?,"), other, round(score, 4)
                 return need
+        wanted = self.by_wanted_action(span)
+        if wanted is not None:
+            return wanted
         if self._prototypes is not None:
             return self.by_situation(span)
         return self.need_in(span, inside) or self.by_similarity(span)
+
+    def by_wanted_action(self, span: Span) -> tuple[str, str, float] | None:
+        """'I need to scribble down this address', 'I must phone the dentist': the action the
+        speaker wants to do, grounded on the need labels by embedding (the action as said and its
+        verb alone, so an unusual verb is not outweighed by its object: "phone" is calling, whatever
+        "the dentist" is about)."""
+        action = _wanted_action(span)
+        if action is None:
+            return None
+        verb, phrase = action
+        readings = [phrase]
+        if not any(c.dep_ == "prt" for c in verb.children):  # "work out", "hand out" mean more than the verb
+            readings += [f"{verb.lemma_.lower()} something", verb.lemma_.lower()]
+        readings = list(dict.fromkeys(readings))
+        self._knowledge.embed(readings)  # one encoder pass for all readings; resolve() then hits the cache
+        best: tuple[str, str, float] | None = None
+        for reading in readings:
+            grounding = self._grounder.resolve(reading, ("need",))
+            if grounding.ontology_class is not None:
+                hit = (grounding.ontology_class, grounding.score)
+            elif grounding.nearest:
+                hit = (grounding.nearest[0][0], grounding.nearest[0][1])
+            else:
+                continue
+            if hit[1] >= WANTED_ACTION_SIMILARITY and (best is None or hit[1] > best[2]):
+                best = (phrase, hit[0], round(hit[1], 4))
+        return best
 
     def by_situation(self, span: Span) -> tuple[str, str, float] | None:
         """The need whose situation sentences the clause is most like, when clearly so."""
@@ -137,6 +175,10 @@ class NeedReader:
             return None
         need, score, no_need = scores[0]
         if score >= SITUATION_SIMILARITY and score - no_need >= SITUATION_MARGIN:
+            return span.text.lower().strip(" .!?,"), need, round(score, 4)
+        runner_up = scores[1][1] if len(scores) > 1 else -1.0
+        if (_about_the_speaker(span) and score >= SPEAKER_SITUATION_SIMILARITY
+                and score - no_need >= SPEAKER_SITUATION_MARGIN and score - runner_up >= SPEAKER_SITUATION_LEAD):
             return span.text.lower().strip(" .!?,"), need, round(score, 4)
         return None
 
@@ -217,6 +259,46 @@ class _Prototypes:
         if not any(owners):
             return None
         return cls(list(texts), list(owners), np.asarray(vectors, dtype=np.float32))
+
+
+_AMBIENT = frozenset({"here", "in here", "this room"})
+_WANT_FRAMES = frozenset({"want", "need", "like", "love", "have", "must", "got", "gotta", "wanna", "wish", "try"})
+
+
+def _wanted_action(span: Span) -> tuple[Token, str] | None:
+    """(verb, "verb and its complements") of 'I need to X ...', 'I'd like to X', 'I must X', or None.
+    Subordinate clauses ('before I forget it') are left out; the speaker must be the subject."""
+    for tok in span:
+        if tok.pos_ != "VERB" or tok.tag_ not in {"VB", "VBP"}:
+            continue
+        frame = tok.head if tok.dep_ == "xcomp" else tok
+        modal = any(c.lower_ in {"must", "should", "gotta"} and c.dep_ == "aux" for c in tok.children)
+        if tok.dep_ == "xcomp" and frame.lemma_.lower() not in _WANT_FRAMES:
+            continue
+        if tok.dep_ != "xcomp" and not modal:
+            continue
+        if not any(c.dep_ == "nsubj" and c.lower_ in _SPEAKER for c in frame.children):
+            continue
+        kept = [t for t in tok.subtree if span.start <= t.i < span.end
+                and not any(a.dep_ in {"advcl", "mark"} and a.i != tok.i and tok in a.ancestors for a in [t, *t.ancestors])
+                and t.dep_ != "aux" and not t.is_punct]
+        words = [t.lower_ for t in kept if t.tag_ != "PRP$" and t.pos_ != "DET"]
+        if words:
+            return tok, " ".join(words)
+    return None
+
+
+def _about_the_speaker(span: Span) -> bool:
+    """The speaker, their body, or where they are: 'I ...', 'my toes are numb', 'it's dark in here'
+    (but not 'my cat is sleeping': a statement about someone else states no need of the speaker)."""
+    for tok in span:
+        if tok.dep_ not in {"nsubj", "nsubjpass", "expl"}:
+            continue
+        if tok.lower_ in {"i", "we", "it", "there"}:
+            return True
+        if tok.lemma_.lower() in rules.BODY_PARTS and any(c.lower_ in {"my", "our"} for c in tok.children):
+            return True
+    return any(t.lower_ == "here" for t in span)
 
 
 def _about_the_past(span: Span) -> bool:

@@ -152,7 +152,8 @@ class PhraseReader:
             if np_tokens[k].i in label_at:  # "rubik's cube" is a label, not a possessor
                 continue
             if np_tokens[k].tag_ == "POS" or np_tokens[k].lower_ in {"'s", "’s"}:
-                np_tokens = np_tokens[k + 1 :]
+                # "the cola's in the kitchen": a final 's is "is", the thing before it is the phrase
+                np_tokens = np_tokens[:k] if k == len(np_tokens) - 1 else np_tokens[k + 1 :]
                 break
         kept = [
             t for t in np_tokens
@@ -176,7 +177,11 @@ class PhraseReader:
                 and not vocabulary.is_place(as_said)):
             lemma = last.lemma_.lower()
             if lemma and lemma != last.lower_ and lemma.isalpha():
-                words[-1] = lemma
+                singular_text = " ".join([*words[:-1], lemma])
+                # a label whose plural is a complement of its head ("chest of drawers") is kept as said
+                if (" of " not in as_said or vocabulary.get(as_said) is None
+                        or vocabulary.get(singular_text) is not None):
+                    words[-1] = lemma
         text = " ".join(words).replace(" 's", "'s").replace(" - ", "-")
         hit = vocabulary.get(text) or vocabulary.get(" ".join(t.lower_ for t in kept))
         if hit is None and last.i in label_at and label_at[last.i].end == last.i + 1:

@@ -27,17 +27,22 @@ _FRAME = re.compile(
     r"|i wonder if you could\s+|do you think you could\s+|do me a favou?r and\s+|go ahead and\s+"
     r"|(?:you should|you can|you could|you need to|you have to|you must|try to|please try to|make sure to)\s+"
     r"|(?:can|could|may) (?:i|we) (?:please )?(?:ask you to|have you)\s+"
-    r"|i'm asking you to\s+|it would be great if you could\s+|if you could\s+|help me (?:and )?)",
+    r"|i'm asking you to\s+|it would be great if you could\s+|if you could\s+|help me (?:and )?"
+    r"|you(?= (?:go|come|head|get|bring|fetch|find|take|grab|look|pick|run|walk|move|drive|pop)\b)\s+)",
     re.IGNORECASE,
 )
 _ASK_FOR = re.compile(r"^(?:can|could|may) (?:i|we) (?:please )?(?:have|get)\b", re.IGNORECASE)
 _TRAIL = re.compile(
-    r"(?:[\s,]+(?:please|thanks|thank you|now|right now|asap|quickly|robot|errand|buddy|for me please|"
-    r"if you can|if you could|if possible|when you can|when you get a chance|ok|okay))+[\s.!?]*$"
+    r"(?:[\s,]+(?:please|thanks|thank you|now|right now|asap|quickly|quick|robot|errand|buddy|for me please|"
+    r"if you can|if you could|if possible|when you can|when you get a chance|ok|okay|love|dear|mate|"
+    r"pet|sweetie|honey|would you|will you|could you|can you|would you mind))+[\s.!?]*$"
     r"|[\s.!]+$",
     re.IGNORECASE,
 )
 _MAKE_WAY = re.compile(r"\bmake (?:your|my|its) way\b", re.IGNORECASE)
+# "have a look for my phone" is "look for my phone" (not a question opening with "have").
+_HAVE_A_LOOK = re.compile(r"\b(?:have|take) a (?:quick |good |little )?(look|peek|search|hunt|rummage)\b",
+                          re.IGNORECASE)
 _SPACES = re.compile(r"\s+")
 
 
@@ -52,7 +57,8 @@ def strip_polite(text: str) -> str:
         body = _TRAIL.sub("", body).strip()
         if body == before:
             break
-    return _MAKE_WAY.sub("go", body)
+    return _HAVE_A_LOOK.sub(lambda m: "search" if m.group(1).lower() == "search" else "look",
+                            _MAKE_WAY.sub("go", body))
 
 
 def had_polite_frame(text: str) -> bool:
@@ -81,12 +87,22 @@ MULTIWORD_PREPOSITIONS = {
     ("back", "into"): "into",
     ("over", "into"): "into",
 }
+# Prepositions of a path: a verb errand does not know, followed by one of these and a place, is a
+# manner of going there ("pop into the den", "swing by the foyer", "scoot over to the bookcase").
+PATH_PREPOSITIONS = frozenset({"to", "into", "towards", "toward", "onto", "by", "past", "round", "around"})
+# Verbs of where to be, not of an action: with a path or a place they mean going there ("go and
+# stand by the cooker", "stop by the kitchen", "wait at the door").
+POSTURE_VERBS = frozenset({"stand", "stop", "wait", "stay", "park", "hang", "hover", "be"})
+# The speaker's body: "my toes are numb" is about the speaker, "my cat is sleeping" is not.
+BODY_PARTS = frozenset("""hand finger foot toe head mouth tooth teeth nose eye back leg arm stomach tummy belly
+    throat skin hair lip ear face neck shoulder knee body""".split())
+REFLEXIVES = frozenset({"yourself", "yourselves", "itself"})
 # Words between a motion verb and its preposition ("walk over to", "go straight to").
 VERB_PARTICLES = frozenset("up over back down out along away around".split())
 MOTION_PARTICLES = frozenset("over back down up straight right directly across around out away along on".split())
 
 CLAUSE_BREAKS = frozenset({",", ";", "and", "then", "afterwards", "afterward", "after", "next", "finally", "also",
-                           "plus", "but", "&", ":"})
+                           "plus", "but", "&", ":", "before", "while", "because", "since", "unless", "until"})
 CLAUSE_FILLERS = frozenset(
     "then and also next finally first now please just quickly afterwards afterward after that so ok okay "
     "then, immediately again".split()

@@ -25,7 +25,7 @@ from knowledge.verb_classes import VerbClass
 _CHAIN = ("search", "approach", "grasp_ready", "return")
 _GOAL_STAGE = {VerbClass.FIND: 2, VerbClass.TAKE: 3, VerbClass.BRING: 4}
 _NAVIGATION_PREPOSITIONS = frozenset({None, "to", "into", "towards", "toward", "in", "at", "inside", "onto",
-                                      "near", "by"})
+                                      "near", "by", "for", "past"})
 
 
 def as_object(phrase: Phrase) -> Phrase:
@@ -116,6 +116,7 @@ class StepBuilder:
     @staticmethod
     def _roles(clause: Clause, verb_class: VerbClass) -> tuple[Phrase | None, Phrase | None, Phrase | None]:
         obj = source = destination = None
+        place_first: Phrase | None = None  # "look in the wardrobe for my towel": the place said first
         for p in clause.phrases:
             if p.role == "user":
                 if p.prep in rules.DESTINATION_PREPOSITIONS or p.text == "here" or p.prep is None:
@@ -146,7 +147,11 @@ class StepBuilder:
                     source = p
                 elif obj is None and not is_place:
                     obj = p
+                elif obj is None and place_first is None:
+                    place_first = p
                 continue
+        if source is None and obj is not None and place_first is not None:
+            source = place_first
         return obj, source, destination
 
 

@@ -19,6 +19,7 @@ How a command is read:
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import logging
 import time
@@ -37,7 +38,7 @@ from knowledge.parse_grounding import Grounder
 from knowledge.parse_needs import NeedReader
 from knowledge.parse_phrases import PhraseReader
 from knowledge.parse_steps import StepBuilder
-from knowledge.parse_vocabulary import PLACE_KINDS, OntologyLabels, Vocabulary
+from knowledge.parse_vocabulary import PLACE_KINDS, THING_KINDS, OntologyLabels, Vocabulary
 from knowledge.verb_classes import VerbClass, VerbClassifier
 
 _log = logging.getLogger(__name__)
@@ -57,6 +58,12 @@ class CommandParser:
         self._clauses = ClauseReader(VerbClassifier(knowledge), PhraseReader())
         self._needs = NeedReader(self._nlp, knowledge, labels, grounder)
         self._steps = StepBuilder(grounder)
+        # The first parse pays for lazy set-up in spaCy and the encoder; pay it here, not on a command.
+        for warm_up in ("go to the kitchen", "I need to jot this down"):
+            try:
+                self.parse(warm_up)
+            except CommandError:
+                pass
 
     # ------------------------------------------------------------------ public API
 
@@ -142,7 +149,7 @@ class CommandParser:
             raise rejections.missing_target(indefinite_need[0].verb or "bring", indefinite_need[0].verb_class,
                                             needs="name an object or say what you need")
         if commands:
-            return self._steps.request(text, commands)
+            return self._steps.request(text, self._with_antecedent(commands, clauses, label_at, vocabulary))
         for clause in statements:
             converted = self._want_as_command(clause, need_spans, vocabulary)
             if converted is not None:
@@ -172,6 +179,33 @@ class CommandParser:
             if stated is not None and stated[1] == asked[1]:
                 return stated
         return None
+
+    def _with_antecedent(self, commands: list[Clause], clauses: list[Clause], label_at: dict[int, Span],
+                         vocabulary: Vocabulary) -> list[Clause]:
+        """'my mobile's on the nightstand, bring it here': "it" in the first command names the thing
+        a clause before it spoke of, and where that thing is becomes the place to look."""
+        first = commands[0]
+        anaphor = next((p for p in first.phrases if p.role == "anaphor" and p.prep in {None, "for"}), None)
+        if anaphor is None or first.span is None:
+            return commands
+        before = [c for c in clauses if c.span is not None and c.span.end <= first.span.start]
+        thing = place = None
+        for clause in before:
+            tokens = [t for t in clause.span if not t.is_punct]
+            for phrase in self._clauses.phrases(tokens, label_at, vocabulary):
+                if phrase.role != "thing":
+                    continue
+                if phrase.kind in PLACE_KINDS and phrase.prep in rules.PLACE_PREPOSITIONS:
+                    place = place or phrase
+                elif thing is None and phrase.prep is None and (phrase.kind in THING_KINDS or
+                                                                (phrase.kind is None and phrase.head_pos == "NOUN")):
+                    thing = phrase
+        if thing is None:
+            return commands
+        phrases = [dataclasses.replace(thing, prep=anaphor.prep) if p is anaphor else p for p in first.phrases]
+        if place is not None and not any(p.kind in PLACE_KINDS for p in phrases if p.prep in rules.PLACE_PREPOSITIONS):
+            phrases.append(dataclasses.replace(place, prep="on" if place.prep not in {"in", "inside"} else "in"))
+        return [dataclasses.replace(first, phrases=phrases), *commands[1:]]
 
     def _want_as_command(self, clause: Clause, need_spans: list[Span], vocabulary: Vocabulary) -> Clause | None:
         """'I want an apple', 'I need the scissors from the office' are requests to bring."""

@@ -177,3 +177,38 @@ def test_missing_target_examples_fit_the_verb(parser: CommandParser, command: st
     with pytest.raises(CommandError) as caught:
         parser.parse(command)
     assert caught.value.code == "MISSING_TARGET" and example in caught.value.message
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        # a verb errand does not know, followed by a path to a place, is a way of going there
+        ("pop into the kitchen for a sec", ["navigate:kitchen"]),
+        ("swing by the office", ["navigate:office"]),
+        ("could you nip over to the bedside table", ["navigate:bedside table"]),
+        ("get yourself to the kitchen", ["navigate:kitchen"]),
+        ("go and stand by the bedside table", ["navigate:bedside table"]),
+        ("head for the office", ["navigate:office"]),
+        ("first swing by the kitchen, after that the office", ["navigate:kitchen", "navigate:office"]),
+        # a trailing vocative or adverb is not a second place
+        ("head on over to the office, love", ["navigate:office"]),
+        ("you go to the kitchen now", ["navigate:kitchen"]),
+        # "have a look" is looking, not a question opening with "have"
+        ("have a look in the kitchen for the mug", ["navigate:kitchen", "search:mug", "approach:mug"]),
+        ("look in the kitchen for my mug", ["navigate:kitchen", "search:mug", "approach:mug"]),
+        ("get hold of the mug", ["search:mug", "approach:mug", "grasp_ready:mug"]),
+        # "it" names the thing a statement before the command spoke of, and where it is
+        ("the cola's in the kitchen, bring it here please",
+         ["navigate:kitchen"] + [s.format("cola") for s in FETCH]),
+        ("pick up the mug before the cat gets it", ["search:mug", "approach:mug", "grasp_ready:mug"]),
+    ],
+)
+def test_phrasings_generalised_by_grammar(parser: CommandParser, command: str, steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize("command", ["dance into the kitchen", "sing to the office"])
+def test_a_verb_errand_cannot_do_stays_rejected_with_a_path(parser: CommandParser, command: str) -> None:
+    with pytest.raises(CommandError) as error:
+        parser.parse(command)
+    assert error.value.code == "UNKNOWN_ACTION"
