@@ -1,9 +1,11 @@
 """Navigation benchmark: wall seconds per "go to" mission, sim/wall ratio, tick overhead.
 
-Usage: .venv/bin/python bench/bench_navigation.py [--world seed_apartment] [--rooms all]
+Usage: .venv/bin/python bench/bench_navigation.py [--world seed_apartment] [--places world|map]
 
 Runs "go to the ROOM" for every room of the world, each from the robot's start in a fresh
-session (no camera rendering), and prints per-mission and summary figures.
+session, and prints per-mission and summary figures. By default places come from the world file
+and no camera renders (navigation alone); ``--places map`` resolves them on the cached semantic
+map and maps while moving, as ``errand run`` does.
 """
 
 from __future__ import annotations
@@ -41,17 +43,20 @@ class TimedSim:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--world", default="seed_apartment")
+    parser.add_argument("--places", default="world", choices=["world", "map"],
+                        help="world: ground-truth places, no camera (navigation alone, the default); "
+                        "map: the world's cached semantic map, mapping while moving")
     args = parser.parse_args()
 
     setup_start = time.perf_counter()
-    session = open_session(args.world)
+    session = open_session(args.world, places=args.places)
     setup_s = time.perf_counter() - setup_start
     rooms = [r.id for r in session.world.rooms]
     print(f"world {args.world}: {len(rooms)} rooms; session set-up (compile + ray-cast map) {setup_s:.2f} s")
     print(f"{'room':16s} {'status':8s} {'sim_s':>7s} {'wall_s':>7s} {'ratio':>6s} {'path_m':>7s} {'tick_ms':>8s}")
     ratios, walls, tick_ms = [], [], []
     for room in rooms:
-        session = open_session(args.world)
+        session = open_session(args.world, places=args.places)
         timed = TimedSim(session.sim)
         session.sim = timed
         py_trees.blackboard.Blackboard.clear()

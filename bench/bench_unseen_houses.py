@@ -55,7 +55,7 @@ def run_world(seed: int, rooms: int, folder: Path, log, **generator) -> dict:
     path = folder / f"generated_{seed}.yaml"
     path.write_text(yaml.safe_dump(data, sort_keys=False))
     start = time.perf_counter()
-    session = open_session(path)
+    session = open_session(path, places="world")
     setup_s = time.perf_counter() - start
     outcomes = []
     for room in session.world.rooms:

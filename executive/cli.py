@@ -59,19 +59,24 @@ def cmd_run(args: argparse.Namespace) -> int:
     quiet = args.json or args.quiet
     progress = None if quiet else ProgressLine()
     try:
-        # With --places map and no --map, the world's cached map is used, explored the first time.
+        # Without --map the world's cached map is used, explored the first time.
         session = open_session(world, map_ref=args.map, seed=args.seed, detector=args.detector,
                                places=_place_source(args), progress=progress)
         result = execute_request(
-            request, session, dump_dir=args.dump_dir, progress=progress, max_sim_time_s=args.max_sim_time
+            request, session, dump_dir=args.dump_dir, progress=progress, max_sim_time_s=args.max_sim_time,
+            strategy=args.strategy, seed=args.seed,
         )
     finally:
         if progress is not None:
             progress.close()
+    explain = result.pop("explain", None)
     if args.json:
         print(json.dumps(result))
     else:
         _print_result(result)
+    if args.explain and explain:
+        # the candidate table of the search's last belief (after the misses it took)
+        print(explain, file=sys.stderr if args.json else sys.stdout)
     return 0 if result["status"] == "success" else 1
 
 
@@ -85,6 +90,11 @@ def _print_result(result: dict[str, Any]) -> None:
         f"driven {result['path_length_m']:.2f} m, {result['ticks']} ticks"
     )
     print(f"  final pose ({x:.2f}, {y:.2f}, {yaw:.2f}) in room {result.get('room')}")
+    if result.get("visited"):
+        print(f"  inspected {', '.join(result['visited'])}")
+    if result.get("found"):
+        found = result["found"]
+        print(f"  found {found['object']} on {found['support']} at sim {found['sim_time_s']:.1f} s")
 
 
 # ---------------------------------------------------------------- parse
@@ -185,9 +195,13 @@ def cmd_map(args: argparse.Namespace) -> int:
 
 
 def _place_source(args: argparse.Namespace) -> str:
+    """The robot's semantic map unless asked otherwise; a bare Nav2 grid names no places, so with
+    one the world file's places are used."""
     if args.places is not None:
         return args.places
-    return "map" if args.map is not None and str(args.map).endswith(".json") else "world"
+    if args.map is not None and not str(args.map).endswith(".json"):
+        return "world"
+    return "map"
 
 
 def _default_detector() -> str:
@@ -222,10 +236,12 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--detector", default=None, choices=["cnn", "oracle"],
                      help="perception while the mission runs, and for building a map (default cnn)")
     run.add_argument("--places", default=None, choices=["world", "map"],
-                     help="where places come from: the world file (default without --map), or the robot's "
-                     "semantic map (default with a --map JSON; without one, the world's cached map, "
-                     "explored first when absent)")
+                     help="where places come from: the robot's semantic map (default: the --map JSON, "
+                     "else the world's cached map, explored first when absent), or the world file "
+                     "(ground truth places, no perception: a baseline)")
     run.add_argument("--strategy", default="errand", choices=["errand", "semantic", "nearest", "tsp", "random", "oracle"])
+    run.add_argument("--explain", action="store_true",
+                     help="print the search's candidate table: each surface's terms and probability")
     run.add_argument("--seed", type=int, default=0)
     run.add_argument("--json", action="store_true", help="print one JSON result object on stdout")
     run.add_argument("--quiet", action="store_true", help="no progress on stderr")

@@ -133,15 +133,16 @@ def open_session(
     map_ref: str | os.PathLike[str] | None = None,
     seed: int = 0,
     detector: str | None = None,
-    places: str = "world",
+    places: str = "map",
     progress: Any = None,
 ) -> Session:
     """A live simulation with every service wired.
 
-    ``places``: "world" (default for now) resolves commands on the world file, with no camera or
-    perception in the loop (plain navigation, fastest); "map" resolves them on the semantic map —
-    ``map_ref`` (a semantic map JSON) if given, else the cached map of this world and detector,
-    built by exploration when absent (``executive.mapping``) — and maps while every mission runs;
+    ``places``: "map" (the default) resolves commands on the semantic map — ``map_ref`` (a
+    semantic map JSON) if given, else the cached map of this world and detector, built by
+    exploration when absent (``executive.mapping``) — and maps while every mission runs; "world"
+    resolves them on the world file's ground truth, with no camera or perception in the loop (a
+    baseline for plain navigation, fastest);
     "none" starts with an empty map (used by the exploration itself). A Nav2 ``map.yaml`` as
     ``map_ref`` replaces the ray-cast grid and keeps world places.
     """

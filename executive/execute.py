@@ -31,6 +31,23 @@ def _mission_failure() -> MissionFailure | None:
     return value if isinstance(value, MissionFailure) else None
 
 
+def _search_result() -> dict[str, Any]:
+    """visited / found / explain of the search, when the mission searched."""
+    storage = py_trees.blackboard.Blackboard.storage
+    out: dict[str, Any] = {}
+    if keys.SEARCH_VISITED in storage:
+        out["visited"] = list(storage[keys.SEARCH_VISITED])
+    found = storage.get(keys.SEARCH_FOUND)
+    if found:
+        out["found"] = {k: found[k] for k in ("object", "support", "sim_time_s")}
+    belief = storage.get(keys.SEARCH_BELIEF)
+    if belief is not None:
+        from executive.search_belief import explain_table
+
+        out["explain"] = explain_table(belief)
+    return out
+
+
 def execute_request(
     request: ParsedRequest,
     session: Session,
@@ -39,12 +56,15 @@ def execute_request(
     progress: ProgressCallback | None = None,
     max_sim_time_s: float = 900.0,
     should_stop: Callable[[], bool] | None = None,
+    strategy: str = "errand",
+    seed: int = 0,
 ) -> dict[str, Any]:
     """Build the mission tree, tick it to the end and return the result object."""
-    from trees.mission import mission_tree
+    from trees.mission import MissionOptions, mission_tree
 
     py_trees.blackboard.Blackboard.clear()
-    root = mission_tree(request, mapping=session.services.camera is not None)
+    root = mission_tree(request, mapping=session.services.camera is not None,
+                        options=MissionOptions(strategy=strategy, seed=seed))
     for node in root.iterate():
         node.setup(services=session.services)
     recorder = EventRecorder(root, snapshots=dump_dir is not None)
@@ -75,6 +95,7 @@ def execute_request(
         path_length_m=session.services.base.odometer_m - odometer_start,
         final_pose=final_pose,
         extra={
+            **_search_result(),
             # Ground truth, for scoring only: the executive never reads these.
             "room": room,
             "collision_steps": session.sim.robot_contact_steps - collisions_start,

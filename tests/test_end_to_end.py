@@ -152,7 +152,7 @@ def test_a_room_the_robot_cannot_enter_is_a_bad_world(tmp_path: Path) -> None:
 def test_unreachable_furniture_fails_with_exit_1_and_a_reason(tmp_path: Path) -> None:
     path = tmp_path / "boxed.yaml"
     path.write_text(BOXED_DESK)
-    proc = errand("run", "go to the desk", "--world", str(path), "--json")
+    proc = errand("run", "go to the desk", "--world", str(path), "--places", "world", "--json")
     assert proc.returncode == 1, proc.stderr
     result = json.loads(proc.stdout)
     assert result["status"] == "failure" and result["reason_code"] == "no_goal_pose"

@@ -31,7 +31,7 @@ def test_reaches_every_room_of_an_unseen_house(seed: int, rooms: int, options: d
     data = generate_world(seed, rooms=rooms, **options)
     path = tmp_path / f"generated_{seed}.yaml"
     path.write_text(yaml.safe_dump(data, sort_keys=False))
-    session = open_session(path)
+    session = open_session(path, places="world")
     failures = []
     for room in session.world.rooms:
         result = execute_request(parse_command(f"go to the {room.id}", session.world), session)

@@ -1,7 +1,8 @@
 """The mission tree for a parsed request: one subtree per task step, in order.
 
-Later task types (search, approach, grasp_ready, return) register their factories in
-``SUBTREE_FACTORIES``; the mission tree itself does not change. With ``mapping=True`` the task
+Each task type registers its factory in ``SUBTREE_FACTORIES`` (navigate, search, approach,
+return; grasp_ready when the arm is wired); the mission tree itself does not change. Factories get
+the step and the mission's options (search strategy, seed). With ``mapping=True`` the task
 runs in a Parallel beside ``MapWhileMoving``, so every mission maps as it goes (the 2018 paper's
 passive learning); the Parallel ends when the task does.
 """
@@ -9,6 +10,7 @@ passive learning); the Parallel ends when the task does.
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import py_trees
 
@@ -16,17 +18,42 @@ from executive.errors import CommandError, UserInputError
 from behaviours.map_while_moving import MapWhileMoving
 from executive.requests import ParsedRequest, TaskStep
 from trees.navigate import navigate_subtree
+from trees.search import approach_subtree, return_subtree, search_subtree
 
-SubtreeFactory = Callable[[TaskStep], py_trees.behaviour.Behaviour]
+@dataclass(frozen=True, slots=True)
+class MissionOptions:
+    strategy: str = "errand"  # the search order (executive.search_order.STRATEGIES)
+    seed: int = 0
 
 
-def _navigate(step: TaskStep) -> py_trees.behaviour.Behaviour:
+SubtreeFactory = Callable[[TaskStep, MissionOptions], py_trees.behaviour.Behaviour]
+
+
+def _target(step: TaskStep, what: str) -> str:
     if not step.target:
-        raise CommandError("a navigate step needs a place to go to", code="MISSING_TARGET")
-    return navigate_subtree(step.target)
+        raise CommandError(f"a {step.action} step needs {what}", code="MISSING_TARGET")
+    return step.target
 
 
-SUBTREE_FACTORIES: dict[str, SubtreeFactory] = {"navigate": _navigate}
+def _navigate(step: TaskStep, options: MissionOptions) -> py_trees.behaviour.Behaviour:
+    return navigate_subtree(_target(step, "a place to go to"))
+
+
+def _search(step: TaskStep, options: MissionOptions) -> py_trees.behaviour.Behaviour:
+    return search_subtree(_target(step, "an object to look for"), strategy=options.strategy, seed=options.seed)
+
+
+def _approach(step: TaskStep, options: MissionOptions) -> py_trees.behaviour.Behaviour:
+    return approach_subtree(_target(step, "an object to approach"))
+
+
+def _return(step: TaskStep, options: MissionOptions) -> py_trees.behaviour.Behaviour:
+    return return_subtree(step.target or "user")
+
+
+SUBTREE_FACTORIES: dict[str, SubtreeFactory] = {
+    "navigate": _navigate, "search": _search, "approach": _approach, "return": _return,
+}
 
 
 def with_mapping(task: py_trees.behaviour.Behaviour, *, every_ticks: int = 3) -> py_trees.behaviour.Behaviour:
@@ -38,7 +65,8 @@ def with_mapping(task: py_trees.behaviour.Behaviour, *, every_ticks: int = 3) ->
     )
 
 
-def mission_tree(request: ParsedRequest, *, mapping: bool = False) -> py_trees.behaviour.Behaviour:
+def mission_tree(request: ParsedRequest, *, mapping: bool = False,
+                 options: MissionOptions = MissionOptions()) -> py_trees.behaviour.Behaviour:
     """Sequence of the steps' subtrees; UserInputError when a step's action is not available yet."""
     children = []
     for step in request.steps:
@@ -49,6 +77,6 @@ def mission_tree(request: ParsedRequest, *, mapping: bool = False) -> py_trees.b
                 f"this version cannot '{step.action}' yet; available task types: {available}",
                 code="unsupported_action",
             )
-        children.append(factory(step))
+        children.append(factory(step, options))
     task = py_trees.composites.Sequence(name=f"Mission: {request.command}", memory=True, children=children)
     return with_mapping(task) if mapping else task

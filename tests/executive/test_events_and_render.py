@@ -49,10 +49,19 @@ def test_mission_tree_has_one_subtree_per_step() -> None:
     assert [c.name for c in root.children] == ["Go to kitchen", "Go to office"]
 
 
-def test_unsupported_action_is_bad_input() -> None:
+def test_unsupported_action_is_bad_input(monkeypatch: pytest.MonkeyPatch) -> None:
+    from trees import mission
+
+    monkeypatch.delitem(mission.SUBTREE_FACTORIES, "search")
     request = ParsedRequest(command="x", level=3, steps=(TaskStep("search", "glass"),))
     with pytest.raises(UserInputError, match="search"):
         mission_tree(request)
+
+
+def test_a_fetch_becomes_search_approach_and_return_subtrees() -> None:
+    steps = (TaskStep("search", "glass"), TaskStep("approach", "glass"), TaskStep("return", "user"))
+    root = mission_tree(ParsedRequest(command="find", level=3, steps=steps))
+    assert [c.name for c in root.children] == ["Search for glass", "Approach glass", "Return to the user"]
 
 
 @pytest.mark.parametrize("fmt", ["unicode", "ascii", "dot", "svg"])

@@ -1,0 +1,31 @@
+"""UntilFound: run the inspect-one-surface child again after each miss, until found or exhausted.
+
+SUCCESS when the child succeeds (the target was seen); FAILURE when the child fails and the
+search order is exhausted; otherwise RUNNING, and the child starts afresh on the next tick with
+the next surface. (py_trees' Retry counts failures; a search ends when its candidates do.)
+"""
+
+from __future__ import annotations
+
+import py_trees
+from py_trees.common import Status
+
+from behaviours.plan_search import register_search_keys
+from executive import blackboard_keys as keys
+
+
+class UntilFound(py_trees.decorators.Decorator):
+    def __init__(self, child: py_trees.behaviour.Behaviour, *, name: str = "Until found") -> None:
+        super().__init__(name=name, child=child)
+        self.bb = self.attach_blackboard_client(name=self.name)
+        register_search_keys(self.bb, access=py_trees.common.Access.READ)
+
+    def update(self) -> Status:
+        status = self.decorated.status
+        if status == Status.SUCCESS:
+            return Status.SUCCESS
+        if status == Status.FAILURE:
+            exhausted = self.bb.exists(keys.SEARCH_EXHAUSTED) and self.bb.get(keys.SEARCH_EXHAUSTED)
+            self.feedback_message = "every candidate inspected" if exhausted else "next surface"
+            return Status.FAILURE if exhausted else Status.RUNNING
+        return status

@@ -1,0 +1,104 @@
+"""The search, approach and return subtrees against fakes: plan, inspect in order, find, approach."""
+
+from __future__ import annotations
+
+import math
+
+import py_trees
+from py_trees.common import Status
+
+from executive import blackboard_keys as keys
+from executive.clock import SimClock
+from executive.messages import CameraFrame, Detection, Place, Pose2D, Rect
+from executive.runner import TickRunner
+from executive.services import Services
+from perception.semantic_map import SemanticMap
+from tests.fakes import FakeBase, FakeGoalPoses, FakePlaces, FakePlanner, FakeSim
+from tests.behaviours.test_mapping_behaviours import FakeCamera, FakeHead
+from trees.mission import with_mapping
+from trees.search import approach_subtree, return_subtree, search_subtree
+
+TABLES = {"furn_0": (2.0, 2.0), "furn_1": (6.0, 2.0)}
+
+
+def table(fid: str, stamp_s: float = 0.0) -> Detection:
+    x, y = TABLES[fid]
+    return Detection(label="table", confidence=0.95, kind="furniture", position_m=(x, y, 0.375),
+                     size_m=(1.2, 0.8, 0.75), pixel_box=(0, 0, 3, 3), stamp_s=stamp_s)
+
+
+class NearDetector:
+    """Sees the mug on furn_1 only from within 1.5 m of it (the camera's range in this fake)."""
+
+    def __init__(self, base: FakeBase, mug_on: str | None = "furn_1") -> None:
+        self.base, self.mug_on = base, mug_on
+
+    def detect(self, frame: CameraFrame) -> list[Detection]:
+        if self.mug_on is None:
+            return []
+        x, y = TABLES[self.mug_on]
+        pose = self.base.pose()
+        if math.hypot(pose.x_m - x, pose.y_m - y) > 1.5:
+            return []
+        return [Detection(label="mug", confidence=0.9, kind="object", position_m=(x + 0.1, y, 0.8),
+                          size_m=(0.08, 0.08, 0.1), pixel_box=(1, 1, 2, 2), stamp_s=frame.stamp_s)]
+
+
+def setting(mug_on: str | None = "furn_1") -> tuple[FakeBase, FakeSim, Services]:
+    base = FakeBase(Pose2D(0.5, 2.0, 0.0), speed_mps=2.0)
+    sim = FakeSim(base)
+    smap = SemanticMap()
+    smap.integrate([table("furn_0"), table("furn_1")], now_s=0.0)
+    assert [f.id for f in smap.furniture] == ["furn_0", "furn_1"]
+    places = FakePlaces({f.id: Place("furniture", f.id, "table", Rect(*f.footprint), Pose2D(*f.pose), f.size)
+                         for f in smap.furniture})
+    services = Services(clock=SimClock(sim), base=base, planner=FakePlanner(), goal_poses=FakeGoalPoses(),
+                        places=places, user_pose=Pose2D(0.5, 0.5, 0.0), camera=FakeCamera(), head=FakeHead(),
+                        detector=NearDetector(base, mug_on), semantic_map=smap)
+    return base, sim, services
+
+
+def run(root: py_trees.behaviour.Behaviour, sim: FakeSim, services: Services, max_s: float = 120.0):
+    py_trees.blackboard.Blackboard.clear()
+    root = with_mapping(root, every_ticks=1)
+    for node in root.iterate():
+        node.setup(services=services)
+    return TickRunner(root=root, sim=sim, max_sim_time_s=max_s).run()
+
+
+def test_search_visits_surfaces_in_order_until_it_sees_the_target() -> None:
+    base, sim, services = setting("furn_1")
+    outcome = run(search_subtree("mug", strategy="nearest"), sim, services)
+    storage = py_trees.blackboard.Blackboard.storage
+    assert outcome.status == Status.SUCCESS
+    assert storage[keys.SEARCH_VISITED] == ["furn_0", "furn_1"]  # nearest first, the mug was on the second
+    assert storage[keys.SEARCH_FOUND]["support"] == "furn_1"
+    assert math.hypot(base.pose().x_m - 6.0, base.pose().y_m - 2.0) < 1.5
+
+
+def test_a_target_nowhere_fails_with_what_was_inspected() -> None:
+    _, sim, services = setting(None)
+    outcome = run(search_subtree("mug"), sim, services)
+    failure = py_trees.blackboard.Blackboard.storage[keys.MISSION_FAILURE]
+    assert outcome.status == Status.FAILURE
+    assert failure.code == "not_found" and "furn_0" in failure.message and "furn_1" in failure.message
+
+
+def test_a_map_that_already_holds_the_target_is_memory_not_sight() -> None:
+    _, sim, services = setting(None)
+    services.semantic_map.integrate([Detection(label="mug", confidence=0.95, kind="object",
+                                               position_m=(2.1, 2.0, 0.8), size_m=(0.08, 0.08, 0.1),
+                                               pixel_box=(1, 1, 2, 2), stamp_s=0.0)] * 5, now_s=0.0)
+    outcome = run(search_subtree("mug"), sim, services)
+    assert outcome.status == Status.FAILURE  # remembered on furn_0, but no camera sighting now
+
+
+def test_approach_and_return_drive_beside_the_support_then_to_the_user() -> None:
+    base, sim, services = setting("furn_1")
+    mission = py_trees.composites.Sequence(name="fetch", memory=True, children=[
+        search_subtree("mug"), approach_subtree("mug"), return_subtree("user")])
+    outcome = run(mission, sim, services)
+    assert outcome.status == Status.SUCCESS
+    assert (base.pose().x_m, base.pose().y_m) == (0.5, 0.5)
+    goals = [g.path.waypoints[-1] for g in base.goals]
+    assert goals[-2] == (5.0, 2.0)  # the fake's pose beside furn_1: 0.4 m off its near edge

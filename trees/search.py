@@ -1,0 +1,51 @@
+"""The search, approach and return subtrees.
+
+    search:   PlanSearch -> UntilFound(Sequence: NextSurface -> ChooseGoalPose -> NavigateTo -> LookFor)
+    approach: a pose beside the surface the target was seen on, facing it, and drive there
+    return:   to the user's pose, or to a named place
+
+The search visits the robot's own mapped surfaces in the order ``strategy`` chooses (see
+``behaviours.search_context``); a surface it cannot reach is skipped (the navigate failure is a
+miss, not the end of the search).
+"""
+
+from __future__ import annotations
+
+import py_trees
+
+from behaviours.choose_goal_pose import ChooseGoalPose
+from behaviours.look_for import LookFor
+from behaviours.navigate_to import NavigateTo
+from behaviours.next_surface import NextSurface
+from behaviours.plan_search import PlanSearch
+from behaviours.support_place import SupportPlace, UserGoal
+from behaviours.until_found import UntilFound
+from trees.navigate import navigate_subtree
+
+
+def search_subtree(target: str, *, strategy: str = "errand", seed: int = 0) -> py_trees.behaviour.Behaviour:
+    inspect = py_trees.composites.Sequence(
+        name="Inspect next surface", memory=True,
+        children=[NextSurface(), ChooseGoalPose(name="View pose"), NavigateTo(replans=1, name="Drive to surface"),
+                  LookFor(strategy=strategy, seed=seed)],
+    )
+    return py_trees.composites.Sequence(
+        name=f"Search for {target}", memory=True,
+        children=[PlanSearch(target=target, strategy=strategy, seed=seed), UntilFound(inspect)],
+    )
+
+
+def approach_subtree(target: str) -> py_trees.behaviour.Behaviour:
+    return py_trees.composites.Sequence(
+        name=f"Approach {target}", memory=True,
+        children=[SupportPlace(), ChooseGoalPose(name="Approach pose"), NavigateTo(replans=1, name=f"Drive to {target}")],
+    )
+
+
+def return_subtree(target: str) -> py_trees.behaviour.Behaviour:
+    if target in {"", "user"}:
+        return py_trees.composites.Sequence(
+            name="Return to the user", memory=True,
+            children=[UserGoal(), NavigateTo(replans=1, name="Drive to the user")],
+        )
+    return navigate_subtree(target)
