@@ -17,3 +17,9 @@ def record_failure(client: py_trees.blackboard.Client, *, code: str, message: st
     if client.exists(keys.MISSION_FAILURE) and client.get(keys.MISSION_FAILURE) is not None:
         return
     client.set(keys.MISSION_FAILURE, MissionFailure(code=code, message=message, behaviour=behaviour))
+
+
+def clear_failure(client: py_trees.blackboard.Client) -> None:
+    """Forget a recorded failure the tree recovered from (the search moved on to the next
+    surface, the grasp to the next pose): the mission's reason must be why it finally failed."""
+    client.set(keys.MISSION_FAILURE, None)

@@ -11,6 +11,7 @@ loop around it moves on.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import py_trees
 from py_trees.common import Status
@@ -39,11 +40,11 @@ def sighting(services: Services, target: str, baseline: dict[str, int]) -> dict 
 
 class LookFor(py_trees.behaviour.Behaviour):
     def __init__(self, *, strategy: str = "errand", dwell_s: float = 3.0, seed: int = 0,
-                 name: str = "Look for target") -> None:
+                 oracle: Callable[[str], str | None] | None = None, name: str = "Look for target") -> None:
         super().__init__(name=name)
         if dwell_s <= 0:
             raise ValueError(f"{name}: dwell_s must be > 0")
-        self.strategy, self.dwell_s, self.seed = strategy, dwell_s, seed
+        self.strategy, self.dwell_s, self.seed, self.oracle = strategy, dwell_s, seed, oracle
         self.services: Services | None = None
         self.handle: GoalHandle | None = None
         self.until_s = 0.0
@@ -90,7 +91,8 @@ class LookFor(py_trees.behaviour.Behaviour):
         evidence = context.surface_evidence(self.services, target, searched=visited)
         evidence = [e for e in evidence if e.furniture_id in set(belief.ids())]
         self.bb.set(keys.SEARCH_ORDER, context.visiting_order(
-            self.services, belief, evidence, strategy=self.strategy, seed=self.seed))
+            self.services, belief, evidence, strategy=self.strategy, seed=self.seed + len(visited),
+            oracle_support=self.oracle(target) if self.oracle else None))
         self.feedback_message = f"{target} not on {fid}"
         return Status.FAILURE
 

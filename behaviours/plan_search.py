@@ -8,6 +8,8 @@ time. Fails with ``no_candidates`` when the map holds no surface to look on.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import py_trees
 from py_trees.common import Access, Status
 
@@ -26,9 +28,10 @@ def register_search_keys(client: py_trees.blackboard.Client, access: Access = Ac
 
 
 class PlanSearch(py_trees.behaviour.Behaviour):
-    def __init__(self, *, target: str, strategy: str = "errand", seed: int = 0, name: str | None = None) -> None:
+    def __init__(self, *, target: str, strategy: str = "errand", seed: int = 0,
+                 oracle: Callable[[str], str | None] | None = None, name: str | None = None) -> None:
         super().__init__(name=name or f"Plan search for '{target}'")
-        self.target, self.strategy, self.seed = target, strategy, seed
+        self.target, self.strategy, self.seed, self.oracle = target, strategy, seed, oracle
         self.services: Services | None = None
         self.bb = self.attach_blackboard_client(name=self.name)
         register_search_keys(self.bb)
@@ -48,7 +51,8 @@ class PlanSearch(py_trees.behaviour.Behaviour):
             self.feedback_message = message
             return Status.FAILURE
         belief = context.belief_for(self.services, target, evidence)
-        order = context.visiting_order(self.services, belief, evidence, strategy=self.strategy, seed=self.seed)
+        order = context.visiting_order(self.services, belief, evidence, strategy=self.strategy, seed=self.seed,
+                                       oracle_support=self.oracle(target) if self.oracle else None)
         self.bb.set(keys.SEARCH_TARGET, target)
         self.bb.set(keys.SEARCH_STARTED_S, self.services.clock.now_s)
         # what the map already held is memory, not sight: only sightings from now on find it

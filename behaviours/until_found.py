@@ -10,6 +10,7 @@ from __future__ import annotations
 import py_trees
 from py_trees.common import Status
 
+from behaviours.failure import clear_failure, register_failure_key
 from behaviours.plan_search import register_search_keys
 from executive import blackboard_keys as keys
 
@@ -19,6 +20,7 @@ class UntilFound(py_trees.decorators.Decorator):
         super().__init__(name=name, child=child)
         self.bb = self.attach_blackboard_client(name=self.name)
         register_search_keys(self.bb, access=py_trees.common.Access.READ)
+        register_failure_key(self.bb)
 
     def update(self) -> Status:
         status = self.decorated.status
@@ -27,5 +29,8 @@ class UntilFound(py_trees.decorators.Decorator):
         if status == Status.FAILURE:
             exhausted = self.bb.exists(keys.SEARCH_EXHAUSTED) and self.bb.get(keys.SEARCH_EXHAUSTED)
             self.feedback_message = "every candidate inspected" if exhausted else "next surface"
-            return Status.FAILURE if exhausted else Status.RUNNING
+            if exhausted:
+                return Status.FAILURE
+            clear_failure(self.bb)  # e.g. a surface it could not drive to: the search goes on
+            return Status.RUNNING
         return status

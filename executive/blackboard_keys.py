@@ -18,3 +18,7 @@ SEARCH_VISITED = "/search/visited"  # list[str]: furniture ids inspected, in ord
 SEARCH_CURRENT = "/search/current"  # str | None: the furniture id being inspected
 SEARCH_EXHAUSTED = "/search/exhausted"  # bool: every candidate surface was inspected
 SEARCH_FOUND = "/search/found"  # dict | None: {"object", "support", "sim_time_s"} of the first sighting
+GRASP_POSES = "/grasp/poses"  # list[Pose2D]: base poses the arm reaches the object from, best first
+GRASP_READY = "/grasp/ready"  # bool: the grasp-ready test passed
+GRASP_GRIPPER_TO_OBJECT = "/grasp/gripper_to_object_m"  # float | None
+GRASP_REASON = "/grasp/reason"  # str: what the grasp-ready test found

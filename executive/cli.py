@@ -39,7 +39,7 @@ def _parse_command(text: str, places: dict[str, tuple[str, str]] | None = None) 
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from executive.compose import load_world_or_exit, open_session
+    from executive.compose import load_world_or_exit, open_session, search_oracle
     from executive.execute import execute_request
     from executive.progress import ProgressLine
     from executive.protocols import UnknownPlaceError
@@ -65,6 +65,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         result = execute_request(
             request, session, dump_dir=args.dump_dir, progress=progress, max_sim_time_s=args.max_sim_time,
             strategy=args.strategy, seed=args.seed,
+            oracle=search_oracle(session) if args.strategy == "oracle" else None,
         )
     finally:
         if progress is not None:

@@ -210,6 +210,7 @@ def open_session(
         rng=rng,
         camera=sim.camera() if perceive else None,
         head=sim.head if perceive else None,
+        arm=sim.arm if perceive else None,
         detector=make_detector(detector, sim, np.random.default_rng(seed + 1)) if perceive else None,
         semantic_map=smap if perceive else None,
         memory=memory if perceive else None,
@@ -233,3 +234,25 @@ def parse_command(text: str, world: Any | None = None) -> Any:
 
     places = WorldPlaceIndex(world).spoken_ids() if world is not None else None
     return load_parser().parse(text, places=places)
+
+
+def search_oracle(session: Session) -> Any:
+    """Ground truth for the ``oracle`` search strategy (a baseline, never the default): target
+    class -> the mapped furniture whose footprint holds a true instance of it now, or None."""
+    from sim.map_scoring import true_object_positions
+
+    def oracle(target_class: str) -> str | None:
+        smap = session.services.semantic_map
+        if smap is None:
+            return None
+        truth = true_object_positions(session.sim.model, session.sim.data, session.world)
+        for obj in session.world.objects:
+            if obj.type != target_class:
+                continue
+            x, y, _ = truth[obj.id]
+            holders = [f for f in smap.furniture if f.contains_xy(x, y, margin_m=0.1)]
+            if holders:
+                return min(holders, key=lambda f: (f.pose[0] - x) ** 2 + (f.pose[1] - y) ** 2).id
+        return None
+
+    return oracle

@@ -32,7 +32,8 @@ def _mission_failure() -> MissionFailure | None:
 
 
 def _search_result() -> dict[str, Any]:
-    """visited / found / explain of the search, when the mission searched."""
+    """visited / found / explain of the search and grasp_ready / gripper_to_object_m of the arm,
+    when the mission did those."""
     storage = py_trees.blackboard.Blackboard.storage
     out: dict[str, Any] = {}
     if keys.SEARCH_VISITED in storage:
@@ -40,6 +41,11 @@ def _search_result() -> dict[str, Any]:
     found = storage.get(keys.SEARCH_FOUND)
     if found:
         out["found"] = {k: found[k] for k in ("object", "support", "sim_time_s")}
+    if keys.GRASP_READY in storage:
+        out["grasp_ready"] = bool(storage[keys.GRASP_READY])
+        distance = storage.get(keys.GRASP_GRIPPER_TO_OBJECT)
+        out["gripper_to_object_m"] = None if distance is None else round(float(distance), 4)
+        out["grasp_reason"] = storage.get(keys.GRASP_REASON, "")
     belief = storage.get(keys.SEARCH_BELIEF)
     if belief is not None:
         from executive.search_belief import explain_table
@@ -58,13 +64,14 @@ def execute_request(
     should_stop: Callable[[], bool] | None = None,
     strategy: str = "errand",
     seed: int = 0,
+    oracle: Callable[[str], str | None] | None = None,
 ) -> dict[str, Any]:
     """Build the mission tree, tick it to the end and return the result object."""
     from trees.mission import MissionOptions, mission_tree
 
     py_trees.blackboard.Blackboard.clear()
     root = mission_tree(request, mapping=session.services.camera is not None,
-                        options=MissionOptions(strategy=strategy, seed=seed))
+                        options=MissionOptions(strategy=strategy, seed=seed, oracle=oracle))
     for node in root.iterate():
         node.setup(services=session.services)
     recorder = EventRecorder(root, snapshots=dump_dir is not None)

@@ -28,7 +28,8 @@ import py_trees
 
 log = logging.getLogger(__name__)
 
-MAP_CACHE_VERSION = 3  # 2: objects need a supporting surface; 3: confirmed, merged objects only
+MAP_CACHE_VERSION = 4  # 2: objects need a supporting surface; 3: confirmed, merged objects only;
+# 4: furniture boxes around the middle of what was seen, not its centroid
 
 
 @dataclass(frozen=True, slots=True)

@@ -227,3 +227,6 @@ class Detection:
     pixel_box: tuple[int, int, int, int]  # u_min, v_min, u_max, v_max
     stamp_s: float
     scores: tuple[tuple[str, float], ...] = ()  # the classifier's top labels, best first
+    # middle of its points' bounding box (``position_m`` +- ``size_m``/2 is not the box: the
+    # centroid of a table's points sits near its top, where most of them are); None: unknown
+    box_center_m: tuple[float, float, float] | None = None

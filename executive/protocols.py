@@ -6,9 +6,9 @@ fakes live in ``tests/``. Behaviours import only this module and ``messages``.
 
 from __future__ import annotations
 
-from typing import Protocol, runtime_checkable
-
 from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 
@@ -90,6 +90,11 @@ class GoalPoseSelector(Protocol):
 
     def pose_beside(self, furniture: Place, start: Pose2D) -> Pose2D | None:
         """A free reachable pose beside ``furniture``, facing it; None if there is none."""
+        ...
+
+    def poses_around(self, point_xy: tuple[float, float], start: Pose2D) -> list[tuple[Pose2D, float]]:
+        """Free poses reachable from ``start`` around a point, facing it, with path costs, cheapest
+        first (no wall in between)."""
         ...
 
 
@@ -182,6 +187,37 @@ class Head(Protocol):
     def look(self, pan_rad: float, tilt_rad: float) -> GoalHandle: ...
 
     def angles(self) -> tuple[float, float]: ...
+
+
+@dataclass(frozen=True, slots=True)
+class ArmReadiness:
+    """The grasp-ready test after a reach: the gripper at the pre-grasp pose, touching nothing."""
+
+    ready: bool
+    gripper_to_pregrasp_m: float
+    gripper_to_object_m: float | None
+    reason: str
+
+
+@runtime_checkable
+class Arm(Protocol):
+    """The manipulator: reach a pre-grasp pose for an object, stow; motions are goal handles."""
+
+    def reachable(self, base_pose: Pose2D, object_xyz: tuple[float, float, float],
+                  surface_z_m: float | None = None) -> bool:
+        """Whether the pre-grasp pose for the object is reachable from ``base_pose`` (IK, limits,
+        clearance): a fast check for choosing where the base should stand."""
+        ...
+
+    def reach(self, object_xyz: tuple[float, float, float], surface_z_m: float | None = None) -> GoalHandle:
+        """Open the gripper and bring it to the object's pre-grasp pose from where the base is."""
+        ...
+
+    def stow(self) -> GoalHandle: ...
+
+    def readiness(self) -> ArmReadiness:
+        """The grasp-ready test for the last reach."""
+        ...
 
 
 @runtime_checkable

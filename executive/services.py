@@ -14,6 +14,7 @@ import numpy as np
 
 from executive.messages import OccupancyGrid, Pose2D
 from executive.protocols import (
+    Arm,
     BaseController,
     Camera,
     Clock,
@@ -37,6 +38,7 @@ class Services:
     rng: np.random.Generator = field(default_factory=lambda: np.random.default_rng(0))
     camera: Camera | None = None
     head: Head | None = None
+    arm: Arm | None = None
     detector: Detector | None = None
     semantic_map: Any = None  # perception.semantic_map.SemanticMap (executive imports no backend)
     memory: Any = None  # perception.surface_memory.SurfaceMemory

@@ -15,7 +15,7 @@ class Proposal:
 
     ``crop_box`` is (u_min, v_min, u_max, v_max), inclusive; ``mask`` is a full-frame boolean
     image of its pixels; ``points_m`` its world points (N, 3); ``centroid_m`` their mean and
-    ``extent_m`` their size along world x, y, z.
+    ``extent_m`` their size along world x, y, z, ``box_center_m`` the middle of that box.
     """
 
     kind: str  # "object" (surface segmentation) | "furniture" (instance masks)
@@ -26,6 +26,7 @@ class Proposal:
     extent_m: tuple[float, float, float]
     instance_id: int = 0  # the instance id it came from (furniture), else 0
     support_height_m: float | None = None  # objects: the height of the plane they stand on
+    box_center_m: tuple[float, float, float] | None = None
 
     def __post_init__(self) -> None:
         if self.kind not in PROPOSAL_KINDS:
@@ -40,7 +41,9 @@ class Proposal:
     def from_points(kind: str, points_m: np.ndarray, mask: np.ndarray,
                     crop_box: tuple[int, int, int, int], **extra: object) -> Proposal:
         centroid = points_m.mean(axis=0)
-        extent = points_m.max(axis=0) - points_m.min(axis=0)
+        low, high = points_m.min(axis=0), points_m.max(axis=0)
+        extent = high - low
+        extra.setdefault("box_center_m", tuple(float(c) for c in (low + high) / 2.0))
         return Proposal(kind=kind, crop_box=crop_box, mask=mask, points_m=points_m,
                         centroid_m=tuple(float(c) for c in centroid),  # type: ignore[arg-type]
                         extent_m=tuple(float(e) for e in extent),  # type: ignore[arg-type]

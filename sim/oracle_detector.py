@@ -115,6 +115,7 @@ class OracleDetector:
                 label=label, confidence=confidence, kind=kind,
                 position_m=tuple(float(c) for c in position),  # type: ignore[arg-type]
                 size_m=tuple(float(s) for s in size),  # type: ignore[arg-type]
+                box_center_m=tuple(float(c) for c in (points.max(axis=0) + points.min(axis=0)) / 2.0),  # type: ignore[arg-type]
                 pixel_box=(int(us.min()), int(vs.min()), int(us.max()), int(vs.max())),
                 stamp_s=frame.stamp_s, scores=((label, confidence),)))
             self.last_ids.append(world_id)

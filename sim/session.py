@@ -46,6 +46,7 @@ class MujocoSession:
         self.robot_contact_steps = 0  # control periods in which the robot touched anything
         self.controllers: list[Callable[[float], None]] = []  # e.g. HeadController.control
         self._head = None
+        self._arm = None
         self._camera = None
         self._settle()
         self._t0 = self.data.time
@@ -95,6 +96,14 @@ class MujocoSession:
             self._head = HeadController(self.model, self.data, self.names)
             self.controllers.append(self._head.control)
         return self._head
+
+    @property
+    def arm(self):  # -> sim.arm.SimArm
+        if self._arm is None:
+            from sim.arm import SimArm
+
+            self._arm = SimArm(self)
+        return self._arm
 
     def camera(self, *, width: int = 320, height: int = 240):  # -> sim.camera.HeadCamera
         if self._camera is None:

@@ -102,6 +102,18 @@ class FakeGoalPoses:
             return None
         return Pose2D(furniture.rect.x_min_m - 0.4, furniture.rect.center[1], 0.0)
 
+    def poses_around(self, point_xy: tuple[float, float], start: Pose2D) -> list[tuple[Pose2D, float]]:
+        """Eight poses 0.6 m around the point, facing it, cheapest (nearest the start) first."""
+        if self.fail:
+            return []
+        out = []
+        for k in range(8):
+            angle = math.tau * k / 8
+            x, y = point_xy[0] + 0.6 * math.cos(angle), point_xy[1] + 0.6 * math.sin(angle)
+            out.append((Pose2D(round(x, 6), round(y, 6), math.atan2(-math.sin(angle), -math.cos(angle))),
+                        math.hypot(x - start.x_m, y - start.y_m)))
+        return sorted(out, key=lambda item: item[1])
+
 
 @dataclass
 class FakePlaces:

@@ -1,7 +1,7 @@
 """The mission tree for a parsed request: one subtree per task step, in order.
 
 Each task type registers its factory in ``SUBTREE_FACTORIES`` (navigate, search, approach,
-return; grasp_ready when the arm is wired); the mission tree itself does not change. Factories get
+grasp_ready, return); the mission tree itself does not change. Factories get
 the step and the mission's options (search strategy, seed). With ``mapping=True`` the task
 runs in a Parallel beside ``MapWhileMoving``, so every mission maps as it goes (the 2018 paper's
 passive learning); the Parallel ends when the task does.
@@ -18,12 +18,15 @@ from executive.errors import CommandError, UserInputError
 from behaviours.map_while_moving import MapWhileMoving
 from executive.requests import ParsedRequest, TaskStep
 from trees.navigate import navigate_subtree
-from trees.search import approach_subtree, return_subtree, search_subtree
+from trees.search import approach_subtree, grasp_ready_subtree, return_subtree, search_subtree
 
 @dataclass(frozen=True, slots=True)
 class MissionOptions:
     strategy: str = "errand"  # the search order (executive.search_order.STRATEGIES)
     seed: int = 0
+    # Ground truth for the ``oracle`` strategy only (a baseline): target class -> the mapped
+    # furniture id that truly holds one, or None. Wired by the composition root, never by default.
+    oracle: Callable[[str], str | None] | None = None
 
 
 SubtreeFactory = Callable[[TaskStep, MissionOptions], py_trees.behaviour.Behaviour]
@@ -40,19 +43,26 @@ def _navigate(step: TaskStep, options: MissionOptions) -> py_trees.behaviour.Beh
 
 
 def _search(step: TaskStep, options: MissionOptions) -> py_trees.behaviour.Behaviour:
-    return search_subtree(_target(step, "an object to look for"), strategy=options.strategy, seed=options.seed)
+    return search_subtree(_target(step, "an object to look for"), strategy=options.strategy, seed=options.seed,
+                          oracle=options.oracle if options.strategy == "oracle" else None)
 
 
 def _approach(step: TaskStep, options: MissionOptions) -> py_trees.behaviour.Behaviour:
     return approach_subtree(_target(step, "an object to approach"))
 
 
+def _grasp_ready(step: TaskStep, options: MissionOptions) -> py_trees.behaviour.Behaviour:
+    return grasp_ready_subtree(_target(step, "an object to reach for"))
+
+
 def _return(step: TaskStep, options: MissionOptions) -> py_trees.behaviour.Behaviour:
-    return return_subtree(step.target or "user")
+    # after a grasp the arm is out: it stows inside the footprint before the base drives
+    return return_subtree(step.target or "user", stow=True)
 
 
 SUBTREE_FACTORIES: dict[str, SubtreeFactory] = {
-    "navigate": _navigate, "search": _search, "approach": _approach, "return": _return,
+    "navigate": _navigate, "search": _search, "approach": _approach, "grasp_ready": _grasp_ready,
+    "return": _return,
 }
 
 

@@ -2,7 +2,8 @@
 
     search:   PlanSearch -> UntilFound(Sequence: NextSurface -> ChooseGoalPose -> NavigateTo -> LookFor)
     approach: a pose beside the surface the target was seen on, facing it, and drive there
-    return:   to the user's pose, or to a named place
+    grasp_ready: ChooseGraspPoses -> Retry(NextGraspPose -> NavigateTo) -> ReachPregrasp
+    return:   stow the arm, then to the user's pose, or to a named place
 
 The search visits the robot's own mapped surfaces in the order ``strategy`` chooses (see
 ``behaviours.search_context``); a surface it cannot reach is skipped (the navigate failure is a
@@ -11,9 +12,12 @@ miss, not the end of the search).
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import py_trees
 
 from behaviours.choose_goal_pose import ChooseGoalPose
+from behaviours.grasp import ChooseGraspPoses, NextGraspPose, ReachPregrasp, StowArm
 from behaviours.look_for import LookFor
 from behaviours.navigate_to import NavigateTo
 from behaviours.next_surface import NextSurface
@@ -23,15 +27,16 @@ from behaviours.until_found import UntilFound
 from trees.navigate import navigate_subtree
 
 
-def search_subtree(target: str, *, strategy: str = "errand", seed: int = 0) -> py_trees.behaviour.Behaviour:
+def search_subtree(target: str, *, strategy: str = "errand", seed: int = 0,
+                   oracle: Callable[[str], str | None] | None = None) -> py_trees.behaviour.Behaviour:
     inspect = py_trees.composites.Sequence(
         name="Inspect next surface", memory=True,
         children=[NextSurface(), ChooseGoalPose(name="View pose"), NavigateTo(replans=1, name="Drive to surface"),
-                  LookFor(strategy=strategy, seed=seed)],
+                  LookFor(strategy=strategy, seed=seed, oracle=oracle)],
     )
     return py_trees.composites.Sequence(
         name=f"Search for {target}", memory=True,
-        children=[PlanSearch(target=target, strategy=strategy, seed=seed), UntilFound(inspect)],
+        children=[PlanSearch(target=target, strategy=strategy, seed=seed, oracle=oracle), UntilFound(inspect)],
     )
 
 
@@ -42,10 +47,27 @@ def approach_subtree(target: str) -> py_trees.behaviour.Behaviour:
     )
 
 
-def return_subtree(target: str) -> py_trees.behaviour.Behaviour:
+def grasp_ready_subtree(target: str, *, fallbacks: int = 3) -> py_trees.behaviour.Behaviour:
+    drive = py_trees.composites.Sequence(
+        name="Drive to a grasp pose", memory=True,
+        children=[NextGraspPose(), NavigateTo(replans=1, name="Drive to grasp pose")],
+    )
+    return py_trees.composites.Sequence(
+        name=f"Grasp-ready {target}", memory=True,
+        children=[ChooseGraspPoses(),
+                  py_trees.decorators.Retry(name="Next pose if unreachable", child=drive, num_failures=fallbacks),
+                  ReachPregrasp()],
+    )
+
+
+def return_subtree(target: str, *, stow: bool = False) -> py_trees.behaviour.Behaviour:
+    first = [StowArm()] if stow else []
     if target in {"", "user"}:
         return py_trees.composites.Sequence(
             name="Return to the user", memory=True,
-            children=[UserGoal(), NavigateTo(replans=1, name="Drive to the user")],
+            children=[*first, UserGoal(), NavigateTo(replans=1, name="Drive to the user")],
         )
-    return navigate_subtree(target)
+    if not first:
+        return navigate_subtree(target)
+    return py_trees.composites.Sequence(name=f"Return to {target}", memory=True,
+                                        children=[*first, navigate_subtree(target)])

@@ -133,6 +133,40 @@ class GridGoalPoseSelector:
                 return best[1]
         return None
 
+    def poses_around(
+        self, point_xy: tuple[float, float], start: Pose2D, *, radii_m: tuple[float, ...] = (0.5, 0.6, 0.7),
+        headings: int = 24,
+    ) -> list[tuple[Pose2D, float]]:
+        """Free poses reachable from ``start`` on rings around a point, each facing it, with the
+        path cost to it, cheapest first; none with a wall between it and the point. For choosing
+        where the base stands to reach or see an object (the caller filters by arm and view)."""
+        cm = self.planner.costmap
+        reach = self.planner.reachable_cost(start)
+        px, py = point_xy
+        out: list[tuple[Pose2D, float]] = []
+        for radius in radii_m:
+            for k in range(headings):
+                angle = math.tau * k / headings
+                x, y = px + radius * math.cos(angle), py + radius * math.sin(angle)
+                cell = cm.cell_of(x, y)
+                if cell is None or cm.lethal[cell] or not math.isfinite(reach[cell]):
+                    continue
+                if not self._sees(x, y, px, py):
+                    continue
+                out.append((Pose2D(x, y, _wrap(angle + math.pi)), float(reach[cell])))
+        return sorted(out, key=lambda item: item[1])
+
+    def _sees(self, x0: float, y0: float, x1: float, y1: float) -> bool:
+        """No thin wall cell on the straight line between two points (furniture may be between)."""
+        cm = self.planner.costmap
+        distance = math.hypot(x1 - x0, y1 - y0)
+        steps = max(1, int(distance / (cm.grid.resolution_m / 2.0)))
+        for i in range(1, steps):
+            cell = cm.cell_of(x0 + (x1 - x0) * i / steps, y0 + (y1 - y0) * i / steps)
+            if cell is None or self.walls[cell]:
+                return False
+        return True
+
     def candidates_beside(
         self, furniture: Place, *, standoff_margin_m: float | None = None
     ) -> list[tuple[Pose2D, float]]:

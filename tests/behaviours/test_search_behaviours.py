@@ -9,14 +9,15 @@ from py_trees.common import Status
 
 from executive import blackboard_keys as keys
 from executive.clock import SimClock
-from executive.messages import CameraFrame, Detection, Place, Pose2D, Rect
+from executive.messages import CameraFrame, Detection, GoalStatus, NavFailure, Place, Pose2D, Rect
+from executive.protocols import ArmReadiness
 from executive.runner import TickRunner
 from executive.services import Services
 from perception.semantic_map import SemanticMap
 from tests.fakes import FakeBase, FakeGoalPoses, FakePlaces, FakePlanner, FakeSim
 from tests.behaviours.test_mapping_behaviours import FakeCamera, FakeHead
 from trees.mission import with_mapping
-from trees.search import approach_subtree, return_subtree, search_subtree
+from trees.search import approach_subtree, grasp_ready_subtree, return_subtree, search_subtree
 
 TABLES = {"furn_0": (2.0, 2.0), "furn_1": (6.0, 2.0)}
 
@@ -102,3 +103,82 @@ def test_approach_and_return_drive_beside_the_support_then_to_the_user() -> None
     assert (base.pose().x_m, base.pose().y_m) == (0.5, 0.5)
     goals = [g.path.waypoints[-1] for g in base.goals]
     assert goals[-2] == (5.0, 2.0)  # the fake's pose beside furn_1: 0.4 m off its near edge
+
+
+class FakeArmGoal:
+    def __init__(self, ticks: int, ok: bool = True) -> None:
+        self.left, self.ok, self.cancelled = ticks, ok, False
+        self.feedback = "moving" if ok else "no IK for the pre-grasp pose"
+
+    @property
+    def status(self) -> GoalStatus:
+        if self.cancelled:
+            return GoalStatus.CANCELLED
+        if self.left > 0:
+            self.left -= 1
+            return GoalStatus.ACTIVE
+        return GoalStatus.SUCCEEDED if self.ok else GoalStatus.FAILED
+
+    failure = NavFailure.NONE
+
+    def cancel(self) -> None:
+        self.cancelled = True
+
+
+class FakeArm:
+    """Reaches objects within ``reach_m`` of the base; every reach takes three ticks."""
+
+    def __init__(self, base: FakeBase, reach_m: float = 0.7) -> None:
+        self.base, self.reach_m = base, reach_m
+        self.reaches: list[tuple[float, float, float]] = []
+        self.stows = 0
+
+    def reachable(self, base_pose: Pose2D, object_xyz, surface_z_m=None) -> bool:
+        return math.hypot(object_xyz[0] - base_pose.x_m, object_xyz[1] - base_pose.y_m) <= self.reach_m
+
+    def reach(self, object_xyz, surface_z_m=None) -> FakeArmGoal:
+        self.reaches.append(tuple(object_xyz))
+        return FakeArmGoal(3, ok=self.reachable(self.base.pose(), object_xyz))
+
+    def stow(self) -> FakeArmGoal:
+        self.stows += 1
+        return FakeArmGoal(2)
+
+    def readiness(self) -> ArmReadiness:
+        return ArmReadiness(True, 0.01, 0.09, "gripper 1.0 cm from the pre-grasp pose")
+
+
+def fetch_tree() -> py_trees.behaviour.Behaviour:
+    return py_trees.composites.Sequence(name="fetch", memory=True, children=[
+        search_subtree("mug"), grasp_ready_subtree("mug"), return_subtree("user", stow=True)])
+
+
+def test_grasp_ready_reaches_from_a_pose_the_arm_reaches_then_stows_before_returning() -> None:
+    base, sim, services = setting("furn_1")
+    services.arm = FakeArm(base)
+    outcome = run(fetch_tree(), sim, services)
+    storage = py_trees.blackboard.Blackboard.storage
+    assert outcome.status == Status.SUCCESS, storage.get(keys.MISSION_FAILURE)
+    assert storage[keys.GRASP_READY] is True and storage[keys.GRASP_GRIPPER_TO_OBJECT] == 0.09
+    assert services.arm.reaches and services.arm.stows == 1
+    assert (base.pose().x_m, base.pose().y_m) == (0.5, 0.5)
+
+
+def test_an_unreachable_first_grasp_pose_falls_back_to_the_next() -> None:
+    base, sim, services = setting("furn_1")
+    services.arm = FakeArm(base)
+    mug_xy = (6.1, 2.0)
+    first = services.goal_poses.poses_around(mug_xy, Pose2D(5.0, 2.0, 0.0))[0][0]
+    services.planner = FakePlanner(blocked={(first.x_m, first.y_m)})
+    outcome = run(py_trees.composites.Sequence(name="m", memory=True, children=[
+        search_subtree("mug"), grasp_ready_subtree("mug")]), sim, services)
+    assert outcome.status == Status.SUCCESS
+    assert (base.pose().x_m, base.pose().y_m) != (first.x_m, first.y_m)
+
+
+def test_no_pose_the_arm_reaches_from_is_a_clear_failure() -> None:
+    base, sim, services = setting("furn_1")
+    services.arm = FakeArm(base, reach_m=0.1)
+    outcome = run(fetch_tree(), sim, services)
+    failure = py_trees.blackboard.Blackboard.storage[keys.MISSION_FAILURE]
+    assert outcome.status == Status.FAILURE and failure.code == "no_grasp_pose"
