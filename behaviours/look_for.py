@@ -1,34 +1,32 @@
-"""LookFor: look at the current surface until the target is seen there (or anywhere), or give up.
+"""LookFor and WatchFor: the camera's part of the search.
 
-The head is aimed at the surface top from where the base stands; frames keep flowing into the
-semantic map from ``MapWhileMoving`` beside the mission. SUCCESS once the map holds the target
-seen since the search began (on this surface or elsewhere: a sighting anywhere pre-empts the
-plan); after ``dwell_s`` without it the surface counts as searched, the belief takes the miss
-(Bayes) and the rest of the order is re-planned from where the robot is — then FAILURE, so the
-loop around it moves on.
+``LookFor`` aims the head at the current surface and waits up to ``dwell_s`` while frames flow
+into the semantic map (``MapWhileMoving`` beside the mission); with ``sweep`` the head pans across
+the surface in three looks (a local search's "scan the head"). SUCCESS once the map holds the
+target seen since the search began — on this surface or anywhere else, which pre-empts the plan —
+else FAILURE. ``WatchFor`` runs beside a drive and succeeds as soon as such a sighting exists, so
+the Parallel around them stops the drive (the base goal is cancelled) and the search ends early.
+A map loaded from disk is memory, not sight: only sightings made during this search count.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 
 import py_trees
 from py_trees.common import Status
 
-from behaviours import search_context as context
 from behaviours.plan_search import register_search_keys
 from executive import blackboard_keys as keys
-from executive.protocols import GoalHandle
-from executive.search_belief import bayes_update
 from executive.services import Services, require, services_from_setup
 
 HEAD_HEIGHT_M = 1.35  # the head camera above the floor (sim/robot_model.py)
+SWEEP_PANS_RAD = (-0.45, 0.45, 0.0)
 
 
 def sighting(services: Services, target: str, baseline: dict[str, int]) -> dict | None:
     """The confirmed mapped object labelled ``target`` seen since the search began (more sightings
-    than in ``baseline``, the map's counts then: a map loaded from disk is memory, not sight)."""
+    than in ``baseline``, the map's counts then)."""
     smap = services.semantic_map
     seen = [o for o in smap.confirmed_objects if o.label == target and o.seen > baseline.get(o.id, 0)]
     if not seen:
@@ -38,16 +36,20 @@ def sighting(services: Services, target: str, baseline: dict[str, int]) -> dict 
             "position": [round(float(v), 3) for v in best.position_m]}
 
 
-class LookFor(py_trees.behaviour.Behaviour):
-    def __init__(self, *, strategy: str = "errand", dwell_s: float = 3.0, seed: int = 0,
-                 oracle: Callable[[str], str | None] | None = None, name: str = "Look for target") -> None:
+def aim_at(services: Services, x: float, y: float, z: float, pan_offset_rad: float = 0.0) -> None:
+    """Turn the head towards a world point from where the base stands (a new look pre-empts the last)."""
+    if services.head is None:
+        return
+    pose = services.base.pose()
+    pan = math.remainder(math.atan2(y - pose.y_m, x - pose.x_m) - pose.yaw_rad, math.tau) + pan_offset_rad
+    tilt = math.atan2(HEAD_HEIGHT_M - z, max(0.3, math.hypot(x - pose.x_m, y - pose.y_m)))  # positive looks down
+    services.head.look(max(-2.4, min(2.4, pan)), max(0.0, min(1.2, tilt)))
+
+
+class _Sighting(py_trees.behaviour.Behaviour):
+    def __init__(self, name: str) -> None:
         super().__init__(name=name)
-        if dwell_s <= 0:
-            raise ValueError(f"{name}: dwell_s must be > 0")
-        self.strategy, self.dwell_s, self.seed, self.oracle = strategy, dwell_s, seed, oracle
         self.services: Services | None = None
-        self.handle: GoalHandle | None = None
-        self.until_s = 0.0
         self.bb = self.attach_blackboard_client(name=self.name)
         register_search_keys(self.bb)
 
@@ -55,52 +57,64 @@ class LookFor(py_trees.behaviour.Behaviour):
         self.services = services_from_setup(kwargs, self.name)
         require(self.services, self.name, "semantic_map")
 
-    def initialise(self) -> None:
-        assert self.services is not None
-        self.until_s = self.services.clock.now_s + self.dwell_s
-        self.handle = None
-        fid = self.bb.get(keys.SEARCH_CURRENT)
-        if self.services.head is not None and fid is not None:
-            furniture = self.services.semantic_map.furniture_by_id(fid)
-            pose = self.services.base.pose()
-            x, y, _ = furniture.pose
-            pan = math.remainder(math.atan2(y - pose.y_m, x - pose.x_m) - pose.yaw_rad, math.tau)
-            distance = max(0.3, math.hypot(x - pose.x_m, y - pose.y_m))
-            tilt = math.atan2(HEAD_HEIGHT_M - furniture.top_z_m, distance)  # positive tilt looks down
-            self.handle = self.services.head.look(max(-2.4, min(2.4, pan)), max(0.0, min(1.2, tilt)))
-
-    def update(self) -> Status:
+    def _found(self) -> bool:
         assert self.services is not None
         target = self.bb.get(keys.SEARCH_TARGET)
         found = sighting(self.services, target, self.bb.get(keys.SEARCH_BASELINE))
-        fid = self.bb.get(keys.SEARCH_CURRENT)
-        if found is not None:
-            self._visited(fid)
-            self.bb.set(keys.SEARCH_FOUND, found)
-            self.feedback_message = f"found {target} ({found['object']} on {found['support']})"
-            return Status.SUCCESS
-        if self.services.clock.now_s < self.until_s:
-            self.feedback_message = f"looking at {fid} for {target}"
-            return Status.RUNNING
-        self._visited(fid)
-        belief = self.bb.get(keys.SEARCH_BELIEF)
-        if fid in belief.ids():
-            belief = bayes_update(belief, fid, p_detect=context.P_DETECT)
-        self.bb.set(keys.SEARCH_BELIEF, belief)
-        visited = self.bb.get(keys.SEARCH_VISITED)
-        evidence = context.surface_evidence(self.services, target, searched=visited)
-        evidence = [e for e in evidence if e.furniture_id in set(belief.ids())]
-        self.bb.set(keys.SEARCH_ORDER, context.visiting_order(
-            self.services, belief, evidence, strategy=self.strategy, seed=self.seed + len(visited),
-            oracle_support=self.oracle(target) if self.oracle else None))
-        self.feedback_message = f"{target} not on {fid}"
-        return Status.FAILURE
-
-    def _visited(self, fid: str | None) -> None:
+        if found is None:
+            return False
+        self.bb.set(keys.SEARCH_FOUND, found)
         visited = list(self.bb.get(keys.SEARCH_VISITED))
-        if fid is not None and fid not in visited:
-            visited.append(fid)
-        self.bb.set(keys.SEARCH_VISITED, visited)
+        where = found["support"] or self.bb.get(keys.SEARCH_CURRENT)
+        if where is not None and where not in visited:
+            self.bb.set(keys.SEARCH_VISITED, [*visited, where])  # the surface it was seen on
+        self.feedback_message = f"found {target} ({found['object']} on {found['support']})"
+        return True
 
-    def terminate(self, new_status: Status) -> None:
-        self.handle = None  # the head may stay where it looks; the next look pre-empts it
+
+class LookFor(_Sighting):
+    def __init__(self, *, dwell_s: float = 3.0, sweep: bool = False, name: str = "Look for target") -> None:
+        super().__init__(name)
+        if dwell_s <= 0:
+            raise ValueError(f"{name}: dwell_s must be > 0")
+        self.dwell_s, self.sweep = dwell_s, sweep
+        self.started_s = 0.0
+        self.looks = 0
+
+    def initialise(self) -> None:
+        assert self.services is not None
+        self.started_s = self.services.clock.now_s
+        self.looks = 0
+        self._look()
+
+    def _look(self) -> None:
+        assert self.services is not None
+        fid = self.bb.get(keys.SEARCH_CURRENT)
+        if fid is None:
+            return
+        furniture = self.services.semantic_map.furniture_by_id(fid)
+        x, y, _ = furniture.pose
+        offset = SWEEP_PANS_RAD[self.looks % len(SWEEP_PANS_RAD)] if self.sweep else 0.0
+        aim_at(self.services, x, y, furniture.top_z_m, offset)
+        self.looks += 1
+
+    def update(self) -> Status:
+        assert self.services is not None
+        if self._found():
+            return Status.SUCCESS
+        elapsed = self.services.clock.now_s - self.started_s
+        if elapsed >= self.dwell_s:
+            self.feedback_message = f"{self.bb.get(keys.SEARCH_TARGET)} not seen on {self.bb.get(keys.SEARCH_CURRENT)}"
+            return Status.FAILURE
+        if self.sweep and elapsed >= self.looks * self.dwell_s / len(SWEEP_PANS_RAD):
+            self._look()
+        self.feedback_message = f"looking at {self.bb.get(keys.SEARCH_CURRENT)}"
+        return Status.RUNNING
+
+
+class WatchFor(_Sighting):
+    def __init__(self, *, name: str = "Watch for target") -> None:
+        super().__init__(name)
+
+    def update(self) -> Status:
+        return Status.SUCCESS if self._found() else Status.RUNNING

@@ -92,6 +92,10 @@ class GoalPoseSelector(Protocol):
         """A free reachable pose beside ``furniture``, facing it; None if there is none."""
         ...
 
+    def views_of(self, furniture: Place, start: Pose2D) -> list[Pose2D]:
+        """One free reachable pose per side of ``furniture``, facing it, cheapest first."""
+        ...
+
     def poses_around(self, point_xy: tuple[float, float], start: Pose2D) -> list[tuple[Pose2D, float]]:
         """Free poses reachable from ``start`` around a point, facing it, with path costs, cheapest
         first (no wall in between)."""

@@ -102,6 +102,13 @@ class FakeGoalPoses:
             return None
         return Pose2D(furniture.rect.x_min_m - 0.4, furniture.rect.center[1], 0.0)
 
+    def views_of(self, furniture: Place, start: Pose2D) -> list[Pose2D]:
+        """The near side first, then the far side (x_min, x_max of the footprint)."""
+        if self.fail:
+            return []
+        cy = furniture.rect.center[1]
+        return [Pose2D(furniture.rect.x_min_m - 0.4, cy, 0.0), Pose2D(furniture.rect.x_max_m + 0.4, cy, math.pi)]
+
     def poses_around(self, point_xy: tuple[float, float], start: Pose2D) -> list[tuple[Pose2D, float]]:
         """Eight poses 0.6 m around the point, facing it, cheapest (nearest the start) first."""
         if self.fail:

@@ -1,6 +1,10 @@
 """The search, approach and return subtrees.
 
-    search:   PlanSearch -> UntilFound(Sequence: NextSurface -> ChooseGoalPose -> NavigateTo -> LookFor)
+    search:   PlanSearch -> UntilFound(inspect)
+    inspect:  NextSurface -> Selector(first view: pose beside it, drive, look;
+                                      local search: another side, drive, look with a head sweep;
+                                      MarkSearched: Bayes miss, re-plan the rest, FAILURE)
+              (every drive runs beside WatchFor: a sighting anywhere stops it)
     approach: a pose beside the surface the target was seen on, facing it, and drive there
     grasp_ready: ChooseGraspPoses -> Retry(NextGraspPose -> NavigateTo) -> ReachPregrasp
     return:   stow the arm, then to the user's pose, or to a named place
@@ -18,7 +22,8 @@ import py_trees
 
 from behaviours.choose_goal_pose import ChooseGoalPose
 from behaviours.grasp import ChooseGraspPoses, NextGraspPose, ReachPregrasp, StowArm
-from behaviours.look_for import LookFor
+from behaviours.inspection import MarkSearched, OtherView
+from behaviours.look_for import LookFor, WatchFor
 from behaviours.navigate_to import NavigateTo
 from behaviours.next_surface import NextSurface
 from behaviours.plan_search import PlanSearch
@@ -27,16 +32,39 @@ from behaviours.until_found import UntilFound
 from trees.navigate import navigate_subtree
 
 
-def search_subtree(target: str, *, strategy: str = "errand", seed: int = 0,
-                   oracle: Callable[[str], str | None] | None = None) -> py_trees.behaviour.Behaviour:
-    inspect = py_trees.composites.Sequence(
-        name="Inspect next surface", memory=True,
-        children=[NextSurface(), ChooseGoalPose(name="View pose"), NavigateTo(replans=1, name="Drive to surface"),
-                  LookFor(strategy=strategy, seed=seed, oracle=oracle)],
+def _drive_watching(name: str) -> py_trees.behaviour.Behaviour:
+    """Drive to /nav/goal, stopped early by a sighting of the target anywhere."""
+    return py_trees.composites.Parallel(
+        name=name, policy=py_trees.common.ParallelPolicy.SuccessOnOne(),
+        children=[NavigateTo(replans=1, name=f"{name}: drive"), WatchFor()],
+    )
+
+
+def inspect_subtree(*, strategy: str = "errand", seed: int = 0,
+                    oracle: Callable[[str], str | None] | None = None) -> py_trees.behaviour.Behaviour:
+    """Next surface; look from the best view; else from another side with a head sweep; else searched."""
+    first = py_trees.composites.Sequence(
+        name="First view", memory=True,
+        children=[ChooseGoalPose(name="View pose"), _drive_watching("To the view"), LookFor()],
+    )
+    second = py_trees.composites.Sequence(
+        name="Local search", memory=True,
+        children=[OtherView(), _drive_watching("To the other side"), LookFor(sweep=True, name="Look and sweep")],
     )
     return py_trees.composites.Sequence(
+        name="Inspect next surface", memory=True,
+        children=[NextSurface(), py_trees.composites.Selector(
+            name="Look at the surface", memory=True,
+            children=[first, second, MarkSearched(strategy=strategy, seed=seed, oracle=oracle)])],
+    )
+
+
+def search_subtree(target: str, *, strategy: str = "errand", seed: int = 0,
+                   oracle: Callable[[str], str | None] | None = None) -> py_trees.behaviour.Behaviour:
+    return py_trees.composites.Sequence(
         name=f"Search for {target}", memory=True,
-        children=[PlanSearch(target=target, strategy=strategy, seed=seed, oracle=oracle), UntilFound(inspect)],
+        children=[PlanSearch(target=target, strategy=strategy, seed=seed, oracle=oracle),
+                  UntilFound(inspect_subtree(strategy=strategy, seed=seed, oracle=oracle))],
     )
 
 

@@ -133,6 +133,29 @@ class GridGoalPoseSelector:
                 return best[1]
         return None
 
+    def views_of(self, furniture: Place, start: Pose2D) -> list[Pose2D]:
+        """The best free, reachable pose beside each side of ``furniture`` (facing it, no wall in
+        between), cheapest path first: the views a local search walks through."""
+        cm = self.planner.costmap
+        reach = self.planner.reachable_cost(start)
+        best_per_side: dict[int, tuple[float, Pose2D]] = {}
+        for margin in self.standoff_margins_m:
+            found: dict[int, tuple[float, Pose2D]] = {}
+            for pose, offset_m in self.candidates_beside(furniture, standoff_margin_m=margin):
+                side = round(pose.yaw_rad / (math.pi / 2.0)) % 4  # each side faces its own way
+                if side in best_per_side:
+                    continue  # a nearer ring already gave this side a view
+                cell = cm.cell_of(pose.x_m, pose.y_m)
+                if cell is None or cm.lethal[cell] or not math.isfinite(reach[cell]):
+                    continue
+                if _inside_footprint(furniture, pose.x_m, pose.y_m) or not _faces_unobstructed(cm, self.walls, furniture, pose):
+                    continue
+                score = float(reach[cell]) + self.side_offset_weight_per_m * abs(offset_m)
+                if side not in found or score < found[side][0]:
+                    found[side] = (score, pose)
+            best_per_side.update(found)
+        return [pose for _, pose in sorted(best_per_side.values(), key=lambda item: item[0])]
+
     def poses_around(
         self, point_xy: tuple[float, float], start: Pose2D, *, radii_m: tuple[float, ...] = (0.5, 0.6, 0.7),
         headings: int = 24,

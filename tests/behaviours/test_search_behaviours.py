@@ -182,3 +182,40 @@ def test_no_pose_the_arm_reaches_from_is_a_clear_failure() -> None:
     outcome = run(fetch_tree(), sim, services)
     failure = py_trees.blackboard.Blackboard.storage[keys.MISSION_FAILURE]
     assert outcome.status == Status.FAILURE and failure.code == "no_grasp_pose"
+
+
+class FarSideDetector(NearDetector):
+    """The mug on furn_1 is hidden behind something from the near side: seen only from x > 6."""
+
+    def detect(self, frame: CameraFrame) -> list[Detection]:
+        return super().detect(frame) if self.base.pose().x_m > 6.0 else []
+
+
+def test_local_search_looks_from_another_side_before_moving_on() -> None:
+    base, sim, services = setting("furn_1")
+    services.detector = FarSideDetector(base, "furn_1")
+    outcome = run(search_subtree("mug", strategy="nearest"), sim, services)
+    storage = py_trees.blackboard.Blackboard.storage
+    assert outcome.status == Status.SUCCESS
+    assert storage[keys.SEARCH_VISITED] == ["furn_0", "furn_1"]
+    assert base.pose().x_m > 6.0  # found from the far side of furn_1
+
+
+class EverywhereDetector(NearDetector):
+    """Sees the mug on furn_1 from anywhere (a clear line of sight across the room)."""
+
+    def detect(self, frame: CameraFrame) -> list[Detection]:
+        x, y = TABLES["furn_1"]
+        return [Detection(label="mug", confidence=0.9, kind="object", position_m=(x + 0.1, y, 0.8),
+                          size_m=(0.08, 0.08, 0.1), pixel_box=(1, 1, 2, 2), stamp_s=frame.stamp_s)]
+
+
+def test_a_sighting_on_the_way_preempts_the_drive() -> None:
+    base, sim, services = setting("furn_1")
+    services.detector = EverywhereDetector(base, "furn_1")
+    outcome = run(search_subtree("mug", strategy="nearest"), sim, services)
+    storage = py_trees.blackboard.Blackboard.storage
+    assert outcome.status == Status.SUCCESS
+    assert storage[keys.SEARCH_FOUND]["support"] == "furn_1"
+    assert base.goals[0].cancelled  # the drive to furn_0 was stopped by the sighting
+    assert math.hypot(base.pose().x_m - 0.5, base.pose().y_m - 2.0) < 1.0
