@@ -85,10 +85,12 @@ class MarkSearched(py_trees.behaviour.Behaviour):
             belief = bayes_update(belief, fid, p_detect=context.P_DETECT)
         self.bb.set(keys.SEARCH_BELIEF, belief)
         known = set(belief.ids())
-        evidence = [e for e in context.surface_evidence(self.services, target, searched=visited)
+        evidence = [e for e in context.surface_evidence(self.services, target, searched=visited,
+                                                        views_baseline=self.bb.get(keys.SEARCH_VIEWS_BASELINE))
                     if e.furniture_id in known]
         self.bb.set(keys.SEARCH_ORDER, context.visiting_order(
             self.services, belief, evidence, strategy=self.strategy, seed=self.seed + len(visited),
+            travel=self.bb.get(keys.SEARCH_TRAVEL),
             oracle_support=self.oracle(target) if self.oracle else None))
         self.feedback_message = f"{target} not on {fid}"
         return Status.FAILURE

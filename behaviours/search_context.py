@@ -2,13 +2,13 @@
 
     evidence = surface_evidence(services, "glass", searched={"furn_3"})
     belief = belief_for(services, "glass", evidence)
-    order = visiting_order(services, belief, evidence, strategy="errand")   # furniture ids
+    travel = TravelModel(services, evidence)
+    order = visiting_order(services, belief, evidence, strategy="errand", travel=travel)   # ids
 
 The evidence comes from the robot's own semantic map and passive-learning memory (never the world
-file); priors from the ontology. Travel times use the planner's real path length from the robot to
-each surface and, between surfaces, the straight-line distance times ``DETOUR`` (planning every
-pair costs about 20 ms each on a large house; the order is re-planned after every inspection, so
-the first leg, the one that is driven next, is always a planned one).
+file); priors from the ontology. Travel times come from the planner's cost fields between the
+surfaces' view poses (path lengths around walls, ``TravelModel``: one search per surface, once per
+search), divided by the base's average speed.
 """
 
 from __future__ import annotations
@@ -25,7 +25,6 @@ from executive.services import Services
 
 BASE_SPEED_MPS = 0.45  # average speed along a path (the follower's cruise speed less turns and stops)
 INSPECT_S = 4.0  # look at a surface: aim the head, let the detector confirm
-DETOUR = 1.3  # path length / straight-line distance between surfaces, typical of a house
 P_DETECT = 0.9  # chance the camera confirms the target when it is on the inspected surface
 # Furniture whose top is out of the camera's and the arm's range holds nothing to search.
 MIN_TOP_M, MAX_TOP_M = 0.25, 1.6
@@ -39,7 +38,10 @@ def target_class(services: Services, target: str) -> str:
     return grounding.ontology_class or target
 
 
-def surface_evidence(services: Services, target: str, *, searched: Iterable[str] = ()) -> list[SurfaceEvidence]:
+def surface_evidence(services: Services, target: str, *, searched: Iterable[str] = (),
+                     views_baseline: dict[str, int] | None = None) -> list[SurfaceEvidence]:
+    """One ``SurfaceEvidence`` per mapped surface in reach; ``views`` counts only views since
+    ``views_baseline`` (the memory's counts when the search began)."""
     smap, memory = services.semantic_map, services.memory
     done = set(searched)
     out = []
@@ -55,7 +57,7 @@ def surface_evidence(services: Services, target: str, *, searched: Iterable[str]
         out.append(SurfaceEvidence(
             furniture_id=fid, furniture_class=furniture.label, room_class=room if room != "unknown" else None,
             xy_m=(x, y), target_weight=float(weights.get(target, 0.0)),
-            views=memory.views(fid) if memory is not None else 0,
+            views=max(0, memory.views(fid) - (views_baseline or {}).get(fid, 0)) if memory is not None else 0,
             last_seen_target_s=max((s.stamp_s for s in sightings), default=None),
             similarity=None if similarity is None else max(-1.0, min(1.0, float(similarity))),
             searched=fid in done,
@@ -72,40 +74,69 @@ def belief_for(services: Services, target: str, evidence: list[SurfaceEvidence])
                         now_s=services.clock.now_s, p_detect=P_DETECT)
 
 
-def travel_times(services: Services, evidence: list[SurfaceEvidence], start: Pose2D) -> np.ndarray:
-    """(n+1)x(n+1) seconds; row/column 0 is the robot. Unreachable surfaces get a large time."""
-    n = len(evidence)
-    points = [(start.x_m, start.y_m), *(e.xy_m for e in evidence)]
-    travel = np.zeros((n + 1, n + 1))
-    for i in range(n + 1):
-        for j in range(i + 1, n + 1):
-            d = DETOUR * math.dist(points[i], points[j]) / BASE_SPEED_MPS
-            travel[i, j] = travel[j, i] = d
-    for j, e in enumerate(evidence, start=1):
-        place = services.places.find(e.furniture_id)
-        goal = services.goal_poses.pose_beside(place, start)
-        if goal is None:
-            travel[0, j] = travel[j, 0] = 1e4  # no pose beside it: visited last, if ever
-            continue
-        plan = services.planner.plan(start, goal)
-        if plan.ok and plan.path is not None:
-            travel[0, j] = travel[j, 0] = plan.path.length_m / BASE_SPEED_MPS
-        else:
-            travel[0, j] = travel[j, 0] = 1e4
-    return travel
+class TravelModel:
+    """Travel times between the candidate surfaces' view poses, from the planner's cost fields
+    (around walls, one search per surface, computed once per search and cached here)."""
+
+    def __init__(self, services: Services, evidence: list[SurfaceEvidence]) -> None:
+        self._services = services
+        start = services.base.pose()
+        self.view: dict[str, Pose2D | None] = {}
+        for e in evidence:
+            self.view[e.furniture_id] = services.goal_poses.pose_beside(services.places.find(e.furniture_id), start)
+        self._rows: dict[str, dict[str, float]] = {}
+
+    def _row(self, fid: str) -> dict[str, float]:
+        if fid not in self._rows:
+            origin = self.view[fid]
+            ids = [k for k, v in self.view.items() if v is not None]
+            costs = (self._services.planner.travel_costs(origin, [self.view[k] for k in ids])
+                     if origin is not None else [math.inf] * len(ids))
+            self._rows[fid] = dict(zip(ids, costs))
+        return self._rows[fid]
+
+    def matrix(self, ids: list[str], start: Pose2D) -> np.ndarray:
+        """(n+1)x(n+1) seconds; row/column 0 is ``start``. Unreachable legs get ``UNREACHABLE_S``."""
+        n = len(ids)
+        travel = np.zeros((n + 1, n + 1))
+        goals = [self.view[i] for i in ids]
+        known = [g for g in goals if g is not None]
+        from_start = iter(self._services.planner.travel_costs(start, known)) if known else iter(())
+        for j, goal in enumerate(goals, start=1):
+            cost = next(from_start) if goal is not None else math.inf
+            travel[0, j] = travel[j, 0] = _seconds(cost)
+        for a, fa in enumerate(ids, start=1):
+            row = self._row(fa)
+            for b, fb in enumerate(ids, start=1):
+                if a != b:
+                    travel[a, b] = _seconds(row.get(fb, math.inf))
+        return travel
+
+
+UNREACHABLE_S = 1e4  # a surface with no view pose or path: visited last, if ever
+
+
+def _seconds(cost_m: float) -> float:
+    return cost_m / BASE_SPEED_MPS if math.isfinite(cost_m) else UNREACHABLE_S
 
 
 def visiting_order(services: Services, belief: SearchBelief, evidence: list[SurfaceEvidence], *,
-                   strategy: str, seed: int = 0, oracle_support: str | None = None) -> list[str]:
+                   strategy: str, travel: TravelModel, seed: int = 0,
+                   oracle_support: str | None = None) -> list[str]:
     """The furniture ids not yet searched, in the order ``strategy`` visits them."""
     todo = [e for e in evidence if not e.searched]
     if not todo:
         return []
-    probabilities = belief.probabilities([e.furniture_id for e in todo])
-    travel = travel_times(services, todo, services.base.pose())
+    # Conditioned on the target being on one of them: the "elsewhere" mass would otherwise weigh
+    # the whole tour's length into the order and pull it towards the shortest tour.
+    probabilities = np.asarray(belief.probabilities([e.furniture_id for e in todo]), dtype=float)
+    total = float(probabilities.sum())
+    probabilities = probabilities / total if total > 0 else np.full(len(todo), 1.0 / len(todo))
+    probabilities = np.minimum(probabilities, 1.0 - 1e-9).tolist()
     ids = [e.furniture_id for e in todo]
+    times = travel.matrix(ids, services.base.pose())
     oracle_index = ids.index(oracle_support) if oracle_support in ids else None
-    order = plan_order(strategy, probabilities, travel, [INSPECT_S] * len(todo), p_detect=P_DETECT,
+    order = plan_order(strategy, probabilities, times, [INSPECT_S] * len(todo), p_detect=P_DETECT,
                        similarity=[e.similarity for e in todo], rng=np.random.default_rng(seed),
                        oracle_index=oracle_index)
     return [ids[i] for i in order.order]

@@ -79,6 +79,11 @@ class BaseController(Protocol):
 class PathPlanner(Protocol):
     def plan(self, start: Pose2D, goal: Pose2D) -> PlanResult: ...
 
+    def travel_costs(self, start: Pose2D, goals: list[Pose2D]) -> list[float]:
+        """Path cost (metres, around walls) from ``start`` to each goal in one search; inf where
+        unreachable. For ordering many candidates without planning every path."""
+        ...
+
 
 @runtime_checkable
 class GoalPoseSelector(Protocol):

@@ -89,6 +89,10 @@ class FakePlanner:
         path = Path2D(((start.x_m, start.y_m), (goal.x_m, goal.y_m)))
         return PlanResult(path=path, cost=path.length_m)
 
+    def travel_costs(self, start: Pose2D, goals: list[Pose2D]) -> list[float]:
+        return [math.inf if (g.x_m, g.y_m) in self.blocked else math.hypot(g.x_m - start.x_m, g.y_m - start.y_m)
+                for g in goals]
+
 
 class FakeGoalPoses:
     def __init__(self, *, fail: bool = False) -> None:

@@ -120,6 +120,15 @@ class GridPlanner:
         cumulative, _ = self._mcp.find_costs([search_start])
         return np.asarray(cumulative, dtype=float) * cm.grid.resolution_m
 
+    def travel_costs(self, start: Pose2D, goals: list[Pose2D]) -> list[float]:
+        """``reachable_cost`` read at each goal's cell (inf off the grid or unreachable)."""
+        field = self.reachable_cost(start)
+        out = []
+        for goal in goals:
+            cell = self.costmap.cell_of(goal.x_m, goal.y_m)
+            out.append(math.inf if cell is None else float(field[cell]))
+        return out
+
     def search_start_cell(self, start: Pose2D) -> Cell | None:
         """The cell the search starts from (the start's cell, or its escape cell); None if invalid."""
         start_cell = self.costmap.cell_of(start.x_m, start.y_m)
