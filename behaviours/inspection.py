@@ -71,6 +71,7 @@ class MarkSearched(py_trees.behaviour.Behaviour):
         self.services: Services | None = None
         self.bb = self.attach_blackboard_client(name=self.name)
         register_search_keys(self.bb)
+        self.bb.register_key(key=keys.MISSION_FAILURE, access=Access.READ)
 
     def setup(self, **kwargs: object) -> None:
         self.services = services_from_setup(kwargs, self.name)
@@ -80,17 +81,22 @@ class MarkSearched(py_trees.behaviour.Behaviour):
         fid = self.bb.get(keys.SEARCH_CURRENT)
         target = self.bb.get(keys.SEARCH_TARGET)
         visited = mark_visited(self.bb, fid)
+        outcomes = dict(self.bb.get(keys.SEARCH_OUTCOMES))
+        if fid not in outcomes:  # no look happened: no view pose, or none the base reached
+            failure = self.bb.get(keys.MISSION_FAILURE) if self.bb.exists(keys.MISSION_FAILURE) else None
+            outcomes[fid] = f"not inspected: {failure.message}" if failure else "not inspected: no view of it"
+            self.bb.set(keys.SEARCH_OUTCOMES, outcomes)
         belief = self.bb.get(keys.SEARCH_BELIEF)
         if fid in belief.ids():
             belief = bayes_update(belief, fid, p_detect=context.P_DETECT)
         self.bb.set(keys.SEARCH_BELIEF, belief)
         known = set(belief.ids())
-        evidence = [e for e in context.surface_evidence(self.services, target, searched=visited,
-                                                        views_baseline=self.bb.get(keys.SEARCH_VIEWS_BASELINE))
-                    if e.furniture_id in known]
+        _, evidence = context.belief_for_any(self.services, self.bb.get(keys.SEARCH_TARGETS), searched=visited,
+                                             views_baseline=self.bb.get(keys.SEARCH_VIEWS_BASELINE))
+        evidence = [e for e in evidence if e.furniture_id in known]
         self.bb.set(keys.SEARCH_ORDER, context.visiting_order(
             self.services, belief, evidence, strategy=self.strategy, seed=self.seed + len(visited),
             travel=self.bb.get(keys.SEARCH_TRAVEL),
-            oracle_support=self.oracle(target) if self.oracle else None))
+            oracle_support=self.oracle(self.bb.get(keys.SEARCH_TARGETS)[0][0]) if self.oracle else None))
         self.feedback_message = f"{target} not on {fid}"
         return Status.FAILURE

@@ -22,17 +22,20 @@ from executive.services import Services, require, services_from_setup
 
 HEAD_HEIGHT_M = 1.35  # the head camera above the floor (sim/robot_model.py)
 SWEEP_PANS_RAD = (-0.45, 0.45, 0.0)
+SETTLE_S = 1.5  # a need's lesser object seen first: look this long for a better one beside it
 
 
-def sighting(services: Services, target: str, baseline: dict[str, int]) -> dict | None:
-    """The confirmed mapped object labelled ``target`` seen since the search began (more sightings
-    than in ``baseline``, the map's counts then)."""
+def sighting(services: Services, targets: list[tuple[str, float]], baseline: dict[str, int]) -> dict | None:
+    """A confirmed mapped object labelled as one of ``targets`` seen since the search began (more
+    sightings than in ``baseline``, the map's counts then); the best-fitting target wins."""
     smap = services.semantic_map
-    seen = [o for o in smap.confirmed_objects if o.label == target and o.seen > baseline.get(o.id, 0)]
+    weight = dict(targets)
+    seen = [o for o in smap.confirmed_objects if o.label in weight and o.seen > baseline.get(o.id, 0)]
     if not seen:
         return None
-    best = max(seen, key=lambda o: (o.confidence, o.seen))
-    return {"object": best.id, "support": best.on, "sim_time_s": round(services.clock.now_s, 3),
+    best = max(seen, key=lambda o: (weight[o.label], o.confidence, o.seen))
+    return {"object": best.id, "label": best.label, "support": best.on,
+            "sim_time_s": round(services.clock.now_s, 3),
             "position": [round(float(v), 3) for v in best.position_m]}
 
 
@@ -57,17 +60,26 @@ class _Sighting(py_trees.behaviour.Behaviour):
         self.services = services_from_setup(kwargs, self.name)
         require(self.services, self.name, "semantic_map")
 
-    def _found(self) -> bool:
+    def _found(self, *, settled: bool = True) -> bool:
+        """Whether a target was sighted (written to the blackboard). Unless ``settled``, a sighting
+        of a lesser alternative waits: the best one may be on the same surface, not confirmed yet."""
         assert self.services is not None
         target = self.bb.get(keys.SEARCH_TARGET)
-        found = sighting(self.services, target, self.bb.get(keys.SEARCH_BASELINE))
+        targets = self.bb.get(keys.SEARCH_TARGETS)
+        found = sighting(self.services, targets, self.bb.get(keys.SEARCH_BASELINE))
         if found is None:
+            return False
+        if not settled and dict(targets)[found["label"]] < max(w for _, w in targets):
             return False
         self.bb.set(keys.SEARCH_FOUND, found)
         visited = list(self.bb.get(keys.SEARCH_VISITED))
         where = found["support"] or self.bb.get(keys.SEARCH_CURRENT)
         if where is not None and where not in visited:
             self.bb.set(keys.SEARCH_VISITED, [*visited, where])  # the surface it was seen on
+        outcomes = dict(self.bb.get(keys.SEARCH_OUTCOMES))
+        if where is not None:
+            outcomes[where] = f"{found['label']} seen ({found['object']})"
+            self.bb.set(keys.SEARCH_OUTCOMES, outcomes)
         self.feedback_message = f"found {target} ({found['object']} on {found['support']})"
         return True
 
@@ -100,11 +112,17 @@ class LookFor(_Sighting):
 
     def update(self) -> Status:
         assert self.services is not None
-        if self._found():
-            return Status.SUCCESS
         elapsed = self.services.clock.now_s - self.started_s
+        if self._found(settled=elapsed >= SETTLE_S):
+            return Status.SUCCESS
         if elapsed >= self.dwell_s:
-            self.feedback_message = f"{self.bb.get(keys.SEARCH_TARGET)} not seen on {self.bb.get(keys.SEARCH_CURRENT)}"
+            fid = self.bb.get(keys.SEARCH_CURRENT)
+            pose = self.services.base.pose()
+            outcomes = dict(self.bb.get(keys.SEARCH_OUTCOMES))
+            seen_from = f"from ({pose.x_m:.1f}, {pose.y_m:.1f})" + (" with a head sweep" if self.sweep else "")
+            outcomes[fid] = f"{outcomes[fid]}; {seen_from}" if fid in outcomes else f"not seen {seen_from}"
+            self.bb.set(keys.SEARCH_OUTCOMES, outcomes)
+            self.feedback_message = f"{self.bb.get(keys.SEARCH_TARGET)} not seen on {fid}"
             return Status.FAILURE
         if self.sweep and elapsed >= self.looks * self.dwell_s / len(SWEEP_PANS_RAD):
             self._look()

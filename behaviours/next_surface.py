@@ -1,7 +1,9 @@
 """NextSurface: take the next surface of the search order as the place to go to.
 
 Reads the order, writes the current surface and ``/nav/place`` (the mapped furniture). When the
-order is empty the search is exhausted: the failure says what was inspected.
+order runs out, one broader pass follows over every mapped surface not inspected yet (those the
+ranking left out included); when that runs out too the search is exhausted, and the failure lists
+every surface inspected and what happened there.
 """
 
 from __future__ import annotations
@@ -31,6 +33,8 @@ class NextSurface(py_trees.behaviour.Behaviour):
     def update(self) -> Status:
         assert self.services is not None
         order: list[str] = list(self.bb.get(keys.SEARCH_ORDER))
+        if not order and not self.bb.get(keys.SEARCH_BROADENED):
+            order = self._broader_pass()
         while order:
             fid = order.pop(0)
             try:
@@ -45,8 +49,22 @@ class NextSurface(py_trees.behaviour.Behaviour):
         self.bb.set(keys.SEARCH_ORDER, [])
         self.bb.set(keys.SEARCH_EXHAUSTED, True)
         visited = self.bb.get(keys.SEARCH_VISITED)
+        outcomes = self.bb.get(keys.SEARCH_OUTCOMES)
+        report = "; ".join(f"{fid}: {outcomes.get(fid, 'inspected')}" for fid in visited)
         message = (f"{self.bb.get(keys.SEARCH_TARGET)!r} is nowhere the robot looked: "
-                   f"inspected {len(visited)} surfaces ({', '.join(visited) or 'none'})")
+                   f"inspected {len(visited)} surfaces ({report or 'none'})")
         record_failure(self.bb, code="not_found", message=message, behaviour=self.name)
         self.feedback_message = message
         return Status.FAILURE
+
+    def _broader_pass(self) -> list[str]:
+        """Once the ranked candidates are used up: every mapped surface not inspected yet, the
+        ones left out of the ranking (too high or low to be likely) included, nearest first."""
+        self.bb.set(keys.SEARCH_BROADENED, True)
+        visited = set(self.bb.get(keys.SEARCH_VISITED))
+        here = self.services.base.pose()
+        rest = [f for f in self.services.semantic_map.furniture if f.id not in visited]
+        rest.sort(key=lambda f: (f.pose[0] - here.x_m) ** 2 + (f.pose[1] - here.y_m) ** 2)
+        if rest:
+            self.logger.debug(f"{self.name}: broader pass over {len(rest)} surfaces")
+        return [f.id for f in rest]

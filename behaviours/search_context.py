@@ -13,13 +13,14 @@ search), divided by the base's average speed.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Iterable
 
 import numpy as np
 
 from executive.messages import Pose2D
-from executive.search_belief import SearchBelief, SurfaceEvidence, build_belief, priors_from
+from executive.search_belief import CandidateBelief, SearchBelief, SurfaceEvidence, build_belief, priors_from
 from executive.search_order import plan_order
 from executive.services import Services
 
@@ -63,6 +64,39 @@ def surface_evidence(services: Services, target: str, *, searched: Iterable[str]
             searched=fid in done,
         ))
     return out
+
+
+def belief_for_any(services: Services, targets: list[tuple[str, float]], *,
+                   views_baseline: dict[str, int] | None = None,
+                   searched: Iterable[str] = ()) -> tuple[SearchBelief, list[SurfaceEvidence]]:
+    """The belief that *some* target is on each surface, for a need any of several objects fulfil:
+    each target's belief weighted by how well it fulfils the need (``targets``: (class, weight)).
+    The evidence per surface keeps each term's strongest value (for the ``semantic`` order)."""
+    done = list(searched)
+    per_target = []
+    for cls, weight in targets:
+        evidence = surface_evidence(services, cls, searched=done, views_baseline=views_baseline)
+        per_target.append((cls, weight, evidence, belief_for(services, cls, evidence)))
+    if len(per_target) == 1:
+        return per_target[0][3], per_target[0][2]
+    total_w = sum(w for _, w, _, _ in per_target)
+    ids = [e.furniture_id for e in per_target[0][2]]
+    candidates = []
+    for fid in ids:
+        parts = [(w * b.candidate(fid).probability, b.candidate(fid)) for _, w, _, b in per_target]
+        best = max(parts, key=lambda part: part[0])[1]
+        candidates.append(CandidateBelief(fid, best.terms, sum(p for p, _ in parts) / total_w,
+                                          best.furniture_class, best.room_class))
+    candidates.sort(key=lambda c: (-c.probability, c.furniture_id))
+    elsewhere = sum(w * b.p_elsewhere for _, w, _, b in per_target) / total_w
+    first = per_target[0][3]
+    belief = SearchBelief("/".join(cls for cls, _, _, _ in per_target), tuple(candidates), elsewhere,
+                          first.now_s, first.model)
+    merged = []
+    for k, fid in enumerate(ids):
+        sims = [ev[k].similarity for _, _, ev, _ in per_target if ev[k].similarity is not None]
+        merged.append(dataclasses.replace(per_target[0][2][k], similarity=max(sims) if sims else None))
+    return belief, merged
 
 
 def belief_for(services: Services, target: str, evidence: list[SurfaceEvidence]) -> SearchBelief:

@@ -95,7 +95,11 @@ def _print_result(result: dict[str, Any]) -> None:
         print(f"  inspected {', '.join(result['visited'])}")
     if result.get("found"):
         found = result["found"]
-        print(f"  found {found['object']} on {found['support']} at sim {found['sim_time_s']:.1f} s")
+        print(f"  found {found['label']} ({found['object']}) on {found['support']} at sim {found['sim_time_s']:.1f} s")
+    if result.get("choice"):
+        print(f"  chose {result['choice']}")
+    if "grasp_ready" in result and result.get("gripper_to_object_m") is not None:
+        print(f"  grasp-ready {result['grasp_ready']}: gripper {result['gripper_to_object_m']:.3f} m from the object")
 
 
 # ---------------------------------------------------------------- parse

@@ -38,9 +38,16 @@ def _search_result() -> dict[str, Any]:
     out: dict[str, Any] = {}
     if keys.SEARCH_VISITED in storage:
         out["visited"] = list(storage[keys.SEARCH_VISITED])
+        out["inspections"] = dict(storage.get(keys.SEARCH_OUTCOMES) or {})
     found = storage.get(keys.SEARCH_FOUND)
     if found:
-        out["found"] = {k: found[k] for k in ("object", "support", "sim_time_s")}
+        out["found"] = {k: found[k] for k in ("object", "label", "support", "sim_time_s")}
+        targets = storage.get(keys.SEARCH_TARGETS) or []
+        if len(targets) > 1:  # a need: say which object was chosen, and why
+            weight = dict(targets).get(found["label"], 0.0)
+            out["choice"] = (f"{found['label']}: it fulfils the need (score {weight:.2f}); any of "
+                             f"{', '.join(cls for cls, _ in targets)} would do, and it was the best one "
+                             f"in view where the first was seen")
     if keys.GRASP_READY in storage:
         out["grasp_ready"] = bool(storage[keys.GRASP_READY])
         distance = storage.get(keys.GRASP_GRIPPER_TO_OBJECT)

@@ -10,6 +10,7 @@ passive learning); the Parallel ends when the task does.
 from __future__ import annotations
 
 from collections.abc import Callable
+import dataclasses
 from dataclasses import dataclass
 
 import py_trees
@@ -27,6 +28,9 @@ class MissionOptions:
     # Ground truth for the ``oracle`` strategy only (a baseline): target class -> the mapped
     # furniture id that truly holds one, or None. Wired by the composition root, never by default.
     oracle: Callable[[str], str | None] | None = None
+    # A need's request: every object class that fulfils it well enough, with its score; the
+    # search then takes the first of them it sees (the parse names the best as the target).
+    alternatives: tuple[tuple[str, float], ...] = ()
 
 
 SubtreeFactory = Callable[[TaskStep, MissionOptions], py_trees.behaviour.Behaviour]
@@ -44,7 +48,8 @@ def _navigate(step: TaskStep, options: MissionOptions) -> py_trees.behaviour.Beh
 
 def _search(step: TaskStep, options: MissionOptions) -> py_trees.behaviour.Behaviour:
     return search_subtree(_target(step, "an object to look for"), strategy=options.strategy, seed=options.seed,
-                          oracle=options.oracle if options.strategy == "oracle" else None)
+                          oracle=options.oracle if options.strategy == "oracle" else None,
+                          alternatives=options.alternatives)
 
 
 def _approach(step: TaskStep, options: MissionOptions) -> py_trees.behaviour.Behaviour:
@@ -66,6 +71,20 @@ SUBTREE_FACTORIES: dict[str, SubtreeFactory] = {
 }
 
 
+NEED_OBJECT_MIN_SCORE = 0.5  # objects_for_need score from which an object counts as fulfilling the need
+NEED_OBJECTS_MAX = 6
+
+
+def need_alternatives(request: ParsedRequest) -> tuple[tuple[str, float], ...]:
+    """The objects a level-4 request's need is fulfilled by, best first (from its candidates)."""
+    objects = [(c.ontology_class, c.score) for c in request.candidates
+               if c.kind != "need" and c.ontology_class != "unknown" and c.score >= NEED_OBJECT_MIN_SCORE]
+    best: dict[str, float] = {}
+    for cls, score in objects:
+        best.setdefault(cls, score)  # candidates come best first
+    return tuple(best.items())[:NEED_OBJECTS_MAX]
+
+
 def with_mapping(task: py_trees.behaviour.Behaviour, *, every_ticks: int = 3) -> py_trees.behaviour.Behaviour:
     """Parallel(task, MapWhileMoving): its status is the task's; the mapper stops with it."""
     return py_trees.composites.Parallel(
@@ -78,6 +97,8 @@ def with_mapping(task: py_trees.behaviour.Behaviour, *, every_ticks: int = 3) ->
 def mission_tree(request: ParsedRequest, *, mapping: bool = False,
                  options: MissionOptions = MissionOptions()) -> py_trees.behaviour.Behaviour:
     """Sequence of the steps' subtrees; UserInputError when a step's action is not available yet."""
+    if request.need and not options.alternatives:
+        options = dataclasses.replace(options, alternatives=need_alternatives(request))
     children = []
     for step in request.steps:
         factory = SUBTREE_FACTORIES.get(step.action)

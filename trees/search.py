@@ -60,10 +60,12 @@ def inspect_subtree(*, strategy: str = "errand", seed: int = 0,
 
 
 def search_subtree(target: str, *, strategy: str = "errand", seed: int = 0,
-                   oracle: Callable[[str], str | None] | None = None) -> py_trees.behaviour.Behaviour:
+                   oracle: Callable[[str], str | None] | None = None,
+                   alternatives: tuple[tuple[str, float], ...] = ()) -> py_trees.behaviour.Behaviour:
     return py_trees.composites.Sequence(
-        name=f"Search for {target}", memory=True,
-        children=[PlanSearch(target=target, strategy=strategy, seed=seed, oracle=oracle),
+        name=f"Search for {target}" + (f" (or {len(alternatives) - 1} more)" if len(alternatives) > 1 else ""),
+        memory=True,
+        children=[PlanSearch(target=target, strategy=strategy, seed=seed, oracle=oracle, alternatives=alternatives),
                   UntilFound(inspect_subtree(strategy=strategy, seed=seed, oracle=oracle))],
     )
 
