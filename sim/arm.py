@@ -6,10 +6,12 @@
     arm.readiness()                                     # ArmReadiness after the reach
 
 The pre-grasp pose is in front of the object, level, back towards the base (``ApproachMode.FRONT``,
-raised above the surface it stands on), falling back to above it when the front one has no IK.
-The arm's path check covers walls and furniture but not the objects' true poses: the executive
-must not plan with ground truth, so a touch of an object is caught by the contact monitor while
-moving instead (the goal then fails and holds).
+raised above the surface it stands on), falling back to above it and to a wider standoff when the
+first has no IK or no clear path. The arm's path check covers walls, furniture and the objects
+within the arm's sweep: it stands in for the collision map a real arm planner builds from the
+head's depth camera, which is looking at that table top while the arm moves (the base's decisions
+— where to search, where to stand — never see these poses). A touch during the motion is still
+caught by the contact monitor (the goal then fails and the arm holds).
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ class SimArm:
     def __init__(self, session) -> None:  # session: sim.session.MujocoSession
         self._session = session
         self._ik = ArmIK.for_session(session)
-        self._controller = ArmController.for_session(session, ik=self._ik, path_check_objects=False)
+        self._controller = ArmController.for_session(session, ik=self._ik, path_check_objects=True)
         self._target: GripperTarget | None = None
         self._contacts_at_start = 0
 

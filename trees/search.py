@@ -6,7 +6,7 @@
                                       MarkSearched: Bayes miss, re-plan the rest, FAILURE)
               (every drive runs beside WatchFor: a sighting anywhere stops it)
     approach: a pose beside the surface the target was seen on, facing it, and drive there
-    grasp_ready: ChooseGraspPoses -> Retry(NextGraspPose -> NavigateTo) -> ReachPregrasp
+    grasp_ready: ChooseGraspPoses -> Retry(NextGraspPose -> StowArm -> NavigateTo -> ReachPregrasp)
     return:   stow the arm, then to the user's pose, or to a named place
 
 The search visits the robot's own mapped surfaces in the order ``strategy`` chooses (see
@@ -77,16 +77,18 @@ def approach_subtree(target: str) -> py_trees.behaviour.Behaviour:
     )
 
 
-def grasp_ready_subtree(target: str, *, fallbacks: int = 3) -> py_trees.behaviour.Behaviour:
-    drive = py_trees.composites.Sequence(
-        name="Drive to a grasp pose", memory=True,
-        children=[NextGraspPose(), NavigateTo(replans=1, name="Drive to grasp pose")],
+def grasp_ready_subtree(target: str, *, fallbacks: int = 4) -> py_trees.behaviour.Behaviour:
+    """Each attempt: the next grasp pose, drive there (arm stowed), reach; a pose the base cannot
+    reach or the arm cannot reach from (no clear path, a touch) falls back to the next pose."""
+    attempt = py_trees.composites.Sequence(
+        name="Grasp from the next pose", memory=True,
+        children=[NextGraspPose(), StowArm(name="Arm in"), NavigateTo(replans=1, name="Drive to grasp pose"),
+                  ReachPregrasp()],
     )
     return py_trees.composites.Sequence(
         name=f"Grasp-ready {target}", memory=True,
         children=[ChooseGraspPoses(),
-                  py_trees.decorators.Retry(name="Next pose if unreachable", child=drive, num_failures=fallbacks),
-                  ReachPregrasp()],
+                  py_trees.decorators.Retry(name="Next pose on failure", child=attempt, num_failures=fallbacks)],
     )
 
 

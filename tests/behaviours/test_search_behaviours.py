@@ -160,7 +160,7 @@ def test_grasp_ready_reaches_from_a_pose_the_arm_reaches_then_stows_before_retur
     storage = py_trees.blackboard.Blackboard.storage
     assert outcome.status == Status.SUCCESS, storage.get(keys.MISSION_FAILURE)
     assert storage[keys.GRASP_READY] is True and storage[keys.GRASP_GRIPPER_TO_OBJECT] == 0.09
-    assert services.arm.reaches and services.arm.stows == 1
+    assert services.arm.reaches and services.arm.stows == 2  # arm in before the grasp drive and the return
     assert (base.pose().x_m, base.pose().y_m) == (0.5, 0.5)
 
 
