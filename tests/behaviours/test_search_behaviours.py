@@ -219,3 +219,24 @@ def test_a_sighting_on_the_way_preempts_the_drive() -> None:
     assert storage[keys.SEARCH_FOUND]["support"] == "furn_1"
     assert base.goals[0].cancelled  # the drive to furn_0 was stopped by the sighting
     assert math.hypot(base.pose().x_m - 0.5, base.pose().y_m - 2.0) < 1.0
+
+
+def test_preempting_a_reach_cancels_the_arm_goal() -> None:
+    from behaviours.grasp import ReachPregrasp
+
+    base, sim, services = setting("furn_1")
+    services.arm = FakeArm(base)
+    smap = services.semantic_map
+    smap.integrate([Detection(label="mug", confidence=0.95, kind="object", position_m=(6.1, 2.0, 0.8),
+                              size_m=(0.08, 0.08, 0.1), pixel_box=(1, 1, 2, 2), stamp_s=0.0)], now_s=0.0)
+    mug = smap.objects[0]
+    py_trees.blackboard.Blackboard.clear()
+    py_trees.blackboard.Blackboard.set(keys.SEARCH_FOUND, {"object": mug.id, "label": "mug", "support": mug.on,
+                                                           "sim_time_s": 0.0, "position": [6.1, 2.0, 0.8]})
+    reach = ReachPregrasp()
+    reach.setup(services=services)
+    reach.tick_once()
+    goal = reach.handle
+    assert reach.status == Status.RUNNING and goal is not None
+    reach.stop(Status.INVALID)  # what Ctrl-C or a pre-empting command does to the running leaf
+    assert goal.cancelled
