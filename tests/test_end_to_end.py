@@ -82,7 +82,9 @@ def test_dump_dir_has_tree_snapshots_and_events(tmp_path: Path, capsys: pytest.C
     assert "--- tick 1 " in snapshots
     events = [json.loads(line) for line in (tmp_path / "events.jsonl").read_text().splitlines()]
     assert {"tick", "sim_time_s", "behaviour", "old_status", "new_status", "message"} <= set(events[0])
-    assert events[-1]["new_status"] == "SUCCESS"
+    # the mission ends in SUCCESS; the mapper beside it is stopped (INVALID) when it does
+    finished = [e for e in events if e["new_status"] != "INVALID"]
+    assert finished[-1]["new_status"] == "SUCCESS"
 
 
 BAD_WORLD = """schema: errand/world/v1
@@ -195,3 +197,27 @@ def test_map_writes_nav2_files(tmp_path: Path) -> None:
     assert (tmp_path / "map.pgm").read_bytes().startswith(b"P5")
     doc = json.loads((tmp_path / "map.json").read_text())
     assert doc["schema"] == "errand/semantic-map/v1" and doc["occupancy"] == "map.yaml"
+
+
+@pytest.mark.parametrize("command", ["Go to the kitchen and bring a glass", "Bring me a glass", "I am thirsty"])
+def test_seed_fetches_end_grasp_ready_and_back_at_the_user(command: str, tmp_path: Path,
+                                                           capsys: pytest.CaptureFixture[str]) -> None:
+    code, result = run_json(capsys, command, "--dump-dir", str(tmp_path))
+    assert code == 0, result["reason"]
+    assert result["grasp_ready"] is True and result["gripper_to_object_m"] < 0.2
+    assert result["found"] is not None and result["visited"][-1] == result["found"]["support"]
+    user = load_world("seed_apartment").user_pose
+    x, y, _ = result["final_pose"]
+    import math
+
+    assert math.hypot(x - user.x_m, y - user.y_m) < 0.3
+    assert result["collision_steps"] == 0
+    snapshots = (tmp_path / "snapshots.txt").read_text()
+    for subtree in ("Search for", "Grasp-ready", "Return to the user"):
+        assert subtree in snapshots
+
+
+def test_an_object_nowhere_fails_with_every_surface_inspected(capsys: pytest.CaptureFixture[str]) -> None:
+    code, result = run_json(capsys, "find the banana")  # seed_apartment holds no banana
+    assert code == 1 and result["reason_code"] == "not_found"
+    assert len(result["visited"]) >= 15 and all(fid in result["reason"] for fid in result["visited"])
