@@ -31,6 +31,7 @@ class MapWhileMoving(py_trees.behaviour.Behaviour):
         every_ticks: int = 3,
         merge_every_frames: int = 20,
         still_tolerance_rad: float = 0.01,
+        negative_range_m: float = 2.2,
         path_key: str = keys.PERCEPTION_PATH,
         frames_key: str = keys.PERCEPTION_FRAMES,
         name: str = "Map while moving",
@@ -41,6 +42,7 @@ class MapWhileMoving(py_trees.behaviour.Behaviour):
         self.every_ticks = every_ticks
         self.merge_every_frames = merge_every_frames
         self.still_tolerance_rad = still_tolerance_rad
+        self.negative_range_m = negative_range_m
         self.path_key, self.frames_key = path_key, frames_key
         self.services: Services | None = None
         self.ticks = 0
@@ -70,7 +72,9 @@ class MapWhileMoving(py_trees.behaviour.Behaviour):
         frame = services.camera.capture()  # type: ignore[union-attr]
         detections = services.detector.detect(frame)  # type: ignore[union-attr]
         smap = services.semantic_map
-        in_view = smap.surfaces_in_view(frame) if self._head_still() else None
+        # Negative evidence only from near enough to see small things: a pencil missed from
+        # across the room is not evidence that it has gone.
+        in_view = smap.surfaces_in_view(frame, max_range_m=self.negative_range_m) if self._head_still() else None
         result = smap.integrate(detections, now_s=frame.stamp_s, surfaces_in_view=in_view)
         self.detect_wall_s += time.perf_counter() - started
         self.frames += 1

@@ -28,8 +28,8 @@ import py_trees
 
 log = logging.getLogger(__name__)
 
-MAP_CACHE_VERSION = 4  # 2: objects need a supporting surface; 3: confirmed, merged objects only;
-# 4: furniture boxes around the middle of what was seen, not its centroid
+MAP_CACHE_VERSION = 5  # 2: objects need a supporting surface; 3: confirmed, merged objects only;
+# 4: furniture boxes around the middle of what was seen, not its centroid; 5: memory totals, near misses only
 
 
 @dataclass(frozen=True, slots=True)

@@ -28,13 +28,17 @@ update (see ``bayes_update``), which moves their lost mass to every other hypoth
 
 Why this shape:
 - The two ontology priors are not independent (a counter implies a kitchen), so multiplying
-  them would count the same knowledge twice; weights of 1/2 make their product a geometric
-  opinion pool. Priors are per-surface propensities, not shared among surfaces of one class:
-  the search ends at the first instance of a class, and a house holds several glasses.
+  them would count the same knowledge twice; weights below 1/2 make their product a tempered
+  geometric opinion pool. Priors are per-surface propensities, not shared among surfaces of one
+  class: the search ends at the first instance of a class, and a house holds several glasses.
 - The similarity is the 2018 paper's cosine, sharpened: MiniLM cosines of unrelated household
-  labels sit near 0.3, related ones near 0.5, near-synonyms near 0.7, so a gain of 8 around a
-  neutral 0.35 makes a related surface about 3x and an unrelated one about 0.7x a surface on
-  which nothing was seen.
+  labels sit near 0.3, related ones near 0.5, near-synonyms near 0.7, so a gain of 16 around a
+  neutral 0.35 makes a related surface about 10x and an unrelated one about 0.5x a surface on
+  which nothing was seen. What a surface holds says more about a thing put there than the
+  ontology's typical places do (a tool table in an office, a toy table in the living room).
+  The gain and the prior weights (0.3) were chosen on seed_apartment's 30 category-table objects
+  (``bench/bench_search.py``): 29 of 30 ranked their table first, against 26 with the first
+  guess (8 and 0.5).
 - The memory is a likelihood ratio. A passive view that did not show the target is weak
   negative evidence (a glance detects it with probability ``passive_detect``), floored because
   things are put down after one looked. A sighting adds a term that saturates with the
@@ -97,10 +101,10 @@ class SurfaceEvidence:
 class BeliefModel:
     """The constants of the model in the module docstring; the defaults are argued there."""
 
-    furniture_weight: float = 0.5
-    room_weight: float = 0.5
+    furniture_weight: float = 0.3
+    room_weight: float = 0.3
     prior_floor: float = 1e-4
-    similarity_gain: float = 8.0
+    similarity_gain: float = 16.0
     similarity_neutral: float = 0.35
     sighting_gain: float = 100.0
     passive_detect: float = 0.25

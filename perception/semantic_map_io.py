@@ -260,6 +260,9 @@ def _memory(check: _Checker, raw: Any, field: str) -> dict[str, Any]:
     weights = check.mapping(raw["weights"], f"{field}.weights", ())
     for k, v in weights.items():
         check.number(v, f"{field}.weights.{k}", low=0.0)
+    if raw.get("totals") is not None:  # optional: maps written before it are read from the history
+        for k, v in check.mapping(raw["totals"], f"{field}.totals", ()).items():
+            check.number(v, f"{field}.totals.{k}", low=0.0)
     for j, s in enumerate(check.items(raw["history"], f"{field}.history")):
         g = f"{field}.history[{j}]"
         s = check.mapping(s, g, ("label", "confidence", "stamp_s", "position"))

@@ -47,6 +47,7 @@ class Sighting:
 class SurfaceRecord:
     history: list[Sighting] = field(default_factory=list)
     weights: dict[str, float] = field(default_factory=dict)
+    totals: dict[str, float] = field(default_factory=dict)  # every sighting's confidence, never decayed
     views: int = 0
     last_view_s: float = -math.inf
 
@@ -60,6 +61,7 @@ class SurfaceMemory:
         self._knowledge = knowledge
         self.miss_decay = miss_decay
         self.max_history = max_history
+        self.label_evidence = 2.0
         self._surfaces: dict[str, SurfaceRecord] = {}
         self._vectors: dict[str, np.ndarray] = {}
 
@@ -84,6 +86,7 @@ class SurfaceMemory:
                 record.weights[label] *= self.miss_decay
         for label, confidence in seen.items():
             record.weights[label] = record.weights.get(label, 0.0) + confidence
+            record.totals[label] = record.totals.get(label, 0.0) + confidence
 
     def surface_in_view_without(self, furniture_id: str, now_s: float) -> None:
         """Negative evidence: the surface was in view and nothing was seen on it."""
@@ -117,14 +120,23 @@ class SurfaceMemory:
         return vector
 
     def semantic_vector(self, furniture_id: str) -> np.ndarray | None:
-        """The weight-averaged label embedding of the surface; None when nothing is remembered."""
+        """The average embedding of the labels ever seen on the surface (the 2018 paper's semantic
+        vector: what *kind* of surface it is); None when nothing was.
+
+        Each label counts once it was seen with a total confidence of ``label_evidence`` (a one-off
+        misreading counts little), however often: a laptop seen in every frame must not outweigh
+        the pencil seen in a few. Unlike ``label_weights`` these do not decay when a thing is
+        missed: an office table stays an office table when its pencil is moved or too small to see
+        from the door.
+        """
         record = self._surfaces.get(furniture_id)
-        if not record or not record.weights:
+        if not record or not record.totals:
             return None
-        total = sum(record.weights.values())
+        weights = {label: min(1.0, total / self.label_evidence) for label, total in record.totals.items()}
+        total = sum(weights.values())
         if total <= 1e-9:
             return None
-        return sum(w * self._vector(label) for label, w in record.weights.items()) / total  # type: ignore[return-value]
+        return sum(w * self._vector(label) for label, w in weights.items()) / total  # type: ignore[return-value]
 
     def similarity(self, furniture_id: str, target: str) -> float:
         """Cosine between the target's embedding and the surface's vector (0 when empty)."""
@@ -154,6 +166,7 @@ class SurfaceMemory:
                 "views": record.views,
                 "last_view_s": None if math.isinf(record.last_view_s) else round(record.last_view_s, 3),
                 "weights": {k: round(v, 5) for k, v in sorted(record.weights.items())},
+                "totals": {k: round(v, 5) for k, v in sorted(record.totals.items())},
                 "history": [s.to_json() for s in record.history],
             },
         }
@@ -165,6 +178,12 @@ class SurfaceMemory:
         last = memory.get("last_view_s")
         record.last_view_s = -math.inf if last is None else float(last)  # type: ignore[arg-type]
         record.weights = {str(k): float(v) for k, v in dict(memory.get("weights", {})).items()}  # type: ignore[arg-type]
+        totals = memory.get("totals")
+        if totals is None:  # a map from before totals were kept: the history is what is left
+            totals = {}
+            for item in memory.get("history", []):  # type: ignore[union-attr]
+                totals[str(item["label"])] = totals.get(str(item["label"]), 0.0) + float(item["confidence"])
+        record.totals = {str(k): float(v) for k, v in dict(totals).items()}  # type: ignore[arg-type]
         for item in memory.get("history", []):  # type: ignore[union-attr]
             record.history.append(
                 Sighting(str(item["label"]), float(item["confidence"]), float(item["stamp_s"]),

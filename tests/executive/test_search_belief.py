@@ -123,15 +123,16 @@ def test_terms_multiply_to_the_probability() -> None:
     scores = {c.furniture_id: math.prod(c.terms[name] for name in TERM_NAMES) for c in belief.candidates}
     ratio = {fid: c.probability / scores[fid] for fid, c in zip(belief.ids(), belief.candidates)}
     assert max(ratio.values()) == pytest.approx(min(ratio.values()))
-    assert belief.candidate("counter_k").terms["furniture_prior"] == pytest.approx(0.30 ** 0.5)
+    assert belief.candidate("counter_k").terms["furniture_prior"] == pytest.approx(0.30 ** BeliefModel().furniture_weight)
     assert belief.candidate("bed_b").terms["similarity"] == 1.0  # nothing seen on it
 
 
 def test_unknown_room_and_unlisted_class_get_neutral_and_least_priors() -> None:
     belief = belief_of(surface("x", "sofa", None))
     terms = belief.candidate("x").terms
-    assert terms["room_prior"] == pytest.approx((1 / len(ROOM_PRIOR)) ** 0.5)
-    assert terms["furniture_prior"] == pytest.approx(min(FURNITURE_PRIOR.values()) ** 0.5)
+    model = BeliefModel()
+    assert terms["room_prior"] == pytest.approx((1 / len(ROOM_PRIOR)) ** model.room_weight)
+    assert terms["furniture_prior"] == pytest.approx(min(FURNITURE_PRIOR.values()) ** model.furniture_weight)
 
 
 def test_bayes_update_lowers_the_inspected_surface_and_raises_the_rest() -> None:

@@ -45,7 +45,19 @@ def test_negative_evidence_decays_absent_labels() -> None:
     memory.surface_in_view_without("t", now_s=2.0)
     assert memory.label_weights("t") == {"cup": 0.25, "hammer": 0.5}
     assert memory.views("t") == 3
-    assert memory.similarity("t", "wrench") > memory.similarity("t", "glass")
+    # what kind of surface it is does not decay: the cup seen there once still counts
+    k = FakeKnowledge()
+    expected = (k.embed(["cup"])[0] + k.embed(["hammer"])[0]) / 2
+    assert memory.semantic_vector("t") == pytest.approx(expected, abs=1e-9)
+
+
+def test_the_semantic_vector_counts_each_label_once_it_is_sure() -> None:
+    k = FakeKnowledge()
+    memory = SurfaceMemory(k)
+    for t in range(20):  # the laptop in every frame, the pencil in two
+        memory.observe("t", [seen("laptop", 1.0)] + ([seen("pencil", 1.0)] if t < 2 else []), now_s=float(t))
+    expected = (k.embed(["laptop"])[0] + k.embed(["pencil"])[0]) / 2
+    assert memory.semantic_vector("t") == pytest.approx(expected, abs=1e-9)
 
 
 def test_vector_is_the_weighted_mean_and_round_trips() -> None:
