@@ -55,8 +55,8 @@ def targets_of(world, per_table: int) -> list[str]:
     return out
 
 
-def run_one(job: tuple[str, str, str, str, str, float]) -> dict:
-    world_ref, map_path, target, strategy, detector, max_sim_time_s = job
+def run_one(job: tuple[str, str, str, str, str, float, int]) -> dict:
+    world_ref, map_path, target, strategy, detector, max_sim_time_s, seed = job
     import sim  # noqa: F401  (sets MUJOCO_GL before mujoco loads)
     from executive.compose import open_session, parse_command, search_oracle
     from executive.execute import execute_request
@@ -66,7 +66,7 @@ def run_one(job: tuple[str, str, str, str, str, float]) -> dict:
     session = open_session(world, map_ref=map_path, detector=detector)
     request = parse_command(f"find the {target.replace('_', ' ')}", world)
     started = time.perf_counter()
-    result = execute_request(request, session, strategy=strategy, max_sim_time_s=max_sim_time_s,
+    result = execute_request(request, session, strategy=strategy, max_sim_time_s=max_sim_time_s, seed=seed,
                              oracle=search_oracle(session) if strategy == "oracle" else None)
     found = result.get("found")
     return {"target": target, "strategy": strategy, "status": result["status"], "visited": result["visited"],
@@ -112,6 +112,7 @@ def plots(rows: list[dict], strategies: list[str], folder: Path) -> list[Path]:
                  for k in range(1, most + 1)]
         ax.plot(range(1, most + 1), share, marker="o", label=strategy)
     ax.set_xlabel("surfaces inspected")
+    ax.xaxis.get_major_locator().set_params(integer=True)
     ax.set_ylabel("share of targets found")
     ax.set_title("Success by attempt")
     ax.grid(alpha=0.3)
@@ -159,10 +160,11 @@ def main() -> None:
         if sibling.name != map_path.name and sibling.is_file():
             shutil.copy(sibling, folder / sibling.name)
     jobs = []
-    for target in targets:
+    for k, target in enumerate(targets):
         path = folder / f"{target}.json"
         path.write_text(json.dumps(without_target(doc, target) if args.condition == "unseen" else doc))
-        jobs += [(args.world, str(path), target, s, args.detector, args.max_sim_time) for s in args.strategies]
+        # the seed only matters to ``random``: a different shuffle for every query
+        jobs += [(args.world, str(path), target, s, args.detector, args.max_sim_time, k) for s in args.strategies]
     started = time.perf_counter()
     rows = []
     if args.workers > 1:
