@@ -17,9 +17,18 @@ Per frame:
    given (the 2018 paper's cognitive attention), else the top plane of each furniture proposal
    (found by RANSAC on its points), else the dominant horizontal plane of the frame;
 3. object proposals on each surface (``SurfaceSegmenter``), leaving out the furniture masks'
-   pixels (a shelf's own posts stand above its boards), de-duplicated across surfaces;
+   pixels (a shelf's own posts stand above its boards), de-duplicated across surfaces, without
+   those on the robot itself (``on_robot``);
 4. every crop classified, one batch per kind -> ``Detection``s in the world frame.
 A frame without depth, or a proposal whose crop is empty, is skipped and counted.
+
+The robot's own body is in view whenever the head tilts down, and it is no part of the
+instance masks (those are 0 there), so the frame's dominant plane can be the base's top with the
+stowed arm "standing" on it. The head camera rides on the mast 0.16 m behind the base centre and
+the body stays within 0.275 m of that centre (``sim.robot_model``, DESIGN's 0.55 m footprint), so
+whatever the pan, all of the robot lies within 0.435 m of the camera in plan: an object proposal
+centred within ``self_radius_m`` of it is the robot. Furniture cannot overlap the base, so no
+object on furniture is that close.
 """
 
 from __future__ import annotations
@@ -47,6 +56,7 @@ class DetectorStats:
     frames: int = 0
     skipped: dict[str, int] = field(default_factory=dict)  # "no_depth", "empty_crop", ...
     proposals: dict[str, int] = field(default_factory=dict)  # per kind
+    rejected: dict[str, int] = field(default_factory=dict)  # object proposals dropped: "on_robot"
     detections: int = 0
 
     def count(self, table: dict[str, int], key: str, n: int = 1) -> None:
@@ -68,9 +78,12 @@ class ProposalDetector:
         duplicate_distance_m: float = 0.05,
         top_k: int = 3,
         min_crop_px: int = 2,
+        self_radius_m: float = 0.45,
     ) -> None:
         if top_k < 1:
             raise ValueError(f"ProposalDetector: top_k must be >= 1, got {top_k}")
+        if self_radius_m < 0.0:
+            raise ValueError(f"ProposalDetector: self_radius_m must be >= 0, got {self_radius_m}")
         self._classify = classifier
         self._segmenter = segmenter or SurfaceSegmenter(rng=rng)
         self._proposer = proposer or InstanceProposer()
@@ -78,6 +91,7 @@ class ProposalDetector:
         self._height_range = surface_height_range_m
         self._duplicate = duplicate_distance_m
         self._top_k, self._min_crop = top_k, min_crop_px
+        self._self_radius = self_radius_m
         self.stats = DetectorStats()
 
     # --- Detector ---------------------------------------------------------------------------
@@ -105,6 +119,10 @@ class ProposalDetector:
         for surface in self.surfaces_for(frame, furniture):
             found = self._segmenter.segment(frame, surface, exclude=not_objects).proposals
             objects = _merge(objects, found, self._duplicate)
+        kept = [p for p in objects if not self.on_robot(frame, p)]
+        if len(kept) < len(objects):
+            self.stats.count(self.stats.rejected, "on_robot", len(objects) - len(kept))
+        objects = kept
         self.stats.count(self.stats.proposals, "furniture", len(furniture))
         self.stats.count(self.stats.proposals, "object", len(objects))
         return furniture + objects
@@ -117,6 +135,11 @@ class ProposalDetector:
                 return list(in_view)
         tops = [top for p in furniture if (top := self.top_surface(p)) is not None]
         return list(tops) if tops else [None]
+
+    def on_robot(self, frame: CameraFrame, proposal: Proposal) -> bool:
+        """Whether the proposal is part of the robot's own body (module docstring)."""
+        camera_xy = frame.camera_to_world[:2, 3]
+        return float(np.hypot(*(np.asarray(proposal.centroid_m[:2]) - camera_xy))) < self._self_radius
 
     def top_surface(self, proposal: Proposal) -> SurfaceHypothesis | None:
         """The horizontal top of a furniture proposal, if it has one at a reachable height."""
@@ -151,7 +174,7 @@ class ProposalDetector:
             label, prob = ranked[0] if ranked else ("unknown", 0.0)
             detections.append(Detection(
                 label=label, confidence=float(prob), kind=kind,
-                position_m=proposal.centroid_m, size_m=proposal.extent_m,
+                position_m=proposal.centroid_m, size_m=proposal.extent_m, box_center_m=proposal.box_center_m,
                 pixel_box=proposal.crop_box, stamp_s=frame.stamp_s,
                 scores=tuple((str(l), float(p)) for l, p in ranked)))
         return detections

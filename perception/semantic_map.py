@@ -223,6 +223,12 @@ def _overlap_ratio(a: tuple[float, float, float, float], b: tuple[float, float, 
     return w * h / min(area_a, area_b)
 
 
+def _footprints_overlap(a: MappedObject, b: MappedObject) -> bool:
+    """Whether the two objects' plan rectangles (position +- half their x, y size) overlap."""
+    gap = np.abs(a.position_m[:2] - b.position_m[:2]) - (a.size_m[:2] + b.size_m[:2]) / 2.0
+    return bool((gap < 0.0).all())
+
+
 class SemanticMap:
     def __init__(
         self,
@@ -445,7 +451,8 @@ class SemanticMap:
         return best_id, False
 
     def _integrate_furniture(self, det: Detection, now_s: float) -> tuple[str, bool]:
-        c = np.asarray(det.position_m, dtype=float)
+        # the box of what was seen is around its middle, not its centroid (that sits near a table's top)
+        c = np.asarray(det.box_center_m if det.box_center_m is not None else det.position_m, dtype=float)
         half = np.asarray(det.size_m, dtype=float) / 2.0
         lo, hi = c - half, c + half
         footprint = (lo[0], lo[1], hi[0], hi[1])
@@ -501,14 +508,17 @@ class SemanticMap:
         for obj in self._objects.values():
             self._attach(obj)
 
-    def merge_furniture(self, *, same_label_gap_m: float = 0.15, any_label_overlap: float = 0.5) -> list[str]:
+    def merge_furniture(self, *, same_label_gap_m: float = 0.15, any_label_overlap: float = 0.5,
+                        any_label_height_m: float = 0.1) -> list[str]:
         """Fuse pieces that are one thing seen in parts; returns the ids merged away.
 
         Partial views of one piece (a fridge's front, then its side) give footprints that barely
         overlap, so ``integrate`` may map them apart. Two pieces are fused when they share their
         best label and their footprints are within ``same_label_gap_m``, or when their footprints
-        overlap by ``any_label_overlap`` of the smaller whatever the labels. The most seen piece
-        keeps its id; votes, extents and counts are combined and objects re-attached.
+        overlap by ``any_label_overlap`` of the smaller and their tops are within
+        ``any_label_height_m``, whatever the labels (a chair tucked under a desk overlaps it but
+        stands taller: two things). The most seen piece keeps its id; votes, extents and counts
+        are combined and objects re-attached.
         """
         def gap(a: MappedFurniture, b: MappedFurniture) -> float:
             ax0, ay0, ax1, ay1 = a.footprint
@@ -525,7 +535,8 @@ class SemanticMap:
             for i, keep in enumerate(items):
                 for other in items[i + 1:]:
                     same = keep.label == other.label and gap(keep, other) <= same_label_gap_m
-                    if not same and _overlap_ratio(keep.footprint, other.footprint) < any_label_overlap:
+                    if not same and (_overlap_ratio(keep.footprint, other.footprint) < any_label_overlap
+                                     or abs(keep.top_z_m - other.top_z_m) > any_label_height_m):
                         continue
                     for label, v in other.votes.votes.items():
                         keep.votes.votes[label] = keep.votes.votes.get(label, 0.0) + v
@@ -550,7 +561,8 @@ class SemanticMap:
             self.reattach()
         return gone
 
-    def merge_objects(self, *, radius_m: float = 0.2, max_seen_ratio: float = 0.3, min_host_seen: int = 5) -> list[str]:
+    def merge_objects(self, *, radius_m: float = 0.2, max_seen_ratio: float = 0.3, min_host_seen: int = 5,
+                      overlap_seen_ratio: float = 0.5, same_label_radius_m: float = 0.4) -> list[str]:
         """Fold minor duplicates into the object they are a part or a misreading of; returns the ids gone.
 
         One object split into proposals (a mug's handle, a spoon's ends) or read under another
@@ -560,6 +572,12 @@ class SemanticMap:
         into it whatever the labels. Its votes are dropped, not added: a fragment's label is noise
         (a mug's handle read as a spoon) and adding it could outvote the whole object's. Two real
         neighbours are seen from the same viewpoints, so their counts are alike and they stay apart.
+        A less seen entry whose footprint (position +- half its size in x and y) overlaps the
+        host's is folded at up to ``overlap_seen_ratio``: two things cannot stand in the same
+        place, so it is a part of the host (a hammer's handle end, seen apart from its head, is
+        seen nearly as often as the whole hammer). A rare entry under the host's own label is
+        folded from as far as ``same_label_radius_m``, the length of the longest catalog objects
+        (a saw's handle and its thin blade come apart and are both read as a saw).
         """
         gone: list[str] = []
         items = sorted(self._objects.values(), key=lambda o: (-o.seen, o.id))
@@ -567,9 +585,14 @@ class SemanticMap:
         for obj in items:
             host = None
             for big in kept:
-                if big.on != obj.on or big.seen < min_host_seen or obj.seen > max_seen_ratio * big.seen:
+                if big.on != obj.on or big.seen < min_host_seen:
                     continue
-                if float(np.linalg.norm(big.position_m - obj.position_m)) <= radius_m:
+                distance = float(np.linalg.norm(big.position_m - obj.position_m))
+                reach = same_label_radius_m if obj.label == big.label else radius_m
+                if distance <= reach and obj.seen <= max_seen_ratio * big.seen:
+                    host = big
+                    break
+                if obj.seen <= overlap_seen_ratio * big.seen and _footprints_overlap(big, obj):
                     host = big
                     break
             if host is None:

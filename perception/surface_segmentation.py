@@ -15,7 +15,24 @@ RANSAC (3-point hypotheses, tilt at most ``max_tilt_rad``, least-squares refit o
 points between ``min_above_m`` and ``max_above_m`` above the plane inside the footprint are
 grouped by Euclidean clustering (KD-tree pairs within a radius, connected components); clusters
 of fewer than ``min_cluster_points`` are dropped; each remaining cluster becomes an object
-proposal with its image crop (the bounding box of its pixels, padded).
+proposal with its image crop (the bounding box of its pixels, padded), unless its shape says it
+cannot be a thing standing on the surface (``implausible``, counted in ``stats.rejected``):
+
+- "flush": its top does not rise ``min_rise_m`` above the surface's level (the plane's height
+  at the footprint's centre). A plane fitted a little tilted (a top seen at a grazing angle, a
+  corner at the image border) lets a patch of the top itself clear ``min_above_m`` on its low
+  side; that patch is the surface, not an object on it.
+- "floating": its lowest point is more than ``max_gap_m`` above the plane. Objects rest on the
+  surface; a cluster hanging that high is the upper fragment of something whose lower part is
+  hidden or was subtracted (a part seen over an occluder, things on a higher top inside a lower
+  surface's footprint), and its centroid and extent describe no object on this surface.
+- "ceiling": its top reaches within ``ceiling_margin_m`` of ``max_above_m``, so it was cut by
+  the band: it goes on upwards, taller than any catalog object (at most 0.37 m): a wall above
+  a counter, a cupboard's side.
+- "sheet": thinner than ``sheet_thickness_m`` across in plan (along its principal axes) yet
+  standing ``sheet_min_height_m`` or more: a vertical plane. No catalog object is one; it is
+  the wall behind the surface. A real object seen edge-on only looks like one for a frame or
+  two and other views show it whole.
 
 Without a hypothesis the dominant horizontal plane above ``min_surface_height_m`` is taken; its
 footprint is the convex hull of the largest connected patch of its inliers. A frame without
@@ -37,6 +54,7 @@ from scipy.spatial import ConvexHull, cKDTree
 
 from executive.messages import CameraFrame
 from perception.camera_geometry import box_in_view, pixel_box, point_cloud
+from perception.instance_proposals import principal_extents_xy
 from perception.proposal import Proposal
 
 logger = logging.getLogger(__name__)
@@ -89,9 +107,13 @@ class SegmentationStats:
     segmented: int = 0
     skipped: dict[str, int] = field(default_factory=dict)
     proposals: int = 0
+    rejected: dict[str, int] = field(default_factory=dict)  # clusters dropped, per ``implausible`` reason
 
     def skip(self, reason: str) -> None:
         self.skipped[reason] = self.skipped.get(reason, 0) + 1
+
+    def reject(self, reason: str) -> None:
+        self.rejected[reason] = self.rejected.get(reason, 0) + 1
 
 
 def points_in_polygon(xy: np.ndarray, polygon: np.ndarray) -> np.ndarray:
@@ -170,6 +192,11 @@ class SurfaceSegmenter:
         nest_gap_m: float = 0.06,
         min_cluster_points: int = 8,
         crop_pad_px: int = 4,
+        min_rise_m: float = 0.002,
+        max_gap_m: float = 0.10,
+        ceiling_margin_m: float = 0.01,
+        sheet_thickness_m: float = 0.005,
+        sheet_min_height_m: float = 0.04,
     ) -> None:
         if stride < 1 or object_stride < 1:
             raise ValueError(f"SurfaceSegmenter: strides must be >= 1, got {stride}, {object_stride}")
@@ -189,6 +216,8 @@ class SurfaceSegmenter:
         self._min_cluster, self._pad = min_cluster_points, crop_pad_px
         self._cell, self._merge_margin = surface_cell_m, merge_margin_m
         self._nest_fraction, self._nest_gap = nest_fraction, nest_gap_m
+        self._min_rise, self._max_gap, self._ceiling_margin = min_rise_m, max_gap_m, ceiling_margin_m
+        self._sheet_thickness, self._sheet_height = sheet_thickness_m, sheet_min_height_m
         self.stats = SegmentationStats()
 
     # --- the pipeline -------------------------------------------------------------------------
@@ -263,6 +292,20 @@ class SurfaceSegmenter:
         height = -(normal[0] * centre[0] + normal[1] * centre[1] + offset) / normal[2]
         return Plane(normal, float(offset), float(height), int(inliers.sum()))
 
+    def implausible(self, points: np.ndarray, plane: Plane) -> str | None:
+        """Why a cluster on ``plane`` cannot be an object standing on it (module docstring), or None."""
+        above = points @ plane.normal + plane.offset
+        if float(points[:, 2].max()) - plane.height_m < self._min_rise:
+            return "flush"
+        if float(above.min()) > self._max_gap:
+            return "floating"
+        if float(above.max()) >= self._max_above - self._ceiling_margin:
+            return "ceiling"
+        _, minor = principal_extents_xy(points[:, :2])
+        if minor < self._sheet_thickness and float(np.ptp(points[:, 2])) >= self._sheet_height:
+            return "sheet"
+        return None
+
     # --- internals ----------------------------------------------------------------------------
     def _dominant_surface(self, frame: CameraFrame, points: np.ndarray
                           ) -> tuple[Plane, np.ndarray] | None:
@@ -322,6 +365,10 @@ class SurfaceSegmenter:
         proposals = []
         for label in np.flatnonzero(np.bincount(labels) >= self._min_cluster):
             members = labels == label
+            reason = self.implausible(points[members], plane)
+            if reason is not None:
+                self.stats.reject(reason)
+                continue
             cluster_pixels = pixels[members]
             mask = np.zeros((height, width), dtype=bool)
             for du in range(self.object_stride):

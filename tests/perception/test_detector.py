@@ -1,4 +1,5 @@
-"""ProposalDetector: both proposal routes, an injected classifier, world-frame detections."""
+"""ProposalDetector: both proposal routes, an injected classifier, world-frame detections, and the
+robot's own body left out."""
 
 from __future__ import annotations
 
@@ -14,7 +15,7 @@ from perception.surface_segmentation import SurfaceHypothesis
 from sim.camera import HeadCamera
 from sim.session import MujocoSession
 from sim.world_file import load_world
-from tests.rendered_views import face
+from tests.rendered_views import face, place_robot
 
 
 class RecordingClassifier:
@@ -80,3 +81,21 @@ def test_classifier_must_answer_every_crop(scene) -> None:
     detector = ProposalDetector(lambda crops, kind: [], rng=np.random.default_rng(0))
     with pytest.raises(ValueError, match="results for"):
         detector.detect(frame)
+
+
+def test_the_robots_own_base_and_arm_are_not_objects() -> None:
+    # Looking steeply down and to the side, the table's top is out of view, so the frame's
+    # dominant plane is the base's top with its front marker standing on it.
+    session = MujocoSession(load_world("seed_apartment"))
+    camera = HeadCamera(session.model, session.data, clock=session)
+    place_robot(session, 2.0, 1.5, 0.0, pan_rad=2.0, tilt_rad=1.3)
+    frame = camera.capture()
+    blind_to_self = ProposalDetector(RecordingClassifier(), rng=np.random.default_rng(0), self_radius_m=0.0)
+    on_base = [p for p in blind_to_self.propose(frame) if p.kind == "object"]
+    assert on_base and all(math.dist(p.centroid_m[:2], (2.0, 1.5)) < 0.3 for p in on_base)  # the scene shows it
+    detector = ProposalDetector(RecordingClassifier(), rng=np.random.default_rng(0))
+    assert all(detector.on_robot(frame, p) for p in on_base)
+    assert [p for p in detector.propose(frame) if p.kind == "object"] == []
+    assert detector.stats.rejected == {"on_robot": len(on_base)}
+    with pytest.raises(ValueError, match="self_radius_m"):
+        ProposalDetector(RecordingClassifier(), rng=np.random.default_rng(0), self_radius_m=-0.1)

@@ -176,3 +176,46 @@ def test_room_context_decides_between_an_unsure_objects_candidate_labels() -> No
     smap._apply_room_context(Rooms())  # type: ignore[arg-type]
     assert unsure.label == "pliers" and unsure.confidence == pytest.approx(0.25)
     assert sure.label == "mug"  # read surely: the evidence stands, even where it is unusual
+
+
+def _hammer_with(part_sightings: int, *, neighbour: bool = False) -> SemanticMap:
+    smap = SemanticMap(objects_need_support=False)
+    for t in range(10):
+        smap.integrate([det("hammer", (1.0, 1.0, 0.77), size=(0.22, 0.09, 0.03))], now_s=float(t))
+        if t < part_sightings:
+            smap.integrate([det("saw", (0.87, 1.0, 0.77), size=(0.12, 0.02, 0.02))], now_s=float(t))  # its handle's end
+        if neighbour and t < part_sightings:
+            smap.integrate([det("pen", (1.0, 1.13, 0.76), size=(0.14, 0.01, 0.01))], now_s=float(t))  # a real one
+    return smap
+
+
+def test_merge_objects_folds_an_overlapping_part_seen_nearly_as_often() -> None:
+    # 0.4 of the hammer's sightings is too many for the radius rule alone...
+    assert _hammer_with(4, neighbour=True).merge_objects(overlap_seen_ratio=0.0) == []
+    smap = _hammer_with(4, neighbour=True)
+    assert len(smap.objects) == 3
+    gone = smap.merge_objects()  # ...but the part's footprint overlaps the hammer's; the pen's does not
+    assert len(gone) == 1
+    assert sorted(o.label for o in smap.objects) == ["hammer", "pen"]
+    hammer = next(o for o in smap.objects if o.label == "hammer")
+    assert hammer.seen == 10 and "saw" not in hammer.votes.votes
+
+
+def test_merge_objects_keeps_an_overlapping_entry_seen_as_often() -> None:
+    smap = _hammer_with(6)  # more than half as often: not a mere part
+    assert smap.merge_objects() == []
+    assert sorted(o.label for o in smap.objects) == ["hammer", "saw"]
+
+
+def test_merge_objects_folds_a_rare_same_label_part_from_further_away() -> None:
+    smap = SemanticMap(objects_need_support=False)
+    for t in range(10):
+        smap.integrate([det("saw", (1.0, 1.0, 0.77), size=(0.11, 0.09, 0.02)),  # the handle
+                        det("plate", (1.0, 1.5, 0.77), size=(0.24, 0.24, 0.02))], now_s=float(t))
+        if t < 2:
+            smap.integrate([det("saw", (1.27, 1.0, 0.75), size=(0.14, 0.04, 0.0)),  # its blade
+                            det("fork", (1.0, 1.24, 0.76), size=(0.02, 0.18, 0.01))], now_s=float(t))
+    gone = smap.merge_objects()
+    assert len(gone) == 1  # the blade; the fork, as far from the plate under another label, stays
+    assert sorted(o.label for o in smap.objects) == ["fork", "plate", "saw"]
+    assert smap.object(next(o.id for o in smap.objects if o.label == "saw")).seen == 10

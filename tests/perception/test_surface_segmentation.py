@@ -1,4 +1,5 @@
-"""Cognitive attention and subtraction: RANSAC plane, points above it, Euclidean clusters."""
+"""Cognitive attention and subtraction: RANSAC plane, points above it, Euclidean clusters, and the
+shape rules that keep what cannot be an object standing on the surface out of the proposals."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ import pytest
 
 from executive.messages import CameraFrame
 from perception.surface_segmentation import (
+    Plane,
     SurfaceHypothesis,
     SurfaceSegmenter,
     euclidean_clusters,
@@ -115,3 +117,57 @@ def test_clusters_and_polygons() -> None:
     square = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)
     inside = points_in_polygon(np.array([[0.5, 0.5], [1.5, 0.5], [0.99, 0.01], [-0.1, 0.5]]), square)
     assert inside.tolist() == [True, False, True, False]
+
+
+LEVEL = Plane(np.array([0.0, 0.0, 1.0]), -0.75, 0.75, 1000)
+
+
+def _box(lo: tuple[float, float, float], hi: tuple[float, float, float], n: int = 400) -> np.ndarray:
+    return np.random.default_rng(0).uniform(lo, hi, (n, 3))
+
+
+def _tilted(degrees: float) -> Plane:
+    """A plane through (0, 0, 0.75) that sinks towards +x, as RANSAC may fit a level top."""
+    t = math.radians(degrees)
+    normal = np.array([math.sin(t), 0.0, math.cos(t)])
+    return Plane(normal, float(-normal @ [0.0, 0.0, 0.75]), 0.75, 1000)
+
+
+@pytest.mark.parametrize("points, plane, reason", [
+    # a patch of the top itself, clearing a slightly tilted plane on its low side
+    (_box((0.30, 0.0, 0.75), (0.40, 0.1, 0.75)), _tilted(3.0), "flush"),
+    (_box((0.30, 0.0, 0.7545), (0.40, 0.02, 0.756)), _tilted(3.0), None),  # a fork there (6 mm)
+    # the upper part of something hidden below, seen over an occluder
+    (_box((0.0, 0.0, 0.89), (0.02, 0.03, 0.92)), LEVEL, "floating"),
+    (_box((0.0, 0.0, 0.80), (0.08, 0.08, 0.92)), LEVEL, None),  # seen over an occluder, but low
+    # cut by the band's ceiling (0.40 m): taller than any catalog object
+    (_box((0.0, 0.0, 0.755), (0.2, 0.05, 1.148)), LEVEL, "ceiling"),
+    (_box((0.0, 0.0, 0.755), (0.38, 0.18, 1.12)), LEVEL, None),  # a monitor, 0.37 m
+    # a vertical plane: the wall behind the surface
+    (_box((1.0, 0.0, 0.755), (1.0, 0.3, 0.95)), LEVEL, "sheet"),
+    (_box((1.0, 0.0, 0.755), (1.0, 0.3, 0.757)), LEVEL, None),  # a flat strip of a board's top
+    (_box((1.0, 0.0, 0.755), (1.04, 0.06, 0.88)), LEVEL, None),  # a juice box, its top seen
+])
+def test_implausible_clusters_are_named(points: np.ndarray, plane: Plane, reason: str | None) -> None:
+    assert SurfaceSegmenter(rng=np.random.default_rng(0)).implausible(points, plane) == reason
+
+
+def test_the_wall_above_a_desk_is_no_object_but_the_things_on_it_are() -> None:
+    session = MujocoSession(load_world("seed_apartment"))
+    camera = HeadCamera(session.model, session.data, clock=session)
+    desk = session.world.furniture_by_id("desk_1")  # its back is flush with the office's north wall
+    face(session, (desk.pose.x_m, desk.pose.y_m, desk.size_m[2]), distance_m=1.3, bearing_rad=-math.pi / 2)
+    frame = camera.capture()
+    top = SurfaceHypothesis.from_box((desk.pose.x_m, desk.pose.y_m), desk.size_m[:2], height_m=desk.size_m[2])
+    wall_y = desk.pose.y_m + desk.size_m[1] / 2
+
+    def at_wall(proposals: list) -> list:
+        return [p for p in proposals if abs(p.centroid_m[1] - wall_y) < 0.02 and p.extent_m[1] < 0.005]
+
+    lenient = SurfaceSegmenter(rng=np.random.default_rng(0), ceiling_margin_m=-1.0, sheet_thickness_m=0.0)
+    before = lenient.segment(frame, top).proposals
+    assert len(at_wall(before)) == 1 and at_wall(before)[0].extent_m[2] > 0.3  # the scene shows it
+    segmenter = SurfaceSegmenter(rng=np.random.default_rng(0))
+    after = segmenter.segment(frame, top).proposals
+    assert at_wall(after) == [] and sum(segmenter.stats.rejected.values()) == 1
+    assert len(after) == len(before) - 1 and len(after) >= 3  # the desk's things stay
