@@ -508,7 +508,7 @@ class SemanticMap:
         for obj in self._objects.values():
             self._attach(obj)
 
-    def merge_furniture(self, *, same_label_gap_m: float = 0.15, any_label_overlap: float = 0.5,
+    def merge_furniture(self, *, same_label_gap_m: float = 0.05, any_label_overlap: float = 0.5,
                         any_label_height_m: float = 0.1) -> list[str]:
         """Fuse pieces that are one thing seen in parts; returns the ids merged away.
 
