@@ -1,4 +1,4 @@
-# make demo: set up .venv (and Debian packages when root), then drive to the kitchen.
+# make demo: set up .venv (and Debian packages when root), then fetch a glass for the user.
 # make test: the same set-up, then the whole test suite.
 
 PYTHON ?= python3
@@ -11,7 +11,7 @@ export MUJOCO_GL ?= egl
 .PHONY: demo test setup debs bench clean
 
 demo: setup
-	$(VENV)/bin/errand run "go to the kitchen" --world seed_apartment
+	$(VENV)/bin/errand run "bring me a glass" --world seed_apartment --explain
 
 test: setup
 	$(PY) -m pytest -q -p no:cacheprovider
