@@ -11,19 +11,17 @@ by the camera during the reach. ``StowArm`` folds the arm inside the footprint b
 
 from __future__ import annotations
 
-import math
-
 import py_trees
 from py_trees.common import Access, Status
 
 from behaviours.failure import clear_failure, record_failure, register_failure_key
+from behaviours.look_for import aim_at
 from behaviours.plan_search import register_search_keys
 from executive import blackboard_keys as keys
 from executive.messages import GoalStatus
 from executive.protocols import GoalHandle
 from executive.services import Services, require, services_from_setup
 
-HEAD_HEIGHT_M = 1.35
 MAX_POSES = 4  # IK checks cost about a millisecond each; a few fallbacks are plenty
 
 
@@ -127,11 +125,7 @@ class ReachPregrasp(_ArmMotion):
         xyz, surface = object_and_surface(self.services, found)
         self.object_id = found["object"]
         self.seen_before = self.services.semantic_map.object(self.object_id).seen
-        if self.services.head is not None:
-            pose = self.services.base.pose()
-            pan = math.remainder(math.atan2(xyz[1] - pose.y_m, xyz[0] - pose.x_m) - pose.yaw_rad, math.tau)
-            tilt = math.atan2(HEAD_HEIGHT_M - xyz[2], max(0.3, math.hypot(xyz[0] - pose.x_m, xyz[1] - pose.y_m)))
-            self.services.head.look(max(-2.4, min(2.4, pan)), max(0.0, min(1.2, tilt)))
+        aim_at(self.services, *xyz)  # the camera watches the object while the arm reaches
         self.handle = self.services.arm.reach(xyz, surface)
         self.bb.set(keys.GRASP_READY, False)
 

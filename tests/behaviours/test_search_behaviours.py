@@ -9,13 +9,13 @@ from py_trees.common import Status
 
 from executive import blackboard_keys as keys
 from executive.clock import SimClock
-from executive.messages import CameraFrame, Detection, GoalStatus, NavFailure, Place, Pose2D, Rect
+from executive.messages import CameraFrame, Detection, Place, Pose2D, Rect
 from executive.protocols import ArmReadiness
 from executive.runner import TickRunner
 from executive.services import Services
 from perception.semantic_map import SemanticMap
 from tests.fakes import FakeBase, FakeGoalPoses, FakePlaces, FakePlanner, FakeSim
-from tests.behaviours.test_mapping_behaviours import FakeCamera, FakeHead
+from tests.behaviours.test_mapping_behaviours import FakeCamera, FakeHead, FakeHeadGoal
 from trees.mission import with_mapping
 from trees.search import approach_subtree, grasp_ready_subtree, return_subtree, search_subtree
 
@@ -105,24 +105,12 @@ def test_approach_and_return_drive_beside_the_support_then_to_the_user() -> None
     assert goals[-2] == (5.0, 2.0)  # the fake's pose beside furn_1: 0.4 m off its near edge
 
 
-class FakeArmGoal:
+class FakeArmGoal(FakeHeadGoal):
+    """A motion that takes ``ticks`` polls; a failed one says why, as the arm's goals do."""
+
     def __init__(self, ticks: int, ok: bool = True) -> None:
-        self.left, self.ok, self.cancelled = ticks, ok, False
+        super().__init__(ticks, ok)
         self.feedback = "moving" if ok else "no IK for the pre-grasp pose"
-
-    @property
-    def status(self) -> GoalStatus:
-        if self.cancelled:
-            return GoalStatus.CANCELLED
-        if self.left > 0:
-            self.left -= 1
-            return GoalStatus.ACTIVE
-        return GoalStatus.SUCCEEDED if self.ok else GoalStatus.FAILED
-
-    failure = NavFailure.NONE
-
-    def cancel(self) -> None:
-        self.cancelled = True
 
 
 class FakeArm:
