@@ -56,6 +56,10 @@ def cmd_run(args: argparse.Namespace) -> int:
                 places.find(step.target)
             except UnknownPlaceError as error:
                 raise UserInputError(f"{error} (world {world.name})", code="unknown_place") from None
+    if _place_source(args) == "world" and any(step.action != "navigate" for step in request.steps):
+        raise UserInputError("--places world (or a bare Nav2 map) only navigates: finding, taking and "
+                             "bringing use the robot's semantic map; drop --places world, or pass a map JSON",
+                             code="needs_semantic_map")
     quiet = args.json or args.quiet
     progress = None if quiet else ProgressLine()
     try:

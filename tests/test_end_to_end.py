@@ -221,3 +221,9 @@ def test_an_object_nowhere_fails_with_every_surface_inspected(capsys: pytest.Cap
     code, result = run_json(capsys, "find the banana")  # seed_apartment holds no banana
     assert code == 1 and result["reason_code"] == "not_found"
     assert len(result["visited"]) >= 15 and all(fid in result["reason"] for fid in result["visited"])
+
+
+def test_a_fetch_on_world_places_is_bad_input_not_a_traceback() -> None:
+    proc = errand("run", "bring me a glass", "--places", "world")
+    assert proc.returncode == 2
+    assert "semantic map" in proc.stderr and "Traceback" not in proc.stderr
