@@ -267,7 +267,8 @@ def build_parser() -> argparse.ArgumentParser:
     tree = sub.add_parser("tree", help="render the mission tree of a command, without a simulator")
     tree.add_argument("command")
     tree.add_argument("--world", default=None, help="a world whose place names the command may use (default seed_apartment)")
-    tree.add_argument("--format", default="unicode", choices=["unicode", "ascii", "dot", "svg", "png"])
+    tree.add_argument("--format", default="unicode", choices=["unicode", "ascii", "dot", "xml", "svg", "png"],
+                      help="xml: BehaviorTree.CPP v4, which Groot2 opens")
     tree.add_argument("-o", "--output", default=None, help="file to write (stdout for text formats)")
     tree.set_defaults(func=cmd_tree)
 

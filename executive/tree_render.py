@@ -11,7 +11,7 @@ from py_trees.common import Status
 from executive.errors import MissingDependencyError, UserInputError
 from executive.events import preorder
 
-TEXT_FORMATS = ("unicode", "ascii", "dot")
+TEXT_FORMATS = ("unicode", "ascii", "dot", "xml")
 GRAPHVIZ_FORMATS = ("svg", "png")
 FORMATS = TEXT_FORMATS + GRAPHVIZ_FORMATS
 
@@ -60,6 +60,10 @@ def render_tree(root: py_trees.behaviour.Behaviour, fmt: str, *, with_status: bo
         return (py_trees.display.unicode_tree(root, show_status=with_status) + "\n").encode()
     if fmt == "ascii":
         return (py_trees.display.ascii_tree(root, show_status=with_status) + "\n").encode()
+    if fmt == "xml":  # BehaviorTree.CPP v4, for Groot2
+        from executive.tree_xml import behaviortree_xml
+
+        return behaviortree_xml(root).encode()
     graph = dot_graph(root, with_status=with_status)
     if fmt == "dot":
         return graph.to_string().encode()

@@ -79,3 +79,35 @@ def test_png_is_a_png() -> None:
 def test_unknown_format_is_bad_input() -> None:
     with pytest.raises(UserInputError):
         render_tree(mission_tree(go_to("kitchen")), "gif")
+
+
+BTCPP_CONTROL = {"Sequence", "SequenceWithMemory", "ReactiveSequence", "Fallback", "ReactiveFallback", "Parallel"}
+BTCPP_BUILTIN_DECORATORS = {"RetryUntilSuccessful", "Inverter", "ForceSuccess", "ForceFailure", "Repeat", "Timeout"}
+
+
+def test_xml_is_behaviortree_cpp_v4_with_one_tree_per_subtree() -> None:
+    from xml.etree import ElementTree as ET
+
+    steps = (TaskStep("navigate", "kitchen"), TaskStep("search", "glass"), TaskStep("approach", "glass"),
+             TaskStep("grasp_ready", "glass"), TaskStep("return", "user"))
+    root = mission_tree(ParsedRequest(command="go to the kitchen and bring a glass", level=2, steps=steps),
+                        mapping=True)
+    doc = ET.fromstring(render_tree(root, "xml"))
+    assert doc.tag == "root" and doc.get("BTCPP_format") == "4"
+    trees = {t.get("ID"): t for t in doc.findall("BehaviorTree")}
+    assert doc.get("main_tree_to_execute") in trees
+    assert len(trees) == 1 + len(steps)  # the mission and one per step
+    main = trees[doc.get("main_tree_to_execute")]
+    assert [s.get("ID") for s in main.iter("SubTree")] == [t for t in trees if t != doc.get("main_tree_to_execute")]
+    model = doc.find("TreeNodesModel")
+    declared = {(n.tag, n.get("ID")) for n in model}
+    for tree in trees.values():
+        assert len(list(tree)) == 1  # BT.CPP: exactly one root node per tree
+        for node in tree.iter():
+            if node.tag in {"Action", "Decorator"}:
+                assert (node.tag, node.get("ID")) in declared, node.attrib
+            elif node.tag not in BTCPP_CONTROL | BTCPP_BUILTIN_DECORATORS | {"BehaviorTree", "SubTree"}:
+                raise AssertionError(f"not a BT.CPP node: {node.tag}")
+    navigate = next(n for n in model if n.get("ID") == "NavigateTo")
+    assert {p.get("name") for p in navigate.findall("input_port")} >= {"nav_goal"}
+    assert {p.get("name") for p in navigate.findall("output_port")} >= {"nav_path"}
