@@ -761,3 +761,81 @@ commands:
   - {text: "could you go and grab", reject: "MISSING_TARGET", split: "holdout4"}
   - {text: "now listen, dear, I know you're very busy and I don't like to be a bother, but my daughter rang this morning and said she might pop round after work with the little ones, and I was wondering whether, when you have a spare moment and only if it's no trouble, you could possibly go into the kitchen and fetch me the big blue teapot from the cupboard above the kettle", reject: "TOO_LONG", split: "holdout4"}
   - {text: "okay so what I need you to do, and this is a bit complicated so pay attention, is go to the garage, and then the shed, and then look for the drill, and if it isn't there go to the workshop and check the workbench and the shelves and the cabinet, and then bring whatever you find back to me here in the kitchen, alright?", reject: "TOO_LONG", split: "holdout4"}
+# holdout5: written blind by another author (75 needs and no-need statements in slang and idiom),
+# measured once before and once after the need situations were extended (written without seeing it):
+# L4 12/60 -> 17/60, rejections 12/15 both times. Its failures have since been read: no longer blind.
+  - {text: "just got back from a run and my throat feels like sandpaper", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout5}
+  - {text: "man, I could murder a tall glass of water right now", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout5}
+  - {text: "I skipped lunch and my tummy won't stop rumbling", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout5}
+  - {text: "bro I'm so hangry rn, haven't eaten since this morning", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout5}
+  - {text: "it's seven and I want my cornflakes before the school bus comes", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout5}
+  - {text: "Good morning! I just got up and I want my first meal of the day", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout5}
+  - {text: "mum left a pot of chicken broth on the stove and I've ladled myself a bowl", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout5}
+  - {text: "I'm going to make spaghetti bolognese for the kids tonight", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout5}
+  - {text: "Sunday lunch is on me this week and that chicken won't roast itself", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout5}
+  - {text: "I could really go for an Earl Grey with a splash of milk", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout5}
+  - {text: "I need a caffeine fix before I can think straight", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout5}
+  - {text: "there's a price tag on my new shirt that needs snipping off", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout5}
+  - {text: "I want to clip that discount coupon out of the flyer", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout5}
+  - {text: "the plumber is reading out his number, quick, I need to get it down on paper", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout5}
+  - {text: "I have to fill in this bank form by hand", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout5}
+  - {text: "my little one wants to make a picture of our cat with crayons", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout5}
+  - {text: "I'm in an artsy mood and want to put the sunset on paper", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout5}
+  - {text: "I've reached the last page of my novel and want to start another one", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout5}
+  - {text: "grandpa wants to catch up on the headlines in the morning paper", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout5}
+  - {text: "I have to hand in my essay and the pages need joining at the corner", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout5}
+  - {text: "I'm wrapping my niece's birthday gift and the paper won't stay closed", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout5}
+  - {text: "the moving box is packed, I just need the flaps to stay shut", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout5}
+  - {text: "oops, I knocked my orange juice all over the counter", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout5}
+  - {text: "the baby flung her mashed peas all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout5}
+  - {text: "I've been repotting the plants and there's soil all under my nails", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout5}
+  - {text: "just finished changing the oil in the car and my palms are black", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout5}
+  - {text: "I just had a garlic pizza and I'm about to go on a date", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout5}
+  - {text: "I want to give my pearly whites a good scrub", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout5}
+  - {text: "got caught in the downpour on the way home and I'm drenched to the bone", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout5}
+  - {text: "I just climbed out of the pool and water is running down my back", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout5}
+  - {text: "I've been up since 4 a.m. and I can barely keep my eyes open", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout5}
+  - {text: "after that night shift I just want to crash for a few hours", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout5}
+  - {text: "I've got a flight at six tomorrow and can't risk sleeping through it", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout5}
+  - {text: "Excuse me, I want to know which hour it is now", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout5}
+  - {text: "brr, my toes are like ice cubes", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout5}
+  - {text: "the wind is whistling through the windows and my teeth are chattering", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout5}
+  - {text: "the power's out and I'm fumbling around in pitch black", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout5}
+  - {text: "grandma can't make out the letters on her pill box, it's so dim in here", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout5}
+  - {text: "the grandkids are bouncing off the walls and need something fun to do", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout5}
+  - {text: "I fancy a round of cards or a board game with my flatmates", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout5}
+  - {text: "I'm in the mood for some smooth jazz", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout5}
+  - {text: "can we get some beats going? it's way too quiet in here", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout5}
+  - {text: "the match kicks off in five minutes and I don't wanna miss it", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout5}
+  - {text: "my favourite series just dropped a new season, time to binge", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout5}
+  - {text: "I should let my sister know I landed safely", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout5}
+  - {text: "I haven't spoken to my mother in weeks and I want to hear her voice", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout5}
+  - {text: "I need to log into the office system and clear my inbox before the deadline", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout5}
+  - {text: "I want to book the train tickets on the website", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout5}
+  - {text: "the leg of this chair wobbles, I think a screw needs a few turns", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout5}
+  - {text: "the brake lever on my bike came apart and I want to put it back together", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout5}
+  - {text: "I bought a frame for our wedding photo and want it up on the living room wall", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout5}
+  - {text: "there's a nail poking out of the deck and it keeps catching my socks", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout5}
+  - {text: "I need a couple of holes in the brick wall for the new curtain rail", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout5}
+  - {text: "this plank is a foot too long for the raised garden bed", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout5}
+  - {text: "I want to shorten these wooden slats for the birdhouse I'm building", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout5}
+  - {text: "I want to check if the new fridge will fit in the gap between the cupboards", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout5}
+  - {text: "the tailor asked for my waist size and I have no idea what it is", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout5}
+  - {text: "I'm heading to the farmers market and need something to put my veggies in", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout5}
+  - {text: "my in-laws just arrived and I want to offer everyone something on a tray", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout5}
+  - {text: "the party guests are all standing around empty-handed", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout5}
+  - {text: "my granddaughter started university last autumn", reject: NONSENSE, split: holdout5}
+  - {text: "the bakery on the corner closed down years ago", reject: NONSENSE, split: holdout5}
+  - {text: "did you know octopuses have three hearts?", reject: NONSENSE, split: holdout5}
+  - {text: "lol my brother failed his driving test again", reject: NONSENSE, split: holdout5}
+  - {text: "we had a lovely picnic by the lake last weekend", reject: NONSENSE, split: holdout5}
+  - {text: "Paris is the capital of France", reject: NONSENSE, split: holdout5}
+  - {text: "in my country we are celebrating new year in spring", reject: NONSENSE, split: holdout5}
+  - {text: "the neighbours painted their fence blue", reject: NONSENSE, split: holdout5}
+  - {text: "it snowed a lot when I was a kid", reject: NONSENSE, split: holdout5}
+  - {text: "my favourite colour has always been green", reject: NONSENSE, split: holdout5}
+  - {text: "the meeting yesterday went really well", reject: NONSENSE, split: holdout5}
+  - {text: "our cat is fourteen years old", reject: NONSENSE, split: holdout5}
+  - {text: "I read somewhere that bananas are berries", reject: NONSENSE, split: holdout5}
+  - {text: "back in my day we walked five miles to school", reject: NONSENSE, split: holdout5}
+  - {text: "the train was ten minutes late this morning", reject: NONSENSE, split: holdout5}

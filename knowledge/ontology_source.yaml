@@ -153,100 +153,100 @@ objects:
 needs:
   thirst:
     labels: [thirst, thirsty, something to drink, a drink, drink something, parched, dehydrated, dry mouth, quench my thirst, need a drink, want a drink, have a drink, get a drink, something cold to drink, have something to drink, dying of thirst]
-    situations: ["I am thirsty", "my mouth is dry", "I have not had anything to drink", "I need a drink of water", "I am dehydrated after running", "I want something to drink"]
+    situations: ["I am thirsty", "my mouth is dry", "I have not had anything to drink", "I need a drink of water", "I am dehydrated after running", "I want something to drink", "my throat is so dry", "I have been out in the heat all afternoon", "I could really use something to drink", "I finished my workout and need fluids"]
   hunger:
     labels: [hunger, hungry, starving, famished, peckish, something to eat, eat something, a bite to eat, a bite, have something to eat, get something to eat, grab a bite, starved, have a snack, snack on, my stomach is growling]
-    situations: ["I am hungry", "I have not eaten anything", "I missed my meal", "my stomach is empty", "I want something to eat", "I could eat something"]
+    situations: ["I am hungry", "I have not eaten anything", "I missed my meal", "my stomach is empty", "I want something to eat", "I could eat something", "I skipped lunch today", "I have not eaten since the morning", "my tummy keeps rumbling", "I am really craving food", "I could eat a horse"]
   eating_breakfast:
     labels: [eating breakfast, breakfast, eat breakfast, have breakfast, make breakfast]
-    situations: ["I want my breakfast", "it is breakfast time", "I am about to have breakfast", "I want cereal in the morning"]
+    situations: ["I want my breakfast", "it is breakfast time", "I am about to have breakfast", "I want cereal in the morning", "I just got up and want to eat", "I would like my morning cereal", "it is the first meal of the day"]
   eating_soup:
     labels: [eating soup, eat soup, have soup, have some soup, eat some soup, bowl of soup, eat my soup]
-    situations: ["I want to eat soup", "I would like a bowl of soup", "my soup is getting cold"]
+    situations: ["I want to eat soup", "I would like a bowl of soup", "my soup is getting cold", "I made a pot of soup", "a warm bowl of broth sounds good", "I am having soup for lunch"]
   cooking:
     labels: [cooking, cook, cook something, cook dinner, make dinner, make lunch, fry, fry an egg, prepare a meal, cook a meal, make a meal]
-    situations: ["I want to cook dinner", "I am making a meal", "I need to fry something", "I am preparing food on the stove"]
+    situations: ["I want to cook dinner", "I am making a meal", "I need to fry something", "I am preparing food on the stove", "I am about to make dinner for the family", "I want to fry some vegetables", "I am going to cook pasta"]
   making_tea:
     labels: [making tea, make tea, make coffee, make some tea, boil water, boil some water, hot drink, cup of tea, tea, coffee, cuppa, something hot to drink, brew]
-    situations: ["I want a cup of tea", "I would like a hot coffee", "I need to boil water for tea"]
+    situations: ["I want a cup of tea", "I would like a hot coffee", "I need to boil water for tea", "I fancy a hot brew", "I want to put the kettle on", "a warm cup of coffee would be nice"]
   cutting:
     labels: [cutting, cut, cut something, something to cut with, cut a piece of paper, cut paper, slice, chop, cut the string, trim, cut open]
-    situations: ["I need to cut something", "I want to cut this paper", "this string needs cutting", "I need to open this package", "I want to slice this"]
+    situations: ["I need to cut something", "I want to cut this paper", "this string needs cutting", "I need to open this package", "I want to slice this", "I need to trim this thread", "I need to cut open this parcel", "this ribbon needs cutting", "I want to cut this rope"]
   writing:
     labels: [writing, write, write something, something to write with, write down, write a note, jot down, take notes, take a note, note down, sign, write a letter, make a list]
-    situations: ["I need to write something down", "I want to take notes", "I have to sign this form", "I need to write a note", "I want to make a shopping list"]
+    situations: ["I need to write something down", "I want to take notes", "I have to sign this form", "I need to write a note", "I want to make a shopping list", "I need to put something on paper", "I want to write down a phone number", "I have to fill in this form by hand"]
   drawing:
     labels: [drawing, draw, draw something, sketch, colour, color, doodle, paint a picture, something to draw with]
-    situations: ["I want to draw a picture", "I want to make a drawing", "the kids want to colour", "I feel like doodling"]
+    situations: ["I want to draw a picture", "I want to make a drawing", "the kids want to colour", "I feel like doodling", "the children want to do some colouring", "I feel like sketching something", "I want to paint a picture"]
   reading:
     labels: [reading, read, read something, something to read, read a book, a good read, bored of nothing to read]
-    situations: ["I want to read", "I have nothing to read", "I would like a book", "I want to read a story"]
+    situations: ["I want to read", "I have nothing to read", "I would like a book", "I want to read a story", "I would like to relax with a novel", "I want something to read in bed", "I am in the mood for a good story"]
   stapling:
     labels: [stapling, staple, staple papers, staple these papers, staple the pages, fasten papers, bind papers]
-    situations: ["I want to staple some pages", "I need to fasten these sheets", "the sheets keep coming apart"]
+    situations: ["I want to staple some pages", "I need to fasten these sheets", "the sheets keep coming apart", "these sheets need to be fastened together", "I want to clip these pages together", "the loose pages keep falling apart"]
   sticking:
     labels: [sticking, stick, stick something, tape something, tape up, seal a box, wrap a present, fix a tear, glue]
-    situations: ["I need to tape this up", "I want to stick this together", "this box needs to be sealed", "the paper is torn"]
+    situations: ["I need to tape this up", "I want to stick this together", "this box needs to be sealed", "the paper is torn", "this torn page needs mending", "I need to seal this envelope", "I want to wrap this gift", "the poster keeps falling off the wall"]
   cleaning_spill:
     labels: [cleaning a spill, cleaning spill, spill, spilled, spilt, spilled my drink, i spilled, a mess, made a mess, wipe, wipe up, wipe the table, clean up, clean the table, mop up, clean something, it is dirty, the table is dirty, something to clean with, cleaning]
-    situations: ["I spilled something", "something spilled on the floor", "a liquid made a mess", "the table is sticky", "there is a puddle on the floor", "I knocked over my drink", "the floor is wet and dirty", "I made a mess on the table"]
+    situations: ["I spilled something", "something spilled on the floor", "a liquid made a mess", "the table is sticky", "there is a puddle on the floor", "I knocked over my drink", "the floor is wet and dirty", "I made a mess on the table", "I dropped food all over the floor", "there is juice spilled on the table", "there is soup all over the counter", "coffee went all over the desk"]
   washing_hands:
     labels: [washing hands, wash my hands, wash hands, dirty hands, hands are dirty, my hands are dirty, sticky hands, greasy hands, hands are sticky, wash up, clean my hands]
-    situations: ["my hands are dirty", "I need to wash my hands", "my hands are covered in mud", "my fingers are greasy", "my hands are sticky"]
+    situations: ["my hands are dirty", "I need to wash my hands", "my hands are covered in mud", "my fingers are greasy", "my hands are sticky", "my fingers are covered in paint", "I have got grease on my hands", "my hands are grubby from the garden"]
   brushing_teeth:
     labels: [brushing teeth, brush my teeth, brush teeth, brush your teeth, bad breath, clean my teeth, teeth]
-    situations: ["I need to brush my teeth", "my breath smells bad", "my teeth feel dirty", "I have food stuck in my teeth"]
+    situations: ["I need to brush my teeth", "my breath smells bad", "my teeth feel dirty", "I have food stuck in my teeth", "my breath smells after lunch", "I need to clean my teeth before bed", "there is something stuck between my teeth"]
   drying:
     labels: [drying, dry, dry my hands, dry off, dry myself, wet, wet hands, my hands are wet, i am wet, soaked, dripping, after a shower]
-    situations: ["I am wet", "my hands are wet after washing", "I just had a shower", "my clothes are wet", "I need to dry myself"]
+    situations: ["I am wet", "my hands are wet after washing", "I just had a shower", "my clothes are wet", "I need to dry myself", "I fell in the pool", "I just came out of the bath", "my hair is dripping wet"]
   sleeping:
     labels: [sleeping, sleep, sleepy, tired, nap, take a nap, rest, exhausted, go to bed, lie down, drowsy]
-    situations: ["I am tired", "I want to go to sleep", "I need a nap", "I cannot stay awake", "I am exhausted and want to rest"]
+    situations: ["I am tired", "I want to go to sleep", "I need a nap", "I cannot stay awake", "I am exhausted and want to rest", "I am completely worn out", "my eyes keep closing", "I am so sleepy I can barely keep my eyes open", "I need to lie down for a bit"]
   waking_up:
     labels: [waking up, wake up, wake me up, alarm, set an alarm, the time, what time it is, know the time, oversleep, check the time]
-    situations: ["I need to wake up early", "I must not oversleep", "I need an alarm for the morning", "I want to know what time it is"]
+    situations: ["I need to wake up early", "I must not oversleep", "I need an alarm for the morning", "I want to know what time it is", "I have to get up very early tomorrow", "I must be awake at six", "I do not want to sleep in"]
   keeping_warm:
     labels: [keeping warm, keep warm, cold, freezing, chilly, feel cold, so cold, shivering, get warm, warm up, warm me up, frozen, it is cold]
-    situations: ["I am cold", "it is freezing in here", "I am shivering", "the room is chilly", "my hands are cold", "I need to warm up"]
+    situations: ["I am cold", "it is freezing in here", "I am shivering", "the room is chilly", "my hands are cold", "I need to warm up", "my feet are freezing", "I cannot get warm", "I cannot stop shaking from the cold", "it is chilly in this room"]
   light:
     labels: [need light, some light, dark, too dark, it is dark, can't see, cannot see, lighting up, illuminate, more light, light up the room]
-    situations: ["it is dark", "I cannot see", "the room is too dark", "I need more light", "the light bulb is broken", "there is no light in here"]
+    situations: ["it is dark", "I cannot see", "the room is too dark", "I need more light", "the light bulb is broken", "there is no light in here", "there is no light at all", "the lamp has gone out", "I cannot see a thing"]
   playing:
     labels: [playing, play, play a game, play with, something to play with, bored, boredom, entertain, have fun, entertainment, kill time, keep the kids busy]
-    situations: ["I am bored", "the children are bored", "I want to play a game", "there is nothing to do", "the kids want something to play with", "this is so boring"]
+    situations: ["I am bored", "the children are bored", "I want to play a game", "there is nothing to do", "the kids want something to play with", "this is so boring", "the kids have nothing to do", "the children need something to do", "I want to have some fun", "we are bored out of our minds"]
   music:
     labels: [music, listen to music, play music, play some music, some music, a song, songs, play a song, tunes, listen to something, podcast]
-    situations: ["I want to listen to music", "it is too quiet", "I want some music on", "I feel like dancing"]
+    situations: ["I want to listen to music", "it is too quiet", "I want some music on", "I feel like dancing", "I would love to hear a song", "I want to put on some tunes", "it is far too quiet in here"]
   watching_tv:
     labels: [watching tv, watch tv, watch television, watch a movie, watch a film, watch something, change the channel, turn on the tv, switch the channel, watch the news, watch the game]
-    situations: ["I want to watch television", "I would like to watch a movie", "I want to watch the news", "I want to change the channel"]
+    situations: ["I want to watch television", "I would like to watch a movie", "I want to watch the news", "I want to change the channel", "I want to watch my series", "I want to catch the football on telly", "I want to see the news"]
   calling:
     labels: [calling someone, call, call someone, make a call, phone call, ring someone, call my mom, call my mother, call a friend, call a doctor, text someone, send a text, send a message, call for help, phone someone]
-    situations: ["I need to call someone", "I want to talk to a friend on the phone", "I have to make a phone call", "I need to ring the doctor", "I want to send a text message"]
+    situations: ["I need to call someone", "I want to talk to a friend on the phone", "I have to make a phone call", "I need to ring the doctor", "I want to send a text message", "I must ring my mum", "I need to speak to my sister", "I have to phone the doctor"]
   computing:
     labels: [working on a computer, work on the computer, use a computer, check my email, check email, email, browse the internet, surf the web, go online, type a document, do some work, get some work done, work from home, write an email, video call]
-    situations: ["I need to work on the computer", "I have to send an email", "I need to finish a document", "I have work to do on my laptop", "I want to go online", "I need to type something", "I have to write a report", "I have to do my homework"]
+    situations: ["I need to work on the computer", "I have to send an email", "I need to finish a document", "I have work to do on my laptop", "I want to go online", "I need to type something", "I have to write a report", "I have to do my homework", "I need to check my emails", "I have to do some work online", "I need to use the internet", "I must finish my spreadsheet"]
   fixing:
     labels: [fixing, fix, fix something, repair, repair something, screw, tighten a screw, tighten, loosen, loose screw, unscrew, it is broken, broken, tighten a bolt, loosen a nut, screwing]
-    situations: ["something is broken", "I need to fix this", "the screw is loose", "the handle came off", "I need to tighten a bolt"]
+    situations: ["something is broken", "I need to fix this", "the screw is loose", "the handle came off", "I need to tighten a bolt", "the door handle is loose", "the table leg is loose", "a screw has come out of the cupboard", "something came off and needs repairing"]
   hammering:
     labels: [hammering, hammer a nail, hammer in a nail, nail, knock in a nail, hang a picture, put up a picture, bang in a nail]
-    situations: ["I need to hammer a nail", "I want to hang a picture on the wall", "I need to knock a nail in"]
+    situations: ["I need to hammer a nail", "I want to hang a picture on the wall", "I need to knock a nail in", "I need to put a nail in the wall", "a nail is sticking out of the floor", "I need to knock this nail in"]
   drilling:
     labels: [drilling, drill a hole, make a hole, bore a hole, drill into the wall, put up a shelf]
-    situations: ["I need to drill a hole", "I want to put up a shelf on the wall", "I need a hole in the wall"]
+    situations: ["I need to drill a hole", "I want to put up a shelf on the wall", "I need a hole in the wall", "I want to mount a shelf on the wall", "I need to make a hole in the wall for a screw"]
   sawing:
     labels: [sawing, saw wood, cut wood, cut a plank, cut a board, saw a plank, cut timber]
-    situations: ["I need to cut a piece of wood", "this plank is too long", "I want to saw a board"]
+    situations: ["I need to cut a piece of wood", "this plank is too long", "I want to saw a board", "I need to cut a plank in two", "I need to cut this piece of timber", "the branch has to be cut off"]
   measuring:
     labels: [measuring, measure, measure something, how long, how wide, how tall, size of, length of, measure the table, measure the room, width of]
-    situations: ["I need to measure something", "I want to know how long this is", "how wide is this", "I need the size of the window"]
+    situations: ["I need to measure something", "I want to know how long this is", "how wide is this", "I need the size of the window", "I want to know how big this table is", "I need to check how tall the door is", "I have to find out the length of the sofa"]
   carrying:
     labels: [carrying, carry, carry things, carry stuff, collect things, put things in, hold things]
-    situations: ["my arms are full", "I need a basket for the laundry", "I need something to put things in"]
+    situations: ["my arms are full", "I need a basket for the laundry", "I need something to put things in", "I have too many things to carry", "I need to take all the laundry upstairs", "my hands are full"]
   serving:
     labels: [serving, serve, serve drinks, serve food, serve the guests, bring drinks for everyone]
-    situations: ["I need to serve drinks to the guests", "I want to serve the food", "the guests are waiting for drinks"]
+    situations: ["I need to serve drinks to the guests", "I want to serve the food", "the guests are waiting for drinks", "the guests are here and want drinks", "I am hosting a party and must pass food around", "I have to serve dinner to everyone"]
 
 # Statements that express no need: the negative prototypes of the situation reading. A statement
 # closer to these than to every need's situations is not read as a need.
@@ -258,4 +258,5 @@ statements: ["my name is Sam", "nice weather we are having", "the sun is shining
   "I believe you", "that sounds good", "the neighbours are away", "the match ended in a draw",
   "the postman came early", "there are clouds in the sky", "I work as a nurse", "he is my grandfather",
   "my aunt enjoys gardening", "grandpa watches the news every evening", "we went swimming on Saturday",
-  "she finished her novel", "I remember that song from school", "we visited the museum"]
+  "she finished her novel", "I remember that song from school", "we visited the museum",
+  "we went to the beach last summer", "my brother lives in Canada", "the cat likes the window sill", "I used to play the piano", "the football match was on yesterday", "our neighbours have a new car", "the kitchen was painted last year", "it rained all weekend", "my daughter started school"]
