@@ -91,8 +91,10 @@ class MarkSearched(py_trees.behaviour.Behaviour):
             belief = bayes_update(belief, fid, p_detect=context.P_DETECT)
         self.bb.set(keys.SEARCH_BELIEF, belief)
         known = set(belief.ids())
-        _, evidence = context.belief_for_any(self.services, self.bb.get(keys.SEARCH_TARGETS), searched=visited,
-                                             views_baseline=self.bb.get(keys.SEARCH_VIEWS_BASELINE))
+        # only the searched flags and similarities are needed here: the belief itself took the miss above
+        evidence = context.merge_evidence(context.evidence_for_any(
+            self.services, self.bb.get(keys.SEARCH_TARGETS), searched=visited,
+            views_baseline=self.bb.get(keys.SEARCH_VIEWS_BASELINE)))
         evidence = [e for e in evidence if e.furniture_id in known]
         self.bb.set(keys.SEARCH_ORDER, context.visiting_order(
             self.services, belief, evidence, strategy=self.strategy, seed=self.seed + len(visited),

@@ -53,12 +53,14 @@ class PlanSearch(py_trees.behaviour.Behaviour):
         # missing may have been put there since (the 2018 paper's objects added after mapping).
         views_baseline = {fid: memory.views(fid) for fid in memory.surfaces()} if memory is not None else {}
         self.bb.set(keys.SEARCH_VIEWS_BASELINE, views_baseline)
-        belief, evidence = context.belief_for_any(self.services, targets, views_baseline=views_baseline)
+        per_target = context.evidence_for_any(self.services, targets, views_baseline=views_baseline)
+        evidence = context.merge_evidence(per_target)
         if not evidence:
             message = f"the map holds no surface to look for {self.target!r} on"
             record_failure(self.bb, code="no_candidates", message=message, behaviour=self.name)
             self.feedback_message = message
             return Status.FAILURE
+        belief = context.belief_for_any(self.services, targets, per_target)
         travel = context.TravelModel(self.services, evidence)
         order = context.visiting_order(self.services, belief, evidence, strategy=self.strategy, seed=self.seed,
                                        travel=travel, oracle_support=self.oracle(target) if self.oracle else None)

@@ -66,37 +66,47 @@ def surface_evidence(services: Services, target: str, *, searched: Iterable[str]
     return out
 
 
-def belief_for_any(services: Services, targets: list[tuple[str, float]], *,
-                   views_baseline: dict[str, int] | None = None,
-                   searched: Iterable[str] = ()) -> tuple[SearchBelief, list[SurfaceEvidence]]:
-    """The belief that *some* target is on each surface, for a need any of several objects fulfil:
-    each target's belief weighted by how well it fulfils the need (``targets``: (class, weight)).
-    The evidence per surface keeps each term's strongest value (for the ``semantic`` order)."""
+def evidence_for_any(services: Services, targets: list[tuple[str, float]], *,
+                     views_baseline: dict[str, int] | None = None,
+                     searched: Iterable[str] = ()) -> list[list[SurfaceEvidence]]:
+    """``surface_evidence`` for each of ``targets`` ((class, weight), a need's objects), in order."""
     done = list(searched)
-    per_target = []
-    for cls, weight in targets:
-        evidence = surface_evidence(services, cls, searched=done, views_baseline=views_baseline)
-        per_target.append((cls, weight, evidence, belief_for(services, cls, evidence)))
+    return [surface_evidence(services, cls, searched=done, views_baseline=views_baseline) for cls, _ in targets]
+
+
+def merge_evidence(per_target: list[list[SurfaceEvidence]]) -> list[SurfaceEvidence]:
+    """One evidence per surface for several targets: the strongest similarity (for the
+    ``semantic`` order); ids and ``searched`` flags are the same for every target."""
     if len(per_target) == 1:
-        return per_target[0][3], per_target[0][2]
-    total_w = sum(w for _, w, _, _ in per_target)
-    ids = [e.furniture_id for e in per_target[0][2]]
+        return per_target[0]
+    merged = []
+    for k, first in enumerate(per_target[0]):
+        sims = [ev[k].similarity for ev in per_target if ev[k].similarity is not None]
+        merged.append(dataclasses.replace(first, similarity=max(sims) if sims else None))
+    return merged
+
+
+def belief_for_any(services: Services, targets: list[tuple[str, float]],
+                   per_target: list[list[SurfaceEvidence]]) -> SearchBelief:
+    """The belief that *some* target is on each surface, for a need any of several objects fulfil:
+    each target's belief weighted by how well it fulfils the need (``targets``: (class, weight);
+    ``per_target``: their evidence, from ``evidence_for_any``)."""
+    beliefs = [belief_for(services, cls, evidence) for (cls, _), evidence in zip(targets, per_target)]
+    if len(beliefs) == 1:
+        return beliefs[0]
+    weights = [w for _, w in targets]
+    total_w = sum(weights)
     candidates = []
-    for fid in ids:
-        parts = [(w * b.candidate(fid).probability, b.candidate(fid)) for _, w, _, b in per_target]
+    for e in per_target[0]:
+        fid = e.furniture_id
+        parts = [(w * b.candidate(fid).probability, b.candidate(fid)) for w, b in zip(weights, beliefs)]
         best = max(parts, key=lambda part: part[0])[1]
         candidates.append(CandidateBelief(fid, best.terms, sum(p for p, _ in parts) / total_w,
                                           best.furniture_class, best.room_class))
     candidates.sort(key=lambda c: (-c.probability, c.furniture_id))
-    elsewhere = sum(w * b.p_elsewhere for _, w, _, b in per_target) / total_w
-    first = per_target[0][3]
-    belief = SearchBelief("/".join(cls for cls, _, _, _ in per_target), tuple(candidates), elsewhere,
-                          first.now_s, first.model)
-    merged = []
-    for k, fid in enumerate(ids):
-        sims = [ev[k].similarity for _, _, ev, _ in per_target if ev[k].similarity is not None]
-        merged.append(dataclasses.replace(per_target[0][2][k], similarity=max(sims) if sims else None))
-    return belief, merged
+    elsewhere = sum(w * b.p_elsewhere for w, b in zip(weights, beliefs)) / total_w
+    return SearchBelief("/".join(cls for cls, _ in targets), tuple(candidates), elsewhere,
+                        beliefs[0].now_s, beliefs[0].model)
 
 
 def belief_for(services: Services, target: str, evidence: list[SurfaceEvidence]) -> SearchBelief:
