@@ -210,7 +210,7 @@ def open_session(
         rng=rng,
         camera=sim.camera() if perceive else None,
         head=sim.head if perceive else None,
-        arm=sim.arm if perceive else None,
+        arm=sim.arm if places == "map" else None,  # exploration never reaches for anything
         detector=make_detector(detector, sim, np.random.default_rng(seed + 1)) if perceive else None,
         semantic_map=smap if perceive else None,
         memory=memory if perceive else None,
