@@ -232,6 +232,15 @@ def cmd_train_detector(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------- main
 
 
+def _add_tool_commands(sub: Any) -> None:
+    """repl, mission and eval: each module declares its own arguments (cheap imports only)."""
+    from executive import evaluation_cli, mission_cli, repl_cli
+
+    repl_cli.configure(sub.add_parser("repl", help="an interactive session: one simulation kept across commands"))
+    mission_cli.configure(sub.add_parser("mission", help="run a scripted mission file with expectations and faults"))
+    evaluation_cli.configure(sub.add_parser("eval", help="batch evaluation: worlds x commands x strategies x seeds"))
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="errand", description="A behaviour-tree task executive for household robots.")
     parser.add_argument("-v", "--verbose", action="count", default=0, help="log more (-vv for debug)")
@@ -287,6 +296,7 @@ def build_parser() -> argparse.ArgumentParser:
     map_cmd.add_argument("--seed", type=int, default=0)
     map_cmd.add_argument("--quiet", action="store_true", help="no progress on stderr")
     map_cmd.set_defaults(func=cmd_map)
+    _add_tool_commands(sub)
     train = sub.add_parser("train-detector", help="render crops in the simulator and train the CNN (minutes)")
     train.add_argument("--out", default=None, help="folder for the weights (default: the package's own)")
     train.add_argument("--seed", type=int, default=0)

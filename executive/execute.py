@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -23,6 +24,18 @@ from executive.tree_render import render_tree
 TICK_PERIOD_S = 0.1
 
 ProgressCallback = Callable[[int, float, str], None]
+TickObserver = Callable[[int, float], None]  # (tick, sim seconds since the start), after each tick
+
+
+@dataclass
+class MissionRun:
+    """One mission, kept after it ends: the REPL's ``:tree``, ``:explain`` and ``:dump`` read it."""
+
+    request: ParsedRequest
+    root: py_trees.behaviour.Behaviour
+    recorder: EventRecorder
+    result: dict[str, Any]  # the ``run --json`` object
+    explain: str | None  # the search's candidate table, when the mission searched
 
 
 def _mission_failure() -> MissionFailure | None:
@@ -66,14 +79,34 @@ def execute_request(
     session: Session,
     *,
     dump_dir: str | os.PathLike[str] | None = None,
+    **options: Any,
+) -> dict[str, Any]:
+    """Build the mission tree, tick it to the end and return the result object (with "explain"
+    when it searched). ``options`` are those of ``run_mission``."""
+    run = run_mission(request, session, snapshots=dump_dir is not None, **options)
+    if dump_dir is not None:
+        write_dumps(Path(dump_dir), run)
+    result = dict(run.result)
+    if run.explain is not None:
+        result["explain"] = run.explain
+    return result
+
+
+def run_mission(
+    request: ParsedRequest,
+    session: Session,
+    *,
     progress: ProgressCallback | None = None,
     max_sim_time_s: float = 900.0,
     should_stop: Callable[[], bool] | None = None,
     strategy: str = "errand",
     seed: int = 0,
     oracle: Callable[[str], str | None] | None = None,
-) -> dict[str, Any]:
-    """Build the mission tree, tick it to the end and return the result object."""
+    snapshots: bool = False,
+    observers: Sequence[TickObserver] = (),
+) -> MissionRun:
+    """Build the mission tree and tick it against the live session until it ends, is cancelled
+    (``should_stop``) or runs out of sim time; the session (robot pose, map, memory) carries on."""
     from trees.mission import MissionOptions, mission_tree
 
     py_trees.blackboard.Blackboard.clear()
@@ -81,11 +114,13 @@ def execute_request(
                         options=MissionOptions(strategy=strategy, seed=seed, oracle=oracle))
     for node in root.iterate():
         node.setup(services=session.services)
-    recorder = EventRecorder(root, snapshots=dump_dir is not None)
+    recorder = EventRecorder(root, snapshots=snapshots)
     odometer_start = session.services.base.odometer_m
     collisions_start = session.sim.robot_contact_steps
 
     def on_tick(tick: int, sim_time_s: float) -> None:
+        for observer in observers:
+            observer(tick, sim_time_s)
         if progress is not None:
             progress(tick, sim_time_s, recorder.active_leaf())
 
@@ -102,6 +137,8 @@ def execute_request(
     session.services.base.stop()
     final_pose = session.services.base.pose()
     room = session.sim.room_at(final_pose.x_m, final_pose.y_m)
+    extra = _search_result()
+    explain = extra.pop("explain", None)
     result = mission_result(
         request=request,
         outcome=outcome,
@@ -109,19 +146,18 @@ def execute_request(
         path_length_m=session.services.base.odometer_m - odometer_start,
         final_pose=final_pose,
         extra={
-            **_search_result(),
+            **extra,
             # Ground truth, for scoring only: the executive never reads these.
             "room": room,
             "collision_steps": session.sim.robot_contact_steps - collisions_start,
         },
     )
-    if dump_dir is not None:
-        write_dumps(Path(dump_dir), root, recorder, result)
-    return result
+    return MissionRun(request=request, root=root, recorder=recorder, result=result, explain=explain)
 
 
-def write_dumps(folder: Path, root: py_trees.behaviour.Behaviour, recorder: EventRecorder, result: dict) -> None:
+def write_dumps(folder: Path, run: MissionRun) -> None:
     """tree.svg coloured by final status, snapshots.txt, events.jsonl and result.json."""
+    root, recorder, result = run.root, run.recorder, run.result
     folder.mkdir(parents=True, exist_ok=True)
     write_text_atomic(folder / "events.jsonl", recorder.events_jsonl())
     write_text_atomic(folder / "snapshots.txt", recorder.snapshots_text())
