@@ -138,7 +138,7 @@ def main(argv: list[str] | None = None) -> int:
     lat = sorted(latencies)
     p95 = lat[min(len(lat) - 1, int(0.95 * len(lat)))]
     print(f"\nparse latency: median {statistics.median(lat):.1f} ms, p95 {p95:.1f} ms, max {lat[-1]:.1f} ms "
-          f"({len(lat)} commands)")
+          f"({len(lat)} commands; {sum(t < 20.0 for t in lat) / len(lat):.1%} under 20 ms)")
     slowest = sorted(zip(latencies, (e["text"] for e in entries)), reverse=True)[:5]
     print("slowest: " + "; ".join(f"{t:.0f} ms {text!r}" for t, text in slowest))
     print(f"load: knowledge {knowledge_s:.2f} s, knowledge + parser {load_s:.2f} s")

@@ -57,9 +57,16 @@ def _layer_norm(x: np.ndarray, weight: np.ndarray, bias: np.ndarray) -> np.ndarr
     return (x - mean) / np.sqrt(var + _LAYER_NORM_EPS) * weight + bias
 
 
+def _dense(x: np.ndarray, weight: np.ndarray, bias: np.ndarray) -> np.ndarray:
+    """``x @ weight.T + bias`` for torch's (out, in) layout, computed as ``(weight @ x.T).T``:
+    with few rows, OpenBLAS is up to twice as fast with the big matrix on the left (measured
+    0.22 against 0.40 ms for 4 tokens through a 384x1536 layer)."""
+    return (weight @ x.T).T + bias
+
+
 @dataclass(frozen=True, slots=True)
 class _Layer:
-    qkv_w: np.ndarray  # (384, 3*384), already transposed
+    qkv_w: np.ndarray  # (3*384, 384): torch's (out, in) layout, see _dense
     qkv_b: np.ndarray
     out_w: np.ndarray
     out_b: np.ndarray
@@ -76,8 +83,10 @@ class _Layer:
 def _single_thread_blas() -> Callable[[], contextlib.AbstractContextManager[object]]:
     """A context that runs BLAS on one thread, when threadpoolctl is there.
 
-    The matrices are small (a phrase is under ten tokens): a second BLAS thread gains nothing
-    and, on a busy two-core machine, spin-waiting threads made a pass 10-30x slower.
+    A second thread makes a pass itself faster (one core's memory bandwidth is the limit: 11.5
+    -> 7.2 ms for a short phrase), but OpenBLAS's threads then spin-wait beside spaCy and the
+    rest of the parse: the median parse went 3 -> 10 ms, and on a busy two-core machine a pass
+    got 10-30x slower. One thread it is.
     """
     try:
         from threadpoolctl import ThreadpoolController
@@ -106,18 +115,16 @@ class MiniLMEncoder:
             layers.append(
                 _Layer(
                     qkv_w=np.ascontiguousarray(
-                        np.concatenate(
-                            [weights[attn + n + ".weight"] for n in ("query", "key", "value")], axis=0
-                        ).T
+                        np.concatenate([weights[attn + n + ".weight"] for n in ("query", "key", "value")], axis=0)
                     ),
                     qkv_b=np.concatenate([weights[attn + n + ".bias"] for n in ("query", "key", "value")]),
-                    out_w=np.ascontiguousarray(weights[p + "attention.output.dense.weight"].T),
+                    out_w=np.ascontiguousarray(weights[p + "attention.output.dense.weight"]),
                     out_b=weights[p + "attention.output.dense.bias"],
                     ln1_w=weights[p + "attention.output.LayerNorm.weight"],
                     ln1_b=weights[p + "attention.output.LayerNorm.bias"],
-                    inter_w=np.ascontiguousarray(weights[p + "intermediate.dense.weight"].T),
+                    inter_w=np.ascontiguousarray(weights[p + "intermediate.dense.weight"]),
                     inter_b=weights[p + "intermediate.dense.bias"],
-                    output_w=np.ascontiguousarray(weights[p + "output.dense.weight"].T),
+                    output_w=np.ascontiguousarray(weights[p + "output.dense.weight"]),
                     output_b=weights[p + "output.dense.bias"],
                     ln2_w=weights[p + "output.LayerNorm.weight"],
                     ln2_b=weights[p + "output.LayerNorm.bias"],
@@ -155,41 +162,43 @@ class MiniLMEncoder:
         if not texts:
             return np.zeros((0, EMBEDDING_DIM), dtype=np.float32)
         encodings = self._tokenizer.encode_batch(list(texts))  # type: ignore[attr-defined]
-        rows = len(encodings)
-        length = max(len(e.ids) for e in encodings)
-        ids = np.zeros((rows, length), dtype=np.int64)
-        mask = np.zeros((rows, length), dtype=np.float32)
-        for row, encoding in enumerate(encodings):
-            ids[row, : len(encoding.ids)] = encoding.ids
-            mask[row, : len(encoding.ids)] = 1.0
+        lengths = np.asarray([len(e.ids) for e in encodings], dtype=np.int64)
+        ids = np.concatenate([np.asarray(e.ids, dtype=np.int64) for e in encodings])
+        starts = np.concatenate([[0], np.cumsum(lengths)[:-1]])
+        positions = np.arange(len(ids)) - np.repeat(starts, lengths)
         with self._blas():
-            hidden = self._forward(ids, mask)
-        summed = (hidden * mask[:, :, None]).sum(axis=1)
-        pooled = summed / np.maximum(mask.sum(axis=1, keepdims=True), 1e-9)
+            hidden = self._forward(ids, positions, starts, lengths)
+        pooled = np.add.reduceat(hidden, starts, axis=0) / lengths[:, None].astype(np.float32)
         norms = np.linalg.norm(pooled, axis=1, keepdims=True)
         return (pooled / np.maximum(norms, 1e-12)).astype(np.float32)
 
-    def _forward(self, ids: np.ndarray, mask: np.ndarray) -> np.ndarray:
-        rows, length = ids.shape
+    def _forward(self, ids: np.ndarray, positions: np.ndarray, starts: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+        """The encoder over the texts' tokens packed end to end, (tokens, 384).
+
+        Packing instead of padding: the dense layers, nearly all of the cost, see only real
+        tokens, as one matrix (a phrase is a few tokens; a parse batches a handful of phrases
+        of unequal length), and attention is done per text, so no mask is needed.
+        """
         heads = self._num_heads
-        x = self._word[ids] + self._position[:length][None, :, :] + self._token_type
+        x = self._word[ids] + self._position[positions] + self._token_type
         x = _layer_norm(x, self._emb_ln_w, self._emb_ln_b)
         dim = x.shape[-1]
         head_dim = dim // heads
         scale = np.float32(1.0 / np.sqrt(head_dim))
-        bias = ((1.0 - mask) * np.float32(-1e9))[:, None, None, :]  # (rows, 1, 1, length)
+        spans = [(int(a), int(a + n)) for a, n in zip(starts, lengths)]
         for layer in self._layers:
-            qkv = x @ layer.qkv_w + layer.qkv_b  # (rows, length, 3*dim)
-            qkv = qkv.reshape(rows, length, 3, heads, head_dim).transpose(2, 0, 3, 1, 4)
-            q, k, v = qkv[0], qkv[1], qkv[2]  # (rows, heads, length, head_dim)
-            scores = (q @ k.transpose(0, 1, 3, 2)) * scale + bias
-            scores -= scores.max(axis=-1, keepdims=True)
-            weights = np.exp(scores)
-            weights /= weights.sum(axis=-1, keepdims=True)
-            context = (weights @ v).transpose(0, 2, 1, 3).reshape(rows, length, dim)
-            x = _layer_norm(context @ layer.out_w + layer.out_b + x, layer.ln1_w, layer.ln1_b)
-            inner = _gelu(x @ layer.inter_w + layer.inter_b)
-            x = _layer_norm(inner @ layer.output_w + layer.output_b + x, layer.ln2_w, layer.ln2_b)
+            qkv = _dense(x, layer.qkv_w, layer.qkv_b).reshape(-1, 3, heads, head_dim)
+            context = np.empty_like(x)
+            for a, b in spans:
+                q, k, v = (qkv[a:b, i].transpose(1, 0, 2) for i in range(3))  # (heads, n, head_dim)
+                scores = (q @ k.transpose(0, 2, 1)) * scale
+                scores -= scores.max(axis=-1, keepdims=True)
+                weights = np.exp(scores)
+                weights /= weights.sum(axis=-1, keepdims=True)
+                context[a:b] = (weights @ v).transpose(1, 0, 2).reshape(b - a, dim)
+            x = _layer_norm(_dense(context, layer.out_w, layer.out_b) + x, layer.ln1_w, layer.ln1_b)
+            inner = _gelu(_dense(x, layer.inter_w, layer.inter_b))
+            x = _layer_norm(_dense(inner, layer.output_w, layer.output_b) + x, layer.ln2_w, layer.ln2_b)
         return x
 
 

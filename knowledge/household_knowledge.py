@@ -134,6 +134,22 @@ class HouseholdKnowledge:
     def embed(self, texts: list[str]) -> np.ndarray:
         return self._embedder.embed([clean(t) or t for t in texts])
 
+    def prefetch(self, terms: Iterable[str] = (), sentences: Iterable[str] = ()) -> None:
+        """Encode in one pass what ``resolve(term)`` and ``embed([sentence])`` will ask for next.
+
+        An encoder pass costs about 8 ms however short the phrase (it streams 40 MB of weights),
+        and a statement may need several phrases; asked for together they cost one pass.
+        """
+        index = self._ontology.label_index
+        texts = []
+        for term in terms:
+            variants = normalise_variants(term)
+            if variants and not any(v in index for v in variants):
+                texts.append(clean(variants[-1]) or variants[-1])
+        texts += [clean(s) or s for s in sentences]
+        if texts:
+            self._embedder.embed(list(dict.fromkeys(texts)))
+
     def need_prototypes(self) -> tuple[list[str], list[str], np.ndarray]:
         """Situation sentences of the needs, the need each describes ("" for a sentence that
         states no need), and their unit vectors (n, 384); empty when none were shipped."""

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import knowledge.spacy_support  # noqa: F401  (before spaCy: it keeps torch out)
 from spacy.tokens import Doc, Span, Token
 
 from knowledge import parse_rules as rules

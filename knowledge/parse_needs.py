@@ -29,6 +29,7 @@ import logging
 from collections.abc import Mapping
 
 import numpy as np
+import knowledge.spacy_support  # noqa: F401  (before spaCy: it keeps torch out)
 from spacy.language import Language
 from spacy.matcher import PhraseMatcher
 from spacy.tokens import Doc, Span, Token
@@ -134,6 +135,7 @@ class NeedReader:
                         if other != need[1] and score >= OVERRIDE_SIMILARITY and score - own >= OVERRIDE_MARGIN:
                             return span.text.lower().strip(" .!?,"), other, round(score, 4)
                 return need
+        self.prefetch([span])
         wanted = self.by_wanted_action(span)
         if wanted is not None:
             return wanted
@@ -146,15 +148,10 @@ class NeedReader:
         speaker wants to do, grounded on the need labels by embedding (the action as said and its
         verb alone, so an unusual verb is not outweighed by its object: "phone" is calling, whatever
         "the dentist" is about)."""
-        action = _wanted_action(span)
-        if action is None:
+        wanted = self._wanted_readings(span)
+        if wanted is None:
             return None
-        verb, phrase = action
-        readings = [phrase]
-        if not any(c.dep_ == "prt" for c in verb.children):  # "work out", "hand out" mean more than the verb
-            readings += [f"{verb.lemma_.lower()} something", verb.lemma_.lower()]
-        readings = list(dict.fromkeys(readings))
-        self._knowledge.embed(readings)  # one encoder pass for all readings; resolve() then hits the cache
+        phrase, readings = wanted
         best: tuple[str, str, float] | None = None
         for reading in readings:
             grounding = self._grounder.resolve(reading, ("need",))
@@ -167,6 +164,33 @@ class NeedReader:
             if hit[1] >= WANTED_ACTION_SIMILARITY and (best is None or hit[1] > best[2]):
                 best = (phrase, hit[0], round(hit[1], 4))
         return best
+
+    def _wanted_readings(self, span: Span) -> tuple[str, list[str]] | None:
+        """The wanted action as said, and the readings of it to ground: the phrase, and its verb."""
+        action = _wanted_action(span)
+        if action is None:
+            return None
+        verb, phrase = action
+        readings = [phrase]
+        if not any(c.dep_ == "prt" for c in verb.children):  # "work out", "hand out" mean more than the verb
+            readings += [f"{verb.lemma_.lower()} something", verb.lemma_.lower()]
+        return phrase, list(dict.fromkeys(readings))
+
+    def prefetch(self, spans: list[Span | None]) -> None:
+        """One encoder pass for every phrase the statement tiers may ground in these clauses
+        ("the guests have arrived and I need to hand round the drinks": two clauses, one pass)."""
+        prefetch = getattr(self._knowledge, "prefetch", None)
+        if prefetch is None:
+            return
+        terms: list[str] = []
+        sentences: list[str] = []
+        for span in spans:
+            if span is None or _about_the_past(span):
+                continue
+            wanted = self._wanted_readings(span)
+            terms += wanted[1] if wanted else []
+            sentences += (self._situation_readings(span) or []) if self._prototypes is not None else []
+        prefetch(terms=terms, sentences=sentences)
 
     def by_situation(self, span: Span) -> tuple[str, str, float] | None:
         """The need whose situation sentences the clause is most like, when clearly so."""
@@ -186,6 +210,21 @@ class NeedReader:
         """(need, best similarity, best no-need similarity) per need, best first."""
         if self._prototypes is None:
             return None
+        readings = self._situation_readings(span)
+        if readings is None:
+            return None
+        sims = (self._prototypes.matrix @ self._knowledge.embed(readings).T).max(axis=1)
+        per_need = np.full(len(self._prototypes.needs), -1.0, dtype=np.float32)
+        np.maximum.at(per_need, self._prototypes.owner, sims)
+        no_need = float(per_need[-1])
+        order = np.argsort(-per_need[:-1], kind="stable")
+        _log.debug("situation %r: %s %.3f, no-need %.3f", readings, self._prototypes.needs[order[0]],
+                   per_need[order[0]], no_need)
+        return [(self._prototypes.needs[i], float(per_need[i]), no_need) for i in order]
+
+    def _situation_readings(self, span: Span) -> list[str] | None:
+        """The clause as said, and with any drink named in it read as "liquid" ("I spilled the
+        cola" is like "I spilled a liquid")."""
         phrase = span.text.lower().strip(" .!?,")
         if not any(ch.isalpha() for ch in phrase):
             return None
@@ -199,14 +238,7 @@ class NeedReader:
                 at = d.end
             words += [t.text_with_ws for t in span.doc[at : span.end]]
             readings.append("".join(words).lower().strip(" .!?,"))
-        sims = (self._prototypes.matrix @ self._knowledge.embed(readings).T).max(axis=1)
-        per_need = np.full(len(self._prototypes.needs), -1.0, dtype=np.float32)
-        np.maximum.at(per_need, self._prototypes.owner, sims)
-        no_need = float(per_need[-1])
-        order = np.argsort(-per_need[:-1], kind="stable")
-        _log.debug("situation %r: %s %.3f, no-need %.3f", readings, self._prototypes.needs[order[0]],
-                   per_need[order[0]], no_need)
-        return [(self._prototypes.needs[i], float(per_need[i]), no_need) for i in order]
+        return readings
 
     def by_similarity(self, span: Span | None) -> tuple[str, str, float] | None:
         if span is None or not any(t.pos_ in {"ADJ", "VERB", "NOUN"} for t in span):

@@ -14,6 +14,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import knowledge.spacy_support  # noqa: F401  (before spaCy: it keeps torch out)
 from spacy.tokens import Span, Token
 
 from knowledge import parse_rules as rules

@@ -18,6 +18,7 @@ import re
 from collections import OrderedDict
 from collections.abc import Iterable, Mapping
 
+import knowledge.spacy_support  # noqa: F401  (before spaCy: it keeps torch out)
 from spacy.language import Language
 from spacy.matcher import PhraseMatcher
 from spacy.tokens import Doc, Span

@@ -25,6 +25,7 @@ import logging
 import time
 from collections.abc import Iterable, Mapping
 
+import knowledge.spacy_support  # noqa: F401  (before spaCy: it keeps torch out)
 import spacy
 from spacy.tokens import Doc, Span
 
@@ -55,10 +56,12 @@ class CommandParser:
         labels = {k.lower(): v for k, v in knowledge.labels().items()}
         self._vocabulary = OntologyLabels(self._nlp, labels)
         grounder = Grounder(knowledge, labels)
-        self._clauses = ClauseReader(VerbClassifier(knowledge), PhraseReader())
+        verbs = VerbClassifier(knowledge)
+        self._clauses = ClauseReader(verbs, PhraseReader())
         self._needs = NeedReader(self._nlp, knowledge, labels, grounder)
         self._steps = StepBuilder(grounder)
         # The first parse pays for lazy set-up in spaCy and the encoder; pay it here, not on a command.
+        verbs.prepare()
         for warm_up in ("go to the kitchen", "I need to jot this down"):
             try:
                 self.parse(warm_up)
@@ -142,6 +145,8 @@ class CommandParser:
             raise hard
         if indefinite_need:
             need = self._needs.need_in(indefinite_need[0].span, need_spans)
+            if need is None and len(statements) > 1:
+                self._needs.prefetch([c.span for c in statements])
             for clause in statements:
                 need = need or self._needs.in_statement(clause.span, need_spans)
             if need is not None:
@@ -150,6 +155,8 @@ class CommandParser:
                                             needs="name an object or say what you need")
         if commands:
             return self._steps.request(text, self._with_antecedent(commands, clauses, label_at, vocabulary))
+        if len(statements) > 1:
+            self._needs.prefetch([c.span for c in statements])
         for clause in statements:
             converted = self._want_as_command(clause, need_spans, vocabulary)
             if converted is not None:

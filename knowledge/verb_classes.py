@@ -95,10 +95,15 @@ class VerbClassifier:
             self._cache[lemma] = self._nearest(lemma)
         return self._cache[lemma]
 
+    def prepare(self) -> None:
+        """Embed the listed verbs now (at load), so the first unlisted verb costs one short
+        phrase, not the whole list as well (about 90 ms)."""
+        if self._vectors is None and self._knowledge is not None:
+            self._vectors = self._knowledge.embed([f"to {w.replace('_', ' ')}" for w in self._words])
+
     def _nearest(self, lemma: str) -> VerbClass | None:
         try:
-            if self._vectors is None:
-                self._vectors = self._knowledge.embed([f"to {w.replace('_', ' ')}" for w in self._words])
+            self.prepare()
             query = self._knowledge.embed([f"to {lemma}"])[0]
         except Exception:  # an embedding backend that fails must not break parsing
             _log.warning("embedding fallback for verb %r failed", lemma, exc_info=True)
