@@ -839,3 +839,87 @@ commands:
   - {text: "I read somewhere that bananas are berries", reject: NONSENSE, split: holdout5}
   - {text: "back in my day we walked five miles to school", reject: NONSENSE, split: holdout5}
   - {text: "the train was ten minutes late this morning", reject: NONSENSE, split: holdout5}
+
+# holdout6: written blind by another author (60 needs over all 32 needs, 20 rejections), measured once
+# at first look (after the encoder and load work, before any of its failures were read): L4 42/60 (70 %),
+# rejections 17/20. Its failures have since been read: no longer blind.
+  - {text: "my breath is honestly rank this morning and I haven't done my teeth yet", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout6}
+  - {text: "there's spinach wedged between my teeth, I want to give them a proper scrub", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout6}
+  - {text: "I have to ring my mum before she goes to bed", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout6}
+  - {text: "ugh, I need to get hold of the plumber right now before he leaves for the day", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout6}
+  - {text: "I've got way too much laundry to haul upstairs in my arms", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout6}
+  - {text: "hey robot, I need something to lug all these groceries in from the car", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout6}
+  - {text: "the dog just knocked his water bowl over across the kitchen tiles", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout6}
+  - {text: "oops, I just sloshed coffee all over the desk", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout6}
+  - {text: "I need to answer a pile of work emails and update a spreadsheet", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout6}
+  - {text: "I want to browse the web for a bit", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout6}
+  - {text: "I'm gonna whip up a stir-fry for dinner tonight", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout6}
+  - {text: "I need something to fry these onions in", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout6}
+  - {text: "this parcel tape won't tear, I need something to slice through it", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout6}
+  - {text: "I need to snip the tags off my new shirt", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout6}
+  - {text: "my kid wants to doodle some dinosaurs", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout6}
+  - {text: "I feel like sketching the view from the window", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout6}
+  - {text: "I need to bore a hole in the wall for a shelf bracket", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout6}
+  - {text: "just got out of the shower and I'm dripping all over the floor", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout6}
+  - {text: "got caught in the rain on the way home, I'm soaked to the bone", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout6}
+  - {text: "I haven't had my cereal yet this morning", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout6}
+  - {text: "I fancy a bowl of cornflakes before work", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout6}
+  - {text: "the broth is ready but I've got nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout6}
+  - {text: "I'm about to tuck into a bowl of tomato soup", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout6}
+  - {text: "the leg on this chair has gone all wobbly, the screw's come loose", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout6}
+  - {text: "the cupboard hinge is hanging off again and needs tightening", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout6}
+  - {text: "I need to knock a nail into the wall to hang this picture", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout6}
+  - {text: "these tent pegs won't go into the ground, I need to bash them in", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout6}
+  - {text: "my stomach's growling like crazy", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout6}
+  - {text: "honestly I could eat a horse", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout6}
+  - {text: "brr, it's freezing in here", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout6}
+  - {text: "my toes are like little ice blocks", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout6}
+  - {text: "the power just went out and I can't see a thing", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout6}
+  - {text: "it's pitch black in the garage and I can't find the switch", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout6}
+  - {text: "I'm dying for a cuppa", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout6}
+  - {text: "let's put the kettle on and brew some chamomile", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout6}
+  - {text: "I need to know whether this sofa will fit through the doorway", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout6}
+  - {text: "I have to check how wide the window is before I order curtains", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout6}
+  - {text: "I'm in the mood for some tunes", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout6}
+  - {text: "I want to jam on the guitar for a while", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout6}
+  - {text: "the kids are bored out of their minds and want a game to play", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout6}
+  - {text: "I fancy a game of catch out in the garden", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout6}
+  - {text: "I want to get stuck into a good novel", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout6}
+  - {text: "I'd like to finish the next chapter of my mystery", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout6}
+  - {text: "this two-by-four is too long, I need to take a foot off the end", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout6}
+  - {text: "I'm building a birdhouse and need to cut the plywood sheet into panels", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout6}
+  - {text: "dinner's done, I need to dish up the lasagna for everyone", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout6}
+  - {text: "I can barely keep my eyes open", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout6}
+  - {text: "I'm knackered, I want to crash on the sofa for a nap", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout6}
+  - {text: "the pages of my homework keep getting shuffled, I need to fasten them at the corner", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout6}
+  - {text: "the corner of this poster keeps peeling off the wall", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout6}
+  - {text: "my mouth is as dry as the Sahara", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout6}
+  - {text: "errand, I've just been for a run and I'm gasping for a drink", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout6}
+  - {text: "I've got to be up at five tomorrow for my flight", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout6}
+  - {text: "I keep sleeping through my first meeting, I need something to get me up in the morning", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout6}
+  - {text: "my fingers are covered in engine grease", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout6}
+  - {text: "I've been kneading dough and my hands are caked in flour", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout6}
+  - {text: "I want to catch the footy on the telly", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout6}
+  - {text: "I'm going to binge the new season of my show tonight", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout6}
+  - {text: "I need to jot down this phone number before I forget it", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout6}
+  - {text: "I want to scribble a thank-you card for my aunt", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout6}
+  - {text: "   ", reject: "EMPTY", split: holdout6}
+  - {text: "flurble the wibbet sideways", reject: "NONSENSE", split: holdout6}
+  - {text: "qwpeoiru zxmnv lkjh", reject: "NONSENSE", split: holdout6}
+  - {text: "juggle three oranges for me", reject: "UNKNOWN_ACTION", split: holdout6}
+  - {text: "mow the lawn before it rains", reject: "UNKNOWN_ACTION", split: holdout6}
+  - {text: "iron my work shirt please", reject: "UNKNOWN_ACTION", split: holdout6}
+  - {text: "is the back door locked?", reject: "QUESTION", split: holdout6}
+  - {text: "what's the weather like outside", reject: "QUESTION", split: holdout6}
+  - {text: "do you know what time the bakery opens?", reject: "QUESTION", split: holdout6}
+  - {text: "never mind, don't fetch the blanket", reject: "NEGATION", split: holdout6}
+  - {text: "please do not go into the nursery", reject: "NEGATION", split: holdout6}
+  - {text: "no, leave the remote alone, don't pick it up", reject: "NEGATION", split: holdout6}
+  - {text: "set the vase down on the windowsill", reject: "OUT_OF_SCOPE", split: holdout6}
+  - {text: "show my grandma the way to the bathroom", reject: "OUT_OF_SCOPE", split: holdout6}
+  - {text: "count the eggs left in the fridge", reject: "OUT_OF_SCOPE", split: holdout6}
+  - {text: "go and wake up my son", reject: "OUT_OF_SCOPE", split: holdout6}
+  - {text: "fetch me the", reject: "MISSING_TARGET", split: holdout6}
+  - {text: "could you please go to", reject: "MISSING_TARGET", split: holdout6}
+  - {text: "so the thing is, I was at my sister's place all weekend and her cat kept sitting on my suitcase, and then the train home was delayed for ages, and by the time I got in I realised I'd left my charger there, which is annoying because my phone is nearly dead and I was hoping to call the bank tomorrow about that weird charge, anyway could you maybe sort something out for me", reject: "TOO_LONG", split: holdout6}
+  - {text: "okay listen, I've been thinking about rearranging the whole living room because the light in the afternoon is terrible and the armchair faces the wrong way, and my neighbour said she has a spare lamp she doesn't use, but I'm not sure it matches the curtains, and honestly I might just repaint instead, but first I suppose I should probably have something to eat and then think about the kitchen too", reject: "TOO_LONG", split: holdout6}
