@@ -73,6 +73,15 @@ def is_statement(tokens: list[Token]) -> bool:
     return any(t.dep_ in {"nsubj", "nsubjpass", "expl"} and t.i < t.head.i for t in tokens)
 
 
+def _shares_a_subject(verb: Token) -> bool:
+    """A verb coordinated with a verb that has a subject says more of that subject ("the kids are
+    bored and want a game"): a statement, though its clause starts with the verb like a command."""
+    if verb.dep_ != "conj" or verb.pos_ not in {"VERB", "AUX"} or verb.tag_ == "VB":
+        return False
+    head = verb.head
+    return any(c.dep_ in {"nsubj", "nsubjpass", "expl"} for c in head.children)
+
+
 def _is_question(tokens: list[Token]) -> bool:
     lower = tokens[0].lower_
     return lower in rejections.QUESTION_WORDS or (
@@ -131,6 +140,8 @@ class ClauseReader:
         said_as_verb = verb_tok.pos_ == "VERB" and verb_tok.tag_ in {"VB", "VBP"} and i == 0
         if listed is None and not said_as_verb and not negated and _leads_a_path(tokens, i, label_at):
             said_as_verb = True  # "swing by the foyer": the tagger took "swing" for a noun
+        if i == 0 and not negated and _shares_a_subject(verb_tok):
+            return Clause(None, None, kind="statement", span=span)  # "I'm building a shed and need to ..."
         if listed is None and not said_as_verb:
             if i == 0 and not negated and is_statement(tokens):
                 return Clause(None, None, kind="statement", span=span)

@@ -304,10 +304,12 @@ def _wanted_action(span: Span) -> tuple[Token, str] | None:
         if tok.pos_ != "VERB" or tok.tag_ not in {"VB", "VBP"}:
             continue
         frame = tok.head if tok.dep_ == "xcomp" else tok
+        if tok.dep_ == "relcl" and tok.head.lower_ in rules.INDEFINITES and tok.head.dep_ == "dobj":
+            frame = tok.head.head  # "I need something to fry these onions in"
         modal = any(c.lower_ in {"must", "should", "gotta"} and c.dep_ == "aux" for c in tok.children)
-        if tok.dep_ == "xcomp" and frame.lemma_.lower() not in _WANT_FRAMES:
+        if frame is not tok and frame.lemma_.lower() not in _WANT_FRAMES:
             continue
-        if tok.dep_ != "xcomp" and not modal:
+        if frame is tok and not modal:
             continue
         if not any(c.dep_ == "nsubj" and c.lower_ in _SPEAKER for c in frame.children):
             continue

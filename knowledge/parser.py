@@ -226,6 +226,8 @@ class CommandParser:
         if len(after) == 0 or after[0].lower_ in {"to", "you"} or after[0].pos_ == "VERB":
             return None
         phrases = self._clauses.phrases(list(after), vocabulary.label_at(span.doc), vocabulary)
+        if phrases and phrases[0].prep is None and phrases[0].role == "indefinite":
+            return None  # "I need something to fry these onions in": a need, read as one
         things = [p for p in phrases if p.role == "thing"]
         if not things or things[0].prep is not None:
             return None
