@@ -15,16 +15,32 @@ from executive import blackboard_keys as keys
 from executive.atomic import write_bytes_atomic, write_text_atomic
 from executive.compose import Session
 from executive.events import EventRecorder
+from executive.messages import OccupancyGrid
 from executive.requests import ParsedRequest
 from executive.result import mission_result
 from executive.runner import RunOutcome, TickRunner
 from executive.services import MissionFailure
+from executive.timeline import TimelineRecorder
 from executive.tree_render import render_tree
 
 TICK_PERIOD_S = 0.1
 
 ProgressCallback = Callable[[int, float, str], None]
 TickObserver = Callable[[int, float], None]  # (tick, sim seconds since the start), after each tick
+
+
+@dataclass(frozen=True)
+class MissionMap:
+    """The maps as they stood when a mission ended, for the dumps' pictures (a REPL session's map
+    moves on with the next command)."""
+
+    grid: OccupancyGrid
+    doc: dict[str, Any] | None  # the errand/semantic-map/v1 body; None without one (--places world)
+
+    @classmethod
+    def of(cls, session: Session) -> MissionMap:
+        smap = session.services.semantic_map
+        return cls(grid=session.grid, doc=smap.to_json() if smap is not None else None)
 
 
 @dataclass
@@ -36,6 +52,8 @@ class MissionRun:
     recorder: EventRecorder
     result: dict[str, Any]  # the ``run --json`` object
     explain: str | None  # the search's candidate table, when the mission searched
+    timeline: TimelineRecorder | None = None  # pose, statuses, blackboard per tick, when recorded
+    map_at_end: MissionMap | None = None  # for map.png and timeline.html
 
 
 def _mission_failure() -> MissionFailure | None:
@@ -104,9 +122,13 @@ def run_mission(
     oracle: Callable[[str], str | None] | None = None,
     snapshots: bool = False,
     observers: Sequence[TickObserver] = (),
+    timeline: bool | None = None,
 ) -> MissionRun:
     """Build the mission tree and tick it against the live session until it ends, is cancelled
-    (``should_stop``) or runs out of sim time; the session (robot pose, map, memory) carries on."""
+    (``should_stop``) or runs out of sim time; the session (robot pose, map, memory) carries on.
+
+    ``snapshots`` keeps unicode snapshots of the tree; ``timeline`` (by default as ``snapshots``:
+    both are for the dumps) keeps a ``TimelineRecorder`` on the returned run."""
     from trees.mission import MissionOptions, mission_tree
 
     py_trees.blackboard.Blackboard.clear()
@@ -115,10 +137,14 @@ def run_mission(
     for node in root.iterate():
         node.setup(services=session.services)
     recorder = EventRecorder(root, snapshots=snapshots)
+    timeline_recorder = (TimelineRecorder(root, pose=session.services.base.pose, period_s=TICK_PERIOD_S)
+                         if (snapshots if timeline is None else timeline) else None)
     odometer_start = session.services.base.odometer_m
     collisions_start = session.sim.robot_contact_steps
 
     def on_tick(tick: int, sim_time_s: float) -> None:
+        if timeline_recorder is not None:
+            timeline_recorder.record(tick, sim_time_s)
         for observer in observers:
             observer(tick, sim_time_s)
         if progress is not None:
@@ -134,6 +160,8 @@ def run_mission(
         should_stop=should_stop,
     )
     outcome: RunOutcome = runner.run()
+    if timeline_recorder is not None:
+        timeline_recorder.finish(outcome.ticks, outcome.sim_time_s)
     session.services.base.stop()
     final_pose = session.services.base.pose()
     room = session.sim.room_at(final_pose.x_m, final_pose.y_m)
@@ -152,15 +180,44 @@ def run_mission(
             "collision_steps": session.sim.robot_contact_steps - collisions_start,
         },
     )
-    return MissionRun(request=request, root=root, recorder=recorder, result=result, explain=explain)
+    return MissionRun(request=request, root=root, recorder=recorder, result=result, explain=explain,
+                      timeline=timeline_recorder, map_at_end=MissionMap.of(session))
 
 
-def write_dumps(folder: Path, run: MissionRun) -> None:
-    """tree.svg coloured by final status, snapshots.txt, events.jsonl and result.json."""
+def write_dumps(folder: Path, run: MissionRun, *, session: Session | None = None) -> None:
+    """tree.svg coloured by final status, snapshots.txt, events.jsonl and result.json; map.png
+    (the path driven, the surfaces inspected numbered in order) when the run kept its map (or a
+    ``session`` gives one now); timeline.html when it kept a timeline."""
     root, recorder, result = run.root, run.recorder, run.result
+    folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     write_text_atomic(folder / "events.jsonl", recorder.events_jsonl())
     write_text_atomic(folder / "snapshots.txt", recorder.snapshots_text())
     write_text_atomic(folder / "result.json", json.dumps(result, indent=2) + "\n")
     write_bytes_atomic(folder / "tree.dot", render_tree(root, "dot", with_status=True))
     write_bytes_atomic(folder / "tree.svg", render_tree(root, "svg", with_status=True))
+    mission_map = run.map_at_end
+    if mission_map is None and session is not None:
+        mission_map = MissionMap.of(session)
+    if mission_map is not None:
+        write_bytes_atomic(folder / "map.png", _map_png(run, mission_map))
+    if run.timeline is not None:
+        from executive.timeline_html import timeline_html
+
+        page = timeline_html(run.timeline.to_json(), grid=mission_map.grid if mission_map else None,
+                             map_doc=mission_map.doc if mission_map else None, result=result)
+        write_text_atomic(folder / "timeline.html", page)
+
+
+def _map_png(run: MissionRun, mission_map: MissionMap) -> bytes:
+    from perception.map_drawing import draw_semantic_map
+
+    result = run.result
+    visited = [str(v) for v in result.get("visited") or []]
+    title = f"{result.get('command', '')}: {result.get('status', '')}"
+    if "visited" in result:
+        title += f", {len(visited)} surface{'' if len(visited) == 1 else 's'} inspected"
+    title += f", {float(result.get('path_length_m') or 0.0):.1f} m driven"
+    doc = mission_map.doc if mission_map.doc is not None else {"rooms": [], "furniture": [], "objects": []}
+    return draw_semantic_map(mission_map.grid, doc, path_xy=run.timeline.path_xy if run.timeline else None,
+                             inspected=visited, title=title)

@@ -1,6 +1,8 @@
 """The semantic map as a picture: grid, rooms with labels, furniture, objects, the robot's path.
 
-Usage: ``png = draw_semantic_map(grid, smap.to_json(), path_xy=[(5, 1.5), ...])`` -> PNG bytes.
+Usage: ``png = draw_semantic_map(grid, smap.to_json(), path_xy=[(5, 1.5), ...])`` -> PNG bytes;
+``inspected=["furn_3", "furn_7"]`` also numbers those surfaces 1, 2, ... in the order inspected
+(``inspection_markers`` says where the numbers go).
 
 Drawn with matplotlib's Agg backend (no display needed), world axes in metres, north up.
 """
@@ -9,7 +11,7 @@ from __future__ import annotations
 
 import io
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -50,15 +52,49 @@ def _label_spot(room: Mapping[str, Any], doc: Mapping[str, Any]) -> tuple[float,
     return float(best[0]), float(best[1])
 
 
+class InspectionMarker(NamedTuple):
+    """Where the number(s) of one inspected surface are drawn: its corner nearest the top right."""
+
+    furniture_id: str
+    numbers: tuple[int, ...]  # 1-based places in the inspection order (a surface seen twice has two)
+    x_m: float
+    y_m: float
+
+    @property
+    def text(self) -> str:
+        return ",".join(str(n) for n in self.numbers)
+
+
+def inspection_markers(doc: Mapping[str, Any], inspected: Sequence[str]) -> list[InspectionMarker]:
+    """One marker per inspected surface found in ``doc``'s furniture, in the order first inspected."""
+    pieces = {item["id"]: item for item in doc.get("furniture", [])}
+    numbers: dict[str, list[int]] = {}
+    for place, furniture_id in enumerate(inspected, start=1):
+        if furniture_id in pieces:
+            numbers.setdefault(furniture_id, []).append(place)
+    markers = []
+    for furniture_id, places in numbers.items():
+        x, y, yaw = (float(v) for v in pieces[furniture_id]["pose"][:3])
+        sx, sy = (float(v) for v in pieces[furniture_id]["size"][:2])
+        c, s = np.cos(yaw), np.sin(yaw)
+        corners = [(x + c * dx - s * dy, y + s * dx + c * dy)
+                   for dx in (-sx / 2, sx / 2) for dy in (-sy / 2, sy / 2)]
+        cx, cy = max(corners, key=lambda p: p[0] + p[1])
+        markers.append(InspectionMarker(furniture_id, tuple(places), float(cx), float(cy)))
+    return markers
+
+
 def draw_semantic_map(
     grid: OccupancyGrid,
     doc: Mapping[str, Any],
     *,
     path_xy: Sequence[Sequence[float]] | None = None,
+    inspected: Sequence[str] | None = None,
     title: str | None = None,
     dpi: int = 110,
 ) -> bytes:
-    """PNG bytes of the map ``doc`` (the ``errand/semantic-map/v1`` body) over ``grid``."""
+    """PNG bytes of the map ``doc`` (the ``errand/semantic-map/v1`` body) over ``grid``, with the
+    path driven (``path_xy``) and the surfaces ``inspected`` numbered in order, when given."""
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -119,6 +155,11 @@ def draw_semantic_map(
         ax.plot(*path[0], marker="o", color="#e4007c", ms=6, zorder=9)
         ax.plot(*path[-1], marker="s", color="#e4007c", ms=6, zorder=9)
 
+    markers = inspection_markers(doc, inspected or [])
+    for marker in markers:
+        ax.text(marker.x_m, marker.y_m, marker.text, ha="center", va="center", fontsize=8, weight="bold",
+                color="white", zorder=11, bbox=dict(boxstyle="circle,pad=0.25", fc="#e4007c", ec="white", lw=1.0))
+
     # Scale bar: 1 m (or 2 m on large maps), bottom left inside the map.
     bar = 1.0 if width_m < 15 else 2.0
     bx, by = extent[0] + 0.3, extent[2] + 0.25
@@ -130,6 +171,8 @@ def draw_semantic_map(
         Patch(facecolor="#a0522d", alpha=0.55, edgecolor="#5a2d0c", label=f"furniture ({len(doc.get('furniture', []))})"),
         Line2D([], [], marker="o", ls="", color="#1f4fd1", label=f"object ({len(objects)})"),
         Line2D([], [], color="#e4007c", lw=1.4, label="robot path (o start, \u25a0 end)"),
+        *([Line2D([], [], marker="o", ls="", color="#e4007c", markeredgecolor="white", ms=9,
+                  label=f"surface inspected, in order ({len(markers)})")] if markers else []),
         Patch(facecolor="#595959", label="occupied (walls, furniture)"),
     ]
     ax.legend(handles=legend, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
