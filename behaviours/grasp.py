@@ -26,7 +26,7 @@ MAX_POSES = 4  # IK checks cost about a millisecond each; a few fallbacks are pl
 
 
 def _register(client: py_trees.blackboard.Client) -> None:
-    register_search_keys(client, access=Access.READ)
+    register_search_keys(client, read=(keys.SEARCH_FOUND,))
     for key in (keys.GRASP_POSES, keys.GRASP_READY, keys.GRASP_GRIPPER_TO_OBJECT, keys.GRASP_REASON):
         client.register_key(key=key, access=Access.WRITE)
     register_failure_key(client)

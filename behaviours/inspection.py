@@ -39,7 +39,6 @@ class OtherView(py_trees.behaviour.Behaviour):
         super().__init__(name=name)
         self.services: Services | None = None
         self.bb = self.attach_blackboard_client(name=self.name)
-        register_search_keys(self.bb)
         self.bb.register_key(key=keys.NAV_PLACE, access=Access.READ)
         self.bb.register_key(key=keys.NAV_GOAL, access=Access.WRITE)
 
@@ -70,7 +69,9 @@ class MarkSearched(py_trees.behaviour.Behaviour):
         self.strategy, self.seed, self.oracle = strategy, seed, oracle
         self.services: Services | None = None
         self.bb = self.attach_blackboard_client(name=self.name)
-        register_search_keys(self.bb)
+        register_search_keys(self.bb, read=(keys.SEARCH_CURRENT, keys.SEARCH_TARGET, keys.SEARCH_TARGETS,
+                                            keys.SEARCH_VIEWS_BASELINE, keys.SEARCH_TRAVEL),
+                             write=(keys.SEARCH_OUTCOMES, keys.SEARCH_BELIEF, keys.SEARCH_ORDER, keys.SEARCH_VISITED))
         self.bb.register_key(key=keys.MISSION_FAILURE, access=Access.READ)
 
     def setup(self, **kwargs: object) -> None:

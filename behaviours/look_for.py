@@ -54,7 +54,9 @@ class _Sighting(py_trees.behaviour.Behaviour):
         super().__init__(name=name)
         self.services: Services | None = None
         self.bb = self.attach_blackboard_client(name=self.name)
-        register_search_keys(self.bb)
+        register_search_keys(self.bb, read=(keys.SEARCH_TARGET, keys.SEARCH_TARGETS, keys.SEARCH_BASELINE,
+                                            keys.SEARCH_CURRENT),
+                             write=(keys.SEARCH_FOUND, keys.SEARCH_VISITED, keys.SEARCH_OUTCOMES))
 
     def setup(self, **kwargs: object) -> None:
         self.services = services_from_setup(kwargs, self.name)

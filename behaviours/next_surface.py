@@ -23,7 +23,9 @@ class NextSurface(py_trees.behaviour.Behaviour):
         super().__init__(name=name)
         self.services: Services | None = None
         self.bb = self.attach_blackboard_client(name=self.name)
-        register_search_keys(self.bb)
+        register_search_keys(self.bb, read=(keys.SEARCH_VISITED, keys.SEARCH_OUTCOMES, keys.SEARCH_TARGET),
+                             write=(keys.SEARCH_ORDER, keys.SEARCH_CURRENT, keys.SEARCH_EXHAUSTED,
+                                    keys.SEARCH_BROADENED))
         self.bb.register_key(key=keys.NAV_PLACE, access=Access.WRITE)
         register_failure_key(self.bb)
 

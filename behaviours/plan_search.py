@@ -22,9 +22,14 @@ SEARCH_KEYS = (keys.SEARCH_OUTCOMES, keys.SEARCH_BROADENED, keys.SEARCH_TRAVEL, 
                keys.SEARCH_VISITED, keys.SEARCH_CURRENT, keys.SEARCH_EXHAUSTED, keys.SEARCH_FOUND)
 
 
-def register_search_keys(client: py_trees.blackboard.Client, access: Access = Access.WRITE) -> None:
-    for key in SEARCH_KEYS:
-        client.register_key(key=key, access=access)
+def register_search_keys(client: py_trees.blackboard.Client, *, read: tuple[str, ...] = (),
+                         write: tuple[str, ...] = ()) -> None:
+    """The search keys a behaviour reads and those it writes (writing includes reading), and no
+    more: the tree's data flow stays readable, in py_trees' blackboard views and Groot2's ports."""
+    for key in read:
+        client.register_key(key=key, access=Access.READ)
+    for key in write:
+        client.register_key(key=key, access=Access.WRITE)
 
 
 class PlanSearch(py_trees.behaviour.Behaviour):
@@ -37,7 +42,7 @@ class PlanSearch(py_trees.behaviour.Behaviour):
         self.alternatives = alternatives
         self.services: Services | None = None
         self.bb = self.attach_blackboard_client(name=self.name)
-        register_search_keys(self.bb)
+        register_search_keys(self.bb, write=SEARCH_KEYS)  # it starts every search afresh
         register_failure_key(self.bb)
 
     def setup(self, **kwargs: object) -> None:

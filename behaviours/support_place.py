@@ -24,7 +24,7 @@ class SupportPlace(py_trees.behaviour.Behaviour):
         super().__init__(name=name)
         self.services: Services | None = None
         self.bb = self.attach_blackboard_client(name=self.name)
-        register_search_keys(self.bb, access=Access.READ)
+        register_search_keys(self.bb, read=(keys.SEARCH_FOUND,))
         self.bb.register_key(key=keys.NAV_PLACE, access=Access.WRITE)
         register_failure_key(self.bb)
 

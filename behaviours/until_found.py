@@ -19,7 +19,7 @@ class UntilFound(py_trees.decorators.Decorator):
     def __init__(self, child: py_trees.behaviour.Behaviour, *, name: str = "Until found") -> None:
         super().__init__(name=name, child=child)
         self.bb = self.attach_blackboard_client(name=self.name)
-        register_search_keys(self.bb, access=py_trees.common.Access.READ)
+        register_search_keys(self.bb, read=(keys.SEARCH_EXHAUSTED,))
         register_failure_key(self.bb)
 
     def update(self) -> Status:
