@@ -326,34 +326,54 @@ def label_rooms(
 SINGLE_ROOM_TYPES = ("kitchen", "living_room", "dining_room")
 _RELABEL_MIN_P = 0.4
 _RELABEL_MIN_MARGIN = 0.15
+# An "unknown" room is relabelled only for a type its own evidence already gave this much: taking
+# a taken type away must reveal a leader, not make one of a guess that had little support.
+_UNKNOWN_RELABEL_MIN_OWN_P = 0.3
 
 
 def resolve_unique_rooms(labels: Sequence[RoomLabel], single: Sequence[str] = SINGLE_ROOM_TYPES) -> list[RoomLabel]:
     """Where several rooms claim a one-per-house type, the strongest keeps it; the others are
-    relabelled from their distribution conditioned on not being that type (or "unknown")."""
+    relabelled from their distribution conditioned on not being that type (or "unknown").
+
+    The same holds for a room left "unknown" because a taken type came close to its best guess:
+    large_house's bathroom (soap, toothbrush, towel, a sink, and a fridge the CNN half-saw) was
+    kitchen 0.46 against bathroom 0.42, but the house's kitchen is another room, labelled with
+    0.79; without the kitchen, it is a bathroom with 0.78.
+    """
     out = list(labels)
     for _ in range(len(single)):
         changed = False
         for kind in single:
             claims = sorted((i for i, lab in enumerate(out) if lab.label == kind), key=lambda i: -out[i].confidence)
             for i in claims[1:]:
-                taken = {out[j].label for j in range(len(out)) if j != i and out[j].label in single}
-                rest = [(name, p) for name, p in out[i].distribution if name not in taken and name != kind]
-                total = sum(p for _, p in rest)
-                if total <= 0:
-                    out[i] = RoomLabel(UNKNOWN, 0.0, out[i].distribution)
-                    continue
-                ranked = [(name, round(p / total, 4)) for name, p in rest]
-                best, p_best = ranked[0]
-                p_next = ranked[1][1] if len(ranked) > 1 else 0.0
-                if p_best >= _RELABEL_MIN_P and p_best - p_next >= _RELABEL_MIN_MARGIN:
-                    out[i] = RoomLabel(best, p_best, tuple(ranked))
-                else:
-                    out[i] = RoomLabel(UNKNOWN, round(p_best - p_next, 4), tuple(ranked))
+                out[i] = _without_taken(out, i, also=kind)
                 changed = True
         if not changed:
             break
+    for i, lab in enumerate(out):
+        taken = {other.label for j, other in enumerate(out) if j != i and other.label in single}
+        if lab.label == UNKNOWN and lab.distribution and lab.distribution[0][0] in taken:
+            relabelled = _without_taken(out, i)
+            own = dict(lab.distribution).get(relabelled.label, 0.0)
+            if relabelled.label != UNKNOWN and own >= _UNKNOWN_RELABEL_MIN_OWN_P:
+                out[i] = relabelled
     return out
+
+
+def _without_taken(labels: Sequence[RoomLabel], i: int, also: str | None = None) -> RoomLabel:
+    """Room ``i``'s label from its distribution without the one-per-house types other rooms hold
+    (and ``also``), renormalised; "unknown" unless one type then clearly leads."""
+    taken = {labels[j].label for j in range(len(labels)) if j != i and labels[j].label in SINGLE_ROOM_TYPES}
+    rest = [(name, p) for name, p in labels[i].distribution if name not in taken and name != also]
+    total = sum(p for _, p in rest)
+    if total <= 0:
+        return RoomLabel(UNKNOWN, 0.0, labels[i].distribution)
+    ranked = [(name, round(p / total, 4)) for name, p in rest]
+    best, p_best = ranked[0]
+    p_next = ranked[1][1] if len(ranked) > 1 else 0.0
+    if p_best >= _RELABEL_MIN_P and p_best - p_next >= _RELABEL_MIN_MARGIN:
+        return RoomLabel(best, p_best, tuple(ranked))
+    return RoomLabel(UNKNOWN, round(p_best - p_next, 4), tuple(ranked))
 
 
 def label_one_room(

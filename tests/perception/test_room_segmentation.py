@@ -79,6 +79,20 @@ def test_a_second_weaker_kitchen_is_relabelled() -> None:
     assert out[0] == strong and out[1].label == "dining_room" and out[1].confidence == pytest.approx(0.8)
 
 
+def test_an_unknown_room_whose_best_guess_is_taken_is_relabelled_only_when_clear() -> None:
+    kitchen = RoomLabel("kitchen", 0.79, (("kitchen", 0.79), ("dining_room", 0.1), ("bathroom", 0.11)))
+    torn = RoomLabel("unknown", 0.04, (("kitchen", 0.46), ("bathroom", 0.42), ("bedroom", 0.06), ("office", 0.06)))
+    vague = RoomLabel("unknown", 0.02, (("kitchen", 0.30), ("bathroom", 0.28), ("bedroom", 0.27), ("office", 0.15)))
+    out = resolve_unique_rooms([kitchen, torn, vague])
+    assert out[0] == kitchen
+    assert out[1].label == "bathroom" and out[1].confidence == pytest.approx(0.42 / 0.54, abs=1e-3)
+    assert out[2].label == "unknown"  # without the kitchen still no clear leader: no confident guess
+    thin = RoomLabel("unknown", 0.0, (("kitchen", 0.2), ("bedroom", 0.2)))
+    assert resolve_unique_rooms([kitchen, thin])[1].label == "unknown"  # bedroom had only 0.2 of its own
+    alone = resolve_unique_rooms([torn])
+    assert alone[0].label == "unknown"  # no kitchen elsewhere: nothing to condition on
+
+
 def test_a_door_less_wall_keeps_rooms_apart_and_a_furniture_gap_is_no_door() -> None:
     occ = np.zeros((100, 160), dtype=bool)  # 8 x 5 m, walls around, one inner wall with a door
     occ[:2, :] = occ[-2:, :] = occ[:, :2] = occ[:, -2:] = True
