@@ -153,15 +153,26 @@ class ReachPregrasp(_ArmMotion):
 
 
 class StowArm(_ArmMotion):
-    def __init__(self, *, name: str = "Stow arm") -> None:
+    """Folds the arm. ``if_wired``: succeed at once when the session has no arm (every mission
+    starts with one, so a robot left with its arm out by an earlier mission, or by a cancelled
+    reach, never drives with it out)."""
+
+    def __init__(self, *, name: str = "Stow arm", if_wired: bool = False) -> None:
         super().__init__(name)
+        self.if_wired = if_wired
+
+    def setup(self, **kwargs: object) -> None:
+        self.services = services_from_setup(kwargs, self.name)
+        if not self.if_wired:
+            require(self.services, self.name, "arm")
 
     def initialise(self) -> None:
-        assert self.services is not None and self.services.arm is not None
-        self.handle = self.services.arm.stow()
+        assert self.services is not None
+        self.handle = self.services.arm.stow() if self.services.arm is not None else None
 
     def update(self) -> Status:
-        assert self.handle is not None
+        if self.handle is None:
+            return Status.SUCCESS  # no arm to stow
         status = self.handle.status
         if status is GoalStatus.ACTIVE:
             return Status.RUNNING

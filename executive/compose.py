@@ -90,7 +90,7 @@ def make_detector(name: str, sim: Any, rng: np.random.Generator) -> Any:
     raise UserInputError(f"unknown detector {name!r}; choose one of {', '.join(DETECTORS)}", code="bad_detector")
 
 
-def _catalog_words() -> tuple[dict[str, tuple[str, ...]], dict[str, tuple[str, ...]]]:
+def catalog_words() -> tuple[dict[str, tuple[str, ...]], dict[str, tuple[str, ...]]]:
     from sim.catalog_loader import load_catalog
 
     catalog = load_catalog()
@@ -192,10 +192,9 @@ def open_session(
     planner = GridPlanner(Costmap.from_grid(grid))
     perceive = places != "world"
     if places == "map":
-        room_words, furniture_words = _catalog_words()
-        index = MapPlaceIndex(smap, room_words=room_words, furniture_words=furniture_words)
-        place_index: Any = MapPlaceIndex(smap, room_words=room_words, furniture_words=furniture_words,
-                                         aliases=world_aliases(world, index))
+        from executive.live_places import LiveMapPlaceIndex
+
+        place_index: Any = LiveMapPlaceIndex(world, smap)
     elif places == "world":
         place_index = WorldPlaceIndex(world)
     else:
@@ -219,6 +218,9 @@ def open_session(
     )
     return Session(world=world, sim=sim, grid=grid, services=services,
                    map_path=Path(map_ref) if semantic_json and map_ref is not None else None)
+
+
+_catalog_words = catalog_words  # the old name, still used by mission_script  TODO(review): drop
 
 
 def _knowledge() -> Any:

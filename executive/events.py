@@ -90,5 +90,12 @@ class EventRecorder:
         return "\n".join(parts)
 
     def active_leaf(self) -> str:
-        tip = self.root.tip()
-        return tip.name if tip is not None else ""
+        """The leaf the mission is at: down through the first running child of each node (py_trees'
+        ``tip()`` takes a Parallel's last child, which is the mapping beside every mission)."""
+        node = self.root
+        while node.children:
+            running = [c for c in node.children if c.status == Status.RUNNING]
+            if not running:
+                break
+            node = running[0]
+        return node.name if node.status == Status.RUNNING or node is not self.root else ""

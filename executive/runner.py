@@ -76,6 +76,10 @@ class TickRunner:
                     break
         except KeyboardInterrupt:
             cancelled = True
+        except BaseException:
+            # a bug in a behaviour: still stop every running one, so the base and arm halt
+            self.root.stop(Status.INVALID)
+            raise
         if timed_out or cancelled:
             # Pre-empt: every running behaviour's terminate(INVALID) cancels its goal, so motion stops.
             self.root.stop(Status.INVALID)

@@ -107,6 +107,9 @@ def behaviortree_xml(root: py_trees.behaviour.Behaviour) -> str:
             tag, extra = _composite_tag(mission)
             element = ET.SubElement(parent, tag, {"name": mission.name, **extra})
             for child in children:
+                if not child.children:  # a single action ("Arm in") stays in the mission's tree
+                    writer.element(child, element)
+                    continue
                 tree_id = _tree_id(child.name)
                 while tree_id in used:
                     tree_id += "_"

@@ -271,6 +271,9 @@ class SemanticMap:
         self.room_context = room_context
         self.memory = memory
         self._objects: dict[str, MappedObject] = {}
+        # merge_objects' folds, gone id -> host id: a behaviour holding a folded id (the object a
+        # search sighted, which a grasp then reaches for) still finds the object it meant
+        self._folded: dict[str, str] = {}
         self._furniture: dict[str, MappedFurniture] = {}
         self._rooms: list[MappedRoom] = []
         self._buckets: dict[tuple[int, int], list[str]] = {}
@@ -307,6 +310,11 @@ class SemanticMap:
         return self._segmentation
 
     def object(self, id: str) -> MappedObject:
+        """The object ``id``, or the one it was folded into (``merge_objects``)."""
+        for _ in range(len(self._folded) + 1):
+            if id not in self._folded or id in self._objects:
+                break
+            id = self._folded[id]
         try:
             return self._objects[id]
         except KeyError:
@@ -601,6 +609,7 @@ class SemanticMap:
             host.first_seen_s = min(host.first_seen_s, obj.first_seen_s)
             host.last_seen_s = max(host.last_seen_s, obj.last_seen_s)
             self._remove_object(obj.id)
+            self._folded[obj.id] = host.id
             gone.append(obj.id)
         return gone
 

@@ -15,8 +15,9 @@ from dataclasses import dataclass
 
 import py_trees
 
-from executive.errors import CommandError, UserInputError
+from behaviours.grasp import StowArm
 from behaviours.map_while_moving import MapWhileMoving
+from executive.errors import CommandError, UserInputError
 from executive.requests import ParsedRequest, TaskStep
 from trees.navigate import navigate_subtree
 from trees.search import approach_subtree, grasp_ready_subtree, return_subtree, search_subtree
@@ -109,5 +110,7 @@ def mission_tree(request: ParsedRequest, *, mapping: bool = False,
                 code="unsupported_action",
             )
         children.append(factory(step, options))
+    # the arm goes in before anything moves: an earlier mission may have left it out
+    children.insert(0, StowArm(name="Arm in", if_wired=True))
     task = py_trees.composites.Sequence(name=f"Mission: {request.command}", memory=True, children=children)
     return with_mapping(task) if mapping else task

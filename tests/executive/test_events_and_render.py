@@ -40,13 +40,24 @@ def test_recorder_logs_every_status_change_once() -> None:
     assert "--- tick 3" in recorder.snapshots_text()
 
 
+def test_active_leaf_follows_the_first_running_child_not_the_mapping_beside_it() -> None:
+    mission = py_trees.composites.Sequence(name="mission", memory=True, children=[
+        py_trees.behaviours.TickCounter(name="drive", duration=3, completion_status=Status.SUCCESS)])
+    root = py_trees.composites.Parallel(name="with mapping", policy=py_trees.common.ParallelPolicy.SuccessOnSelected(
+        children=[mission]), children=[
+        mission, py_trees.behaviours.TickCounter(name="mapping", duration=99, completion_status=Status.SUCCESS)])
+    recorder = EventRecorder(root)
+    root.tick_once()
+    assert recorder.active_leaf() == "drive"  # py_trees' tip() would say "mapping"
+
+
 def go_to(*targets: str) -> ParsedRequest:
     return ParsedRequest(command="go", level=1, steps=tuple(TaskStep("navigate", t) for t in targets))
 
 
 def test_mission_tree_has_one_subtree_per_step() -> None:
     root = mission_tree(go_to("kitchen", "office"))
-    assert [c.name for c in root.children] == ["Go to kitchen", "Go to office"]
+    assert [c.name for c in root.children] == ["Arm in", "Go to kitchen", "Go to office"]
 
 
 def test_unsupported_action_is_bad_input(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -61,7 +72,7 @@ def test_unsupported_action_is_bad_input(monkeypatch: pytest.MonkeyPatch) -> Non
 def test_a_fetch_becomes_search_approach_and_return_subtrees() -> None:
     steps = (TaskStep("search", "glass"), TaskStep("approach", "glass"), TaskStep("return", "user"))
     root = mission_tree(ParsedRequest(command="find", level=3, steps=steps))
-    assert [c.name for c in root.children] == ["Search for glass", "Approach glass", "Return to the user"]
+    assert [c.name for c in root.children] == ["Arm in", "Search for glass", "Approach glass", "Return to the user"]
 
 
 @pytest.mark.parametrize("fmt", ["unicode", "ascii", "dot", "svg"])

@@ -155,6 +155,9 @@ def test_merge_objects_folds_a_rare_neighbour_into_the_often_seen_object() -> No
     assert sorted(o.label for o in smap.objects) == ["bowl", "mug", "plate"]
     mug = next(o for o in smap.objects if o.label == "mug")
     assert mug.seen == 10 and mug.last_seen_s == 12.0 and "spoon" not in mug.votes.votes
+    assert smap.object(gone[0]) is mug  # a behaviour holding the folded id finds what it meant
+    with pytest.raises(KeyError):
+        smap.object("obj_nowhere")
 
 
 def test_room_context_decides_between_an_unsure_objects_candidate_labels() -> None:
