@@ -23,6 +23,8 @@ from executive.services import Services, require, services_from_setup
 HEAD_HEIGHT_M = 1.35  # the head camera above the floor (sim/robot_model.py)
 SWEEP_PANS_RAD = (-0.45, 0.45, 0.0)
 SETTLE_S = 1.5  # a need's lesser object seen first: look this long for a better one beside it
+MIN_FRESH_FRAMES = 3  # a look is a look once this many new frames reached the map (about 1 s)
+FRESH_FRAMES_WAIT_S = 10.0  # and is waited for this long past the dwell, then called a miss
 
 
 def sighting(services: Services, targets: list[tuple[str, float]], baseline: dict[str, int]) -> dict | None:
@@ -94,12 +96,23 @@ class LookFor(_Sighting):
         self.dwell_s, self.sweep = dwell_s, sweep
         self.started_s = 0.0
         self.looks = 0
+        self.frames_at_start: int | None = None
+        self.bb.register_key(key=keys.PERCEPTION_FRAMES, access=py_trees.common.Access.READ)
 
     def initialise(self) -> None:
         assert self.services is not None
         self.started_s = self.services.clock.now_s
         self.looks = 0
+        self.frames_at_start = self._frames()
         self._look()
+
+    def _frames(self) -> int | None:
+        """Frames integrated into the map so far (None when nothing maps: a test's fake tree)."""
+        return self.bb.get(keys.PERCEPTION_FRAMES) if self.bb.exists(keys.PERCEPTION_FRAMES) else None
+
+    def _fresh_frames(self) -> int | None:
+        now = self._frames()
+        return None if now is None or self.frames_at_start is None else now - self.frames_at_start
 
     def _look(self) -> None:
         assert self.services is not None
@@ -117,11 +130,19 @@ class LookFor(_Sighting):
         elapsed = self.services.clock.now_s - self.started_s
         if self._found(settled=elapsed >= SETTLE_S):
             return Status.SUCCESS
+        fresh = self._fresh_frames()
+        if elapsed >= self.dwell_s and fresh is not None and fresh < MIN_FRESH_FRAMES \
+                and elapsed < self.dwell_s + FRESH_FRAMES_WAIT_S:
+            # a frozen or blank camera: no look has happened yet, so this is no miss yet either
+            self.feedback_message = f"waiting for fresh camera frames ({fresh} so far)"
+            return Status.RUNNING
         if elapsed >= self.dwell_s:
             fid = self.bb.get(keys.SEARCH_CURRENT)
             pose = self.services.base.pose()
             outcomes = dict(self.bb.get(keys.SEARCH_OUTCOMES))
             seen_from = f"from ({pose.x_m:.1f}, {pose.y_m:.1f})" + (" with a head sweep" if self.sweep else "")
+            if fresh is not None and fresh < MIN_FRESH_FRAMES:
+                seen_from += f", but only {fresh} fresh camera frames"
             outcomes[fid] = f"{outcomes[fid]}; {seen_from}" if fid in outcomes else f"not seen {seen_from}"
             self.bb.set(keys.SEARCH_OUTCOMES, outcomes)
             self.feedback_message = f"{self.bb.get(keys.SEARCH_TARGET)} not seen on {fid}"

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import time
 
+import numpy as np
 import py_trees
 from py_trees.common import Access, Status
 
@@ -47,6 +48,8 @@ class MapWhileMoving(py_trees.behaviour.Behaviour):
         self.services: Services | None = None
         self.ticks = 0
         self.frames = 0
+        self.skipped_frames = 0  # repeated (a frozen driver) or without depth: counted, not used
+        self._last_stamp_s: float | None = None
         self.detect_wall_s = 0.0  # render + detection + integration, for the benchmarks
         self._last_angles: tuple[float, float] | None = None
         self.bb = self.attach_blackboard_client(name=self.name)
@@ -70,6 +73,14 @@ class MapWhileMoving(py_trees.behaviour.Behaviour):
             return Status.RUNNING
         started = time.perf_counter()
         frame = services.camera.capture()  # type: ignore[union-attr]
+        stale = self._last_stamp_s is not None and frame.stamp_s <= self._last_stamp_s
+        if stale or not np.any(frame.depth_m > 0.0):
+            # A frame seen before says nothing new, and one without depth cannot place anything
+            # (nor show that a surface is empty): skipped, so they count as no look at all.
+            self.skipped_frames += 1
+            self.feedback_message = f"frame skipped ({'repeated' if stale else 'no depth'}); {self.skipped_frames} so far"
+            return Status.RUNNING
+        self._last_stamp_s = frame.stamp_s
         detections = services.detector.detect(frame)  # type: ignore[union-attr]
         smap = services.semantic_map
         # Negative evidence only from near enough to see small things: a pencil missed from

@@ -220,9 +220,6 @@ def open_session(
                    map_path=Path(map_ref) if semantic_json and map_ref is not None else None)
 
 
-_catalog_words = catalog_words  # the old name, still used by mission_script  TODO(review): drop
-
-
 def _knowledge() -> Any:
     from knowledge.household_knowledge import HouseholdKnowledge
 

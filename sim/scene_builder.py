@@ -7,6 +7,11 @@ Collision bits the robot relies on: scene and objects contype=1; walls, furnitur
 conaffinity=1|2 (bit 2 is the robot's), the floor conaffinity=1 only, so the floating base never
 pays for floor contact tests. Geom group 0 for the static scene (floor, walls, furniture), 1 for
 objects. Floor tints are visual only.
+
+Door blockers: ``DOOR_BLOCKERS`` mocap boxes ("blocker_0", ...) parked under the floor, where no
+ray, camera or contact reaches them, so fault injection (``sim.faults.block_door``) can move one
+into a doorway at run time (MuJoCo cannot add bodies to a compiled model). They collide with the
+robot only (contype 0, conaffinity 2), so a box pushed into a wall or onto the floor costs nothing.
 """
 
 from __future__ import annotations
@@ -36,6 +41,11 @@ OBJECT_DROP_M = 0.001  # objects start this far above their support, then settle
 OBJECT_FRICTION = (1.0, 0.01, 0.001)
 OBJECT_CONDIM = 4
 SLEEP_TOLERANCE = 1e-4
+DOOR_BLOCKERS = 2
+BLOCKER_SIZE_M = (1.6, 0.3, 1.0)  # along the wall (wider than any door it closes), across it, height
+BLOCKER_PARK_DEPTH_M = 2.0  # the parked boxes' centre below the floor
+BLOCKER_CONAFFINITY = 2  # the robot's bit only
+_BLOCKER_RGBA = (0.62, 0.45, 0.26, 1.0)  # cardboard
 _FLOOR_MARGIN_M = 5.0
 _WALL_RGBA = (0.93, 0.92, 0.88, 1.0)
 _SHAPES = {
@@ -60,6 +70,7 @@ class SceneInfo:
     object_bodies: tuple[str, ...]
     wall_geoms: tuple[str, ...]
     object_rest_z_m: dict[str, float]  # world z of each object's body origin when resting
+    blocker_bodies: tuple[str, ...] = ()  # parked mocap boxes, for blocking doors at run time
 
 
 def yaw_quat(yaw_rad: float) -> tuple[float, float, float, float]:
@@ -71,7 +82,9 @@ def build_scene_spec(world: World) -> mujoco.MjSpec:
     return build_scene(world)[0]
 
 
-def build_scene(world: World, *, sleep: bool = True) -> tuple[mujoco.MjSpec, SceneInfo]:
+def build_scene(
+    world: World, *, sleep: bool = True, door_blockers: int = DOOR_BLOCKERS
+) -> tuple[mujoco.MjSpec, SceneInfo]:
     """The scene and the names in it; ``sleep=False`` disables island sleeping (for timing)."""
     catalog = load_catalog()
     spec = mujoco.MjSpec()
@@ -81,8 +94,36 @@ def build_scene(world: World, *, sleep: bool = True) -> tuple[mujoco.MjSpec, Sce
     walls = _add_walls(spec, world)
     furniture = _add_furniture(spec, world, catalog)
     rest_z = _add_objects(spec, world, catalog)
-    info = SceneInfo(furniture, tuple(rest_z), walls, rest_z)
+    blockers = _add_blockers(spec, world, door_blockers)
+    info = SceneInfo(furniture, tuple(rest_z), walls, rest_z, blockers)
     return spec, info
+
+
+def blocker_park_position(world: World) -> tuple[float, float, float]:
+    """Where unused door blockers wait: under the middle of the house (inside its bounds, so the
+    model's extent, and with it the cameras' clipping planes, stays as it is)."""
+    cx, cy = world.bounds().center
+    return (cx, cy, -BLOCKER_PARK_DEPTH_M)
+
+
+def _add_blockers(spec: mujoco.MjSpec, world: World, count: int) -> tuple[str, ...]:
+    if count < 0:
+        raise ValueError(f"door_blockers must be >= 0, got {count}")
+    names = []
+    for n in range(count):
+        name = f"blocker_{n}"
+        body = spec.worldbody.add_body(name=name, pos=list(blocker_park_position(world)), mocap=True)
+        body.add_geom(
+            name=f"{name}/box",
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=[s / 2 for s in BLOCKER_SIZE_M],
+            rgba=list(_BLOCKER_RGBA),
+            contype=0,
+            conaffinity=BLOCKER_CONAFFINITY,
+            group=SCENE_GROUP,
+        )
+        names.append(name)
+    return tuple(names)
 
 
 def _configure(spec: mujoco.MjSpec, *, sleep: bool) -> None:

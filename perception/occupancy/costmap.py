@@ -5,6 +5,9 @@ Usage: ``cm = Costmap.from_grid(grid, robot_radius_m=0.265); cm.is_free(x, y)``.
 A cell is *lethal* when the robot's centre cannot stand there: it lies within ``robot_radius_m``
 of an obstacle (occupied or unknown cell). Outside the lethal zone the cost is 1 in open space and
 rises smoothly near obstacles, so the cheapest path keeps away from walls instead of grazing them.
+
+``cm.with_obstacle_disc(x, y, r)`` is the same costmap with one more obstacle (a disc of cells)
+over the static map: the obstacle layer a planner keeps for what the map does not show.
 """
 
 from __future__ import annotations
@@ -30,6 +33,8 @@ class Costmap:
     clearance_m: np.ndarray  # float: distance from the cell centre to the nearest obstacle edge
     lethal: np.ndarray  # bool: the robot's centre cannot be here
     cost: np.ndarray  # float: >= 1 where passable, inf where lethal
+    clearance_weight: float = 4.0
+    clearance_decay_m: float = 0.2
 
     @classmethod
     def from_grid(
@@ -84,7 +89,28 @@ class Costmap:
             clearance_m=clearance,
             lethal=lethal,
             cost=cost,
+            clearance_weight=clearance_weight,
+            clearance_decay_m=clearance_decay_m,
         )
+
+    def with_obstacle_disc(self, x_m: float, y_m: float, radius_m: float) -> Costmap:
+        """This costmap with the cells whose centres lie within ``radius_m`` of the point (and the
+        point's own cell) marked occupied, inflated like the rest; the grid it came from is kept."""
+        if not radius_m >= 0.0:
+            raise ValueError(f"radius_m must be >= 0, got {radius_m}")
+        grid = self.grid
+        rows, cols = np.ogrid[: grid.shape[0], : grid.shape[1]]
+        xs = grid.origin_m[0] + (cols + 0.5) * grid.resolution_m
+        ys = grid.origin_m[1] + (rows + 0.5) * grid.resolution_m
+        disc = (xs - x_m) ** 2 + (ys - y_m) ** 2 <= radius_m**2
+        cell = self.cell_of(x_m, y_m)
+        if cell is not None:
+            disc[cell] = True
+        occupied = np.asarray(grid.occupied, dtype=bool) | disc
+        marked = OccupancyGrid(occupied=occupied, resolution_m=grid.resolution_m, origin_m=grid.origin_m,
+                               unknown=grid.unknown)
+        return Costmap.from_grid(marked, robot_radius_m=self.robot_radius_m,
+                                 clearance_weight=self.clearance_weight, clearance_decay_m=self.clearance_decay_m)
 
     @property
     def shape(self) -> tuple[int, int]:

@@ -7,6 +7,10 @@ cost = mean of the two cells' costs times the step length in metres). Lethal cel
 The cell path is then shortcut wherever a straight line keeps at least as much clearance as the
 search path had there (up to ``smoothing_margin_m`` beyond the robot radius), and densified so
 consecutive waypoints are at most ``max_waypoint_spacing_m`` apart.
+
+``mark_obstacle(x, y, r)`` adds an obstacle the map does not show (where the base got stuck) to an
+obstacle layer over the static costmap; every later plan, travel cost and goal pose goes around
+it. ``clear_obstacles()`` forgets the layer.
 """
 
 from __future__ import annotations
@@ -14,6 +18,7 @@ from __future__ import annotations
 import logging
 import math
 import time
+from dataclasses import dataclass
 
 import numpy as np
 from skimage.graph import MCP_Geometric
@@ -26,8 +31,15 @@ logger = logging.getLogger(__name__)
 Cell = tuple[int, int]
 
 
+@dataclass(frozen=True, slots=True)
+class MarkedObstacle:
+    x_m: float
+    y_m: float
+    radius_m: float
+
+
 class GridPlanner:
-    """Implements ``executive.protocols.PathPlanner`` over a fixed costmap."""
+    """Implements ``executive.protocols.PathPlanner`` over a static costmap and its obstacle layer."""
 
     def __init__(
         self,
@@ -44,9 +56,27 @@ class GridPlanner:
         if not max_waypoint_spacing_m > 0.0:
             raise ValueError(f"max_waypoint_spacing_m must be > 0, got {max_waypoint_spacing_m}")
         self.costmap = costmap
+        self.static_costmap = costmap
+        self.marked: list[MarkedObstacle] = []
         self.start_escape_m = start_escape_m
         self.smoothing_margin_m = smoothing_margin_m
         self.max_waypoint_spacing_m = max_waypoint_spacing_m
+        self._mcp = MCP_Geometric(np.array(costmap.cost), fully_connected=True)
+
+    # ------------------------------------------------------------------ obstacle layer
+
+    def mark_obstacle(self, x_m: float, y_m: float, radius_m: float) -> None:
+        """Plan around a disc of obstacle at the point from now on (until ``clear_obstacles``)."""
+        self._use(self.costmap.with_obstacle_disc(x_m, y_m, radius_m))
+        self.marked.append(MarkedObstacle(float(x_m), float(y_m), float(radius_m)))
+        logger.info("obstacle marked at (%.2f, %.2f), radius %.2f m", x_m, y_m, radius_m)
+
+    def clear_obstacles(self) -> None:
+        self._use(self.static_costmap)
+        self.marked = []
+
+    def _use(self, costmap: Costmap) -> None:
+        self.costmap = costmap
         self._mcp = MCP_Geometric(np.array(costmap.cost), fully_connected=True)
 
     # ------------------------------------------------------------------ public API
