@@ -124,9 +124,6 @@ class MappedObject:
         }
 
 
-ROOM_EVIDENCE_MIN_CONFIDENCE = 0.4  # furniture read less surely than this does not label a room
-
-
 @dataclass(slots=True)
 class MappedFurniture:
     id: str
@@ -665,10 +662,7 @@ class SemanticMap:
         self.reattach()
         things: list[tuple[str, tuple[float, ...]]] = []
         for item in self._furniture.values():
-            # a piece read unsurely is no room evidence: gen:201:5's side table read as a bedside
-            # table (0.31) made a hallway a bedroom (0.82), large_house's half-seen "fridge" (0.29)
-            # pulled its bathroom towards the kitchen
-            if item.seen >= self.confirm_furniture_seen and item.confidence >= ROOM_EVIDENCE_MIN_CONFIDENCE:
+            if item.seen >= self.confirm_furniture_seen:
                 things.append((item.label, item.pose))
         for obj in self.confirmed_objects:
             if obj.on is not None:  # an object's room is its support's, even at the back edge

@@ -222,16 +222,3 @@ def test_merge_objects_folds_a_rare_same_label_part_from_further_away() -> None:
     assert len(gone) == 1  # the blade; the fork, as far from the plate under another label, stays
     assert sorted(o.label for o in smap.objects) == ["fork", "plate", "saw"]
     assert smap.object(next(o.id for o in smap.objects if o.label == "saw")).seen == 10
-
-
-def test_furniture_read_unsurely_does_not_label_its_room() -> None:
-    from tests.perception.test_room_segmentation import FakeKnowledge
-
-    _, grid = world_and_grid("seed_apartment")
-    rooms = {}
-    for conf in (0.9, 0.3):
-        smap = SemanticMap(objects_need_support=False, confirm_furniture_seen=1)
-        smap.integrate([det("bed", (9.0, 7.5, 0.25), kind="furniture", conf=conf, size=(2.0, 1.6, 0.5))], now_s=0.0)
-        smap.update_rooms(grid, FakeKnowledge())
-        rooms[conf] = next(r for r in smap.rooms if r.id == smap.room_at(9.0, 7.5)).label
-    assert rooms == {0.9: "bedroom", 0.3: "unknown"}  # a bed seen at 0.3 may well be no bed
