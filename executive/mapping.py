@@ -28,10 +28,11 @@ import py_trees
 
 log = logging.getLogger(__name__)
 
-MAP_CACHE_VERSION = 7  # 2: objects need a supporting surface; 3: confirmed, merged objects only;
+MAP_CACHE_VERSION = 8  # 2: objects need a supporting surface; 3: confirmed, merged objects only;
 # 4: furniture boxes around the middle of what was seen, not its centroid; 5: memory totals, near
 # misses only; 6: implausible proposals and the robot itself dropped, parts merged, chairs kept apart;
-# 7: an "unknown" room whose best guess is a one-per-house type another room holds is relabelled
+# 7: an "unknown" room whose best guess is a one-per-house type another room holds is relabelled;
+# 8: navigation marks where it got stuck; mapping skips repeated and depthless frames
 
 
 @dataclass(frozen=True, slots=True)
