@@ -11,7 +11,6 @@ runs. Every problem is one ``SuiteError`` naming the file and the field.
 
 from __future__ import annotations
 
-import difflib
 import json
 import os
 from collections.abc import Mapping, Sequence
@@ -20,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from executive.errors import UserInputError
+from executive.field_hints import did_you_mean
 
 SCHEMA = "errand/eval-suite/v1"
 STRATEGIES = ("errand", "semantic", "nearest", "tsp", "random", "oracle")
@@ -210,10 +210,9 @@ def _resolve_world(check: _Checker, ref: object, where: str, base_dir: Path | No
         path = base_dir / path
     if not path.is_file():
         embedded = embedded_world_names()
-        close = difflib.get_close_matches(name, embedded, n=1, cutoff=0.5)
-        hint = f"; did you mean {close[0]!r}?" if close else ""
         raise check.fail(where, f"unknown world {name!r}: not an embedded world ({', '.join(embedded)}) "
-                         f"nor a file{' beside the suite' if base_dir is not None else ''}{hint}")
+                         f"nor a file{' beside the suite' if base_dir is not None else ''}"
+                         f"{did_you_mean(name, embedded)}")
     return str(path)
 
 
@@ -249,10 +248,8 @@ def search_targets(world: Any, spec: SearchTargets, *, file: str = "<suite>", fi
     out: list[str] = []
     for i, table in enumerate(tables):
         if table not in known:
-            close = difflib.get_close_matches(table, sorted(known), n=1, cutoff=0.5)
-            hint = f"; did you mean {close[0]!r}?" if close else ""
             raise SuiteError(file, f"{field}.search_targets.tables[{i}]",
-                             f"world {world.name} has no furniture {table!r}{hint}")
+                             f"world {world.name} has no furniture {table!r}{did_you_mean(table, sorted(known))}")
         types = [o.type for o in world.objects if o.support == table]
         out += list(dict.fromkeys(types))[: spec.per_table]
     return out
@@ -358,10 +355,8 @@ class _Checker:
         if keys is not None:
             for key in value:
                 if key not in keys:
-                    close = difflib.get_close_matches(str(key), list(keys), n=1, cutoff=0.5)
-                    hint = f"; did you mean {close[0]!r}?" if close else ""
                     raise self.fail(f"{where}.{key}" if where else str(key),
-                                    f"unknown key; expected one of: {', '.join(keys)}{hint}")
+                                    f"unknown key; expected one of: {', '.join(keys)}{did_you_mean(str(key), keys)}")
         return dict(value)
 
     def items(self, value: object, where: str, *, non_empty: bool = False) -> list[Any]:
@@ -393,8 +388,7 @@ class _Checker:
     def choice(self, value: object, where: str, options: Sequence[str], what: str) -> str:
         if not isinstance(value, str) or value not in options:
             shown = repr(value) if isinstance(value, str) else _kind(value)
-            close = difflib.get_close_matches(value, list(options), n=1, cutoff=0.5) if isinstance(value, str) else []
-            hint = f"; did you mean {close[0]!r}?" if close else ""
+            hint = did_you_mean(value, options) if isinstance(value, str) else ""
             raise self.fail(where, f"unknown {what} {shown}; expected one of: {', '.join(options)}{hint}")
         return value
 

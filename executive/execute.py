@@ -181,7 +181,9 @@ def run_mission(
         },
     )
     return MissionRun(request=request, root=root, recorder=recorder, result=result, explain=explain,
-                      timeline=timeline_recorder, map_at_end=MissionMap.of(session))
+                      timeline=timeline_recorder,
+                      # the map's JSON costs ~10 ms; only a recorded mission's dumps draw it
+                      map_at_end=MissionMap.of(session) if timeline_recorder is not None else None)
 
 
 def write_dumps(folder: Path, run: MissionRun, *, session: Session | None = None) -> None:

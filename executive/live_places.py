@@ -18,11 +18,11 @@ class LiveMapPlaceIndex:
     furniture it never heard of. ``version`` changes with each remake, for those who cache names
     drawn from it."""
 
-    def __init__(self, world: Any, smap: Any, *, first: MapPlaceIndex | None = None) -> None:
+    def __init__(self, world: Any, smap: Any) -> None:
         self._world = world
         self._smap = smap
         self._key = self._map_key()
-        self._index = first if first is not None else map_place_index(world, smap)
+        self._index = map_place_index(world, smap)
         self.version = 0
 
     def _map_key(self) -> tuple[frozenset[str], frozenset[str]]:

@@ -50,7 +50,6 @@ step began. Everything in the file is checked, its commands parsed, before any s
 
 from __future__ import annotations
 
-import difflib
 import json
 import math
 import time
@@ -63,6 +62,8 @@ from typing import Any
 import yaml
 
 from executive.errors import CommandError, UserInputError
+from executive.field_hints import describe as _kind
+from executive.field_hints import did_you_mean as _did_you_mean
 from executive.faults import (
     DROPOUT_MODES,
     FAULT_TYPES,
@@ -167,20 +168,6 @@ def load_mission(path: str | Path) -> Mission:
         problem = getattr(error, "problem", None) or str(error)
         raise MissionFileError(file, "", f"YAML syntax error{where}: {problem}") from None
     return _Reader(file, source.parent).mission(data, default_name=source.stem)
-
-
-def _did_you_mean(name: str, options: Sequence[str]) -> str:
-    close = difflib.get_close_matches(name, list(options), n=1, cutoff=0.5)
-    return f"; did you mean {close[0]!r}?" if close else ""
-
-
-def _kind(value: object) -> str:
-    if value is None:
-        return "nothing"
-    if isinstance(value, (dict, list)):
-        return f"a {type(value).__name__}"
-    text = repr(value)
-    return text if len(text) <= 60 else text[:57] + "..."
 
 
 class _Reader:

@@ -32,7 +32,6 @@ from executive.execute import MissionRun, ProgressCallback, run_mission, write_d
 from executive.messages import Place
 from executive.place_lookup import normalise_place_name
 from executive.protocols import UnknownPlaceError
-from perception.map_places import MapPlaceIndex
 
 META_COMMANDS: dict[str, tuple[str, str]] = {  # name -> (arguments, what it does)
     ":help": ("", "this list"),

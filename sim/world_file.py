@@ -10,7 +10,6 @@ which names the file, the path of the bad field and what was expected.
 
 from __future__ import annotations
 
-import difflib
 import importlib.resources
 import json
 import math
@@ -24,6 +23,8 @@ from typing import Any
 import numpy as np
 import yaml
 
+from executive.field_hints import describe as _kind
+from executive.field_hints import did_you_mean as _did_you_mean
 from executive.messages import Pose2D, Rect
 from sim.catalog_loader import Catalog, load_catalog
 
@@ -386,11 +387,6 @@ def parse_world(data: object, *, file: str = "<world>", source: str = "") -> Wor
 # Validation.
 
 
-def _did_you_mean(name: str, options: Sequence[str]) -> str:
-    close = difflib.get_close_matches(name, options, n=1, cutoff=0.5)
-    return f"; did you mean {close[0]!r}?" if close else ""
-
-
 def _unknown(what: str, name: str, options: Sequence[str]) -> str:
     listed = ", ".join(sorted(options)) if len(options) <= 30 else f"{len(options)} known names"
     return f"unknown {what} {name!r}; expected one of: {listed}{_did_you_mean(name, list(options))}"
@@ -722,15 +718,6 @@ class _Parser:
                 what = f"within {radius_m} m of" if radius_m else "inside"
                 where = f"({pose.x_m:g}, {pose.y_m:g})"
                 raise self.fail(field, f"{where} is {what} furniture {item.id!r}")
-
-
-def _kind(value: object) -> str:
-    if value is None:
-        return "nothing"
-    if isinstance(value, (dict, list)):
-        return f"a {type(value).__name__}"
-    text = repr(value)
-    return text if len(text) <= 60 else text[:57] + "..."
 
 
 def _object_box(footprint: tuple[float, float, float, float], at: tuple[float, float]) -> Rect:
