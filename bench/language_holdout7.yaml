@@ -1,0 +1,163 @@
+# holdout7: written blind (parser and other corpora not read), 160 commands. First look (before any of its
+# failures were read, code as of dbc0366): L1 23/25, L2 23/25, L3 22/25, L4 38/60 (63.3 %), rejections 23/25.
+commands:
+  - {text: "pop through to the snug, would you", level: 1, steps: "nav snug", location: "snug", object: null, need: null, split: holdout7}
+  - {text: "go to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout7}
+  - {text: "head to the pantry please", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout7}
+  - {text: "could you make your way to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout7}
+  - {text: "go into the mudroom", level: 1, steps: "nav mudroom", location: "mudroom", object: null, need: null, split: holdout7}
+  - {text: "head up to the loft", level: 1, steps: "nav loft", location: "loft", object: null, need: null, split: holdout7}
+  - {text: "robot, go to the scullery", level: 1, steps: "nav scullery", location: "scullery", object: null, need: null, split: holdout7}
+  - {text: "navigate to family room", level: 1, steps: "nav family room", location: "family room", object: null, need: null, split: holdout7}
+  - {text: "yo go to the den", level: 1, steps: "nav den", location: "den", object: null, need: null, split: holdout7}
+  - {text: "you go to laundry room now please", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout7}
+  - {text: "nip through to the front room, pal", level: 1, steps: "nav front room", location: "front room", object: null, need: null, split: holdout7}
+  - {text: "go over to the recliner", level: 1, steps: "nav recliner", location: "recliner", object: null, need: null, split: holdout7}
+  - {text: "head over to the sideboard", level: 1, steps: "nav sideboard", location: "sideboard", object: null, need: null, split: holdout7}
+  - {text: "go over by the bookcase", level: 1, steps: "nav bookcase", location: "bookcase", object: null, need: null, split: holdout7}
+  - {text: "drive to the ottoman", level: 1, steps: "nav ottoman", location: "ottoman", object: null, need: null, split: holdout7}
+  - {text: "go to the boot room and then the larder", level: 1, steps: "nav boot room, nav larder", location: "boot room", object: null, need: null, split: holdout7}
+  - {text: "go to the porch, then come back to the hallway", level: 1, steps: "nav porch, nav hallway", location: "porch", object: null, need: null, split: holdout7}
+  - {text: "move to the dressing table", level: 1, steps: "nav dressing table", location: "dressing table", object: null, need: null, split: holdout7}
+  - {text: "go to the nursery", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout7}
+  - {text: "navigate to the games room", level: 1, steps: "nav games room", location: "games room", object: null, need: null, split: holdout7}
+  - {text: "please go along to the day room", level: 1, steps: "nav day room", location: "day room", object: null, need: null, split: holdout7}
+  - {text: "make your way to the sun lounge, dear", level: 1, steps: "nav sun lounge", location: "sun lounge", object: null, need: null, split: holdout7}
+  - {text: "go to the walk-in closet", level: 1, steps: "nav walk-in closet", location: "walk-in closet", object: null, need: null, split: holdout7}
+  - {text: "head down to the basement", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout7}
+  - {text: "go to the study then the landing", level: 1, steps: "nav study, nav landing", location: "study", object: null, need: null, split: holdout7}
+  - {text: "fetch the biro from the study", level: 2, steps: "nav study, bring biro", location: "study", object: "biro", need: null, split: holdout7}
+  - {text: "grab a flannel from the bathroom", level: 2, steps: "nav bathroom, take flannel", location: "bathroom", object: "flannel", need: null, split: holdout7}
+  - {text: "find the tin opener in the pantry", level: 2, steps: "nav pantry, find tin opener", location: "pantry", object: "tin opener", need: null, split: holdout7}
+  - {text: "get the trowel from the greenhouse", level: 2, steps: "nav greenhouse, take trowel", location: "greenhouse", object: "trowel", need: null, split: holdout7}
+  - {text: "go to the larder and bring me a jar of honey", level: 2, steps: "nav larder, bring jar of honey", location: "larder", object: "jar of honey", need: null, split: holdout7}
+  - {text: "look for my hearing aid in the bedroom", level: 2, steps: "nav bedroom, find hearing aid", location: "bedroom", object: "hearing aid", need: null, split: holdout7}
+  - {text: "pop into the utility room and fetch the peg bag", level: 2, steps: "nav utility room, bring peg bag", location: "utility room", object: "peg bag", need: null, split: holdout7}
+  - {text: "in conservatory is my watering can, please you bring it", level: 2, steps: "nav conservatory, bring watering can", location: "conservatory", object: "watering can", need: null, split: holdout7}
+  - {text: "grab the charger from the den", level: 2, steps: "nav den, take charger", location: "den", object: "charger", need: null, split: holdout7}
+  - {text: "find the tv guide in the snug and bring it to me", level: 2, steps: "nav snug, bring tv guide", location: "snug", object: "tv guide", need: null, split: holdout7}
+  - {text: "go to the mudroom and pick up my umbrella", level: 2, steps: "nav mudroom, take umbrella", location: "mudroom", object: "umbrella", need: null, split: holdout7}
+  - {text: "fetch the bath towel from the airing cupboard", level: 2, steps: "nav airing cupboard, bring bath towel", location: "airing cupboard", object: "bath towel", need: null, split: holdout7}
+  - {text: "grab the sippy cup from the nursery", level: 2, steps: "nav nursery, take sippy cup", location: "nursery", object: "sippy cup", need: null, split: holdout7}
+  - {text: "locate the flashlight in the garage", level: 2, steps: "nav garage, find flashlight", location: "garage", object: "flashlight", need: null, split: holdout7}
+  - {text: "go to the kitchen and find the colander", level: 2, steps: "nav kitchen, find colander", location: "kitchen", object: "colander", need: null, split: holdout7}
+  - {text: "fetch us the cribbage board from the games room", level: 2, steps: "nav games room, bring cribbage board", location: "games room", object: "cribbage board", need: null, split: holdout7}
+  - {text: "bring the walking frame from the day room", level: 2, steps: "nav day room, bring walking frame", location: "day room", object: "walking frame", need: null, split: holdout7}
+  - {text: "head to the cellar and grab a bottle of wine", level: 2, steps: "nav cellar, take bottle of wine", location: "cellar", object: "bottle of wine", need: null, split: holdout7}
+  - {text: "go to the loft and look for the suitcase", level: 2, steps: "nav loft, find suitcase", location: "loft", object: "suitcase", need: null, split: holdout7}
+  - {text: "hand me the dustpan from the scullery", level: 2, steps: "nav scullery, bring dustpan", location: "scullery", object: "dustpan", need: null, split: holdout7}
+  - {text: "yo grab my hoodie off the bed", level: 2, steps: "nav bed, take hoodie", location: "bed", object: "hoodie", need: null, split: holdout7}
+  - {text: "go to the garden and bring me the frisbee", level: 2, steps: "nav garden, bring frisbee", location: "garden", object: "frisbee", need: null, split: holdout7}
+  - {text: "find my rosary on the bedside table", level: 2, steps: "nav bedside table, find rosary", location: "bedside table", object: "rosary", need: null, split: holdout7}
+  - {text: "get the ladle from the kitchen drawer", level: 2, steps: "nav kitchen drawer, take ladle", location: "kitchen drawer", object: "ladle", need: null, split: holdout7}
+  - {text: "go to the porch, get the parcel and bring it to the study", level: 2, steps: "nav porch, bring parcel > study", location: "porch", object: "parcel", need: null, split: holdout7}
+  - {text: "bring me my cardigan", level: 3, steps: "bring cardigan", location: null, object: "cardigan", need: null, split: holdout7}
+  - {text: "fetch the biscuit tin", level: 3, steps: "bring biscuit tin", location: null, object: "biscuit tin", need: null, split: holdout7}
+  - {text: "find my purse", level: 3, steps: "find purse", location: null, object: "purse", need: null, split: holdout7}
+  - {text: "pick up the dummy", level: 3, steps: "take dummy", location: null, object: "dummy", need: null, split: holdout7}
+  - {text: "grab the pacifier", level: 3, steps: "take pacifier", location: null, object: "pacifier", need: null, split: holdout7}
+  - {text: "could you hand me the tv remote", level: 3, steps: "bring tv remote", location: null, object: "tv remote", need: null, split: holdout7}
+  - {text: "locate car keys", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout7}
+  - {text: "get the hot water bottle", level: 3, steps: "take hot water bottle", location: null, object: "hot water bottle", need: null, split: holdout7}
+  - {text: "fetch me a tin of soup", level: 3, steps: "bring tin of soup", location: null, object: "tin of soup", need: null, split: holdout7}
+  - {text: "look for the dog lead", level: 3, steps: "find dog lead", location: null, object: "dog lead", need: null, split: holdout7}
+  - {text: "pls grab my phone charger", level: 3, steps: "take phone charger", location: null, object: "phone charger", need: null, split: holdout7}
+  - {text: "bring my slippers", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout7}
+  - {text: "you bring to me the newspaper please", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout7}
+  - {text: "find the corkscrew", level: 3, steps: "find corkscrew", location: null, object: "corkscrew", need: null, split: holdout7}
+  - {text: "pick up the teddy", level: 3, steps: "take teddy", location: null, object: "teddy", need: null, split: holdout7}
+  - {text: "fetch the hoover", level: 3, steps: "bring hoover", location: null, object: "hoover", need: null, split: holdout7}
+  - {text: "bring the laundry basket to the utility room", level: 3, steps: "bring laundry basket > utility room", location: null, object: "laundry basket", need: null, split: holdout7}
+  - {text: "bring the tray to the dining room", level: 3, steps: "bring tray > dining room", location: null, object: "tray", need: null, split: holdout7}
+  - {text: "find my wallet then bring it to me", level: 3, steps: "bring wallet", location: null, object: "wallet", need: null, split: holdout7}
+  - {text: "get the hairbrush", level: 3, steps: "take hairbrush", location: null, object: "hairbrush", need: null, split: holdout7}
+  - {text: "fetch my walking stick, love", level: 3, steps: "bring walking stick", location: null, object: "walking stick", need: null, split: holdout7}
+  - {text: "grab the sellotape", level: 3, steps: "take sellotape", location: null, object: "sellotape", need: null, split: holdout7}
+  - {text: "find the thermometer", level: 3, steps: "find thermometer", location: null, object: "thermometer", need: null, split: holdout7}
+  - {text: "bring me the baby wipes", level: 3, steps: "bring baby wipe", location: null, object: "baby wipe", need: null, split: holdout7}
+  - {text: "fetch the spatula", level: 3, steps: "bring spatula", location: null, object: "spatula", need: null, split: holdout7}
+  - {text: "I'd like to scrub my gnashers before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout7}
+  - {text: "the kids haven't done their teeth yet and it's nearly lights out", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout7}
+  - {text: "I need to give my sister a bell", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout7}
+  - {text: "I must ring my son to let him know I got home safe", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout7}
+  - {text: "I need something to haul all these apples in from the orchard", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout7}
+  - {text: "I've got an armful of toys and laundry to lug upstairs", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout7}
+  - {text: "I knocked the gravy over all across the tablecloth", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout7}
+  - {text: "oh no, the red wine went all over the carpet", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout7}
+  - {text: "gotta finish my spreadsheet for work tonight", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout7}
+  - {text: "I want to do some coding on my app", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout7}
+  - {text: "I'd like to fry up some mushrooms", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout7}
+  - {text: "I'm going to make a stir fry for dinner", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout7}
+  - {text: "I need to snip the label off my new jumper", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout7}
+  - {text: "this parcel's tied up with so much string I can't get it open", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout7}
+  - {text: "the grandkids want to sketch the cat", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout7}
+  - {text: "I fancy doodling while I'm stuck on hold", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout7}
+  - {text: "I need to bore a hole in the brick wall for a rawlplug", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout7}
+  - {text: "I've just climbed out of the bath dripping wet", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout7}
+  - {text: "the dog's come in soaked from the rain", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout7}
+  - {text: "I want my usual bowl with milk to start the day", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout7}
+  - {text: "I haven't had breakfast yet and the school bus comes at eight", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout7}
+  - {text: "I've got a cold and just fancy something hot and brothy for lunch", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout7}
+  - {text: "the tap under the sink is dripping, the nut needs tightening", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout7}
+  - {text: "the wheel on my bike is wobbly, the bolt has come loose", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout7}
+  - {text: "I need to knock a nail into the wall for this picture", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout7}
+  - {text: "the tent pegs won't go into the hard ground, they need bashing in", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout7}
+  - {text: "my stomach is rumbling", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout7}
+  - {text: "I'm a bit peckish", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout7}
+  - {text: "I'm chilled to the bone", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout7}
+  - {text: "brr, it's baltic in here", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout7}
+  - {text: "it's pitch black in here, I can't see a thing", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout7}
+  - {text: "the bulb's blown and it's too dark to see", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout7}
+  - {text: "I'd love a cuppa", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout7}
+  - {text: "I'm gasping for a brew", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout7}
+  - {text: "I need to check the sofa will fit through the doorway", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout7}
+  - {text: "I want to know the width of this window for new curtains", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout7}
+  - {text: "I want to listen to some tunes", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout7}
+  - {text: "this party's dead, it needs some beats", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout7}
+  - {text: "the grandkids want a kickabout outside", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout7}
+  - {text: "the kids want to play catch", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout7}
+  - {text: "I fancy curling up with a good story", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout7}
+  - {text: "I want to finish the chapter I was on last night", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout7}
+  - {text: "I need to cut this plank of wood in two", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout7}
+  - {text: "I need to pass the nibbles round to our visitors", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout7}
+  - {text: "guests are arriving and I need to hand round the drinks", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout7}
+  - {text: "I can barely keep my eyes open", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout7}
+  - {text: "I fancy a kip on the sofa", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout7}
+  - {text: "I need to fasten these sheets of the report together at the corner", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout7}
+  - {text: "the corner of my poster keeps peeling off the wall", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout7}
+  - {text: "I've ripped a page in my notebook and want to mend it", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout7}
+  - {text: "my throat is like sandpaper", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout7}
+  - {text: "my mouth's as dry as the desert", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout7}
+  - {text: "I have to be up at five tomorrow for my flight", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout7}
+  - {text: "I don't want to sleep through my interview tomorrow morning", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout7}
+  - {text: "my fingers are all sticky from the jam", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout7}
+  - {text: "I've just changed a nappy and need to scrub up", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout7}
+  - {text: "I want to catch the footie on telly", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout7}
+  - {text: "my programme's about to start on the other channel", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout7}
+  - {text: "I need to sign this birthday card", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout7}
+  - {text: "I want to scribble down the recipe before I forget", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout7}
+  - {text: "", reject: "EMPTY", split: holdout7}
+  - {text: "   ", reject: "EMPTY", split: holdout7}
+  - {text: "blorp zzkt wibble", reject: "NONSENSE", split: holdout7}
+  - {text: "morning, robot!", reject: "NONSENSE", split: holdout7}
+  - {text: "the cat's asleep on the windowsill", reject: "NONSENSE", split: holdout7}
+  - {text: "lol ok whatever", reject: "NONSENSE", split: holdout7}
+  - {text: "hoover the landing", reject: "UNKNOWN_ACTION", split: holdout7}
+  - {text: "fold the laundry", reject: "UNKNOWN_ACTION", split: holdout7}
+  - {text: "defrost the freezer", reject: "UNKNOWN_ACTION", split: holdout7}
+  - {text: "polish my shoes", reject: "UNKNOWN_ACTION", split: holdout7}
+  - {text: "where's the pantry?", reject: "QUESTION", split: holdout7}
+  - {text: "is the back door locked?", reject: "QUESTION", split: holdout7}
+  - {text: "what time is it?", reject: "QUESTION", split: holdout7}
+  - {text: "is the oven still on?", reject: "QUESTION", split: holdout7}
+  - {text: "don't go into the nursery, the baby's sleeping", reject: "NEGATION", split: holdout7}
+  - {text: "please don't bring me the biscuit tin", reject: "NEGATION", split: holdout7}
+  - {text: "no, don't grab the scissors", reject: "NEGATION", split: holdout7}
+  - {text: "tell the kids their dinner is ready", reject: "OUT_OF_SCOPE", split: holdout7}
+  - {text: "count the chairs in the dining room", reject: "OUT_OF_SCOPE", split: holdout7}
+  - {text: "show the plumber to the downstairs loo", reject: "OUT_OF_SCOPE", split: holdout7}
+  - {text: "put the milk back in the fridge", reject: "OUT_OF_SCOPE", split: holdout7}
+  - {text: "fetch me", reject: "MISSING_TARGET", split: holdout7}
+  - {text: "head over to", reject: "MISSING_TARGET", split: holdout7}
+  - {text: "pick up", reject: "MISSING_TARGET", split: holdout7}
+  - {text: "right so what I was thinking, and my husband agrees although he never listens to a word I say, is that before the grandchildren arrive on Saturday for the weekend, because they always make such a mess of everything, you might go through to the kitchen and have a good look around for the big blue mixing bowl that my sister gave me years ago at Christmas, you know the one I mean, and then bring it to me here in the conservatory", reject: "TOO_LONG", split: holdout7}
