@@ -20,6 +20,7 @@ from spacy.tokens import Doc, Span, Token
 
 from knowledge import parse_rules as rules
 from knowledge import rejections
+from knowledge.lexicon import Lexicon
 from knowledge.parse_phrases import Phrase, PhraseReader
 from knowledge.parse_vocabulary import Vocabulary
 from knowledge.verb_classes import VerbClass, VerbClassifier
@@ -82,6 +83,17 @@ def _shares_a_subject(verb: Token) -> bool:
     return any(c.dep_ in {"nsubj", "nsubjpass", "expl"} for c in head.children)
 
 
+def _past_without_subject(verb: Token, tokens: list[Token], i: int) -> bool:
+    """A clause opening on a past form of its verb ("got caught in the rain", "just finished
+    changing the oil") is a statement with its subject left out: an imperative is never past.
+    Only forms unlike their lemma count ("put", "cut" and "read" are imperatives too)."""
+    if verb.tag_ not in {"VBD", "VBN"} or verb.pos_ not in {"VERB", "AUX"}:
+        return False
+    if verb.lower_ == verb.lemma_.lower():
+        return False
+    return all(t.pos_ == "ADV" for t in tokens[:i])
+
+
 def _is_question(tokens: list[Token]) -> bool:
     lower = tokens[0].lower_
     return lower in rejections.QUESTION_WORDS or (
@@ -107,16 +119,31 @@ def _negation_length(tokens: list[Token]) -> int:
 class ClauseReader:
     """Reads one clause span: its kind, verb, verb class and phrases."""
 
-    def __init__(self, verbs: VerbClassifier, phrases: PhraseReader) -> None:
+    def __init__(self, verbs: VerbClassifier, phrases: PhraseReader, lexicon: Lexicon | None = None) -> None:
         self._verbs = verbs
         self._phrases = phrases
+        self._lexicon = lexicon
+
+    def _is_filler(self, tokens: list[Token]) -> bool:
+        """A leading word to skip: a filler ("then", "please"), an interjection, or a word that is
+        no English word before a statement ("lol my brother ...", "omg I'm starving")."""
+        first = tokens[0]
+        if first.lower_ in rules.CLAUSE_FILLERS:
+            return True
+        if len(tokens) < 2:
+            return False
+        if first.dep_ == "intj":
+            return True
+        return (self._lexicon is not None and first.is_alpha and not first.is_stop
+                and tokens[1].lower_ in _STATEMENT_OPENERS
+                and not self._lexicon.knows(first.lower_) and not self._verbs.listed(first.lower_))
 
     def phrases(self, tokens: list[Token], label_at: dict[int, Span], vocabulary: Vocabulary) -> list[Phrase]:
         return self._phrases.read(tokens, label_at, vocabulary)
 
     def read(self, span: Span, label_at: dict[int, Span], vocabulary: Vocabulary) -> Clause:
         tokens = [t for t in span if not t.is_punct]
-        while tokens and tokens[0].lower_ in rules.CLAUSE_FILLERS:
+        while tokens and self._is_filler(tokens):
             tokens = tokens[1:]
         # a politeness frame inside the command: "I'm hungry, could you bring me ..."
         if len(tokens) > 2 and tokens[0].lower_ in {"could", "can", "would", "will"} and tokens[1].lower_ == "you":
@@ -142,9 +169,11 @@ class ClauseReader:
             said_as_verb = True  # "swing by the foyer": the tagger took "swing" for a noun
         if i == 0 and not negated and _shares_a_subject(verb_tok):
             return Clause(None, None, kind="statement", span=span)  # "I'm building a shed and need to ..."
+        if not negated and _past_without_subject(verb_tok, tokens, i):
+            return Clause(None, None, kind="statement", span=span)  # "just got out of the shower"
         if listed is None and not said_as_verb:
-            if i == 0 and not negated and is_statement(tokens):
-                return Clause(None, None, kind="statement", span=span)
+            if not negated and (is_statement(tokens) if i == 0 else tokens[i].lower_ in _STATEMENT_OPENERS):
+                return Clause(None, None, kind="statement", span=span)  # "honestly I could eat a horse"
             if verb_tok.pos_ != "VERB":
                 # no verb: a phrase continuing the previous clause ("... and then the office")
                 phrases = self._phrases.read(tokens[i:], label_at, vocabulary)

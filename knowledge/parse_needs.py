@@ -39,6 +39,7 @@ from executive.errors import CommandError
 from executive.protocols import Knowledge
 from executive.requests import Candidate, ParsedRequest, TaskStep
 from knowledge import parse_rules as rules
+from knowledge.lexicon import Lexicon
 from knowledge.parse_grounding import Grounder
 
 _log = logging.getLogger(__name__)
@@ -64,6 +65,14 @@ SPEAKER_SITUATION_LEAD = 0.05
 # is at least this similar to one of the need's labels.
 WANTED_ACTION_SIMILARITY = 0.6
 DRINK_SCORE = 0.7  # objects_for_need("thirst") score above which an object is a drink
+# A word with no label of its own whose WordNet relatives include a need label ("knackered" ->
+# "tired", "snip" -> "cut") states that need with this score; the relatives looked at are the
+# first LEXICON_ADJECTIVE_RELATIVES of a state word, LEXICON_VERB_RELATIVES of a wanted action's verb
+# (hypernyms come first, so later ones drift: "fasten" -> "fix", "secure", "attach").
+LEXICON_SCORE = 0.8
+LEXICON_ADJECTIVE_RELATIVES = 3
+LEXICON_VERB_RELATIVES = 6
+_LEXICON_SPAN = "lexicon:"
 
 _STATE_TAGS = frozenset({"JJ", "JJR", "JJS", "VBN"})
 _STATE_DEPS = frozenset({"acomp", "ROOT", "attr", "oprd", "conj", "xcomp", "ccomp"})
@@ -79,11 +88,13 @@ class NeedReader:
     """Finds the need a clause states and turns it into the request for an object that fulfils it."""
 
     def __init__(self, nlp: Language, knowledge: Knowledge, labels: Mapping[str, tuple[str, str]],
-                 grounder: Grounder) -> None:
+                 grounder: Grounder, lexicon: Lexicon | None = None) -> None:
         self._knowledge = knowledge
         self._labels = labels
         self._grounder = grounder
+        self._lexicon = lexicon
         need_labels = [w for w, (kind, _) in labels.items() if kind == "need"]
+        self._need_of_label = {w: labels[w][1] for w in need_labels}
         self._by_lemma_text = {w: v for w, v in labels.items() if v[0] == "need"}
         self._lower = PhraseMatcher(nlp.vocab, attr="LOWER")
         self._lemma = PhraseMatcher(nlp.vocab, attr="LEMMA")
@@ -98,7 +109,25 @@ class NeedReader:
                                          if kind == "object" and cls in drinks])
 
     def spans(self, doc: Doc) -> list[Span]:
-        return filter_spans([doc[s:e] for _, s, e in self._lower(doc)] + [doc[s:e] for _, s, e in self._lemma(doc)])
+        spans = filter_spans([doc[s:e] for _, s, e in self._lower(doc)] + [doc[s:e] for _, s, e in self._lemma(doc)])
+        return filter_spans(spans + self._lexicon_spans(doc, spans))
+
+    def _lexicon_spans(self, doc: Doc, labelled: list[Span]) -> list[Span]:
+        """State words with no label whose WordNet relatives name a need ("I'm *knackered*": tired,
+        sleeping; "I'm *ravenous*": hungry), as spans labelled with the need."""
+        if self._lexicon is None:
+            return []
+        covered = {i for s in labelled for i in range(s.start, s.end)}
+        found = []
+        for tok in doc:
+            if tok.i in covered or tok.tag_ not in {"JJ", "VBN"} or tok.lower_ in self._labels:
+                continue
+            for word in dict.fromkeys((tok.lower_, tok.lemma_.lower())):
+                label = self._lexicon.label_of(word, "a", self._need_of_label, within=LEXICON_ADJECTIVE_RELATIVES)
+                if label is not None:
+                    found.append(Span(doc, tok.i, tok.i + 1, label=_LEXICON_SPAN + self._need_of_label[label]))
+                    break
+        return found
 
     def need_in(self, span: Span | None, need_spans: list[Span]) -> tuple[str, str, float] | None:
         if span is None:
@@ -107,6 +136,8 @@ class NeedReader:
         if not inside:
             return None
         best = max(inside, key=lambda s: (len(s), -s.start))
+        if best.label_.startswith(_LEXICON_SPAN):
+            return best.text.lower(), best.label_[len(_LEXICON_SPAN):], LEXICON_SCORE
         hit = self._labels.get(best.text.lower())
         if hit is None:
             hit = self._by_lemma_text.get(" ".join(t.lemma_.lower() for t in best))
@@ -163,7 +194,16 @@ class NeedReader:
                 continue
             if hit[1] >= WANTED_ACTION_SIMILARITY and (best is None or hit[1] > best[2]):
                 best = (phrase, hit[0], round(hit[1], 4))
-        return best
+        return best or self._wanted_by_lexicon(span, phrase)
+
+    def _wanted_by_lexicon(self, span: Span, phrase: str) -> tuple[str, str, float] | None:
+        """A wanted action whose verb the embedding could not place, by its WordNet relatives
+        ("I need to *snip* the tags off": snip -> cut, cutting)."""
+        action = _wanted_action(span) if self._lexicon is not None else None
+        if action is None:
+            return None
+        label = self._lexicon.label_of(action[0].lemma_.lower(), "v", self._need_of_label, within=LEXICON_VERB_RELATIVES)
+        return (phrase, self._need_of_label[label], LEXICON_SCORE) if label is not None else None
 
     def _wanted_readings(self, span: Span) -> tuple[str, list[str]] | None:
         """The wanted action as said, and the readings of it to ground: the phrase, and its verb."""

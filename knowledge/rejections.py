@@ -29,6 +29,7 @@ PEOPLE = frozenset(
     somebody someone anybody anyone guy aunt uncle cousin partner boyfriend girlfriend visitor
     visitors doctor nurse patient cat dog puppy kitten pet roommate flatmate family""".split()
 )
+ANIMALS = frozenset("cat dog puppy kitten pet".split())  # in PEOPLE; feeding one is an action errand lacks
 
 
 def empty() -> CommandError:

@@ -212,3 +212,27 @@ def test_a_verb_errand_cannot_do_stays_rejected_with_a_path(parser: CommandParse
     with pytest.raises(CommandError) as error:
         parser.parse(command)
     assert error.value.code == "UNKNOWN_ACTION"
+
+
+@pytest.mark.parametrize(
+    ("command", "need"),
+    [
+        ("I have to snip it off", "cutting"),             # snip -> cut (WordNet hypernym)
+        ("I want to scribble a reminder", "writing"),     # scribble -> write
+        ("the kids are ravenous", "hunger"),               # ravenous -> hungry (adjective cluster)
+        ("I'm nippy out here", "keeping_warm"),            # nippy -> cold
+    ],
+)
+def test_words_without_labels_reach_needs_through_the_lexicon(parser: CommandParser, command: str, need: str) -> None:
+    request = parser.parse(command)
+    assert request.level == 4 and request.need == need
+
+
+@pytest.mark.parametrize(
+    "command",
+    ["got soaked on the way home and I'm freezing", "just got in from the garden and I'm so cold",
+     "honestly I'm freezing"],
+)
+def test_a_clause_without_its_subject_is_a_statement_not_a_command(parser: CommandParser, command: str) -> None:
+    request = parser.parse(command)
+    assert request.level == 4 and request.need == "keeping_warm"

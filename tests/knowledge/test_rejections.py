@@ -78,3 +78,20 @@ def test_any_text_gives_a_request_or_a_rejection(parser: CommandParser, text: st
     else:
         assert isinstance(result, ParsedRequest)
         assert 1 <= result.level <= 4 and result.steps
+
+
+@pytest.mark.parametrize(
+    ("command", "code"),
+    [
+        ("flurble the wibbet", "NONSENSE"),                     # not an English verb at all
+        ("snorkel the carpet", "UNKNOWN_ACTION"),               # an English verb errand lacks
+        ("leave the cup alone, don't pick it up", "NEGATION"),  # the negation says what was meant
+        ("wake up my daughter", "OUT_OF_SCOPE"),                # about a person, whatever the verb
+        ("feed the dog", "UNKNOWN_ACTION"),                     # an animal is not a person to serve
+        ("lol my sister lost her keys again", "NONSENSE"),      # an interjection, then small talk
+    ],
+)
+def test_rejection_edges(parser: CommandParser, command: str, code: str) -> None:
+    with pytest.raises(CommandError) as caught:
+        parser.parse(command)
+    assert caught.value.code == code
