@@ -270,7 +270,8 @@ class NeedReader:
             return None
         readings = [phrase]
         drinks = filter_spans([span.doc[a:b] for _, a, b in self._drink_labels(span.doc)
-                               if a >= span.start and b <= span.end])
+                               if a >= span.start and b <= span.end
+                               and span.doc[a:b].root.pos_ in {"NOUN", "PROPN"}])  # not "I *can* hardly ..."
         if drinks:
             words, at = [], span.start
             for d in drinks:
