@@ -161,13 +161,26 @@ class CommandParser:
             return self._steps.request(text, self._with_antecedent(commands, clauses, label_at, vocabulary))
         if len(statements) > 1:
             self._needs.prefetch([c.span for c in statements])
+        # The clause that states a need most clearly wins: "I've been up since four and I'm
+        # knackered" is about sleep (a state word), not breakfast (a loose situation reading).
+        # A want of something errand has no label for gives way to a need another clause states:
+        # "I just woke up and I'd like my morning meal" is breakfast.
+        stated: tuple[str, str, float] | None = None
+        wanted: Clause | None = None
         for clause in statements:
             converted = self._want_as_command(clause, need_spans, vocabulary)
-            if converted is not None:
+            if converted is not None and any(p.kind is not None for p in converted.phrases if p.role == "thing"):
                 return self._steps.request(text, [converted])
+            if converted is not None:
+                wanted = wanted or converted
+                continue
             need = self._needs.in_statement(clause.span, need_spans)
-            if need is not None:
-                return self._needs.request(text, *need)
+            if need is not None and (stated is None or need[2] > stated[2]):
+                stated = need
+        if stated is not None:
+            return self._needs.request(text, *stated)
+        if wanted is not None:
+            return self._steps.request(text, [wanted])
         if questions or text.strip().endswith("?"):
             raise rejections.question(text.strip())
         for clause in clauses:  # a bare phrase errand knows: "the kitchen", "a glass of water, please"
