@@ -39,6 +39,7 @@ from executive.errors import CommandError
 from executive.protocols import Knowledge
 from executive.requests import Candidate, ParsedRequest, TaskStep
 from knowledge import parse_rules as rules
+from knowledge import rejections
 from knowledge.lexicon import Lexicon
 from knowledge.parse_grounding import Grounder
 
@@ -61,6 +62,12 @@ OVERRIDE_MARGIN = 0.1
 SPEAKER_SITUATION_SIMILARITY = 0.4
 SPEAKER_SITUATION_MARGIN = 0.12
 SPEAKER_SITUATION_LEAD = 0.05
+# Any statement ("the baby flung her peas all over the floor", "this chair is wobbly") is a
+# situation at a lower similarity still when one need stands out: well clear of the no-need
+# statements and of the second need.
+CLEAR_SITUATION_SIMILARITY = 0.42
+CLEAR_SITUATION_MARGIN = 0.15
+CLEAR_SITUATION_LEAD = 0.09
 # The action a speaker wants to do ("I need to jot this down") names a need when it, or its verb,
 # is at least this similar to one of the need's labels.
 WANTED_ACTION_SIMILARITY = 0.6
@@ -244,6 +251,9 @@ class NeedReader:
         if (_about_the_speaker(span) and score >= SPEAKER_SITUATION_SIMILARITY
                 and score - no_need >= SPEAKER_SITUATION_MARGIN and score - runner_up >= SPEAKER_SITUATION_LEAD):
             return span.text.lower().strip(" .!?,"), need, round(score, 4)
+        if (score >= CLEAR_SITUATION_SIMILARITY and score - no_need >= CLEAR_SITUATION_MARGIN
+                and score - runner_up >= CLEAR_SITUATION_LEAD):
+            return span.text.lower().strip(" .!?,"), need, round(score, 4)
         return None
 
     def _situation_scores(self, span: Span) -> list[tuple[str, float, float]] | None:
@@ -265,7 +275,7 @@ class NeedReader:
     def _situation_readings(self, span: Span) -> list[str] | None:
         """The clause as said, and with any drink named in it read as "liquid" ("I spilled the
         cola" is like "I spilled a liquid")."""
-        phrase = span.text.lower().strip(" .!?,")
+        phrase = _as_the_speaker(span).lower().strip(" .!?,")
         if not any(ch.isalpha() for ch in phrase):
             return None
         readings = [phrase]
@@ -352,7 +362,7 @@ def _wanted_action(span: Span) -> tuple[Token, str] | None:
             continue
         if frame is tok and not modal:
             continue
-        if not any(c.dep_ == "nsubj" and c.lower_ in _SPEAKER for c in frame.children):
+        if not _household_subject(frame):
             continue
         kept = [t for t in tok.subtree if span.start <= t.i < span.end
                 and not any(a.dep_ in {"advcl", "mark"} and a.i != tok.i and tok in a.ancestors for a in [t, *t.ancestors])
@@ -361,6 +371,51 @@ def _wanted_action(span: Span) -> tuple[Token, str] | None:
         if words:
             return tok, " ".join(words)
     return None
+
+
+_HOUSEHOLD_PRONOUNS = frozenset({"i", "we", "he", "she", "they"})
+
+
+def _household_subject(verb: Token) -> bool:
+    """Whether the one who wants is someone errand serves: the speaker, a person of the house
+    ("grandpa wants to ...", "my little one wants to ..."), or, for a verb coordinated with one
+    that has such a subject, that subject ("I've reached the last page and want to ...")."""
+    subjects = [c for c in verb.children if c.dep_ == "nsubj"]
+    if not subjects and verb.dep_ == "conj":
+        subjects = [c for c in verb.head.children if c.dep_ == "nsubj"]
+    for subject in subjects:
+        word = subject.lower_
+        if word in _HOUSEHOLD_PRONOUNS or word in rejections.PEOPLE - rejections.ANIMALS:
+            return True
+        if subject.pos_ == "NOUN" and any(c.lower_ in {"my", "our"} for c in subject.children):
+            return True
+    return False
+
+
+def _as_the_speaker(span: Span) -> str:
+    """The clause with a household member who wants something put as "I": "grandpa wants to catch
+    up on the headlines" is compared with the needs' situations as "I want to catch up on the
+    headlines", not as the statement of a habit it resembles ("grandpa watches the news")."""
+    for tok in span:
+        want = tok.head
+        if tok.dep_ != "xcomp" or want.lemma_.lower() not in _WANT_FRAMES or not _household_subject(want):
+            continue
+        subject = next((c for c in want.children if c.dep_ == "nsubj"), None)
+        if subject is None or subject.lower_ in _SPEAKER:
+            return span.text
+        first, last = subject.left_edge.i, subject.right_edge.i
+        words = []
+        for t in span:
+            if first <= t.i < last:
+                continue
+            if t.i == last:
+                words.append("I ")
+            elif t.i == want.i and want.tag_ == "VBZ":
+                words.append(want.lemma_ + want.whitespace_)  # "wants" -> "want"
+            else:
+                words.append(t.text_with_ws)
+        return "".join(words)
+    return span.text
 
 
 def _about_the_speaker(span: Span) -> bool:
