@@ -94,6 +94,14 @@ def _past_without_subject(verb: Token, tokens: list[Token], i: int) -> bool:
     return all(t.pos_ == "ADV" for t in tokens[:i])
 
 
+def _continues_a_want(verb: Token) -> bool:
+    """A verb coordinated with the action someone wants ("I need to answer my emails and *update*
+    a spreadsheet"): more of the want, not a command."""
+    head = verb.head
+    return (verb.dep_ == "conj" and head.dep_ == "xcomp" and head.head.pos_ in {"VERB", "AUX"}
+            and any(c.dep_ == "nsubj" for c in head.head.children))
+
+
 def _is_question(tokens: list[Token]) -> bool:
     lower = tokens[0].lower_
     return lower in rejections.QUESTION_WORDS or (
@@ -167,8 +175,15 @@ class ClauseReader:
         said_as_verb = verb_tok.pos_ == "VERB" and verb_tok.tag_ in {"VB", "VBP"} and i == 0
         if listed is None and not said_as_verb and not negated and _leads_a_path(tokens, i, label_at):
             said_as_verb = True  # "swing by the foyer": the tagger took "swing" for a noun
-        if i == 0 and not negated and _shares_a_subject(verb_tok):
+        if i == 0 and not negated and (_shares_a_subject(verb_tok) or _continues_a_want(verb_tok)):
             return Clause(None, None, kind="statement", span=span)  # "I'm building a shed and need to ..."
+        if not negated and verb == "let" and i + 2 < len(tokens) and tokens[i + 1].lower_ in {"'s", "us"}:
+            # "let's go to the kitchen" asks errand to go; "let's put the kettle on" states a wish
+            following = self._verbs.listed(tokens[i + 2].lemma_.lower())
+            if following not in {VerbClass.NAVIGATE, VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING}:
+                return Clause(None, None, kind="statement", span=span)
+            i, verb_tok = i + 2, tokens[i + 2]
+            verb, listed = verb_tok.lemma_.lower(), following
         if not negated and _past_without_subject(verb_tok, tokens, i):
             return Clause(None, None, kind="statement", span=span)  # "just got out of the shower"
         if listed is None and not said_as_verb:

@@ -355,18 +355,24 @@ def _wanted_action(span: Span) -> tuple[Token, str] | None:
         if tok.pos_ != "VERB" or tok.tag_ not in {"VB", "VBP"}:
             continue
         frame = tok.head if tok.dep_ == "xcomp" else tok
+        if tok.dep_ == "conj" and tok.head.dep_ == "xcomp":
+            frame = tok.head.head  # "I need to answer my emails and update a spreadsheet"
         if tok.dep_ == "relcl" and tok.head.lower_ in rules.INDEFINITES and tok.head.dep_ == "dobj":
             frame = tok.head.head  # "I need something to fry these onions in"
         modal = any(c.lower_ in {"must", "should", "gotta"} and c.dep_ == "aux" for c in tok.children)
-        if frame is not tok and frame.lemma_.lower() not in _WANT_FRAMES:
+        suggested = tok.head.lemma_.lower() == "let" and any(c.dep_ == "nsubj" and c.lower_ in {"'s", "us"}
+                                                              for c in tok.children)  # "let's brew some tea"
+        if suggested:
+            frame = tok
+        elif frame is not tok and frame.lemma_.lower() not in _WANT_FRAMES:
             continue
-        if frame is tok and not modal:
+        elif frame is tok and not modal:
             continue
-        if not _household_subject(frame):
+        if not suggested and not _household_subject(frame):
             continue
         kept = [t for t in tok.subtree if span.start <= t.i < span.end
                 and not any(a.dep_ in {"advcl", "mark"} and a.i != tok.i and tok in a.ancestors for a in [t, *t.ancestors])
-                and t.dep_ != "aux" and not t.is_punct]
+                and t.dep_ != "aux" and not t.is_punct and not (t.dep_ == "nsubj" and t.head is tok)]
         words = [t.lower_ for t in kept if t.tag_ != "PRP$" and t.pos_ != "DET"]
         if words:
             return tok, " ".join(words)

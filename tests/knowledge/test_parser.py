@@ -236,3 +236,19 @@ def test_words_without_labels_reach_needs_through_the_lexicon(parser: CommandPar
 def test_a_clause_without_its_subject_is_a_statement_not_a_command(parser: CommandParser, command: str) -> None:
     request = parser.parse(command)
     assert request.level == 4 and request.need == "keeping_warm"
+
+
+def test_lets_with_an_errand_verb_is_a_command(parser: CommandParser) -> None:
+    assert _steps(parser.parse("let's go to the kitchen")) == ["navigate:kitchen"]
+    assert _steps(parser.parse("let us find the keys")) == ["search:key", "approach:key"]
+
+
+def test_lets_with_another_verb_states_a_wish(parser: CommandParser) -> None:
+    request = parser.parse("let's play a game")
+    assert request.level == 4 and request.need == "playing"
+
+
+def test_a_verb_coordinated_with_a_wanted_action_is_no_command(parser: CommandParser) -> None:
+    # "tidy" alone would be an action errand lacks; here it is more of what the speaker wants
+    request = parser.parse("I want to read my book and tidy the shelf")
+    assert request.level == 4 and request.need == "reading"
