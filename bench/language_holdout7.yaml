@@ -1,5 +1,7 @@
 # holdout7: written blind (parser and other corpora not read), 160 commands. First look (before any of its
 # failures were read, code as of dbc0366): L1 23/25, L2 23/25, L3 22/25, L4 38/60 (63.3 %), rejections 23/25.
+# Second look, after the lexicon and clause work that holdout3-6 guided, still unread: L1 23/25, L2 23/25,
+# L3 23/25, L4 42/60 (70 %), rejections 23/25. Its failures were then read: no longer blind.
 commands:
   - {text: "pop through to the snug, would you", level: 1, steps: "nav snug", location: "snug", object: null, need: null, split: holdout7}
   - {text: "go to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout7}
