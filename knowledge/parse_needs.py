@@ -50,7 +50,7 @@ NEED_SIMILARITY = 0.5
 # sentences is at least SITUATION_SIMILARITY and beats every no-need statement by SITUATION_MARGIN.
 # Calibrated on the dev split: situations score 0.5-1.0 with margins 0.2-0.8; small talk scores
 # up to 0.5 with margins up to 0.2 (bench/bench_language.py).
-SITUATION_SIMILARITY = 0.5
+SITUATION_SIMILARITY = 0.53
 SITUATION_MARGIN = 0.15
 # A need label said as a predicate of something else ("my mouth feels *dry*") gives way to the
 # situation reading when that names another need with at least OVERRIDE_SIMILARITY and beats the
@@ -62,12 +62,6 @@ OVERRIDE_MARGIN = 0.1
 SPEAKER_SITUATION_SIMILARITY = 0.4
 SPEAKER_SITUATION_MARGIN = 0.12
 SPEAKER_SITUATION_LEAD = 0.05
-# Any statement ("the baby flung her peas all over the floor", "this chair is wobbly") is a
-# situation at a lower similarity still when one need stands out: well clear of the no-need
-# statements and of the second need.
-CLEAR_SITUATION_SIMILARITY = 0.42
-CLEAR_SITUATION_MARGIN = 0.15
-CLEAR_SITUATION_LEAD = 0.09
 # The action a speaker wants to do ("I need to jot this down") names a need when it, or its verb,
 # is at least this similar to one of the need's labels.
 WANTED_ACTION_SIMILARITY = 0.6
@@ -250,9 +244,6 @@ class NeedReader:
         runner_up = scores[1][1] if len(scores) > 1 else -1.0
         if (_about_the_speaker(span) and score >= SPEAKER_SITUATION_SIMILARITY
                 and score - no_need >= SPEAKER_SITUATION_MARGIN and score - runner_up >= SPEAKER_SITUATION_LEAD):
-            return span.text.lower().strip(" .!?,"), need, round(score, 4)
-        if (score >= CLEAR_SITUATION_SIMILARITY and score - no_need >= CLEAR_SITUATION_MARGIN
-                and score - runner_up >= CLEAR_SITUATION_LEAD):
             return span.text.lower().strip(" .!?,"), need, round(score, 4)
         return None
 

@@ -1,0 +1,164 @@
+# holdout8: written blind (parser and other corpora not read), 160 commands: a usability-study transcript
+# with hesitations, self-corrections and indirect requests. First look (before any of its failures were
+# read): L1 20/25, L2 19/25, L3 19/25, L4 43/60 (71.7 %), rejections 22/25.
+commands:
+  - {text: "uh, could you pop into the box room for me", level: 1, steps: "nav box room", location: "box room", object: null, need: null, split: holdout8}
+  - {text: "head up to the landing please", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout8}
+  - {text: "go to the kitchen, no, the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout8}
+  - {text: "erm, off you go to the scullery, would you", level: 1, steps: "nav scullery", location: "scullery", object: null, need: null, split: holdout8}
+  - {text: "y'all mosey on over to the porch now", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout8}
+  - {text: "please go to the laundry room", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout8}
+  - {text: "I wonder if you could make your way to the den", level: 1, steps: "nav den", location: "den", object: null, need: null, split: holdout8}
+  - {text: "go to the rec room and then the garage", level: 1, steps: "nav rec room, nav garage", location: "rec room", object: null, need: null, split: holdout8}
+  - {text: "navigate to the ensuite", level: 1, steps: "nav ensuite", location: "ensuite", object: null, need: null, split: holdout8}
+  - {text: "go over by the fireplace", level: 1, steps: "nav fireplace", location: "fireplace", object: null, need: null, split: holdout8}
+  - {text: "move over to the armchair, please", level: 1, steps: "nav armchair", location: "armchair", object: null, need: null, split: holdout8}
+  - {text: "go stand next to the bookcase, would you?", level: 1, steps: "nav bookcase", location: "bookcase", object: null, need: null, split: holdout8}
+  - {text: "any chance you could head to the utility room?", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout8}
+  - {text: "please, you go now into the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout8}
+  - {text: "kindly proceed to the balcony", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout8}
+  - {text: "okay, so, go to the nursery", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout8}
+  - {text: "roll on over to the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout8}
+  - {text: "go up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout8}
+  - {text: "while I stir this sauce, go to the pantry, love", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout8}
+  - {text: "head to the study, then the master bedroom", level: 1, steps: "nav study, nav master bedroom", location: "study", object: null, need: null, split: holdout8}
+  - {text: "would you mind going to the downstairs loo", level: 1, steps: "nav downstairs loo", location: "downstairs loo", object: null, need: null, split: holdout8}
+  - {text: "go to the bathroom, sorry, I mean the wet room", level: 1, steps: "nav wet room", location: "wet room", object: null, need: null, split: holdout8}
+  - {text: "drive over to the dining table", level: 1, steps: "nav dining table", location: "dining table", object: null, need: null, split: holdout8}
+  - {text: "please navigate to the hall closet", level: 1, steps: "nav hall closet", location: "hall closet", object: null, need: null, split: holdout8}
+  - {text: "uh, go to the, uh, the playroom", level: 1, steps: "nav playroom", location: "playroom", object: null, need: null, split: holdout8}
+  - {text: "grab the dustpan from the utility room", level: 2, steps: "nav utility room, take dustpan", location: "utility room", object: "dustpan", need: null, split: holdout8}
+  - {text: "could you fetch me the colander from the scullery", level: 2, steps: "nav scullery, bring colander", location: "scullery", object: "colander", need: null, split: holdout8}
+  - {text: "go to the bathroom and bring my hairbrush", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout8}
+  - {text: "find the tupperware in the pantry", level: 2, steps: "nav pantry, find tupperware", location: "pantry", object: "tupperware", need: null, split: holdout8}
+  - {text: "erm, the sellotape, it's in the study, bring it here would you", level: 2, steps: "nav study, bring sellotape", location: "study", object: "sellotape", need: null, split: holdout8}
+  - {text: "look for my slippers in the den", level: 2, steps: "nav den, find slipper", location: "den", object: "slipper", need: null, split: holdout8}
+  - {text: "pick up the watering can on the porch", level: 2, steps: "nav porch, take watering can", location: "porch", object: "watering can", need: null, split: holdout8}
+  - {text: "any chance you could nip to the landing and get the laundry basket?", level: 2, steps: "nav landing, take laundry basket", location: "landing", object: "laundry basket", need: null, split: holdout8}
+  - {text: "I wonder if you could bring me the biscuit tin from the kitchen, no, the dining room", level: 2, steps: "nav dining room, bring biscuit tin", location: "dining room", object: "biscuit tin", need: null, split: holdout8}
+  - {text: "go to the garage and fetch the jump leads", level: 2, steps: "nav garage, bring jump lead", location: "garage", object: "jump lead", need: null, split: holdout8}
+  - {text: "locate the rolling pin in the kitchen", level: 2, steps: "nav kitchen, find rolling pin", location: "kitchen", object: "rolling pin", need: null, split: holdout8}
+  - {text: "there's a teddy bear in the nursery, bring it to me", level: 2, steps: "nav nursery, bring teddy bear", location: "nursery", object: "teddy bear", need: null, split: holdout8}
+  - {text: "fetch that flashlight from the shed, partner", level: 2, steps: "nav shed, bring flashlight", location: "shed", object: "flashlight", need: null, split: holdout8}
+  - {text: "please bring me from the cellar the bottle of water", level: 2, steps: "nav cellar, bring bottle of water", location: "cellar", object: "bottle of water", need: null, split: holdout8}
+  - {text: "kindly fetch the tiffin box from the kitchen", level: 2, steps: "nav kitchen, bring tiffin box", location: "kitchen", object: "tiffin box", need: null, split: holdout8}
+  - {text: "head to the laundry room and take the clothes pegs", level: 2, steps: "nav laundry room, take clothes peg", location: "laundry room", object: "clothes peg", need: null, split: holdout8}
+  - {text: "find the remote in the rec room, then bring it to me", level: 2, steps: "nav rec room, bring remote", location: "rec room", object: "remote", need: null, split: holdout8}
+  - {text: "go into the ensuite and get my razor", level: 2, steps: "nav ensuite, take razor", location: "ensuite", object: "razor", need: null, split: holdout8}
+  - {text: "could you get the umbrella from the hall stand", level: 2, steps: "nav hall stand, take umbrella", location: "hall stand", object: "umbrella", need: null, split: holdout8}
+  - {text: "bring the cushion from the sofa", level: 2, steps: "nav sofa, bring cushion", location: "sofa", object: "cushion", need: null, split: holdout8}
+  - {text: "grab the coasters off the coffee table", level: 2, steps: "nav coffee table, take coaster", location: "coffee table", object: "coaster", need: null, split: holdout8}
+  - {text: "fetch the oven gloves from the kitchen", level: 2, steps: "nav kitchen, bring oven glove", location: "kitchen", object: "oven glove", need: null, split: holdout8}
+  - {text: "look in the attic for the suitcase", level: 2, steps: "nav attic, find suitcase", location: "attic", object: "suitcase", need: null, split: holdout8}
+  - {text: "go to the box room and pick up the hoover", level: 2, steps: "nav box room, take hoover", location: "box room", object: "hoover", need: null, split: holdout8}
+  - {text: "pop out to the conservatory and bring back the trowel", level: 2, steps: "nav conservatory, bring trowel", location: "conservatory", object: "trowel", need: null, split: holdout8}
+  - {text: "bring me a tea towel", level: 3, steps: "bring tea towel", location: null, object: "tea towel", need: null, split: holdout8}
+  - {text: "find the car keys", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout8}
+  - {text: "uh, could you pick up that sock", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout8}
+  - {text: "fetch the ladle", level: 3, steps: "bring ladle", location: null, object: "ladle", need: null, split: holdout8}
+  - {text: "hand me the sellotape, would you", level: 3, steps: "bring sellotape", location: null, object: "sellotape", need: null, split: holdout8}
+  - {text: "locate my wallet", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout8}
+  - {text: "I wonder if you could fetch my cardigan", level: 3, steps: "bring cardigan", location: null, object: "cardigan", need: null, split: holdout8}
+  - {text: "any chance you could grab the hairbrush?", level: 3, steps: "take hairbrush", location: null, object: "hairbrush", need: null, split: holdout8}
+  - {text: "bring the colander to the kitchen", level: 3, steps: "bring colander > kitchen", location: null, object: "colander", need: null, split: holdout8}
+  - {text: "bring the laundry basket up to the landing", level: 3, steps: "bring laundry basket > landing", location: null, object: "laundry basket", need: null, split: holdout8}
+  - {text: "look for the baby monitor", level: 3, steps: "find baby monitor", location: null, object: "baby monitor", need: null, split: holdout8}
+  - {text: "give me the tupperware", level: 3, steps: "bring tupperware", location: null, object: "tupperware", need: null, split: holdout8}
+  - {text: "fetch me my hat, would ya", level: 3, steps: "bring hat", location: null, object: "hat", need: null, split: holdout8}
+  - {text: "please, you bring me the newspaper", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout8}
+  - {text: "kindly bring me the umbrella", level: 3, steps: "bring umbrella", location: null, object: "umbrella", need: null, split: holdout8}
+  - {text: "pick up the toy car", level: 3, steps: "take toy car", location: null, object: "toy car", need: null, split: holdout8}
+  - {text: "could you bring the nappy bag up to the nursery", level: 3, steps: "bring nappy bag > nursery", location: null, object: "nappy bag", need: null, split: holdout8}
+  - {text: "find the dog lead", level: 3, steps: "find dog lead", location: null, object: "dog lead", need: null, split: holdout8}
+  - {text: "erm, get the, uh, the corkscrew", level: 3, steps: "take corkscrew", location: null, object: "corkscrew", need: null, split: holdout8}
+  - {text: "grab my phone charger", level: 3, steps: "take phone charger", location: null, object: "phone charger", need: null, split: holdout8}
+  - {text: "fetch the watering can, no wait, the spray bottle", level: 3, steps: "bring spray bottle", location: null, object: "spray bottle", need: null, split: holdout8}
+  - {text: "bring me the ketchup, yeah?", level: 3, steps: "bring ketchup", location: null, object: "ketchup", need: null, split: holdout8}
+  - {text: "go and find the torch", level: 3, steps: "find torch", location: null, object: "torch", need: null, split: holdout8}
+  - {text: "hand me that whisk, I'm mid-recipe", level: 3, steps: "bring whisk", location: null, object: "whisk", need: null, split: holdout8}
+  - {text: "bring the post to the study", level: 3, steps: "bring post > study", location: null, object: "post", need: null, split: holdout8}
+  - {text: "erm, my teeth feel all furry, I need to do them before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout8}
+  - {text: "I need to ring the doctor's surgery before they close", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout8}
+  - {text: "I'd like to give my mam a bell, she'll be wondering where I am", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout8}
+  - {text: "I can't hold all these vegetables in my arms", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout8}
+  - {text: "there's a heap of clean washing to take upstairs and my arms are full already", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout8}
+  - {text: "the toddler just tipped his juice all over the kitchen floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout8}
+  - {text: "oh no, I've knocked red wine across the carpet", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout8}
+  - {text: "I need to update the spreadsheet for the allotment committee", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout8}
+  - {text: "I've got to type up my essay tonight", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout8}
+  - {text: "I want to fry some eggs for the kids", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout8}
+  - {text: "right, I'm about to saute these onions", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout8}
+  - {text: "I need to snip the label off this jumper", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout8}
+  - {text: "this ribbon needs trimming before I wrap the present", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout8}
+  - {text: "I'd like to sketch the view from the window", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout8}
+  - {text: "my little one wants to doodle a picture of the cat", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout8}
+  - {text: "I have to bore a hole through the brick for the aerial cable", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout8}
+  - {text: "I've just stepped out of the shower and I'm dripping", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout8}
+  - {text: "I've just washed my hair and it's dripping down my neck", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout8}
+  - {text: "I haven't had my breakfast yet", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout8}
+  - {text: "I've not had my brekkie yet and I'm after a bowl of something with milk", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout8}
+  - {text: "I feel like having soup for lunch", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout8}
+  - {text: "the cupboard handle's wobbly, the nut needs tightening", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout8}
+  - {text: "the pipe under the sink is leaking at the joint", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout8}
+  - {text: "I need to knock a nail into the wall for this picture frame", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout8}
+  - {text: "these tent pegs won't go into the ground", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout8}
+  - {text: "my stomach's rumbling", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout8}
+  - {text: "I could murder a snack right now", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout8}
+  - {text: "I'm starving", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout8}
+  - {text: "brr, my hands are like ice", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout8}
+  - {text: "I'm chilled to the bone after that walk", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout8}
+  - {text: "I'm freezing", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout8}
+  - {text: "it's too dark in here to see anything", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout8}
+  - {text: "the bulb's gone in the hall and I can't see where I'm going", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout8}
+  - {text: "I'd like to brew a pot of Earl Grey", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout8}
+  - {text: "time for some masala chai, I think", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout8}
+  - {text: "I need to check how wide this doorway is before the sofa comes", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout8}
+  - {text: "I'm in the mood for some Dolly Parton", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout8}
+  - {text: "I want to listen to some jazz while I tidy up", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout8}
+  - {text: "the kids are begging for a kickabout in the garden", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout8}
+  - {text: "the dog's desperate to chase something round the yard", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout8}
+  - {text: "I want to finish that chapter I started last night", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout8}
+  - {text: "I need to saw this plank in two", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout8}
+  - {text: "the guests have arrived and I need to hand round the drinks", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout8}
+  - {text: "I've got canapes to offer round to everyone at the party", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout8}
+  - {text: "I'm ready to hit the hay", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout8}
+  - {text: "I could nod off right here, I just need something under my head", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout8}
+  - {text: "I need to fasten these pages together at the corner", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout8}
+  - {text: "I need to seal up this parcel", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout8}
+  - {text: "this torn page needs mending with something sticky", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout8}
+  - {text: "my mouth is as dry as a bone", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout8}
+  - {text: "I'm spitting feathers here", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout8}
+  - {text: "I'm really thirsty", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout8}
+  - {text: "I'm worried I'll sleep through my early shift tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout8}
+  - {text: "I've got to be up at five for my flight", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout8}
+  - {text: "my fingers are all sticky from the jam", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout8}
+  - {text: "I've been repotting plants and my hands are covered in soil", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout8}
+  - {text: "I want to switch over to the football", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout8}
+  - {text: "my programme's about to start on channel four", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout8}
+  - {text: "I need to jot down this phone number", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout8}
+  - {text: "I need to sign this birthday card", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout8}
+  - {text: "", reject: "EMPTY", split: holdout8}
+  - {text: "   ", reject: "EMPTY", split: holdout8}
+  - {text: "blorp fizzle wump", reject: "NONSENSE", split: holdout8}
+  - {text: "lovely weather we're having", reject: "NONSENSE", split: holdout8}
+  - {text: "you're a clever little machine", reject: "NONSENSE", split: holdout8}
+  - {text: "my granddaughter started school today", reject: "NONSENSE", split: holdout8}
+  - {text: "water the tomato plants", reject: "UNKNOWN_ACTION", split: holdout8}
+  - {text: "could you wash up the dinner plates", reject: "UNKNOWN_ACTION", split: holdout8}
+  - {text: "hoover the stairs", reject: "UNKNOWN_ACTION", split: holdout8}
+  - {text: "feed the goldfish", reject: "UNKNOWN_ACTION", split: holdout8}
+  - {text: "where did I leave my glasses?", reject: "QUESTION", split: holdout8}
+  - {text: "is the back door locked?", reject: "QUESTION", split: holdout8}
+  - {text: "what time is it?", reject: "QUESTION", split: holdout8}
+  - {text: "have you seen the cat anywhere?", reject: "QUESTION", split: holdout8}
+  - {text: "don't go into the nursery, the baby's asleep", reject: "NEGATION", split: holdout8}
+  - {text: "please don't touch my laptop", reject: "NEGATION", split: holdout8}
+  - {text: "never go in the box room", reject: "NEGATION", split: holdout8}
+  - {text: "tell the kids their tea is ready", reject: "OUT_OF_SCOPE", split: holdout8}
+  - {text: "how many eggs are left in the box", reject: "OUT_OF_SCOPE", split: holdout8}
+  - {text: "show the plumber to the bathroom", reject: "OUT_OF_SCOPE", split: holdout8}
+  - {text: "put the shopping on the counter", reject: "OUT_OF_SCOPE", split: holdout8}
+  - {text: "bring me, erm", reject: "MISSING_TARGET", split: holdout8}
+  - {text: "go to the", reject: "MISSING_TARGET", split: holdout8}
+  - {text: "could you go and find", reject: "MISSING_TARGET", split: holdout8}
+  - {text: "right, so, the thing is, my sister is coming round on Saturday with her three kids and her husband, who I honestly can't stand, and I was thinking that before they all get here we might want to tidy up a bit, maybe clear the toys out of the lounge, and then when you've done all that could you possibly go to the kitchen and bring me a glass of water because I've been talking for ages and my throat is getting really quite sore now", reject: "TOO_LONG", split: holdout8}
