@@ -11,11 +11,22 @@ from __future__ import annotations
 import re
 
 _LEAD = re.compile(
-    r"^(?:(?:hey|hi|hello|ok|okay|oh|oops|so|um+|uh+|erm|well|alright|all right|right|now|yo|robot|errand|"
-    r"buddy|please|kindly|first(?: of all)?|and|then|also|just|quickly|actually|next|finally|"
+    r"^(?:(?:hey|hi|hello|ok|okay|oh|oops|so|um+|uh+|erm+|er|hmm+|well|alright|all right|right|now|yo|robot|errand|"
+    r"buddy|please|kindly|first(?: of all)?|and|then|also|just|quickly|actually|next|finally|y'all|you guys|"
     r"dear robot|excuse me|sorry)\b[,!.:;]*\s*)+",
     re.IGNORECASE,
 )
+# Hesitations inside a command ("get the, uh, the corkscrew") and the word said twice around them.
+_HESITATION = re.compile(r"(?:^|(?<=[\s,]))(?:uh+|um+|erm+|er|uhm|hmm+)\b[,.]*\s*", re.IGNORECASE)
+_REPEATED_DETERMINER = re.compile(r"\b(the|a|an|my|your|some)\b[\s,]+\1\b", re.IGNORECASE)
+# A self-correction: "go to the kitchen, no, the dining room" -> "go to the dining room". The
+# correction must open with a determiner, so "a glass, no ice" is left alone.
+_CORRECTION = re.compile(
+    r",\s*(?:no|sorry|oops|wait|no wait|no sorry|sorry no|or rather|actually|i mean|scratch that)"
+    r"(?:[\s,]+(?:i mean|wait|make that|rather))?[\s,]+(?=(?:the|a|an|my|your|our|that|this)\b)",
+    re.IGNORECASE,
+)
+_DETERMINER = re.compile(r"\b(?:the|a|an|my|your|our|that|this)\b", re.IGNORECASE)
 _FRAME = re.compile(
     r"^(?:would you mind(?: please)?\s+"
     r"|(?:could|can|would|will|won't|wouldn't|cannot|can't) you(?: please| kindly| maybe| possibly| perhaps"
@@ -24,7 +35,8 @@ _FRAME = re.compile(
     r"|(?:i(?:'d| would) (?:like|love|want)|i want|i need|i would appreciate it if|i'd appreciate it if) "
     r"(?:for )?you to\s+"
     r"|i(?:'d| would) appreciate it if you could\s+"
-    r"|i wonder if you could\s+|do you think you could\s+|do me a favou?r and\s+|go ahead and\s+"
+    r"|i wonder if you could\s+|i was wondering if you could\s+|do you think you could\s+|do me a favou?r and\s+"
+    r"|go ahead and\s+|(?:is there )?any chance you (?:could|can|might)\s+|would it be possible (?:for you )?to\s+"
     r"|(?:you should|you can|you could|you need to|you have to|you must|try to|please try to|make sure to)\s+"
     r"|(?:can|could|may) (?:i|we) (?:please )?(?:ask you to|have you)\s+"
     r"|i'm asking you to\s+|it would be great if you could\s+|if you could\s+|help me (?:and )?"
@@ -35,7 +47,8 @@ _ASK_FOR = re.compile(r"^(?:can|could|may) (?:i|we) (?:please )?(?:have|get)\b",
 _TRAIL = re.compile(
     r"(?:[\s,]+(?:please|thanks|thank you|now|right now|asap|quickly|quick|robot|errand|buddy|for me please|"
     r"if you can|if you could|if possible|when you can|when you get a chance|ok|okay|love|dear|mate|"
-    r"pet|sweetie|honey|would you|will you|could you|can you|would you mind))+[\s.!?]*$"
+    r"pet|sweetie|honey|would you|will you|could you|can you|would you mind|would ya|will ya|yeah|yes|right|"
+    r"pal|partner|chief|boss|sunshine|darling|i think|i reckon|i guess|innit|eh|alright|cheers))+[\s.!?]*$"
     r"|[\s.!]+$",
     re.IGNORECASE,
 )
@@ -49,6 +62,8 @@ _SPACES = re.compile(r"\s+")
 def strip_polite(text: str) -> str:
     """The request without greetings, politeness frames and trailing 'please'; '?' is kept."""
     body = _SPACES.sub(" ", text.strip().replace("’", "'"))
+    body = _REPEATED_DETERMINER.sub(r"\1", _HESITATION.sub("", body)).strip()
+    body = correct_self(body)
     for _ in range(4):
         before = body
         body = _LEAD.sub("", body)
@@ -59,6 +74,18 @@ def strip_polite(text: str) -> str:
             break
     return _HAVE_A_LOOK.sub(lambda m: "search" if m.group(1).lower() == "search" else "look",
                             _MAKE_WAY.sub("go", body))
+
+
+def correct_self(text: str) -> str:
+    """The command as the speaker corrected it: the noun phrase before ", no, the Y" (from its
+    determiner on) becomes "the Y" ("bring the tin from the kitchen, no, the dining room")."""
+    while (m := _CORRECTION.search(text)) is not None:
+        before, correction = text[: m.start()], text[m.end():]
+        starts = [d.start() for d in _DETERMINER.finditer(before)]
+        if not starts:
+            return before + " " + correction
+        text = before[: starts[-1]] + correction
+    return text
 
 
 def had_polite_frame(text: str) -> bool:
