@@ -44,8 +44,9 @@ def split_clauses(doc: Doc, label_at: dict[int, Span]) -> list[Span]:
     start = 0
     for tok in doc:
         breaking = tok.lower_ in rules.CLAUSE_BREAKS and tok.i not in label_at
-        if tok.lower_ == "after" and not (tok.i + 1 < len(doc) and doc[tok.i + 1].lower_ == "that"):
-            breaking = False
+        if tok.lower_ == "after" and not (tok.i + 1 < len(doc) and doc[tok.i + 1].lower_ == "that"
+                                          and tok.i + 3 < len(doc)):
+            breaking = False  # "after that, go to ..." breaks; "... after that walk" does not
         if tok.lower_ == "next" and tok.i + 1 < len(doc) and doc[tok.i + 1].lower_ == "to":
             breaking = False
         if breaking:
@@ -175,6 +176,10 @@ class ClauseReader:
         said_as_verb = verb_tok.pos_ == "VERB" and verb_tok.tag_ in {"VB", "VBP"} and i == 0
         if listed is None and not said_as_verb and not negated and _leads_a_path(tokens, i, label_at):
             said_as_verb = True  # "swing by the foyer": the tagger took "swing" for a noun
+        if (listed is None and not said_as_verb and not negated and i == 0 and verb_tok.pos_ in {"NOUN", "PROPN"}
+                and len(tokens) > 1 and tokens[1].tag_ in {"DT", "PRP$"} and verb_tok.i not in label_at
+                and self._lexicon is not None and self._lexicon.relatives(verb_tok.lower_, "v")):
+            said_as_verb, verb = True, verb_tok.lower_  # "hoover the stairs": a verb, though tagged a name
         if i == 0 and not negated and (_shares_a_subject(verb_tok) or _continues_a_want(verb_tok)):
             return Clause(None, None, kind="statement", span=span)  # "I'm building a shed and need to ..."
         if not negated and verb == "let" and i + 2 < len(tokens) and tokens[i + 1].lower_ in {"'s", "us"}:

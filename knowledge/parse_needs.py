@@ -140,7 +140,7 @@ class NeedReader:
         if best.label_.startswith(_LEXICON_SPAN):
             return best.text.lower(), best.label_[len(_LEXICON_SPAN):], LEXICON_SCORE
         hit = self._labels.get(best.text.lower())
-        if hit is None:
+        if hit is None or hit[0] != "need":  # "saw" is an object's label too; its lemma is sawing's
             hit = self._by_lemma_text.get(" ".join(t.lemma_.lower() for t in best))
         if hit is None:
             grounding = self._grounder.resolve(best.text.lower(), ("need",))

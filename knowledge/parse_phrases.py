@@ -139,8 +139,9 @@ class PhraseReader:
         low = tok.lower_
         if low in rules.USER_WORDS:
             return "user"
-        if low in rules.ANAPHORS and (i + 1 >= len(tokens) or tokens[i + 1].pos_ not in {"NOUN", "PROPN", "ADJ"}):
-            return "anaphor"
+        if low in rules.ANAPHORS and (i + 1 >= len(tokens) or tokens[i + 1].pos_ not in {"NOUN", "PROPN", "ADJ"}) \
+                and not (tok.dep_ == "det" and tok.head.i == tokens[i + 1].i if i + 1 < len(tokens) else False):
+            return "anaphor"  # but "that whisk", even when the tagger took "whisk" for a verb
         if low in rules.INDEFINITES:
             return "indefinite"
         return None

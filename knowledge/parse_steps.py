@@ -117,7 +117,7 @@ class StepBuilder:
     def _roles(clause: Clause, verb_class: VerbClass) -> tuple[Phrase | None, Phrase | None, Phrase | None]:
         obj = source = destination = None
         place_first: Phrase | None = None  # "look in the wardrobe for my towel": the place said first
-        for p in clause.phrases:
+        for at, p in enumerate(clause.phrases):
             if p.role == "user":
                 if p.prep in rules.DESTINATION_PREPOSITIONS or p.text == "here" or p.prep is None:
                     if p.prep is not None or p.text == "here":
@@ -143,9 +143,12 @@ class StepBuilder:
             if p.prep in rules.PLACE_PREPOSITIONS or p.prep == "of":
                 if p.prep == "of":
                     continue
+                # a thing named after it is the object: "look in the attic for the suitcase",
+                # "bring me from the cellar the bottle of water" (the attic and cellar unknown words)
+                named_later = any(q.role == "thing" and q.prep in {None, "for"} for q in clause.phrases[at + 1:])
                 if source is None and obj is not None:
                     source = p
-                elif obj is None and not is_place:
+                elif obj is None and not is_place and not named_later:
                     obj = p
                 elif obj is None and place_first is None:
                     place_first = p

@@ -263,10 +263,12 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
     if clause.verb_class is VerbClass.OUT_OF_SCOPE:
         return rejections.out_of_scope(f"'{clause.span.text}' ({rejections.gerund(verb)})"
                                        if clause.span is not None else verb)
-    people = [p for p in clause.phrases if p.role == "person" and p.text not in rejections.ANIMALS]
     cannot = clause.verb_class is VerbClass.CANNOT or (clause.verb_class is None and clause.verb is not None)
+    people = [p.text for p in clause.phrases if p.role == "person" and p.text not in rejections.ANIMALS]
+    if cannot and clause.span is not None:  # "tell the kids their tea is ready"
+        people += [t.lower_ for t in clause.span if t.pos_ == "NOUN" and t.lower_ in rejections.PEOPLE - rejections.ANIMALS]
     if people:  # "wake up my son": whatever the verb, the request is about a person
-        return rejections.out_of_scope(f"a request about a person ({people[0].text})")
+        return rejections.out_of_scope(f"a request about a person ({people[0]})")
     if cannot and not lexicon.knows(verb):
         return rejections.nonsense(clause.span.text if clause.span is not None else verb)  # "flurble the wibbet"
     if cannot:

@@ -1,0 +1,165 @@
+# holdout9: written blind (parser and other corpora not read), 160 commands: a family's app messages and
+# short spoken commands over a week. First look (before any of its failures were read): L1 22/25, L2 20/25,
+# L3 24/25, L4 52/60 (86.7 %), rejections 25/25. 11 of its texts are word for word in language_corpus.yaml
+# (as 7 of holdout7's and 7 of holdout8's): helpers writing 'blind' still write like the earlier authors.
+commands:
+  - {text: "go to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout9}
+  - {text: "head up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout9}
+  - {text: "can you go to the study please", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout9}
+  - {text: "go 2 the nursery", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout9}
+  - {text: "pop out to the back porch", level: 1, steps: "nav back porch", location: "back porch", object: null, need: null, split: holdout9}
+  - {text: "go to the front door", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout9}
+  - {text: "move over to the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout9}
+  - {text: "navigate to the games room", level: 1, steps: "nav games room", location: "games room", object: null, need: null, split: holdout9}
+  - {text: "go to the walk-in pantry", level: 1, steps: "nav walk-in pantry", location: "walk-in pantry", object: null, need: null, split: holdout9}
+  - {text: "head to the laundry room and then go to the hallway", level: 1, steps: "nav laundry room, nav hallway", location: "laundry room", object: null, need: null, split: holdout9}
+  - {text: "go to the kitchen and then the dining room", level: 1, steps: "nav kitchen, nav dining room", location: "kitchen", object: null, need: null, split: holdout9}
+  - {text: "could you make your way to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout9}
+  - {text: "get yourself over to the bookcase", level: 1, steps: "nav bookcase", location: "bookcase", object: null, need: null, split: holdout9}
+  - {text: "go to teh garage", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout9}
+  - {text: "go upstairs to the landing", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout9}
+  - {text: "drive over to my desk", level: 1, steps: "nav desk", location: "desk", object: null, need: null, split: holdout9}
+  - {text: "go to the bathroom pls", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout9}
+  - {text: "go and stand next to the fridge", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout9}
+  - {text: "head into the living room, the kids want you in there", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout9}
+  - {text: "go to the master bedroom", level: 1, steps: "nav master bedroom", location: "master bedroom", object: null, need: null, split: holdout9}
+  - {text: "roll over to the armchair", level: 1, steps: "nav armchair", location: "armchair", object: null, need: null, split: holdout9}
+  - {text: "GO TO THE SHED", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout9}
+  - {text: "Would you kindly proceed to the guest bedroom, thank you so much", level: 1, steps: "nav guest bedroom", location: "guest bedroom", object: null, need: null, split: holdout9}
+  - {text: "go out to the patio", level: 1, steps: "nav patio", location: "patio", object: null, need: null, split: holdout9}
+  - {text: "go to the hall and then up to the office", level: 1, steps: "nav hall, nav office", location: "hall", object: null, need: null, split: holdout9}
+  - {text: "go to the kitchen and bring me a glass", level: 2, steps: "nav kitchen, bring glass", location: "kitchen", object: "glass", need: null, split: holdout9}
+  - {text: "grab the phone charger from the study", level: 2, steps: "nav study, take phone charger", location: "study", object: "phone charger", need: null, split: holdout9}
+  - {text: "find the hairdryer in the bathroom", level: 2, steps: "nav bathroom, find hairdryer", location: "bathroom", object: "hairdryer", need: null, split: holdout9}
+  - {text: "get the oven gloves from the kitchen", level: 2, steps: "nav kitchen, take oven glove", location: "kitchen", object: "oven glove", need: null, split: holdout9}
+  - {text: "fetch the stapler from the office", level: 2, steps: "nav office, bring stapler", location: "office", object: "stapler", need: null, split: holdout9}
+  - {text: "look for my glasses case in the living room", level: 2, steps: "nav living room, find glasses case", location: "living room", object: "glasses case", need: null, split: holdout9}
+  - {text: "go to the garage and grab the torch", level: 2, steps: "nav garage, take torch", location: "garage", object: "torch", need: null, split: holdout9}
+  - {text: "can you bring me the remote from the lounge", level: 2, steps: "nav lounge, bring remote", location: "lounge", object: "remote", need: null, split: holdout9}
+  - {text: "pick up the teddy from the nursery", level: 2, steps: "nav nursery, take teddy", location: "nursery", object: "teddy", need: null, split: holdout9}
+  - {text: "there's a box of photos in the attic, can you bring it down to me", level: 2, steps: "nav attic, bring box of photos", location: "attic", object: "box of photos", need: null, split: holdout9}
+  - {text: "go to the utility room and get the laundry basket", level: 2, steps: "nav utility room, take laundry basket", location: "utility room", object: "laundry basket", need: null, split: holdout9}
+  - {text: "fetch my slippers from the bedroom, my feet are freezing", level: 2, steps: "nav bedroom, bring slipper", location: "bedroom", object: "slipper", need: null, split: holdout9}
+  - {text: "find the car keys in the hallway then bring them to me", level: 2, steps: "nav hallway, bring car key", location: "hallway", object: "car key", need: null, split: holdout9}
+  - {text: "get the watering can off the back porch", level: 2, steps: "nav back porch, take watering can", location: "back porch", object: "watering can", need: null, split: holdout9}
+  - {text: "bring the baby monitor from the nursery to the kitchen", level: 2, steps: "nav nursery, bring baby monitor > kitchen", location: "nursery", object: "baby monitor", need: null, split: holdout9}
+  - {text: "go 2 the shed n get the spirit level", level: 2, steps: "nav shed, take spirit level", location: "shed", object: "spirit level", need: null, split: holdout9}
+  - {text: "look for the tv guide on the coffee table", level: 2, steps: "nav coffee table, find tv guide", location: "coffee table", object: "tv guide", need: null, split: holdout9}
+  - {text: "please could you fetch the first aid kit from the bathroom cabinet", level: 2, steps: "nav bathroom cabinet, bring first aid kit", location: "bathroom cabinet", object: "first aid kit", need: null, split: holdout9}
+  - {text: "get the ketchup out of the walk-in pantry", level: 2, steps: "nav walk-in pantry, take ketchup", location: "walk-in pantry", object: "ketchup", need: null, split: holdout9}
+  - {text: "find the dog lead in the porch", level: 2, steps: "nav porch, find dog lead", location: "porch", object: "dog lead", need: null, split: holdout9}
+  - {text: "head to the games room and pick up the dartboard", level: 2, steps: "nav games room, take dartboard", location: "games room", object: "dartboard", need: null, split: holdout9}
+  - {text: "grab my hairbrush off the bedside table", level: 2, steps: "nav bedside table, take hairbrush", location: "bedside table", object: "hairbrush", need: null, split: holdout9}
+  - {text: "go to the laundry room and fetch the iron", level: 2, steps: "nav laundry room, bring iron", location: "laundry room", object: "iron", need: null, split: holdout9}
+  - {text: "bring me the cushion from the sofa", level: 2, steps: "nav sofa, bring cushion", location: "sofa", object: "cushion", need: null, split: holdout9}
+  - {text: "kitchen - grab the kettle", level: 2, steps: "nav kitchen, take kettle", location: "kitchen", object: "kettle", need: null, split: holdout9}
+  - {text: "bring me the torch, there's a power cut", level: 3, steps: "bring torch", location: null, object: "torch", need: null, split: holdout9}
+  - {text: "find my glasses case", level: 3, steps: "find glasses case", location: null, object: "glasses case", need: null, split: holdout9}
+  - {text: "pick up that sock", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout9}
+  - {text: "fetch the tape measure", level: 3, steps: "bring tape measure", location: null, object: "tape measure", need: null, split: holdout9}
+  - {text: "get me a can of coke", level: 3, steps: "bring can of coke", location: null, object: "can of coke", need: null, split: holdout9}
+  - {text: "look for the tv remote", level: 3, steps: "find tv remote", location: null, object: "tv remote", need: null, split: holdout9}
+  - {text: "hand me the sellotape", level: 3, steps: "bring sellotape", location: null, object: "sellotape", need: null, split: holdout9}
+  - {text: "bring the laundry basket to the utility room", level: 3, steps: "bring laundry basket > utility room", location: null, object: "laundry basket", need: null, split: holdout9}
+  - {text: "pls bring my hoodie", level: 3, steps: "bring hoodie", location: null, object: "hoodie", need: null, split: holdout9}
+  - {text: "fetch the tennis ball", level: 3, steps: "bring tennis ball", location: null, object: "tennis ball", need: null, split: holdout9}
+  - {text: "find my wallet", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout9}
+  - {text: "pick up the lego", level: 3, steps: "take lego", location: null, object: "lego", need: null, split: holdout9}
+  - {text: "I need my inhaler, quick", level: 3, steps: "bring inhaler", location: null, object: "inhaler", need: null, split: holdout9}
+  - {text: "bring me the newspaper", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout9}
+  - {text: "get the hairdryer", level: 3, steps: "take hairdryer", location: null, object: "hairdryer", need: null, split: holdout9}
+  - {text: "fetch the bin bags", level: 3, steps: "bring bin bag", location: null, object: "bin bag", need: null, split: holdout9}
+  - {text: "bring me the stapler, this report won't staple itself", level: 3, steps: "bring stapler", location: null, object: "stapler", need: null, split: holdout9}
+  - {text: "hand me the hammer", level: 3, steps: "bring hammer", location: null, object: "hammer", need: null, split: holdout9}
+  - {text: "bring my laptop to the study", level: 3, steps: "bring laptop > study", location: null, object: "laptop", need: null, split: holdout9}
+  - {text: "grab the umbrella, it's pouring", level: 3, steps: "take umbrella", location: null, object: "umbrella", need: null, split: holdout9}
+  - {text: "locate the spare key", level: 3, steps: "find spare key", location: null, object: "spare key", need: null, split: holdout9}
+  - {text: "get me my water bottle", level: 3, steps: "bring water bottle", location: null, object: "water bottle", need: null, split: holdout9}
+  - {text: "Please would you be so kind as to fetch my handbag", level: 3, steps: "bring handbag", location: null, object: "handbag", need: null, split: holdout9}
+  - {text: "bring me a biro", level: 3, steps: "bring biro", location: null, object: "biro", need: null, split: holdout9}
+  - {text: "fetch the plasters, tom cut his knee", level: 3, steps: "bring plaster", location: null, object: "plaster", need: null, split: holdout9}
+  - {text: "my throat is so dry", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout9}
+  - {text: "I'm gasping for a drink after that run", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout9}
+  - {text: "im thirsty", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout9}
+  - {text: "my tummy keeps rumbling", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout9}
+  - {text: "I could do with a little snack", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout9}
+  - {text: "I'm hungry", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout9}
+  - {text: "I haven't had breakfast yet and I'm running late", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout9}
+  - {text: "I'm under the weather and fancy some soup for lunch", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout9}
+  - {text: "I'm about to fry some eggs", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout9}
+  - {text: "I want to make a stir fry tonight", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout9}
+  - {text: "oops I knocked the milk over", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout9}
+  - {text: "the dog tipped his water bowl over", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout9}
+  - {text: "my hands are sticky from the jam", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout9}
+  - {text: "I've got engine oil all over my hands", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout9}
+  - {text: "I got caught in the rain and I'm soaking", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout9}
+  - {text: "my hair is still wet from swimming", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout9}
+  - {text: "gotta do my teeth before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout9}
+  - {text: "I want to brush my teeth after that garlic bread", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout9}
+  - {text: "I need to ring the dentist to book an appointment", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout9}
+  - {text: "I've got too many groceries to carry in one go", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout9}
+  - {text: "I need something to collect all these apples in", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout9}
+  - {text: "I need to finish typing up my spreadsheet for work", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout9}
+  - {text: "I have to finish coding my project tonight", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout9}
+  - {text: "this tag won't come off my new jumper", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout9}
+  - {text: "I need to cut out these coupons", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout9}
+  - {text: "the kids want to do some colouring in", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout9}
+  - {text: "I feel like sketching the view", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout9}
+  - {text: "I need to make holes in the wall for the new shelf", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout9}
+  - {text: "I need to bore a hole through this plank", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout9}
+  - {text: "the bolt on my bike wheel has worked loose", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout9}
+  - {text: "the handle keeps wobbling, the screw needs tightening", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout9}
+  - {text: "I need to bang a nail in to hang a picture", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout9}
+  - {text: "these tent pegs won't go into the ground", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout9}
+  - {text: "it's pitch black in here", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout9}
+  - {text: "I can't see a thing, the power's gone", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout9}
+  - {text: "I fancy a cuppa", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout9}
+  - {text: "I'd love a coffee right now", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout9}
+  - {text: "brr, I'm chilled to the bone", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout9}
+  - {text: "my fingers are numb from the cold", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout9}
+  - {text: "I need to check how wide the window is for new curtains", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout9}
+  - {text: "I need to know the exact length of this rug", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout9}
+  - {text: "it's way too quiet in here, let's have some tunes", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout9}
+  - {text: "I want to listen to my playlist", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout9}
+  - {text: "the kids want a kickabout", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout9}
+  - {text: "the dog is bored and wants something to chase", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout9}
+  - {text: "I'd like to curl up with a good story", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout9}
+  - {text: "I've got a long train journey and nothing to read", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout9}
+  - {text: "this plank is too long and needs sawing in half", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout9}
+  - {text: "the guests have arrived and I need to hand round the drinks", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout9}
+  - {text: "I'm knackered, going to have a nap", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout9}
+  - {text: "my neck hurts, I need something soft to rest my head on", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout9}
+  - {text: "these loose pages keep getting mixed up, I need to fasten them together", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout9}
+  - {text: "this parcel needs sealing up", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout9}
+  - {text: "the poster keeps falling off the wall", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout9}
+  - {text: "I have to be up at six tomorrow for my flight", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout9}
+  - {text: "I can't risk oversleeping again tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout9}
+  - {text: "the match starts in five minutes", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout9}
+  - {text: "I want to catch the news on telly", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout9}
+  - {text: "I need to jot down this phone number", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout9}
+  - {text: "I have to sign this birthday card", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout9}
+  - {text: "", reject: "EMPTY", split: holdout9}
+  - {text: "   ", reject: "EMPTY", split: holdout9}
+  - {text: "asdfgh jkl", reject: "NONSENSE", split: holdout9}
+  - {text: "lovely weather today", reject: "NONSENSE", split: holdout9}
+  - {text: "thanks robot, you're a star", reject: "NONSENSE", split: holdout9}
+  - {text: "the cat is asleep", reject: "NONSENSE", split: holdout9}
+  - {text: "hoover the stairs", reject: "UNKNOWN_ACTION", split: holdout9}
+  - {text: "fold the washing", reject: "UNKNOWN_ACTION", split: holdout9}
+  - {text: "water the plants", reject: "UNKNOWN_ACTION", split: holdout9}
+  - {text: "open the curtains", reject: "UNKNOWN_ACTION", split: holdout9}
+  - {text: "where did I leave my keys?", reject: "QUESTION", split: holdout9}
+  - {text: "is the oven still on?", reject: "QUESTION", split: holdout9}
+  - {text: "what time is it", reject: "QUESTION", split: holdout9}
+  - {text: "which room is the cat in?", reject: "QUESTION", split: holdout9}
+  - {text: "don't go into the nursery, the baby is asleep", reject: "NEGATION", split: holdout9}
+  - {text: "do not touch my laptop", reject: "NEGATION", split: holdout9}
+  - {text: "no, don't fetch the scissors", reject: "NEGATION", split: holdout9}
+  - {text: "tell dad his tea is ready", reject: "OUT_OF_SCOPE", split: holdout9}
+  - {text: "count the chairs in the dining room", reject: "OUT_OF_SCOPE", split: holdout9}
+  - {text: "show the plumber where the bathroom is", reject: "OUT_OF_SCOPE", split: holdout9}
+  - {text: "put the milk back in the fridge", reject: "OUT_OF_SCOPE", split: holdout9}
+  - {text: "bring me", reject: "MISSING_TARGET", split: holdout9}
+  - {text: "go to the", reject: "MISSING_TARGET", split: holdout9}
+  - {text: "could you grab", reject: "MISSING_TARGET", split: holdout9}
+  - {text: "ok so this morning I was in a massive rush because the school run was chaos again and I think I left my blue work folder somewhere, maybe the study or maybe the kitchen, I honestly can't remember, and the cat keeps sneaking into the airing cupboard which is driving me mad, anyway if you could find the folder and bring it to me before I leave for work that would be brilliant, thanks", reject: "TOO_LONG", split: holdout9}
