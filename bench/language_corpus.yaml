@@ -593,7 +593,7 @@ commands:
   - {text: "make the bed", reject: UNKNOWN_ACTION, split: holdout3}
   - {text: "tidy up the playroom", reject: UNKNOWN_ACTION, split: holdout3}
   - {text: "polish the dining table", reject: UNKNOWN_ACTION, split: holdout3}
-  - {text: "how many cups are in the cupboard?", reject: QUESTION, split: holdout3}
+  - {text: "how many cups are in the cupboard?", reject: OUT_OF_SCOPE, split: holdout3}  # was QUESTION; the issue lists counting as out of scope
   - {text: "is the oven still on?", reject: QUESTION, split: holdout3}
   - {text: "where's the nearest loo?", reject: QUESTION, split: holdout3}
   - {text: "who left the lamp on in the study?", reject: QUESTION, split: holdout3}

@@ -162,6 +162,8 @@ class ClauseReader:
         if not tokens:
             return Clause(None, None, kind="empty", span=span)
         span = span.doc[tokens[0].i : tokens[-1].i + 1]
+        if len(tokens) > 2 and tokens[0].lower_ == "how" and tokens[1].lower_ in {"many", "much"}:
+            return Clause("count", VerbClass.OUT_OF_SCOPE, kind="command", span=span)  # counting, not a question
         if _is_question(tokens):
             return Clause(None, None, kind="question", span=span)
         i = _negation_length(tokens)

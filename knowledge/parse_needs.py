@@ -71,6 +71,11 @@ DRINK_SCORE = 0.7  # objects_for_need("thirst") score above which an object is a
 # first LEXICON_ADJECTIVE_RELATIVES of a state word, LEXICON_VERB_RELATIVES of a wanted action's verb
 # (hypernyms come first, so later ones drift: "fasten" -> "fix", "secure", "attach").
 LEXICON_SCORE = 0.8
+# A wanted action's need gives way to a need whose labels open with the same verb (or one of its
+# WordNet relatives) when the whole phrase is at least this similar to it and nearer than to the
+# need found: "cut this plank in two" is sawing (0.6) rather than cutting.
+SPECIALISED_SIMILARITY = 0.44
+SPECIALISED_MARGIN = 0.01
 LEXICON_ADJECTIVE_RELATIVES = 3
 LEXICON_VERB_RELATIVES = 6
 _LEXICON_SPAN = "lexicon:"
@@ -96,6 +101,9 @@ class NeedReader:
         self._lexicon = lexicon
         need_labels = [w for w, (kind, _) in labels.items() if kind == "need"]
         self._need_of_label = {w: labels[w][1] for w in need_labels}
+        self._verbs_of_need: dict[str, set[str]] = {}  # the first word of each label of a need
+        for w in need_labels:
+            self._verbs_of_need.setdefault(labels[w][1], set()).add(w.split()[0])
         self._by_lemma_text = {w: v for w, v in labels.items() if v[0] == "need"}
         self._lower = PhraseMatcher(nlp.vocab, attr="LOWER")
         self._lemma = PhraseMatcher(nlp.vocab, attr="LEMMA")
@@ -166,6 +174,9 @@ class NeedReader:
                         own = next((sc for n, sc, _ in scores if n == need[1]), -1.0)
                         if other != need[1] and score >= OVERRIDE_SIMILARITY and score - own >= OVERRIDE_MARGIN:
                             return span.text.lower().strip(" .!?,"), other, round(score, 4)
+                wanted = self._wanted_readings(span)
+                if wanted is not None and best.root.pos_ == "VERB":  # "I need to cut this plank": sawing
+                    return self._specialised(span, wanted[0], need)
                 return need
         self.prefetch([span])
         wanted = self.by_wanted_action(span)
@@ -195,7 +206,25 @@ class NeedReader:
                 continue
             if hit[1] >= WANTED_ACTION_SIMILARITY and (best is None or hit[1] > best[2]):
                 best = (phrase, hit[0], round(hit[1], 4))
-        return best or self._wanted_by_lexicon(span, phrase)
+        best = best or self._wanted_by_lexicon(span, phrase)
+        return self._specialised(span, phrase, best) if best is not None else None
+
+    def _specialised(self, span: Span, phrase: str, found: tuple[str, str, float]) -> tuple[str, str, float]:
+        """The need of a more specific action with the same verb, when the whole phrase is nearer
+        to it: "cut this plank in two" is sawing ("cut wood"), not cutting, though "cut" alone is."""
+        action = _wanted_action(span)
+        if action is None:
+            return found
+        verb = action[0].lemma_.lower()
+        family = {verb} | ({w.split()[0] for w in self._lexicon.relatives(verb, "v")[:LEXICON_VERB_RELATIVES]}
+                           if self._lexicon is not None else set())
+        nearest = dict(self._grounder.resolve(phrase, ("need",)).nearest)
+        own = nearest.get(found[1], 0.0)
+        for need, score in nearest.items():
+            if (need != found[1] and score >= SPECIALISED_SIMILARITY and score > own + SPECIALISED_MARGIN
+                    and family & self._verbs_of_need.get(need, set())):
+                return phrase, need, round(score, 4)
+        return found
 
     def _wanted_by_lexicon(self, span: Span, phrase: str) -> tuple[str, str, float] | None:
         """A wanted action whose verb the embedding could not place, by its WordNet relatives
