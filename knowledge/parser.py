@@ -62,6 +62,7 @@ class CommandParser:
         verbs = VerbClassifier(knowledge)
         self._clauses = ClauseReader(verbs, PhraseReader(), self._lexicon)
         self._needs = NeedReader(self._nlp, knowledge, labels, grounder, self._lexicon)
+        self._need_labels = frozenset(w for w, (kind, _) in labels.items() if kind == "need")
         self._steps = StepBuilder(grounder)
         # The first parse pays for lazy set-up in spaCy and the encoder; pay it here, not on a command.
         verbs.prepare()
@@ -250,8 +251,10 @@ class CommandParser:
             return None
         head = things[0]
         needs_inside = [s for s in need_spans if s.start >= after.start and s.end <= after.end]
-        if head.kind not in {"object", None} or any(len(s) > head.end - head.start for s in needs_inside):
-            return None
+        if head.kind not in {"object", None} or any(len(s) >= head.end - head.start for s in needs_inside):
+            return None  # "I'd love a cuppa", "I fancy a game of catch": a need, said as a thing
+        if head.kind is None and self._lexicon.label_of(head.text, "n", self._need_labels, within=3):
+            return None  # "I fancy a kip" (kip -> sleep)
         return Clause("bring", VerbClass.BRING, phrases, span=span)
 
 
