@@ -252,3 +252,31 @@ def test_a_verb_coordinated_with_a_wanted_action_is_no_command(parser: CommandPa
     # "tidy" alone would be an action errand lacks; here it is more of what the speaker wants
     request = parser.parse("I want to read my book and tidy the shelf")
     assert request.level == 4 and request.need == "reading"
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("go to the kitchen, no, the office", ["navigate:office"]),
+        ("go to the kitchen, sorry, I mean the office", ["navigate:office"]),
+        ("erm, bring me the, uh, the cup", FETCH_CUP := ["search:cup", "approach:cup", "grasp_ready:cup", "return:user"]),
+        ("any chance you could bring me the cup?", FETCH_CUP),
+        ("bring me the cup, would ya", FETCH_CUP),
+        ("fetch the cup, partner", FETCH_CUP),
+        ("look in the attic for the suitcase", ["navigate:attic", "search:suitcase", "approach:suitcase"]),
+    ],
+)
+def test_spoken_disfluencies_and_corrections(parser: CommandParser, command: str, steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
+
+
+def test_a_correction_needs_a_noun_phrase_after_no(parser: CommandParser) -> None:
+    from knowledge.parse_rules import correct_self
+
+    assert correct_self("bring me a glass, no ice") == "bring me a glass, no ice"
+    assert correct_self("fetch the tin from the kitchen, no wait, the pantry") == "fetch the tin from the pantry"
+
+
+def test_a_want_of_a_need_label_is_the_need(parser: CommandParser) -> None:
+    request = parser.parse("I'd love a drink")
+    assert request.level == 4 and request.need == "thirst"

@@ -95,3 +95,9 @@ def test_rejection_edges(parser: CommandParser, command: str, code: str) -> None
     with pytest.raises(CommandError) as caught:
         parser.parse(command)
     assert caught.value.code == code
+
+
+def test_counting_is_out_of_scope_not_a_question(parser: CommandParser) -> None:
+    with pytest.raises(CommandError) as caught:
+        parser.parse("how many cups are in the cupboard?")
+    assert caught.value.code == "OUT_OF_SCOPE" and "counting" in caught.value.message
