@@ -168,7 +168,8 @@ class ClauseReader:
             return Clause(None, None, kind="question", span=span)
         i = _negation_length(tokens)
         negated = i > 0
-        while i < len(tokens) and tokens[i].pos_ == "ADV" and tokens[i].lower_ not in rules.MOTION_PARTICLES:
+        while (i < len(tokens) and tokens[i].pos_ == "ADV" and tokens[i].lower_ not in rules.MOTION_PARTICLES
+               and not (i == 0 and _leads_a_path(tokens, 0, label_at))):  # "mosey on over to": a verb
             i += 1
         if i >= len(tokens):
             return Clause(None, None, negated=negated, kind="command" if negated else "empty", span=span)

@@ -18,6 +18,7 @@ import knowledge.spacy_support  # noqa: F401  (before spaCy: it keeps torch out)
 from spacy.tokens import Span, Token
 
 from knowledge import parse_rules as rules
+from knowledge.lexicon import Lexicon
 from knowledge import rejections
 from knowledge.parse_vocabulary import Vocabulary
 
@@ -74,6 +75,17 @@ def _in_np(tokens: Sequence[Token], j: int, label_at: dict[int, Span]) -> bool:
 
 class PhraseReader:
     """Reads the phrases of a clause's tokens (after its verb)."""
+
+    def __init__(self, lexicon: Lexicon | None = None) -> None:
+        self._lexicon = lexicon
+
+    def _names_a_kind(self, words: list[str]) -> bool:
+        """Whether WordNet has the words as one name ("hot-water bottle"): an adjective in it is
+        part of the name, not a description to drop ("the hot water bottle", not "the water bottle")."""
+        if self._lexicon is None or len(words) < 2:
+            return False
+        return any(self._lexicon.knows(name) for name in
+                   (" ".join(words), f"{words[0]}-{' '.join(words[1:])}", "-".join(words)))
 
     def read(self, tokens: Sequence[Token], label_at: dict[int, Span], vocabulary: Vocabulary) -> list[Phrase]:
         phrases: list[Phrase] = []
@@ -146,8 +158,7 @@ class PhraseReader:
             return "indefinite"
         return None
 
-    @staticmethod
-    def _make_phrase(np_tokens: list[Token], prep: str | None, label_at: dict[int, Span],
+    def _make_phrase(self, np_tokens: list[Token], prep: str | None, label_at: dict[int, Span],
                      vocabulary: Vocabulary) -> Phrase | None:
         # a possessor ("the cat's ball") is dropped with its determiners
         for k in range(len(np_tokens) - 1, -1, -1):
@@ -162,7 +173,8 @@ class PhraseReader:
             if t.i in label_at or not (
                 t.pos_ in {"DET", "NUM", "PART"} or t.tag_ == "PRP$"
                 or (t.lower_ in rules.DESCRIPTIVE_ADJECTIVES and t.pos_ in {"ADJ", "NOUN", "PROPN", "VERB"}
-                    and t is not np_tokens[-1])
+                    and t is not np_tokens[-1]
+                    and not self._names_a_kind([w.lower_ for w in np_tokens[np_tokens.index(t):]]))
                 or t.lower_ in {"some", "any", "my", "our", "your", "his", "her", "their", "its"}
             )
         ]

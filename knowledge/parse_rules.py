@@ -37,6 +37,7 @@ _FRAME = re.compile(
     r"|i(?:'d| would) appreciate it if you could\s+"
     r"|i wonder if you could\s+|i was wondering if you could\s+|do you think you could\s+|do me a favou?r and\s+"
     r"|go ahead and\s+|(?:is there )?any chance you (?:could|can|might)\s+|would it be possible (?:for you )?to\s+"
+    r"|off you (?=(?:go|pop|trot|toddle)\b)"
     r"|(?:you should|you can|you could|you need to|you have to|you must|try to|please try to|make sure to)\s+"
     r"|(?:can|could|may) (?:i|we) (?:please )?(?:ask you to|have you)\s+"
     r"|i'm asking you to\s+|it would be great if you could\s+|if you could\s+|help me (?:and )?"
@@ -45,10 +46,13 @@ _FRAME = re.compile(
 )
 _ASK_FOR = re.compile(r"^(?:can|could|may) (?:i|we) (?:please )?(?:have|get)\b", re.IGNORECASE)
 _TRAIL = re.compile(
-    r"(?:[\s,]+(?:please|thanks|thank you|now|right now|asap|quickly|quick|robot|errand|buddy|for me please|"
-    r"if you can|if you could|if possible|when you can|when you get a chance|ok|okay|love|dear|mate|"
-    r"pet|sweetie|honey|would you|will you|could you|can you|would you mind|would ya|will ya|yeah|yes|right|"
-    r"pal|partner|chief|boss|sunshine|darling|i think|i reckon|i guess|innit|eh|alright|cheers))+[\s.!?]*$"
+    r"(?:[\s,]+(?:please|thanks|thank you|now|right now|asap|quickly|quick|robot|errand|for me please|"
+    r"if you can|if you could|if possible|when you can|when you get a chance|ok|okay|"
+    r"would you|will you|could you|can you|would you mind|would ya|will ya|yeah|"
+    r"i think|i reckon|i guess|innit|cheers)"
+    # a word of address only after a comma: "bring the jar of honey" keeps its honey
+    r"|,\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|sunshine|darling|eh|alright))+"
+    r"[\s.!?]*$"
     r"|[\s.!]+$",
     re.IGNORECASE,
 )

@@ -60,7 +60,7 @@ class CommandParser:
         self._vocabulary = OntologyLabels(self._nlp, labels)
         grounder = Grounder(knowledge, labels)
         verbs = VerbClassifier(knowledge)
-        self._clauses = ClauseReader(verbs, PhraseReader(), self._lexicon)
+        self._clauses = ClauseReader(verbs, PhraseReader(self._lexicon), self._lexicon)
         self._needs = NeedReader(self._nlp, knowledge, labels, grounder, self._lexicon)
         self._need_labels = frozenset(w for w, (kind, _) in labels.items() if kind == "need")
         self._steps = StepBuilder(grounder)
