@@ -220,11 +220,11 @@ class CommandParser:
             for phrase in self._clauses.phrases(tokens, label_at, vocabulary):
                 if phrase.role != "thing":
                     continue
-                if phrase.kind in PLACE_KINDS and phrase.prep in rules.PLACE_PREPOSITIONS:
-                    place = place or phrase
-                elif thing is None and phrase.prep is None and (phrase.kind in THING_KINDS or
-                                                                (phrase.kind is None and phrase.head_pos == "NOUN")):
-                    thing = phrase
+                unknown_noun = phrase.kind is None and phrase.head_pos in {"NOUN", "PROPN"}
+                if phrase.prep in rules.PLACE_PREPOSITIONS and (phrase.kind in PLACE_KINDS or unknown_noun):
+                    place = place or phrase  # "the commode is in the box room, bring it to me"
+                elif thing is None and phrase.prep in {None, "where"} and (phrase.kind in THING_KINDS or unknown_noun):
+                    thing = phrase  # "where's my commode? find it"
         if thing is None:
             return commands
         phrases = [dataclasses.replace(thing, prep=anaphor.prep) if p is anaphor else p for p in first.phrases]
