@@ -280,3 +280,24 @@ def test_a_correction_needs_a_noun_phrase_after_no(parser: CommandParser) -> Non
 def test_a_want_of_a_need_label_is_the_need(parser: CommandParser) -> None:
     request = parser.parse("I'd love a drink")
     assert request.level == 4 and request.need == "thirst"
+
+
+_UNKNOWN_THINGS = ["commode", "tin opener", "hairbrush", "corkscrew", "jump rope", "colander"]
+_UNKNOWN_PLACES = ["box room", "scullery", "mudroom", "landing"]
+_L2_FRAMES = [
+    "fetch the {o} from the {p}", "look in the {p} for the {o}", "check the {p} for the {o}",
+    "the {o} is in the {p}, bring it to me", "in the {p} there's a {o}, could you fetch it",
+    "go to the {p} and grab the {o}", "find the {o} in the {p}",
+]
+
+
+@pytest.mark.parametrize("frame", _L2_FRAMES)
+def test_words_errand_never_heard_keep_their_roles(parser: CommandParser, frame: str) -> None:
+    """Open vocabulary: whatever the nouns, the grammar says which is the object and which the place."""
+    for thing, place in zip(_UNKNOWN_THINGS, _UNKNOWN_PLACES * 2):
+        request = parser.parse(frame.format(o=thing, p=place))
+        assert (request.level, request.object, request.location) == (2, thing, place), frame.format(o=thing, p=place)
+
+
+def test_a_question_then_a_request_is_the_request(parser: CommandParser) -> None:
+    assert _steps(parser.parse("where's my hairbrush? find it please")) == ["search:hairbrush", "approach:hairbrush"]
