@@ -159,7 +159,8 @@ class CommandParser:
             raise rejections.missing_target(indefinite_need[0].verb or "bring", indefinite_need[0].verb_class,
                                             needs="name an object or say what you need")
         if commands:
-            return self._steps.request(text, self._with_antecedent(commands, clauses, label_at, vocabulary))
+            commands = self._with_antecedent(commands, clauses, label_at, vocabulary)
+            return self._steps.request(text, self._with_place_after(commands, clauses, label_at, vocabulary))
         if len(statements) > 1:
             self._needs.prefetch([c.span for c in statements])
         # The clause that states a need most clearly wins: "I've been up since four and I'm
@@ -230,7 +231,32 @@ class CommandParser:
         phrases = [dataclasses.replace(thing, prep=anaphor.prep) if p is anaphor else p for p in first.phrases]
         if place is not None and not any(p.kind in PLACE_KINDS for p in phrases if p.prep in rules.PLACE_PREPOSITIONS):
             phrases.append(dataclasses.replace(place, prep="on" if place.prep not in {"in", "inside"} else "in"))
-        return [dataclasses.replace(first, phrases=phrases), *commands[1:]]
+        verb_class = first.verb_class
+        if verb_class is VerbClass.TAKE and any(_speaker_wants(c) for c in before):
+            verb_class = VerbClass.BRING  # "I need my glasses, can you get them": for the speaker
+        return [dataclasses.replace(first, phrases=phrases, verb_class=verb_class), *commands[1:]]
+
+    def _with_place_after(self, commands: list[Clause], clauses: list[Clause], label_at: dict[int, Span],
+                          vocabulary: Vocabulary) -> list[Clause]:
+        """'bring me the torch, it's in the hall': a statement after the command saying where "it"
+        is gives the place to look, when the command names none."""
+        last = commands[-1]
+        if last.span is None or last.verb_class not in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING}:
+            return commands
+        if any(p.prep in rules.PLACE_PREPOSITIONS and p.role == "thing" for p in last.phrases):
+            return commands
+        for clause in clauses:
+            if clause.kind != "statement" or clause.span is None or clause.span.start < last.span.end:
+                continue
+            tokens = [t for t in clause.span if not t.is_punct]
+            if not tokens or tokens[0].lower_ not in {"it", "it's", "its", "they", "they're", "that's", "that"}:
+                continue
+            for phrase in self._clauses.phrases(tokens, label_at, vocabulary):
+                if (phrase.role == "thing" and phrase.prep in rules.PLACE_PREPOSITIONS
+                        and (phrase.kind in PLACE_KINDS or (phrase.kind is None and phrase.head_pos in {"NOUN", "PROPN"}))):
+                    where = dataclasses.replace(phrase, prep="on" if phrase.prep not in {"in", "inside"} else "in")
+                    return [*commands[:-1], dataclasses.replace(last, phrases=[*last.phrases, where])]
+        return commands
 
     def _want_as_command(self, clause: Clause, need_spans: list[Span], vocabulary: Vocabulary) -> Clause | None:
         """'I want an apple', 'I need the scissors from the office' are requests to bring."""
@@ -279,6 +305,14 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
     if any(p.role == "person" for p in clause.phrases):
         return rejections.out_of_scope(f"a request about a person ({next(p.text for p in clause.phrases if p.role == 'person')})")
     return None
+
+
+def _speaker_wants(clause: Clause) -> bool:
+    """'I need my glasses', 'we want the ball': a statement of the speaker wanting something."""
+    if clause.kind != "statement" or clause.span is None:
+        return False
+    return any(t.lemma_.lower() in rules.WANT_VERBS and any(c.dep_ == "nsubj" and c.lower_ in {"i", "we"}
+                                                           for c in t.children) for t in clause.span)
 
 
 def _wants_indefinite(clause: Clause) -> bool:

@@ -301,3 +301,12 @@ def test_words_errand_never_heard_keep_their_roles(parser: CommandParser, frame:
 
 def test_a_question_then_a_request_is_the_request(parser: CommandParser) -> None:
     assert _steps(parser.parse("where's my hairbrush? find it please")) == ["search:hairbrush", "approach:hairbrush"]
+
+
+def test_where_it_is_said_after_the_command(parser: CommandParser) -> None:
+    request = parser.parse("bring me the hairbrush, it's in the box room")
+    assert _steps(request)[:2] == ["navigate:box room", "search:hairbrush"] and request.location == "box room"
+
+
+def test_get_for_a_speaker_who_wants_it_brings_it_back(parser: CommandParser) -> None:
+    assert _steps(parser.parse("I need my hairbrush, can you get it"))[-1] == "return:user"
