@@ -402,6 +402,14 @@ def _wanted_action(span: Span) -> tuple[Token, str] | None:
 _HOUSEHOLD_PRONOUNS = frozenset({"i", "we", "he", "she", "they"})
 
 
+def _of_the_household(subject: Token) -> bool:
+    """The speaker or a person of the house: "I", "grandpa", "the kids", "my little one"."""
+    word = subject.lower_
+    if word in _HOUSEHOLD_PRONOUNS or word in rejections.PEOPLE - rejections.ANIMALS:
+        return True
+    return subject.lower_ == "one" and any(c.lower_ in {"my", "our"} for c in subject.children)  # "my little one"
+
+
 def _household_subject(verb: Token) -> bool:
     """Whether the one who wants is someone errand serves: the speaker, a person of the house
     ("grandpa wants to ...", "my little one wants to ..."), or, for a verb coordinated with one
@@ -409,13 +417,7 @@ def _household_subject(verb: Token) -> bool:
     subjects = [c for c in verb.children if c.dep_ == "nsubj"]
     if not subjects and verb.dep_ == "conj":
         subjects = [c for c in verb.head.children if c.dep_ == "nsubj"]
-    for subject in subjects:
-        word = subject.lower_
-        if word in _HOUSEHOLD_PRONOUNS or word in rejections.PEOPLE - rejections.ANIMALS:
-            return True
-        if subject.pos_ == "NOUN" and any(c.lower_ in {"my", "our"} for c in subject.children):
-            return True
-    return False
+    return any(_of_the_household(subject) for subject in subjects)
 
 
 def _as_the_speaker(span: Span) -> str:
@@ -475,10 +477,12 @@ def _about_the_past(span: Span) -> bool:
 
 
 def _said_of_something(token: Token, clause: Span) -> bool:
-    """A predicate word with a subject that is not the speaker: "my mouth feels *dry*"."""
+    """A predicate word with a subject that is no one of the household: "my mouth feels *dry*"
+    (but "the kids are *tired*" is said of people, as "I am tired" is)."""
     head = token.head if token.dep_ in {"acomp", "attr", "oprd"} else token
     subjects = [c for c in head.children if c.dep_ in {"nsubj", "nsubjpass"} and clause.start <= c.i < clause.end]
-    return bool(subjects) and not any(c.lower_ in _SPEAKER for c in subjects)
+    return bool(subjects) and not any(c.lower_ in _HOUSEHOLD_PRONOUNS or c.lower_ in rejections.PEOPLE
+                                      for c in subjects)
 
 
 def _speaker_needs(label: Span, clause: Span) -> bool:
@@ -496,8 +500,9 @@ def _speaker_needs(label: Span, clause: Span) -> bool:
         if ancestor.lemma_.lower() in _WANTING and ancestor.pos_ in {"VERB", "AUX"}:
             return True  # "I want to read", "I could use a drink", "I have to take notes"
     subjects = [c for c in root.children if c.dep_ in {"nsubj", "nsubjpass"}]
-    if subjects and all(c.lower_ in _SPEAKER for c in subjects) and root.tag_ in _PRESENT_TAGS:
-        return True  # "I'm shivering", "we are starving"
+    if subjects and root.tag_ in _PRESENT_TAGS and (all(c.lower_ in _SPEAKER for c in subjects) or (
+            root.tag_ == "VBG" and all(_of_the_household(c) for c in subjects))):
+        return True  # "I'm shivering", "we are starving", "my son is starving" (not "she goes to bed")
     if root.dep_ == "dobj" and root.head.lemma_.lower() in {"have", "feel", "get"} and any(
         c.dep_ == "nsubj" and c.lower_ in _SPEAKER for c in root.head.children
     ):

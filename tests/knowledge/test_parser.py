@@ -310,3 +310,13 @@ def test_where_it_is_said_after_the_command(parser: CommandParser) -> None:
 
 def test_get_for_a_speaker_who_wants_it_brings_it_back(parser: CommandParser) -> None:
     assert _steps(parser.parse("I need my hairbrush, can you get it"))[-1] == "return:user"
+
+
+@pytest.mark.parametrize(
+    ("command", "need"),
+    [("the kids are thirsty", "thirst"), ("grandma is freezing", "keeping_warm"), ("my son is starving", "hunger"),
+     ("the kids are so bored right now", "playing")],
+)
+def test_a_state_of_someone_in_the_house_is_their_need(parser: CommandParser, command: str, need: str) -> None:
+    request = parser.parse(command)
+    assert request.level == 4 and request.need == need
