@@ -122,6 +122,8 @@ def _negation_length(tokens: list[Token]) -> int:
         return 1
     if lower in {"you", "we"} and len(tokens) > 2 and tokens[2].lower_ in rejections.NEGATIONS:
         return 3
+    if lower == "no" and len(tokens) > 2 and tokens[1].lower_ == "need" and tokens[2].lower_ == "to":
+        return 3  # "no need to go to the kitchen"
     return 0
 
 

@@ -101,3 +101,11 @@ def test_counting_is_out_of_scope_not_a_question(parser: CommandParser) -> None:
     with pytest.raises(CommandError) as caught:
         parser.parse("how many cups are in the cupboard?")
     assert caught.value.code == "OUT_OF_SCOPE" and "counting" in caught.value.message
+
+
+@pytest.mark.parametrize(("command", "code"), [("take me to the kitchen", "OUT_OF_SCOPE"),
+                                               ("no need to go to the kitchen", "NEGATION")])
+def test_guiding_and_no_need(parser: CommandParser, command: str, code: str) -> None:
+    with pytest.raises(CommandError) as caught:
+        parser.parse(command)
+    assert caught.value.code == code
