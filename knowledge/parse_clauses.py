@@ -78,10 +78,13 @@ def is_statement(tokens: list[Token]) -> bool:
 def _shares_a_subject(verb: Token) -> bool:
     """A verb coordinated with a verb that has a subject says more of that subject ("the kids are
     bored and want a game"): a statement, though its clause starts with the verb like a command."""
-    if verb.dep_ != "conj" or verb.pos_ not in {"VERB", "AUX"} or verb.tag_ == "VB":
+    if verb.dep_ != "conj" or verb.pos_ not in {"VERB", "AUX"}:
         return False
-    head = verb.head
-    return any(c.dep_ in {"nsubj", "nsubjpass", "expl"} for c in head.children)
+    subjects = [c for c in verb.head.children if c.dep_ in {"nsubj", "nsubjpass", "expl"}]
+    if verb.tag_ == "VB":  # a base form shares a subject other than "you" ("I bought a frame and want it up")
+        # but not after a statement of where a thing is ("there is an apple, bring it to me")
+        return any(c.lower_ != "you" for c in subjects) and verb.head.tag_ != "VB" and verb.head.lemma_ != "be"
+    return bool(subjects)
 
 
 def _past_without_subject(verb: Token, tokens: list[Token], i: int) -> bool:

@@ -48,6 +48,10 @@ class Grounder:
     def candidates(self, phrases: list[tuple[Phrase, tuple[str, ...]]]) -> list[Candidate]:
         out: list[Candidate] = []
         seen: set[str] = set()
+        prefetch = getattr(self._knowledge, "prefetch", None)
+        unresolved = [p.text for p, kinds in phrases if p.ontology_class is None and (p.text, kinds) not in self._resolved]
+        if prefetch is not None and len(unresolved) > 1:
+            prefetch(terms=unresolved)  # one encoder pass for "go to the pantry and then the garden"
         for p, kinds in phrases:
             if p.text in seen:
                 continue
