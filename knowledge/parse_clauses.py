@@ -72,6 +72,8 @@ def inherit_verbs(clauses: list[Clause]) -> list[Clause]:
 def is_statement(tokens: list[Token]) -> bool:
     if tokens[0].lower_ in _STATEMENT_OPENERS:
         return True
+    if len(tokens) > 2 and tokens[0].lower_ == "time" and tokens[1].lower_ == "for":
+        return True  # "time for a cuppa"
     return any(t.dep_ in {"nsubj", "nsubjpass", "expl"} and t.i < t.head.i for t in tokens)
 
 

@@ -88,6 +88,8 @@ _PAST_TIMES = frozenset({"yesterday", "ago", "earlier", "formerly", "once"})
 _PAST_UNITS = frozenset("night week weekend month year summer winter spring autumn fall time monday tuesday "
                         "wednesday thursday friday saturday sunday christmas holiday holidays".split())
 _WANTING = rules.WANT_VERBS | {"have", "got", "gotta", "wanna", "must", "feel"}
+# Words of longing for a thing whatever their part of speech: "dying for", "desperate for", "time for".
+_LONGING = frozenset("beg die long yearn itch ache desperate time mood ready".split())
 
 
 class NeedReader:
@@ -384,8 +386,8 @@ def _wanted_action(span: Span) -> tuple[Token, str] | None:
                                                               for c in tok.children)  # "let's brew some tea"
         if suggested:
             frame = tok
-        elif frame is not tok and frame.lemma_.lower() not in _WANT_FRAMES:
-            continue
+        elif frame is not tok and frame.lemma_.lower() not in _WANT_FRAMES and frame.lower_ not in _WANT_FRAMES:
+            continue  # (the lemma of "I've got to" is get)
         elif frame is tok and not modal:
             continue
         if not suggested and not _household_subject(frame):
@@ -499,6 +501,8 @@ def _speaker_needs(label: Span, clause: Span) -> bool:
             break
         if ancestor.lemma_.lower() in _WANTING and ancestor.pos_ in {"VERB", "AUX"}:
             return True  # "I want to read", "I could use a drink", "I have to take notes"
+        if ancestor.lemma_.lower() in _LONGING:
+            return True  # "begging for a kickabout", "time for a cuppa", "in the mood for some tunes"
     subjects = [c for c in root.children if c.dep_ in {"nsubj", "nsubjpass"}]
     if subjects and root.tag_ in _PRESENT_TAGS and (all(c.lower_ in _SPEAKER for c in subjects) or (
             root.tag_ == "VBG" and all(_of_the_household(c) for c in subjects))):
