@@ -266,6 +266,8 @@ class NeedReader:
 
     def by_situation(self, span: Span) -> tuple[str, str, float] | None:
         """The need whose situation sentences the clause is most like, when clearly so."""
+        if _told_of_others(span):
+            return None
         scores = self._situation_scores(span)
         if not scores:
             return None
@@ -388,6 +390,8 @@ def _wanted_action(span: Span) -> tuple[Token, str] | None:
             frame = tok
         elif frame is not tok and frame.lemma_.lower() not in _WANT_FRAMES and frame.lower_ not in _WANT_FRAMES:
             continue  # (the lemma of "I've got to" is get)
+        elif frame is not tok and frame.lemma_.lower() in rules.LIKING_VERBS and not rules.wants(frame):
+            continue  # "I like to read in bed" is a habit
         elif frame is tok and not modal:
             continue
         if not suggested and not _household_subject(frame):
@@ -461,6 +465,20 @@ def _about_the_speaker(span: Span) -> bool:
     return any(t.lower_ == "here" for t in span)
 
 
+def _told_of_others(span: Span) -> bool:
+    """A finished event or a habit of someone else in the house: "the baby slept through the night",
+    "my sister makes great soup" (but not "the baby just flung her peas all over the floor")."""
+    root = span.root
+    subjects = [c for c in root.children if c.dep_ in {"nsubj", "nsubjpass"}]
+    if not subjects or any(c.lower_ in _SPEAKER | {"it", "there", "this", "that"} for c in subjects):
+        return False
+    if any(t.lower_ in {"just", "now", "again", "still", "all"} for t in span):
+        return False
+    if not all(_of_the_household(c) for c in subjects):
+        return False  # things that happened in the house are situations: "the lights went out"
+    return root.tag_ == "VBD" or (root.tag_ == "VBZ" and root.lemma_ != "be" and root.lemma_.lower() not in _WANTING)
+
+
 def _about_the_past(span: Span) -> bool:
     """'I read that book last year', 'we went there yesterday': a past verb with a past time."""
     past_verb = any(t.tag_ == "VBD" and t.dep_ in {"ROOT", "conj", "ccomp"} for t in span)
@@ -499,7 +517,8 @@ def _speaker_needs(label: Span, clause: Span) -> bool:
     for ancestor in root.ancestors:
         if ancestor.i < clause.start or ancestor.i >= clause.end:
             break
-        if ancestor.lemma_.lower() in _WANTING and ancestor.pos_ in {"VERB", "AUX"}:
+        if ancestor.lemma_.lower() in _WANTING and ancestor.pos_ in {"VERB", "AUX"} and (
+                ancestor.lemma_.lower() not in rules.LIKING_VERBS or rules.wants(ancestor)):
             return True  # "I want to read", "I could use a drink", "I have to take notes"
         if ancestor.lemma_.lower() in _LONGING:
             return True  # "begging for a kickabout", "time for a cuppa", "in the mood for some tunes"

@@ -166,3 +166,13 @@ DESCRIPTIVE_ADJECTIVES = frozenset(
 )
 
 WANT_VERBS = frozenset("want need like love use fancy crave desire require prefer wish".split())
+# Verbs of liking state a want only with "would": "I'd like a tea", not "I like the new curtains".
+LIKING_VERBS = frozenset("like love prefer enjoy".split())
+
+
+def wants(verb) -> bool:
+    """Whether a token is a verb of wanting here: want, need, fancy ..., or like/love with would."""
+    lemma = verb.lemma_.lower()
+    if lemma in LIKING_VERBS:
+        return any(c.dep_ == "aux" and c.lower_ in {"would", "'d", "d", "should"} for c in verb.children)
+    return lemma in WANT_VERBS

@@ -263,7 +263,7 @@ class CommandParser:
         span = clause.span
         if span is None:
             return None
-        want = next((t for t in span if t.lemma_.lower() in rules.WANT_VERBS and t.pos_ == "VERB"), None)
+        want = next((t for t in span if rules.wants(t) and t.pos_ == "VERB"), None)
         if want is None or not any(t.lower_ in {"i", "we"} for t in span[: want.i - span.start]):
             return None
         after = span.doc[want.i + 1 : span.end]
@@ -321,7 +321,7 @@ def _speaker_wants(clause: Clause) -> bool:
     """'I need my glasses', 'we want the ball': a statement of the speaker wanting something."""
     if clause.kind != "statement" or clause.span is None:
         return False
-    return any(t.lemma_.lower() in rules.WANT_VERBS and any(c.dep_ == "nsubj" and c.lower_ in {"i", "we"}
+    return any(rules.wants(t) and any(c.dep_ == "nsubj" and c.lower_ in {"i", "we"}
                                                            for c in t.children) for t in clause.span)
 
 

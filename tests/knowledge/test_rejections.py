@@ -109,3 +109,13 @@ def test_guiding_and_no_need(parser: CommandParser, command: str, code: str) -> 
     with pytest.raises(CommandError) as caught:
         parser.parse(command)
     assert caught.value.code == code
+
+
+@pytest.mark.parametrize("remark", ["I like the colour of the new curtains", "I love autumn",
+                                    "the baby slept through the night", "my sister makes great soup"])
+def test_remarks_about_likes_habits_and_the_past_are_no_request(remark: str) -> None:
+    from knowledge.parser import load_parser
+
+    with pytest.raises(CommandError) as caught:
+        load_parser().parse(remark)  # the real knowledge: its situation sentences are what could mislead
+    assert caught.value.code == "NONSENSE"
