@@ -185,10 +185,10 @@ class CommandParser:
             return self._steps.request(text, [wanted])
         if questions or text.strip().endswith("?"):
             raise rejections.question(text.strip())
-        for clause in clauses:  # a bare phrase errand knows: "the kitchen", "a glass of water, please"
-            bare = _bare_phrase(clause)
-            if bare is not None:
-                return self._steps.request(text, [bare])
+        bare = [b for b in (_bare_phrase(c) for c in clauses) if b is not None]
+        if bare:  # a bare phrase errand knows: "the kitchen", "a glass of water, please"
+            places = _bare_places(clauses) if bare[0].verb_class is VerbClass.NAVIGATE else []
+            return self._steps.request(text, places if len(places) > 1 else bare[:1])
         raise rejections.nonsense(text.strip())
 
     def _need_behind(self, error: CommandError, clause: Clause | None, statements: list[Clause],
@@ -338,6 +338,22 @@ def _bare_phrase(clause: Clause) -> Clause | None:
         return None
     verb_class = VerbClass.NAVIGATE if known[0].kind in PLACE_KINDS else VerbClass.BRING
     return Clause("bring" if verb_class is VerbClass.BRING else "go", verb_class, known, span=clause.span)
+
+
+def _bare_places(clauses: list[Clause]) -> list[Clause]:
+    """'first the kitchen, then the scullery': a list of bare phrases, one a place errand knows, is
+    a tour of them all, in order (a phrase errand has no label for is taken as a place too)."""
+    tour = []
+    for clause in clauses:
+        if clause.kind != "command" or clause.verb is not None or clause.negated or len(clause.phrases) != 1:
+            return []
+        phrase = clause.phrases[0]
+        if phrase.role != "thing" or (phrase.kind is not None and phrase.kind not in PLACE_KINDS):
+            return []
+        if phrase.kind is None and phrase.head_pos not in {"NOUN", "PROPN"}:
+            return []
+        tour.append(Clause("go", VerbClass.NAVIGATE, [phrase], span=clause.span))
+    return tour
 
 
 @functools.lru_cache(maxsize=1)
