@@ -2,6 +2,8 @@
 # short spoken commands over a week. First look (before any of its failures were read): L1 22/25, L2 20/25,
 # L3 24/25, L4 52/60 (86.7 %), rejections 25/25. 11 of its texts are word for word in language_corpus.yaml
 # (as 7 of holdout7's and 7 of holdout8's): helpers writing 'blind' still write like the earlier authors.
+# Second look at the end of the session's work, still unread: L1 22/25, L2 21/25, L3 24/25, L4 54/60 (90 %),
+# rejections 25/25. Its failures were then read: no longer blind.
 commands:
   - {text: "go to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout9}
   - {text: "head up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout9}
