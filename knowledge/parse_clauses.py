@@ -44,6 +44,8 @@ def split_clauses(doc: Doc, label_at: dict[int, Span]) -> list[Span]:
     start = 0
     for tok in doc:
         breaking = tok.lower_ in rules.CLAUSE_BREAKS and tok.i not in label_at
+        if tok.text in {"-", "–", "—"} and tok.whitespace_ and tok.i > 0 and doc[tok.i - 1].whitespace_:
+            breaking = True  # "kitchen - grab the kettle" (a spaced dash, not "walk-in")
         if tok.lower_ == "after" and not (tok.i + 1 < len(doc) and doc[tok.i + 1].lower_ == "that"
                                           and tok.i + 3 < len(doc)):
             breaking = False  # "after that, go to ..." breaks; "... after that walk" does not
@@ -85,8 +87,18 @@ def _shares_a_subject(verb: Token) -> bool:
     subjects = [c for c in verb.head.children if c.dep_ in {"nsubj", "nsubjpass", "expl"}]
     if verb.tag_ == "VB":  # a base form shares a subject other than "you" ("I bought a frame and want it up")
         # but not after a statement of where a thing is ("there is an apple, bring it to me")
-        return any(c.lower_ != "you" for c in subjects) and verb.head.tag_ != "VB" and verb.head.lemma_ != "be"
+        return any(c.lower_ != "you" for c in subjects) and verb.head.tag_ != "VB" and (
+            verb.head.lemma_ != "be" or verb.lemma_.lower() in rules.WANT_VERBS)  # "I'm ill and fancy some soup"
     return bool(subjects)
+
+
+def _intends(verb: Token, tokens: list[Token], i: int) -> bool:
+    """'going to have a nap', 'gonna make a cuppa': what the speaker is about to do, not a
+    request to go anywhere."""
+    if verb.lower_ == "gonna":
+        return i + 1 < len(tokens) and tokens[i + 1].pos_ in {"VERB", "AUX"}
+    return (verb.lower_ == "going" and i + 2 < len(tokens) and tokens[i + 1].lower_ == "to"
+            and tokens[i + 2].pos_ in {"VERB", "AUX"} and tokens[i + 2].tag_ == "VB")
 
 
 def _past_without_subject(verb: Token, tokens: list[Token], i: int) -> bool:
@@ -98,6 +110,20 @@ def _past_without_subject(verb: Token, tokens: list[Token], i: int) -> bool:
     if verb.lower_ == verb.lemma_.lower():
         return False
     return all(t.pos_ == "ADV" for t in tokens[:i])
+
+
+def _continues_a_statement_noun(tok: Token, span: Span) -> bool:
+    """'I've got a long journey and *nothing* to read', 'an armful of toys and *laundry* to lug
+    upstairs': a noun coordinated with one of a statement before it."""
+    if tok.dep_ != "conj" or tok.pos_ not in {"NOUN", "PRON", "PROPN"} or tok.head.i >= span.start:
+        return False
+    root = tok.sent.root
+    return any(c.dep_ in {"nsubj", "nsubjpass", "expl"} and c.i < span.start for c in root.children)
+
+
+def _joins_a_compound(tok: Token) -> bool:
+    """The hyphen of "walk-in pantry", "two-by-four" (kept: the name is all of it)."""
+    return tok.tag_ == "HYPH" and not tok.whitespace_ and tok.i > 0 and not tok.doc[tok.i - 1].whitespace_
 
 
 def _continues_a_want(verb: Token) -> bool:
@@ -158,7 +184,7 @@ class ClauseReader:
         return self._phrases.read(tokens, label_at, vocabulary)
 
     def read(self, span: Span, label_at: dict[int, Span], vocabulary: Vocabulary) -> Clause:
-        tokens = [t for t in span if not t.is_punct]
+        tokens = [t for t in span if not t.is_punct or _joins_a_compound(t)]
         while tokens and self._is_filler(tokens):
             tokens = tokens[1:]
         # a politeness frame inside the command: "I'm hungry, could you bring me ..."
@@ -190,7 +216,8 @@ class ClauseReader:
                 and len(tokens) > 1 and tokens[1].tag_ in {"DT", "PRP$"} and verb_tok.i not in label_at
                 and self._lexicon is not None and self._lexicon.relatives(verb_tok.lower_, "v")):
             said_as_verb, verb = True, verb_tok.lower_  # "hoover the stairs": a verb, though tagged a name
-        if i == 0 and not negated and (_shares_a_subject(verb_tok) or _continues_a_want(verb_tok)):
+        if i == 0 and not negated and (_shares_a_subject(verb_tok) or _continues_a_want(verb_tok)
+                                       or _continues_a_statement_noun(verb_tok, span)):
             return Clause(None, None, kind="statement", span=span)  # "I'm building a shed and need to ..."
         if not negated and verb == "let" and i + 2 < len(tokens) and tokens[i + 1].lower_ in {"'s", "us"}:
             # "let's go to the kitchen" asks errand to go; "let's put the kettle on" states a wish
@@ -199,6 +226,8 @@ class ClauseReader:
                 return Clause(None, None, kind="statement", span=span)
             i, verb_tok = i + 2, tokens[i + 2]
             verb, listed = verb_tok.lemma_.lower(), following
+        if not negated and _intends(verb_tok, tokens, i):
+            return Clause(None, None, kind="statement", span=span)  # "going to have a nap"
         if not negated and _past_without_subject(verb_tok, tokens, i):
             return Clause(None, None, kind="statement", span=span)  # "just got out of the shower"
         if listed is None and not said_as_verb:
@@ -246,7 +275,8 @@ def _leads_a_path(tokens: list[Token], i: int, label_at: dict[int, Span]) -> boo
     j = i + 1
     while j < len(tokens) and tokens[j].lower_ in rules.MOTION_PARTICLES:
         j += 1
-    return j < len(tokens) and j > i and tokens[j].lower_ in rules.PATH_PREPOSITIONS and j + 1 < len(tokens)
+    return (j < len(tokens) and j > i and tokens[j].lower_ in rules.PATH_PREPOSITIONS and j + 1 < len(tokens)
+            and not (tokens[j].tag_ == "TO" and tokens[j + 1].pos_ in {"VERB", "AUX"}))  # "nothing to read"
 
 
 def _goes_to_a_place(phrases: list[Phrase], *, posture: bool) -> bool:

@@ -89,7 +89,7 @@ _PAST_UNITS = frozenset("night week weekend month year summer winter spring autu
                         "wednesday thursday friday saturday sunday christmas holiday holidays".split())
 _WANTING = rules.WANT_VERBS | {"have", "got", "gotta", "wanna", "must", "feel"}
 # Words of longing for a thing whatever their part of speech: "dying for", "desperate for", "time for".
-_LONGING = frozenset("beg die long yearn itch ache desperate time mood ready".split())
+_LONGING = frozenset("beg die long yearn itch ache desperate time mood ready about".split())  # "about to fry"
 
 
 class NeedReader:

@@ -64,8 +64,11 @@ def _multiword_prep(tokens: Sequence[Token], i: int) -> tuple[str, int] | None:
 
 def _in_np(tokens: Sequence[Token], j: int, label_at: dict[int, Span]) -> bool:
     tok = tokens[j]
+    hyphenated = tok.tag_ == "HYPH" or (j + 1 < len(tokens) and tokens[j + 1].tag_ == "HYPH") or (
+        j > 0 and tokens[j - 1].tag_ == "HYPH")  # "walk-in", "two-by-four": one word, however tagged
     return (
-        tok.i in label_at
+        hyphenated
+        or tok.i in label_at
         or tok.pos_ in _NP_POS
         or (tok.pos_ == "PRON" and tok.tag_ == "PRP$")
         or (tok.pos_ == "VERB" and tok.tag_ in {"VBG", "VBN"} and j + 1 < len(tokens)

@@ -16,6 +16,11 @@ _LEAD = re.compile(
     r"dear robot|excuse me|sorry)\b[,!.:;]*\s*)+",
     re.IGNORECASE,
 )
+# Texting shorthand and the commonest typos, word for word: "go 2 the shed n get the level".
+_SHORTHAND = {"teh": "the", "hte": "the", "u": "you", "ur": "your", "pls": "please", "plz": "please",
+              "pleez": "please", "thx": "thanks", "ty": "thanks", "n": "and", "r": "are", "im": "i'm"}
+_SHORTHAND_WORD = re.compile(r"(?<![\w'])(" + "|".join(_SHORTHAND) + r")(?![\w'])", re.IGNORECASE)
+_DIGIT_WORD = re.compile(r"(?<=\w )([24])(?= (?:the|a|an|my|me|your|our|us)\b)", re.IGNORECASE)
 # Hesitations inside a command ("get the, uh, the corkscrew") and the word said twice around them.
 _HESITATION = re.compile(r"(?:^|(?<=[\s,]))(?:uh+|um+|erm+|er|uhm|hmm+)\b[,.]*\s*", re.IGNORECASE)
 _REPEATED_DETERMINER = re.compile(r"\b(the|a|an|my|your|some)\b[\s,]+\1\b", re.IGNORECASE)
@@ -49,7 +54,8 @@ _TRAIL = re.compile(
     r"(?:[\s,]+(?:please|thanks|thank you|now|right now|asap|quickly|quick|robot|errand|for me please|"
     r"if you can|if you could|if possible|when you can|when you get a chance|ok|okay|"
     r"would you|will you|could you|can you|would you mind|would ya|will ya|yeah|"
-    r"i think|i reckon|i guess|innit|cheers)"
+    r"i think|i reckon|i guess|innit|cheers|thank you so much|thank you very much|thanks so much|thanks a lot|"
+    r"many thanks|ta)"
     # a word of address only after a comma: "bring the jar of honey" keeps its honey
     r"|,\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|sunshine|darling|eh|alright))+"
     r"[\s.!?]*$"
@@ -66,6 +72,8 @@ _SPACES = re.compile(r"\s+")
 def strip_polite(text: str) -> str:
     """The request without greetings, politeness frames and trailing 'please'; '?' is kept."""
     body = _SPACES.sub(" ", text.strip().replace("’", "'"))
+    body = _SHORTHAND_WORD.sub(lambda m: _SHORTHAND[m.group(1).lower()], body)
+    body = _DIGIT_WORD.sub(lambda m: "to" if m.group(1) == "2" else "for", body)
     body = _REPEATED_DETERMINER.sub(r"\1", _HESITATION.sub("", body)).strip()
     body = correct_self(body)
     for _ in range(4):

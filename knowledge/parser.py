@@ -159,7 +159,7 @@ class CommandParser:
             raise rejections.missing_target(indefinite_need[0].verb or "bring", indefinite_need[0].verb_class,
                                             needs="name an object or say what you need")
         if commands:
-            commands = self._with_antecedent(commands, clauses, label_at, vocabulary)
+            commands = _with_heading_place(self._with_antecedent(commands, clauses, label_at, vocabulary), clauses)
             return self._steps.request(text, self._with_place_after(commands, clauses, label_at, vocabulary))
         if len(statements) > 1:
             self._needs.prefetch([c.span for c in statements])
@@ -338,6 +338,21 @@ def _bare_phrase(clause: Clause) -> Clause | None:
         return None
     verb_class = VerbClass.NAVIGATE if known[0].kind in PLACE_KINDS else VerbClass.BRING
     return Clause("bring" if verb_class is VerbClass.BRING else "go", verb_class, known, span=clause.span)
+
+
+def _with_heading_place(commands: list[Clause], clauses: list[Clause]) -> list[Clause]:
+    """'kitchen - grab the kettle', 'the garage: fetch the drill': a bare place said first is where
+    the first command's object is, when it names none."""
+    first = clauses[0]
+    if (first.kind != "command" or first.verb is not None or first.negated or len(first.phrases) != 1
+            or first.phrases[0].kind not in PLACE_KINDS or first is commands[0]):
+        return commands
+    command = commands[0]
+    if command.verb_class not in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING} or any(
+            p.prep in rules.PLACE_PREPOSITIONS for p in command.phrases):
+        return commands
+    where = dataclasses.replace(first.phrases[0], prep="in")
+    return [dataclasses.replace(command, phrases=[*command.phrases, where]), *commands[1:]]
 
 
 def _bare_places(clauses: list[Clause]) -> list[Clause]:
