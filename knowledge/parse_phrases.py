@@ -195,9 +195,9 @@ class PhraseReader:
             lemma = last.lemma_.lower()
             if lemma and lemma != last.lower_ and lemma.isalpha():
                 singular_text = " ".join([*words[:-1], lemma])
-                # a label whose plural is a complement of its head ("chest of drawers") is kept as said
-                if (" of " not in as_said or vocabulary.get(as_said) is None
-                        or vocabulary.get(singular_text) is not None):
+                # a plural that is the complement of the head ("a box of photos", "chest of drawers")
+                # is kept as said, unless only the singular is a label
+                if " of " not in as_said or (vocabulary.get(as_said) is None and vocabulary.get(singular_text) is not None):
                     words[-1] = lemma
         text = " ".join(words).replace(" 's", "'s").replace(" - ", "-")
         hit = vocabulary.get(text) or vocabulary.get(" ".join(t.lower_ for t in kept))

@@ -320,3 +320,26 @@ def test_get_for_a_speaker_who_wants_it_brings_it_back(parser: CommandParser) ->
 def test_a_state_of_someone_in_the_house_is_their_need(parser: CommandParser, command: str, need: str) -> None:
     request = parser.parse(command)
     assert request.level == 4 and request.need == need
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("go 2 the kitchen n get the cup", ["navigate:kitchen", "search:cup", "approach:cup", "grasp_ready:cup"]),
+        ("go to teh office", ["navigate:office"]),
+        ("kitchen - grab the cup", ["navigate:kitchen", "search:cup", "approach:cup", "grasp_ready:cup"]),
+        ("go to the walk-in pantry", ["navigate:walk-in pantry"]),
+        ("bring me the box of photos", ["search:box of photos", "approach:box of photos",
+                                        "grasp_ready:box of photos", "return:user"]),
+        ("please go to the office, thank you so much", ["navigate:office"]),
+    ],
+)
+def test_typed_shorthand_headings_and_compound_names(parser: CommandParser, command: str, steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize(("command", "need"), [("I'm so cold, going to have a nap by the fire", "keeping_warm"),
+                                                ("I've got a long wait and nothing to read", "reading")])
+def test_intentions_and_coordinated_nouns_stay_statements(parser: CommandParser, command: str, need: str) -> None:
+    request = parser.parse(command)
+    assert request.level == 4 and request.need == need
