@@ -7,9 +7,9 @@
 A command counts as right when level, steps, object, location and need all match the corpus
 (bench/language_corpus.yaml); a bad command when it is rejected with the expected code. Failures
 are listed for the splits asked for with --show-failures (the holdout splits are not for tuning;
-holdout2 was written before the need-situation reading was tuned; holdout3 and holdout4 were
-written blind by other authors and measured once before their failures were studied, see the
-corpus comments). --split takes one split, a comma-separated list ("dev,holdout") or "all".
+holdout2 was written before the need-situation reading was tuned; holdout3 to holdout9 were
+written blind by other authors and measured before their failures were studied, see the corpus
+comments). --split takes one split, a comma-separated list ("dev,holdout") or "all".
 """
 
 from __future__ import annotations

@@ -923,3 +923,498 @@ commands:
   - {text: "could you please go to", reject: "MISSING_TARGET", split: holdout6}
   - {text: "so the thing is, I was at my sister's place all weekend and her cat kept sitting on my suitcase, and then the train home was delayed for ages, and by the time I got in I realised I'd left my charger there, which is annoying because my phone is nearly dead and I was hoping to call the bank tomorrow about that weird charge, anyway could you maybe sort something out for me", reject: "TOO_LONG", split: holdout6}
   - {text: "okay listen, I've been thinking about rearranging the whole living room because the light in the afternoon is terrible and the armchair faces the wrong way, and my neighbour said she has a spare lamp she doesn't use, but I'm not sure it matches the curtains, and honestly I might just repaint instead, but first I suppose I should probably have something to eat and then think about the kitchen too", reject: "TOO_LONG", split: holdout6}
+# holdout7: written blind (parser and other corpora not read), 160 commands. First look (before any of its
+# failures were read, code as of dbc0366): L1 23/25, L2 23/25, L3 22/25, L4 38/60 (63.3 %), rejections 23/25.
+# Second look, after the lexicon and clause work that holdout3-6 guided, still unread: L1 23/25, L2 23/25,
+# L3 23/25, L4 42/60 (70 %), rejections 23/25. Its failures were then read: no longer blind.
+# The extra need situations (knowledge/ontology_source.yaml) were written by a helper while this file was in
+# bench/; those within cosine 0.8 of any corpus row, this one's included, were dropped.
+  - {text: "pop through to the snug, would you", level: 1, steps: "nav snug", location: "snug", object: null, need: null, split: holdout7}
+  - {text: "go to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout7}
+  - {text: "head to the pantry please", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout7}
+  - {text: "could you make your way to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout7}
+  - {text: "go into the mudroom", level: 1, steps: "nav mudroom", location: "mudroom", object: null, need: null, split: holdout7}
+  - {text: "head up to the loft", level: 1, steps: "nav loft", location: "loft", object: null, need: null, split: holdout7}
+  - {text: "robot, go to the scullery", level: 1, steps: "nav scullery", location: "scullery", object: null, need: null, split: holdout7}
+  - {text: "navigate to family room", level: 1, steps: "nav family room", location: "family room", object: null, need: null, split: holdout7}
+  - {text: "yo go to the den", level: 1, steps: "nav den", location: "den", object: null, need: null, split: holdout7}
+  - {text: "you go to laundry room now please", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout7}
+  - {text: "nip through to the front room, pal", level: 1, steps: "nav front room", location: "front room", object: null, need: null, split: holdout7}
+  - {text: "go over to the recliner", level: 1, steps: "nav recliner", location: "recliner", object: null, need: null, split: holdout7}
+  - {text: "head over to the sideboard", level: 1, steps: "nav sideboard", location: "sideboard", object: null, need: null, split: holdout7}
+  - {text: "go over by the bookcase", level: 1, steps: "nav bookcase", location: "bookcase", object: null, need: null, split: holdout7}
+  - {text: "drive to the ottoman", level: 1, steps: "nav ottoman", location: "ottoman", object: null, need: null, split: holdout7}
+  - {text: "go to the boot room and then the larder", level: 1, steps: "nav boot room, nav larder", location: "boot room", object: null, need: null, split: holdout7}
+  - {text: "go to the porch, then come back to the hallway", level: 1, steps: "nav porch, nav hallway", location: "porch", object: null, need: null, split: holdout7}
+  - {text: "move to the dressing table", level: 1, steps: "nav dressing table", location: "dressing table", object: null, need: null, split: holdout7}
+  - {text: "go to the nursery", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout7}
+  - {text: "navigate to the games room", level: 1, steps: "nav games room", location: "games room", object: null, need: null, split: holdout7}
+  - {text: "please go along to the day room", level: 1, steps: "nav day room", location: "day room", object: null, need: null, split: holdout7}
+  - {text: "make your way to the sun lounge, dear", level: 1, steps: "nav sun lounge", location: "sun lounge", object: null, need: null, split: holdout7}
+  - {text: "go to the walk-in closet", level: 1, steps: "nav walk-in closet", location: "walk-in closet", object: null, need: null, split: holdout7}
+  - {text: "head down to the basement", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout7}
+  - {text: "go to the study then the landing", level: 1, steps: "nav study, nav landing", location: "study", object: null, need: null, split: holdout7}
+  - {text: "fetch the biro from the study", level: 2, steps: "nav study, bring biro", location: "study", object: "biro", need: null, split: holdout7}
+  - {text: "grab a flannel from the bathroom", level: 2, steps: "nav bathroom, take flannel", location: "bathroom", object: "flannel", need: null, split: holdout7}
+  - {text: "find the tin opener in the pantry", level: 2, steps: "nav pantry, find tin opener", location: "pantry", object: "tin opener", need: null, split: holdout7}
+  - {text: "get the trowel from the greenhouse", level: 2, steps: "nav greenhouse, take trowel", location: "greenhouse", object: "trowel", need: null, split: holdout7}
+  - {text: "go to the larder and bring me a jar of honey", level: 2, steps: "nav larder, bring jar of honey", location: "larder", object: "jar of honey", need: null, split: holdout7}
+  - {text: "look for my hearing aid in the bedroom", level: 2, steps: "nav bedroom, find hearing aid", location: "bedroom", object: "hearing aid", need: null, split: holdout7}
+  - {text: "pop into the utility room and fetch the peg bag", level: 2, steps: "nav utility room, bring peg bag", location: "utility room", object: "peg bag", need: null, split: holdout7}
+  - {text: "in conservatory is my watering can, please you bring it", level: 2, steps: "nav conservatory, bring watering can", location: "conservatory", object: "watering can", need: null, split: holdout7}
+  - {text: "grab the charger from the den", level: 2, steps: "nav den, take charger", location: "den", object: "charger", need: null, split: holdout7}
+  - {text: "find the tv guide in the snug and bring it to me", level: 2, steps: "nav snug, bring tv guide", location: "snug", object: "tv guide", need: null, split: holdout7}
+  - {text: "go to the mudroom and pick up my umbrella", level: 2, steps: "nav mudroom, take umbrella", location: "mudroom", object: "umbrella", need: null, split: holdout7}
+  - {text: "fetch the bath towel from the airing cupboard", level: 2, steps: "nav airing cupboard, bring bath towel", location: "airing cupboard", object: "bath towel", need: null, split: holdout7}
+  - {text: "grab the sippy cup from the nursery", level: 2, steps: "nav nursery, take sippy cup", location: "nursery", object: "sippy cup", need: null, split: holdout7}
+  - {text: "locate the flashlight in the garage", level: 2, steps: "nav garage, find flashlight", location: "garage", object: "flashlight", need: null, split: holdout7}
+  - {text: "go to the kitchen and find the colander", level: 2, steps: "nav kitchen, find colander", location: "kitchen", object: "colander", need: null, split: holdout7}
+  - {text: "fetch us the cribbage board from the games room", level: 2, steps: "nav games room, bring cribbage board", location: "games room", object: "cribbage board", need: null, split: holdout7}
+  - {text: "bring the walking frame from the day room", level: 2, steps: "nav day room, bring walking frame", location: "day room", object: "walking frame", need: null, split: holdout7}
+  - {text: "head to the cellar and grab a bottle of wine", level: 2, steps: "nav cellar, take bottle of wine", location: "cellar", object: "bottle of wine", need: null, split: holdout7}
+  - {text: "go to the loft and look for the suitcase", level: 2, steps: "nav loft, find suitcase", location: "loft", object: "suitcase", need: null, split: holdout7}
+  - {text: "hand me the dustpan from the scullery", level: 2, steps: "nav scullery, bring dustpan", location: "scullery", object: "dustpan", need: null, split: holdout7}
+  - {text: "yo grab my hoodie off the bed", level: 2, steps: "nav bed, take hoodie", location: "bed", object: "hoodie", need: null, split: holdout7}
+  - {text: "go to the garden and bring me the frisbee", level: 2, steps: "nav garden, bring frisbee", location: "garden", object: "frisbee", need: null, split: holdout7}
+  - {text: "find my rosary on the bedside table", level: 2, steps: "nav bedside table, find rosary", location: "bedside table", object: "rosary", need: null, split: holdout7}
+  - {text: "get the ladle from the kitchen drawer", level: 2, steps: "nav kitchen drawer, take ladle", location: "kitchen drawer", object: "ladle", need: null, split: holdout7}
+  - {text: "go to the porch, get the parcel and bring it to the study", level: 2, steps: "nav porch, bring parcel > study", location: "porch", object: "parcel", need: null, split: holdout7}
+  - {text: "bring me my cardigan", level: 3, steps: "bring cardigan", location: null, object: "cardigan", need: null, split: holdout7}
+  - {text: "fetch the biscuit tin", level: 3, steps: "bring biscuit tin", location: null, object: "biscuit tin", need: null, split: holdout7}
+  - {text: "find my purse", level: 3, steps: "find purse", location: null, object: "purse", need: null, split: holdout7}
+  - {text: "pick up the dummy", level: 3, steps: "take dummy", location: null, object: "dummy", need: null, split: holdout7}
+  - {text: "grab the pacifier", level: 3, steps: "take pacifier", location: null, object: "pacifier", need: null, split: holdout7}
+  - {text: "could you hand me the tv remote", level: 3, steps: "bring tv remote", location: null, object: "tv remote", need: null, split: holdout7}
+  - {text: "locate car keys", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout7}
+  - {text: "get the hot water bottle", level: 3, steps: "take hot water bottle", location: null, object: "hot water bottle", need: null, split: holdout7}
+  - {text: "fetch me a tin of soup", level: 3, steps: "bring tin of soup", location: null, object: "tin of soup", need: null, split: holdout7}
+  - {text: "look for the dog lead", level: 3, steps: "find dog lead", location: null, object: "dog lead", need: null, split: holdout7}
+  - {text: "pls grab my phone charger", level: 3, steps: "take phone charger", location: null, object: "phone charger", need: null, split: holdout7}
+  - {text: "bring my slippers", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout7}
+  - {text: "you bring to me the newspaper please", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout7}
+  - {text: "find the corkscrew", level: 3, steps: "find corkscrew", location: null, object: "corkscrew", need: null, split: holdout7}
+  - {text: "pick up the teddy", level: 3, steps: "take teddy", location: null, object: "teddy", need: null, split: holdout7}
+  - {text: "fetch the hoover", level: 3, steps: "bring hoover", location: null, object: "hoover", need: null, split: holdout7}
+  - {text: "bring the laundry basket to the utility room", level: 3, steps: "bring laundry basket > utility room", location: null, object: "laundry basket", need: null, split: holdout7}
+  - {text: "bring the tray to the dining room", level: 3, steps: "bring tray > dining room", location: null, object: "tray", need: null, split: holdout7}
+  - {text: "find my wallet then bring it to me", level: 3, steps: "bring wallet", location: null, object: "wallet", need: null, split: holdout7}
+  - {text: "get the hairbrush", level: 3, steps: "take hairbrush", location: null, object: "hairbrush", need: null, split: holdout7}
+  - {text: "fetch my walking stick, love", level: 3, steps: "bring walking stick", location: null, object: "walking stick", need: null, split: holdout7}
+  - {text: "grab the sellotape", level: 3, steps: "take sellotape", location: null, object: "sellotape", need: null, split: holdout7}
+  - {text: "find the thermometer", level: 3, steps: "find thermometer", location: null, object: "thermometer", need: null, split: holdout7}
+  - {text: "bring me the baby wipes", level: 3, steps: "bring baby wipe", location: null, object: "baby wipe", need: null, split: holdout7}
+  - {text: "fetch the spatula", level: 3, steps: "bring spatula", location: null, object: "spatula", need: null, split: holdout7}
+  - {text: "I'd like to scrub my gnashers before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout7}
+  - {text: "the kids haven't done their teeth yet and it's nearly lights out", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout7}
+  - {text: "I need to give my sister a bell", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout7}
+  - {text: "I must ring my son to let him know I got home safe", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout7}
+  - {text: "I need something to haul all these apples in from the orchard", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout7}
+  - {text: "I've got an armful of toys and laundry to lug upstairs", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout7}
+  - {text: "I knocked the gravy over all across the tablecloth", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout7}
+  - {text: "oh no, the red wine went all over the carpet", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout7}
+  - {text: "gotta finish my spreadsheet for work tonight", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout7}
+  - {text: "I want to do some coding on my app", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout7}
+  - {text: "I'd like to fry up some mushrooms", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout7}
+  - {text: "I'm going to make a stir fry for dinner", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout7}
+  - {text: "I need to snip the label off my new jumper", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout7}
+  - {text: "this parcel's tied up with so much string I can't get it open", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout7}
+  - {text: "the grandkids want to sketch the cat", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout7}
+  - {text: "I fancy doodling while I'm stuck on hold", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout7}
+  - {text: "I need to bore a hole in the brick wall for a rawlplug", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout7}
+  - {text: "I've just climbed out of the bath dripping wet", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout7}
+  - {text: "the dog's come in soaked from the rain", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout7}
+  - {text: "I want my usual bowl with milk to start the day", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout7}
+  - {text: "I haven't had breakfast yet and the school bus comes at eight", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout7}
+  - {text: "I've got a cold and just fancy something hot and brothy for lunch", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout7}
+  - {text: "the tap under the sink is dripping, the nut needs tightening", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout7}
+  - {text: "the wheel on my bike is wobbly, the bolt has come loose", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout7}
+  - {text: "I need to knock a nail into the wall for this picture", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout7}
+  - {text: "the tent pegs won't go into the hard ground, they need bashing in", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout7}
+  - {text: "my stomach is rumbling", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout7}
+  - {text: "I'm a bit peckish", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout7}
+  - {text: "I'm chilled to the bone", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout7}
+  - {text: "brr, it's baltic in here", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout7}
+  - {text: "it's pitch black in here, I can't see a thing", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout7}
+  - {text: "the bulb's blown and it's too dark to see", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout7}
+  - {text: "I'd love a cuppa", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout7}
+  - {text: "I'm gasping for a brew", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout7}
+  - {text: "I need to check the sofa will fit through the doorway", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout7}
+  - {text: "I want to know the width of this window for new curtains", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout7}
+  - {text: "I want to listen to some tunes", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout7}
+  - {text: "this party's dead, it needs some beats", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout7}
+  - {text: "the grandkids want a kickabout outside", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout7}
+  - {text: "the kids want to play catch", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout7}
+  - {text: "I fancy curling up with a good story", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout7}
+  - {text: "I want to finish the chapter I was on last night", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout7}
+  - {text: "I need to cut this plank of wood in two", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout7}
+  - {text: "I need to pass the nibbles round to our visitors", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout7}
+  - {text: "guests are arriving and I need to hand round the drinks", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout7}
+  - {text: "I can barely keep my eyes open", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout7}
+  - {text: "I fancy a kip on the sofa", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout7}
+  - {text: "I need to fasten these sheets of the report together at the corner", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout7}
+  - {text: "the corner of my poster keeps peeling off the wall", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout7}
+  - {text: "I've ripped a page in my notebook and want to mend it", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout7}
+  - {text: "my throat is like sandpaper", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout7}
+  - {text: "my mouth's as dry as the desert", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout7}
+  - {text: "I have to be up at five tomorrow for my flight", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout7}
+  - {text: "I don't want to sleep through my interview tomorrow morning", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout7}
+  - {text: "my fingers are all sticky from the jam", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout7}
+  - {text: "I've just changed a nappy and need to scrub up", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout7}
+  - {text: "I want to catch the footie on telly", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout7}
+  - {text: "my programme's about to start on the other channel", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout7}
+  - {text: "I need to sign this birthday card", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout7}
+  - {text: "I want to scribble down the recipe before I forget", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout7}
+  - {text: "", reject: "EMPTY", split: holdout7}
+  - {text: "   ", reject: "EMPTY", split: holdout7}
+  - {text: "blorp zzkt wibble", reject: "NONSENSE", split: holdout7}
+  - {text: "morning, robot!", reject: "NONSENSE", split: holdout7}
+  - {text: "the cat's asleep on the windowsill", reject: "NONSENSE", split: holdout7}
+  - {text: "lol ok whatever", reject: "NONSENSE", split: holdout7}
+  - {text: "hoover the landing", reject: "UNKNOWN_ACTION", split: holdout7}
+  - {text: "fold the laundry", reject: "UNKNOWN_ACTION", split: holdout7}
+  - {text: "defrost the freezer", reject: "UNKNOWN_ACTION", split: holdout7}
+  - {text: "polish my shoes", reject: "UNKNOWN_ACTION", split: holdout7}
+  - {text: "where's the pantry?", reject: "QUESTION", split: holdout7}
+  - {text: "is the back door locked?", reject: "QUESTION", split: holdout7}
+  - {text: "what time is it?", reject: "QUESTION", split: holdout7}
+  - {text: "is the oven still on?", reject: "QUESTION", split: holdout7}
+  - {text: "don't go into the nursery, the baby's sleeping", reject: "NEGATION", split: holdout7}
+  - {text: "please don't bring me the biscuit tin", reject: "NEGATION", split: holdout7}
+  - {text: "no, don't grab the scissors", reject: "NEGATION", split: holdout7}
+  - {text: "tell the kids their dinner is ready", reject: "OUT_OF_SCOPE", split: holdout7}
+  - {text: "count the chairs in the dining room", reject: "OUT_OF_SCOPE", split: holdout7}
+  - {text: "show the plumber to the downstairs loo", reject: "OUT_OF_SCOPE", split: holdout7}
+  - {text: "put the milk back in the fridge", reject: "OUT_OF_SCOPE", split: holdout7}
+  - {text: "fetch me", reject: "MISSING_TARGET", split: holdout7}
+  - {text: "head over to", reject: "MISSING_TARGET", split: holdout7}
+  - {text: "pick up", reject: "MISSING_TARGET", split: holdout7}
+  - {text: "right so what I was thinking, and my husband agrees although he never listens to a word I say, is that before the grandchildren arrive on Saturday for the weekend, because they always make such a mess of everything, you might go through to the kitchen and have a good look around for the big blue mixing bowl that my sister gave me years ago at Christmas, you know the one I mean, and then bring it to me here in the conservatory", reject: "TOO_LONG", split: holdout7}
+# holdout8: written blind (parser and other corpora not read), 160 commands: a usability-study transcript
+# with hesitations, self-corrections and indirect requests. First look (before any of its failures were
+# read): L1 20/25, L2 19/25, L3 19/25, L4 43/60 (71.7 %), rejections 22/25.
+  - {text: "uh, could you pop into the box room for me", level: 1, steps: "nav box room", location: "box room", object: null, need: null, split: holdout8}
+  - {text: "head up to the landing please", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout8}
+  - {text: "go to the kitchen, no, the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout8}
+  - {text: "erm, off you go to the scullery, would you", level: 1, steps: "nav scullery", location: "scullery", object: null, need: null, split: holdout8}
+  - {text: "y'all mosey on over to the porch now", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout8}
+  - {text: "please go to the laundry room", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout8}
+  - {text: "I wonder if you could make your way to the den", level: 1, steps: "nav den", location: "den", object: null, need: null, split: holdout8}
+  - {text: "go to the rec room and then the garage", level: 1, steps: "nav rec room, nav garage", location: "rec room", object: null, need: null, split: holdout8}
+  - {text: "navigate to the ensuite", level: 1, steps: "nav ensuite", location: "ensuite", object: null, need: null, split: holdout8}
+  - {text: "go over by the fireplace", level: 1, steps: "nav fireplace", location: "fireplace", object: null, need: null, split: holdout8}
+  - {text: "move over to the armchair, please", level: 1, steps: "nav armchair", location: "armchair", object: null, need: null, split: holdout8}
+  - {text: "go stand next to the bookcase, would you?", level: 1, steps: "nav bookcase", location: "bookcase", object: null, need: null, split: holdout8}
+  - {text: "any chance you could head to the utility room?", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout8}
+  - {text: "please, you go now into the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout8}
+  - {text: "kindly proceed to the balcony", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout8}
+  - {text: "okay, so, go to the nursery", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout8}
+  - {text: "roll on over to the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout8}
+  - {text: "go up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout8}
+  - {text: "while I stir this sauce, go to the pantry, love", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout8}
+  - {text: "head to the study, then the master bedroom", level: 1, steps: "nav study, nav master bedroom", location: "study", object: null, need: null, split: holdout8}
+  - {text: "would you mind going to the downstairs loo", level: 1, steps: "nav downstairs loo", location: "downstairs loo", object: null, need: null, split: holdout8}
+  - {text: "go to the bathroom, sorry, I mean the wet room", level: 1, steps: "nav wet room", location: "wet room", object: null, need: null, split: holdout8}
+  - {text: "drive over to the dining table", level: 1, steps: "nav dining table", location: "dining table", object: null, need: null, split: holdout8}
+  - {text: "please navigate to the hall closet", level: 1, steps: "nav hall closet", location: "hall closet", object: null, need: null, split: holdout8}
+  - {text: "uh, go to the, uh, the playroom", level: 1, steps: "nav playroom", location: "playroom", object: null, need: null, split: holdout8}
+  - {text: "grab the dustpan from the utility room", level: 2, steps: "nav utility room, take dustpan", location: "utility room", object: "dustpan", need: null, split: holdout8}
+  - {text: "could you fetch me the colander from the scullery", level: 2, steps: "nav scullery, bring colander", location: "scullery", object: "colander", need: null, split: holdout8}
+  - {text: "go to the bathroom and bring my hairbrush", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout8}
+  - {text: "find the tupperware in the pantry", level: 2, steps: "nav pantry, find tupperware", location: "pantry", object: "tupperware", need: null, split: holdout8}
+  - {text: "erm, the sellotape, it's in the study, bring it here would you", level: 2, steps: "nav study, bring sellotape", location: "study", object: "sellotape", need: null, split: holdout8}
+  - {text: "look for my slippers in the den", level: 2, steps: "nav den, find slipper", location: "den", object: "slipper", need: null, split: holdout8}
+  - {text: "pick up the watering can on the porch", level: 2, steps: "nav porch, take watering can", location: "porch", object: "watering can", need: null, split: holdout8}
+  - {text: "any chance you could nip to the landing and get the laundry basket?", level: 2, steps: "nav landing, take laundry basket", location: "landing", object: "laundry basket", need: null, split: holdout8}
+  - {text: "I wonder if you could bring me the biscuit tin from the kitchen, no, the dining room", level: 2, steps: "nav dining room, bring biscuit tin", location: "dining room", object: "biscuit tin", need: null, split: holdout8}
+  - {text: "go to the garage and fetch the jump leads", level: 2, steps: "nav garage, bring jump lead", location: "garage", object: "jump lead", need: null, split: holdout8}
+  - {text: "locate the rolling pin in the kitchen", level: 2, steps: "nav kitchen, find rolling pin", location: "kitchen", object: "rolling pin", need: null, split: holdout8}
+  - {text: "there's a teddy bear in the nursery, bring it to me", level: 2, steps: "nav nursery, bring teddy bear", location: "nursery", object: "teddy bear", need: null, split: holdout8}
+  - {text: "fetch that flashlight from the shed, partner", level: 2, steps: "nav shed, bring flashlight", location: "shed", object: "flashlight", need: null, split: holdout8}
+  - {text: "please bring me from the cellar the bottle of water", level: 2, steps: "nav cellar, bring bottle of water", location: "cellar", object: "bottle of water", need: null, split: holdout8}
+  - {text: "kindly fetch the tiffin box from the kitchen", level: 2, steps: "nav kitchen, bring tiffin box", location: "kitchen", object: "tiffin box", need: null, split: holdout8}
+  - {text: "head to the laundry room and take the clothes pegs", level: 2, steps: "nav laundry room, take clothes peg", location: "laundry room", object: "clothes peg", need: null, split: holdout8}
+  - {text: "find the remote in the rec room, then bring it to me", level: 2, steps: "nav rec room, bring remote", location: "rec room", object: "remote", need: null, split: holdout8}
+  - {text: "go into the ensuite and get my razor", level: 2, steps: "nav ensuite, take razor", location: "ensuite", object: "razor", need: null, split: holdout8}
+  - {text: "could you get the umbrella from the hall stand", level: 2, steps: "nav hall stand, take umbrella", location: "hall stand", object: "umbrella", need: null, split: holdout8}
+  - {text: "bring the cushion from the sofa", level: 2, steps: "nav sofa, bring cushion", location: "sofa", object: "cushion", need: null, split: holdout8}
+  - {text: "grab the coasters off the coffee table", level: 2, steps: "nav coffee table, take coaster", location: "coffee table", object: "coaster", need: null, split: holdout8}
+  - {text: "fetch the oven gloves from the kitchen", level: 2, steps: "nav kitchen, bring oven glove", location: "kitchen", object: "oven glove", need: null, split: holdout8}
+  - {text: "look in the attic for the suitcase", level: 2, steps: "nav attic, find suitcase", location: "attic", object: "suitcase", need: null, split: holdout8}
+  - {text: "go to the box room and pick up the hoover", level: 2, steps: "nav box room, take hoover", location: "box room", object: "hoover", need: null, split: holdout8}
+  - {text: "pop out to the conservatory and bring back the trowel", level: 2, steps: "nav conservatory, bring trowel", location: "conservatory", object: "trowel", need: null, split: holdout8}
+  - {text: "bring me a tea towel", level: 3, steps: "bring tea towel", location: null, object: "tea towel", need: null, split: holdout8}
+  - {text: "find the car keys", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout8}
+  - {text: "uh, could you pick up that sock", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout8}
+  - {text: "fetch the ladle", level: 3, steps: "bring ladle", location: null, object: "ladle", need: null, split: holdout8}
+  - {text: "hand me the sellotape, would you", level: 3, steps: "bring sellotape", location: null, object: "sellotape", need: null, split: holdout8}
+  - {text: "locate my wallet", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout8}
+  - {text: "I wonder if you could fetch my cardigan", level: 3, steps: "bring cardigan", location: null, object: "cardigan", need: null, split: holdout8}
+  - {text: "any chance you could grab the hairbrush?", level: 3, steps: "take hairbrush", location: null, object: "hairbrush", need: null, split: holdout8}
+  - {text: "bring the colander to the kitchen", level: 3, steps: "bring colander > kitchen", location: null, object: "colander", need: null, split: holdout8}
+  - {text: "bring the laundry basket up to the landing", level: 3, steps: "bring laundry basket > landing", location: null, object: "laundry basket", need: null, split: holdout8}
+  - {text: "look for the baby monitor", level: 3, steps: "find baby monitor", location: null, object: "baby monitor", need: null, split: holdout8}
+  - {text: "give me the tupperware", level: 3, steps: "bring tupperware", location: null, object: "tupperware", need: null, split: holdout8}
+  - {text: "fetch me my hat, would ya", level: 3, steps: "bring hat", location: null, object: "hat", need: null, split: holdout8}
+  - {text: "please, you bring me the newspaper", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout8}
+  - {text: "kindly bring me the umbrella", level: 3, steps: "bring umbrella", location: null, object: "umbrella", need: null, split: holdout8}
+  - {text: "pick up the toy car", level: 3, steps: "take toy car", location: null, object: "toy car", need: null, split: holdout8}
+  - {text: "could you bring the nappy bag up to the nursery", level: 3, steps: "bring nappy bag > nursery", location: null, object: "nappy bag", need: null, split: holdout8}
+  - {text: "find the dog lead", level: 3, steps: "find dog lead", location: null, object: "dog lead", need: null, split: holdout8}
+  - {text: "erm, get the, uh, the corkscrew", level: 3, steps: "take corkscrew", location: null, object: "corkscrew", need: null, split: holdout8}
+  - {text: "grab my phone charger", level: 3, steps: "take phone charger", location: null, object: "phone charger", need: null, split: holdout8}
+  - {text: "fetch the watering can, no wait, the spray bottle", level: 3, steps: "bring spray bottle", location: null, object: "spray bottle", need: null, split: holdout8}
+  - {text: "bring me the ketchup, yeah?", level: 3, steps: "bring ketchup", location: null, object: "ketchup", need: null, split: holdout8}
+  - {text: "go and find the torch", level: 3, steps: "find torch", location: null, object: "torch", need: null, split: holdout8}
+  - {text: "hand me that whisk, I'm mid-recipe", level: 3, steps: "bring whisk", location: null, object: "whisk", need: null, split: holdout8}
+  - {text: "bring the post to the study", level: 3, steps: "bring post > study", location: null, object: "post", need: null, split: holdout8}
+  - {text: "erm, my teeth feel all furry, I need to do them before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout8}
+  - {text: "I need to ring the doctor's surgery before they close", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout8}
+  - {text: "I'd like to give my mam a bell, she'll be wondering where I am", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout8}
+  - {text: "I can't hold all these vegetables in my arms", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout8}
+  - {text: "there's a heap of clean washing to take upstairs and my arms are full already", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout8}
+  - {text: "the toddler just tipped his juice all over the kitchen floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout8}
+  - {text: "oh no, I've knocked red wine across the carpet", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout8}
+  - {text: "I need to update the spreadsheet for the allotment committee", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout8}
+  - {text: "I've got to type up my essay tonight", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout8}
+  - {text: "I want to fry some eggs for the kids", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout8}
+  - {text: "right, I'm about to saute these onions", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout8}
+  - {text: "I need to snip the label off this jumper", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout8}
+  - {text: "this ribbon needs trimming before I wrap the present", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout8}
+  - {text: "I'd like to sketch the view from the window", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout8}
+  - {text: "my little one wants to doodle a picture of the cat", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout8}
+  - {text: "I have to bore a hole through the brick for the aerial cable", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout8}
+  - {text: "I've just stepped out of the shower and I'm dripping", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout8}
+  - {text: "I've just washed my hair and it's dripping down my neck", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout8}
+  - {text: "I haven't had my breakfast yet", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout8}
+  - {text: "I've not had my brekkie yet and I'm after a bowl of something with milk", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout8}
+  - {text: "I feel like having soup for lunch", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout8}
+  - {text: "the cupboard handle's wobbly, the nut needs tightening", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout8}
+  - {text: "the pipe under the sink is leaking at the joint", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout8}
+  - {text: "I need to knock a nail into the wall for this picture frame", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout8}
+  - {text: "these tent pegs won't go into the ground", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout8}
+  - {text: "my stomach's rumbling", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout8}
+  - {text: "I could murder a snack right now", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout8}
+  - {text: "I'm starving", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout8}
+  - {text: "brr, my hands are like ice", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout8}
+  - {text: "I'm chilled to the bone after that walk", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout8}
+  - {text: "I'm freezing", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout8}
+  - {text: "it's too dark in here to see anything", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout8}
+  - {text: "the bulb's gone in the hall and I can't see where I'm going", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout8}
+  - {text: "I'd like to brew a pot of Earl Grey", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout8}
+  - {text: "time for some masala chai, I think", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout8}
+  - {text: "I need to check how wide this doorway is before the sofa comes", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout8}
+  - {text: "I'm in the mood for some Dolly Parton", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout8}
+  - {text: "I want to listen to some jazz while I tidy up", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout8}
+  - {text: "the kids are begging for a kickabout in the garden", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout8}
+  - {text: "the dog's desperate to chase something round the yard", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout8}
+  - {text: "I want to finish that chapter I started last night", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout8}
+  - {text: "I need to saw this plank in two", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout8}
+  - {text: "the guests have arrived and I need to hand round the drinks", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout8}
+  - {text: "I've got canapes to offer round to everyone at the party", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout8}
+  - {text: "I'm ready to hit the hay", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout8}
+  - {text: "I could nod off right here, I just need something under my head", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout8}
+  - {text: "I need to fasten these pages together at the corner", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout8}
+  - {text: "I need to seal up this parcel", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout8}
+  - {text: "this torn page needs mending with something sticky", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout8}
+  - {text: "my mouth is as dry as a bone", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout8}
+  - {text: "I'm spitting feathers here", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout8}
+  - {text: "I'm really thirsty", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout8}
+  - {text: "I'm worried I'll sleep through my early shift tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout8}
+  - {text: "I've got to be up at five for my flight", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout8}
+  - {text: "my fingers are all sticky from the jam", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout8}
+  - {text: "I've been repotting plants and my hands are covered in soil", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout8}
+  - {text: "I want to switch over to the football", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout8}
+  - {text: "my programme's about to start on channel four", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout8}
+  - {text: "I need to jot down this phone number", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout8}
+  - {text: "I need to sign this birthday card", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout8}
+  - {text: "", reject: "EMPTY", split: holdout8}
+  - {text: "   ", reject: "EMPTY", split: holdout8}
+  - {text: "blorp fizzle wump", reject: "NONSENSE", split: holdout8}
+  - {text: "lovely weather we're having", reject: "NONSENSE", split: holdout8}
+  - {text: "you're a clever little machine", reject: "NONSENSE", split: holdout8}
+  - {text: "my granddaughter started school today", reject: "NONSENSE", split: holdout8}
+  - {text: "water the tomato plants", reject: "UNKNOWN_ACTION", split: holdout8}
+  - {text: "could you wash up the dinner plates", reject: "UNKNOWN_ACTION", split: holdout8}
+  - {text: "hoover the stairs", reject: "UNKNOWN_ACTION", split: holdout8}
+  - {text: "feed the goldfish", reject: "UNKNOWN_ACTION", split: holdout8}
+  - {text: "where did I leave my glasses?", reject: "QUESTION", split: holdout8}
+  - {text: "is the back door locked?", reject: "QUESTION", split: holdout8}
+  - {text: "what time is it?", reject: "QUESTION", split: holdout8}
+  - {text: "have you seen the cat anywhere?", reject: "QUESTION", split: holdout8}
+  - {text: "don't go into the nursery, the baby's asleep", reject: "NEGATION", split: holdout8}
+  - {text: "please don't touch my laptop", reject: "NEGATION", split: holdout8}
+  - {text: "never go in the box room", reject: "NEGATION", split: holdout8}
+  - {text: "tell the kids their tea is ready", reject: "OUT_OF_SCOPE", split: holdout8}
+  - {text: "how many eggs are left in the box", reject: "OUT_OF_SCOPE", split: holdout8}
+  - {text: "show the plumber to the bathroom", reject: "OUT_OF_SCOPE", split: holdout8}
+  - {text: "put the shopping on the counter", reject: "OUT_OF_SCOPE", split: holdout8}
+  - {text: "bring me, erm", reject: "MISSING_TARGET", split: holdout8}
+  - {text: "go to the", reject: "MISSING_TARGET", split: holdout8}
+  - {text: "could you go and find", reject: "MISSING_TARGET", split: holdout8}
+  - {text: "right, so, the thing is, my sister is coming round on Saturday with her three kids and her husband, who I honestly can't stand, and I was thinking that before they all get here we might want to tidy up a bit, maybe clear the toys out of the lounge, and then when you've done all that could you possibly go to the kitchen and bring me a glass of water because I've been talking for ages and my throat is getting really quite sore now", reject: "TOO_LONG", split: holdout8}
+# holdout9: written blind (parser and other corpora not read), 160 commands: a family's app messages and
+# short spoken commands over a week. First look (before any of its failures were read): L1 22/25, L2 20/25,
+# L3 24/25, L4 52/60 (86.7 %), rejections 25/25. 11 of its texts are word for word in language_corpus.yaml
+# (as 7 of holdout7's and 7 of holdout8's): helpers writing 'blind' still write like the earlier authors.
+# Second look at the end of the session's work, still unread: L1 22/25, L2 21/25, L3 24/25, L4 54/60 (90 %),
+# rejections 25/25. Its failures were then read: no longer blind.
+  - {text: "go to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout9}
+  - {text: "head up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout9}
+  - {text: "can you go to the study please", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout9}
+  - {text: "go 2 the nursery", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout9}
+  - {text: "pop out to the back porch", level: 1, steps: "nav back porch", location: "back porch", object: null, need: null, split: holdout9}
+  - {text: "go to the front door", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout9}
+  - {text: "move over to the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout9}
+  - {text: "navigate to the games room", level: 1, steps: "nav games room", location: "games room", object: null, need: null, split: holdout9}
+  - {text: "go to the walk-in pantry", level: 1, steps: "nav walk-in pantry", location: "walk-in pantry", object: null, need: null, split: holdout9}
+  - {text: "head to the laundry room and then go to the hallway", level: 1, steps: "nav laundry room, nav hallway", location: "laundry room", object: null, need: null, split: holdout9}
+  - {text: "go to the kitchen and then the dining room", level: 1, steps: "nav kitchen, nav dining room", location: "kitchen", object: null, need: null, split: holdout9}
+  - {text: "could you make your way to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout9}
+  - {text: "get yourself over to the bookcase", level: 1, steps: "nav bookcase", location: "bookcase", object: null, need: null, split: holdout9}
+  - {text: "go to teh garage", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout9}
+  - {text: "go upstairs to the landing", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout9}
+  - {text: "drive over to my desk", level: 1, steps: "nav desk", location: "desk", object: null, need: null, split: holdout9}
+  - {text: "go to the bathroom pls", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout9}
+  - {text: "go and stand next to the fridge", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout9}
+  - {text: "head into the living room, the kids want you in there", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout9}
+  - {text: "go to the master bedroom", level: 1, steps: "nav master bedroom", location: "master bedroom", object: null, need: null, split: holdout9}
+  - {text: "roll over to the armchair", level: 1, steps: "nav armchair", location: "armchair", object: null, need: null, split: holdout9}
+  - {text: "GO TO THE SHED", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout9}
+  - {text: "Would you kindly proceed to the guest bedroom, thank you so much", level: 1, steps: "nav guest bedroom", location: "guest bedroom", object: null, need: null, split: holdout9}
+  - {text: "go out to the patio", level: 1, steps: "nav patio", location: "patio", object: null, need: null, split: holdout9}
+  - {text: "go to the hall and then up to the office", level: 1, steps: "nav hall, nav office", location: "hall", object: null, need: null, split: holdout9}
+  - {text: "go to the kitchen and bring me a glass", level: 2, steps: "nav kitchen, bring glass", location: "kitchen", object: "glass", need: null, split: holdout9}
+  - {text: "grab the phone charger from the study", level: 2, steps: "nav study, take phone charger", location: "study", object: "phone charger", need: null, split: holdout9}
+  - {text: "find the hairdryer in the bathroom", level: 2, steps: "nav bathroom, find hairdryer", location: "bathroom", object: "hairdryer", need: null, split: holdout9}
+  - {text: "get the oven gloves from the kitchen", level: 2, steps: "nav kitchen, take oven glove", location: "kitchen", object: "oven glove", need: null, split: holdout9}
+  - {text: "fetch the stapler from the office", level: 2, steps: "nav office, bring stapler", location: "office", object: "stapler", need: null, split: holdout9}
+  - {text: "look for my glasses case in the living room", level: 2, steps: "nav living room, find glasses case", location: "living room", object: "glasses case", need: null, split: holdout9}
+  - {text: "go to the garage and grab the torch", level: 2, steps: "nav garage, take torch", location: "garage", object: "torch", need: null, split: holdout9}
+  - {text: "can you bring me the remote from the lounge", level: 2, steps: "nav lounge, bring remote", location: "lounge", object: "remote", need: null, split: holdout9}
+  - {text: "pick up the teddy from the nursery", level: 2, steps: "nav nursery, take teddy", location: "nursery", object: "teddy", need: null, split: holdout9}
+  - {text: "there's a box of photos in the attic, can you bring it down to me", level: 2, steps: "nav attic, bring box of photos", location: "attic", object: "box of photos", need: null, split: holdout9}
+  - {text: "go to the utility room and get the laundry basket", level: 2, steps: "nav utility room, take laundry basket", location: "utility room", object: "laundry basket", need: null, split: holdout9}
+  - {text: "fetch my slippers from the bedroom, my feet are freezing", level: 2, steps: "nav bedroom, bring slipper", location: "bedroom", object: "slipper", need: null, split: holdout9}
+  - {text: "find the car keys in the hallway then bring them to me", level: 2, steps: "nav hallway, bring car key", location: "hallway", object: "car key", need: null, split: holdout9}
+  - {text: "get the watering can off the back porch", level: 2, steps: "nav back porch, take watering can", location: "back porch", object: "watering can", need: null, split: holdout9}
+  - {text: "bring the baby monitor from the nursery to the kitchen", level: 2, steps: "nav nursery, bring baby monitor > kitchen", location: "nursery", object: "baby monitor", need: null, split: holdout9}
+  - {text: "go 2 the shed n get the spirit level", level: 2, steps: "nav shed, take spirit level", location: "shed", object: "spirit level", need: null, split: holdout9}
+  - {text: "look for the tv guide on the coffee table", level: 2, steps: "nav coffee table, find tv guide", location: "coffee table", object: "tv guide", need: null, split: holdout9}
+  - {text: "please could you fetch the first aid kit from the bathroom cabinet", level: 2, steps: "nav bathroom cabinet, bring first aid kit", location: "bathroom cabinet", object: "first aid kit", need: null, split: holdout9}
+  - {text: "get the ketchup out of the walk-in pantry", level: 2, steps: "nav walk-in pantry, take ketchup", location: "walk-in pantry", object: "ketchup", need: null, split: holdout9}
+  - {text: "find the dog lead in the porch", level: 2, steps: "nav porch, find dog lead", location: "porch", object: "dog lead", need: null, split: holdout9}
+  - {text: "head to the games room and pick up the dartboard", level: 2, steps: "nav games room, take dartboard", location: "games room", object: "dartboard", need: null, split: holdout9}
+  - {text: "grab my hairbrush off the bedside table", level: 2, steps: "nav bedside table, take hairbrush", location: "bedside table", object: "hairbrush", need: null, split: holdout9}
+  - {text: "go to the laundry room and fetch the iron", level: 2, steps: "nav laundry room, bring iron", location: "laundry room", object: "iron", need: null, split: holdout9}
+  - {text: "bring me the cushion from the sofa", level: 2, steps: "nav sofa, bring cushion", location: "sofa", object: "cushion", need: null, split: holdout9}
+  - {text: "kitchen - grab the kettle", level: 2, steps: "nav kitchen, take kettle", location: "kitchen", object: "kettle", need: null, split: holdout9}
+  - {text: "bring me the torch, there's a power cut", level: 3, steps: "bring torch", location: null, object: "torch", need: null, split: holdout9}
+  - {text: "find my glasses case", level: 3, steps: "find glasses case", location: null, object: "glasses case", need: null, split: holdout9}
+  - {text: "pick up that sock", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout9}
+  - {text: "fetch the tape measure", level: 3, steps: "bring tape measure", location: null, object: "tape measure", need: null, split: holdout9}
+  - {text: "get me a can of coke", level: 3, steps: "bring can of coke", location: null, object: "can of coke", need: null, split: holdout9}
+  - {text: "look for the tv remote", level: 3, steps: "find tv remote", location: null, object: "tv remote", need: null, split: holdout9}
+  - {text: "hand me the sellotape", level: 3, steps: "bring sellotape", location: null, object: "sellotape", need: null, split: holdout9}
+  - {text: "bring the laundry basket to the utility room", level: 3, steps: "bring laundry basket > utility room", location: null, object: "laundry basket", need: null, split: holdout9}
+  - {text: "pls bring my hoodie", level: 3, steps: "bring hoodie", location: null, object: "hoodie", need: null, split: holdout9}
+  - {text: "fetch the tennis ball", level: 3, steps: "bring tennis ball", location: null, object: "tennis ball", need: null, split: holdout9}
+  - {text: "find my wallet", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout9}
+  - {text: "pick up the lego", level: 3, steps: "take lego", location: null, object: "lego", need: null, split: holdout9}
+  - {text: "I need my inhaler, quick", level: 3, steps: "bring inhaler", location: null, object: "inhaler", need: null, split: holdout9}
+  - {text: "bring me the newspaper", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout9}
+  - {text: "get the hairdryer", level: 3, steps: "take hairdryer", location: null, object: "hairdryer", need: null, split: holdout9}
+  - {text: "fetch the bin bags", level: 3, steps: "bring bin bag", location: null, object: "bin bag", need: null, split: holdout9}
+  - {text: "bring me the stapler, this report won't staple itself", level: 3, steps: "bring stapler", location: null, object: "stapler", need: null, split: holdout9}
+  - {text: "hand me the hammer", level: 3, steps: "bring hammer", location: null, object: "hammer", need: null, split: holdout9}
+  - {text: "bring my laptop to the study", level: 3, steps: "bring laptop > study", location: null, object: "laptop", need: null, split: holdout9}
+  - {text: "grab the umbrella, it's pouring", level: 3, steps: "take umbrella", location: null, object: "umbrella", need: null, split: holdout9}
+  - {text: "locate the spare key", level: 3, steps: "find spare key", location: null, object: "spare key", need: null, split: holdout9}
+  - {text: "get me my water bottle", level: 3, steps: "bring water bottle", location: null, object: "water bottle", need: null, split: holdout9}
+  - {text: "Please would you be so kind as to fetch my handbag", level: 3, steps: "bring handbag", location: null, object: "handbag", need: null, split: holdout9}
+  - {text: "bring me a biro", level: 3, steps: "bring biro", location: null, object: "biro", need: null, split: holdout9}
+  - {text: "fetch the plasters, tom cut his knee", level: 3, steps: "bring plaster", location: null, object: "plaster", need: null, split: holdout9}
+  - {text: "my throat is so dry", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout9}
+  - {text: "I'm gasping for a drink after that run", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout9}
+  - {text: "im thirsty", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout9}
+  - {text: "my tummy keeps rumbling", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout9}
+  - {text: "I could do with a little snack", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout9}
+  - {text: "I'm hungry", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout9}
+  - {text: "I haven't had breakfast yet and I'm running late", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout9}
+  - {text: "I'm under the weather and fancy some soup for lunch", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout9}
+  - {text: "I'm about to fry some eggs", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout9}
+  - {text: "I want to make a stir fry tonight", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout9}
+  - {text: "oops I knocked the milk over", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout9}
+  - {text: "the dog tipped his water bowl over", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout9}
+  - {text: "my hands are sticky from the jam", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout9}
+  - {text: "I've got engine oil all over my hands", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout9}
+  - {text: "I got caught in the rain and I'm soaking", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout9}
+  - {text: "my hair is still wet from swimming", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout9}
+  - {text: "gotta do my teeth before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout9}
+  - {text: "I want to brush my teeth after that garlic bread", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout9}
+  - {text: "I need to ring the dentist to book an appointment", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout9}
+  - {text: "I've got too many groceries to carry in one go", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout9}
+  - {text: "I need something to collect all these apples in", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout9}
+  - {text: "I need to finish typing up my spreadsheet for work", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout9}
+  - {text: "I have to finish coding my project tonight", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout9}
+  - {text: "this tag won't come off my new jumper", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout9}
+  - {text: "I need to cut out these coupons", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout9}
+  - {text: "the kids want to do some colouring in", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout9}
+  - {text: "I feel like sketching the view", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout9}
+  - {text: "I need to make holes in the wall for the new shelf", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout9}
+  - {text: "I need to bore a hole through this plank", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout9}
+  - {text: "the bolt on my bike wheel has worked loose", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout9}
+  - {text: "the handle keeps wobbling, the screw needs tightening", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout9}
+  - {text: "I need to bang a nail in to hang a picture", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout9}
+  - {text: "these tent pegs won't go into the ground", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout9}
+  - {text: "it's pitch black in here", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout9}
+  - {text: "I can't see a thing, the power's gone", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout9}
+  - {text: "I fancy a cuppa", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout9}
+  - {text: "I'd love a coffee right now", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout9}
+  - {text: "brr, I'm chilled to the bone", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout9}
+  - {text: "my fingers are numb from the cold", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout9}
+  - {text: "I need to check how wide the window is for new curtains", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout9}
+  - {text: "I need to know the exact length of this rug", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout9}
+  - {text: "it's way too quiet in here, let's have some tunes", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout9}
+  - {text: "I want to listen to my playlist", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout9}
+  - {text: "the kids want a kickabout", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout9}
+  - {text: "the dog is bored and wants something to chase", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout9}
+  - {text: "I'd like to curl up with a good story", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout9}
+  - {text: "I've got a long train journey and nothing to read", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout9}
+  - {text: "this plank is too long and needs sawing in half", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout9}
+  - {text: "the guests have arrived and I need to hand round the drinks", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout9}
+  - {text: "I'm knackered, going to have a nap", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout9}
+  - {text: "my neck hurts, I need something soft to rest my head on", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout9}
+  - {text: "these loose pages keep getting mixed up, I need to fasten them together", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout9}
+  - {text: "this parcel needs sealing up", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout9}
+  - {text: "the poster keeps falling off the wall", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout9}
+  - {text: "I have to be up at six tomorrow for my flight", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout9}
+  - {text: "I can't risk oversleeping again tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout9}
+  - {text: "the match starts in five minutes", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout9}
+  - {text: "I want to catch the news on telly", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout9}
+  - {text: "I need to jot down this phone number", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout9}
+  - {text: "I have to sign this birthday card", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout9}
+  - {text: "", reject: "EMPTY", split: holdout9}
+  - {text: "   ", reject: "EMPTY", split: holdout9}
+  - {text: "asdfgh jkl", reject: "NONSENSE", split: holdout9}
+  - {text: "lovely weather today", reject: "NONSENSE", split: holdout9}
+  - {text: "thanks robot, you're a star", reject: "NONSENSE", split: holdout9}
+  - {text: "the cat is asleep", reject: "NONSENSE", split: holdout9}
+  - {text: "hoover the stairs", reject: "UNKNOWN_ACTION", split: holdout9}
+  - {text: "fold the washing", reject: "UNKNOWN_ACTION", split: holdout9}
+  - {text: "water the plants", reject: "UNKNOWN_ACTION", split: holdout9}
+  - {text: "open the curtains", reject: "UNKNOWN_ACTION", split: holdout9}
+  - {text: "where did I leave my keys?", reject: "QUESTION", split: holdout9}
+  - {text: "is the oven still on?", reject: "QUESTION", split: holdout9}
+  - {text: "what time is it", reject: "QUESTION", split: holdout9}
+  - {text: "which room is the cat in?", reject: "QUESTION", split: holdout9}
+  - {text: "don't go into the nursery, the baby is asleep", reject: "NEGATION", split: holdout9}
+  - {text: "do not touch my laptop", reject: "NEGATION", split: holdout9}
+  - {text: "no, don't fetch the scissors", reject: "NEGATION", split: holdout9}
+  - {text: "tell dad his tea is ready", reject: "OUT_OF_SCOPE", split: holdout9}
+  - {text: "count the chairs in the dining room", reject: "OUT_OF_SCOPE", split: holdout9}
+  - {text: "show the plumber where the bathroom is", reject: "OUT_OF_SCOPE", split: holdout9}
+  - {text: "put the milk back in the fridge", reject: "OUT_OF_SCOPE", split: holdout9}
+  - {text: "bring me", reject: "MISSING_TARGET", split: holdout9}
+  - {text: "go to the", reject: "MISSING_TARGET", split: holdout9}
+  - {text: "could you grab", reject: "MISSING_TARGET", split: holdout9}
+  - {text: "ok so this morning I was in a massive rush because the school run was chaos again and I think I left my blue work folder somewhere, maybe the study or maybe the kitchen, I honestly can't remember, and the cat keeps sneaking into the airing cupboard which is driving me mad, anyway if you could find the folder and bring it to me before I leave for work that would be brilliant, thanks", reject: "TOO_LONG", split: holdout9}

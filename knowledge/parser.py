@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import gc
 import logging
 import time
 from collections.abc import Iterable, Mapping
@@ -71,6 +72,11 @@ class CommandParser:
                 self.parse(warm_up)
             except CommandError:
                 pass
+        # spaCy's vocabulary, the lexicon and the label tables are several hundred thousand
+        # long-lived objects: a full garbage collection walking them took 80-110 ms in the middle
+        # of a parse. Frozen, they are left out of every later collection.
+        gc.collect()
+        gc.freeze()
 
     # ------------------------------------------------------------------ public API
 
