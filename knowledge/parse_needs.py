@@ -49,7 +49,8 @@ NEED_SIMILARITY = 0.5
 # A statement is a need's situation when its cosine similarity with one of the need's situation
 # sentences is at least SITUATION_SIMILARITY and beats every no-need statement by SITUATION_MARGIN.
 # Calibrated on the dev split: situations score 0.5-1.0 with margins 0.2-0.8; small talk scores
-# up to 0.5 with margins up to 0.2 (bench/bench_language.py).
+# up to 0.5 with margins up to 0.2 (bench/bench_language.py). With 747 situation sentences the
+# threshold is 0.53: over the read splits 0.50 let one more remark through, 0.56 lost a need.
 SITUATION_SIMILARITY = 0.53
 SITUATION_MARGIN = 0.15
 # A need label said as a predicate of something else ("my mouth feels *dry*") gives way to the
@@ -71,14 +72,14 @@ DRINK_SCORE = 0.7  # objects_for_need("thirst") score above which an object is a
 # first LEXICON_ADJECTIVE_RELATIVES of a state word, LEXICON_VERB_RELATIVES of a wanted action's verb
 # (hypernyms come first, so later ones drift: "fasten" -> "fix", "secure", "attach").
 LEXICON_SCORE = 0.8
+LEXICON_ADJECTIVE_RELATIVES = 3
+LEXICON_VERB_RELATIVES = 6
+_LEXICON_SPAN = "lexicon:"
 # A wanted action's need gives way to a need whose labels open with the same verb (or one of its
 # WordNet relatives) when the whole phrase is at least this similar to it and nearer than to the
 # need found: "cut this plank in two" is sawing (0.6) rather than cutting.
 SPECIALISED_SIMILARITY = 0.44
 SPECIALISED_MARGIN = 0.01
-LEXICON_ADJECTIVE_RELATIVES = 3
-LEXICON_VERB_RELATIVES = 6
-_LEXICON_SPAN = "lexicon:"
 
 _STATE_TAGS = frozenset({"JJ", "JJR", "JJS", "VBN"})
 _STATE_DEPS = frozenset({"acomp", "ROOT", "attr", "oprd", "conj", "xcomp", "ccomp"})
