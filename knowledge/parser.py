@@ -165,7 +165,8 @@ class CommandParser:
             raise rejections.missing_target(indefinite_need[0].verb or "bring", indefinite_need[0].verb_class,
                                             needs="name an object or say what you need")
         if commands:
-            commands = _with_heading_place(self._with_antecedent(commands, clauses, label_at, vocabulary), clauses)
+            commands = _with_heading_place(self._with_antecedent(_go_and_get(commands), clauses, label_at, vocabulary),
+                                           clauses)
             return self._steps.request(text, self._with_place_after(commands, clauses, label_at, vocabulary))
         if len(statements) > 1:
             self._needs.prefetch([c.span for c in statements])
@@ -255,6 +256,9 @@ class CommandParser:
             if clause.kind != "statement" or clause.span is None or clause.span.start < last.span.end:
                 continue
             tokens = [t for t in clause.span if not t.is_punct]
+            while len(tokens) > 2 and (tokens[0].lower_ in {"probably", "maybe", "perhaps"} or (
+                    tokens[0].lower_ == "i" and tokens[1].lower_ in {"think", "guess", "believe", "reckon"})):
+                tokens = tokens[1:] if tokens[0].lower_ != "i" else tokens[2:]  # "I think it's in the den"
             if not tokens or tokens[0].lower_ not in {"it", "it's", "its", "they", "they're", "that's", "that"}:
                 continue
             for phrase in self._clauses.phrases(tokens, label_at, vocabulary):
@@ -350,15 +354,32 @@ def _with_heading_place(commands: list[Clause], clauses: list[Clause]) -> list[C
     """'kitchen - grab the kettle', 'the garage: fetch the drill': a bare place said first is where
     the first command's object is, when it names none."""
     first = clauses[0]
-    if (first.kind != "command" or first.verb is not None or first.negated or len(first.phrases) != 1
-            or first.phrases[0].kind not in PLACE_KINDS or first is commands[0]):
+    if first.kind != "command" or first.verb is not None or first.negated or len(first.phrases) != 1 \
+            or first is commands[0]:
+        return commands
+    heading = first.phrases[0]
+    said_as_place = heading.kind is None and heading.head_pos in {"NOUN", "PROPN"} and (
+        heading.prep in rules.PLACE_PREPOSITIONS)  # "in the scullery, find the mug"
+    if heading.role != "thing" or not (heading.kind in PLACE_KINDS or said_as_place):
         return commands
     command = commands[0]
     if command.verb_class not in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING} or any(
             p.prep in rules.PLACE_PREPOSITIONS for p in command.phrases):
         return commands
-    where = dataclasses.replace(first.phrases[0], prep="in")
+    where = dataclasses.replace(heading, prep="in")
     return [dataclasses.replace(command, phrases=[*command.phrases, where]), *commands[1:]]
+
+
+def _go_and_get(commands: list[Clause]) -> list[Clause]:
+    """'go and get the mug' is a fetch, as "go get the mug" is: going to take a thing means
+    bringing it back."""
+    out = list(commands)
+    for k in range(len(out) - 1):
+        go, then = out[k], out[k + 1]
+        if (go.verb_class is VerbClass.NAVIGATE and not any(p.role == "thing" for p in go.phrases)
+                and then.verb_class is VerbClass.TAKE):
+            out[k + 1] = dataclasses.replace(then, verb_class=VerbClass.BRING)
+    return out
 
 
 def _bare_places(clauses: list[Clause]) -> list[Clause]:

@@ -343,3 +343,15 @@ def test_typed_shorthand_headings_and_compound_names(parser: CommandParser, comm
 def test_intentions_and_coordinated_nouns_stay_statements(parser: CommandParser, command: str, need: str) -> None:
     request = parser.parse(command)
     assert request.level == 4 and request.need == need
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("go and get the cup", FETCH),
+        ("in the scullery, find the cup", ["navigate:scullery", "search:cup", "approach:cup"]),
+        ("please find my cup, I think it's in the scullery", ["navigate:scullery", "search:cup", "approach:cup"]),
+    ],
+)
+def test_go_and_get_headings_and_hedged_places(parser: CommandParser, command: str, steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == [s.format("cup") for s in steps]
