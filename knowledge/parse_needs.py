@@ -21,6 +21,7 @@ A statement ("I am thirsty", "my cat is sleeping", "there is milk all over the f
    enough (``SITUATION_SIMILARITY``) and beats the best no-need statement by ``SITUATION_MARGIN``.
 4. Without prototypes (a knowledge without ``need_prototypes``), the clause is grounded against
    the need labels by embedding similarity.
+The grammar of these steps (who wants, what, said of whom) is in ``parse_need_grammar``.
 """
 
 from __future__ import annotations
@@ -32,14 +33,13 @@ import numpy as np
 import knowledge.spacy_support  # noqa: F401  (before spaCy: it keeps torch out)
 from spacy.language import Language
 from spacy.matcher import PhraseMatcher
-from spacy.tokens import Doc, Span, Token
+from spacy.tokens import Doc, Span
 from spacy.util import filter_spans
 
 from executive.errors import CommandError
 from executive.protocols import Knowledge
 from executive.requests import Candidate, ParsedRequest, TaskStep
-from knowledge import parse_rules as rules
-from knowledge import rejections
+from knowledge import parse_need_grammar as grammar
 from knowledge.lexicon import Lexicon
 from knowledge.parse_grounding import Grounder
 
@@ -80,18 +80,6 @@ _LEXICON_SPAN = "lexicon:"
 # need found: "cut this plank in two" is sawing (0.6) rather than cutting.
 SPECIALISED_SIMILARITY = 0.44
 SPECIALISED_MARGIN = 0.01
-
-_STATE_TAGS = frozenset({"JJ", "JJR", "JJS", "VBN"})
-_STATE_DEPS = frozenset({"acomp", "ROOT", "attr", "oprd", "conj", "xcomp", "ccomp"})
-_PRESENT_TAGS = frozenset({"VBG", "VBP", "VBZ", "VB"})
-_SPEAKER = frozenset({"i", "we"})
-_PAST_TIMES = frozenset({"yesterday", "ago", "earlier", "formerly", "once"})
-_PAST_UNITS = frozenset("night week weekend month year summer winter spring autumn fall time monday tuesday "
-                        "wednesday thursday friday saturday sunday christmas holiday holidays".split())
-_WANTING = rules.WANT_VERBS | {"have", "got", "gotta", "wanna", "must", "feel"}
-# Words of longing for a thing whatever their part of speech: "dying for", "desperate for", "time for".
-_LONGING = frozenset("beg die long yearn itch ache desperate time mood ready about".split())  # "about to fry"
-
 
 class NeedReader:
     """Finds the need a clause states and turns it into the request for an object that fulfils it."""
@@ -162,15 +150,15 @@ class NeedReader:
 
     def in_statement(self, span: Span | None, need_spans: list[Span]) -> tuple[str, str, float] | None:
         """The need a statement clause states (see the module docstring), or None."""
-        if span is None or _about_the_past(span):
+        if span is None or grammar.about_the_past(span):
             return None
         inside = [s for s in need_spans if s.start >= span.start and s.end <= span.end]
-        vouched = [s for s in inside if _speaker_needs(s, span)]
+        vouched = [s for s in inside if grammar.speaker_needs(s, span)]
         if vouched:
             need = self.need_in(span, vouched)
             if need is not None:
                 best = max(vouched, key=lambda s: (len(s), -s.start))
-                if self._prototypes is not None and len(best) == 1 and _said_of_something(best[0], span):
+                if self._prototypes is not None and len(best) == 1 and grammar.said_of_something(best[0], span):
                     scores = self._situation_scores(span)
                     if scores is not None:
                         other, score, _ = scores[0]
@@ -215,7 +203,7 @@ class NeedReader:
     def _specialised(self, span: Span, phrase: str, found: tuple[str, str, float]) -> tuple[str, str, float]:
         """The need of a more specific action with the same verb, when the whole phrase is nearer
         to it: "cut this plank in two" is sawing ("cut wood"), not cutting, though "cut" alone is."""
-        action = _wanted_action(span)
+        action = grammar.wanted_action(span)
         if action is None:
             return found
         verb = action[0].lemma_.lower()
@@ -232,7 +220,7 @@ class NeedReader:
     def _wanted_by_lexicon(self, span: Span, phrase: str) -> tuple[str, str, float] | None:
         """A wanted action whose verb the embedding could not place, by its WordNet relatives
         ("I need to *snip* the tags off": snip -> cut, cutting)."""
-        action = _wanted_action(span) if self._lexicon is not None else None
+        action = grammar.wanted_action(span) if self._lexicon is not None else None
         if action is None:
             return None
         label = self._lexicon.label_of(action[0].lemma_.lower(), "v", self._need_of_label, within=LEXICON_VERB_RELATIVES)
@@ -240,7 +228,7 @@ class NeedReader:
 
     def _wanted_readings(self, span: Span) -> tuple[str, list[str]] | None:
         """The wanted action as said, and the readings of it to ground: the phrase, and its verb."""
-        action = _wanted_action(span)
+        action = grammar.wanted_action(span)
         if action is None:
             return None
         verb, phrase = action
@@ -258,7 +246,7 @@ class NeedReader:
         terms: list[str] = []
         sentences: list[str] = []
         for span in spans:
-            if span is None or _about_the_past(span):
+            if span is None or grammar.about_the_past(span):
                 continue
             wanted = self._wanted_readings(span)
             terms += wanted[1] if wanted else []
@@ -267,7 +255,7 @@ class NeedReader:
 
     def by_situation(self, span: Span) -> tuple[str, str, float] | None:
         """The need whose situation sentences the clause is most like, when clearly so."""
-        if _told_of_others(span):
+        if grammar.told_of_others(span):
             return None
         scores = self._situation_scores(span)
         if not scores:
@@ -276,7 +264,7 @@ class NeedReader:
         if score >= SITUATION_SIMILARITY and score - no_need >= SITUATION_MARGIN:
             return span.text.lower().strip(" .!?,"), need, round(score, 4)
         runner_up = scores[1][1] if len(scores) > 1 else -1.0
-        if (_about_the_speaker(span) and score >= SPEAKER_SITUATION_SIMILARITY
+        if (grammar.about_the_speaker(span) and score >= SPEAKER_SITUATION_SIMILARITY
                 and score - no_need >= SPEAKER_SITUATION_MARGIN and score - runner_up >= SPEAKER_SITUATION_LEAD):
             return span.text.lower().strip(" .!?,"), need, round(score, 4)
         return None
@@ -300,7 +288,7 @@ class NeedReader:
     def _situation_readings(self, span: Span) -> list[str] | None:
         """The clause as said, and with any drink named in it read as "liquid" ("I spilled the
         cola" is like "I spilled a liquid")."""
-        phrase = _as_the_speaker(span).lower().strip(" .!?,")
+        phrase = grammar.as_the_speaker(span).lower().strip(" .!?,")
         if not any(ch.isalpha() for ch in phrase):
             return None
         readings = [phrase]
@@ -367,168 +355,3 @@ class _Prototypes:
         if not any(owners):
             return None
         return cls(list(texts), list(owners), np.asarray(vectors, dtype=np.float32))
-
-
-_AMBIENT = frozenset({"here", "in here", "this room"})
-_WANT_FRAMES = frozenset({"want", "need", "like", "love", "have", "must", "got", "gotta", "wanna", "wish", "try"})
-
-
-def _wanted_action(span: Span) -> tuple[Token, str] | None:
-    """(verb, "verb and its complements") of 'I need to X ...', 'I'd like to X', 'I must X', or None.
-    Subordinate clauses ('before I forget it') are left out; the speaker must be the subject."""
-    for tok in span:
-        if tok.pos_ != "VERB" or tok.tag_ not in {"VB", "VBP"}:
-            continue
-        frame = tok.head if tok.dep_ == "xcomp" else tok
-        if tok.dep_ == "conj" and tok.head.dep_ == "xcomp":
-            frame = tok.head.head  # "I need to answer my emails and update a spreadsheet"
-        if tok.dep_ == "relcl" and tok.head.lower_ in rules.INDEFINITES and tok.head.dep_ == "dobj":
-            frame = tok.head.head  # "I need something to fry these onions in"
-        modal = any(c.lower_ in {"must", "should", "gotta"} and c.dep_ == "aux" for c in tok.children)
-        suggested = tok.head.lemma_.lower() == "let" and any(c.dep_ == "nsubj" and c.lower_ in {"'s", "us"}
-                                                              for c in tok.children)  # "let's brew some tea"
-        if suggested:
-            frame = tok
-        elif frame is not tok and frame.lemma_.lower() not in _WANT_FRAMES and frame.lower_ not in _WANT_FRAMES:
-            continue  # (the lemma of "I've got to" is get)
-        elif frame is not tok and frame.lemma_.lower() in rules.LIKING_VERBS and not rules.wants(frame):
-            continue  # "I like to read in bed" is a habit
-        elif frame is tok and not modal:
-            continue
-        if not suggested and not _household_subject(frame):
-            continue
-        kept = [t for t in tok.subtree if span.start <= t.i < span.end
-                and not any(a.dep_ in {"advcl", "mark"} and a.i != tok.i and tok in a.ancestors for a in [t, *t.ancestors])
-                and t.dep_ != "aux" and not t.is_punct and not (t.dep_ == "nsubj" and t.head is tok)]
-        words = [t.lower_ for t in kept if t.tag_ != "PRP$" and t.pos_ != "DET"]
-        if words:
-            return tok, " ".join(words)
-    return None
-
-
-_HOUSEHOLD_PRONOUNS = frozenset({"i", "we", "he", "she", "they"})
-
-
-def _of_the_household(subject: Token) -> bool:
-    """The speaker or a person of the house: "I", "grandpa", "the kids", "my little one"."""
-    word = subject.lower_
-    if word in _HOUSEHOLD_PRONOUNS or word in rejections.PEOPLE - rejections.ANIMALS:
-        return True
-    return subject.lower_ == "one" and any(c.lower_ in {"my", "our"} for c in subject.children)  # "my little one"
-
-
-def _household_subject(verb: Token) -> bool:
-    """Whether the one who wants is someone errand serves: the speaker, a person of the house
-    ("grandpa wants to ...", "my little one wants to ..."), or, for a verb coordinated with one
-    that has such a subject, that subject ("I've reached the last page and want to ...")."""
-    subjects = [c for c in verb.children if c.dep_ == "nsubj"]
-    if not subjects and verb.dep_ == "conj":
-        subjects = [c for c in verb.head.children if c.dep_ == "nsubj"]
-    return any(_of_the_household(subject) for subject in subjects)
-
-
-def _as_the_speaker(span: Span) -> str:
-    """The clause with a household member who wants something put as "I": "grandpa wants to catch
-    up on the headlines" is compared with the needs' situations as "I want to catch up on the
-    headlines", not as the statement of a habit it resembles ("grandpa watches the news")."""
-    for tok in span:
-        want = tok.head
-        if tok.dep_ != "xcomp" or want.lemma_.lower() not in _WANT_FRAMES or not _household_subject(want):
-            continue
-        subject = next((c for c in want.children if c.dep_ == "nsubj"), None)
-        if subject is None or subject.lower_ in _SPEAKER:
-            return span.text
-        first, last = subject.left_edge.i, subject.right_edge.i
-        words = []
-        for t in span:
-            if first <= t.i < last:
-                continue
-            if t.i == last:
-                words.append("I ")
-            elif t.i == want.i and want.tag_ == "VBZ":
-                words.append(want.lemma_ + want.whitespace_)  # "wants" -> "want"
-            else:
-                words.append(t.text_with_ws)
-        return "".join(words)
-    return span.text
-
-
-def _about_the_speaker(span: Span) -> bool:
-    """The speaker, their body, or where they are: 'I ...', 'my toes are numb', 'it's dark in here'
-    (but not 'my cat is sleeping': a statement about someone else states no need of the speaker)."""
-    for tok in span:
-        if tok.dep_ not in {"nsubj", "nsubjpass", "expl"}:
-            continue
-        if tok.lower_ in {"i", "we", "it", "there"}:
-            return True
-        if tok.lemma_.lower() in rules.BODY_PARTS and any(c.lower_ in {"my", "our"} for c in tok.children):
-            return True
-    return any(t.lower_ == "here" for t in span)
-
-
-def _told_of_others(span: Span) -> bool:
-    """A finished event or a habit of someone else in the house: "the baby slept through the night",
-    "my sister makes great soup" (but not "the baby just flung her peas all over the floor")."""
-    root = span.root
-    subjects = [c for c in root.children if c.dep_ in {"nsubj", "nsubjpass"}]
-    if not subjects or any(c.lower_ in _SPEAKER | {"it", "there", "this", "that"} for c in subjects):
-        return False
-    if any(t.lower_ in {"just", "now", "again", "still", "all"} for t in span):
-        return False
-    if not all(_of_the_household(c) for c in subjects):
-        return False  # things that happened in the house are situations: "the lights went out"
-    return root.tag_ == "VBD" or (root.tag_ == "VBZ" and root.lemma_ != "be" and root.lemma_.lower() not in _WANTING)
-
-
-def _about_the_past(span: Span) -> bool:
-    """'I read that book last year', 'we went there yesterday': a past verb with a past time."""
-    past_verb = any(t.tag_ == "VBD" and t.dep_ in {"ROOT", "conj", "ccomp"} for t in span)
-    if not past_verb:
-        return False
-    for tok in span:
-        word = tok.lower_
-        since = any(a.lower_ in {"since", "for"} for a in tok.ancestors if a.i >= span.start)
-        if since:
-            continue
-        if word in _PAST_TIMES:
-            return True
-        if word == "last" and tok.head.lower_ in _PAST_UNITS:
-            return True
-    return False
-
-
-def _said_of_something(token: Token, clause: Span) -> bool:
-    """A predicate word with a subject that is no one of the household: "my mouth feels *dry*"
-    (but "the kids are *tired*" is said of people, as "I am tired" is)."""
-    head = token.head if token.dep_ in {"acomp", "attr", "oprd"} else token
-    subjects = [c for c in head.children if c.dep_ in {"nsubj", "nsubjpass"} and clause.start <= c.i < clause.end]
-    return bool(subjects) and not any(c.lower_ in _HOUSEHOLD_PRONOUNS or c.lower_ in rejections.PEOPLE
-                                      for c in subjects)
-
-
-def _speaker_needs(label: Span, clause: Span) -> bool:
-    """Whether the grammar says the need label states a need of the speaker (module docstring, 2)."""
-    root = label.root
-    if len(label) == len([t for t in clause if not t.is_punct]):
-        return True  # the whole clause: "hungry", "something to drink"
-    if any(t.dep_ in {"nsubj", "nsubjpass", "expl"} and label.start <= t.head.i < label.end for t in label):
-        return True  # a situation with its subject: "my hands are dirty", "it is dark"
-    if root.tag_ in _STATE_TAGS and root.dep_ in _STATE_DEPS:
-        return True  # "I am thirsty", "the kids are bored", "I feel peckish"
-    for ancestor in root.ancestors:
-        if ancestor.i < clause.start or ancestor.i >= clause.end:
-            break
-        if ancestor.lemma_.lower() in _WANTING and ancestor.pos_ in {"VERB", "AUX"} and (
-                ancestor.lemma_.lower() not in rules.LIKING_VERBS or rules.wants(ancestor)):
-            return True  # "I want to read", "I could use a drink", "I have to take notes"
-        if ancestor.lemma_.lower() in _LONGING:
-            return True  # "begging for a kickabout", "time for a cuppa", "in the mood for some tunes"
-    subjects = [c for c in root.children if c.dep_ in {"nsubj", "nsubjpass"}]
-    if subjects and root.tag_ in _PRESENT_TAGS and (all(c.lower_ in _SPEAKER for c in subjects) or (
-            root.tag_ == "VBG" and all(_of_the_household(c) for c in subjects))):
-        return True  # "I'm shivering", "we are starving", "my son is starving" (not "she goes to bed")
-    if root.dep_ == "dobj" and root.head.lemma_.lower() in {"have", "feel", "get"} and any(
-        c.dep_ == "nsubj" and c.lower_ in _SPEAKER for c in root.head.children
-    ):
-        return True  # "I have bad breath"
-    return False

@@ -1,0 +1,191 @@
+"""The grammar of a stated need: who wants, what they want to do, and whether a need word is said
+of the speaker (or someone of the house) now. Used by ``parse_needs.NeedReader``.
+
+    wanted_action(span)          # (verb, "fasten them at corner") of "I need to fasten them at the corner"
+    speaker_needs(label, span)   # whether "thirsty" in "the kids are thirsty" states their need
+    told_of_others(span)         # "the baby slept through the night": an event, no situation
+"""
+
+from __future__ import annotations
+
+import knowledge.spacy_support  # noqa: F401  (before spaCy: it keeps torch out)
+from spacy.tokens import Span, Token
+
+from knowledge import parse_rules as rules
+from knowledge import rejections
+
+STATE_TAGS = frozenset({"JJ", "JJR", "JJS", "VBN"})
+STATE_DEPS = frozenset({"acomp", "ROOT", "attr", "oprd", "conj", "xcomp", "ccomp"})
+PRESENT_TAGS = frozenset({"VBG", "VBP", "VBZ", "VB"})
+SPEAKER = frozenset({"i", "we"})
+PAST_TIMES = frozenset({"yesterday", "ago", "earlier", "formerly", "once"})
+PAST_UNITS = frozenset("night week weekend month year summer winter spring autumn fall time monday tuesday "
+                        "wednesday thursday friday saturday sunday christmas holiday holidays".split())
+WANTING = rules.WANT_VERBS | {"have", "got", "gotta", "wanna", "must", "feel"}
+# Words of longing for a thing whatever their part of speech: "dying for", "desperate for", "time for".
+LONGING = frozenset("beg die long yearn itch ache desperate time mood ready about".split())  # "about to fry"
+
+
+WANT_FRAMES = frozenset({"want", "need", "like", "love", "have", "must", "got", "gotta", "wanna", "wish", "try"})
+
+
+def wanted_action(span: Span) -> tuple[Token, str] | None:
+    """(verb, "verb and its complements") of 'I need to X ...', 'I'd like to X', 'I must X', or None.
+    Subordinate clauses ('before I forget it') are left out; the one who wants is the speaker or
+    someone of the house (``household_subject``), or it is the speaker's "let's"."""
+    for tok in span:
+        if tok.pos_ != "VERB" or tok.tag_ not in {"VB", "VBP"}:
+            continue
+        frame = tok.head if tok.dep_ == "xcomp" else tok
+        if tok.dep_ == "conj" and tok.head.dep_ == "xcomp":
+            frame = tok.head.head  # "I need to answer my emails and update a spreadsheet"
+        if tok.dep_ == "relcl" and tok.head.lower_ in rules.INDEFINITES and tok.head.dep_ == "dobj":
+            frame = tok.head.head  # "I need something to fry these onions in"
+        modal = any(c.lower_ in {"must", "should", "gotta"} and c.dep_ == "aux" for c in tok.children)
+        suggested = tok.head.lemma_.lower() == "let" and any(c.dep_ == "nsubj" and c.lower_ in {"'s", "us"}
+                                                              for c in tok.children)  # "let's brew some tea"
+        if suggested:
+            frame = tok
+        elif frame is not tok and frame.lemma_.lower() not in WANT_FRAMES and frame.lower_ not in WANT_FRAMES:
+            continue  # (the lemma of "I've got to" is get)
+        elif frame is not tok and frame.lemma_.lower() in rules.LIKING_VERBS and not rules.wants(frame):
+            continue  # "I like to read in bed" is a habit
+        elif frame is tok and not modal:
+            continue
+        if not suggested and not household_subject(frame):
+            continue
+        kept = [t for t in tok.subtree if span.start <= t.i < span.end
+                and not any(a.dep_ in {"advcl", "mark"} and a.i != tok.i and tok in a.ancestors for a in [t, *t.ancestors])
+                and t.dep_ != "aux" and not t.is_punct and not (t.dep_ == "nsubj" and t.head is tok)]
+        words = [t.lower_ for t in kept if t.tag_ != "PRP$" and t.pos_ != "DET"]
+        if words:
+            return tok, " ".join(words)
+    return None
+
+
+HOUSEHOLD_PRONOUNS = frozenset({"i", "we", "he", "she", "they"})
+
+
+def of_the_household(subject: Token) -> bool:
+    """The speaker or a person of the house: "I", "grandpa", "the kids", "my little one"."""
+    word = subject.lower_
+    if word in HOUSEHOLD_PRONOUNS or word in rejections.PEOPLE - rejections.ANIMALS:
+        return True
+    return subject.lower_ == "one" and any(c.lower_ in {"my", "our"} for c in subject.children)  # "my little one"
+
+
+def household_subject(verb: Token) -> bool:
+    """Whether the one who wants is someone errand serves: the speaker, a person of the house
+    ("grandpa wants to ...", "my little one wants to ..."), or, for a verb coordinated with one
+    that has such a subject, that subject ("I've reached the last page and want to ...")."""
+    subjects = [c for c in verb.children if c.dep_ == "nsubj"]
+    if not subjects and verb.dep_ == "conj":
+        subjects = [c for c in verb.head.children if c.dep_ == "nsubj"]
+    return any(of_the_household(subject) for subject in subjects)
+
+
+def as_the_speaker(span: Span) -> str:
+    """The clause with a household member who wants something put as "I": "grandpa wants to catch
+    up on the headlines" is compared with the needs' situations as "I want to catch up on the
+    headlines", not as the statement of a habit it resembles ("grandpa watches the news")."""
+    for tok in span:
+        want = tok.head
+        if tok.dep_ != "xcomp" or want.lemma_.lower() not in WANT_FRAMES or not household_subject(want):
+            continue
+        subject = next((c for c in want.children if c.dep_ == "nsubj"), None)
+        if subject is None or subject.lower_ in SPEAKER:
+            return span.text
+        first, last = subject.left_edge.i, subject.right_edge.i
+        words = []
+        for t in span:
+            if first <= t.i < last:
+                continue
+            if t.i == last:
+                words.append("I ")
+            elif t.i == want.i and want.tag_ == "VBZ":
+                words.append(want.lemma_ + want.whitespace_)  # "wants" -> "want"
+            else:
+                words.append(t.text_with_ws)
+        return "".join(words)
+    return span.text
+
+
+def about_the_speaker(span: Span) -> bool:
+    """The speaker, their body, or where they are: 'I ...', 'my toes are numb', 'it's dark in here'
+    (but not 'my cat is sleeping': a statement about someone else states no need of the speaker)."""
+    for tok in span:
+        if tok.dep_ not in {"nsubj", "nsubjpass", "expl"}:
+            continue
+        if tok.lower_ in {"i", "we", "it", "there"}:
+            return True
+        if tok.lemma_.lower() in rules.BODY_PARTS and any(c.lower_ in {"my", "our"} for c in tok.children):
+            return True
+    return any(t.lower_ == "here" for t in span)
+
+
+def told_of_others(span: Span) -> bool:
+    """A finished event or a habit of someone else in the house: "the baby slept through the night",
+    "my sister makes great soup" (but not "the baby just flung her peas all over the floor")."""
+    root = span.root
+    subjects = [c for c in root.children if c.dep_ in {"nsubj", "nsubjpass"}]
+    if not subjects or any(c.lower_ in SPEAKER | {"it", "there", "this", "that"} for c in subjects):
+        return False
+    if any(t.lower_ in {"just", "now", "again", "still", "all"} for t in span):
+        return False
+    if not all(of_the_household(c) for c in subjects):
+        return False  # things that happened in the house are situations: "the lights went out"
+    return root.tag_ == "VBD" or (root.tag_ == "VBZ" and root.lemma_ != "be" and root.lemma_.lower() not in WANTING)
+
+
+def about_the_past(span: Span) -> bool:
+    """'I read that book last year', 'we went there yesterday': a past verb with a past time."""
+    past_verb = any(t.tag_ == "VBD" and t.dep_ in {"ROOT", "conj", "ccomp"} for t in span)
+    if not past_verb:
+        return False
+    for tok in span:
+        word = tok.lower_
+        since = any(a.lower_ in {"since", "for"} for a in tok.ancestors if a.i >= span.start)
+        if since:
+            continue
+        if word in PAST_TIMES:
+            return True
+        if word == "last" and tok.head.lower_ in PAST_UNITS:
+            return True
+    return False
+
+
+def said_of_something(token: Token, clause: Span) -> bool:
+    """A predicate word with a subject that is no one of the household: "my mouth feels *dry*"
+    (but "the kids are *tired*" is said of people, as "I am tired" is)."""
+    head = token.head if token.dep_ in {"acomp", "attr", "oprd"} else token
+    subjects = [c for c in head.children if c.dep_ in {"nsubj", "nsubjpass"} and clause.start <= c.i < clause.end]
+    return bool(subjects) and not any(c.lower_ in HOUSEHOLD_PRONOUNS or c.lower_ in rejections.PEOPLE
+                                      for c in subjects)
+
+
+def speaker_needs(label: Span, clause: Span) -> bool:
+    """Whether the grammar says the need label states a need of the speaker (module docstring, 2)."""
+    root = label.root
+    if len(label) == len([t for t in clause if not t.is_punct]):
+        return True  # the whole clause: "hungry", "something to drink"
+    if any(t.dep_ in {"nsubj", "nsubjpass", "expl"} and label.start <= t.head.i < label.end for t in label):
+        return True  # a situation with its subject: "my hands are dirty", "it is dark"
+    if root.tag_ in STATE_TAGS and root.dep_ in STATE_DEPS:
+        return True  # "I am thirsty", "the kids are bored", "I feel peckish"
+    for ancestor in root.ancestors:
+        if ancestor.i < clause.start or ancestor.i >= clause.end:
+            break
+        if ancestor.lemma_.lower() in WANTING and ancestor.pos_ in {"VERB", "AUX"} and (
+                ancestor.lemma_.lower() not in rules.LIKING_VERBS or rules.wants(ancestor)):
+            return True  # "I want to read", "I could use a drink", "I have to take notes"
+        if ancestor.lemma_.lower() in LONGING:
+            return True  # "begging for a kickabout", "time for a cuppa", "in the mood for some tunes"
+    subjects = [c for c in root.children if c.dep_ in {"nsubj", "nsubjpass"}]
+    if subjects and root.tag_ in PRESENT_TAGS and (all(c.lower_ in SPEAKER for c in subjects) or (
+            root.tag_ == "VBG" and all(of_the_household(c) for c in subjects))):
+        return True  # "I'm shivering", "we are starving", "my son is starving" (not "she goes to bed")
+    if root.dep_ == "dobj" and root.head.lemma_.lower() in {"have", "feel", "get"} and any(
+        c.dep_ == "nsubj" and c.lower_ in SPEAKER for c in root.head.children
+    ):
+        return True  # "I have bad breath"
+    return False
