@@ -12,14 +12,14 @@ How a command is read:
    ontology labels are marked (``parse_vocabulary``), and the need labels (``parse_needs``).
 3. The body is split into clauses, each read as a command, question, negation or statement
    (``parse_clauses``), with the noun phrases after the verb (``parse_phrases``).
-4. Commands become steps (``parse_steps``); a need stated in a statement, or asked for as
-   "something to drink", becomes a level-4 request (``parse_needs``); a bare known phrase ("the
-   kitchen", "a glass of water, please") is a request to go there or to bring it.
+4. Commands become steps (``parse_steps``), the clauses around them filling in what "it" is and
+   where to look (``parse_context``); a need stated in a statement, or asked for as "something to
+   drink", becomes a level-4 request (``parse_needs``); a bare known phrase ("the kitchen", "a
+   glass of water, please") is a request to go there or to bring it.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import functools
 import gc
 import logging
@@ -34,6 +34,7 @@ from executive.errors import CommandError
 from executive.protocols import Knowledge
 from executive.requests import ParsedRequest
 from knowledge import parse_rules as rules
+from knowledge import parse_context as context
 from knowledge import rejections
 from knowledge.parse_clauses import Clause, ClauseReader, inherit_verbs, split_clauses
 from knowledge.lexicon import Lexicon
@@ -41,7 +42,7 @@ from knowledge.parse_grounding import Grounder
 from knowledge.parse_needs import NeedReader
 from knowledge.parse_phrases import PhraseReader
 from knowledge.parse_steps import StepBuilder
-from knowledge.parse_vocabulary import PLACE_KINDS, THING_KINDS, OntologyLabels, Vocabulary
+from knowledge.parse_vocabulary import OntologyLabels, Vocabulary
 from knowledge.verb_classes import VerbClass, VerbClassifier
 
 _log = logging.getLogger(__name__)
@@ -165,9 +166,10 @@ class CommandParser:
             raise rejections.missing_target(indefinite_need[0].verb or "bring", indefinite_need[0].verb_class,
                                             needs="name an object or say what you need")
         if commands:
-            commands = _with_heading_place(self._with_antecedent(_go_and_get(commands), clauses, label_at, vocabulary),
-                                           clauses)
-            return self._steps.request(text, self._with_place_after(commands, clauses, label_at, vocabulary))
+            commands = context.with_antecedent(self._clauses, context.go_and_get(commands), clauses, label_at, vocabulary)
+            commands = context.with_place_after(self._clauses, context.with_heading_place(commands, clauses), clauses,
+                                                label_at, vocabulary)
+            return self._steps.request(text, commands)
         if len(statements) > 1:
             self._needs.prefetch([c.span for c in statements])
         # The clause that states a need most clearly wins: "I've been up since four and I'm
@@ -192,9 +194,9 @@ class CommandParser:
             return self._steps.request(text, [wanted])
         if questions or text.strip().endswith("?"):
             raise rejections.question(text.strip())
-        bare = [b for b in (_bare_phrase(c) for c in clauses) if b is not None]
+        bare = [b for b in (context.bare_phrase(c) for c in clauses) if b is not None]
         if bare:  # a bare phrase errand knows: "the kitchen", "a glass of water, please"
-            places = _bare_places(clauses) if bare[0].verb_class is VerbClass.NAVIGATE else []
+            places = context.bare_places(clauses) if bare[0].verb_class is VerbClass.NAVIGATE else []
             return self._steps.request(text, places if len(places) > 1 else bare[:1])
         raise rejections.nonsense(text.strip())
 
@@ -212,61 +214,6 @@ class CommandParser:
             if stated is not None and stated[1] == asked[1]:
                 return stated
         return None
-
-    def _with_antecedent(self, commands: list[Clause], clauses: list[Clause], label_at: dict[int, Span],
-                         vocabulary: Vocabulary) -> list[Clause]:
-        """'my mobile's on the nightstand, bring it here': "it" in the first command names the thing
-        a clause before it spoke of, and where that thing is becomes the place to look."""
-        first = commands[0]
-        anaphor = next((p for p in first.phrases if p.role == "anaphor" and p.prep in {None, "for"}), None)
-        if anaphor is None or first.span is None:
-            return commands
-        before = [c for c in clauses if c.span is not None and c.span.end <= first.span.start]
-        thing = place = None
-        for clause in before:
-            tokens = [t for t in clause.span if not t.is_punct]
-            for phrase in self._clauses.phrases(tokens, label_at, vocabulary):
-                if phrase.role != "thing":
-                    continue
-                unknown_noun = phrase.kind is None and phrase.head_pos in {"NOUN", "PROPN"}
-                if phrase.prep in rules.PLACE_PREPOSITIONS and (phrase.kind in PLACE_KINDS or unknown_noun):
-                    place = place or phrase  # "the commode is in the box room, bring it to me"
-                elif thing is None and phrase.prep in {None, "where"} and (phrase.kind in THING_KINDS or unknown_noun):
-                    thing = phrase  # "where's my commode? find it"
-        if thing is None:
-            return commands
-        phrases = [dataclasses.replace(thing, prep=anaphor.prep) if p is anaphor else p for p in first.phrases]
-        if place is not None and not any(p.kind in PLACE_KINDS for p in phrases if p.prep in rules.PLACE_PREPOSITIONS):
-            phrases.append(dataclasses.replace(place, prep="on" if place.prep not in {"in", "inside"} else "in"))
-        verb_class = first.verb_class
-        if verb_class is VerbClass.TAKE and any(_speaker_wants(c) for c in before):
-            verb_class = VerbClass.BRING  # "I need my glasses, can you get them": for the speaker
-        return [dataclasses.replace(first, phrases=phrases, verb_class=verb_class), *commands[1:]]
-
-    def _with_place_after(self, commands: list[Clause], clauses: list[Clause], label_at: dict[int, Span],
-                          vocabulary: Vocabulary) -> list[Clause]:
-        """'bring me the torch, it's in the hall': a statement after the command saying where "it"
-        is gives the place to look, when the command names none."""
-        last = commands[-1]
-        if last.span is None or last.verb_class not in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING}:
-            return commands
-        if any(p.prep in rules.PLACE_PREPOSITIONS and p.role == "thing" for p in last.phrases):
-            return commands
-        for clause in clauses:
-            if clause.kind != "statement" or clause.span is None or clause.span.start < last.span.end:
-                continue
-            tokens = [t for t in clause.span if not t.is_punct]
-            while len(tokens) > 2 and (tokens[0].lower_ in {"probably", "maybe", "perhaps"} or (
-                    tokens[0].lower_ == "i" and tokens[1].lower_ in {"think", "guess", "believe", "reckon"})):
-                tokens = tokens[1:] if tokens[0].lower_ != "i" else tokens[2:]  # "I think it's in the den"
-            if not tokens or tokens[0].lower_ not in {"it", "it's", "its", "they", "they're", "that's", "that"}:
-                continue
-            for phrase in self._clauses.phrases(tokens, label_at, vocabulary):
-                if (phrase.role == "thing" and phrase.prep in rules.PLACE_PREPOSITIONS
-                        and (phrase.kind in PLACE_KINDS or (phrase.kind is None and phrase.head_pos in {"NOUN", "PROPN"}))):
-                    where = dataclasses.replace(phrase, prep="on" if phrase.prep not in {"in", "inside"} else "in")
-                    return [*commands[:-1], dataclasses.replace(last, phrases=[*last.phrases, where])]
-        return commands
 
     def _want_as_command(self, clause: Clause, need_spans: list[Span], vocabulary: Vocabulary) -> Clause | None:
         """'I want an apple', 'I need the scissors from the office' are requests to bring."""
@@ -327,75 +274,9 @@ def _guides_the_user(clause: Clause) -> bool:
             and any(p.role == "thing" and p.prep in rules.DESTINATION_PREPOSITIONS for p in phrases))
 
 
-def _speaker_wants(clause: Clause) -> bool:
-    """'I need my glasses', 'we want the ball': a statement of the speaker wanting something."""
-    if clause.kind != "statement" or clause.span is None:
-        return False
-    return any(rules.wants(t) and any(c.dep_ == "nsubj" and c.lower_ in {"i", "we"}
-                                                           for c in t.children) for t in clause.span)
-
-
 def _wants_indefinite(clause: Clause) -> bool:
     things = [p for p in clause.phrases if p.prep is None and p.role in {"thing", "indefinite"}]
     return bool(things) and things[0].role == "indefinite"
-
-
-def _bare_phrase(clause: Clause) -> Clause | None:
-    if clause.kind != "command" or clause.verb is not None or clause.negated:
-        return None
-    known = [p for p in clause.phrases if p.role == "thing" and p.kind is not None]
-    if len(known) != 1 or len(clause.phrases) != 1:
-        return None
-    verb_class = VerbClass.NAVIGATE if known[0].kind in PLACE_KINDS else VerbClass.BRING
-    return Clause("bring" if verb_class is VerbClass.BRING else "go", verb_class, known, span=clause.span)
-
-
-def _with_heading_place(commands: list[Clause], clauses: list[Clause]) -> list[Clause]:
-    """'kitchen - grab the kettle', 'the garage: fetch the drill': a bare place said first is where
-    the first command's object is, when it names none."""
-    first = clauses[0]
-    if first.kind != "command" or first.verb is not None or first.negated or len(first.phrases) != 1 \
-            or first is commands[0]:
-        return commands
-    heading = first.phrases[0]
-    said_as_place = heading.kind is None and heading.head_pos in {"NOUN", "PROPN"} and (
-        heading.prep in rules.PLACE_PREPOSITIONS)  # "in the scullery, find the mug"
-    if heading.role != "thing" or not (heading.kind in PLACE_KINDS or said_as_place):
-        return commands
-    command = commands[0]
-    if command.verb_class not in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING} or any(
-            p.prep in rules.PLACE_PREPOSITIONS for p in command.phrases):
-        return commands
-    where = dataclasses.replace(heading, prep="in")
-    return [dataclasses.replace(command, phrases=[*command.phrases, where]), *commands[1:]]
-
-
-def _go_and_get(commands: list[Clause]) -> list[Clause]:
-    """'go and get the mug' is a fetch, as "go get the mug" is: going to take a thing means
-    bringing it back."""
-    out = list(commands)
-    for k in range(len(out) - 1):
-        go, then = out[k], out[k + 1]
-        if (go.verb_class is VerbClass.NAVIGATE and not any(p.role == "thing" for p in go.phrases)
-                and then.verb_class is VerbClass.TAKE):
-            out[k + 1] = dataclasses.replace(then, verb_class=VerbClass.BRING)
-    return out
-
-
-def _bare_places(clauses: list[Clause]) -> list[Clause]:
-    """'first the kitchen, then the scullery': a list of bare phrases, one a place errand knows, is
-    a tour of them all, in order (a phrase errand has no label for is taken as a place too)."""
-    tour = []
-    for clause in clauses:
-        if clause.kind != "command" or clause.verb is not None or clause.negated or len(clause.phrases) != 1:
-            return []
-        phrase = clause.phrases[0]
-        if phrase.role != "thing" or (phrase.kind is not None and phrase.kind not in PLACE_KINDS):
-            return []
-        if phrase.kind is None and phrase.head_pos not in {"NOUN", "PROPN"}:
-            return []
-        tour.append(Clause("go", VerbClass.NAVIGATE, [phrase], span=clause.span))
-    return tour
 
 
 @functools.lru_cache(maxsize=1)
