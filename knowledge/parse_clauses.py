@@ -64,6 +64,10 @@ def inherit_verbs(clauses: list[Clause]) -> list[Clause]:
     """A verbless clause takes the verb of the clause before it ("go to X and then the office")."""
     previous: Clause | None = None
     for clause in clauses:
+        if clause.kind == "command" and clause.verb is None and clause.span is not None and any(
+                t.lower_ == "one" and t.i > clause.span.start for t in clause.span[:3]):
+            clause.kind = "empty"  # "fetch the soda, the one on the top shelf": a clarification, no step
+            continue
         if clause.kind == "command" and clause.verb is None and not clause.negated and previous is not None:
             clause.verb, clause.verb_class = previous.verb, previous.verb_class
         if clause.kind == "command" and clause.verb is not None:
@@ -226,6 +230,8 @@ class ClauseReader:
                 return Clause(None, None, kind="statement", span=span)
             i, verb_tok = i + 2, tokens[i + 2]
             verb, listed = verb_tok.lemma_.lower(), following
+        if not negated and i == 0 and verb_tok.tag_ == "VBG" and verb_tok.lower_ != "going" and span.start > 0:
+            return Clause(None, None, kind="statement", span=span)  # "... before ordering curtains"
         if not negated and _intends(verb_tok, tokens, i):
             return Clause(None, None, kind="statement", span=span)  # "going to have a nap"
         if not negated and _past_without_subject(verb_tok, tokens, i):

@@ -107,6 +107,9 @@ def with_heading_place(commands: list[Clause], clauses: list[Clause]) -> list[Cl
     if heading.role != "thing" or not (heading.kind in PLACE_KINDS or said_as_place):
         return commands
     command = commands[0]
+    if command.verb_class is VerbClass.NAVIGATE and not any(p.role == "thing" for p in command.phrases):
+        there = dataclasses.replace(heading, prep="to")  # "the kitchen island, go there please"
+        return [dataclasses.replace(command, phrases=[there]), *commands[1:]]
     if command.verb_class not in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING} or any(
             p.prep in rules.PLACE_PREPOSITIONS for p in command.phrases):
         return commands

@@ -26,6 +26,7 @@ WANTING = rules.WANT_VERBS | {"have", "got", "gotta", "wanna", "must", "feel"}
 LONGING = frozenset("beg die long yearn itch ache desperate time mood ready about".split())  # "about to fry"
 
 
+_ANYONE = frozenset("somebody someone anybody anyone everyone everybody".split())  # not one of the house
 WANT_FRAMES = frozenset({"want", "need", "like", "love", "have", "must", "got", "gotta", "wanna", "wish", "try"})
 
 
@@ -69,7 +70,7 @@ HOUSEHOLD_PRONOUNS = frozenset({"i", "we", "he", "she", "they"})
 def of_the_household(subject: Token) -> bool:
     """The speaker or a person of the house: "I", "grandpa", "the kids", "my little one"."""
     word = subject.lower_
-    if word in HOUSEHOLD_PRONOUNS or word in rejections.PEOPLE - rejections.ANIMALS:
+    if word in HOUSEHOLD_PRONOUNS or word in rejections.PEOPLE - rejections.ANIMALS - _ANYONE:
         return True
     return subject.lower_ == "one" and any(c.lower_ in {"my", "our"} for c in subject.children)  # "my little one"
 

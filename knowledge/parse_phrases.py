@@ -193,6 +193,8 @@ class PhraseReader:
         if (last.lower_ not in rules.PLURALIA_TANTUM and last.tag_ in {"NNS", "NNPS"}
                 and not vocabulary.is_place(as_said)):
             lemma = last.lemma_.lower()
+            if self._lexicon is not None and self._lexicon.knows(last.lower_) and not self._lexicon.knows(lemma):
+                lemma = last.lower_  # "thermos", not the tagger's "thermo"
             if lemma and lemma != last.lower_ and lemma.isalpha():
                 singular_text = " ".join([*words[:-1], lemma])
                 # a plural that is the complement of the head ("a box of photos", "chest of drawers")

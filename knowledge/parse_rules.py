@@ -55,7 +55,7 @@ _TRAIL = re.compile(
     r"if you can|if you could|if possible|when you can|when you get a chance|ok|okay|"
     r"would you|will you|could you|can you|would you mind|would ya|will ya|yeah|"
     r"i think|i reckon|i guess|innit|cheers|thank you so much|thank you very much|thanks so much|thanks a lot|"
-    r"many thanks|ta)"
+    r"many thanks|ta|(?:and )?be quick(?: about it)?|(?:and )?hurry(?: up)?|(?:and )?be careful(?: with it)?|chop chop)"
     # a word of address only after a comma: "bring the jar of honey" keeps its honey
     r"|,\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|sunshine|darling|eh|alright))+"
     r"[\s.!?]*$"

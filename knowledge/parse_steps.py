@@ -60,8 +60,8 @@ class StepBuilder:
                 else:
                     targets = [p for p in phrases if p.role == "thing" and p.prep in _NAVIGATION_PREPOSITIONS]
                     if not targets:
-                        if n + 1 < len(commands):
-                            continue
+                        if n + 1 < len(commands) or (clause.verb in rules.POSTURE_VERBS and steps):
+                            continue  # "go into the nursery and stay there"
                         raise rejections.missing_target(clause.verb or "go", VerbClass.NAVIGATE)
                     target = targets[0]
                     steps.append(TaskStep("navigate", target.text))

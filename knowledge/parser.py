@@ -20,6 +20,7 @@ How a command is read:
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import gc
 import logging
@@ -221,9 +222,14 @@ class CommandParser:
         if span is None:
             return None
         want = next((t for t in span if rules.wants(t) and t.pos_ == "VERB"), None)
-        if want is None or not any(t.lower_ in {"i", "we"} for t in span[: want.i - span.start]):
-            return None
+        if want is None or not any(c.dep_ == "nsubj" and c.lower_ in {"i", "we"} for c in want.children):
+            return None  # (not "I have to ring my mum to *wish* her a happy birthday")
         after = span.doc[want.i + 1 : span.end]
+        if len(after) > 2 and after[0].lower_ == "you":  # "I need you in the office": go there
+            places = [p for p in self._clauses.phrases(list(after[1:]), vocabulary.label_at(span.doc), vocabulary)
+                      if p.role == "thing" and p.prep in rules.PLACE_PREPOSITIONS | rules.DESTINATION_PREPOSITIONS]
+            if places and (places[0].kind in {"room", "furniture"} or places[0].kind is None):
+                return Clause("go", VerbClass.NAVIGATE, [dataclasses.replace(places[0], prep="to")], span=span)
         if len(after) == 0 or after[0].lower_ in {"to", "you"} or after[0].pos_ == "VERB":
             return None
         phrases = self._clauses.phrases(list(after), vocabulary.label_at(span.doc), vocabulary)
@@ -261,8 +267,11 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
         return rejections.nonsense(clause.span.text if clause.span is not None else verb)  # "flurble the wibbet"
     if cannot:
         return rejections.unknown_action(verb, rest)
-    if any(p.role == "person" for p in clause.phrases):
-        return rejections.out_of_scope(f"a request about a person ({next(p.text for p in clause.phrases if p.role == 'person')})")
+    # a person the request is about (not "the frisbee *the dog* left there", a relative clause's subject)
+    about = [p for p in clause.phrases if p.role == "person" and clause.span is not None
+             and clause.span.doc[p.start].dep_ not in {"nsubj", "nsubjpass"}]
+    if about:
+        return rejections.out_of_scope(f"a request about a person ({about[0].text})")
     return None
 
 

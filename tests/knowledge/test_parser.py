@@ -355,3 +355,24 @@ def test_intentions_and_coordinated_nouns_stay_statements(parser: CommandParser,
 )
 def test_go_and_get_headings_and_hedged_places(parser: CommandParser, command: str, steps: list[str]) -> None:
     assert _steps(parser.parse(command)) == [s.format("cup") for s in steps]
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("I need you in the office right away", ["navigate:office"]),
+        ("go into the office and stay there", ["navigate:office"]),
+        ("bring me the cup, and be quick about it", FETCH_CUP),
+        ("fetch the cup from the kitchen, the one on the top shelf",
+         ["navigate:kitchen", "search:cup", "approach:cup", "grasp_ready:cup", "return:user"]),
+        ("pick up the ball the dog left there", ["search:ball", "approach:ball", "grasp_ready:ball"]),
+    ],
+)
+def test_acceptance_style_phrasings(parser: CommandParser, command: str, steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
+
+
+def test_a_want_belongs_to_its_own_subject(parser: CommandParser) -> None:
+    # "wish" is a verb of wanting, but here the speaker wishes someone well: no object to bring
+    request = parser.parse("I have to call my mum to wish her a happy birthday")
+    assert request.level == 4
