@@ -230,6 +230,9 @@ class ClauseReader:
                 return Clause(None, None, kind="statement", span=span)
             i, verb_tok = i + 2, tokens[i + 2]
             verb, listed = verb_tok.lemma_.lower(), following
+        if (not negated and i == 0 and len(tokens) > 1 and verb_tok.lower_ in {"would", "'d", "should"}
+                and tokens[1].lemma_.lower() in rules.WANT_VERBS):
+            return Clause(None, None, kind="statement", span=span)  # "I'm poorly and would love some soup"
         if not negated and i == 0 and verb_tok.tag_ == "VBG" and verb_tok.lower_ != "going" and span.start > 0:
             return Clause(None, None, kind="statement", span=span)  # "... before ordering curtains"
         if not negated and _intends(verb_tok, tokens, i):
