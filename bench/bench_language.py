@@ -7,7 +7,7 @@
 A command counts as right when level, steps, object, location and need all match the corpus
 (bench/language_corpus.yaml); a bad command when it is rejected with the expected code. Failures
 are listed for the splits asked for with --show-failures (the holdout splits are not for tuning;
-holdout2 was written before the need-situation reading was tuned; holdout3 to holdout9 were
+holdout2 was written before the need-situation reading was tuned; holdout3 to holdout10 were
 written blind by other authors and measured before their failures were studied, see the corpus
 comments). --split takes one split, a comma-separated list ("dev,holdout") or "all".
 """

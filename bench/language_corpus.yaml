@@ -1418,3 +1418,168 @@ commands:
   - {text: "go to the", reject: "MISSING_TARGET", split: holdout9}
   - {text: "could you grab", reject: "MISSING_TARGET", split: holdout9}
   - {text: "ok so this morning I was in a massive rush because the school run was chaos again and I think I left my blue work folder somewhere, maybe the study or maybe the kitchen, I honestly can't remember, and the cat keeps sneaking into the airing cupboard which is driving me mad, anyway if you could find the folder and bring it to me before I leave for work that would be brilliant, thanks", reject: "TOO_LONG", split: holdout9}
+# holdout10: written blind (parser and other corpora not read), 160 commands: a QA engineer's acceptance
+# test (odd word orders, relative clauses, several steps, pronouns, reasons attached). First look, with the
+# session's final parser and before any of its failures were read: L1 21/25, L2 21/25, L3 21/25,
+# L4 50/60 (83.3 %), rejections 25/25. 7 of its texts are word for word in the older splits.
+# Its failures were then read: no longer blind.
+  - {text: "go to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout10}
+  - {text: "head down to the basement, please", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout10}
+  - {text: "could you make your way over to the armchair", level: 1, steps: "nav armchair", location: "armchair", object: null, need: null, split: holdout10}
+  - {text: "navigate to the hallway", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout10}
+  - {text: "please trundle off to the conservatory when you have a moment", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout10}
+  - {text: "the laundry room is where I want you to go", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout10}
+  - {text: "would you kindly roll over to the dining table", level: 1, steps: "nav dining table", location: "dining table", object: null, need: null, split: holdout10}
+  - {text: "move to the front porch", level: 1, steps: "nav front porch", location: "front porch", object: null, need: null, split: holdout10}
+  - {text: "wander over to the bookcase for me", level: 1, steps: "nav bookcase", location: "bookcase", object: null, need: null, split: holdout10}
+  - {text: "I'd like you to go and wait by the fireplace", level: 1, steps: "nav fireplace", location: "fireplace", object: null, need: null, split: holdout10}
+  - {text: "head to the loo", level: 1, steps: "nav loo", location: "loo", object: null, need: null, split: holdout10}
+  - {text: "go into the nursery and stay there", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout10}
+  - {text: "pop over to the larder", level: 1, steps: "nav larder", location: "larder", object: null, need: null, split: holdout10}
+  - {text: "go to the study, I'm testing your map", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout10}
+  - {text: "get yourself to the bathroom", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout10}
+  - {text: "go upstairs to the master bedroom", level: 1, steps: "nav master bedroom", location: "master bedroom", object: null, need: null, split: holdout10}
+  - {text: "drive out to the patio", level: 1, steps: "nav patio", location: "patio", object: null, need: null, split: holdout10}
+  - {text: "please navigate over to the nightstand", level: 1, steps: "nav nightstand", location: "nightstand", object: null, need: null, split: holdout10}
+  - {text: "make your way to the mudroom, thanks", level: 1, steps: "nav mudroom", location: "mudroom", object: null, need: null, split: holdout10}
+  - {text: "go and stand next to the fridge", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout10}
+  - {text: "once you're ready, head into the living room", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout10}
+  - {text: "roll on over to the coat rack", level: 1, steps: "nav coat rack", location: "coat rack", object: null, need: null, split: holdout10}
+  - {text: "the kitchen island, go there please", level: 1, steps: "nav kitchen island", location: "kitchen island", object: null, need: null, split: holdout10}
+  - {text: "travel to the games room at the end of the corridor", level: 1, steps: "nav games room", location: "games room", object: null, need: null, split: holdout10}
+  - {text: "I need you in the office right away", level: 1, steps: "nav office", location: "office", object: null, need: null, split: holdout10}
+  - {text: "go to the workshop and bring me the cordless screwdriver", level: 2, steps: "nav workshop, bring cordless screwdriver", location: "workshop", object: "cordless screwdriver", need: null, split: holdout10}
+  - {text: "from the pantry, fetch the peanut butter", level: 2, steps: "nav pantry, bring peanut butter", location: "pantry", object: "peanut butter", need: null, split: holdout10}
+  - {text: "find the blue umbrella in the hallway", level: 2, steps: "nav hallway, find blue umbrella", location: "hallway", object: "blue umbrella", need: null, split: holdout10}
+  - {text: "grab the dog lead from the utility room", level: 2, steps: "nav utility room, take dog lead", location: "utility room", object: "dog lead", need: null, split: holdout10}
+  - {text: "in the bedroom there's a hairbrush, could you bring it to me", level: 2, steps: "nav bedroom, bring hairbrush", location: "bedroom", object: "hairbrush", need: null, split: holdout10}
+  - {text: "fetch the sun cream from the bathroom, we're off to the beach", level: 2, steps: "nav bathroom, bring sun cream", location: "bathroom", object: "sun cream", need: null, split: holdout10}
+  - {text: "go to the kitchen, find the colander and bring it back to me", level: 2, steps: "nav kitchen, bring colander", location: "kitchen", object: "colander", need: null, split: holdout10}
+  - {text: "please look for my wallet in the living room, I think it slipped down the side", level: 2, steps: "nav living room, find wallet", location: "living room", object: "wallet", need: null, split: holdout10}
+  - {text: "would you be so kind as to go into the dining room and fetch the salt shaker", level: 2, steps: "nav dining room, bring salt shaker", location: "dining room", object: "salt shaker", need: null, split: holdout10}
+  - {text: "the honey jar that's on the kitchen counter, bring it here", level: 2, steps: "nav kitchen counter, bring honey jar", location: "kitchen counter", object: "honey jar", need: null, split: holdout10}
+  - {text: "take the torch from the hall cupboard", level: 2, steps: "nav hall cupboard, take torch", location: "hall cupboard", object: "torch", need: null, split: holdout10}
+  - {text: "go to the shed, grab the watering can and bring it to the patio", level: 2, steps: "nav shed, bring watering can > patio", location: "shed", object: "watering can", need: null, split: holdout10}
+  - {text: "over in the laundry room there's a peg bag, grab it", level: 2, steps: "nav laundry room, take peg bag", location: "laundry room", object: "peg bag", need: null, split: holdout10}
+  - {text: "locate the cat carrier in the attic, the vet appointment is at noon", level: 2, steps: "nav attic, find cat carrier", location: "attic", object: "cat carrier", need: null, split: holdout10}
+  - {text: "bring me the yellow mug from the dishwasher", level: 2, steps: "nav dishwasher, bring yellow mug", location: "dishwasher", object: "yellow mug", need: null, split: holdout10}
+  - {text: "could you nip to the garage and get the bike pump, my tyre is flat", level: 2, steps: "nav garage, take bike pump", location: "garage", object: "bike pump", need: null, split: holdout10}
+  - {text: "fetch the soda from the fridge, the one on the top shelf", level: 2, steps: "nav fridge, bring soda", location: "fridge", object: "soda", need: null, split: holdout10}
+  - {text: "go to the bathroom cabinet and grab the plasters", level: 2, steps: "nav bathroom cabinet, take plaster", location: "bathroom cabinet", object: "plaster", need: null, split: holdout10}
+  - {text: "I left my jacket on the kitchen chair, please bring it", level: 2, steps: "nav kitchen chair, bring jacket", location: "kitchen chair", object: "jacket", need: null, split: holdout10}
+  - {text: "search the nursery for the teddy bear", level: 2, steps: "nav nursery, find teddy bear", location: "nursery", object: "teddy bear", need: null, split: holdout10}
+  - {text: "go to the office, find the charger, then bring it to the lounge", level: 2, steps: "nav office, bring charger > lounge", location: "office", object: "charger", need: null, split: holdout10}
+  - {text: "from the sideboard, hand me the corkscrew", level: 2, steps: "nav sideboard, bring corkscrew", location: "sideboard", object: "corkscrew", need: null, split: holdout10}
+  - {text: "head out to the garden and pick up the frisbee the dog left there", level: 2, steps: "nav garden, take frisbee", location: "garden", object: "frisbee", need: null, split: holdout10}
+  - {text: "the biscuit tin in the cupboard, fetch it please", level: 2, steps: "nav cupboard, bring biscuit tin", location: "cupboard", object: "biscuit tin", need: null, split: holdout10}
+  - {text: "grab the candle off the mantelpiece", level: 2, steps: "nav mantelpiece, take candle", location: "mantelpiece", object: "candle", need: null, split: holdout10}
+  - {text: "bring me a fork", level: 3, steps: "bring fork", location: null, object: "fork", need: null, split: holdout10}
+  - {text: "find my car keys", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout10}
+  - {text: "pick up that sock, would you", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout10}
+  - {text: "could you fetch my slippers, my feet are freezing", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout10}
+  - {text: "hand me the bottle opener", level: 3, steps: "bring bottle opener", location: null, object: "bottle opener", need: null, split: holdout10}
+  - {text: "locate the hoover", level: 3, steps: "find hoover", location: null, object: "hoover", need: null, split: holdout10}
+  - {text: "grab the newspaper", level: 3, steps: "take newspaper", location: null, object: "newspaper", need: null, split: holdout10}
+  - {text: "bring the laundry basket to the bedroom", level: 3, steps: "bring laundry basket > bedroom", location: null, object: "laundry basket", need: null, split: holdout10}
+  - {text: "fetch the flashlight please, the power keeps flickering", level: 3, steps: "bring flashlight", location: null, object: "flashlight", need: null, split: holdout10}
+  - {text: "bring the ketchup over", level: 3, steps: "bring ketchup", location: null, object: "ketchup", need: null, split: holdout10}
+  - {text: "please would you look for my purse", level: 3, steps: "find purse", location: null, object: "purse", need: null, split: holdout10}
+  - {text: "give me that cushion", level: 3, steps: "bring cushion", location: null, object: "cushion", need: null, split: holdout10}
+  - {text: "take the wine bottle", level: 3, steps: "take wine bottle", location: null, object: "wine bottle", need: null, split: holdout10}
+  - {text: "find my earphones", level: 3, steps: "find earphone", location: null, object: "earphone", need: null, split: holdout10}
+  - {text: "bring the thermos to the kitchen", level: 3, steps: "bring thermos > kitchen", location: null, object: "thermos", need: null, split: holdout10}
+  - {text: "could you be a dear and fetch me the crossword book", level: 3, steps: "bring crossword book", location: null, object: "crossword book", need: null, split: holdout10}
+  - {text: "my laptop charger, can you find it?", level: 3, steps: "find laptop charger", location: null, object: "laptop charger", need: null, split: holdout10}
+  - {text: "grab a trash bag", level: 3, steps: "take trash bag", location: null, object: "trash bag", need: null, split: holdout10}
+  - {text: "bring me the tin opener, and be quick about it", level: 3, steps: "bring tin opener", location: null, object: "tin opener", need: null, split: holdout10}
+  - {text: "find the chess set and bring it to me", level: 3, steps: "bring chess set", location: null, object: "chess set", need: null, split: holdout10}
+  - {text: "pick up the toy car and bring it to the nursery", level: 3, steps: "bring toy car > nursery", location: null, object: "toy car", need: null, split: holdout10}
+  - {text: "find the dustpan", level: 3, steps: "find dustpan", location: null, object: "dustpan", need: null, split: holdout10}
+  - {text: "hand me a napkin", level: 3, steps: "bring napkin", location: null, object: "napkin", need: null, split: holdout10}
+  - {text: "could you grab my cardigan before you do anything else", level: 3, steps: "take cardigan", location: null, object: "cardigan", need: null, split: holdout10}
+  - {text: "bring the fruit bowl to the dining table", level: 3, steps: "bring fruit bowl > dining table", location: null, object: "fruit bowl", need: null, split: holdout10}
+  - {text: "my throat is as dry as sandpaper", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout10}
+  - {text: "the kids have been racing around outside and they're desperate for a drink", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout10}
+  - {text: "my stomach's been rumbling for an hour", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout10}
+  - {text: "the kids are peckish and dinner isn't for ages", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout10}
+  - {text: "my teeth feel furry and I want to give them a good scrub", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout10}
+  - {text: "the dentist told my son he has to brush after every meal, and he's just finished lunch", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout10}
+  - {text: "I have to ring my mum to wish her a happy birthday", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout10}
+  - {text: "I want to dial the plumber before he stops answering for the day", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout10}
+  - {text: "there's a heap of clean washing and I can't carry it all in my arms", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout10}
+  - {text: "I need something to lug these groceries about in", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout10}
+  - {text: "somebody tipped red wine all over the white carpet", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout10}
+  - {text: "the dog knocked the gravy boat flying and there's gravy everywhere", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout10}
+  - {text: "I need to reply to a load of work emails", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout10}
+  - {text: "I want to browse the web for cheap flights", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout10}
+  - {text: "I'm going to fry some eggs for everyone", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout10}
+  - {text: "I fancy making a stir-fry tonight", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout10}
+  - {text: "I need something to snip this price tag off my new jumper", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout10}
+  - {text: "the kids want to cut shapes out of coloured paper", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout10}
+  - {text: "I feel like sketching the view from the window", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout10}
+  - {text: "my nephew wants to doodle while he waits for his mum", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout10}
+  - {text: "I need to put a hole in the brickwork for a rawlplug", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout10}
+  - {text: "I've just stepped out of the shower and I'm dripping wet", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout10}
+  - {text: "the dog is soaking wet and needs rubbing down", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout10}
+  - {text: "it's seven in the morning and I haven't had my breakfast yet", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout10}
+  - {text: "the children want something to pour milk over before school", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout10}
+  - {text: "I'm feeling poorly and would love a bowl of something brothy", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout10}
+  - {text: "the tap keeps dripping and the nut needs tightening", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout10}
+  - {text: "my bike's handlebars have come loose and need tightening up", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout10}
+  - {text: "I want to knock a nail in to hang this picture", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout10}
+  - {text: "the tent pegs won't go into the hard ground without a good bash", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout10}
+  - {text: "I'm frozen through after waiting at the bus stop", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout10}
+  - {text: "Grandad can't stop shivering", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout10}
+  - {text: "I wish I could see what I'm doing, it's so dim in here", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout10}
+  - {text: "the ceiling bulb just blew and I'm sitting in the dark", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout10}
+  - {text: "I could really do with a brew", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout10}
+  - {text: "I'm about to make myself a coffee", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout10}
+  - {text: "I want to check how wide this window is before ordering curtains", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout10}
+  - {text: "I'd like to record my son's height on the growth chart", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout10}
+  - {text: "I wish there was some music on, it's far too quiet", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout10}
+  - {text: "my flatmate wants to listen to her new album out loud", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout10}
+  - {text: "the kids are bored and want to play catch", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout10}
+  - {text: "I fancy a kickabout", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout10}
+  - {text: "I'd like something to read on the train", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout10}
+  - {text: "I want to curl up with a good story this evening", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout10}
+  - {text: "this fence panel needs sawing down to size", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout10}
+  - {text: "our dinner guests are here and I have to serve the starters", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout10}
+  - {text: "my partner is hosting the neighbours and needs to serve the canapes", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout10}
+  - {text: "I can barely keep my eyes open, I'm going to have a nap", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout10}
+  - {text: "the baby is finally drowsy enough to settle down", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout10}
+  - {text: "I need to staple these receipts together", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout10}
+  - {text: "the wrapping paper on this gift won't stay closed", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout10}
+  - {text: "the torn page in my diary needs taping back together", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout10}
+  - {text: "I have to be up at five tomorrow for an early flight", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout10}
+  - {text: "I keep oversleeping and missing the school run", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout10}
+  - {text: "my fingers are covered in engine grease", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout10}
+  - {text: "the kids need to scrub their hands after stroking the rabbit", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout10}
+  - {text: "my favourite quiz show starts on telly in a minute", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout10}
+  - {text: "I want to change the channel", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout10}
+  - {text: "I need to jot something down before I forget it", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout10}
+  - {text: "I have to sign this birthday card for my niece", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout10}
+  - {text: "", reject: "EMPTY", split: holdout10}
+  - {text: "   ", reject: "EMPTY", split: holdout10}
+  - {text: "blorf wimble snark quade", reject: "NONSENSE", split: holdout10}
+  - {text: "the sunset over the hills was gorgeous yesterday", reject: "NONSENSE", split: holdout10}
+  - {text: "good morning to you, little robot", reject: "NONSENSE", split: holdout10}
+  - {text: "vacuum the staircase", reject: "UNKNOWN_ACTION", split: holdout10}
+  - {text: "fold the clean washing and pair up the socks", reject: "UNKNOWN_ACTION", split: holdout10}
+  - {text: "water the tomato plants on the windowsill", reject: "UNKNOWN_ACTION", split: holdout10}
+  - {text: "repaint the garden fence", reject: "UNKNOWN_ACTION", split: holdout10}
+  - {text: "where did I put my reading glasses?", reject: "QUESTION", split: holdout10}
+  - {text: "which room is the boiler in?", reject: "QUESTION", split: holdout10}
+  - {text: "is there any milk left in the fridge?", reject: "QUESTION", split: holdout10}
+  - {text: "what's the quickest way from the kitchen to the garage?", reject: "QUESTION", split: holdout10}
+  - {text: "don't go into the nursery, the baby is asleep", reject: "NEGATION", split: holdout10}
+  - {text: "please do not bring me any more biscuits", reject: "NEGATION", split: holdout10}
+  - {text: "never pick up the vase on the mantelpiece", reject: "NEGATION", split: holdout10}
+  - {text: "actually, don't fetch the hammer after all", reject: "NEGATION", split: holdout10}
+  - {text: "let my husband know the taxi is waiting outside", reject: "OUT_OF_SCOPE", split: holdout10}
+  - {text: "count the chairs in the dining room", reject: "OUT_OF_SCOPE", split: holdout10}
+  - {text: "escort our visitor to the front gate", reject: "OUT_OF_SCOPE", split: holdout10}
+  - {text: "put these muddy boots on the rack by the door", reject: "OUT_OF_SCOPE", split: holdout10}
+  - {text: "fetch me", reject: "MISSING_TARGET", split: holdout10}
+  - {text: "navigate to", reject: "MISSING_TARGET", split: holdout10}
+  - {text: "could you please go and grab", reject: "MISSING_TARGET", split: holdout10}
+  - {text: "so what I'd really like, if it isn't too much bother and you aren't busy with anything else at the moment, is for you to wander along the landing, past the airing cupboard and the little window that always sticks, into the spare room where my cousin stayed last summer, and then have a good look around on the desk, under the papers and behind the old radio, for the green folder with my insurance documents in it, and bring it down to me", reject: "TOO_LONG", split: holdout10}
