@@ -80,7 +80,9 @@ def is_statement(tokens: list[Token]) -> bool:
         return True
     if len(tokens) > 2 and tokens[0].lower_ == "time" and tokens[1].lower_ == "for":
         return True  # "time for a cuppa"
-    return any(t.dep_ in {"nsubj", "nsubjpass", "expl"} and t.i < t.head.i for t in tokens)
+    inside = {t.i for t in tokens}
+    # a subject of a verb in this clause ("the kitchen island, go there": "island" is no subject here)
+    return any(t.dep_ in {"nsubj", "nsubjpass", "expl"} and t.i < t.head.i and t.head.i in inside for t in tokens)
 
 
 def _shares_a_subject(verb: Token) -> bool:

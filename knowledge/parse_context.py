@@ -102,14 +102,15 @@ def with_heading_place(commands: list[Clause], clauses: list[Clause]) -> list[Cl
             or first is commands[0]:
         return commands
     heading = first.phrases[0]
-    said_as_place = heading.kind is None and heading.head_pos in {"NOUN", "PROPN"} and (
-        heading.prep in rules.PLACE_PREPOSITIONS)  # "in the scullery, find the mug"
-    if heading.role != "thing" or not (heading.kind in PLACE_KINDS or said_as_place):
-        return commands
     command = commands[0]
-    if command.verb_class is VerbClass.NAVIGATE and not any(p.role == "thing" for p in command.phrases):
+    unknown_noun = heading.kind is None and heading.head_pos in {"NOUN", "PROPN"}
+    if (heading.role == "thing" and command.verb_class is VerbClass.NAVIGATE and (heading.kind in PLACE_KINDS or unknown_noun)
+            and not any(p.role == "thing" for p in command.phrases)):
         there = dataclasses.replace(heading, prep="to")  # "the kitchen island, go there please"
         return [dataclasses.replace(command, phrases=[there]), *commands[1:]]
+    said_as_place = unknown_noun and heading.prep in rules.PLACE_PREPOSITIONS  # "in the scullery, find the mug"
+    if heading.role != "thing" or not (heading.kind in PLACE_KINDS or said_as_place):
+        return commands
     if command.verb_class not in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING} or any(
             p.prep in rules.PLACE_PREPOSITIONS for p in command.phrases):
         return commands

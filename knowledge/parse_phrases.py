@@ -66,8 +66,13 @@ def _in_np(tokens: Sequence[Token], j: int, label_at: dict[int, Span]) -> bool:
     tok = tokens[j]
     hyphenated = tok.tag_ == "HYPH" or (j + 1 < len(tokens) and tokens[j + 1].tag_ == "HYPH") or (
         j > 0 and tokens[j - 1].tag_ == "HYPH")  # "walk-in", "two-by-four": one word, however tagged
+    # the tagger's verb ending a compound name: "the jump *leads*", "the chess *set*", "the baby *wipes*"
+    name_end = (tok.pos_ == "VERB" and tok.tag_ in {"VBZ", "VBD", "VBN", "VBP"} and j > 0
+                and tokens[j - 1].pos_ in {"NOUN", "PROPN"} and tokens[j - 1].dep_ in {"compound", "nsubj", "dobj"}
+                and (j + 1 == len(tokens) or tokens[j + 1].pos_ == "ADP"))
     return (
         hyphenated
+        or name_end
         or tok.i in label_at
         or tok.pos_ in _NP_POS
         or (tok.pos_ == "PRON" and tok.tag_ == "PRP$")
@@ -190,7 +195,7 @@ class PhraseReader:
         words = [t.lower_ for t in kept]
         last = kept[-1]
         as_said = " ".join(words)
-        if (last.lower_ not in rules.PLURALIA_TANTUM and last.tag_ in {"NNS", "NNPS"}
+        if (last.lower_ not in rules.PLURALIA_TANTUM and (last.tag_ in {"NNS", "NNPS"} or (last.tag_ == "VBZ" and len(words) > 1))
                 and not vocabulary.is_place(as_said)):
             lemma = last.lemma_.lower()
             if self._lexicon is not None and self._lexicon.knows(last.lower_) and not self._lexicon.knows(lemma):

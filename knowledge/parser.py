@@ -268,8 +268,9 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
     if cannot:
         return rejections.unknown_action(verb, rest)
     # a person the request is about (not "the frisbee *the dog* left there", a relative clause's subject)
-    about = [p for p in clause.phrases if p.role == "person" and clause.span is not None
-             and clause.span.doc[p.start].dep_ not in {"nsubj", "nsubjpass"}]
+    about = [p for k, p in enumerate(clause.phrases) if p.role == "person" and clause.span is not None
+             and clause.span.doc[p.start].dep_ not in {"nsubj", "nsubjpass"}
+             and not (p.prep is None and any(q.role == "thing" and q.prep is None for q in clause.phrases[:k]))]
     if about:
         return rejections.out_of_scope(f"a request about a person ({about[0].text})")
     return None

@@ -376,3 +376,15 @@ def test_a_want_belongs_to_its_own_subject(parser: CommandParser) -> None:
     # "wish" is a verb of wanting, but here the speaker wishes someone well: no object to bring
     request = parser.parse("I have to call my mum to wish her a happy birthday")
     assert request.level == 4
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("fetch the jump leads", ["search:jump lead", "approach:jump lead", "grasp_ready:jump lead", "return:user"]),
+        ("the office, go there", ["navigate:office"]),
+        ("pick up the frisbee the dog left there", ["search:frisbee", "approach:frisbee", "grasp_ready:frisbee"]),
+    ],
+)
+def test_names_the_tagger_splits_and_headings_to_go_to(parser: CommandParser, command: str, steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
