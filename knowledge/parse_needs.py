@@ -75,6 +75,7 @@ LEXICON_SCORE = 0.8
 LEXICON_ADJECTIVE_RELATIVES = 3
 LEXICON_VERB_RELATIVES = 6
 _LEXICON_SPAN = "lexicon:"
+_DRINK_WORDS = frozenset({"beverage", "drink", "alcohol", "alcoholic drink", "soft drink", "fruit drink", "liquid"})
 # A wanted action's need gives way to a need whose labels open with the same verb (or one of its
 # WordNet relatives) when the whole phrase is at least this similar to it and nearer than to the
 # need found: "cut this plank in two" is sawing (0.6) rather than cutting.
@@ -292,9 +293,13 @@ class NeedReader:
         if not any(ch.isalpha() for ch in phrase):
             return None
         readings = [phrase]
-        drinks = filter_spans([span.doc[a:b] for _, a, b in self._drink_labels(span.doc)
-                               if a >= span.start and b <= span.end
-                               and span.doc[a:b].root.pos_ in {"NOUN", "PROPN"}])  # not "I *can* hardly ..."
+        drinks = [span.doc[a:b] for _, a, b in self._drink_labels(span.doc)
+                  if a >= span.start and b <= span.end
+                  and span.doc[a:b].root.pos_ in {"NOUN", "PROPN"}]  # not "I *can* hardly ..."
+        if self._lexicon is not None:  # a drink errand has no label for: "the red wine went all over"
+            drinks += [span.doc[t.i : t.i + 1] for t in span if t.pos_ == "NOUN" and t.lower_ not in self._labels
+                       and self._lexicon.label_of(t.lemma_.lower(), "n", _DRINK_WORDS, within=4)]
+        drinks = sorted(filter_spans(drinks), key=lambda d: d.start)
         if drinks:
             words, at = [], span.start
             for d in drinks:

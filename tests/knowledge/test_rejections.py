@@ -119,3 +119,10 @@ def test_remarks_about_likes_habits_and_the_past_are_no_request(remark: str) -> 
     with pytest.raises(CommandError) as caught:
         load_parser().parse(remark)  # the real knowledge: its situation sentences are what could mislead
     assert caught.value.code == "NONSENSE"
+
+
+def test_a_drink_without_a_label_spilled_is_a_spill() -> None:
+    from knowledge.parser import load_parser
+
+    request = load_parser().parse("oh no, someone knocked the red wine all over the sofa")  # wine -> alcohol -> a drink
+    assert request.need == "cleaning_spill"
