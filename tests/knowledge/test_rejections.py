@@ -124,5 +124,6 @@ def test_remarks_about_likes_habits_and_the_past_are_no_request(remark: str) -> 
 def test_a_drink_without_a_label_spilled_is_a_spill() -> None:
     from knowledge.parser import load_parser
 
-    request = load_parser().parse("oh no, someone knocked the red wine all over the sofa")  # wine -> alcohol -> a drink
-    assert request.need == "cleaning_spill"
+    parser = load_parser()
+    for spill in ("I just knocked my red wine over on the rug", "the lemonade went everywhere"):
+        assert parser.parse(spill).need == "cleaning_spill", spill  # wine -> alcoholic drink, lemonade -> fruit drink
