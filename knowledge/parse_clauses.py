@@ -190,7 +190,7 @@ class ClauseReader:
         return self._phrases.read(tokens, label_at, vocabulary)
 
     def read(self, span: Span, label_at: dict[int, Span], vocabulary: Vocabulary) -> Clause:
-        tokens = [t for t in span if not t.is_punct or _joins_a_compound(t)]
+        tokens = [t for t in span if not t.is_punct or _joins_a_compound(t) or t.tag_ == "POS"]  # "the kids' toys"
         while tokens and self._is_filler(tokens):
             tokens = tokens[1:]
         # a politeness frame inside the command: "I'm hungry, could you bring me ..."

@@ -41,7 +41,7 @@ _FRAME = re.compile(
     r"(?:for )?you to\s+"
     r"|i(?:'d| would) appreciate it if you could\s+"
     r"|i wonder if you could\s+|i was wondering if you could\s+|do you think you could\s+|do me a favou?r and\s+"
-    r"|go ahead and\s+|(?:is there )?any chance you (?:could|can|might)\s+|would it be possible (?:for you )?to\s+"
+    r"|go ahead and\s+|(?:is there )?any chance you (?:could|can|might)\s+|(?:would|is) it (?:be )?possible (?:for you )?to\s+"
     r"|off you (?=(?:go|pop|trot|toddle)\b)"
     r"|(?:you should|you can|you could|you need to|you have to|you must|try to|please try to|make sure to)\s+"
     r"|(?:can|could|may) (?:i|we) (?:please )?(?:ask you to|have you)\s+"

@@ -125,6 +125,9 @@ class StepBuilder:
                 continue
             if p.role == "person":
                 continue
+            if p.prep == "where" and p.role == "thing":
+                obj = obj or p  # "find where I put my glasses"
+                continue
             if p.prep in {None, "for"} and obj is None and p.object_reading is not None:
                 p = as_object(p)  # the direct object of find/take/bring is a thing, not the place
             is_place = p.kind in PLACE_KINDS

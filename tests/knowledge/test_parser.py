@@ -388,3 +388,15 @@ def test_a_want_belongs_to_its_own_subject(parser: CommandParser) -> None:
 )
 def test_names_the_tagger_splits_and_headings_to_go_to(parser: CommandParser, command: str, steps: list[str]) -> None:
     assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("pick up the kids' cup", ["search:cup", "approach:cup", "grasp_ready:cup"]),
+        ("is it possible for you to fetch the cup", FETCH_CUP),
+        ("can you find where I put the cup", ["search:cup", "approach:cup"]),
+    ],
+)
+def test_possessives_possibility_frames_and_find_where(parser: CommandParser, command: str, steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
