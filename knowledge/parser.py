@@ -256,6 +256,9 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
         return rejections.out_of_scope(f"'{clause.span.text}' ({rejections.gerund(verb)})"
                                        if clause.span is not None else verb)
     cannot = clause.verb_class is VerbClass.CANNOT or (clause.verb_class is None and clause.verb is not None)
+    if clause.verb_class is VerbClass.NAVIGATE and clause.span is not None and any(
+            t.dep_ == "dobj" and t.lower_ in rejections.ANIMALS for t in clause.span):
+        cannot = True  # "walk the dog round the block": not a way to go somewhere
     people = [p.text for p in clause.phrases if p.role == "person" and p.text not in rejections.ANIMALS]
     if cannot and clause.span is not None:  # "tell the kids their tea is ready"
         people += [t.lower_ for t in clause.span if t.pos_ == "NOUN" and t.lower_ in rejections.PEOPLE - rejections.ANIMALS]

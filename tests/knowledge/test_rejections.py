@@ -88,6 +88,7 @@ def test_any_text_gives_a_request_or_a_rejection(parser: CommandParser, text: st
         ("leave the cup alone, don't pick it up", "NEGATION"),  # the negation says what was meant
         ("wake up my daughter", "OUT_OF_SCOPE"),                # about a person, whatever the verb
         ("feed the dog", "UNKNOWN_ACTION"),                     # an animal is not a person to serve
+        ("walk the dog round the park", "UNKNOWN_ACTION"),      # walking a pet is no way to go somewhere
         ("lol my sister lost her keys again", "NONSENSE"),      # an interjection, then small talk
     ],
 )
