@@ -33,7 +33,7 @@ import numpy as np
 import knowledge.spacy_support  # noqa: F401  (before spaCy: it keeps torch out)
 from spacy.language import Language
 from spacy.matcher import PhraseMatcher
-from spacy.tokens import Doc, Span
+from spacy.tokens import Doc, Span, Token
 from spacy.util import filter_spans
 
 from executive.errors import CommandError
@@ -168,7 +168,7 @@ class NeedReader:
                             return span.text.lower().strip(" .!?,"), other, round(score, 4)
                 wanted = self._wanted_readings(span)
                 if wanted is not None and best.root.pos_ == "VERB":  # "I need to cut this plank": sawing
-                    return self._specialised(span, wanted[0], need)
+                    return self._specialised(wanted[0], wanted[1], need)
                 return need
         self.prefetch([span])
         wanted = self.by_wanted_action(span)
@@ -186,7 +186,7 @@ class NeedReader:
         wanted = self._wanted_readings(span)
         if wanted is None:
             return None
-        phrase, readings = wanted
+        verb, phrase, readings = wanted
         best: tuple[str, str, float] | None = None
         for reading in readings:
             grounding = self._grounder.resolve(reading, ("need",))
@@ -198,16 +198,13 @@ class NeedReader:
                 continue
             if hit[1] >= WANTED_ACTION_SIMILARITY and (best is None or hit[1] > best[2]):
                 best = (phrase, hit[0], round(hit[1], 4))
-        best = best or self._wanted_by_lexicon(span, phrase)
-        return self._specialised(span, phrase, best) if best is not None else None
+        best = best or self._wanted_by_lexicon(verb, phrase)
+        return self._specialised(verb, phrase, best) if best is not None else None
 
-    def _specialised(self, span: Span, phrase: str, found: tuple[str, str, float]) -> tuple[str, str, float]:
+    def _specialised(self, action_verb: Token, phrase: str, found: tuple[str, str, float]) -> tuple[str, str, float]:
         """The need of a more specific action with the same verb, when the whole phrase is nearer
         to it: "cut this plank in two" is sawing ("cut wood"), not cutting, though "cut" alone is."""
-        action = grammar.wanted_action(span)
-        if action is None:
-            return found
-        verb = action[0].lemma_.lower()
+        verb = action_verb.lemma_.lower()
         family = {verb} | ({w.split()[0] for w in self._lexicon.relatives(verb, "v")[:LEXICON_VERB_RELATIVES]}
                            if self._lexicon is not None else set())
         nearest = dict(self._grounder.resolve(phrase, ("need",)).nearest)
@@ -218,17 +215,17 @@ class NeedReader:
                 return phrase, need, round(score, 4)
         return found
 
-    def _wanted_by_lexicon(self, span: Span, phrase: str) -> tuple[str, str, float] | None:
+    def _wanted_by_lexicon(self, verb: Token, phrase: str) -> tuple[str, str, float] | None:
         """A wanted action whose verb the embedding could not place, by its WordNet relatives
         ("I need to *snip* the tags off": snip -> cut, cutting)."""
-        action = grammar.wanted_action(span) if self._lexicon is not None else None
-        if action is None:
+        if self._lexicon is None:
             return None
-        label = self._lexicon.label_of(action[0].lemma_.lower(), "v", self._need_of_label, within=LEXICON_VERB_RELATIVES)
+        label = self._lexicon.label_of(verb.lemma_.lower(), "v", self._need_of_label, within=LEXICON_VERB_RELATIVES)
         return (phrase, self._need_of_label[label], LEXICON_SCORE) if label is not None else None
 
-    def _wanted_readings(self, span: Span) -> tuple[str, list[str]] | None:
-        """The wanted action as said, and the readings of it to ground: the phrase, and its verb."""
+    def _wanted_readings(self, span: Span) -> tuple[Token, str, list[str]] | None:
+        """The wanted action's verb, the action as said, and the readings of it to ground: the
+        phrase, and its verb."""
         action = grammar.wanted_action(span)
         if action is None:
             return None
@@ -236,7 +233,7 @@ class NeedReader:
         readings = [phrase]
         if not any(c.dep_ == "prt" for c in verb.children):  # "work out", "hand out" mean more than the verb
             readings += [f"{verb.lemma_.lower()} something", verb.lemma_.lower()]
-        return phrase, list(dict.fromkeys(readings))
+        return verb, phrase, list(dict.fromkeys(readings))
 
     def prefetch(self, spans: list[Span | None]) -> None:
         """One encoder pass for every phrase the statement tiers may ground in these clauses
@@ -250,7 +247,7 @@ class NeedReader:
             if span is None or grammar.about_the_past(span):
                 continue
             wanted = self._wanted_readings(span)
-            terms += wanted[1] if wanted else []
+            terms += wanted[2] if wanted else []
             sentences += (self._situation_readings(span) or []) if self._prototypes is not None else []
         prefetch(terms=terms, sentences=sentences)
 
