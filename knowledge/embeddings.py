@@ -1,9 +1,11 @@
-"""Sentence embeddings from all-MiniLM-L6-v2, computed in plain numpy.
+"""Sentence embeddings from all-MiniLM-L6-v2, computed without sentence-transformers.
 
 Importing sentence-transformers costs seconds, so the BERT forward pass is done here from the
 model folder's ``model.safetensors`` and ``tokenizer.json``: token + position + type embeddings,
 six post-LayerNorm encoder layers, mean pooling over the attention mask, L2 normalisation.
-sentence-transformers stays the reference (tests hold the two to cosine >= 0.999).
+The six layers run in onnxruntime (``encoder_graph``, about twice as fast) or, without it, in
+plain numpy here; the two agree to a cosine of 1 - 1e-6. sentence-transformers stays the
+reference (tests hold the encoder to cosine >= 0.999).
 
     encoder = MiniLMEncoder.load()
     vectors = encoder.encode(["a glass", "a cup"])   # (2, 384) float32, unit rows
@@ -90,27 +92,51 @@ def _free_cores() -> int:
     return max(1, cores - max(0, running - own))
 
 
-def _blas_threads_for_a_pass() -> Callable[[], contextlib.AbstractContextManager[object]]:
-    """A context that runs one encoder pass's BLAS on two threads when a second core is idle at
-    that moment, else on one.
+def _threads_for_a_pass() -> int:
+    """Two threads for one encoder pass when a second core is idle at that moment, else one.
 
     A pass is bound by one core's memory bandwidth: a second thread takes the 902-command
-    corpus's p95 parse from 23 to 16 ms on an idle two-core machine. With the other core busy,
-    though, OpenBLAS waits on its starved second thread: p95 42 ms, worst 206 ms against 24 and
-    35 on one thread. So the count is chosen per pass from what is running (about 20 us).
+    corpus's p95 parse from 23 to 16 ms on an idle two-core machine (numpy layers). With the
+    other core busy, though, the first thread waits on its starved second one: p95 42 ms, worst
+    206 ms against 24 and 35 on one thread. So the count is chosen per pass from what is running
+    (about 20 us).
     """
+    return min(2, _free_cores())
+
+
+def _blas_limit() -> Callable[[int], contextlib.AbstractContextManager[object]]:
+    """A context factory that limits numpy's BLAS to the given number of threads."""
     try:
         from threadpoolctl import ThreadpoolController
     except ImportError:
-        return contextlib.nullcontext
+        return lambda threads: contextlib.nullcontext()
     controller = ThreadpoolController()
-    return lambda: controller.limit(limits=min(2, _free_cores()), user_api="blas")
+    return lambda threads: controller.limit(limits=threads, user_api="blas")
+
+
+def _onnx_layers(weights: Mapping[str, np.ndarray], num_heads: int, backend: str) -> object | None:
+    """The onnxruntime layers for ``backend`` "onnx" or "auto", None for "numpy" (or for "auto"
+    without onnxruntime)."""
+    if backend not in ("auto", "onnx", "numpy"):
+        raise ValueError(f"unknown encoder backend {backend!r}: use 'auto', 'onnx' or 'numpy'")
+    if backend == "numpy":
+        return None
+    from knowledge.encoder_graph import OnnxEncoderLayers
+
+    try:
+        return OnnxEncoderLayers(weights, num_heads=num_heads)
+    except ImportError:
+        if backend == "onnx":
+            raise
+        _log.info("onnxruntime is not installed; the encoder runs in numpy (about half as fast)")
+        return None
 
 
 class MiniLMEncoder:
     """The BERT encoder of all-MiniLM-L6-v2 with mean pooling and L2 normalisation."""
 
-    def __init__(self, *, weights: Mapping[str, np.ndarray], tokenizer: object, num_heads: int = 12) -> None:
+    def __init__(self, *, weights: Mapping[str, np.ndarray], tokenizer: object, num_heads: int = 12,
+                 backend: str = "auto") -> None:
         self._tokenizer = tokenizer
         self._num_heads = num_heads
         self._word = weights["embeddings.word_embeddings.weight"]
@@ -118,9 +144,10 @@ class MiniLMEncoder:
         self._token_type = weights["embeddings.token_type_embeddings.weight"][0]
         self._emb_ln_w = weights["embeddings.LayerNorm.weight"]
         self._emb_ln_b = weights["embeddings.LayerNorm.bias"]
+        self._onnx = _onnx_layers(weights, num_heads, backend)
         layers = []
         index = 0
-        while f"encoder.layer.{index}.attention.self.query.weight" in weights:
+        while self._onnx is None and f"encoder.layer.{index}.attention.self.query.weight" in weights:
             p = f"encoder.layer.{index}."
             attn = p + "attention.self."
             layers.append(
@@ -142,14 +169,20 @@ class MiniLMEncoder:
                 )
             )
             index += 1
-        if not layers:
+        if not layers and self._onnx is None:
             raise ValueError("no encoder layers found in the weights (expected 'encoder.layer.0....')")
         self._layers = tuple(layers)
-        self._blas = _blas_threads_for_a_pass()
+        self._blas = _blas_limit()
+
+    @property
+    def backend(self) -> str:
+        """"onnx" or "numpy": what runs the encoder layers."""
+        return "numpy" if self._onnx is None else "onnx"
 
     @classmethod
-    def load(cls, model_path: Path | None = None) -> MiniLMEncoder:
-        """Load weights and tokenizer from ``model_path`` (default: the offline MiniLM package)."""
+    def load(cls, model_path: Path | None = None, *, backend: str = "auto") -> MiniLMEncoder:
+        """Load weights and tokenizer from ``model_path`` (default: the offline MiniLM package).
+        ``backend``: "onnx", "numpy", or "auto" (onnxruntime when installed)."""
         started = time.perf_counter()
         path = Path(model_path) if model_path is not None else default_model_path()
         from safetensors.numpy import load_file
@@ -163,9 +196,9 @@ class MiniLMEncoder:
         tokenizer = Tokenizer.from_file(str(tokenizer_file))
         tokenizer.no_padding()
         tokenizer.enable_truncation(max_length=MAX_SEQ_LENGTH)
-        encoder = cls(weights=load_file(str(weights_file)), tokenizer=tokenizer)
+        encoder = cls(weights=load_file(str(weights_file)), tokenizer=tokenizer, backend=backend)
         encoder.encode(["warm up"])  # the first pass pays for page faults and BLAS start-up
-        _log.debug("MiniLM encoder loaded from %s in %.3f s", path, time.perf_counter() - started)
+        _log.debug("MiniLM encoder (%s) loaded from %s in %.3f s", encoder.backend, path, time.perf_counter() - started)
         return encoder
 
     def encode(self, texts: Sequence[str]) -> np.ndarray:
@@ -177,29 +210,32 @@ class MiniLMEncoder:
         ids = np.concatenate([np.asarray(e.ids, dtype=np.int64) for e in encodings])
         starts = np.concatenate([[0], np.cumsum(lengths)[:-1]])
         positions = np.arange(len(ids)) - np.repeat(starts, lengths)
-        with self._blas():
-            hidden = self._forward(ids, positions, starts, lengths)
-        pooled = np.add.reduceat(hidden, starts, axis=0) / lengths[:, None].astype(np.float32)
-        norms = np.linalg.norm(pooled, axis=1, keepdims=True)
-        return (pooled / np.maximum(norms, 1e-12)).astype(np.float32)
-
-    def _forward(self, ids: np.ndarray, positions: np.ndarray, starts: np.ndarray, lengths: np.ndarray) -> np.ndarray:
-        """The encoder over the texts' tokens packed end to end, (tokens, 384).
-
-        Packing instead of padding: the dense layers, nearly all of the cost, see only real
-        tokens, as one matrix (a phrase is a few tokens; a parse batches a handful of phrases
-        of unequal length); attention masks out the other texts' tokens.
-        """
-        heads = self._num_heads
-        x = self._word[ids] + self._position[positions] + self._token_type
-        x = _layer_norm(x, self._emb_ln_w, self._emb_ln_b)
-        tokens, dim = x.shape
-        head_dim = dim // heads
-        scale = np.float32(1.0 / np.sqrt(head_dim))
+        x = _layer_norm(self._word[ids] + self._position[positions] + self._token_type, self._emb_ln_w, self._emb_ln_b)
         # Attention over all texts at once, each token seeing only its own text's tokens: one
         # block-diagonal score matrix instead of a loop over the texts.
         text_of = np.repeat(np.arange(len(lengths)), lengths)
         apart = np.where(text_of[:, None] == text_of[None, :], np.float32(0.0), np.float32(-1e9))
+        if self._onnx is not None:
+            hidden = self._onnx(x, apart)  # type: ignore[operator]
+        else:
+            with self._blas(_threads_for_a_pass()):
+                hidden = self._forward(x, apart)
+        pooled = np.add.reduceat(hidden, starts, axis=0) / lengths[:, None].astype(np.float32)
+        norms = np.linalg.norm(pooled, axis=1, keepdims=True)
+        return (pooled / np.maximum(norms, 1e-12)).astype(np.float32)
+
+    def _forward(self, x: np.ndarray, apart: np.ndarray) -> np.ndarray:
+        """The numpy encoder layers over the texts' embedded tokens packed end to end, (tokens,
+        384); ``apart`` is the additive mask that keeps attention within each text.
+
+        Packing instead of padding: the dense layers, nearly all of the cost, see only real
+        tokens, as one matrix (a phrase is a few tokens; a parse batches a handful of phrases
+        of unequal length).
+        """
+        heads = self._num_heads
+        tokens, dim = x.shape
+        head_dim = dim // heads
+        scale = np.float32(1.0 / np.sqrt(head_dim))
         for layer in self._layers:
             qkv = _dense(x, layer.qkv_w, layer.qkv_b).reshape(tokens, 3, heads, head_dim)
             q, k, v = (qkv[:, i].transpose(1, 0, 2) for i in range(3))  # (heads, tokens, head_dim)

@@ -11,6 +11,7 @@ from "cut"). WordNet's hypernyms and synonyms carry such a word to one errand ha
 
 from __future__ import annotations
 
+import bisect
 import gzip
 from collections.abc import Container
 from pathlib import Path
@@ -21,30 +22,39 @@ SPACY_POS = {"NOUN": "n", "PROPN": "n", "VERB": "v", "ADJ": "a", "AUX": "v"}
 
 
 class Lexicon:
-    """Lemma and part of speech -> relatives; lines are split on first use of a lemma."""
+    """Lemma and part of speech -> relatives, looked up by bisection in the file's sorted lines.
 
-    def __init__(self, rows: dict[tuple[str, str], str]) -> None:
-        self._rows = rows
-        self._lemmas = frozenset(lemma for lemma, _ in rows)
+    Splitting the 148 000 lines into a dict took 0.27 s of the parser's load; the lines are
+    written sorted, so a lookup is a bisection instead (a few microseconds) and loading is the
+    decompression alone (about 0.07 s).
+    """
+
+    def __init__(self, lines: list[str]) -> None:
+        self._lines = lines  # "lemma\tpos\trelative,relative,...", sorted as strings
 
     @classmethod
     def load(cls, path: Path = LEXICON_PATH) -> Lexicon:
-        rows: dict[tuple[str, str], str] = {}
-        with gzip.open(path, "rt", encoding="utf-8") as f:
-            for line in f:
-                lemma, pos, relatives = line.rstrip("\n").split("\t")
-                rows[(lemma, pos)] = relatives
-        return cls(rows)
+        lines = gzip.decompress(path.read_bytes()).decode("utf-8").split("\n")
+        lines = [line for line in lines if line]
+        if any(a > b for a, b in zip(lines, lines[1:])):  # a table not written by build_lexicon
+            lines.sort()
+        return cls(lines)
+
+    def _first_line(self, prefix: str) -> str | None:
+        at = bisect.bisect_left(self._lines, prefix)
+        if at < len(self._lines) and self._lines[at].startswith(prefix):
+            return self._lines[at]
+        return None
 
     def knows(self, lemma: str) -> bool:
         """Whether WordNet has the word (with relatives) in any part of speech."""
-        return lemma.lower() in self._lemmas
+        return self._first_line(lemma.lower() + "\t") is not None
 
     def relatives(self, lemma: str, pos: str) -> tuple[str, ...]:
         if pos not in POS:
             raise ValueError(f"part of speech must be one of {sorted(POS)}, not {pos!r}")
-        row = self._rows.get((lemma.lower(), pos))
-        return tuple(row.split(",")) if row else ()
+        line = self._first_line(f"{lemma.lower()}\t{pos}\t")
+        return tuple(line.split("\t", 2)[2].split(",")) if line else ()
 
     def label_of(self, lemma: str, pos: str, labels: Container[str], *, within: int | None = None) -> str | None:
         """The first of the word's relatives (the first ``within`` of them) that is in ``labels``."""

@@ -100,7 +100,7 @@ class NeedReader:
         self._lower = PhraseMatcher(nlp.vocab, attr="LOWER")
         self._lemma = PhraseMatcher(nlp.vocab, attr="LEMMA")
         self._lower.add("NEED", [nlp.make_doc(w) for w in need_labels])
-        self._lemma.add("NEED", list(nlp.pipe(need_labels)))
+        self._lemma.add("NEED", list(nlp.pipe(need_labels, disable=["parser", "ner"])))  # lemmas need tags only
         self._prototypes = _Prototypes.of(knowledge)
         # Labels of drinks, said as "liquid" in a second reading of a statement: "there is milk
         # all over the floor" is a situation of liquid on the floor, whatever the liquid.

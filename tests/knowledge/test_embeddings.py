@@ -1,4 +1,5 @@
-"""The numpy MiniLM encoder against sentence-transformers, and the lazy cached embedder."""
+"""The MiniLM encoder (onnxruntime and numpy layers) against sentence-transformers, and the lazy
+cached embedder."""
 
 from __future__ import annotations
 
@@ -26,7 +27,7 @@ def encoder() -> MiniLMEncoder:
     return MiniLMEncoder.load()
 
 
-def test_numpy_encoder_matches_sentence_transformers(encoder: MiniLMEncoder) -> None:
+def test_encoder_matches_sentence_transformers(encoder: MiniLMEncoder) -> None:
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
     sentence_transformers = pytest.importorskip("sentence_transformers")
     reference = sentence_transformers.SentenceTransformer(str(default_model_path()), device="cpu")
@@ -34,6 +35,53 @@ def test_numpy_encoder_matches_sentence_transformers(encoder: MiniLMEncoder) -> 
     ours = encoder.encode(PHRASES)
     cosine = (ours * expected).sum(axis=1)
     assert cosine.min() >= 0.999, dict(zip(PHRASES, cosine.round(5)))
+
+
+def test_onnx_layers_are_the_default_and_agree_with_numpy(encoder: MiniLMEncoder) -> None:
+    pytest.importorskip("onnxruntime")
+    assert encoder.backend == "onnx"
+    numpy_encoder = MiniLMEncoder.load(backend="numpy")
+    assert numpy_encoder.backend == "numpy"
+    cosine = (encoder.encode(PHRASES) * numpy_encoder.encode(PHRASES)).sum(axis=1)
+    assert cosine.min() >= 0.99999, dict(zip(PHRASES, cosine.round(6)))
+
+
+def _small_bert(rng: np.random.Generator, *, dim: int = 8, layers: int = 2, inner: int = 16) -> dict[str, np.ndarray]:
+    def w(*shape: int) -> np.ndarray:
+        return rng.normal(0.0, 0.5, shape).astype(np.float32)
+
+    weights = {"embeddings.word_embeddings.weight": w(50, dim), "embeddings.position_embeddings.weight": w(20, dim),
+               "embeddings.token_type_embeddings.weight": w(2, dim), "embeddings.LayerNorm.weight": w(dim) + 1,
+               "embeddings.LayerNorm.bias": w(dim)}
+    for i in range(layers):
+        p = f"encoder.layer.{i}."
+        for name, shape in [("attention.self.query", (dim, dim)), ("attention.self.key", (dim, dim)),
+                            ("attention.self.value", (dim, dim)), ("attention.output.dense", (dim, dim)),
+                            ("intermediate.dense", (inner, dim)), ("output.dense", (dim, inner))]:
+            weights[p + name + ".weight"], weights[p + name + ".bias"] = w(*shape), w(shape[0])
+        for norm in ("attention.output.LayerNorm", "output.LayerNorm"):
+            weights[p + norm + ".weight"], weights[p + norm + ".bias"] = w(dim) + 1, w(dim)
+    return weights
+
+
+def test_the_written_onnx_graph_computes_the_numpy_layers() -> None:
+    """Any slip in the hand-written protobuf (a field number, a transpose) shows here on a tiny
+    random BERT with two heads and two texts packed together."""
+    pytest.importorskip("onnxruntime")
+    from knowledge.encoder_graph import OnnxEncoderLayers
+
+    rng = np.random.default_rng(7)
+    weights = _small_bert(rng)
+    x = rng.normal(0.0, 1.0, (5, 8)).astype(np.float32)
+    apart = np.full((5, 5), -1e9, dtype=np.float32)
+    apart[:2, :2] = apart[2:, 2:] = 0.0
+    reference = MiniLMEncoder(weights=weights, tokenizer=None, num_heads=2, backend="numpy")._forward(x, apart)
+    np.testing.assert_allclose(OnnxEncoderLayers(weights, num_heads=2)(x, apart), reference, atol=1e-4)
+
+
+def test_an_unknown_backend_is_refused() -> None:
+    with pytest.raises(ValueError, match="unknown encoder backend 'gpu'"):
+        MiniLMEncoder(weights=_small_bert(np.random.default_rng(0)), tokenizer=None, num_heads=2, backend="gpu")
 
 
 def test_vectors_are_unit_float32_and_batch_independent(encoder: MiniLMEncoder) -> None:
