@@ -251,8 +251,9 @@ class NeedReader:
             sentences += (self._situation_readings(span) or []) if self._prototypes is not None else []
         prefetch(terms=terms, sentences=sentences)
 
-    def by_situation(self, span: Span) -> tuple[str, str, float] | None:
-        """The need whose situation sentences the clause is most like, when clearly so."""
+    def by_situation(self, span: Span, *, speaker_tier: bool = True) -> tuple[str, str, float] | None:
+        """The need whose situation sentences the clause is most like, when clearly so (or, with
+        ``speaker_tier``, less clearly but of the speaker: "my toes are numb")."""
         if grammar.told_of_others(span):
             return None
         scores = self._situation_scores(span)
@@ -262,7 +263,7 @@ class NeedReader:
         if score >= SITUATION_SIMILARITY and score - no_need >= SITUATION_MARGIN:
             return span.text.lower().strip(" .!?,"), need, round(score, 4)
         runner_up = scores[1][1] if len(scores) > 1 else -1.0
-        if (grammar.about_the_speaker(span) and score >= SPEAKER_SITUATION_SIMILARITY
+        if (speaker_tier and grammar.about_the_speaker(span) and score >= SPEAKER_SITUATION_SIMILARITY
                 and score - no_need >= SPEAKER_SITUATION_MARGIN and score - runner_up >= SPEAKER_SITUATION_LEAD):
             return span.text.lower().strip(" .!?,"), need, round(score, 4)
         return None

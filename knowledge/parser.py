@@ -185,6 +185,11 @@ class CommandParser:
                 return self._steps.request(text, [converted])
             if converted is not None:
                 wanted = wanted or converted
+                # ...and to the need its own clause is clearly a situation of: "I need a caffeine
+                # fix before I can think straight" is tea, "I just need the flaps to stay shut" tape.
+                need = self._needs.by_situation(clause.span, speaker_tier=False) if clause.span is not None else None
+                if need is not None and (stated is None or need[2] > stated[2]):
+                    stated = need
                 continue
             need = self._needs.in_statement(clause.span, need_spans)
             if need is not None and (stated is None or need[2] > stated[2]):
