@@ -173,10 +173,23 @@ class NeedReader:
         self.prefetch([span])
         wanted = self.by_wanted_action(span)
         if wanted is not None:
-            return wanted
+            return self._situation_over_action(span, wanted)
         if self._prototypes is not None:
             return self.by_situation(span)
         return self.need_in(span, inside) or self.by_similarity(span)
+
+    def _situation_over_action(self, span: Span, wanted: tuple[str, str, float]) -> tuple[str, str, float]:
+        """The wanted action's need, unless the clause as a whole is clearly a situation of
+        another need and at least as near to it: "I need to get it down on paper" is writing
+        (0.80), though "get it down on paper" alone is nearest to cutting (0.67)."""
+        scores = self._situation_scores(span) if self._prototypes is not None else None
+        if not scores:
+            return wanted
+        need, score, no_need = scores[0]
+        if (need != wanted[1] and score >= OVERRIDE_SIMILARITY and score >= wanted[2]
+                and score - no_need >= SITUATION_MARGIN):
+            return span.text.lower().strip(" .!?,"), need, round(score, 4)
+        return wanted
 
     def by_wanted_action(self, span: Span) -> tuple[str, str, float] | None:
         """'I need to scribble down this address', 'I must phone the dentist': the action the
