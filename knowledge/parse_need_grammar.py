@@ -58,9 +58,28 @@ def wanted_action(span: Span) -> tuple[Token, str] | None:
         kept = [t for t in tok.subtree if span.start <= t.i < span.end
                 and not any(a.dep_ in {"advcl", "mark"} and a.i != tok.i and tok in a.ancestors for a in [t, *t.ancestors])
                 and t.dep_ != "aux" and not t.is_punct and not (t.dep_ == "nsubj" and t.head is tok)]
-        words = [t.lower_ for t in kept if t.tag_ != "PRP$" and t.pos_ != "DET"]
+        words = [_antecedent(t, span) or t.lower_ for t in kept if t.tag_ != "PRP$" and t.pos_ != "DET"]
         if words:
             return tok, " ".join(words)
+    return None
+
+
+def _antecedent(pronoun: Token, span: Span) -> str | None:
+    """The thing an object pronoun of the wanted action stands for, named earlier in the command:
+    "there's spinach wedged between my *teeth*, I want to give *them* a proper scrub" (the last
+    noun before the clause, plural for "them", not a person); "I've reached the last page of my
+    *novel* and want to start another *one*"."""
+    plural = {"them": True, "it": False, "one": False}.get(pronoun.lower_)
+    if plural is None or pronoun.dep_ not in {"dobj", "pobj", "dative"}:
+        return None
+    if pronoun.lower_ == "one" and not any(c.lower_ in {"another", "new"} for c in pronoun.children):
+        return None  # only "another one", "a new one": "one" is a number otherwise
+    for tok in reversed(span.doc[: span.start]):
+        if tok.pos_ != "NOUN" or tok.lower_ in rejections.PEOPLE:
+            continue
+        if ("Plur" in tok.morph.get("Number")) == plural:
+            return tok.lower_
+        return None  # the nearest noun does not agree: no guess further back
     return None
 
 
