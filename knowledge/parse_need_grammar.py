@@ -61,6 +61,37 @@ def wanted_action(span: Span) -> tuple[Token, str] | None:
         words = [_antecedent(t, span) or t.lower_ for t in kept if t.tag_ != "PRP$" and t.pos_ != "DET"]
         if words:
             return tok, " ".join(words)
+    return needed_doing(span)
+
+
+def needed_doing(span: Span) -> tuple[Token, str] | None:
+    """(verb, "verb thing ...") of a thing that needs something done to it: "the nut needs
+    *tightening*" (tighten nut), "a picture hook that needs *knocking* into the plaster" (knock
+    picture hook into plaster); not of a person ("the grandkids need entertaining")."""
+    for tok in span:
+        if tok.tag_ != "VBG":
+            continue
+        if tok.dep_ == "xcomp" and tok.head.lemma_.lower() in {"need", "want"}:
+            frame = tok.head
+        elif any(c.dep_ == "aux" and c.lower_ in {"need", "needs"} for c in tok.children):
+            frame = tok  # "the nut needs tightening", parsed with "needs" as its auxiliary
+        else:
+            continue
+        subject = next((c for c in [*frame.children, *(g for a in frame.children if a.dep_ == "aux" for g in a.children)]
+                        if c.dep_ == "nsubj"), None)
+        if subject is None and frame.dep_ == "conj":  # "this plank is too long and needs sawing"
+            subject = next((c for c in frame.head.children if c.dep_ == "nsubj"), None)
+        if subject is not None and subject.tag_ == "WDT" and frame.dep_ == "relcl":
+            subject = frame.head  # "a hook that needs knocking in"
+        if subject is None or subject.pos_ not in {"NOUN", "PROPN"} or subject.lower_ in rejections.PEOPLE:
+            continue
+        clause = {t.i for t in frame.subtree} if frame.dep_ == "relcl" else set()
+        thing = [t for t in subject.subtree if t.i not in clause and t.pos_ != "DET" and t.tag_ != "PRP$"
+                 and not t.is_punct]
+        rest = [t for t in tok.subtree if t.i > tok.i and span.start <= t.i < span.end and not t.is_punct
+                and t.pos_ != "DET" and t.tag_ != "PRP$"
+                and not any(a.dep_ in {"advcl", "mark"} and a.i != tok.i and tok in a.ancestors for a in [t, *t.ancestors])]
+        return tok, " ".join([tok.lemma_.lower(), *(t.lower_ for t in thing), *(t.lower_ for t in rest)])
     return None
 
 

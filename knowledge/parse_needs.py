@@ -211,7 +211,14 @@ class NeedReader:
                 continue
             if hit[1] >= WANTED_ACTION_SIMILARITY and (best is None or hit[1] > best[2]):
                 best = (phrase, hit[0], round(hit[1], 4))
-        best = best or self._wanted_by_lexicon(verb, phrase)
+        if best is None:
+            best = self._wanted_by_lexicon(verb, phrase)
+            # A verb placed only through WordNet is weak evidence: a clear situation of the whole
+            # clause comes first ("these handouts need clipping together": stapling, though clip
+            # is a kind of cut).
+            situation = self.by_situation(span, speaker_tier=False) if best is not None else None
+            if situation is not None and situation[1] != best[1]:
+                return situation
         return self._specialised(verb, phrase, best) if best is not None else None
 
     def _specialised(self, action_verb: Token, phrase: str, found: tuple[str, str, float]) -> tuple[str, str, float]:

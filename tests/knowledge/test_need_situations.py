@@ -80,3 +80,17 @@ def test_a_command_errand_cannot_do_is_still_refused_without_a_stated_need(parse
     with pytest.raises(CommandError) as caught:
         parser.parse("play some music")
     assert caught.value.code == "UNKNOWN_ACTION"
+
+
+@pytest.mark.parametrize(
+    ("command", "need"),
+    [("there's a picture hook that needs knocking into the plaster", "hammering"),  # a thing that needs doing
+     ("the nut on the cupboard needs tightening", "fixing"),
+     ("this plank needs cutting down to size", "sawing"),
+     ("there's spinach between my teeth, I want to give them a proper scrub", "brushing_teeth"),  # them = teeth
+     ("the plumber is reading out his number, quick, I need to get it down on paper", "writing"),  # situation > action
+     ("I need a caffeine fix before I can think straight", "making_tea"),  # an unknown want, a clear situation
+     ("these handouts need clipping together at the corner", "stapling")])  # clip -> cut only by WordNet
+def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, command: str, need: str) -> None:
+    request = parser.parse(command)
+    assert (request.level, request.need) == (4, need)

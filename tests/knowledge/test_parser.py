@@ -400,3 +400,4 @@ def test_names_the_tagger_splits_and_headings_to_go_to(parser: CommandParser, co
 )
 def test_possessives_possibility_frames_and_find_where(parser: CommandParser, command: str, steps: list[str]) -> None:
     assert _steps(parser.parse(command)) == steps
+
