@@ -24,6 +24,7 @@ PAST_UNITS = frozenset("night week weekend month year summer winter spring autum
 WANTING = rules.WANT_VERBS | {"have", "got", "gotta", "wanna", "must", "feel"}
 # Words of longing for a thing whatever their part of speech: "dying for", "desperate for", "time for".
 LONGING = frozenset("beg die long yearn itch ache desperate time mood ready about".split())  # "about to fry"
+LONGING_BY_HYPERBOLE = frozenset({"murder", "kill"})  # with "could" or "would" only
 
 
 _ANYONE = frozenset("somebody someone anybody anyone everyone everybody".split())  # not one of the house
@@ -231,6 +232,9 @@ def speaker_needs(label: Span, clause: Span) -> bool:
             return True  # "I want to read", "I could use a drink", "I have to take notes"
         if ancestor.lemma_.lower() in LONGING:
             return True  # "begging for a kickabout", "time for a cuppa", "in the mood for some tunes"
+        if ancestor.lemma_.lower() in LONGING_BY_HYPERBOLE and any(
+                c.dep_ == "aux" and c.lower_ in {"could", "would", "'d"} for c in ancestor.children):
+            return True  # "I could murder a cuppa", "I'd kill for a brew"
     subjects = [c for c in root.children if c.dep_ in {"nsubj", "nsubjpass"}]
     if subjects and root.tag_ in PRESENT_TAGS and (all(c.lower_ in SPEAKER for c in subjects) or (
             root.tag_ == "VBG" and all(of_the_household(c) for c in subjects))):
