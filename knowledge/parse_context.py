@@ -87,10 +87,10 @@ def speaker_wants(clause: Clause) -> bool:
 def bare_phrase(clause: Clause) -> Clause | None:
     if clause.kind != "command" or clause.verb is not None or clause.negated:
         return None
-    known = [p for p in clause.phrases if p.role == "thing" and p.kind is not None]
+    known = [p for p in clause.phrases if p.role == "thing" and (p.kind is not None or p.place_like)]
     if len(known) != 1 or len(clause.phrases) != 1:
-        return None
-    verb_class = VerbClass.NAVIGATE if known[0].kind in PLACE_KINDS else VerbClass.BRING
+        return None  # (a room by WordNet counts: "the scullery, please")
+    verb_class = VerbClass.NAVIGATE if known[0].kind in PLACE_KINDS or known[0].place_like else VerbClass.BRING
     return Clause("bring" if verb_class is VerbClass.BRING else "go", verb_class, known, span=clause.span)
 
 

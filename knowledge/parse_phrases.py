@@ -23,6 +23,7 @@ from knowledge import rejections
 from knowledge.parse_vocabulary import Vocabulary
 
 _NP_POS = frozenset({"DET", "ADJ", "NOUN", "PROPN", "NUM", "PART", "X"})
+PLACE_RELATIVES = 6  # WordNet relatives of an unlabelled noun looked at for a room
 
 
 @dataclass(slots=True)
@@ -38,6 +39,7 @@ class Phrase:
     role: str = "thing"  # thing | user | anaphor | indefinite | person
     head_pos: str = "NOUN"
     object_reading: tuple[str, str] | None = None  # a world place that is also an object label
+    place_like: bool = False  # no label, but WordNet says a room ("scullery": room)
 
 
 def singular(text: str) -> str:
@@ -220,4 +222,18 @@ class PhraseReader:
             role = "person"
         return Phrase(text, prep, kept[0].i, last.i + 1,
                       kind=hit[0] if hit else None, ontology_class=hit[1] if hit else None,
-                      role=role, head_pos=last.pos_, object_reading=vocabulary.object_reading(text))
+                      role=role, head_pos=last.pos_, object_reading=vocabulary.object_reading(text),
+                      place_like=hit is None and role == "thing" and self._names_a_room(text))
+
+    def _names_a_room(self, text: str) -> bool:
+        """Whether a noun errand has no label for is a room by WordNet: "room" or "storey" is one
+        of its first relatives ("scullery": room; "loft": floor, level, storey). Not a room label
+        among them: "toilet" is one of a commode's."""
+        if self._lexicon is None:
+            return False
+        return not {"room", "storey"}.isdisjoint(self._lexicon.relatives(text, "n")[:PLACE_RELATIVES])
+        for relative in self._lexicon.relatives(text, "n")[:PLACE_RELATIVES]:
+            hit = vocabulary.get(relative)
+            if relative in {"room", "storey"} or (hit is not None and hit[0] == "room"):
+                return True
+        return False

@@ -72,6 +72,12 @@ class StepBuilder:
             if verb_class is None:
                 raise rejections.nonsense(text.strip())
             obj, source, destination = self._roles(clause, verb_class)
+            if obj is None and source is not None and verb_class is VerbClass.FIND:
+                steps.append(TaskStep("navigate", source.text))  # "go and check the loft": go and look
+                location = location or source.text
+                grounded.append((source, PLACE_GROUNDING))
+                pending_navigation = source.text
+                continue
             if obj is None:
                 raise rejections.missing_target(clause.verb or "bring", verb_class)
             if obj.role == "anaphor":
@@ -130,7 +136,7 @@ class StepBuilder:
                 continue
             if p.prep in {None, "for"} and obj is None and p.object_reading is not None:
                 p = as_object(p)  # the direct object of find/take/bring is a thing, not the place
-            is_place = p.kind in PLACE_KINDS
+            is_place = p.kind in PLACE_KINDS or p.place_like
             if p.prep is None or p.prep == "for":
                 looked_in = is_place or (p.kind is None and any(q.prep == "for" for q in clause.phrases[at + 1:]))
                 if p.prep is None and looked_in and verb_class is VerbClass.FIND and source is None:
@@ -157,8 +163,8 @@ class StepBuilder:
                 elif obj is None and place_first is None:
                     place_first = p
                 continue
-        if source is None and obj is not None and place_first is not None:
-            source = place_first
+        if source is None and place_first is not None and (obj is not None or verb_class is VerbClass.FIND):
+            source = place_first  # (with no object, "look in the cellar" goes and looks there)
         return obj, source, destination
 
 

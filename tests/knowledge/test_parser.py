@@ -401,3 +401,15 @@ def test_names_the_tagger_splits_and_headings_to_go_to(parser: CommandParser, co
 def test_possessives_possibility_frames_and_find_where(parser: CommandParser, command: str, steps: list[str]) -> None:
     assert _steps(parser.parse(command)) == steps
 
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [("the scullery, please", ["navigate:scullery"]),  # no label; WordNet: a room
+     ("go check the loft", ["navigate:loft"]),  # loft: floor, level, storey
+     ("search the vestibule", ["navigate:vestibule"]),
+     ("have a look in the bathroom", ["navigate:bathroom"]),  # looking with nothing to find: go and look
+     ("check the snug for my slippers", ["navigate:snug", "search:slipper", "approach:slipper"])],
+)
+def test_rooms_by_wordnet_and_looking_in_a_place(parser: CommandParser, command: str, steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
