@@ -91,7 +91,10 @@ class PhraseReader:
 
     def _names_a_kind(self, words: list[str]) -> bool:
         """Whether WordNet has the words as one name ("hot-water bottle"): an adjective in it is
-        part of the name, not a description to drop ("the hot water bottle", not "the water bottle")."""
+        part of the name, not a description to drop ("the hot water bottle", not "the water bottle").
+        A room is named by its adjective: "the wet room", "the spare room"."""
+        if len(words) == 2 and words[-1] == "room":
+            return True
         if self._lexicon is None or len(words) < 2:
             return False
         return any(self._lexicon.knows(name) for name in
