@@ -64,6 +64,17 @@ def _multiword_prep(tokens: Sequence[Token], i: int) -> tuple[str, int] | None:
     return None
 
 
+_DETERMINERS = frozenset("the a an that this these those my your our his her their".split())
+
+
+def _noun_after_determiner(tokens: Sequence[Token], j: int) -> bool:
+    """The tagger's verb that is a noun after a determiner, ending the phrase: "hand me that
+    *whisk*", "grab the *saw*"."""
+    tok = tokens[j]
+    return (tok.pos_ == "VERB" and tok.tag_ in {"VB", "VBP", "VBZ"} and j > 0 and tokens[j - 1].lower_ in _DETERMINERS
+            and (j + 1 == len(tokens) or tokens[j + 1].pos_ in {"ADP", "PUNCT"}))
+
+
 def _in_np(tokens: Sequence[Token], j: int, label_at: dict[int, Span]) -> bool:
     tok = tokens[j]
     hyphenated = tok.tag_ == "HYPH" or (j + 1 < len(tokens) and tokens[j + 1].tag_ == "HYPH") or (
@@ -75,6 +86,7 @@ def _in_np(tokens: Sequence[Token], j: int, label_at: dict[int, Span]) -> bool:
     return (
         hyphenated
         or name_end
+        or _noun_after_determiner(tokens, j)
         or tok.i in label_at
         or tok.pos_ in _NP_POS
         or (tok.pos_ == "PRON" and tok.tag_ == "PRP$")
@@ -165,7 +177,8 @@ class PhraseReader:
         if low in rules.USER_WORDS:
             return "user"
         if low in rules.ANAPHORS and (i + 1 >= len(tokens) or tokens[i + 1].pos_ not in {"NOUN", "PROPN", "ADJ"}) \
-                and not (tok.dep_ == "det" and tok.head.i == tokens[i + 1].i if i + 1 < len(tokens) else False):
+                and not (tok.dep_ == "det" and tok.head.i == tokens[i + 1].i if i + 1 < len(tokens) else False) \
+                and not (i + 1 < len(tokens) and _noun_after_determiner(tokens, i + 1)):
             return "anaphor"  # but "that whisk", even when the tagger took "whisk" for a verb
         if low in rules.INDEFINITES:
             return "indefinite"

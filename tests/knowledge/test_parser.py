@@ -413,3 +413,14 @@ def test_possessives_possibility_frames_and_find_where(parser: CommandParser, co
 )
 def test_rooms_by_wordnet_and_looking_in_a_place(parser: CommandParser, command: str, steps: list[str]) -> None:
     assert _steps(parser.parse(command)) == steps
+
+
+_FETCH_WHISK = [s.format("whisk") for s in FETCH]
+
+
+@pytest.mark.parametrize(("command", "steps"), [("hand me that whisk", _FETCH_WHISK),
+                                                 ("hand me that whisk, I'm mid-recipe", _FETCH_WHISK),
+                                                 ("go to the bathroom, sorry, I mean the wet room", ["navigate:wet room"])])
+def test_a_noun_the_tagger_took_for_a_verb_and_rooms_named_by_adjectives(parser: CommandParser, command: str,
+                                                                         steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
