@@ -1583,3 +1583,137 @@ commands:
   - {text: "navigate to", reject: "MISSING_TARGET", split: holdout10}
   - {text: "could you please go and grab", reject: "MISSING_TARGET", split: holdout10}
   - {text: "so what I'd really like, if it isn't too much bother and you aren't busy with anything else at the moment, is for you to wander along the landing, past the airing cupboard and the little window that always sticks, into the spare room where my cousin stayed last summer, and then have a good look around on the desk, under the papers and behind the old radio, for the green folder with my insurance documents in it, and bring it down to me", reject: "TOO_LONG", split: holdout10}
+# holdout11: written blind by a helper that read neither the parser nor any corpus, 130 commands from
+# varied speakers (a child, an elderly person, broken English, slang, US/UK/AU words). First look, with the
+# parser of commit "a word tagged as a verb after a determiner...", before any of its failures were read:
+# L1 22/25, L2 20/25, L3 24/25, L4 25/25, rejections 29/30. Its failures were then read: no longer blind.
+  - {text: "could you pop into the mudroom for a sec", level: 1, steps: "nav mudroom", location: "mudroom", object: null, need: null, split: holdout11}
+  - {text: "go to lanai please", level: 1, steps: "nav lanai", location: "lanai", object: null, need: null, split: holdout11}
+  - {text: "get to the hallway, quick!", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout11}
+  - {text: "Robot, would you kindly proceed to the dining room, if it's no trouble at all.", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout11}
+  - {text: "go to the garage and then the garden", level: 1, steps: "nav garage, nav garden", location: "garage", object: null, need: null, split: holdout11}
+  - {text: "head out to the verandah, mate", level: 1, steps: "nav verandah", location: "verandah", object: null, need: null, split: holdout11}
+  - {text: "robot go my bedroom", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout11}
+  - {text: "scoot over to the pantry", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout11}
+  - {text: "you go to kitchen now please, yes?", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout11}
+  - {text: "make your way to the laundry room and after that the office", level: 1, steps: "nav laundry room, nav office", location: "laundry room", object: null, need: null, split: holdout11}
+  - {text: "zip up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout11}
+  - {text: "wander down to the basement", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout11}
+  - {text: "toddle off to the sunroom, there's a dear", level: 1, steps: "nav sunroom", location: "sunroom", object: null, need: null, split: holdout11}
+  - {text: "travel to the foyer", level: 1, steps: "nav foyer", location: "foyer", object: null, need: null, split: holdout11}
+  - {text: "drive over to the den", level: 1, steps: "nav den", location: "den", object: null, need: null, split: holdout11}
+  - {text: "go to the washroom", level: 1, steps: "nav washroom", location: "washroom", object: null, need: null, split: holdout11}
+  - {text: "head to the living room, then the kitchen, then the garage", level: 1, steps: "nav living room, nav kitchen, nav garage", location: "living room", object: null, need: null, split: holdout11}
+  - {text: "Could you please go to the guest room?", level: 1, steps: "nav guest room", location: "guest room", object: null, need: null, split: holdout11}
+  - {text: "get yourself to the utility room pronto", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout11}
+  - {text: "roll on over to the landing", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout11}
+  - {text: "shoot over to the rec room", level: 1, steps: "nav rec room", location: "rec room", object: null, need: null, split: holdout11}
+  - {text: "go patio", level: 1, steps: "nav patio", location: "patio", object: null, need: null, split: holdout11}
+  - {text: "go out to the backyard", level: 1, steps: "nav backyard", location: "backyard", object: null, need: null, split: holdout11}
+  - {text: "pls go 2 the cellar", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout11}
+  - {text: "Please go in bathroom.", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout11}
+  - {text: "grab the spork from the kitchen", level: 2, steps: "nav kitchen, take spork", location: "kitchen", object: "spork", need: null, split: holdout11}
+  - {text: "fetch the dustbuster from the laundry room", level: 2, steps: "nav laundry room, bring dustbuster", location: "laundry room", object: "dustbuster", need: null, split: holdout11}
+  - {text: "find the sippy cup in the nursery", level: 2, steps: "nav nursery, find sippy cup", location: "nursery", object: "sippy cup", need: null, split: holdout11}
+  - {text: "can you get my sunglasses off the credenza", level: 2, steps: "nav credenza, take sunglasses", location: "credenza", object: "sunglasses", need: null, split: holdout11}
+  - {text: "bring me the tv remote from the ottoman", level: 2, steps: "nav ottoman, bring tv remote", location: "ottoman", object: "tv remote", need: null, split: holdout11}
+  - {text: "go to the garage and pick up the pliers", level: 2, steps: "nav garage, take pliers", location: "garage", object: "pliers", need: null, split: holdout11}
+  - {text: "look for my slippers under the bed", level: 2, steps: "nav bed, find slipper", location: "bed", object: "slipper", need: null, split: holdout11}
+  - {text: "take the laundry basket from the bathroom to the laundry room", level: 2, steps: "nav bathroom, bring laundry basket > laundry room", location: "bathroom", object: "laundry basket", need: null, split: holdout11}
+  - {text: "fetch me a bottle of milk from the fridge", level: 2, steps: "nav fridge, bring bottle of milk", location: "fridge", object: "bottle of milk", need: null, split: holdout11}
+  - {text: "locate the tongs in the scullery", level: 2, steps: "nav scullery, find tongs", location: "scullery", object: "tongs", need: null, split: holdout11}
+  - {text: "Would you be a dear and fetch my knitting needles from the sofa", level: 2, steps: "nav sofa, bring knitting needle", location: "sofa", object: "knitting needle", need: null, split: holdout11}
+  - {text: "get the can opener out of the pantry and bring it here", level: 2, steps: "nav pantry, bring can opener", location: "pantry", object: "can opener", need: null, split: holdout11}
+  - {text: "bring teddy from my bedroom pleeease", level: 2, steps: "nav bedroom, bring teddy", location: "bedroom", object: "teddy", need: null, split: holdout11}
+  - {text: "you take the hammer from garage, bring to kitchen", level: 2, steps: "nav garage, bring hammer > kitchen", location: "garage", object: "hammer", need: null, split: holdout11}
+  - {text: "grab the esky off the patio", level: 2, steps: "nav patio, take esky", location: "patio", object: "esky", need: null, split: holdout11}
+  - {text: "go to the lanai and find the sunscreen", level: 2, steps: "nav lanai, find sunscreen", location: "lanai", object: "sunscreen", need: null, split: holdout11}
+  - {text: "pick up the binoculars from the windowsill", level: 2, steps: "nav windowsill, take binoculars", location: "windowsill", object: "binoculars", need: null, split: holdout11}
+  - {text: "fetch the stapler from the study and take it to the dining room", level: 2, steps: "nav study, bring stapler > dining room", location: "study", object: "stapler", need: null, split: holdout11}
+  - {text: "get my jeans off the clothes horse", level: 2, steps: "nav clothes horse, take jeans", location: "clothes horse", object: "jeans", need: null, split: holdout11}
+  - {text: "hurry, grab the fire extinguisher from the hallway!", level: 2, steps: "nav hallway, take fire extinguisher", location: "hallway", object: "fire extinguisher", need: null, split: holdout11}
+  - {text: "look for the tweezers in the medicine cabinet", level: 2, steps: "nav medicine cabinet, find tweezers", location: "medicine cabinet", object: "tweezers", need: null, split: holdout11}
+  - {text: "bring the fly swatter from the mudroom to the kitchen", level: 2, steps: "nav mudroom, bring fly swatter > kitchen", location: "mudroom", object: "fly swatter", need: null, split: holdout11}
+  - {text: "go to the den and get the board game", level: 2, steps: "nav den, take board game", location: "den", object: "board game", need: null, split: holdout11}
+  - {text: "find the trowel in the shed", level: 2, steps: "nav shed, find trowel", location: "shed", object: "trowel", need: null, split: holdout11}
+  - {text: "gimme my phone charger from the office", level: 2, steps: "nav office, bring phone charger", location: "office", object: "phone charger", need: null, split: holdout11}
+  - {text: "find the spatula", level: 3, steps: "find spatula", location: null, object: "spatula", need: null, split: holdout11}
+  - {text: "fetch a glass of lemonade", level: 3, steps: "bring glass of lemonade", location: null, object: "glass of lemonade", need: null, split: holdout11}
+  - {text: "locate my lanyard", level: 3, steps: "find lanyard", location: null, object: "lanyard", need: null, split: holdout11}
+  - {text: "pick up the rubber duck", level: 3, steps: "take rubber duck", location: null, object: "rubber duck", need: null, split: holdout11}
+  - {text: "bring the scissors to the craft room", level: 3, steps: "bring scissors > craft room", location: null, object: "scissors", need: null, split: holdout11}
+  - {text: "grab the stubby holder", level: 3, steps: "take stubby holder", location: null, object: "stubby holder", need: null, split: holdout11}
+  - {text: "bring me my cardigan, would you, love", level: 3, steps: "bring cardigan", location: null, object: "cardigan", need: null, split: holdout11}
+  - {text: "take the trousers to the bedroom", level: 3, steps: "bring trousers > bedroom", location: null, object: "trousers", need: null, split: holdout11}
+  - {text: "look for the hot water bottle", level: 3, steps: "find hot water bottle", location: null, object: "hot water bottle", need: null, split: holdout11}
+  - {text: "Please could you bring me the newspaper", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout11}
+  - {text: "get the mop", level: 3, steps: "take mop", location: null, object: "mop", need: null, split: holdout11}
+  - {text: "fetch some batteries", level: 3, steps: "bring battery", location: null, object: "battery", need: null, split: holdout11}
+  - {text: "give me the remote", level: 3, steps: "bring remote", location: null, object: "remote", need: null, split: holdout11}
+  - {text: "look for the corkscrew", level: 3, steps: "find corkscrew", location: null, object: "corkscrew", need: null, split: holdout11}
+  - {text: "bring the ironing board to the laundry", level: 3, steps: "bring ironing board > laundry", location: null, object: "ironing board", need: null, split: holdout11}
+  - {text: "grab the dustpan", level: 3, steps: "take dustpan", location: null, object: "dustpan", need: null, split: holdout11}
+  - {text: "bring my old teddy to the nursery", level: 3, steps: "bring teddy > nursery", location: null, object: "teddy", need: null, split: holdout11}
+  - {text: "yo fetch me the big blue beanbag", level: 3, steps: "bring beanbag", location: null, object: "beanbag", need: null, split: holdout11}
+  - {text: "me need the ladder, you bring please", level: 3, steps: "bring ladder", location: null, object: "ladder", need: null, split: holdout11}
+  - {text: "quick, grab the first aid kit", level: 3, steps: "take first aid kit", location: null, object: "first aid kit", need: null, split: holdout11}
+  - {text: "find my yellow rain boots", level: 3, steps: "find rain boot", location: null, object: "rain boot", need: null, split: holdout11}
+  - {text: "bring the colouring books back", level: 3, steps: "bring colouring book", location: null, object: "colouring book", need: null, split: holdout11}
+  - {text: "fetch the pooper scooper", level: 3, steps: "bring pooper scooper", location: null, object: "pooper scooper", need: null, split: holdout11}
+  - {text: "could you bring the lunchbox here", level: 3, steps: "bring lunchbox", location: null, object: "lunchbox", need: null, split: holdout11}
+  - {text: "take the recycling bin to the garage", level: 3, steps: "bring recycling bin > garage", location: null, object: "recycling bin", need: null, split: holdout11}
+  - {text: "I'm sooo thirsty", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout11}
+  - {text: "I am very hungry, no eat since morning", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout11}
+  - {text: "I need to cut out these coupons", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout11}
+  - {text: "I want to scribble down a quick note", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout11}
+  - {text: "I'm in the mood to read a good book", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout11}
+  - {text: "oops, I knocked my coffee over and it's all over the rug", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout11}
+  - {text: "my hands are filthy from gardening", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout11}
+  - {text: "I got caught in the rain and I'm soaking wet", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout11}
+  - {text: "I'm bored, I wanna play something", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout11}
+  - {text: "I'd love to listen to some tunes", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout11}
+  - {text: "it's too dark in here, I can't see a thing", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout11}
+  - {text: "brr, I'm freezing my toes off", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout11}
+  - {text: "the screws on this wobbly chair need tightening", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout11}
+  - {text: "I want to bang a nail into the wall", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout11}
+  - {text: "I need to measure the doorway before the new fridge comes", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout11}
+  - {text: "I have to give my sister a ring", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout11}
+  - {text: "I've got to check my email", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout11}
+  - {text: "I wanna watch the game on TV", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout11}
+  - {text: "my soup is getting cold and I've got nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout11}
+  - {text: "I could murder a cuppa", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout11}
+  - {text: "I'm knackered, time to hit the sack", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout11}
+  - {text: "I want to doodle a picture", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout11}
+  - {text: "I need to glue this broken vase back together", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout11}
+  - {text: "I have to drill some holes in the wall to put up a shelf", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout11}
+  - {text: "my guests are here and I need to serve them snacks", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout11}
+  - {text: "", reject: EMPTY, split: holdout11}
+  - {text: "-- ", reject: EMPTY, split: holdout11}
+  - {text: "blorp zank fizzle wob", reject: NONSENSE, split: holdout11}
+  - {text: "qwerty uiop lkjh", reject: NONSENSE, split: holdout11}
+  - {text: "the weather's been lovely this week", reject: NONSENSE, split: holdout11}
+  - {text: "my nan used to live in Brisbane", reject: NONSENSE, split: holdout11}
+  - {text: "I watched a great film last night", reject: NONSENSE, split: holdout11}
+  - {text: "fold the towels in the laundry room", reject: UNKNOWN_ACTION, split: holdout11}
+  - {text: "mow the lawn", reject: UNKNOWN_ACTION, split: holdout11}
+  - {text: "dust the credenza", reject: UNKNOWN_ACTION, split: holdout11}
+  - {text: "please unload the dishwasher", reject: UNKNOWN_ACTION, split: holdout11}
+  - {text: "close the curtains in the lounge", reject: UNKNOWN_ACTION, split: holdout11}
+  - {text: "is the back door locked?", reject: QUESTION, split: holdout11}
+  - {text: "what time is it?", reject: QUESTION, split: holdout11}
+  - {text: "did I leave the stove on?", reject: QUESTION, split: holdout11}
+  - {text: "where did I put my glasses?", reject: QUESTION, split: holdout11}
+  - {text: "do we have any bread left?", reject: QUESTION, split: holdout11}
+  - {text: "don't bring the ladder in here", reject: NEGATION, split: holdout11}
+  - {text: "stop, don't go into the nursery", reject: NEGATION, split: holdout11}
+  - {text: "nah, forget it, don't grab the towel", reject: NEGATION, split: holdout11}
+  - {text: "never go in the garage", reject: NEGATION, split: holdout11}
+  - {text: "please do not fetch my phone", reject: NEGATION, split: holdout11}
+  - {text: "go wake up grandpa", reject: OUT_OF_SCOPE, split: holdout11}
+  - {text: "count the spoons in the drawer", reject: OUT_OF_SCOPE, split: holdout11}
+  - {text: "walk me to the bathroom", reject: OUT_OF_SCOPE, split: holdout11}
+  - {text: "put the vase on the mantelpiece", reject: OUT_OF_SCOPE, split: holdout11}
+  - {text: "fetch me", reject: MISSING_TARGET, split: holdout11}
+  - {text: "head over to", reject: MISSING_TARGET, split: holdout11}
+  - {text: "could you go to the", reject: MISSING_TARGET, split: holdout11}
+  - {text: "bring", reject: MISSING_TARGET, split: holdout11}

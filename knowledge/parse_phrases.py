@@ -75,8 +75,10 @@ def _noun_after_determiner(tokens: Sequence[Token], j: int) -> bool:
             and (j + 1 == len(tokens) or tokens[j + 1].pos_ in {"ADP", "PUNCT"}))
 
 
-def _in_np(tokens: Sequence[Token], j: int, label_at: dict[int, Span]) -> bool:
+def _in_np(tokens: Sequence[Token], j: int, label_at: dict[int, Span], nounish: frozenset[int] = frozenset()) -> bool:
     tok = tokens[j]
+    if tok.i in nounish:
+        return True
     hyphenated = tok.tag_ == "HYPH" or (j + 1 < len(tokens) and tokens[j + 1].tag_ == "HYPH") or (
         j > 0 and tokens[j - 1].tag_ == "HYPH")  # "walk-in", "two-by-four": one word, however tagged
     # the tagger's verb ending a compound name: "the jump *leads*", "the chess *set*", "the baby *wipes*"
@@ -112,7 +114,34 @@ class PhraseReader:
         return any(self._lexicon.knows(name) for name in
                    (" ".join(words), f"{words[0]}-{' '.join(words[1:])}", "-".join(words)))
 
+    def _nounish(self, tokens: Sequence[Token], label_at: dict[int, Span]) -> frozenset[int]:
+        """Tokens the tagger got wrong that WordNet shows are nouns: two words it has as one noun
+        ("the *can opener*", tagged modal and verb; "the *fire extinguisher*"), and a word it has
+        only as a noun, tagged a verb ("go to *lanai*")."""
+        if self._lexicon is None:
+            return frozenset()
+        found: set[int] = set()
+        for a, b in zip(tokens, tokens[1:]):
+            if a.is_alpha and b.is_alpha and (a.pos_ not in {"NOUN", "PROPN"} or b.pos_ not in {"NOUN", "PROPN"}) \
+                    and a.pos_ not in {"DET", "PRON", "ADP"} and self._lexicon.relatives(f"{a.lower_} {b.lower_}", "n"):
+                found |= {a.i, b.i}
+        for tok in tokens:
+            if (tok.pos_ == "VERB" and tok.i not in label_at and tok.is_alpha and self._lexicon.relatives(tok.lower_, "n")
+                    and not self._lexicon.relatives(tok.lower_, "v") and not self._lexicon.relatives(tok.lemma_.lower(), "v")):
+                found.add(tok.i)
+        return frozenset(found)
+
+    def _adverbial(self, tokens: Sequence[Token], label_at: dict[int, Span]) -> frozenset[int]:
+        """Words said of the verb that the tagger took for nouns and WordNet has no noun for:
+        "get to the utility room *pronto*"."""
+        if self._lexicon is None:
+            return frozenset()
+        return frozenset(t.i for t in tokens if t.dep_ == "npadvmod" and t.head.pos_ in {"VERB", "AUX"}
+                         and t.i not in label_at and not self._lexicon.relatives(t.lower_, "n"))
+
     def read(self, tokens: Sequence[Token], label_at: dict[int, Span], vocabulary: Vocabulary) -> list[Phrase]:
+        nounish = self._nounish(tokens, label_at)
+        adverbial = self._adverbial(tokens, label_at)
         phrases: list[Phrase] = []
         prep: str | None = None
         i = 0
@@ -130,7 +159,8 @@ class PhraseReader:
             ) and tok.i not in label_at:
                 i += 1
                 continue
-            if tok.i not in label_at and (tok.pos_ in {"ADP", "SCONJ"} or (tok.dep_ == "prep" and tok.pos_ != "NOUN")):
+            if tok.i not in label_at and tok.i not in nounish and (
+                    tok.pos_ in {"ADP", "SCONJ"} or (tok.dep_ == "prep" and tok.pos_ != "NOUN")):
                 prep = low
                 i += 1
                 continue
@@ -140,9 +170,9 @@ class PhraseReader:
                 prep = None
                 i += 1
                 continue
-            if _in_np(tokens, i, label_at):
+            if _in_np(tokens, i, label_at, nounish) and tokens[i].i not in adverbial:
                 j = i
-                while j < n and _in_np(tokens, j, label_at):
+                while j < n and _in_np(tokens, j, label_at, nounish) and tokens[j].i not in adverbial:
                     if j > i and tokens[j].i not in label_at and tokens[j].pos_ == "DET":
                         break
                     j += 1

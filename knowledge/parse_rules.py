@@ -18,7 +18,10 @@ _LEAD = re.compile(
 )
 # Texting shorthand and the commonest typos, word for word: "go 2 the shed n get the level".
 _SHORTHAND = {"teh": "the", "hte": "the", "u": "you", "ur": "your", "pls": "please", "plz": "please",
-              "pleez": "please", "thx": "thanks", "ty": "thanks", "n": "and", "r": "are", "im": "i'm"}
+              "pleez": "please", "thx": "thanks", "ty": "thanks", "n": "and", "r": "are", "im": "i'm",
+              "gimme": "give me", "lemme": "let me"}
+# A letter said three times or more is said once: "pleeease", "quiiick" (no English word has one).
+_ELONGATED = re.compile(r"([a-z])\1{2,}", re.IGNORECASE)
 _SHORTHAND_WORD = re.compile(r"(?<![\w'])(" + "|".join(_SHORTHAND) + r")(?![\w'])", re.IGNORECASE)
 _DIGIT_WORD = re.compile(r"(?<=\w )([24])(?= (?:the|a|an|my|me|your|our|us)\b)", re.IGNORECASE)
 # Hesitations inside a command ("get the, uh, the corkscrew") and the word said twice around them.
@@ -72,7 +75,7 @@ _SPACES = re.compile(r"\s+")
 def strip_polite(text: str) -> str:
     """The request without greetings, politeness frames and trailing 'please'; '?' is kept."""
     body = _SPACES.sub(" ", text.strip().replace("’", "'"))
-    body = _SHORTHAND_WORD.sub(lambda m: _SHORTHAND[m.group(1).lower()], body)
+    body = _SHORTHAND_WORD.sub(lambda m: _SHORTHAND[m.group(1).lower()], _ELONGATED.sub(r"\1", body))
     body = _DIGIT_WORD.sub(lambda m: "to" if m.group(1) == "2" else "for", body)
     body = _REPEATED_DETERMINER.sub(r"\1", _HESITATION.sub("", body)).strip()
     body = correct_self(body)

@@ -269,7 +269,7 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
         people += [t.lower_ for t in clause.span if t.pos_ == "NOUN" and t.lower_ in rejections.PEOPLE - rejections.ANIMALS]
     if people:  # "wake up my son": whatever the verb, the request is about a person
         return rejections.out_of_scope(f"a request about a person ({people[0]})")
-    if clause.verb_class in {VerbClass.TAKE, VerbClass.BRING} and _guides_the_user(clause):
+    if clause.verb_class in {VerbClass.TAKE, VerbClass.BRING, VerbClass.NAVIGATE} and _guides_the_user(clause):
         return rejections.out_of_scope(f"'{clause.span.text if clause.span is not None else verb}' (guiding you)")
     if cannot and not lexicon.knows(verb):
         return rejections.nonsense(clause.span.text if clause.span is not None else verb)  # "flurble the wibbet"
@@ -285,7 +285,8 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
 
 
 def _guides_the_user(clause: Clause) -> bool:
-    """'take me to the kitchen': the user is what is taken, somewhere; errand does not guide."""
+    """'take me to the kitchen', 'walk me to the bathroom': the user is what is taken somewhere;
+    errand does not guide."""
     phrases = clause.phrases
     return (any(p.role == "user" and p.prep is None for p in phrases)
             and not any(p.role in {"thing", "anaphor", "indefinite"} and p.prep in {None, "for"} for p in phrases)

@@ -424,3 +424,24 @@ _FETCH_WHISK = [s.format("whisk") for s in FETCH]
 def test_a_noun_the_tagger_took_for_a_verb_and_rooms_named_by_adjectives(parser: CommandParser, command: str,
                                                                          steps: list[str]) -> None:
     assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [("go to lanai please", ["navigate:lanai"]),  # a noun only, tagged a verb
+     ("get yourself to the utility room pronto", ["navigate:utility room"]),  # said of the verb
+     ("shoot over to the rec room", ["navigate:rec room"]),  # an unlisted verb, then a path
+     ("get the can opener out of the pantry", ["navigate:pantry", "search:can opener", "approach:can opener",
+                                               "grasp_ready:can opener"]),  # one WordNet noun, tagged modal + verb
+     ("bring teddy from my bedroom pleeease", ["navigate:bedroom", *[s.format("teddy") for s in FETCH]]),
+     ("gimme my phone charger", [s.format("phone charger") for s in FETCH])],
+)
+def test_tagging_slips_mended_by_wordnet_and_spoken_spellings(parser: CommandParser, command: str,
+                                                              steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
+
+
+def test_walking_the_user_somewhere_is_guiding(parser: CommandParser) -> None:
+    with pytest.raises(CommandError) as caught:
+        parser.parse("walk me to the bathroom")
+    assert caught.value.code == "OUT_OF_SCOPE"
