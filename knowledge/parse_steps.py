@@ -78,6 +78,9 @@ class StepBuilder:
                 grounded.append((source, PLACE_GROUNDING))
                 pending_navigation = source.text
                 continue
+            if obj is None and previous is not None and destination is not None and verb_class in {
+                    VerbClass.BRING, VerbClass.TAKE}:
+                obj = previous  # "take the hammer from the garage, bring to the kitchen": the same thing
             if obj is None:
                 raise rejections.missing_target(clause.verb or "bring", verb_class)
             if obj.role == "anaphor":

@@ -434,7 +434,8 @@ def test_a_noun_the_tagger_took_for_a_verb_and_rooms_named_by_adjectives(parser:
      ("get the can opener out of the pantry", ["navigate:pantry", "search:can opener", "approach:can opener",
                                                "grasp_ready:can opener"]),  # one WordNet noun, tagged modal + verb
      ("bring teddy from my bedroom pleeease", ["navigate:bedroom", *[s.format("teddy") for s in FETCH]]),
-     ("gimme my phone charger", [s.format("phone charger") for s in FETCH])],
+     ("gimme my phone charger", [s.format("phone charger") for s in FETCH]),
+     ("grab the cup and bring to the kitchen", ["search:cup", "approach:cup", "grasp_ready:cup", "return:kitchen"])],
 )
 def test_tagging_slips_mended_by_wordnet_and_spoken_spellings(parser: CommandParser, command: str,
                                                               steps: list[str]) -> None:
