@@ -66,6 +66,7 @@ SPEAKER_SITUATION_LEAD = 0.05
 # The action a speaker wants to do ("I need to jot this down") names a need when it, or its verb,
 # is at least this similar to one of the need's labels.
 WANTED_ACTION_SIMILARITY = 0.6
+VERB_OVER_PHRASE_MARGIN = 0.15
 DRINK_SCORE = 0.7  # objects_for_need("thirst") score above which an object is a drink
 # A word with no label of its own whose WordNet relatives include a need label ("knackered" ->
 # "tired", "snip" -> "cut") states that need with this score; the relatives looked at are the
@@ -201,7 +202,7 @@ class NeedReader:
             return None
         verb, phrase, readings = wanted
         best: tuple[str, str, float] | None = None
-        for reading in readings:
+        for n, reading in enumerate(readings):
             grounding = self._grounder.resolve(reading, ("need",))
             if grounding.ontology_class is not None:
                 hit = (grounding.ontology_class, grounding.score)
@@ -209,8 +210,15 @@ class NeedReader:
                 hit = (grounding.nearest[0][0], grounding.nearest[0][1])
             else:
                 continue
-            if hit[1] >= WANTED_ACTION_SIMILARITY and (best is None or hit[1] > best[2]):
-                best = (phrase, hit[0], round(hit[1], 4))
+            if hit[1] < WANTED_ACTION_SIMILARITY or (best is not None and hit[1] <= best[2]):
+                continue
+            # The action as said, when it reaches a need, outweighs its verb alone unless the verb
+            # is a need's own label or clearly nearer: "catch the news on the telly" is watching
+            # TV (0.75), not the playing of "catch" (0.83); "phone the dentist" stays calling.
+            if (n > 0 and best is not None and best[1] != hit[0] and readings[0] == phrase
+                    and hit[1] < 1.0 and hit[1] - best[2] < VERB_OVER_PHRASE_MARGIN):
+                continue
+            best = (phrase, hit[0], round(hit[1], 4))
         if best is None:
             best = self._wanted_by_lexicon(verb, phrase)
             # A verb placed only through WordNet is weak evidence: a clear situation of the whole
