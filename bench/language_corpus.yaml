@@ -1717,3 +1717,127 @@ commands:
   - {text: "head over to", reject: MISSING_TARGET, split: holdout11}
   - {text: "could you go to the", reject: MISSING_TARGET, split: holdout11}
   - {text: "bring", reject: MISSING_TARGET, split: holdout11}
+# holdout12: written blind by a helper that read nothing of the project, 120 commands; L1-L3 in harder
+# syntax (places said first, relative clauses, wishes, reasons), L4 mostly hints and idioms over 32 needs.
+# First look, with the parser of commit "a wanted action as said ... outweighs its verb alone", before any of
+# its failures were read: L1 15/20, L2 17/20, L3 16/20, L4 32/40, rejections 20/20. Then read: no longer blind.
+  - {text: "head over to the utility room, would you", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout12}
+  - {text: "could you pop into the conservatory for me", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout12}
+  - {text: "swing by the study and then carry on to the landing", level: 1, steps: "nav study, nav landing", location: "study", object: null, need: null, split: holdout12}
+  - {text: "it'd be great if you could make your way to the pantry", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout12}
+  - {text: "the garage is where I need you right now", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout12}
+  - {text: "off you go to the loo", level: 1, steps: "nav loo", location: "loo", object: null, need: null, split: holdout12}
+  - {text: "wander down to the cellar", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout12}
+  - {text: "go to the nursery, then the bathroom, then back to the kitchen", level: 1, steps: "nav nursery, nav bathroom, nav kitchen", location: "nursery", object: null, need: null, split: holdout12}
+  - {text: "I'd like you to be in the dining room when the guests arrive", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout12}
+  - {text: "move yourself over to the hallway, you're blocking the telly", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout12}
+  - {text: "scoot up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout12}
+  - {text: "please drive to the laundry room", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout12}
+  - {text: "can you head out to the patio", level: 1, steps: "nav patio", location: "patio", object: null, need: null, split: holdout12}
+  - {text: "make your way to my office, then go on to the den", level: 1, steps: "nav office, nav den", location: "office", object: null, need: null, split: holdout12}
+  - {text: "the porch, that's where you should go next", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout12}
+  - {text: "would you mind going to the lounge", level: 1, steps: "nav lounge", location: "lounge", object: null, need: null, split: holdout12}
+  - {text: "get yourself to the playroom", level: 1, steps: "nav playroom", location: "playroom", object: null, need: null, split: holdout12}
+  - {text: "roll over to the kitchen and after that to the larder", level: 1, steps: "nav kitchen, nav larder", location: "kitchen", object: null, need: null, split: holdout12}
+  - {text: "go upstairs to the bedroom", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout12}
+  - {text: "since you're charged now, head into the workshop", level: 1, steps: "nav workshop", location: "workshop", object: null, need: null, split: holdout12}
+  - {text: "out in the shed you'll find a spirit level, bring it to me", level: 2, steps: "nav shed, bring spirit level", location: "shed", object: "spirit level", need: null, split: holdout12}
+  - {text: "the book that's lying in the study, could you bring it here", level: 2, steps: "nav study, bring book", location: "study", object: "book", need: null, split: holdout12}
+  - {text: "go to the kitchen and look for the tin foil", level: 2, steps: "nav kitchen, find tin foil", location: "kitchen", object: "tin foil", need: null, split: holdout12}
+  - {text: "grab my raincoat from the porch, it's pouring out", level: 2, steps: "nav porch, take raincoat", location: "porch", object: "raincoat", need: null, split: holdout12}
+  - {text: "it'd be great if you could fetch my glasses from the bedroom", level: 2, steps: "nav bedroom, bring glasses", location: "bedroom", object: "glasses", need: null, split: holdout12}
+  - {text: "there's a blue towel in the bathroom, take it to the laundry room", level: 2, steps: "nav bathroom, bring towel > laundry room", location: "bathroom", object: "towel", need: null, split: holdout12}
+  - {text: "head to the workshop and pick up the pliers", level: 2, steps: "nav workshop, take pliers", location: "workshop", object: "pliers", need: null, split: holdout12}
+  - {text: "search the pantry for the sieve", level: 2, steps: "nav pantry, find sieve", location: "pantry", object: "sieve", need: null, split: holdout12}
+  - {text: "could you nip to the lounge and hand me the tv remote", level: 2, steps: "nav lounge, bring tv remote", location: "lounge", object: "tv remote", need: null, split: holdout12}
+  - {text: "my car keys are somewhere in the garage, locate them", level: 2, steps: "nav garage, find car key", location: "garage", object: "car key", need: null, split: holdout12}
+  - {text: "the scissors I left in the craft room, get them please", level: 2, steps: "nav craft room, take scissors", location: "craft room", object: "scissors", need: null, split: holdout12}
+  - {text: "from the cellar, bring me two bottles of wine", level: 2, steps: "nav cellar, bring bottle of wine", location: "cellar", object: "bottle of wine", need: null, split: holdout12}
+  - {text: "there should be a torch in the utility room, find it", level: 2, steps: "nav utility room, find torch", location: "utility room", object: "torch", need: null, split: holdout12}
+  - {text: "go into the nursery, grab the baby's blanket and take it to the living room", level: 2, steps: "nav nursery, bring blanket > living room", location: "nursery", object: "blanket", need: null, split: holdout12}
+  - {text: "the old laptop charger that's in the office, would you fetch it", level: 2, steps: "nav office, bring laptop charger", location: "office", object: "laptop charger", need: null, split: holdout12}
+  - {text: "pick up the laundry basket in the bedroom", level: 2, steps: "nav bedroom, take laundry basket", location: "bedroom", object: "laundry basket", need: null, split: holdout12}
+  - {text: "I need the hammer from the garage brought to the kitchen", level: 2, steps: "nav garage, bring hammer > kitchen", location: "garage", object: "hammer", need: null, split: holdout12}
+  - {text: "pop down to the basement and look for the spare fuses", level: 2, steps: "nav basement, find fuse", location: "basement", object: "fuse", need: null, split: holdout12}
+  - {text: "my phone's in the dining room somewhere, bring it back to me", level: 2, steps: "nav dining room, bring phone", location: "dining room", object: "phone", need: null, split: holdout12}
+  - {text: "go to the study and get the stapler, then bring it to the lounge", level: 2, steps: "nav study, bring stapler > lounge", location: "study", object: "stapler", need: null, split: holdout12}
+  - {text: "I can't find my phone anywhere, could you look for it", level: 3, steps: "find phone", location: null, object: "phone", need: null, split: holdout12}
+  - {text: "grab a brolly, it's chucking it down", level: 3, steps: "take brolly", location: null, object: "brolly", need: null, split: holdout12}
+  - {text: "it'd be brilliant if you could bring me the newspaper", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout12}
+  - {text: "the mug that I left lying around somewhere, fetch it please", level: 3, steps: "bring mug", location: null, object: "mug", need: null, split: holdout12}
+  - {text: "take the dirty plates to the kitchen", level: 3, steps: "bring plate > kitchen", location: null, object: "plate", need: null, split: holdout12}
+  - {text: "hand me that whisk, would you", level: 3, steps: "bring whisk", location: null, object: "whisk", need: null, split: holdout12}
+  - {text: "locate the remote control", level: 3, steps: "find remote control", location: null, object: "remote control", need: null, split: holdout12}
+  - {text: "pick up the teddy bear the baby dropped", level: 3, steps: "take teddy bear", location: null, object: "teddy bear", need: null, split: holdout12}
+  - {text: "could you fetch me a pair of tweezers", level: 3, steps: "bring tweezers", location: null, object: "tweezers", need: null, split: holdout12}
+  - {text: "bring the ladder to the garden, I need to clear out the gutters", level: 3, steps: "bring ladder > garden", location: null, object: "ladder", need: null, split: holdout12}
+  - {text: "the charger I was using earlier, find it for me", level: 3, steps: "find charger", location: null, object: "charger", need: null, split: holdout12}
+  - {text: "look for the dog's lead", level: 3, steps: "find lead", location: null, object: "lead", need: null, split: holdout12}
+  - {text: "would you mind fetching the ladle", level: 3, steps: "bring ladle", location: null, object: "ladle", need: null, split: holdout12}
+  - {text: "take the laundry basket up to the bedroom", level: 3, steps: "bring laundry basket > bedroom", location: null, object: "laundry basket", need: null, split: holdout12}
+  - {text: "get hold of the stapler", level: 3, steps: "take stapler", location: null, object: "stapler", need: null, split: holdout12}
+  - {text: "I'd love it if you brought me a glass of water", level: 3, steps: "bring glass of water", location: null, object: "glass of water", need: null, split: holdout12}
+  - {text: "search for the sellotape", level: 3, steps: "find sellotape", location: null, object: "sellotape", need: null, split: holdout12}
+  - {text: "grab grandad's slippers and bring them to the lounge", level: 3, steps: "bring slipper > lounge", location: null, object: "slipper", need: null, split: holdout12}
+  - {text: "that big red cushion, fetch it back here", level: 3, steps: "bring cushion", location: null, object: "cushion", need: null, split: holdout12}
+  - {text: "could you hunt down the tape measure", level: 3, steps: "find tape measure", location: null, object: "tape measure", need: null, split: holdout12}
+  - {text: "my mouth is as dry as the desert", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout12}
+  - {text: "just back from a ten mile run and I'm absolutely gasping", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout12}
+  - {text: "I could eat a horse", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout12}
+  - {text: "my tummy's been rumbling since lunch", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout12}
+  - {text: "the price tag on this new jumper won't come off without something sharp", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout12}
+  - {text: "the plumber is reading out his number and I've got nothing to note it down with", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout12}
+  - {text: "I fancy curling up on the sofa with a good novel", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout12}
+  - {text: "the toddler just knocked his juice all over the carpet", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout12}
+  - {text: "oops, I've sloshed red wine all over the tablecloth", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout12}
+  - {text: "I've finished fixing the bike and now my hands are black with grease", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout12}
+  - {text: "I've just had a garlicky curry and my date arrives in ten minutes", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout12}
+  - {text: "I've just hopped out of the shower and I'm dripping wet", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout12}
+  - {text: "the little one is bored to tears and keeps asking for a game of catch", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout12}
+  - {text: "it's dead quiet in here, I could do with some tunes", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout12}
+  - {text: "the bulb in the hall has blown and I can't see a thing", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout12}
+  - {text: "I'm chilled to the bone sitting in this draughty room", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout12}
+  - {text: "grandma keeps shivering in her armchair", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout12}
+  - {text: "one of the screws on the cupboard hinge has worked loose", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout12}
+  - {text: "I want to hang this picture but I can't bang the nail in with my fist", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout12}
+  - {text: "I need to know whether this sofa will fit through the doorway", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout12}
+  - {text: "I promised to give my sister a bell tonight", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout12}
+  - {text: "I've got a spreadsheet to finish for work before Monday", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout12}
+  - {text: "the match kicks off in five minutes and I don't want to miss it", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout12}
+  - {text: "I've got a bowl of minestrone here but nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout12}
+  - {text: "it's seven in the morning and I haven't had my cornflakes yet", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout12}
+  - {text: "I'm gagging for a brew", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout12}
+  - {text: "I can't function in the morning without my caffeine fix", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout12}
+  - {text: "I'm absolutely knackered and can barely keep my eyes open", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout12}
+  - {text: "I've got a 6am flight tomorrow and I can't risk sleeping through", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout12}
+  - {text: "my daughter wants to doodle a picture of the cat", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout12}
+  - {text: "the corner of this poster keeps peeling off the wall", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout12}
+  - {text: "the pages of my essay keep coming apart, they need fastening at the corner", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout12}
+  - {text: "this plank is a foot too long for the shelf I'm building", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout12}
+  - {text: "I have to make a hole in the brick wall for a rawlplug", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout12}
+  - {text: "I'm about to knock up a stir fry for dinner", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout12}
+  - {text: "I've got all this shopping to lug in from the car and only two hands", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout12}
+  - {text: "the guests have arrived and I've got a dozen glasses of fizz to hand round", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout12}
+  - {text: "the baby's grizzling, he hasn't been fed since noon", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout12}
+  - {text: "the power's gone off and it's pitch black in here", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout12}
+  - {text: "the kids have come in from football red-faced and desperate for a drink", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout12}
+  - {text: "the new sofa is much comfier than the last one", reject: NONSENSE, split: holdout12}
+  - {text: "we painted the bathroom blue last summer", reject: NONSENSE, split: holdout12}
+  - {text: "grandad used to keep all his tools in that shed", reject: NONSENSE, split: holdout12}
+  - {text: "funny how the cat always naps on the laundry basket", reject: NONSENSE, split: holdout12}
+  - {text: "blorf wibble the snarg", reject: NONSENSE, split: holdout12}
+  - {text: "fold the towels in the airing cupboard", reject: UNKNOWN_ACTION, split: holdout12}
+  - {text: "water the plants on the windowsill", reject: UNKNOWN_ACTION, split: holdout12}
+  - {text: "vacuum the hallway carpet", reject: UNKNOWN_ACTION, split: holdout12}
+  - {text: "is the back door locked?", reject: QUESTION, split: holdout12}
+  - {text: "did anyone leave the oven on?", reject: QUESTION, split: holdout12}
+  - {text: "what time does the dishwasher finish?", reject: QUESTION, split: holdout12}
+  - {text: "don't bother fetching the newspaper today", reject: NEGATION, split: holdout12}
+  - {text: "you mustn't go into the nursery", reject: NEGATION, split: holdout12}
+  - {text: "don't pick up the broken glass", reject: NEGATION, split: holdout12}
+  - {text: "fetch my husband from the garden", reject: OUT_OF_SCOPE, split: holdout12}
+  - {text: "count the chairs in the dining room", reject: OUT_OF_SCOPE, split: holdout12}
+  - {text: "put the milk back in the fridge", reject: OUT_OF_SCOPE, split: holdout12}
+  - {text: "fetch me", reject: MISSING_TARGET, split: holdout12}
+  - {text: "could you head over to", reject: MISSING_TARGET, split: holdout12}
+  - {text: "look for", reject: MISSING_TARGET, split: holdout12}

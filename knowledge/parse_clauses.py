@@ -267,9 +267,9 @@ class ClauseReader:
                 verb, verb_class, rest = rest[0].lemma_.lower(), following, rest[1:]
         if verb == "get" and rest and (rest[0].lower_ in {"to", "into", "back", "over"}):
             verb_class = VerbClass.NAVIGATE
-        if (listed is None and len(rest) > 1 and rest[0].lower_ in rules.MOTION_PARTICLES
+        if (len(rest) > 1 and (listed is None or rest[0].lower_ == "on") and rest[0].lower_ in rules.MOTION_PARTICLES
                 and rest[1].lower_ in rules.PATH_PREPOSITIONS):
-            verb_class = VerbClass.NAVIGATE  # "shoot over to the rec room": an unlisted verb, then a path
+            verb_class = VerbClass.NAVIGATE  # "shoot over to the rec room", "carry on to the landing"
         if verb_class is not VerbClass.NAVIGATE:
             # "pick up the spoon", "bring over the tablet", "pick the pen up"
             rest = [t for t in rest if not (t.lower_ in rules.VERB_PARTICLES and (t.dep_ == "prt" or t is rest[0]

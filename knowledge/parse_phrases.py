@@ -126,7 +126,8 @@ class PhraseReader:
                     and a.pos_ not in {"DET", "PRON", "ADP"} and self._lexicon.relatives(f"{a.lower_} {b.lower_}", "n"):
                 found |= {a.i, b.i}
         for tok in tokens:
-            if (tok.pos_ == "VERB" and tok.i not in label_at and tok.is_alpha and self._lexicon.relatives(tok.lower_, "n")
+            misread = tok.pos_ == "VERB" or (tok.pos_ == "ADV" and tok.dep_ in {"dobj", "pobj"})  # "grab a *brolly*"
+            if (misread and tok.i not in label_at and tok.is_alpha and self._lexicon.relatives(tok.lower_, "n")
                     and not self._lexicon.relatives(tok.lower_, "v") and not self._lexicon.relatives(tok.lemma_.lower(), "v")):
                 found.add(tok.i)
         return frozenset(found)
@@ -243,6 +244,10 @@ class PhraseReader:
         words = [t.lower_ for t in kept]
         last = kept[-1]
         as_said = " ".join(words)
+        if " of " in as_said and 0 < words.index("of") < len(kept):  # "two bottles of wine": a bottle of wine
+            container = kept[words.index("of") - 1]
+            if container.tag_ == "NNS" and container.lemma_.lower() in rules.CONTAINERS:
+                words[words.index("of") - 1] = container.lemma_.lower()
         if (last.lower_ not in rules.PLURALIA_TANTUM and (last.tag_ in {"NNS", "NNPS"} or (last.tag_ == "VBZ" and len(words) > 1))
                 and not vocabulary.is_place(as_said)):
             lemma = last.lemma_.lower()

@@ -48,10 +48,25 @@ _FRAME = re.compile(
     r"|off you (?=(?:go|pop|trot|toddle)\b)"
     r"|(?:you should|you can|you could|you need to|you have to|you must|try to|please try to|make sure to)\s+"
     r"|(?:can|could|may) (?:i|we) (?:please )?(?:ask you to|have you)\s+"
-    r"|i'm asking you to\s+|it would be great if you could\s+|if you could\s+|help me (?:and )?"
+    r"|i'm asking you to\s+|if you could\s+|help me (?:and )?"
+    r"|it(?:'d| would)? be (?:great|brilliant|lovely|nice|good|amazing|awesome|wonderful|fab|fantastic|handy|"
+    r"helpful|super|ace|grand|perfect|a big help|a help) if you (?:could |would |can |just )*"
+    r"|i(?:'d| would) (?:love|like|appreciate) it if you (?:could |would |can |just )*"
     r"|you(?= (?:go|come|head|get|bring|fetch|find|take|grab|look|pick|run|walk|move|drive|pop)\b)\s+)",
     re.IGNORECASE,
 )
+# "I'd love it if you brought me a glass": the wish's past tense is the request's verb.
+_WISHED_PAST = {"brought": "bring", "fetched": "fetch", "got": "get", "took": "take", "went": "go", "found": "find",
+                "grabbed": "grab", "picked": "pick", "carried": "carry", "came": "come", "headed": "head",
+                "popped": "pop", "handed": "hand", "passed": "pass", "looked": "look", "searched": "search"}
+_WISH_IN_THE_PAST = re.compile(
+    r"^((?:it(?:'d| would)? be [\w ]+?|i(?:'d| would) (?:love|like|appreciate) it) if you )(" + "|".join(_WISHED_PAST) + r")\b",
+    re.IGNORECASE)
+# A place said first and pointed at: "the laundry room is where I want you to go", "the porch,
+# that's where you should go next" -> "go to the laundry room", "go to the porch next".
+_WHERE_TO_GO = re.compile(
+    r"^((?:the |my |our )?[\w' -]+?),? (?:that's|that is|is|'s) where (?:i (?:want|need|would like|'d like) you"
+    r"(?: to (?:go|be))?|you (?:should|need to|must|have to|can|could|ought to) (?:go|be|head))\b", re.IGNORECASE)
 _ASK_FOR = re.compile(r"^(?:can|could|may) (?:i|we) (?:please )?(?:have|get)\b", re.IGNORECASE)
 _TRAIL = re.compile(
     r"(?:[\s,]+(?:please|thanks|thank you|now|right now|asap|quickly|quick|robot|errand|for me please|"
@@ -79,6 +94,8 @@ def strip_polite(text: str) -> str:
     body = _DIGIT_WORD.sub(lambda m: "to" if m.group(1) == "2" else "for", body)
     body = _REPEATED_DETERMINER.sub(r"\1", _HESITATION.sub("", body)).strip()
     body = correct_self(body)
+    body = _WHERE_TO_GO.sub(r"go to \1", body)
+    body = _WISH_IN_THE_PAST.sub(lambda m: m.group(1) + _WISHED_PAST[m.group(2).lower()], body)
     for _ in range(4):
         before = body
         body = _LEAD.sub("", body)

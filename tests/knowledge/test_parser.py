@@ -446,3 +446,17 @@ def test_walking_the_user_somewhere_is_guiding(parser: CommandParser) -> None:
     with pytest.raises(CommandError) as caught:
         parser.parse("walk me to the bathroom")
     assert caught.value.code == "OUT_OF_SCOPE"
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [("it'd be great if you could make your way to the pantry", ["navigate:pantry"]),  # a wish that is a request
+     ("I'd love it if you brought me the remote", [s.format("remote") for s in FETCH]),
+     ("the garage is where I need you right now", ["navigate:garage"]),  # a place pointed at
+     ("the porch, that's where you should go next", ["navigate:porch"]),
+     ("swing by the study and then carry on to the landing", ["navigate:study", "navigate:landing"]),
+     ("from the cellar, bring me two bottles of wine", ["navigate:cellar", *[s.format("bottle of wine") for s in FETCH]]),
+     ("grab a brolly, it's chucking it down", ["search:brolly", "approach:brolly", "grasp_ready:brolly"])],  # tagged an adverb
+)
+def test_wishes_places_pointed_at_and_containers(parser: CommandParser, command: str, steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
