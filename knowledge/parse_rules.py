@@ -161,7 +161,7 @@ VERB_PARTICLES = frozenset("up over back down out along away around".split())
 MOTION_PARTICLES = frozenset("over back down up straight right directly across around out away along on".split())
 
 CLAUSE_BREAKS = frozenset({",", ";", "and", "then", "afterwards", "afterward", "after", "next", "finally", "also",
-                           "plus", "but", "&", ":", "before", "while", "because", "since", "unless", "until",
+                           "plus", "but", "&", ":", "before", "while", "because", "since", "unless", "until", "when",
                            "?", "!"})  # "where's my phone? find it please": a question, then the request
 CLAUSE_FILLERS = frozenset(
     "then and also next finally first now please just quickly afterwards afterward after that so ok okay "

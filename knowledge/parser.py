@@ -245,8 +245,10 @@ class CommandParser:
             return None
         head = things[0]
         needs_inside = [s for s in need_spans if s.start >= after.start and s.end <= after.end]
-        if head.kind not in {"object", None} or any(len(s) >= head.end - head.start for s in needs_inside):
-            return None  # "I'd love a cuppa", "I fancy a game of catch": a need, said as a thing
+        definite = any(t.lower_ in {"the", "my", "our", "that", "this"} for t in span.doc[after.start : head.start + 1])
+        if head.kind not in {"object", None} or (
+                any(len(s) >= head.end - head.start for s in needs_inside) and not (definite and head.kind == "object")):
+            return None  # "I'd love a cuppa", "I fancy a game of catch": a need, said as a thing (not "the hammer")
         if head.kind is None and self._lexicon.label_of(head.text, "n", self._need_labels, within=3):
             return None  # "I fancy a kip" (kip -> sleep)
         return Clause("bring", VerbClass.BRING, phrases, span=span)

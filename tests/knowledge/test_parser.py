@@ -456,6 +456,9 @@ def test_walking_the_user_somewhere_is_guiding(parser: CommandParser) -> None:
      ("the porch, that's where you should go next", ["navigate:porch"]),
      ("swing by the study and then carry on to the landing", ["navigate:study", "navigate:landing"]),
      ("from the cellar, bring me two bottles of wine", ["navigate:cellar", *[s.format("bottle of wine") for s in FETCH]]),
+     ("I need the hammer from the garage brought to the kitchen", ["navigate:garage", "search:hammer", "approach:hammer",
+                                                                  "grasp_ready:hammer", "return:kitchen"]),
+     ("I'd like you to be in the dining room when the guests arrive", ["navigate:dining room"]),
      ("grab a brolly, it's chucking it down", ["search:brolly", "approach:brolly", "grasp_ready:brolly"])],  # tagged an adverb
 )
 def test_wishes_places_pointed_at_and_containers(parser: CommandParser, command: str, steps: list[str]) -> None:
