@@ -106,7 +106,7 @@ commands:
   - {text: "find the umbrella in the hallway", level: 2, steps: "nav hallway, find umbrella", location: "hallway", object: "umbrella", need: null, split: dev}
   - {text: "get the blanket from the wardrobe", level: 2, steps: "nav wardrobe, take blanket", location: "wardrobe", object: "blanket", need: null, split: dev}
   - {text: "could you please find the tape measure in the workshop", level: 2, steps: "nav workshop, find tape measure", location: "workshop", object: "tape measure", need: null, split: holdout}
-  - {text: "go to the bedroom and bring me my glasses", level: 2, steps: "nav bedroom, bring glass", location: "bedroom", object: "glass", need: null, split: dev}
+  - {text: "go to the bedroom and bring me my glasses", level: 2, steps: "nav bedroom, bring glasses", location: "bedroom", object: "glasses", need: null, split: dev}
   - {text: "fetch a banana from the kitchen", level: 2, steps: "nav kitchen, bring banana", location: "kitchen", object: "banana", need: null, split: dev}
   - {text: "take the candle from the shelf", level: 2, steps: "nav shelf, take candle", location: "shelf", object: "candle", need: null, split: dev}
   - {text: "grab the headphones from the desk and bring them to me", level: 2, steps: "nav desk, bring headphones", location: "desk", object: "headphones", need: null, split: dev}
@@ -181,7 +181,7 @@ commands:
   - {text: "pick the pen up", level: 3, steps: "take pen", location: null, object: "pen", need: null, split: dev}
   - {text: "bring me a fork and a knife", level: 3, steps: "bring fork, bring knife", location: null, object: "fork", need: null, split: dev}
   - {text: "find the screwdriver and then take it", level: 3, steps: "take screwdriver", location: null, object: "screwdriver", need: null, split: holdout}
-  - {text: "bring me my glasses", level: 3, steps: "bring glass", location: null, object: "glass", need: null, split: dev}
+  - {text: "bring me my glasses", level: 3, steps: "bring glasses", location: null, object: "glasses", need: null, split: dev}
   - {text: "bring us some cookies", level: 3, steps: "bring cookie", location: null, object: "cookie", need: null, split: dev}
   - {text: "get me a cup of tea", level: 3, steps: "bring cup of tea", location: null, object: "cup of tea", need: null, split: holdout}
   - {text: "fetch me a pair of scissors", level: 3, steps: "bring scissors", location: null, object: "scissors", need: null, split: holdout}

@@ -248,7 +248,10 @@ class PhraseReader:
             container = kept[words.index("of") - 1]
             if container.tag_ == "NNS" and container.lemma_.lower() in rules.CONTAINERS:
                 words[words.index("of") - 1] = container.lemma_.lower()
-        if (last.lower_ not in rules.PLURALIA_TANTUM and (last.tag_ in {"NNS", "NNPS"} or (last.tag_ == "VBZ" and len(words) > 1))
+        # "my glasses", "your reading glasses": spectacles, not drinking glasses ("the glasses")
+        spectacles = last.lower_ == "glasses" and (any(t.tag_ == "PRP$" for t in np_tokens) or len(words) > 1)
+        if (last.lower_ not in rules.PLURALIA_TANTUM and not spectacles
+                and (last.tag_ in {"NNS", "NNPS"} or (last.tag_ == "VBZ" and len(words) > 1))
                 and not vocabulary.is_place(as_said)):
             lemma = last.lemma_.lower()
             if self._lexicon is not None and self._lexicon.knows(last.lower_) and not self._lexicon.knows(lemma):

@@ -459,6 +459,8 @@ def test_walking_the_user_somewhere_is_guiding(parser: CommandParser) -> None:
      ("I need the hammer from the garage brought to the kitchen", ["navigate:garage", "search:hammer", "approach:hammer",
                                                                   "grasp_ready:hammer", "return:kitchen"]),
      ("I'd like you to be in the dining room when the guests arrive", ["navigate:dining room"]),
+     ("bring me my glasses", [s.format("glasses") for s in FETCH]),  # spectacles, not drinking glasses
+     ("bring the glasses to the kitchen", ["search:glass", "approach:glass", "grasp_ready:glass", "return:kitchen"]),
      ("grab a brolly, it's chucking it down", ["search:brolly", "approach:brolly", "grasp_ready:brolly"])],  # tagged an adverb
 )
 def test_wishes_places_pointed_at_and_containers(parser: CommandParser, command: str, steps: list[str]) -> None:
