@@ -141,7 +141,8 @@ class StepBuilder:
                 p = as_object(p)  # the direct object of find/take/bring is a thing, not the place
             is_place = p.kind in PLACE_KINDS or p.place_like
             if p.prep is None or p.prep == "for":
-                looked_in = is_place or (p.kind is None and any(q.prep == "for" for q in clause.phrases[at + 1:]))
+                looked_in = is_place or (p.kind is None and any(q.prep == "for" and q.role != "user"
+                                                                for q in clause.phrases[at + 1:]))
                 if p.prep is None and looked_in and verb_class is VerbClass.FIND and source is None:
                     source = p  # "search the kitchen for a spoon", "check the cellar for the tool case"
                 elif obj is None:
