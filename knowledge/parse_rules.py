@@ -67,6 +67,8 @@ _WISH_IN_THE_PAST = re.compile(
 _WHERE_TO_GO = re.compile(
     r"^((?:the |my |our )?[\w' -]+?),? (?:that's|that is|is|'s) where (?:i (?:want|need|would like|'d like) you"
     r"(?: to (?:go|be))?|you (?:should|need to|must|have to|can|could|ought to) (?:go|be|head))\b", re.IGNORECASE)
+# "let me make a list before I forget": what the speaker means to do, a want of theirs.
+_LET_ME = re.compile(r"^let me (?!know\b|see\b|think\b)", re.IGNORECASE)
 _ASK_FOR = re.compile(r"^(?:can|could|may) (?:i|we) (?:please )?(?:have|get)\b", re.IGNORECASE)
 _TRAIL = re.compile(
     r"(?:[\s,]+(?:please|thanks|thank you|now|right now|asap|quickly|quick|robot|errand|for me please|"
@@ -95,6 +97,7 @@ def strip_polite(text: str) -> str:
     body = _REPEATED_DETERMINER.sub(r"\1", _HESITATION.sub("", body)).strip()
     body = correct_self(body)
     body = _WHERE_TO_GO.sub(r"go to \1", body)
+    body = _LET_ME.sub("I want to ", body)
     body = _WISH_IN_THE_PAST.sub(lambda m: m.group(1) + _WISHED_PAST[m.group(2).lower()], body)
     for _ in range(4):
         before = body
