@@ -1841,3 +1841,107 @@ commands:
   - {text: "fetch me", reject: MISSING_TARGET, split: holdout12}
   - {text: "could you head over to", reject: MISSING_TARGET, split: holdout12}
   - {text: "look for", reject: MISSING_TARGET, split: holdout12}
+# holdout13: 70 need statements over all 32 needs (mostly hints and idioms) and 30 no-need remarks, written
+# blind by a helper that read nothing of the project. First look, with the parser of commit "Ontology: 444
+# more need situation sentences" (before the two grammar fixes in it): needs 50/70, no-need 27/30; with the
+# situations before that commit: needs 49/70. Its failures were then read: no longer blind.
+  - {text: "I've just got back from a ten-mile run and my mouth is as dry as a bone", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout13}
+  - {text: "Grandad's been out weeding in the sun all afternoon and hasn't had a drop since lunch", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout13}
+  - {text: "The meeting ran for three hours, and I've talked so much my throat is parched", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout13}
+  - {text: "I skipped lunch and my stomach hasn't stopped rumbling", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout13}
+  - {text: "The boys are back from rugby practice and they're absolutely ravenous", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout13}
+  - {text: "I could eat a horse", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout13}
+  - {text: "It's half seven in the morning and the kids are at the table waiting for their cornflakes", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout13}
+  - {text: "I've got ten minutes before the school run and haven't had my morning muesli", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout13}
+  - {text: "I've got a stinking cold and fancy a bowl of chicken noodle like Mum used to make", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout13}
+  - {text: "Grandma's had a tooth out and can only manage a bowl of warm minestrone for lunch", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout13}
+  - {text: "I'm about to fry the onions and mince for the bolognese", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout13}
+  - {text: "Right, the veg is all prepped, so I'll get the stir-fry going for dinner", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout13}
+  - {text: "I'd kill for a cuppa right now", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout13}
+  - {text: "It's nearly four, and Nan always likes her brew with a splash of milk about now", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout13}
+  - {text: "I need to get the price tag off this jumper before I wrap it for Mum", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout13}
+  - {text: "This parcel is bound up with so much string I can't get into it", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout13}
+  - {text: "Dad wants to turn that fallen branch into logs for the wood burner", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout13}
+  - {text: "I'm building a birdhouse and need to take a chunk off the end of this pine board", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout13}
+  - {text: "I want to put up a shelf, but I need holes in the brick wall for the rawl plugs", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout13}
+  - {text: "The TV bracket has to be bolted to the wall, so we'll need a few holes in it first", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout13}
+  - {text: "I want to knock a picture hook into the hall wall for Grandma's painting", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout13}
+  - {text: "We're pitching the tent, but the pegs won't go into this rock-hard ground", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout13}
+  - {text: "There's a nail sticking up out of the floorboard on the landing", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout13}
+  - {text: "The handle on the kitchen cupboard is hanging off because the screw's come loose", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout13}
+  - {text: "The legs on the baby's high chair have gone all wobbly", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout13}
+  - {text: "I wonder whether the new sofa will actually fit through the front door", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout13}
+  - {text: "Before I order the curtains, I need to know how wide the bay window is", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout13}
+  - {text: "The plumber's reading out his number, quick, I need to jot it down", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout13}
+  - {text: "The school wants this permission slip signed by tomorrow", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout13}
+  - {text: "Let me make a list of what we need from the shops before I forget", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout13}
+  - {text: "The kids want to colour in the dinosaur pictures they printed off", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout13}
+  - {text: "I'd love to sketch the old oak tree at the bottom of the garden", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout13}
+  - {text: "I'm curled up on the sofa and fancy getting lost in a good novel", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout13}
+  - {text: "Grandad's finished the crossword and wants to get back into that thriller he started", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout13}
+  - {text: "I need to check my emails before the meeting at ten", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout13}
+  - {text: "We've got to book the flights online tonight before the prices go up", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout13}
+  - {text: "I should ring Mum and wish her happy birthday", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout13}
+  - {text: "Grandad wants to give his brother in Sydney a bell", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout13}
+  - {text: "The match kicks off in five minutes", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout13}
+  - {text: "My favourite programme is about to start on BBC One", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout13}
+  - {text: "It's far too quiet in here, let's put some tunes on", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout13}
+  - {text: "I'm in the mood to dance around the kitchen to some Abba", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout13}
+  - {text: "It's been raining all day and the kids are bored out of their minds", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout13}
+  - {text: "The puppy keeps nudging me, desperate for someone to throw something for him in the garden", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout13}
+  - {text: "The page of my library book has torn right down the middle", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout13}
+  - {text: "The poster keeps peeling off the bedroom wall", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout13}
+  - {text: "I need to keep these three pages of my essay together before I hand it in", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout13}
+  - {text: "The pages of the quarterly report keep getting muddled, so I want to fasten them at the corner", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout13}
+  - {text: "The baby's just knocked her juice all over the carpet", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout13}
+  - {text: "Oops, I've gone and tipped red wine across the tablecloth", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout13}
+  - {text: "Someone kicked the dog's bowl and there's water all over the kitchen floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout13}
+  - {text: "My fingers are all sticky from peeling oranges", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout13}
+  - {text: "The kids have just come in from making mud pies in the garden", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout13}
+  - {text: "I had garlic bread at lunch and my breath could knock out a horse", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout13}
+  - {text: "The kids haven't done their teeth yet, and the dentist said twice a day", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout13}
+  - {text: "I got caught in a downpour walking back from the shops", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout13}
+  - {text: "The dog's just come back from a swim in the lake, dripping everywhere", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout13}
+  - {text: "Grandad's just climbed out of the bath", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout13}
+  - {text: "I can't stop shivering since the heating packed in", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout13}
+  - {text: "Grandma always feels the chill when she sits in the conservatory of an evening", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout13}
+  - {text: "All the lights have just gone out, it must be a power cut", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout13}
+  - {text: "I've dropped an earring behind the wardrobe and it's pitch black back there", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout13}
+  - {text: "I can barely keep my eyes open", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout13}
+  - {text: "The baby's rubbing her eyes and getting grizzly", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout13}
+  - {text: "I've got a six o'clock flight tomorrow and I sleep like a log", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout13}
+  - {text: "I can't risk sleeping through my eight o'clock interview tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout13}
+  - {text: "I've got a whole line of washing to bring in and only two hands", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout13}
+  - {text: "There's no way I can manage all these apples from the tree in one go", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout13}
+  - {text: "The drinks are poured and the guests are waiting in the lounge, I just need to take them through", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout13}
+  - {text: "The sandwiches and lemonade are ready for the visitors out on the patio", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout13}
+  - {text: "We bought our teapot at a car boot sale years ago", reject: NONSENSE, split: holdout13}
+  - {text: "My uncle spent forty years as a carpenter in Leeds", reject: NONSENSE, split: holdout13}
+  - {text: "The dog loves chasing squirrels in the park", reject: NONSENSE, split: holdout13}
+  - {text: "Our neighbours painted their front door bright yellow last week", reject: NONSENSE, split: holdout13}
+  - {text: "Grandad used to grow his own tomatoes in the greenhouse", reject: NONSENSE, split: holdout13}
+  - {text: "That documentary about penguins last night was brilliant", reject: NONSENSE, split: holdout13}
+  - {text: "I think the new bakery on the high street is a bit overpriced", reject: NONSENSE, split: holdout13}
+  - {text: "We're planning to redo the bathroom next spring", reject: NONSENSE, split: holdout13}
+  - {text: "My sister finally passed her driving test on Tuesday", reject: NONSENSE, split: holdout13}
+  - {text: "The cat has taken to napping on top of the fridge", reject: NONSENSE, split: holdout13}
+  - {text: "Mum's lasagne recipe came from an Italian lady she used to work with", reject: NONSENSE, split: holdout13}
+  - {text: "The hammer in the shed belonged to my great-grandfather", reject: NONSENSE, split: holdout13}
+  - {text: "We had fish and chips on the beach during our holiday in Brighton", reject: NONSENSE, split: holdout13}
+  - {text: "I reckon the kitchen looks much bigger since we knocked through the wall", reject: NONSENSE, split: holdout13}
+  - {text: "The kids' school is putting on a nativity play in December", reject: NONSENSE, split: holdout13}
+  - {text: "Our old telly lasted nearly twenty years before it gave up", reject: NONSENSE, split: holdout13}
+  - {text: "Dad always says instant coffee is a crime against humanity", reject: NONSENSE, split: holdout13}
+  - {text: "The baby took her first steps in the living room yesterday", reject: NONSENSE, split: holdout13}
+  - {text: "That drill was half price at the hardware shop last month", reject: NONSENSE, split: holdout13}
+  - {text: "My brother supports Arsenal, which causes endless arguments at Christmas", reject: NONSENSE, split: holdout13}
+  - {text: "We ate far too much at the barbecue on Sunday", reject: NONSENSE, split: holdout13}
+  - {text: "The goldfish is called Gordon, after my grandad", reject: NONSENSE, split: holdout13}
+  - {text: "I read somewhere that honey never goes off", reject: NONSENSE, split: holdout13}
+  - {text: "Our guests last weekend stayed until nearly midnight", reject: NONSENSE, split: holdout13}
+  - {text: "The spare room used to be my study before the twins arrived", reject: NONSENSE, split: holdout13}
+  - {text: "Auntie June has been knitting scarves for the whole family since she retired", reject: NONSENSE, split: holdout13}
+  - {text: "This washing machine is the quietest one we've ever owned", reject: NONSENSE, split: holdout13}
+  - {text: "I think that new cooking show on Channel Four is a bit over the top", reject: NONSENSE, split: holdout13}
+  - {text: "We've lived in this house since nineteen ninety-eight", reject: NONSENSE, split: holdout13}
+  - {text: "My nephew wants to be a vet when he grows up", reject: NONSENSE, split: holdout13}

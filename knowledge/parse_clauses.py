@@ -144,6 +144,8 @@ def _continues_a_want(verb: Token) -> bool:
 
 def _is_question(tokens: list[Token]) -> bool:
     lower = tokens[0].lower_
+    if tokens[0].dep_ in {"nsubj", "nsubjpass", "dobj"} and tokens[0].head.dep_ == "relcl" and tokens[-1].text != "?":
+        return False  # "my brother supports Arsenal, *which* causes endless arguments": a relative clause
     return lower in rejections.QUESTION_WORDS or (
         lower in rejections.QUESTION_AUXILIARIES
         and len(tokens) > 1
