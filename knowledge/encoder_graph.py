@@ -1,9 +1,10 @@
 """The MiniLM encoder layers as an ONNX model, written directly as protobuf bytes.
 
-onnxruntime runs the six encoder layers about twice as fast as numpy on this hardware (its
-GEMMs and fused attention and LayerNorm read the 42 MB of weights fewer times), with the same
-float32 arithmetic: vectors agree with the numpy forward pass to a cosine of 1 - 1e-6, so the
-shipped label vectors and every similarity threshold stay valid.
+onnxruntime runs the six encoder layers about twice as fast as numpy on the project's machine
+(one sentence: 7 against 14-16 ms; measured, not explained), with the same float32 arithmetic:
+vectors agree with the numpy forward pass to a cosine of 1 - 1e-7, so the shipped label vectors
+and every similarity threshold stay valid. (Dynamic int8 quantisation was 2-3 times faster
+again but moved vectors by a cosine of up to 0.03-0.19: too far for the thresholds.)
 
 The model is built in memory from the safetensors weights at load. Writing the few protobuf
 messages here keeps the ``onnx`` package (a second import of over a second) out of the process
@@ -97,7 +98,7 @@ def _value_info(name: str, dims: tuple[str | int, ...]) -> bytes:
 
 
 class _GraphWriter:
-    """Nodes with fresh output names; each method returns the name of its output."""
+    """Nodes with fresh output names; each call adds one and returns the name of its output."""
 
     def __init__(self) -> None:
         self.nodes: list[bytes] = []
@@ -167,9 +168,10 @@ def encoder_model(weights: Mapping[str, np.ndarray], *, num_heads: int = 12) -> 
 class OnnxEncoderLayers:
     """The encoder layers run by onnxruntime on one thread.
 
-    One thread, because a second gained nothing measurable on the two-core machine (p95 parse
-    16.8 ms on one thread, 16.2-18.3 on two chosen per pass), a second session cost 0.12 s of
-    load, and a spinning worker slowed the rest of the parse on the other hyperthread.
+    One thread, because a second gained nothing measurable on the two-core machine (corpus p95
+    parse 17.6 ms on one thread, 17.8 on two when the other core was idle, measured interleaved),
+    a second session cost 0.12 s of load, and a spinning worker slowed the rest of the parse
+    (p95 32 ms).
 
     Raises ImportError when onnxruntime is not installed.
     """

@@ -92,11 +92,13 @@ def _shares_a_subject(verb: Token) -> bool:
         return False
     subjects = [c for c in verb.head.children if c.dep_ in {"nsubj", "nsubjpass", "expl"}]
     if verb.tag_ == "VB":  # a base form shares a subject other than "you" ("I bought a frame and want it up")
-        # but not after a statement of where a thing is ("there is an apple, bring it to me")
-        # (nor after a relative clause: "the charger I was using earlier, find it for me")
-        modal = any(c.dep_ == "aux" and c.tag_ == "MD" for c in verb.head.children)  # "I should ring Mum and wish her ..."
-        return any(c.lower_ != "you" for c in subjects) and (verb.head.tag_ != "VB" or modal) and verb.head.dep_ != "relcl" and (
-            verb.head.lemma_ != "be" or verb.lemma_.lower() in rules.WANT_VERBS)  # "I'm ill and fancy some soup"
+        # but not after a statement of where a thing is ("there is an apple, bring it to me"), nor
+        # an imperative unless a modal makes it a statement ("I should ring Mum and wish her ..."),
+        # nor a relative clause ("the charger I was using earlier, find it for me")
+        modal = any(c.dep_ == "aux" and c.tag_ == "MD" for c in verb.head.children)
+        return (any(c.lower_ != "you" for c in subjects) and (verb.head.tag_ != "VB" or modal)
+                and verb.head.dep_ != "relcl"
+                and (verb.head.lemma_ != "be" or verb.lemma_.lower() in rules.WANT_VERBS))  # "I'm ill and fancy some soup"
     return bool(subjects)
 
 

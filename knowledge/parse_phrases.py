@@ -244,10 +244,11 @@ class PhraseReader:
         words = [t.lower_ for t in kept]
         last = kept[-1]
         as_said = " ".join(words)
-        if " of " in as_said and 0 < words.index("of") < len(kept):  # "two bottles of wine": a bottle of wine
-            container = kept[words.index("of") - 1]
+        of_at = words.index("of") if "of" in words else 0
+        if of_at > 0:  # "two bottles of wine": a bottle of wine
+            container = kept[of_at - 1]
             if container.tag_ == "NNS" and container.lemma_.lower() in rules.CONTAINERS:
-                words[words.index("of") - 1] = container.lemma_.lower()
+                words[of_at - 1] = container.lemma_.lower()
         # "my glasses", "your reading glasses": spectacles, not drinking glasses ("the glasses")
         spectacles = last.lower_ == "glasses" and (any(t.tag_ == "PRP$" for t in np_tokens) or len(words) > 1)
         if (last.lower_ not in rules.PLURALIA_TANTUM and not spectacles
@@ -286,8 +287,3 @@ class PhraseReader:
         if self._lexicon is None:
             return False
         return not {"room", "storey"}.isdisjoint(self._lexicon.relatives(text, "n")[:PLACE_RELATIVES])
-        for relative in self._lexicon.relatives(text, "n")[:PLACE_RELATIVES]:
-            hit = vocabulary.get(relative)
-            if relative in {"room", "storey"} or (hit is not None and hit[0] == "room"):
-                return True
-        return False
