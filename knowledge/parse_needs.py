@@ -67,6 +67,7 @@ SPEAKER_SITUATION_LEAD = 0.05
 # is at least this similar to one of the need's labels.
 WANTED_ACTION_SIMILARITY = 0.6
 VERB_OVER_PHRASE_MARGIN = 0.15
+LIGHT_VERBS = frozenset("get have make take give put keep let go come set".split())
 DRINK_SCORE = 0.7  # objects_for_need("thirst") score above which an object is a drink
 # A word with no label of its own whose WordNet relatives include a need label ("knackered" ->
 # "tired", "snip" -> "cut") states that need with this score; the relatives looked at are the
@@ -259,7 +260,9 @@ class NeedReader:
             return None
         verb, phrase = action
         readings = [phrase]
-        if not any(c.dep_ == "prt" for c in verb.children):  # "work out", "hand out" mean more than the verb
+        # "work out", "hand out" mean more than the verb; a light verb alone means nothing ("get
+        # the price tag off this jumper" is no "get something", hunger)
+        if not any(c.dep_ == "prt" for c in verb.children) and verb.lemma_.lower() not in LIGHT_VERBS:
             readings += [f"{verb.lemma_.lower()} something", verb.lemma_.lower()]
         return verb, phrase, list(dict.fromkeys(readings))
 
