@@ -224,6 +224,9 @@ class ClauseReader:
         said_as_verb = verb_tok.pos_ == "VERB" and verb_tok.tag_ in {"VB", "VBP"} and i == 0
         if listed is None and not said_as_verb and not negated and _leads_a_path(tokens, i, label_at):
             said_as_verb = True  # "swing by the foyer": the tagger took "swing" for a noun
+        if (i == 0 and verb_tok.lower_ == "be" and verb_tok.dep_ == "ROOT" and len(tokens) > 2
+                and tokens[1].lower_ in rules.PLACE_PREPOSITIONS):
+            said_as_verb = True  # "(I'd like you to) be in the dining room": be there
         if (listed is None and not said_as_verb and not negated and i == 0 and verb_tok.pos_ in {"NOUN", "PROPN"}
                 and len(tokens) > 1 and tokens[1].tag_ in {"DT", "PRP$"} and verb_tok.i not in label_at
                 and self._lexicon is not None and self._lexicon.relatives(verb_tok.lower_, "v")):

@@ -53,6 +53,10 @@ NEED_SIMILARITY = 0.5
 # threshold is 0.53: over the read splits 0.50 let one more remark through, 0.56 lost a need.
 SITUATION_SIMILARITY = 0.53
 SITUATION_MARGIN = 0.15
+# Very like a need's situation, it may beat a no-need statement on the same topic by less: "the
+# match starts in five minutes" (0.73) against "the match ended in a draw" (0.59).
+STRONG_SITUATION_SIMILARITY = 0.65
+STRONG_SITUATION_MARGIN = 0.1
 # A need label said as a predicate of something else ("my mouth feels *dry*") gives way to the
 # situation reading when that names another need with at least OVERRIDE_SIMILARITY and beats the
 # label's own need's situations by OVERRIDE_MARGIN ("dry" is drying; a dry mouth is thirst).
@@ -293,6 +297,8 @@ class NeedReader:
         need, score, no_need = scores[0]
         if score >= SITUATION_SIMILARITY and score - no_need >= SITUATION_MARGIN:
             return span.text.lower().strip(" .!?,"), need, round(score, 4)
+        if score >= STRONG_SITUATION_SIMILARITY and score - no_need >= STRONG_SITUATION_MARGIN:
+            return span.text.lower().strip(" .!?,"), need, round(score, 4)  # close to a need, if on a shared topic
         runner_up = scores[1][1] if len(scores) > 1 else -1.0
         if (speaker_tier and grammar.about_the_speaker(span) and score >= SPEAKER_SITUATION_SIMILARITY
                 and score - no_need >= SPEAKER_SITUATION_MARGIN and score - runner_up >= SPEAKER_SITUATION_LEAD):
