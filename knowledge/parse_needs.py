@@ -283,8 +283,21 @@ class NeedReader:
                 continue
             wanted = self._wanted_readings(span)
             terms += wanted[2] if wanted else []
+            terms += self._unlisted_need_words(span)
             sentences += (self._situation_readings(span) or []) if self._prototypes is not None else []
         prefetch(terms=terms, sentences=sentences)
+
+    def _unlisted_need_words(self, span: Span) -> list[str]:
+        """Need words in the clause matched by lemma alone ("I haven't *done my teeth*"), which
+        ``need_in`` grounds by embedding: asked for in the clause's one encoder pass."""
+        words = []
+        for s in self.spans(span.doc):
+            if s.start < span.start or s.end > span.end or s.label_.startswith(_LEXICON_SPAN):
+                continue
+            hit = self._labels.get(s.text.lower())
+            if (hit is None or hit[0] != "need") and self._by_lemma_text.get(" ".join(t.lemma_.lower() for t in s)) is None:
+                words.append(s.text.lower())
+        return words
 
     def by_situation(self, span: Span, *, speaker_tier: bool = True) -> tuple[str, str, float] | None:
         """The need whose situation sentences the clause is most like, when clearly so (or, with
