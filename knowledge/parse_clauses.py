@@ -91,6 +91,8 @@ def _shares_a_subject(verb: Token) -> bool:
     if verb.dep_ != "conj" or verb.pos_ not in {"VERB", "AUX"}:
         return False
     subjects = [c for c in verb.head.children if c.dep_ in {"nsubj", "nsubjpass", "expl"}]
+    if subjects and all(c.dep_ == "expl" for c in subjects):
+        return False  # "in the pantry there's a tin opener, fetch it": no one to share
     if verb.tag_ == "VB":  # a base form shares a subject other than "you" ("I bought a frame and want it up")
         # but not after a statement of where a thing is ("there is an apple, bring it to me"), nor
         # an imperative unless a modal makes it a statement ("I should ring Mum and wish her ..."),

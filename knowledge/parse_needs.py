@@ -238,8 +238,10 @@ class NeedReader:
         """The need of a more specific action with the same verb, when the whole phrase is nearer
         to it: "cut this plank in two" is sawing ("cut wood"), not cutting, though "cut" alone is."""
         verb = action_verb.lemma_.lower()
-        family = {verb} | ({w.split()[0] for w in self._lexicon.relatives(verb, "v")[:LEXICON_VERB_RELATIVES]}
-                           if self._lexicon is not None else set())
+        # its one-word WordNet relatives, not a light verb opening a phrase ("make up one's mind"
+        # for measure would make it kin to drilling's "make a hole")
+        family = {verb} | ({w for w in self._lexicon.relatives(verb, "v")[:LEXICON_VERB_RELATIVES]
+                            if " " not in w and w not in LIGHT_VERBS} if self._lexicon is not None else set())
         nearest = dict(self._grounder.resolve(phrase, ("need",)).nearest)
         own = nearest.get(found[1], 0.0)
         for need, score in nearest.items():

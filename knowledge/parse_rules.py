@@ -13,7 +13,7 @@ import re
 _LEAD = re.compile(
     r"^(?:(?:hey|hi|hello|ok|okay|oh|oops|so|um+|uh+|erm+|er|hmm+|well|alright|all right|right|now|yo|robot|errand|"
     r"buddy|please|kindly|first(?: of all)?|and|then|also|just|quickly|actually|next|finally|y'all|you guys|"
-    r"dear robot|excuse me|sorry)\b[,!.:;]*\s*)+",
+    r"dear robot|excuse me|sorry|thank you|thanks|cheers)\b[,!.:;]*\s*)+",
     re.IGNORECASE,
 )
 # Texting shorthand and the commonest typos, word for word: "go 2 the shed n get the level".

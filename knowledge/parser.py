@@ -246,8 +246,9 @@ class CommandParser:
         head = things[0]
         needs_inside = [s for s in need_spans if s.start >= after.start and s.end <= after.end]
         definite = any(t.lower_ in {"the", "my", "our", "that", "this"} for t in span.doc[after.start : head.start + 1])
+        words = len(head.text.split())  # as named: "a nice cup of tea" is the label "cup of tea"
         if head.kind not in {"object", None} or (
-                any(len(s) >= head.end - head.start for s in needs_inside) and not (definite and head.kind == "object")):
+                any(len(s) >= words for s in needs_inside) and not (definite and head.kind == "object")):
             return None  # "I'd love a cuppa", "I fancy a game of catch": a need, said as a thing (not "the hammer")
         if head.kind is None and self._lexicon.label_of(head.text, "n", self._need_labels, within=3):
             return None  # "I fancy a kip" (kip -> sleep)

@@ -93,7 +93,8 @@ def test_a_command_errand_cannot_do_is_still_refused_without_a_stated_need(parse
      ("these handouts need clipping together at the corner", "stapling"),  # clip -> cut only by WordNet
      ("I should ring Mum and wish her happy birthday", "calling"),  # the second verb shares the modal's subject
      ("let me make a list of what we need from the shops before I forget", "writing"),  # the speaker's want
-     ("the match starts in five minutes", "watching_tv")])  # very like a need; a no-need remark on its topic
+     ("the match starts in five minutes", "watching_tv"),
+     ("I want to measure the window for new curtains", "measuring")])  # "make up one's mind" no kin of "make a hole"  # very like a need; a no-need remark on its topic
 def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, command: str, need: str) -> None:
     request = parser.parse(command)
     assert (request.level, request.need) == (4, need)

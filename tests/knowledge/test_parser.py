@@ -460,6 +460,7 @@ def test_walking_the_user_somewhere_is_guiding(parser: CommandParser) -> None:
                                                                   "grasp_ready:hammer", "return:kitchen"]),
      ("I'd like you to be in the dining room when the guests arrive", ["navigate:dining room"]),
      ("be in the kitchen at six", ["navigate:kitchen"]),
+     ("in the pantry there's a tin opener, fetch it", ["navigate:pantry", *[s.format("tin opener") for s in FETCH]]),
      ("bring me my glasses", [s.format("glasses") for s in FETCH]),  # spectacles, not drinking glasses
      ("the charger I was using earlier, find it for me", ["search:charger", "approach:charger"]),  # a relative clause
      ("bring the glasses to the kitchen", ["search:glass", "approach:glass", "grasp_ready:glass", "return:kitchen"]),

@@ -90,6 +90,7 @@ def test_any_text_gives_a_request_or_a_rejection(parser: CommandParser, text: st
         ("feed the dog", "UNKNOWN_ACTION"),                     # an animal is not a person to serve
         ("walk the dog round the park", "UNKNOWN_ACTION"),      # walking a pet is no way to go somewhere
         ("lol my sister lost her keys again", "NONSENSE"),      # an interjection, then small talk
+        ("thank you, that's all for now", "NONSENSE"),          # thanks ask for nothing
     ],
 )
 def test_rejection_edges(parser: CommandParser, command: str, code: str) -> None:
