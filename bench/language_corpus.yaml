@@ -1945,3 +1945,107 @@ commands:
   - {text: "I think that new cooking show on Channel Four is a bit over the top", reject: NONSENSE, split: holdout13}
   - {text: "We've lived in this house since nineteen ninety-eight", reject: NONSENSE, split: holdout13}
   - {text: "My nephew wants to be a vet when he grows up", reject: NONSENSE, split: holdout13}
+# holdout14: written blind by a helper that read nothing of the project, 100 commands as a household's
+# members would say them over a week. First look, with the parser of commit "need words matched by lemma
+# alone are grounded in the clause's one encoder pass", before any of its failures were read: L1 19/20,
+# L2 19/20, L3 19/20, L4 18/20, rejections 19/20. Its failures were then read: no longer blind.
+  - {text: "go to the kitchen please", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout14}
+  - {text: "head over to the garage", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout14}
+  - {text: "can you pop into the living room", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout14}
+  - {text: "robot go bathroom", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout14}
+  - {text: "Would you kindly proceed to the study.", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout14}
+  - {text: "go to the hallway and then the laundry room", level: 1, steps: "nav hallway, nav laundry room", location: "hallway", object: null, need: null, split: holdout14}
+  - {text: "move to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout14}
+  - {text: "go 2 the bedroom plz", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout14}
+  - {text: "I need you in the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout14}
+  - {text: "Off you go to the porch.", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout14}
+  - {text: "drive to the pantry", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout14}
+  - {text: "go to the garden first and after that the shed", level: 1, steps: "nav garden, nav shed", location: "garden", object: null, need: null, split: holdout14}
+  - {text: "robot!! go to the nursery", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout14}
+  - {text: "Please make your way to the \"utility room\".", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout14}
+  - {text: "into the attic you go", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout14}
+  - {text: "go down to the basement", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout14}
+  - {text: "can u go to the office", level: 1, steps: "nav office", location: "office", object: null, need: null, split: holdout14}
+  - {text: "Kindly go and wait by the front door.", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout14}
+  - {text: "walk over to the balcony", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout14}
+  - {text: "go to the kitchen, then the living room, then the bathroom", level: 1, steps: "nav kitchen, nav living room, nav bathroom", location: "kitchen", object: null, need: null, split: holdout14}
+  - {text: "fetch my glasses from the study", level: 2, steps: "nav study, bring glasses", location: "study", object: "glasses", need: null, split: holdout14}
+  - {text: "find the scissors in the kitchen", level: 2, steps: "nav kitchen, find scissors", location: "kitchen", object: "scissors", need: null, split: holdout14}
+  - {text: "grab the remote from the living room", level: 2, steps: "nav living room, take remote", location: "living room", object: "remote", need: null, split: holdout14}
+  - {text: "go to the garage and get the hammer", level: 2, steps: "nav garage, take hammer", location: "garage", object: "hammer", need: null, split: holdout14}
+  - {text: "can you look for my phone in the bedroom", level: 2, steps: "nav bedroom, find phone", location: "bedroom", object: "phone", need: null, split: holdout14}
+  - {text: "bring me the blue towel from the bathroom", level: 2, steps: "nav bathroom, bring towel", location: "bathroom", object: "towel", need: null, split: holdout14}
+  - {text: "pick up the keys in the hallway", level: 2, steps: "nav hallway, take key", location: "hallway", object: "key", need: null, split: holdout14}
+  - {text: "bring the charger from the office to the kitchen", level: 2, steps: "nav office, bring charger > kitchen", location: "office", object: "charger", need: null, split: holdout14}
+  - {text: "in the pantry there's a tin opener, fetch it", level: 2, steps: "nav pantry, bring tin opener", location: "pantry", object: "tin opener", need: null, split: holdout14}
+  - {text: "search the shed for the pliers", level: 2, steps: "nav shed, find pliers", location: "shed", object: "pliers", need: null, split: holdout14}
+  - {text: "hand me the tape measure from the garage", level: 2, steps: "nav garage, bring tape measure", location: "garage", object: "tape measure", need: null, split: holdout14}
+  - {text: "could you grab the old teddy from the nursery", level: 2, steps: "nav nursery, take teddy", location: "nursery", object: "teddy", need: null, split: holdout14}
+  - {text: "locate the laptop in the dining room", level: 2, steps: "nav dining room, find laptop", location: "dining room", object: "laptop", need: null, split: holdout14}
+  - {text: "fetch a glass of water from the kitchen", level: 2, steps: "nav kitchen, bring glass of water", location: "kitchen", object: "glass of water", need: null, split: holdout14}
+  - {text: "get the spare blanket from the attic and give it to me", level: 2, steps: "nav attic, bring blanket", location: "attic", object: "blanket", need: null, split: holdout14}
+  - {text: "bring the mop from the utility room to the kitchen", level: 2, steps: "nav utility room, bring mop > kitchen", location: "utility room", object: "mop", need: null, split: holdout14}
+  - {text: "yo grab my hoodie from the laundry room", level: 2, steps: "nav laundry room, take hoodie", location: "laundry room", object: "hoodie", need: null, split: holdout14}
+  - {text: "look for the torch in the basement", level: 2, steps: "nav basement, find torch", location: "basement", object: "torch", need: null, split: holdout14}
+  - {text: "can you bring back my sunglasses from the porch", level: 2, steps: "nav porch, bring sunglasses", location: "porch", object: "sunglasses", need: null, split: holdout14}
+  - {text: "go to the bedroom and fetch two pillows", level: 2, steps: "nav bedroom, bring pillow", location: "bedroom", object: "pillow", need: null, split: holdout14}
+  - {text: "find my keys", level: 3, steps: "find key", location: null, object: "key", need: null, split: holdout14}
+  - {text: "bring me a spoon", level: 3, steps: "bring spoon", location: null, object: "spoon", need: null, split: holdout14}
+  - {text: "look for the stapler", level: 3, steps: "find stapler", location: null, object: "stapler", need: null, split: holdout14}
+  - {text: "get the broom", level: 3, steps: "take broom", location: null, object: "broom", need: null, split: holdout14}
+  - {text: "fetch my slippers", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout14}
+  - {text: "grab the ketchup", level: 3, steps: "take ketchup", location: null, object: "ketchup", need: null, split: holdout14}
+  - {text: "bring the laundry basket to the bedroom", level: 3, steps: "bring laundry basket > bedroom", location: null, object: "laundry basket", need: null, split: holdout14}
+  - {text: "hand me the tweezers", level: 3, steps: "bring tweezers", location: null, object: "tweezers", need: null, split: holdout14}
+  - {text: "could you bring me my new notebook", level: 3, steps: "bring notebook", location: null, object: "notebook", need: null, split: holdout14}
+  - {text: "search for the tv remote", level: 3, steps: "find tv remote", location: null, object: "tv remote", need: null, split: holdout14}
+  - {text: "pick up the red crayons", level: 3, steps: "take crayon", location: null, object: "crayon", need: null, split: holdout14}
+  - {text: "fetch the newspaper", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout14}
+  - {text: "take the umbrella", level: 3, steps: "take umbrella", location: null, object: "umbrella", need: null, split: holdout14}
+  - {text: "plz find my jeans", level: 3, steps: "find jeans", location: null, object: "jeans", need: null, split: holdout14}
+  - {text: "I'd like my wallet brought to the hallway", level: 3, steps: "bring wallet > hallway", location: null, object: "wallet", need: null, split: holdout14}
+  - {text: "get the big screwdriver", level: 3, steps: "take screwdriver", location: null, object: "screwdriver", need: null, split: holdout14}
+  - {text: "give me the dog lead", level: 3, steps: "bring dog lead", location: null, object: "dog lead", need: null, split: holdout14}
+  - {text: "bring the trousers to the laundry room", level: 3, steps: "bring trousers > laundry room", location: null, object: "trousers", need: null, split: holdout14}
+  - {text: "Could you fetch my favourite mug, please?", level: 3, steps: "bring mug", location: null, object: "mug", need: null, split: holdout14}
+  - {text: "bring the ladder here", level: 3, steps: "bring ladder", location: null, object: "ladder", need: null, split: holdout14}
+  - {text: "I'm so thirsty", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout14}
+  - {text: "im soooo hungry", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout14}
+  - {text: "I've got this ribbon to cut for the present", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout14}
+  - {text: "I want to write a letter to my sister", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout14}
+  - {text: "I'd like something to read", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout14}
+  - {text: "oops, I knocked my juice all over the table", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout14}
+  - {text: "my hands are all sticky and dirty", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout14}
+  - {text: "I just got out of the shower and I'm dripping", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout14}
+  - {text: "I'm bored, I want to play", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout14}
+  - {text: "I feel like listening to some music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout14}
+  - {text: "it's too dark in here, I can't see a thing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout14}
+  - {text: "I'm freezing", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout14}
+  - {text: "the shelf is wobbly because a screw came loose", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout14}
+  - {text: "I'm hanging a picture and the nail needs knocking in", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout14}
+  - {text: "I want to measure the window for new curtains", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout14}
+  - {text: "I have to ring my mum", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout14}
+  - {text: "the football's on telly in five minutes", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout14}
+  - {text: "I fancy a nice cup of tea", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout14}
+  - {text: "I'm so tired I can barely keep my eyes open", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout14}
+  - {text: "i want to draw a big dinosaur!!", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout14}
+  - {text: "good morning robot, lovely weather today", reject: NONSENSE, split: holdout14}
+  - {text: "lol ur so funny", reject: NONSENSE, split: holdout14}
+  - {text: "thank you, that's all for now", reject: NONSENSE, split: holdout14}
+  - {text: "blorp wibble zank fizzo", reject: NONSENSE, split: holdout14}
+  - {text: "water the plants in the garden", reject: UNKNOWN_ACTION, split: holdout14}
+  - {text: "fold the towels in the bedroom", reject: UNKNOWN_ACTION, split: holdout14}
+  - {text: "vacuum the hallway", reject: UNKNOWN_ACTION, split: holdout14}
+  - {text: "polish my shoes", reject: UNKNOWN_ACTION, split: holdout14}
+  - {text: "is the back door locked?", reject: QUESTION, split: holdout14}
+  - {text: "what time is it", reject: QUESTION, split: holdout14}
+  - {text: "do we have any biscuits left in the pantry?", reject: QUESTION, split: holdout14}
+  - {text: "do not fetch the hammer", reject: NEGATION, split: holdout14}
+  - {text: "please don't go into the nursery, the baby's asleep", reject: NEGATION, split: holdout14}
+  - {text: "never mind, don't get the towel", reject: NEGATION, split: holdout14}
+  - {text: "tell my dad dinner is ready", reject: OUT_OF_SCOPE, split: holdout14}
+  - {text: "lead me to the front door, I can't see well", reject: OUT_OF_SCOPE, split: holdout14}
+  - {text: "put the milk away in the fridge", reject: OUT_OF_SCOPE, split: holdout14}
+  - {text: "fetch me", reject: MISSING_TARGET, split: holdout14}
+  - {text: "head to", reject: MISSING_TARGET, split: holdout14}
+  - {text: "can you grab", reject: MISSING_TARGET, split: holdout14}
