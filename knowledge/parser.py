@@ -36,6 +36,7 @@ from executive.protocols import Knowledge
 from executive.requests import ParsedRequest
 from knowledge import parse_rules as rules
 from knowledge import parse_context as context
+from knowledge import parse_need_grammar as grammar
 from knowledge import rejections
 from knowledge.parse_clauses import Clause, ClauseReader, inherit_verbs, split_clauses
 from knowledge.lexicon import Lexicon
@@ -178,6 +179,7 @@ class CommandParser:
         # A want of something errand has no label for gives way to a need another clause states:
         # "I just woke up and I'd like my morning meal" is breakfast.
         stated: tuple[str, str, float] | None = None
+        stated_acted = False
         wanted: Clause | None = None
         for clause in statements:
             converted = self._want_as_command(clause, need_spans, vocabulary)
@@ -192,8 +194,11 @@ class CommandParser:
                     stated = need
                 continue
             need = self._needs.in_statement(clause.span, need_spans)
-            if need is not None and (stated is None or need[2] > stated[2]):
-                stated = need
+            # a need the speaker says they want to act on outranks one read from a situation
+            # ("I'm building a birdhouse and need to cut the plywood sheet": sawing, not hammering)
+            acted = clause.span is not None and grammar.wanted_action(clause.span) is not None
+            if need is not None and (stated is None or (acted, need[2]) > (stated_acted, stated[2])):
+                stated, stated_acted = need, acted
         if stated is not None:
             return self._needs.request(text, *stated)
         if wanted is not None:
