@@ -213,6 +213,9 @@ class ClauseReader:
             return Clause("count", VerbClass.OUT_OF_SCOPE, kind="command", span=span)  # counting, not a question
         if _is_question(tokens):
             return Clause(None, None, kind="question", span=span)
+        if (len(tokens) > 2 and tokens[0].lower_ in {"have", "has", "had", "'ve"} and tokens[1].lower_ in {"n't", "not"}
+                and tokens[2].tag_ == "VBN"):
+            return Clause(None, None, kind="statement", span=span)  # "... and haven't had my muesli": a state
         i = _negation_length(tokens)
         negated = i > 0
         while (i < len(tokens) and tokens[i].pos_ == "ADV" and tokens[i].lower_ not in rules.MOTION_PARTICLES
