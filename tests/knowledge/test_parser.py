@@ -442,12 +442,6 @@ def test_tagging_slips_mended_by_wordnet_and_spoken_spellings(parser: CommandPar
     assert _steps(parser.parse(command)) == steps
 
 
-def test_walking_the_user_somewhere_is_guiding(parser: CommandParser) -> None:
-    with pytest.raises(CommandError) as caught:
-        parser.parse("walk me to the bathroom")
-    assert caught.value.code == "OUT_OF_SCOPE"
-
-
 @pytest.mark.parametrize(
     ("command", "steps"),
     [("it'd be great if you could make your way to the pantry", ["navigate:pantry"]),  # a wish that is a request

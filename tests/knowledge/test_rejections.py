@@ -107,6 +107,7 @@ def test_counting_is_out_of_scope_not_a_question(parser: CommandParser) -> None:
 
 
 @pytest.mark.parametrize(("command", "code"), [("take me to the kitchen", "OUT_OF_SCOPE"),
+                                               ("walk me to the bathroom", "OUT_OF_SCOPE"),
                                                ("no need to go to the kitchen", "NEGATION")])
 def test_guiding_and_no_need(parser: CommandParser, command: str, code: str) -> None:
     with pytest.raises(CommandError) as caught:
