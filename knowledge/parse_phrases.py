@@ -133,12 +133,13 @@ class PhraseReader:
         return frozenset(found)
 
     def _adverbial(self, tokens: Sequence[Token], label_at: dict[int, Span]) -> frozenset[int]:
-        """Words said of the verb that the tagger took for nouns and WordNet has no noun for:
-        "get to the utility room *pronto*"."""
+        """Words that end no name, having no WordNet noun: said of the verb though tagged a noun
+        ("get to the utility room *pronto*"), or a participle after the thing ("I'd like my wallet
+        *brought* to the hallway"; but "the chess *set*")."""
         if self._lexicon is None:
             return frozenset()
-        return frozenset(t.i for t in tokens if t.dep_ == "npadvmod" and t.head.pos_ in {"VERB", "AUX"}
-                         and t.i not in label_at and not self._lexicon.relatives(t.lower_, "n"))
+        return frozenset(t.i for t in tokens if t.i not in label_at and not self._lexicon.relatives(t.lower_, "n") and (
+            (t.dep_ == "npadvmod" and t.head.pos_ in {"VERB", "AUX"}) or (t.pos_ == "VERB" and t.tag_ in {"VBN", "VBD"})))
 
     def read(self, tokens: Sequence[Token], label_at: dict[int, Span], vocabulary: Vocabulary) -> list[Phrase]:
         nounish = self._nounish(tokens, label_at)

@@ -272,7 +272,9 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
     if clause.verb_class is VerbClass.NAVIGATE and clause.span is not None and any(
             t.dep_ == "dobj" and t.lower_ in rejections.ANIMALS for t in clause.span):
         cannot = True  # "walk the dog round the block": not a way to go somewhere
-    people = [p.text for p in clause.phrases if p.role == "person" and p.text not in rejections.ANIMALS]
+    # (not one who did something to the thing, in a reduced relative clause: "the teddy the baby dropped")
+    people = [p.text for k, p in enumerate(clause.phrases) if p.role == "person" and p.text not in rejections.ANIMALS
+              and not (p.prep is None and any(q.role == "thing" and q.prep is None for q in clause.phrases[:k]))]
     if cannot and clause.span is not None:  # "tell the kids their tea is ready"
         people += [t.lower_ for t in clause.span if t.pos_ == "NOUN" and t.lower_ in rejections.PEOPLE - rejections.ANIMALS]
     if people:  # "wake up my son": whatever the verb, the request is about a person

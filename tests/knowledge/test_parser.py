@@ -455,6 +455,9 @@ def test_tagging_slips_mended_by_wordnet_and_spoken_spellings(parser: CommandPar
      ("I'd like you to be in the dining room when the guests arrive", ["navigate:dining room"]),
      ("be in the kitchen at six", ["navigate:kitchen"]),
      ("in the pantry there's a tin opener, fetch it", ["navigate:pantry", *[s.format("tin opener") for s in FETCH]]),
+     ("I'd like my wallet brought to the hallway", ["search:wallet", "approach:wallet", "grasp_ready:wallet",
+                                                    "return:hallway"]),  # a participle ends no name
+     ("pick up the teddy bear the baby dropped", ["search:teddy bear", "approach:teddy bear", "grasp_ready:teddy bear"]),
      ("bring me my glasses", [s.format("glasses") for s in FETCH]),  # spectacles, not drinking glasses
      ("the charger I was using earlier, find it for me", ["search:charger", "approach:charger"]),  # a relative clause
      ("bring the glasses to the kitchen", ["search:glass", "approach:glass", "grasp_ready:glass", "return:kitchen"]),
