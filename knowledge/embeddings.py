@@ -24,6 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
+from knowledge.encoder_graph import OnnxEncoderLayers, layer_prefixes
+
 _log = logging.getLogger(__name__)
 
 EMBEDDING_DIM = 384
@@ -114,15 +116,13 @@ def _blas_limit() -> Callable[[int], contextlib.AbstractContextManager[object]]:
     return lambda threads: controller.limit(limits=threads, user_api="blas")
 
 
-def _onnx_layers(weights: Mapping[str, np.ndarray], num_heads: int, backend: str) -> object | None:
+def _onnx_layers(weights: Mapping[str, np.ndarray], num_heads: int, backend: str) -> OnnxEncoderLayers | None:
     """The onnxruntime layers for ``backend`` "onnx" or "auto", None for "numpy" (or for "auto"
     without onnxruntime)."""
     if backend not in ("auto", "onnx", "numpy"):
         raise ValueError(f"unknown encoder backend {backend!r}: use 'auto', 'onnx' or 'numpy'")
     if backend == "numpy":
         return None
-    from knowledge.encoder_graph import OnnxEncoderLayers
-
     try:
         return OnnxEncoderLayers(weights, num_heads=num_heads)
     except ImportError:
@@ -146,9 +146,7 @@ class MiniLMEncoder:
         self._emb_ln_b = weights["embeddings.LayerNorm.bias"]
         self._onnx = _onnx_layers(weights, num_heads, backend)
         layers = []
-        index = 0
-        while self._onnx is None and f"encoder.layer.{index}.attention.self.query.weight" in weights:
-            p = f"encoder.layer.{index}."
+        for p in layer_prefixes(weights) if self._onnx is None else ():
             attn = p + "attention.self."
             layers.append(
                 _Layer(
@@ -168,7 +166,6 @@ class MiniLMEncoder:
                     ln2_b=weights[p + "output.LayerNorm.bias"],
                 )
             )
-            index += 1
         if not layers and self._onnx is None:
             raise ValueError("no encoder layers found in the weights (expected 'encoder.layer.0....')")
         self._layers = tuple(layers)
@@ -216,7 +213,7 @@ class MiniLMEncoder:
         text_of = np.repeat(np.arange(len(lengths)), lengths)
         apart = np.where(text_of[:, None] == text_of[None, :], np.float32(0.0), np.float32(-1e9))
         if self._onnx is not None:
-            hidden = self._onnx(x, apart)  # type: ignore[operator]
+            hidden = self._onnx(x, apart)
         else:
             with self._blas(_threads_for_a_pass()):
                 hidden = self._forward(x, apart)

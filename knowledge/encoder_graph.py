@@ -111,7 +111,8 @@ class _GraphWriter:
         return output
 
 
-def _layer_names(weights: Mapping[str, np.ndarray]) -> Iterator[str]:
+def layer_prefixes(weights: Mapping[str, np.ndarray]) -> Iterator[str]:
+    """"encoder.layer.0.", "encoder.layer.1.", ...: the prefixes of the BERT layers in ``weights``."""
     index = 0
     while f"encoder.layer.{index}.attention.self.query.weight" in weights:
         yield f"encoder.layer.{index}."
@@ -141,7 +142,7 @@ def encoder_model(weights: Mapping[str, np.ndarray], *, num_heads: int = 12) -> 
         return g("LayerNormalization", x, weight(name + ".weight"), weight(name + ".bias"), axis=-1, epsilon=1e-12)
 
     x = "x"
-    for p in _layer_names(weights):
+    for p in layer_prefixes(weights):
         attn = p + "attention.self."
         q, k, v = (g("Reshape", dense(x, attn + n), "heads_shape") for n in ("query", "key", "value"))
         scores = g("MatMul", g("Transpose", q, perm=(1, 0, 2)), g("Transpose", k, perm=(1, 2, 0)))

@@ -34,10 +34,9 @@ def with_antecedent(reader: ClauseReader, commands: list[Clause], clauses: list[
         for phrase in reader.phrases(tokens, label_at, vocabulary):
             if phrase.role != "thing":
                 continue
-            unknown_noun = phrase.kind is None and phrase.head_pos in {"NOUN", "PROPN"}
-            if phrase.prep in rules.PLACE_PREPOSITIONS and (phrase.kind in PLACE_KINDS or unknown_noun):
+            if phrase.prep in rules.PLACE_PREPOSITIONS and (phrase.kind in PLACE_KINDS or phrase.unknown_noun):
                 place = place or phrase  # "the commode is in the box room, bring it to me"
-            elif thing is None and phrase.prep in {None, "where"} and (phrase.kind in THING_KINDS or unknown_noun):
+            elif thing is None and phrase.prep in {None, "where"} and (phrase.kind in THING_KINDS or phrase.unknown_noun):
                 thing = phrase  # "where's my commode? find it"
     if thing is None:
         return commands
@@ -70,7 +69,7 @@ def with_place_after(reader: ClauseReader, commands: list[Clause], clauses: list
             continue
         for phrase in reader.phrases(tokens, label_at, vocabulary):
             if (phrase.role == "thing" and phrase.prep in rules.PLACE_PREPOSITIONS
-                    and (phrase.kind in PLACE_KINDS or (phrase.kind is None and phrase.head_pos in {"NOUN", "PROPN"}))):
+                    and (phrase.kind in PLACE_KINDS or phrase.unknown_noun)):
                 where = dataclasses.replace(phrase, prep="on" if phrase.prep not in {"in", "inside"} else "in")
                 return [*commands[:-1], dataclasses.replace(last, phrases=[*last.phrases, where])]
     return commands
@@ -84,11 +83,14 @@ def speaker_wants(clause: Clause) -> bool:
                                                            for c in t.children) for t in clause.span)
 
 
+def _one_bare_phrase(clause: Clause) -> bool:
+    """A command clause of one phrase and no verb: "the kitchen", "a glass of water, please"."""
+    return clause.kind == "command" and clause.verb is None and not clause.negated and len(clause.phrases) == 1
+
+
 def bare_phrase(clause: Clause) -> Clause | None:
-    if clause.kind != "command" or clause.verb is not None or clause.negated:
-        return None
     known = [p for p in clause.phrases if p.role == "thing" and (p.kind is not None or p.place_like)]
-    if len(known) != 1 or len(clause.phrases) != 1:
+    if not _one_bare_phrase(clause) or len(known) != 1:
         return None  # (a room by WordNet counts: "the scullery, please")
     verb_class = VerbClass.NAVIGATE if known[0].kind in PLACE_KINDS or known[0].place_like else VerbClass.BRING
     return Clause("bring" if verb_class is VerbClass.BRING else "go", verb_class, known, span=clause.span)
@@ -98,17 +100,15 @@ def with_heading_place(commands: list[Clause], clauses: list[Clause]) -> list[Cl
     """'kitchen - grab the kettle', 'the garage: fetch the drill': a bare place said first is where
     the first command's object is, when it names none."""
     first = clauses[0]
-    if first.kind != "command" or first.verb is not None or first.negated or len(first.phrases) != 1 \
-            or first is commands[0]:
+    if not _one_bare_phrase(first) or first is commands[0]:
         return commands
     heading = first.phrases[0]
     command = commands[0]
-    unknown_noun = heading.kind is None and heading.head_pos in {"NOUN", "PROPN"}
-    if (heading.role == "thing" and command.verb_class is VerbClass.NAVIGATE and (heading.kind in PLACE_KINDS or unknown_noun)
+    if (heading.role == "thing" and command.verb_class is VerbClass.NAVIGATE and (heading.kind in PLACE_KINDS or heading.unknown_noun)
             and not any(p.role == "thing" for p in command.phrases)):
         there = dataclasses.replace(heading, prep="to")  # "the kitchen island, go there please"
         return [dataclasses.replace(command, phrases=[there]), *commands[1:]]
-    said_as_place = unknown_noun and heading.prep in rules.PLACE_PREPOSITIONS  # "in the scullery, find the mug"
+    said_as_place = heading.unknown_noun and heading.prep in rules.PLACE_PREPOSITIONS  # "in the scullery, find the mug"
     if heading.role != "thing" or not (heading.kind in PLACE_KINDS or said_as_place):
         return commands
     if command.verb_class not in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING} or any(
@@ -135,12 +135,12 @@ def bare_places(clauses: list[Clause]) -> list[Clause]:
     a tour of them all, in order (a phrase errand has no label for is taken as a place too)."""
     tour = []
     for clause in clauses:
-        if clause.kind != "command" or clause.verb is not None or clause.negated or len(clause.phrases) != 1:
+        if not _one_bare_phrase(clause):
             return []
         phrase = clause.phrases[0]
         if phrase.role != "thing" or (phrase.kind is not None and phrase.kind not in PLACE_KINDS):
             return []
-        if phrase.kind is None and phrase.head_pos not in {"NOUN", "PROPN"}:
+        if phrase.kind is None and not phrase.unknown_noun:
             return []
         tour.append(Clause("go", VerbClass.NAVIGATE, [phrase], span=clause.span))
     return tour

@@ -57,12 +57,18 @@ def wanted_action(span: Span) -> tuple[Token, str] | None:
         if not suggested and not household_subject(frame):
             continue
         kept = [t for t in tok.subtree if span.start <= t.i < span.end
-                and not any(a.dep_ in {"advcl", "mark"} and a.i != tok.i and tok in a.ancestors for a in [t, *t.ancestors])
+                and not _in_a_subordinate_clause(t, tok)
                 and t.dep_ != "aux" and not t.is_punct and not (t.dep_ == "nsubj" and t.head is tok)]
         words = [_antecedent(t, span) or t.lower_ for t in kept if t.tag_ != "PRP$" and t.pos_ != "DET"]
         if words:
             return tok, " ".join(words)
     return needed_doing(span)
+
+
+def _in_a_subordinate_clause(token: Token, verb: Token) -> bool:
+    """Whether ``token`` of ``verb``'s subtree is in a clause of its own ("... before I *forget*
+    it"), left out of the action."""
+    return any(a.dep_ in {"advcl", "mark"} and a.i != verb.i and verb in a.ancestors for a in [token, *token.ancestors])
 
 
 def needed_doing(span: Span) -> tuple[Token, str] | None:
@@ -91,7 +97,7 @@ def needed_doing(span: Span) -> tuple[Token, str] | None:
                  and not t.is_punct]
         rest = [t for t in tok.subtree if t.i > tok.i and span.start <= t.i < span.end and not t.is_punct
                 and t.pos_ != "DET" and t.tag_ != "PRP$"
-                and not any(a.dep_ in {"advcl", "mark"} and a.i != tok.i and tok in a.ancestors for a in [t, *t.ancestors])]
+                and not _in_a_subordinate_clause(t, tok)]
         return tok, " ".join([tok.lemma_.lower(), *(t.lower_ for t in thing), *(t.lower_ for t in rest)])
     return None
 

@@ -88,6 +88,11 @@ _DRINK_WORDS = frozenset({"beverage", "drink", "alcohol", "alcoholic drink", "so
 SPECIALISED_SIMILARITY = 0.44
 SPECIALISED_MARGIN = 0.01
 
+def _said(span: Span) -> str:
+    """A clause as the term of the request's candidates: lower-case, no end punctuation."""
+    return span.text.lower().strip(" .!?,")
+
+
 class NeedReader:
     """Finds the need a clause states and turns it into the request for an object that fulfils it."""
 
@@ -145,15 +150,21 @@ class NeedReader:
         best = max(inside, key=lambda s: (len(s), -s.start))
         if best.label_.startswith(_LEXICON_SPAN):
             return best.text.lower(), best.label_[len(_LEXICON_SPAN):], LEXICON_SCORE
-        hit = self._labels.get(best.text.lower())
-        if hit is None or hit[0] != "need":  # "saw" is an object's label too; its lemma is sawing's
-            hit = self._by_lemma_text.get(" ".join(t.lemma_.lower() for t in best))
+        hit = self._listed_need(best)
         if hit is None:
             grounding = self._grounder.resolve(best.text.lower(), ("need",))
             if grounding.ontology_class is None:
                 return None
             return best.text.lower(), grounding.ontology_class, grounding.score
         return best.text.lower(), hit[1], 1.0
+
+    def _listed_need(self, label: Span) -> tuple[str, str] | None:
+        """The need label a matched span is, as said or by its lemmas; None for one that must be
+        grounded by embedding ("done my teeth")."""
+        hit = self._labels.get(label.text.lower())
+        if hit is None or hit[0] != "need":  # "saw" is an object's label too; its lemma is sawing's
+            hit = self._by_lemma_text.get(" ".join(t.lemma_.lower() for t in label))
+        return hit
 
     def in_statement(self, span: Span | None, need_spans: list[Span]) -> tuple[str, str, float] | None:
         """The need a statement clause states (see the module docstring), or None."""
@@ -171,12 +182,12 @@ class NeedReader:
                         other, score, _ = scores[0]
                         own = next((sc for n, sc, _ in scores if n == need[1]), -1.0)
                         if other != need[1] and score >= OVERRIDE_SIMILARITY and score - own >= OVERRIDE_MARGIN:
-                            return span.text.lower().strip(" .!?,"), other, round(score, 4)
+                            return _said(span), other, round(score, 4)
                 wanted = self._wanted_readings(span)
                 if wanted is not None and best.root.pos_ == "VERB":  # "I need to cut this plank": sawing
                     return self._specialised(wanted[0], wanted[1], need)
                 return need
-        self.prefetch([span])
+        self.prefetch([span], need_spans)
         wanted = self.by_wanted_action(span)
         if wanted is not None:
             return self._situation_over_action(span, wanted)
@@ -194,7 +205,7 @@ class NeedReader:
         need, score, no_need = scores[0]
         if (need != wanted[1] and score >= OVERRIDE_SIMILARITY and score >= wanted[2]
                 and score - no_need >= SITUATION_MARGIN):
-            return span.text.lower().strip(" .!?,"), need, round(score, 4)
+            return _said(span), need, round(score, 4)
         return wanted
 
     def by_wanted_action(self, span: Span) -> tuple[str, str, float] | None:
@@ -272,7 +283,7 @@ class NeedReader:
             readings += [f"{verb.lemma_.lower()} something", verb.lemma_.lower()]
         return verb, phrase, list(dict.fromkeys(readings))
 
-    def prefetch(self, spans: list[Span | None]) -> None:
+    def prefetch(self, spans: list[Span | None], need_spans: list[Span]) -> None:
         """One encoder pass for every phrase the statement tiers may ground in these clauses
         ("the guests have arrived and I need to hand round the drinks": two clauses, one pass)."""
         prefetch = getattr(self._knowledge, "prefetch", None)
@@ -285,21 +296,15 @@ class NeedReader:
                 continue
             wanted = self._wanted_readings(span)
             terms += wanted[2] if wanted else []
-            terms += self._unlisted_need_words(span)
+            terms += self._unlisted_need_words(span, need_spans)
             sentences += (self._situation_readings(span) or []) if self._prototypes is not None else []
         prefetch(terms=terms, sentences=sentences)
 
-    def _unlisted_need_words(self, span: Span) -> list[str]:
-        """Need words in the clause matched by lemma alone ("I haven't *done my teeth*"), which
-        ``need_in`` grounds by embedding: asked for in the clause's one encoder pass."""
-        words = []
-        for s in self.spans(span.doc):
-            if s.start < span.start or s.end > span.end or s.label_.startswith(_LEXICON_SPAN):
-                continue
-            hit = self._labels.get(s.text.lower())
-            if (hit is None or hit[0] != "need") and self._by_lemma_text.get(" ".join(t.lemma_.lower() for t in s)) is None:
-                words.append(s.text.lower())
-        return words
+    def _unlisted_need_words(self, span: Span, need_spans: list[Span]) -> list[str]:
+        """Need words in the clause that are no label as said or by lemma ("I haven't *done my
+        teeth*"), which ``need_in`` grounds by embedding: asked for in the clause's one pass."""
+        return [s.text.lower() for s in need_spans if span.start <= s.start and s.end <= span.end
+                and not s.label_.startswith(_LEXICON_SPAN) and self._listed_need(s) is None]
 
     def by_situation(self, span: Span, *, speaker_tier: bool = True) -> tuple[str, str, float] | None:
         """The need whose situation sentences the clause is most like, when clearly so (or, with
@@ -310,15 +315,12 @@ class NeedReader:
         if not scores:
             return None
         need, score, no_need = scores[0]
-        if score >= SITUATION_SIMILARITY and score - no_need >= SITUATION_MARGIN:
-            return span.text.lower().strip(" .!?,"), need, round(score, 4)
-        if score >= STRONG_SITUATION_SIMILARITY and score - no_need >= STRONG_SITUATION_MARGIN:
-            return span.text.lower().strip(" .!?,"), need, round(score, 4)  # close to a need, if on a shared topic
         runner_up = scores[1][1] if len(scores) > 1 else -1.0
-        if (speaker_tier and grammar.about_the_speaker(span) and score >= SPEAKER_SITUATION_SIMILARITY
-                and score - no_need >= SPEAKER_SITUATION_MARGIN and score - runner_up >= SPEAKER_SITUATION_LEAD):
-            return span.text.lower().strip(" .!?,"), need, round(score, 4)
-        return None
+        clearly = score >= SITUATION_SIMILARITY and score - no_need >= SITUATION_MARGIN
+        very_like = score >= STRONG_SITUATION_SIMILARITY and score - no_need >= STRONG_SITUATION_MARGIN  # on a shared topic
+        of_the_speaker = (speaker_tier and score >= SPEAKER_SITUATION_SIMILARITY and score - no_need >= SPEAKER_SITUATION_MARGIN
+                          and score - runner_up >= SPEAKER_SITUATION_LEAD and grammar.about_the_speaker(span))
+        return (_said(span), need, round(score, 4)) if clearly or very_like or of_the_speaker else None
 
     def _situation_scores(self, span: Span) -> list[tuple[str, float, float]] | None:
         """(need, best similarity, best no-need similarity) per need, best first."""
@@ -362,7 +364,7 @@ class NeedReader:
     def by_similarity(self, span: Span | None) -> tuple[str, str, float] | None:
         if span is None or not any(t.pos_ in {"ADJ", "VERB", "NOUN"} for t in span):
             return None
-        phrase = span.text.lower().strip(" .!?,")
+        phrase = _said(span)
         grounding = self._grounder.resolve(phrase, ("need",))
         if grounding.ontology_class is not None and grounding.score >= NEED_SIMILARITY:
             return phrase, grounding.ontology_class, grounding.score

@@ -41,6 +41,11 @@ class Phrase:
     object_reading: tuple[str, str] | None = None  # a world place that is also an object label
     place_like: bool = False  # no label, but WordNet says a room ("scullery": room)
 
+    @property
+    def unknown_noun(self) -> bool:
+        """A noun errand has no label for: it may name a place or a thing."""
+        return self.kind is None and self.head_pos in {"NOUN", "PROPN"}
+
 
 def singular(text: str) -> str:
     if text.endswith("ies"):

@@ -35,6 +35,9 @@ _CORRECTION = re.compile(
     re.IGNORECASE,
 )
 _DETERMINER = re.compile(r"\b(?:the|a|an|my|your|our|that|this)\b", re.IGNORECASE)
+# A wish that is a request: "it'd be great if you ...", "I'd love it if you ...".
+_WISH = (r"(?:it(?:'d| would)? be (?:great|brilliant|lovely|nice|good|amazing|awesome|wonderful|fab|fantastic|handy|"
+         r"helpful|super|ace|grand|perfect|a big help|a help)|i(?:'d| would) (?:love|like|appreciate) it) if you ")
 _FRAME = re.compile(
     r"^(?:would you mind(?: please)?\s+"
     r"|(?:could|can|would|will|won't|wouldn't|cannot|can't) you(?: please| kindly| maybe| possibly| perhaps"
@@ -49,9 +52,7 @@ _FRAME = re.compile(
     r"|(?:you should|you can|you could|you need to|you have to|you must|try to|please try to|make sure to)\s+"
     r"|(?:can|could|may) (?:i|we) (?:please )?(?:ask you to|have you)\s+"
     r"|i'm asking you to\s+|if you could\s+|help me (?:and )?"
-    r"|it(?:'d| would)? be (?:great|brilliant|lovely|nice|good|amazing|awesome|wonderful|fab|fantastic|handy|"
-    r"helpful|super|ace|grand|perfect|a big help|a help) if you (?:could |would |can |just )*"
-    r"|i(?:'d| would) (?:love|like|appreciate) it if you (?:could |would |can |just )*"
+    r"|" + _WISH + r"(?:could |would |can |just )*"
     r"|you(?= (?:go|come|head|get|bring|fetch|find|take|grab|look|pick|run|walk|move|drive|pop)\b)\s+)",
     re.IGNORECASE,
 )
@@ -59,9 +60,7 @@ _FRAME = re.compile(
 _WISHED_PAST = {"brought": "bring", "fetched": "fetch", "got": "get", "took": "take", "went": "go", "found": "find",
                 "grabbed": "grab", "picked": "pick", "carried": "carry", "came": "come", "headed": "head",
                 "popped": "pop", "handed": "hand", "passed": "pass", "looked": "look", "searched": "search"}
-_WISH_IN_THE_PAST = re.compile(
-    r"^((?:it(?:'d| would)? be [\w ]+?|i(?:'d| would) (?:love|like|appreciate) it) if you )(" + "|".join(_WISHED_PAST) + r")\b",
-    re.IGNORECASE)
+_WISH_IN_THE_PAST = re.compile(r"^(" + _WISH + r")(" + "|".join(_WISHED_PAST) + r")\b", re.IGNORECASE)
 # A place said first and pointed at: "the laundry room is where I want you to go", "the porch,
 # that's where you should go next" -> "go to the laundry room", "go to the porch next".
 _WHERE_TO_GO = re.compile(

@@ -72,12 +72,14 @@ class StepBuilder:
             if verb_class is None:
                 raise rejections.nonsense(text.strip())
             obj, source, destination = self._roles(clause, verb_class)
-            if obj is None and source is not None and verb_class is VerbClass.FIND:
-                steps.append(TaskStep("navigate", source.text))  # "go and check the loft": go and look
+            if source is not None:  # where to look, gone to first
+                if pending_navigation != source.text:
+                    steps.append(TaskStep("navigate", source.text))
+                    pending_navigation = source.text
                 location = location or source.text
                 grounded.append((source, PLACE_GROUNDING))
-                pending_navigation = source.text
-                continue
+            if obj is None and source is not None and verb_class is VerbClass.FIND:
+                continue  # "go and check the loft": going there to look is all
             if obj is None and previous is not None and destination is not None and verb_class in {
                     VerbClass.BRING, VerbClass.TAKE}:
                 obj = previous  # "take the hammer from the garage, bring to the kitchen": the same thing
@@ -92,12 +94,6 @@ class StepBuilder:
                 verb_class = VerbClass.BRING
             if _dative(clause) and verb_class is VerbClass.TAKE:
                 verb_class = VerbClass.BRING
-            if source is not None:
-                if pending_navigation != source.text:
-                    steps.append(TaskStep("navigate", source.text))
-                    pending_navigation = source.text
-                location = location or source.text
-                grounded.append((source, PLACE_GROUNDING))
             first_object = first_object or obj.text
             if obj is not previous:
                 grounded.append((obj, OBJECT_GROUNDING))

@@ -42,7 +42,7 @@ from knowledge.parse_clauses import Clause, ClauseReader, inherit_verbs, split_c
 from knowledge.lexicon import Lexicon
 from knowledge.parse_grounding import Grounder
 from knowledge.parse_needs import NeedReader
-from knowledge.parse_phrases import PhraseReader
+from knowledge.parse_phrases import Phrase, PhraseReader
 from knowledge.parse_steps import StepBuilder
 from knowledge.parse_vocabulary import OntologyLabels, Vocabulary
 from knowledge.verb_classes import VerbClass, VerbClassifier
@@ -160,7 +160,7 @@ class CommandParser:
         if indefinite_need:
             need = self._needs.need_in(indefinite_need[0].span, need_spans)
             if need is None and len(statements) > 1:
-                self._needs.prefetch([c.span for c in statements])
+                self._needs.prefetch([c.span for c in statements], need_spans)
             for clause in statements:
                 need = need or self._needs.in_statement(clause.span, need_spans)
             if need is not None:
@@ -173,7 +173,7 @@ class CommandParser:
                                                 label_at, vocabulary)
             return self._steps.request(text, commands)
         if len(statements) > 1:
-            self._needs.prefetch([c.span for c in statements])
+            self._needs.prefetch([c.span for c in statements], need_spans)
         # The clause that states a need most clearly wins: "I've been up since four and I'm
         # knackered" is about sleep (a state word), not breakfast (a loose situation reading).
         # A want of something errand has no label for gives way to a need another clause states:
@@ -272,9 +272,8 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
     if clause.verb_class is VerbClass.NAVIGATE and clause.span is not None and any(
             t.dep_ == "dobj" and t.lower_ in rejections.ANIMALS for t in clause.span):
         cannot = True  # "walk the dog round the block": not a way to go somewhere
-    # (not one who did something to the thing, in a reduced relative clause: "the teddy the baby dropped")
     people = [p.text for k, p in enumerate(clause.phrases) if p.role == "person" and p.text not in rejections.ANIMALS
-              and not (p.prep is None and any(q.role == "thing" and q.prep is None for q in clause.phrases[:k]))]
+              and not _after_its_thing(clause.phrases, k)]
     if cannot and clause.span is not None:  # "tell the kids their tea is ready"
         people += [t.lower_ for t in clause.span if t.pos_ == "NOUN" and t.lower_ in rejections.PEOPLE - rejections.ANIMALS]
     if people:  # "wake up my son": whatever the verb, the request is about a person
@@ -287,11 +286,16 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
         return rejections.unknown_action(verb, rest)
     # a person the request is about (not "the frisbee *the dog* left there", a relative clause's subject)
     about = [p for k, p in enumerate(clause.phrases) if p.role == "person" and clause.span is not None
-             and clause.span.doc[p.start].dep_ not in {"nsubj", "nsubjpass"}
-             and not (p.prep is None and any(q.role == "thing" and q.prep is None for q in clause.phrases[:k]))]
+             and clause.span.doc[p.start].dep_ not in {"nsubj", "nsubjpass"} and not _after_its_thing(clause.phrases, k)]
     if about:
         return rejections.out_of_scope(f"a request about a person ({about[0].text})")
     return None
+
+
+def _after_its_thing(phrases: list[Phrase], k: int) -> bool:
+    """Whether the person ``phrases[k]`` follows the thing, in a reduced relative clause: one who
+    did something to it ("the teddy bear *the baby* dropped"), not whom the request is about."""
+    return phrases[k].prep is None and any(q.role == "thing" and q.prep is None for q in phrases[:k])
 
 
 def _guides_the_user(clause: Clause) -> bool:
