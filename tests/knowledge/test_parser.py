@@ -409,6 +409,7 @@ def test_possessives_possibility_frames_and_find_where(parser: CommandParser, co
      ("go check the loft", ["navigate:loft"]),  # loft: floor, level, storey
      ("search the vestibule", ["navigate:vestibule"]),
      ("have a look in the bathroom", ["navigate:bathroom"]),  # looking with nothing to find: go and look
+     ("go to the kitchen and check the kitchen", ["navigate:kitchen"]),  # not twice
      ("check the snug for my slippers", ["navigate:snug", "search:slipper", "approach:slipper"])],
 )
 def test_rooms_by_wordnet_and_looking_in_a_place(parser: CommandParser, command: str, steps: list[str]) -> None:
