@@ -300,7 +300,7 @@ commands:
   - {text: "xyzzy", reject: NONSENSE, split: dev}
   - {text: "qwertyuiop", reject: NONSENSE, split: dev}
   - {text: "lorem ipsum dolor sit amet", reject: NONSENSE, split: dev}
-  - {text: "hmm", reject: NONSENSE, split: dev}
+  - {text: "hmm", reject: EMPTY, split: dev}
   - {text: "thanks", reject: NONSENSE, split: dev}
   - {text: "123 456", reject: NONSENSE, split: dev}
   - {text: "sing me a song", reject: UNKNOWN_ACTION, split: holdout}
@@ -2049,3 +2049,314 @@ commands:
   - {text: "fetch me", reject: MISSING_TARGET, split: holdout14}
   - {text: "head to", reject: MISSING_TARGET, split: holdout14}
   - {text: "can you grab", reject: MISSING_TARGET, split: holdout14}
+# holdout15: written blind by a helper that read nothing of the project, 100 commands in the style of
+# robot competitions and papers (RoboCup@Home-like, formal, multi-step). First look, with the parser of
+# commit cc07578, before any of its failures were read: L1 20/20, L2 20/20, L3 19/20, L4 20/20,
+# rejections 19/20. Its failures were then read: no longer blind.
+  - {text: "Navigate to the kitchen.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout15}
+  - {text: "Go to the bedroom, then to the bathroom.", level: 1, steps: "nav bedroom, nav bathroom", location: "bedroom", object: null, need: null, split: holdout15}
+  - {text: "Proceed to the living room.", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout15}
+  - {text: "Robot, move to the entrance hall.", level: 1, steps: "nav entrance hall", location: "entrance hall", object: null, need: null, split: holdout15}
+  - {text: "Please navigate to the dining table.", level: 1, steps: "nav dining table", location: "dining table", object: null, need: null, split: holdout15}
+  - {text: "Proceed to the garage, then return to the kitchen.", level: 1, steps: "nav garage, nav kitchen", location: "garage", object: null, need: null, split: holdout15}
+  - {text: "Go to the study and afterwards proceed to the corridor.", level: 1, steps: "nav study, nav corridor", location: "study", object: null, need: null, split: holdout15}
+  - {text: "Navigate to the bookshelf.", level: 1, steps: "nav bookshelf", location: "bookshelf", object: null, need: null, split: holdout15}
+  - {text: "Head to the laundry room, please.", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout15}
+  - {text: "Drive to the balcony.", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout15}
+  - {text: "Travel to the guest room.", level: 1, steps: "nav guest room", location: "guest room", object: null, need: null, split: holdout15}
+  - {text: "Navigate to the sink, then to the fridge, and finally to the pantry.", level: 1, steps: "nav sink, nav fridge, nav pantry", location: "sink", object: null, need: null, split: holdout15}
+  - {text: "Could you go to the terrace, please?", level: 1, steps: "nav terrace", location: "terrace", object: null, need: null, split: holdout15}
+  - {text: "Proceed to the TV stand.", level: 1, steps: "nav tv stand", location: "tv stand", object: null, need: null, split: holdout15}
+  - {text: "Visit the kitchen, the office and the bedroom in that order.", level: 1, steps: "nav kitchen, nav office, nav bedroom", location: "kitchen", object: null, need: null, split: holdout15}
+  - {text: "Enter the nursery.", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout15}
+  - {text: "Go to the back door.", level: 1, steps: "nav back door", location: "back door", object: null, need: null, split: holdout15}
+  - {text: "Move to the wardrobe.", level: 1, steps: "nav wardrobe", location: "wardrobe", object: null, need: null, split: holdout15}
+  - {text: "First navigate to the hallway, then go to the cellar.", level: 1, steps: "nav hallway, nav cellar", location: "hallway", object: null, need: null, split: holdout15}
+  - {text: "Robot, proceed to the kitchen counter and then to the dishwasher.", level: 1, steps: "nav kitchen counter, nav dishwasher", location: "kitchen counter", object: null, need: null, split: holdout15}
+  - {text: "Navigate to the kitchen and deliver the apple to me.", level: 2, steps: "nav kitchen, bring apple", location: "kitchen", object: "apple", need: null, split: holdout15}
+  - {text: "Go to the office and locate the stapler.", level: 2, steps: "nav office, find stapler", location: "office", object: "stapler", need: null, split: holdout15}
+  - {text: "Proceed to the bathroom and obtain the hairbrush.", level: 2, steps: "nav bathroom, take hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout15}
+  - {text: "Locate the umbrella in the hallway.", level: 2, steps: "nav hallway, find umbrella", location: "hallway", object: "umbrella", need: null, split: holdout15}
+  - {text: "Collect the bucket from the utility room.", level: 2, steps: "nav utility room, take bucket", location: "utility room", object: "bucket", need: null, split: holdout15}
+  - {text: "Fetch the cereal box from the pantry.", level: 2, steps: "nav pantry, bring cereal box", location: "pantry", object: "cereal box", need: null, split: holdout15}
+  - {text: "Go to the living room and bring me the TV remote.", level: 2, steps: "nav living room, bring tv remote", location: "living room", object: "tv remote", need: null, split: holdout15}
+  - {text: "Search for the flashlight in the garage.", level: 2, steps: "nav garage, find flashlight", location: "garage", object: "flashlight", need: null, split: holdout15}
+  - {text: "Navigate to the bedroom and pick up the pillow.", level: 2, steps: "nav bedroom, take pillow", location: "bedroom", object: "pillow", need: null, split: holdout15}
+  - {text: "Go to the kitchen and transport the kettle to the dining room.", level: 2, steps: "nav kitchen, bring kettle > dining room", location: "kitchen", object: "kettle", need: null, split: holdout15}
+  - {text: "Seek the notebook on the desk.", level: 2, steps: "nav desk, find notebook", location: "desk", object: "notebook", need: null, split: holdout15}
+  - {text: "Retrieve the sponge from the sink and hand it to me.", level: 2, steps: "nav sink, bring sponge", location: "sink", object: "sponge", need: null, split: holdout15}
+  - {text: "Grab the cushion from the sofa.", level: 2, steps: "nav sofa, take cushion", location: "sofa", object: "cushion", need: null, split: holdout15}
+  - {text: "Get the toolbox from the shed.", level: 2, steps: "nav shed, take toolbox", location: "shed", object: "toolbox", need: null, split: holdout15}
+  - {text: "Navigate to the fridge and fetch a bottle of juice.", level: 2, steps: "nav fridge, bring bottle of juice", location: "fridge", object: "bottle of juice", need: null, split: holdout15}
+  - {text: "Deliver the newspaper from the porch to me.", level: 2, steps: "nav porch, bring newspaper", location: "porch", object: "newspaper", need: null, split: holdout15}
+  - {text: "Go to the bookshelf and find the atlas.", level: 2, steps: "nav bookshelf, find atlas", location: "bookshelf", object: "atlas", need: null, split: holdout15}
+  - {text: "Please go to the nursery and collect the teddy bear.", level: 2, steps: "nav nursery, take teddy bear", location: "nursery", object: "teddy bear", need: null, split: holdout15}
+  - {text: "Obtain the watering can from the balcony.", level: 2, steps: "nav balcony, take watering can", location: "balcony", object: "watering can", need: null, split: holdout15}
+  - {text: "Proceed to the attic and look for the suitcase.", level: 2, steps: "nav attic, find suitcase", location: "attic", object: "suitcase", need: null, split: holdout15}
+  - {text: "Deliver a banana to me.", level: 3, steps: "bring banana", location: null, object: "banana", need: null, split: holdout15}
+  - {text: "Locate the remote control.", level: 3, steps: "find remote control", location: null, object: "remote control", need: null, split: holdout15}
+  - {text: "Fetch my wallet.", level: 3, steps: "bring wallet", location: null, object: "wallet", need: null, split: holdout15}
+  - {text: "Obtain the screwdriver.", level: 3, steps: "take screwdriver", location: null, object: "screwdriver", need: null, split: holdout15}
+  - {text: "Pick up the sock.", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout15}
+  - {text: "Transport the laundry basket to the utility room.", level: 3, steps: "bring laundry basket > utility room", location: null, object: "laundry basket", need: null, split: holdout15}
+  - {text: "Search for my earring.", level: 3, steps: "find earring", location: null, object: "earring", need: null, split: holdout15}
+  - {text: "Hand me the salt shaker.", level: 3, steps: "bring salt shaker", location: null, object: "salt shaker", need: null, split: holdout15}
+  - {text: "Collect the empty bottle.", level: 3, steps: "take bottle", location: null, object: "bottle", need: null, split: holdout15}
+  - {text: "Find the padlock.", level: 3, steps: "find padlock", location: null, object: "padlock", need: null, split: holdout15}
+  - {text: "Could you bring me a cup of tea?", level: 3, steps: "bring cup of tea", location: null, object: "cup of tea", need: null, split: holdout15}
+  - {text: "Deliver the dirty plates to the kitchen.", level: 3, steps: "bring plate > kitchen", location: null, object: "plate", need: null, split: holdout15}
+  - {text: "Get me the hole punch.", level: 3, steps: "bring hole punch", location: null, object: "hole punch", need: null, split: holdout15}
+  - {text: "Grab a tissue box.", level: 3, steps: "take tissue box", location: null, object: "tissue box", need: null, split: holdout15}
+  - {text: "Locate the car keys.", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout15}
+  - {text: "Bring the blanket to the sofa.", level: 3, steps: "bring blanket > sofa", location: null, object: "blanket", need: null, split: holdout15}
+  - {text: "Please retrieve the thermometer for me.", level: 3, steps: "bring thermometer", location: null, object: "thermometer", need: null, split: holdout15}
+  - {text: "Look for the tape measure.", level: 3, steps: "find tape measure", location: null, object: "tape measure", need: null, split: holdout15}
+  - {text: "Fetch a can of lemonade.", level: 3, steps: "bring can of lemonade", location: null, object: "can of lemonade", need: null, split: holdout15}
+  - {text: "Transport the vase to the living room.", level: 3, steps: "bring vase > living room", location: null, object: "vase", need: null, split: holdout15}
+  - {text: "I am hungry.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout15}
+  - {text: "I need to write something down.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout15}
+  - {text: "My coffee spilled on the desk.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout15}
+  - {text: "I would like to read for a while.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout15}
+  - {text: "It is too dark in here.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout15}
+  - {text: "I feel cold.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout15}
+  - {text: "I need to cut something.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout15}
+  - {text: "I'm tired and want to take a nap.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout15}
+  - {text: "I need to call my mother.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout15}
+  - {text: "I would like to make some tea.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout15}
+  - {text: "I want to listen to music.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout15}
+  - {text: "I want to wash my hands.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout15}
+  - {text: "I need to brush my teeth.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout15}
+  - {text: "I just came in from the rain and I'm soaking wet.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout15}
+  - {text: "I have to check my email.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout15}
+  - {text: "I want to draw a picture.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout15}
+  - {text: "I need to staple some pages together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout15}
+  - {text: "I'm really thirsty after my run.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout15}
+  - {text: "I need to wake up early tomorrow.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout15}
+  - {text: "I need to fix the wobbly table leg.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout15}
+  - {text: "...", reject: EMPTY, split: holdout15}
+  - {text: "um", reject: EMPTY, split: holdout15}
+  - {text: "blorp zindle kwaxo", reject: NONSENSE, split: holdout15}
+  - {text: "The weather is lovely today.", reject: NONSENSE, split: holdout15}
+  - {text: "Vacuum the living room carpet.", reject: UNKNOWN_ACTION, split: holdout15}
+  - {text: "Open the curtains in the bedroom.", reject: UNKNOWN_ACTION, split: holdout15}
+  - {text: "Where is the remote control?", reject: QUESTION, split: holdout15}
+  - {text: "What is the weather forecast for tomorrow?", reject: QUESTION, split: holdout15}
+  - {text: "How far is the kitchen from here?", reject: QUESTION, split: holdout15}
+  - {text: "Do not enter the bathroom.", reject: NEGATION, split: holdout15}
+  - {text: "Don't bring me the scissors.", reject: NEGATION, split: holdout15}
+  - {text: "Locate the person wearing a red shirt in the living room and introduce yourself.", reject: OUT_OF_SCOPE, split: holdout15}
+  - {text: "Count the number of chairs in the dining room.", reject: OUT_OF_SCOPE, split: holdout15}
+  - {text: "Place the cup on the kitchen counter.", reject: OUT_OF_SCOPE, split: holdout15}
+  - {text: "Guide the visitor to the exit.", reject: OUT_OF_SCOPE, split: holdout15}
+  - {text: "Follow the person in front of you.", reject: OUT_OF_SCOPE, split: holdout15}
+  - {text: "Navigate to.", reject: MISSING_TARGET, split: holdout15}
+  - {text: "Please fetch.", reject: MISSING_TARGET, split: holdout15}
+  - {text: "Robot, I would like you to go to the kitchen first, but only after you have checked that the hallway is clear, and then if you see the blue mug near the kettle or maybe somewhere by the window you should pick it up carefully, although if it is dirty you might want to leave it and look for another one in the cupboard above the sink, and after that come back here to the living room and hand it to me, thank you very much.", reject: TOO_LONG, split: holdout15}
+  - {text: "Take me to the bathroom, please.", reject: OUT_OF_SCOPE, split: holdout15}
+# holdout16: written blind, 100 commands as a speech recogniser transcribes them (lower case, no
+# punctuation, fillers, false starts, 'could ya', sound-alike slips). First look, with the parser of
+# commit cc07578 plus the 'hole punch' tagging repair: L1 14/20, L2 13/20, L3 16/20, L4 20/20,
+# rejections 16/20. Its failures were then read: no longer blind.
+  - {text: "um okay so go to the kitchen", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout16}
+  - {text: "could ya head over to the garage please", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout16}
+  - {text: "go to the go to the bedroom", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout16}
+  - {text: "okay robot uh drive to the living room an then the bathroom", level: 1, steps: "nav living room, nav bathroom", location: "living room", object: null, need: null, split: holdout16}
+  - {text: "i want you to go up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout16}
+  - {text: "so like move over to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout16}
+  - {text: "please robot you go to pantry now", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout16}
+  - {text: "gonna need you to go to the laundry room okay", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout16}
+  - {text: "you go in the bedroom of my son please", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout16}
+  - {text: "um head to the hallway then the office then back to the kitchen", level: 1, steps: "nav hallway, nav office, nav kitchen", location: "hallway", object: null, need: null, split: holdout16}
+  - {text: "could ya roll on over two the study", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout16}
+  - {text: "okay so go to the basement and after that the garage", level: 1, steps: "nav basement, nav garage", location: "basement", object: null, need: null, split: holdout16}
+  - {text: "dear robot would you kindly proceed to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout16}
+  - {text: "yo bot go to the bathroom real quick", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout16}
+  - {text: "um can you go over by the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout16}
+  - {text: "walk to the front door please", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout16}
+  - {text: "lemme think uh go to the porch", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout16}
+  - {text: "you go to the the kitchen counter", level: 1, steps: "nav kitchen counter", location: "kitchen counter", object: null, need: null, split: holdout16}
+  - {text: "go to the guest room and then the balcony okay", level: 1, steps: "nav guest room, nav balcony", location: "guest room", object: null, need: null, split: holdout16}
+  - {text: "please to go in garden and after in garage", level: 1, steps: "nav garden, nav garage", location: "garden", object: null, need: null, split: holdout16}
+  - {text: "um go to the kitchen and bring me a spoon", level: 2, steps: "nav kitchen, bring spoon", location: "kitchen", object: "spoon", need: null, split: holdout16}
+  - {text: "could ya grab the charger form the bedroom", level: 2, steps: "nav bedroom, take charger", location: "bedroom", object: "charger", need: null, split: holdout16}
+  - {text: "okay so like find my wallet in the living room", level: 2, steps: "nav living room, find wallet", location: "living room", object: "wallet", need: null, split: holdout16}
+  - {text: "go to the garage and get the flashlight", level: 2, steps: "nav garage, take flashlight", location: "garage", object: "flashlight", need: null, split: holdout16}
+  - {text: "lemme get uh could ya fetch the newspaper from the porch", level: 2, steps: "nav porch, bring newspaper", location: "porch", object: "newspaper", need: null, split: holdout16}
+  - {text: "you go to kitchen and bring me the bread please", level: 2, steps: "nav kitchen, bring bread", location: "kitchen", object: "bread", need: null, split: holdout16}
+  - {text: "search for the tv remote on the sofa", level: 2, steps: "nav sofa, find tv remote", location: "sofa", object: "tv remote", need: null, split: holdout16}
+  - {text: "go to the office and look four my glasses", level: 2, steps: "nav office, find glasses", location: "office", object: "glasses", need: null, split: holdout16}
+  - {text: "um my grandson left his baseball cap in the bathroom could ya fetch it", level: 2, steps: "nav bathroom, bring baseball cap", location: "bathroom", object: "baseball cap", need: null, split: holdout16}
+  - {text: "can ya go to the shed and pick up the rake", level: 2, steps: "nav shed, take rake", location: "shed", object: "rake", need: null, split: holdout16}
+  - {text: "grab a can of soda outta the fridge", level: 2, steps: "nav fridge, take can of soda", location: "fridge", object: "can of soda", need: null, split: holdout16}
+  - {text: "go to the pantry and bring a jar of honey", level: 2, steps: "nav pantry, bring jar of honey", location: "pantry", object: "jar of honey", need: null, split: holdout16}
+  - {text: "hand me the hairbrush from the bathroom", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout16}
+  - {text: "go over to the bookshelf and find the dictionary", level: 2, steps: "nav bookshelf, find dictionary", location: "bookshelf", object: "dictionary", need: null, split: holdout16}
+  - {text: "so uh locate the stapler in the study", level: 2, steps: "nav study, find stapler", location: "study", object: "stapler", need: null, split: holdout16}
+  - {text: "could ya bring me the blanket from the bedroom please dear", level: 2, steps: "nav bedroom, bring blanket", location: "bedroom", object: "blanket", need: null, split: holdout16}
+  - {text: "go to the attic and get the old suitcase", level: 2, steps: "nav attic, take suitcase", location: "attic", object: "suitcase", need: null, split: holdout16}
+  - {text: "in the garage is my blue toolbox bring it please", level: 2, steps: "nav garage, bring toolbox", location: "garage", object: "toolbox", need: null, split: holdout16}
+  - {text: "go to the desk and pick up the notebook", level: 2, steps: "nav desk, take notebook", location: "desk", object: "notebook", need: null, split: holdout16}
+  - {text: "um fetch the watering can from the garden", level: 2, steps: "nav garden, bring watering can", location: "garden", object: "watering can", need: null, split: holdout16}
+  - {text: "um lemme see bring me my phone", level: 3, steps: "bring phone", location: null, object: "phone", need: null, split: holdout16}
+  - {text: "uhh could ya fetch the remote plees", level: 3, steps: "bring remote", location: null, object: "remote", need: null, split: holdout16}
+  - {text: "okay so uh find my purse", level: 3, steps: "find purse", location: null, object: "purse", need: null, split: holdout16}
+  - {text: "um pick up that sock please", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout16}
+  - {text: "okay grab the scissors", level: 3, steps: "take scissors", location: null, object: "scissors", need: null, split: holdout16}
+  - {text: "so like bring the laundry basket to the bedroom", level: 3, steps: "bring laundry basket > bedroom", location: null, object: "laundry basket", need: null, split: holdout16}
+  - {text: "give me a give me a glass of milk", level: 3, steps: "bring glass of milk", location: null, object: "glass of milk", need: null, split: holdout16}
+  - {text: "hand me the um the pliers", level: 3, steps: "bring pliers", location: null, object: "pliers", need: null, split: holdout16}
+  - {text: "look for my hearing aid would ya", level: 3, steps: "find hearing aid", location: null, object: "hearing aid", need: null, split: holdout16}
+  - {text: "search for the cat toy please", level: 3, steps: "find cat toy", location: null, object: "cat toy", need: null, split: holdout16}
+  - {text: "please dear bring me the magazine", level: 3, steps: "bring magazine", location: null, object: "magazine", need: null, split: holdout16}
+  - {text: "bring the umbrella to the porch okay", level: 3, steps: "bring umbrella > porch", location: null, object: "umbrella", need: null, split: holdout16}
+  - {text: "could ya get the big ladder", level: 3, steps: "take ladder", location: null, object: "ladder", need: null, split: holdout16}
+  - {text: "gimme a banana", level: 3, steps: "bring banana", location: null, object: "banana", need: null, split: holdout16}
+  - {text: "i want you to bring me the tablet", level: 3, steps: "bring tablet", location: null, object: "tablet", need: null, split: holdout16}
+  - {text: "you bring me my medicine please", level: 3, steps: "bring medicine", location: null, object: "medicine", need: null, split: holdout16}
+  - {text: "deliver the package to the office", level: 3, steps: "bring package > office", location: null, object: "package", need: null, split: holdout16}
+  - {text: "yo grab the hammer", level: 3, steps: "take hammer", location: null, object: "hammer", need: null, split: holdout16}
+  - {text: "bring a can of lemonade to the living room", level: 3, steps: "bring can of lemonade > living room", location: null, object: "can of lemonade", need: null, split: holdout16}
+  - {text: "locate the thermometer for me", level: 3, steps: "find thermometer", location: null, object: "thermometer", need: null, split: holdout16}
+  - {text: "uh im so thirsty", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout16}
+  - {text: "um im kinda hungry like really hungry", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout16}
+  - {text: "i wanna make myself some coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout16}
+  - {text: "okay so im gonna cook dinner now", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout16}
+  - {text: "i need something to cut with", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout16}
+  - {text: "brr im freezing", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout16}
+  - {text: "its really dark in here i cant see nothing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout16}
+  - {text: "im so tired i wanna take a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout16}
+  - {text: "oh no i spilled something on the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout16}
+  - {text: "i wanna listen to some music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout16}
+  - {text: "i need to call my daughter", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout16}
+  - {text: "i gotta write something down", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout16}
+  - {text: "i feel like reading a little", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout16}
+  - {text: "my hands are all sticky i need to wash them", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout16}
+  - {text: "i just came in from the rain and im all wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout16}
+  - {text: "i have to check my emails for work", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout16}
+  - {text: "something is broken and i wanna fix it", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout16}
+  - {text: "i need to wake up early tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout16}
+  - {text: "the guests are here and i gotta serve them something", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout16}
+  - {text: "i got too much stuff to carry", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout16}
+  - {text: "um", reject: EMPTY, split: holdout16}
+  - {text: "uh hmm um", reject: EMPTY, split: holdout16}
+  - {text: "blah blah whatever lol", reject: NONSENSE, split: holdout16}
+  - {text: "my grandson is coming to visit on sunday", reject: NONSENSE, split: holdout16}
+  - {text: "gloop fizzbang norta wib", reject: NONSENSE, split: holdout16}
+  - {text: "um could ya vacuum the carpet", reject: UNKNOWN_ACTION, split: holdout16}
+  - {text: "wash the dishes please", reject: UNKNOWN_ACTION, split: holdout16}
+  - {text: "iron my shirt for tomorrow okay", reject: UNKNOWN_ACTION, split: holdout16}
+  - {text: "where did i put my glasses", reject: QUESTION, split: holdout16}
+  - {text: "whats the weather gonna be like tomorrow", reject: QUESTION, split: holdout16}
+  - {text: "is the back door locked", reject: QUESTION, split: holdout16}
+  - {text: "dont go in the garage okay", reject: NEGATION, split: holdout16}
+  - {text: "no no do not bring me the coffee", reject: NEGATION, split: holdout16}
+  - {text: "could ya find my husband", reject: OUT_OF_SCOPE, split: holdout16}
+  - {text: "follow me please", reject: OUT_OF_SCOPE, split: holdout16}
+  - {text: "um put the plates in the sink", reject: OUT_OF_SCOPE, split: holdout16}
+  - {text: "okay bring me uh", reject: MISSING_TARGET, split: holdout16}
+  - {text: "go to the um", reject: MISSING_TARGET, split: holdout16}
+  - {text: "okay so um i was gonna ask you like this morning but i forgot because my sister called and we talked for like an hour about her kids and the school and everything and then the dog needed to go out and i had to find his leash which took forever so anyway what i wanted was um if you could maybe go to the kitchen and like bring me the blue mug thats next to the sink please", reject: TOO_LONG, split: holdout16}
+  - {text: "now listen dear when i was younger we never had machines like you in the house we did everything ourselves my late husband used to fix the radio every sunday and i would bake bread for the whole street and we walked to church together every single morning rain or shine but these days my knees are not what they used to be so i wonder if you would be so kind as to fetch my cardigan from the bedroom", reject: TOO_LONG, split: holdout16}
+# holdout17: written blind, 64 needs stated as feelings, wants and situations (two per need, the
+# issue's three forms) and 36 statements of no need. First look, with the parser of commit cc07578:
+# L4 64/64, no-need statements 33/36. Its failures were then read: no longer blind.
+  - {text: "my throat is so dry", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout17}
+  - {text: "I could really do with something to drink", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout17}
+  - {text: "I'm absolutely starving", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout17}
+  - {text: "I haven't eaten all day and my stomach keeps rumbling", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout17}
+  - {text: "I'd like to have my breakfast now", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout17}
+  - {text: "it's morning and I haven't had breakfast yet", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout17}
+  - {text: "I want to eat my soup", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout17}
+  - {text: "my bowl of soup is getting cold and I have nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout17}
+  - {text: "I'm about to start cooking dinner", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout17}
+  - {text: "I want to cook a meal for the family", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout17}
+  - {text: "I fancy brewing myself some tea", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout17}
+  - {text: "I'd love to make a coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout17}
+  - {text: "I need to cut this ribbon", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout17}
+  - {text: "this string is too long and has to be trimmed", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout17}
+  - {text: "I need to jot down a phone number", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout17}
+  - {text: "I want to write a letter to my grandma", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout17}
+  - {text: "I feel like sketching something", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout17}
+  - {text: "my daughter wants to draw a picture of a horse", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout17}
+  - {text: "I would like something to read", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout17}
+  - {text: "I feel like reading a good story", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout17}
+  - {text: "I need to staple these pages together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout17}
+  - {text: "my report is loose sheets and has to be stapled", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout17}
+  - {text: "I want to glue the handle back onto this cup", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout17}
+  - {text: "the label keeps falling off and I need to stick it back on", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout17}
+  - {text: "I knocked my juice over", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout17}
+  - {text: "there's milk spilled all over the kitchen floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout17}
+  - {text: "my hands are all sticky", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout17}
+  - {text: "I want to wash my hands", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout17}
+  - {text: "I want to brush my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout17}
+  - {text: "I need to clean my teeth before I go out", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout17}
+  - {text: "I just got out of the shower and I'm dripping wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout17}
+  - {text: "I got completely soaked in the rain", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout17}
+  - {text: "I'm utterly exhausted", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout17}
+  - {text: "I'd like to take a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout17}
+  - {text: "I have to wake up at six tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout17}
+  - {text: "I'm worried I'll oversleep in the morning", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout17}
+  - {text: "I'm freezing", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout17}
+  - {text: "it's really chilly in here and I'm shivering", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout17}
+  - {text: "it's too dark in here, I can't see a thing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout17}
+  - {text: "the power went out and everything is pitch black", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout17}
+  - {text: "the kids want to play a game", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout17}
+  - {text: "I feel like playing something fun", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout17}
+  - {text: "I want to listen to some music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout17}
+  - {text: "I'd love to hear a few songs", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout17}
+  - {text: "my favourite show is about to start on TV", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout17}
+  - {text: "I would like to watch television", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout17}
+  - {text: "I need to call my mum", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout17}
+  - {text: "I have to ring the doctor's surgery", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout17}
+  - {text: "I need to check my email", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout17}
+  - {text: "I want to do some work on the computer", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout17}
+  - {text: "the cupboard door is loose and the screws need tightening", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout17}
+  - {text: "my chair is wobbly and needs repairing", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout17}
+  - {text: "I need to hammer a nail into the wall", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout17}
+  - {text: "I want to hang a picture and have to knock in a nail", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout17}
+  - {text: "I need to drill a hole in the wall", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout17}
+  - {text: "I want to put up a shelf and must bore some holes for it", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout17}
+  - {text: "I need to saw this plank in half", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout17}
+  - {text: "this piece of wood is too long and has to be sawn shorter", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout17}
+  - {text: "I want to measure how wide the window is", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout17}
+  - {text: "I need to know the length of this sofa before we move it", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout17}
+  - {text: "I've got too many groceries to carry", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout17}
+  - {text: "I need something to carry all these toys in", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout17}
+  - {text: "the guests have arrived and I want to serve them drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout17}
+  - {text: "I need to hand round snacks to my visitors", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout17}
+  - {text: "I had a lovely time at the wedding", reject: NONSENSE, split: holdout17}
+  - {text: "my sister lives in Glasgow", reject: NONSENSE, split: holdout17}
+  - {text: "the dog is asleep on the sofa", reject: NONSENSE, split: holdout17}
+  - {text: "I'm so happy today", reject: NONSENSE, split: holdout17}
+  - {text: "my grandfather used to be a sailor", reject: NONSENSE, split: holdout17}
+  - {text: "the curtains in the lounge are blue", reject: NONSENSE, split: holdout17}
+  - {text: "I feel really proud of my son", reject: NONSENSE, split: holdout17}
+  - {text: "we bought a new fridge last year", reject: NONSENSE, split: holdout17}
+  - {text: "the football match was brilliant last night", reject: NONSENSE, split: holdout17}
+  - {text: "my neighbour has three cats", reject: NONSENSE, split: holdout17}
+  - {text: "that lamp was a present from my aunt", reject: NONSENSE, split: holdout17}
+  - {text: "I'm excited about the holidays", reject: NONSENSE, split: holdout17}
+  - {text: "the kettle is older than me", reject: NONSENSE, split: holdout17}
+  - {text: "my favourite colour is green", reject: NONSENSE, split: holdout17}
+  - {text: "I went to Paris in the spring", reject: NONSENSE, split: holdout17}
+  - {text: "the garden looks beautiful in the sunshine", reject: NONSENSE, split: holdout17}
+  - {text: "our kitchen table is made of oak", reject: NONSENSE, split: holdout17}
+  - {text: "I feel calm and relaxed", reject: NONSENSE, split: holdout17}
+  - {text: "my cousin plays the violin in an orchestra", reject: NONSENSE, split: holdout17}
+  - {text: "the mirror in the hallway is round", reject: NONSENSE, split: holdout17}
+  - {text: "I met an old friend at the supermarket", reject: NONSENSE, split: holdout17}
+  - {text: "the clock on the wall ticks loudly", reject: NONSENSE, split: holdout17}
+  - {text: "my daughter started school this week", reject: NONSENSE, split: holdout17}
+  - {text: "the carpet was laid by my uncle", reject: NONSENSE, split: holdout17}
+  - {text: "I'm in a really good mood", reject: NONSENSE, split: holdout17}
+  - {text: "bananas are my favourite fruit", reject: NONSENSE, split: holdout17}
+  - {text: "the bookshelf has been in the family for years", reject: NONSENSE, split: holdout17}
+  - {text: "it rained a lot last weekend", reject: NONSENSE, split: holdout17}
+  - {text: "my husband works at the hospital", reject: NONSENSE, split: holdout17}
+  - {text: "the vase on the windowsill is from Italy", reject: NONSENSE, split: holdout17}
+  - {text: "I really enjoyed that film", reject: NONSENSE, split: holdout17}
+  - {text: "the bin men come on Tuesdays", reject: NONSENSE, split: holdout17}
+  - {text: "I feel grateful for my friends", reject: NONSENSE, split: holdout17}
+  - {text: "purple elephants dance on Thursdays", reject: NONSENSE, split: holdout17}
+  - {text: "the toaster is next to the microwave", reject: NONSENSE, split: holdout17}
+  - {text: "my parents got married forty years ago", reject: NONSENSE, split: holdout17}

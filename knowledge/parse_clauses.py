@@ -23,7 +23,7 @@ from knowledge import rejections
 from knowledge.lexicon import Lexicon
 from knowledge.parse_phrases import Phrase, PhraseReader
 from knowledge.parse_vocabulary import Vocabulary
-from knowledge.verb_classes import VerbClass, VerbClassifier
+from knowledge.verb_classes import ACTION_CLASSES, VERB_LEXICON, VerbClass, VerbClassifier
 
 _STATEMENT_OPENERS = frozenset({"i", "we", "i'm", "im", "my", "our", "it", "it's", "there", "everything", "oops", "ugh"})
 _ASKING_VERBS = frozenset({"tell", "know", "ask", "explain", "wonder"})
@@ -51,6 +51,11 @@ def split_clauses(doc: Doc, label_at: dict[int, Span]) -> list[Span]:
             breaking = False  # "after that, go to ..." breaks; "... after that walk" does not
         if tok.lower_ == "next" and tok.i + 1 < len(doc) and doc[tok.i + 1].lower_ == "to":
             breaking = False
+        if not breaking and _request_unpunctuated(doc, tok, start):
+            if tok.i > start:
+                spans.append(doc[start : tok.i])
+            start = tok.i
+            continue
         if breaking:
             if tok.i > start:
                 spans.append(doc[start : tok.i])
@@ -58,6 +63,26 @@ def split_clauses(doc: Doc, label_at: dict[int, Span]) -> list[Span]:
     if start < len(doc):
         spans.append(doc[start:])
     return [s for s in spans if any(not t.is_punct for t in s)] or [doc[:]]
+
+
+_ACTION_VERBS = frozenset().union(*(VERB_LEXICON[c] for c in ACTION_CLASSES))
+_ASKING_MODALS = frozenset({"could", "can", "would", "will"})
+
+
+def _request_unpunctuated(doc: Doc, tok: Token, start: int) -> bool:
+    """Whether a request starts at ``tok`` after a statement said without a comma, as speech is
+    transcribed: "my grandson left his cap in the bathroom *could you* fetch it", "in the garage is
+    my toolbox *bring* it"."""
+    if tok.i - start < 3 or doc[tok.i - 1].pos_ not in {"NOUN", "PROPN"} or doc[tok.i - 1].dep_ == "compound":
+        return False
+    told = any(t.pos_ in {"VERB", "AUX"} and t.tag_ in {"VBZ", "VBD", "VBP"} for t in doc[start : tok.i])
+    if not told:  # what comes before must be a statement of its own
+        return False
+    after = doc[tok.i + 1] if tok.i + 1 < len(doc) else None
+    if tok.lower_ in _ASKING_MODALS:
+        return after is not None and after.lower_ == "you"
+    return (tok.tag_ in {"VB", "VBP"} and tok.lemma_.lower() in _ACTION_VERBS and after is not None
+            and (after.lower_ in {"it", "them", "me", "us", "the", "my", "a"}))
 
 
 def inherit_verbs(clauses: list[Clause]) -> list[Clause]:

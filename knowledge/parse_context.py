@@ -11,7 +11,7 @@ from __future__ import annotations
 import dataclasses
 
 import knowledge.spacy_support  # noqa: F401  (before spaCy: it keeps torch out)
-from spacy.tokens import Span
+from spacy.tokens import Span, Token
 
 from knowledge import parse_rules as rules
 from knowledge.parse_clauses import Clause, ClauseReader
@@ -36,7 +36,8 @@ def with_antecedent(reader: ClauseReader, commands: list[Clause], clauses: list[
                 continue
             if phrase.prep in rules.PLACE_PREPOSITIONS and (phrase.kind in PLACE_KINDS or phrase.unknown_noun):
                 place = place or phrase  # "the commode is in the box room, bring it to me"
-            elif thing is None and phrase.prep in {None, "where"} and (phrase.kind in THING_KINDS or phrase.unknown_noun):
+            elif (thing is None and phrase.prep in {None, "where"} and (phrase.kind in THING_KINDS or phrase.unknown_noun)
+                    and not _does_to_another(clause.span.doc[phrase.end - 1], clause.span)):
                 thing = phrase  # "where's my commode? find it"
     if thing is None:
         return commands
@@ -47,6 +48,14 @@ def with_antecedent(reader: ClauseReader, commands: list[Clause], clauses: list[
     if verb_class is VerbClass.TAKE and any(speaker_wants(c) for c in before):
         verb_class = VerbClass.BRING  # "I need my glasses, can you get them": for the speaker
     return [dataclasses.replace(first, phrases=phrases, verb_class=verb_class), *commands[1:]]
+
+
+def _does_to_another(head: Token, clause: Span) -> bool:
+    """Whether a noun is the subject of a verb done to an object: "my grandson left his cap in the
+    bathroom, fetch it" - "it" is the cap, not the one who left it."""
+    verb = head.head
+    return (head.dep_ == "nsubj" and clause.start <= verb.i < clause.end and verb.pos_ == "VERB" and verb.lemma_.lower() != "be"
+            and any(c.dep_ == "dobj" for c in verb.children))
 
 
 def with_place_after(reader: ClauseReader, commands: list[Clause], clauses: list[Clause], label_at: dict[int, Span],

@@ -130,6 +130,13 @@ class PhraseReader:
             if a.is_alpha and b.is_alpha and (a.pos_ not in {"NOUN", "PROPN"} or b.pos_ not in {"NOUN", "PROPN"}) \
                     and a.pos_ not in {"DET", "PRON", "ADP"} and self._lexicon.relatives(f"{a.lower_} {b.lower_}", "n"):
                 found |= {a.i, b.i}
+        for j, tok in enumerate(tokens):
+            # a bare verb after "the" and a noun, ending the phrase, is the name's last noun: "get me
+            # the hole *punch*" (tagged "the hole" that "punch"es)
+            if (tok.tag_ == "VB" and 2 <= j and tokens[j - 1].pos_ == "NOUN" and tokens[j - 2].lower_ in _DETERMINERS
+                    and (j + 1 == len(tokens) or tokens[j + 1].pos_ in {"ADP", "PUNCT"})
+                    and self._lexicon.relatives(tok.lower_, "n")):
+                found.add(tok.i)
         for tok in tokens:
             misread = tok.pos_ == "VERB" or (tok.pos_ == "ADV" and tok.dep_ in {"dobj", "pobj"})  # "grab a *brolly*"
             if (misread and tok.i not in label_at and tok.is_alpha and self._lexicon.relatives(tok.lower_, "n")

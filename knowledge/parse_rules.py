@@ -12,21 +12,38 @@ import re
 
 _LEAD = re.compile(
     r"^(?:(?:hey|hi|hello|ok|okay|oh|oops|so|um+|uh+|erm+|er|hmm+|well|alright|all right|right|now|yo|robot|errand|"
-    r"buddy|please|kindly|first(?: of all)?|and|then|also|just|quickly|actually|next|finally|y'all|you guys|"
-    r"dear robot|excuse me|sorry|thank you|thanks|cheers)\b[,!.:;]*\s*)+",
+    r"buddy|bot|please|kindly|first(?: of all)?|and|then|also|just|quickly|actually|next|finally|y'all|you guys|"
+    r"dear robot|excuse me|sorry|thank you|thanks|cheers"
+    # a word of address before the request, said without a comma in speech: "please dear bring me ..."
+    r"|(?:dear|love|darling|sweetie|sweetheart|mate|pal)(?=[,!.]|\s+(?:please|could|can|would|will|go|bring|fetch|"
+    r"get|grab|find|take|pick|head|look|hand|pass|run|pop)\b))\b[,!.:;]*\s*)+",
     re.IGNORECASE,
 )
 # Texting shorthand and the commonest typos, word for word: "go 2 the shed n get the level".
 _SHORTHAND = {"teh": "the", "hte": "the", "u": "you", "ur": "your", "pls": "please", "plz": "please",
               "pleez": "please", "thx": "thanks", "ty": "thanks", "n": "and", "r": "are", "im": "i'm",
-              "gimme": "give me", "lemme": "let me"}
+              "gimme": "give me", "lemme": "let me", "ya": "you", "outta": "out of", "plees": "please",
+              "pleese": "please", "thanx": "thanks"}
 # A letter said three times or more is said once: "pleeease", "quiiick" (no English word has one).
 _ELONGATED = re.compile(r"([a-z])\1{2,}", re.IGNORECASE)
 _SHORTHAND_WORD = re.compile(r"(?<![\w'])(" + "|".join(_SHORTHAND) + r")(?![\w'])", re.IGNORECASE)
 _DIGIT_WORD = re.compile(r"(?<=\w )([24])(?= (?:the|a|an|my|me|your|our|us)\b)", re.IGNORECASE)
+# The same slips as a speech recogniser writes them: "roll over two the study", "the charger form
+# the bedroom" (no English phrase has "two the" or a noun's "form the").
+_SOUNDALIKE = re.compile(r"(?<=\w )(two|too|four|form)(?= (?:the|my|your|our)\b)", re.IGNORECASE)
+_SOUNDALIKE_WORD = {"two": "to", "too": "to", "four": "for", "form": "from"}
+_NOT_BEFORE_SOUNDALIKE = frozenset({"the", "a", "an", "this", "that", "my", "your", "our", "to", "will", "can", "me"})
 # Hesitations inside a command ("get the, uh, the corkscrew") and the word said twice around them.
 _HESITATION = re.compile(r"(?:^|(?<=[\s,]))(?:uh+|um+|erm+|er|uhm|hmm+)\b[,.]*\s*", re.IGNORECASE)
 _REPEATED_DETERMINER = re.compile(r"\b(the|a|an|my|your|some)\b[\s,]+\1\b", re.IGNORECASE)
+# A false start said again whole: "go to the go to the bedroom", "bring me bring me a cup".
+_REPEATED_WORDS = re.compile(r"\b((?:[\w']+ ){1,3}[\w']+)[\s,]+\1\b", re.IGNORECASE)
+# A false start given up for a new request: "lemme get uh could you fetch the paper".
+_RESTART = re.compile(r"^(?:[\w']+ ){0,4}?(?:uh+|um+|erm+|er)[,.]*\s+(?=(?:could|can|would|will) (?:you|u|ya)\b)",
+                      re.IGNORECASE)
+# Thinking aloud before the request: "let me think, go to the porch", "let's see ... bring me".
+_THINKING_ALOUD = re.compile(r"^(?:let me|let's|lets) (?:think|see)\b[,.!]*\s*(?=\w)", re.IGNORECASE)
+_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er|uhm|hmm+|mm+|ah+)\b[\s,.!?;:-]*)+$", re.IGNORECASE)
 # A self-correction: "go to the kitchen, no, the dining room" -> "go to the dining room". The
 # correction must open with a determiner, so "a glass, no ice" is left alone.
 _CORRECTION = re.compile(
@@ -74,9 +91,10 @@ _TRAIL = re.compile(
     r"if you can|if you could|if possible|when you can|when you get a chance|ok|okay|"
     r"would you|will you|could you|can you|would you mind|would ya|will ya|yeah|"
     r"i think|i reckon|i guess|innit|cheers|thank you so much|thank you very much|thanks so much|thanks a lot|"
-    r"many thanks|ta|(?:and )?be quick(?: about it)?|(?:and )?hurry(?: up)?|(?:and )?be careful(?: with it)?|chop chop)"
+    r"many thanks|ta|real quick|(?:and )?be quick(?: about it)?|(?:and )?hurry(?: up)?|(?:and )?be careful(?: with it)?|chop chop)"
     # a word of address only after a comma: "bring the jar of honey" keeps its honey
-    r"|,\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|sunshine|darling|eh|alright))+"
+    r"|(?:,|(?<=please)|(?<=thanks))\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|"
+    r"sunshine|darling|eh|alright))+"
     r"[\s.!?]*$"
     r"|[\s.!]+$",
     re.IGNORECASE,
@@ -93,7 +111,10 @@ def strip_polite(text: str) -> str:
     body = _SPACES.sub(" ", text.strip().replace("’", "'"))
     body = _SHORTHAND_WORD.sub(lambda m: _SHORTHAND[m.group(1).lower()], _ELONGATED.sub(r"\1", body))
     body = _DIGIT_WORD.sub(lambda m: "to" if m.group(1) == "2" else "for", body)
+    body = _SOUNDALIKE.sub(_heard_as, body)
+    body = _RESTART.sub("", body)
     body = _REPEATED_DETERMINER.sub(r"\1", _HESITATION.sub("", body)).strip()
+    body = _THINKING_ALOUD.sub("", _REPEATED_WORDS.sub(r"\1", body))
     body = correct_self(body)
     body = _WHERE_TO_GO.sub(r"go to \1", body)
     body = _LET_ME.sub("I want to ", body)
@@ -108,6 +129,18 @@ def strip_polite(text: str) -> str:
             break
     return _HAVE_A_LOOK.sub(lambda m: "search" if m.group(1).lower() == "search" else "look",
                             _MAKE_WAY.sub("go", body))
+
+
+def _heard_as(match: re.Match[str]) -> str:
+    before = match.string[: match.start()].split()
+    if before and before[-1].lower() in _NOT_BEFORE_SOUNDALIKE:  # "the form the bank sent"
+        return match.group(1)
+    return _SOUNDALIKE_WORD[match.group(1).lower()]
+
+
+def only_hesitation(text: str) -> bool:
+    """Whether the text is nothing but hesitation sounds ("um", "uh hmm um"): said, but empty."""
+    return bool(_ONLY_HESITATION.match(text))
 
 
 def correct_self(text: str) -> str:

@@ -115,7 +115,7 @@ class CommandParser:
 
     @staticmethod
     def _prepare(text: str, vocabulary: Vocabulary) -> str:
-        if not isinstance(text, str) or not any(ch.isalnum() for ch in text):
+        if not isinstance(text, str) or not any(ch.isalnum() for ch in text) or rules.only_hesitation(text):
             raise rejections.empty()
         words = len(text.split())
         if words > rejections.MAX_WORDS or len(text) > rejections.MAX_CHARS:
@@ -293,8 +293,11 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
 
 
 def _after_its_thing(phrases: list[Phrase], k: int) -> bool:
-    """Whether the person ``phrases[k]`` follows the thing, in a reduced relative clause: one who
-    did something to it ("the teddy bear *the baby* dropped"), not whom the request is about."""
+    """Whether the person ``phrases[k]`` follows the thing, not whom the request is about: one who
+    did something to it, in a reduced relative clause ("the teddy bear *the baby* dropped"), or
+    whose it is ("the bedroom *of my son*")."""
+    if phrases[k].prep == "of":
+        return k > 0 and phrases[k - 1].role == "thing"
     return phrases[k].prep is None and any(q.role == "thing" and q.prep is None for q in phrases[:k])
 
 

@@ -466,3 +466,48 @@ def test_tagging_slips_mended_by_wordnet_and_spoken_spellings(parser: CommandPar
 )
 def test_wishes_places_pointed_at_and_containers(parser: CommandParser, command: str, steps: list[str]) -> None:
     assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("could ya head over to the office please", ["navigate:office"]),
+        ("go to the go to the kitchen", ["navigate:kitchen"]),
+        ("could ya roll on over two the office", ["navigate:office"]),
+        ("grab the cup form the kitchen", ["navigate:kitchen", "search:cup", "approach:cup", "grasp_ready:cup"]),
+        ("grab a cup outta the kitchen", ["navigate:kitchen", "search:cup", "approach:cup", "grasp_ready:cup"]),
+        ("lemme think uh go to the office", ["navigate:office"]),
+        ("lemme get uh could ya fetch the mug", [s.format("mug") for s in FETCH]),
+        ("please dear bring me the mug", [s.format("mug") for s in FETCH]),
+        ("yo bot go to the kitchen real quick", ["navigate:kitchen"]),
+        ("go in the bedroom of my son please", ["navigate:bedroom"]),
+    ],
+)
+def test_speech_as_transcribed(parser: CommandParser, command: str, steps: list[str]) -> None:
+    """Lower case, no punctuation, fillers, false starts and sound-alike slips, as a speech
+    recogniser writes what was said."""
+    assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("my son left his mug in the kitchen could you fetch it", ["navigate:kitchen"] + [s.format("mug") for s in FETCH]),
+        ("in the kitchen is my blue mug bring it please", ["navigate:kitchen"] + [s.format("mug") for s in FETCH]),
+    ],
+)
+def test_a_request_after_a_statement_without_a_comma(parser: CommandParser, command: str, steps: list[str]) -> None:
+    """The request starts at "could you" or an action verb with its object, and "it" is the thing
+    the statement spoke of, not the one who left it there."""
+    assert _steps(parser.parse(command)) == steps
+
+
+def test_a_bare_verb_after_the_and_a_noun_ends_the_name(parser: CommandParser) -> None:
+    assert parser.parse("get me the hole punch").object == "hole punch"
+
+
+@pytest.mark.parametrize("text", ["um", "uh hmm um", "hmm..."])
+def test_only_hesitation_is_empty(parser: CommandParser, text: str) -> None:
+    with pytest.raises(CommandError) as caught:
+        parser.parse(text)
+    assert caught.value.code == "EMPTY"
