@@ -2360,3 +2360,210 @@ commands:
   - {text: "purple elephants dance on Thursdays", reject: NONSENSE, split: holdout17}
   - {text: "the toaster is next to the microwave", reject: NONSENSE, split: holdout17}
   - {text: "my parents got married forty years ago", reject: NONSENSE, split: holdout17}
+# holdout18: written blind, 100 commands by non-native speakers in a shared house: word-order slips,
+# missing articles, terse fragments, literal translations, brand and foreign food names. First look,
+# with the parser of commit 44f626e: L1 19/20, L2 15/20, L3 16/20, L4 20/20, rejections 18/20. Its
+# failures were then read: no longer blind.
+  - {text: "go kitchen", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout18}
+  - {text: "kitchen please", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout18}
+  - {text: "make yourself to the garage", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout18}
+  - {text: "drive to the attic and after to the bathroom", level: 1, steps: "nav attic, nav bathroom", location: "attic", object: null, need: null, split: holdout18}
+  - {text: "go please to the living room", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout18}
+  - {text: "to the bedroom, quick", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout18}
+  - {text: "you go now to the laundry room", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout18}
+  - {text: "go first to hallway, then to the balcony", level: 1, steps: "nav hallway, nav balcony", location: "hallway", object: null, need: null, split: holdout18}
+  - {text: "walk yourself to the shed", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout18}
+  - {text: "go until the front door", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout18}
+  - {text: "move to the fridge", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout18}
+  - {text: "come to kitchen please", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout18}
+  - {text: "go at the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout18}
+  - {text: "go to the pantry and then to garage and then back to the kitchen", level: 1, steps: "nav pantry, nav garage, nav kitchen", location: "pantry", object: null, need: null, split: holdout18}
+  - {text: "please you go to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout18}
+  - {text: "navigate yourself to the study room", level: 1, steps: "nav study room", location: "study room", object: null, need: null, split: holdout18}
+  - {text: "go to the cellar", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout18}
+  - {text: "go to the porch, after that the garden", level: 1, steps: "nav porch, nav garden", location: "porch", object: null, need: null, split: holdout18}
+  - {text: "drive yourself to the office", level: 1, steps: "nav office", location: "office", object: null, need: null, split: holdout18}
+  - {text: "hallway please", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout18}
+  - {text: "bring me from the kitchen the cup", level: 2, steps: "nav kitchen, bring cup", location: "kitchen", object: "cup", need: null, split: holdout18}
+  - {text: "take cup from table", level: 2, steps: "nav table, take cup", location: "table", object: "cup", need: null, split: holdout18}
+  - {text: "fetch for me the stroopwafel from the kitchen cupboard", level: 2, steps: "nav kitchen cupboard, bring stroopwafel", location: "kitchen cupboard", object: "stroopwafel", need: null, split: holdout18}
+  - {text: "go kitchen and bring hagelslag", level: 2, steps: "nav kitchen, bring hagelslag", location: "kitchen", object: "hagelslag", need: null, split: holdout18}
+  - {text: "in the pantry search for the speculoos", level: 2, steps: "nav pantry, find speculoos", location: "pantry", object: "speculoos", need: null, split: holdout18}
+  - {text: "get from the fridge one chocomel", level: 2, steps: "nav fridge, take chocomel", location: "fridge", object: "chocomel", need: null, split: holdout18}
+  - {text: "go to garage and grab the hammer", level: 2, steps: "nav garage, take hammer", location: "garage", object: "hammer", need: null, split: holdout18}
+  - {text: "look in the living room for my pringles", level: 2, steps: "nav living room, find pringles", location: "living room", object: "pringles", need: null, split: holdout18}
+  - {text: "from the fridge bring the skyr please", level: 2, steps: "nav fridge, bring skyr", location: "fridge", object: "skyr", need: null, split: holdout18}
+  - {text: "fetch me the rugbrød from the kitchen counter", level: 2, steps: "nav kitchen counter, bring rugbrød", location: "kitchen counter", object: "rugbrød", need: null, split: holdout18}
+  - {text: "search the sambal in the pantry", level: 2, steps: "nav pantry, find sambal", location: "pantry", object: "sambal", need: null, split: holdout18}
+  - {text: "go to the bedroom and take the nutella", level: 2, steps: "nav bedroom, take nutella", location: "bedroom", object: "nutella", need: null, split: holdout18}
+  - {text: "bring me the haribo from the desk", level: 2, steps: "nav desk, bring haribo", location: "desk", object: "haribo", need: null, split: holdout18}
+  - {text: "go dining room, find the dubbelfris", level: 2, steps: "nav dining room, find dubbelfris", location: "dining room", object: "dubbelfris", need: null, split: holdout18}
+  - {text: "pick up from the shelf the ketjap", level: 2, steps: "nav shelf, take ketjap", location: "shelf", object: "ketjap", need: null, split: holdout18}
+  - {text: "fetch the kroket from the freezer", level: 2, steps: "nav freezer, bring kroket", location: "freezer", object: "kroket", need: null, split: holdout18}
+  - {text: "locate the oliebol in the kitchen", level: 2, steps: "nav kitchen, find oliebol", location: "kitchen", object: "oliebol", need: null, split: holdout18}
+  - {text: "go to the balcony and take from there the ashtray", level: 2, steps: "nav balcony, take ashtray", location: "balcony", object: "ashtray", need: null, split: holdout18}
+  - {text: "bring for me the tortilla from the kitchen", level: 2, steps: "nav kitchen, bring tortilla", location: "kitchen", object: "tortilla", need: null, split: holdout18}
+  - {text: "in the bathroom look for the nivea", level: 2, steps: "nav bathroom, find nivea", location: "bathroom", object: "nivea", need: null, split: holdout18}
+  - {text: "fetch for me the tea", level: 3, steps: "bring tea", location: null, object: "tea", need: null, split: holdout18}
+  - {text: "the remote, quick", level: 3, steps: "bring remote", location: null, object: "remote", need: null, split: holdout18}
+  - {text: "bring me one stroopwafel", level: 3, steps: "bring stroopwafel", location: null, object: "stroopwafel", need: null, split: holdout18}
+  - {text: "give me the pringles", level: 3, steps: "bring pringles", location: null, object: "pringles", need: null, split: holdout18}
+  - {text: "search my glasses", level: 3, steps: "find glasses", location: null, object: "glasses", need: null, split: holdout18}
+  - {text: "take the chocomel", level: 3, steps: "take chocomel", location: null, object: "chocomel", need: null, split: holdout18}
+  - {text: "pick up the lego", level: 3, steps: "take lego", location: null, object: "lego", need: null, split: holdout18}
+  - {text: "bring the nutella to kitchen", level: 3, steps: "bring nutella > kitchen", location: null, object: "nutella", need: null, split: holdout18}
+  - {text: "find for me the speculoos", level: 3, steps: "find speculoos", location: null, object: "speculoos", need: null, split: holdout18}
+  - {text: "hand me quick the sambal", level: 3, steps: "bring sambal", location: null, object: "sambal", need: null, split: holdout18}
+  - {text: "grab the dubbelfris", level: 3, steps: "take dubbelfris", location: null, object: "dubbelfris", need: null, split: holdout18}
+  - {text: "can you bring me a skyr please", level: 3, steps: "bring skyr", location: null, object: "skyr", need: null, split: holdout18}
+  - {text: "look for my keys, I lost them", level: 3, steps: "find key", location: null, object: "key", need: null, split: holdout18}
+  - {text: "bring the rugbrød to the dining room", level: 3, steps: "bring rugbrød > dining room", location: null, object: "rugbrød", need: null, split: holdout18}
+  - {text: "bring me a frikandel", level: 3, steps: "bring frikandel", location: null, object: "frikandel", need: null, split: holdout18}
+  - {text: "search the phone charger", level: 3, steps: "find phone charger", location: null, object: "phone charger", need: null, split: holdout18}
+  - {text: "fetch me a glass of chocomel", level: 3, steps: "bring glass of chocomel", location: null, object: "glass of chocomel", need: null, split: holdout18}
+  - {text: "get the hagelslag", level: 3, steps: "take hagelslag", location: null, object: "hagelslag", need: null, split: holdout18}
+  - {text: "bring the kaas to the living room", level: 3, steps: "bring kaas > living room", location: null, object: "kaas", need: null, split: holdout18}
+  - {text: "give me fast the masala chai", level: 3, steps: "bring masala chai", location: null, object: "masala chai", need: null, split: holdout18}
+  - {text: "I am having thirst", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout18}
+  - {text: "my hands is dirty", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout18}
+  - {text: "I have hunger", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout18}
+  - {text: "it is very dark here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout18}
+  - {text: "I am cold, so cold", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout18}
+  - {text: "I have much tired, I want sleep", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout18}
+  - {text: "I spilled the cola on floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout18}
+  - {text: "I want to make for me a coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout18}
+  - {text: "I must write a letter for my mother", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout18}
+  - {text: "I want to call to my brother", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout18}
+  - {text: "I am wet from the rain", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout18}
+  - {text: "I want to have my breakfast now", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout18}
+  - {text: "I am boring, I want to play", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout18}
+  - {text: "I want to hear some music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout18}
+  - {text: "I want brush my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout18}
+  - {text: "tomorrow I must wake up early at six", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout18}
+  - {text: "I have to measure how long is the table", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout18}
+  - {text: "my friends are coming, I must give them drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout18}
+  - {text: "I need to send an email for my work", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout18}
+  - {text: "I want to look the television", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout18}
+  - {text: "...", reject: EMPTY, split: holdout18}
+  - {text: "ehm", reject: EMPTY, split: holdout18}
+  - {text: "the weather is today very grey", reject: NONSENSE, split: holdout18}
+  - {text: "asdf jkl qwe", reject: NONSENSE, split: holdout18}
+  - {text: "I like very much the stroopwafels", reject: NONSENSE, split: holdout18}
+  - {text: "make open the window", reject: UNKNOWN_ACTION, split: holdout18}
+  - {text: "wash the dishes please", reject: UNKNOWN_ACTION, split: holdout18}
+  - {text: "iron my shirt for tonight", reject: UNKNOWN_ACTION, split: holdout18}
+  - {text: "where is the hagelslag?", reject: QUESTION, split: holdout18}
+  - {text: "is there still chocomel in the fridge?", reject: QUESTION, split: holdout18}
+  - {text: "how is the weather outside?", reject: QUESTION, split: holdout18}
+  - {text: "don't bring me the pringles", reject: NEGATION, split: holdout18}
+  - {text: "please do not go in my bedroom", reject: NEGATION, split: holdout18}
+  - {text: "find Sanne", reject: OUT_OF_SCOPE, split: holdout18}
+  - {text: "bring me to the toilet", reject: OUT_OF_SCOPE, split: holdout18}
+  - {text: "put the nutella in the fridge", reject: OUT_OF_SCOPE, split: holdout18}
+  - {text: "fetch for me", reject: MISSING_TARGET, split: holdout18}
+  - {text: "go to the", reject: MISSING_TARGET, split: holdout18}
+  - {text: "okay so listen, yesterday my roommate Jens was eating all the stroopwafels and now there is nothing left in the cupboard and I am a bit angry about it because I bought them in the Albert Heijn with my own money, so maybe you can go to the kitchen and look if there is still something left, but if not then it is also fine I think", reject: TOO_LONG, split: holdout18}
+  - {text: "sorry my English is not so good but I want that you go first to the kitchen and then you look in the fridge for the skyr and if there is no skyr then bring me the yoghurt but not the one of Pieter because he becomes always very angry when somebody eats his food and then we have again discussion in the house group chat", reject: TOO_LONG, split: holdout18}
+# holdout19: written blind, 100 commands from 20 user-study participants, one voice each (indirect
+# requests, three-stop tours, furniture as places). First look, with the parser of commit 44f626e:
+# L1 18/20, L2 17/20, L3 16/20, L4 18/20, rejections 15/20. Its failures were then read: no longer blind.
+  - {text: "Oh hello there, could you pop over to the bookshelf, then the armchair, and then the window seat for me?", level: 1, steps: "nav bookshelf, nav armchair, nav window seat", location: "bookshelf", object: null, need: null, split: holdout19}
+  - {text: "Right, so, I left my keys on the hall table, would you be a dear and fetch them for me?", level: 2, steps: "nav hall table, bring key", location: "hall table", object: "key", need: null, split: holdout19}
+  - {text: "Oh, and I could really do with my glasses right now, love", level: 3, steps: "bring glasses", location: null, object: "glasses", need: null, split: holdout19}
+  - {text: "Goodness, I've been nattering so long I'm gasping for a cuppa", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout19}
+  - {text: "Oh, and while I think of it, my sister rang this morning and she was going on and on about her new kitchen, and it reminded me that I never did find that recipe book she lent me, the one with the lemon drizzle cake on the cover, so if you happen to be passing the bookshelf at some point today, maybe have a little look for it, no rush at all, whenever you've got a minute really, dear", reject: TOO_LONG, split: holdout19}
+  - {text: "Go to the garage. Then the shed. Quick.", level: 1, steps: "nav garage, nav shed", location: "garage", object: null, need: null, split: holdout19}
+  - {text: "Get the drill from the shed.", level: 2, steps: "nav shed, take drill", location: "shed", object: "drill", need: null, split: holdout19}
+  - {text: "Bring the hammer.", level: 3, steps: "bring hammer", location: null, object: "hammer", need: null, split: holdout19}
+  - {text: "Too dark in here.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout19}
+  - {text: "Fetch.", reject: MISSING_TARGET, split: holdout19}
+  - {text: "Would you be so kind as to go to the conservatory, and afterwards to the dining room, please?", level: 1, steps: "nav conservatory, nav dining room", location: "conservatory", object: null, need: null, split: holdout19}
+  - {text: "If it isn't too much trouble, could you kindly bring me the teapot from the sideboard?", level: 2, steps: "nav sideboard, bring teapot", location: "sideboard", object: "teapot", need: null, split: holdout19}
+  - {text: "I would be most grateful if you could fetch my cardigan, please.", level: 3, steps: "bring cardigan", location: null, object: "cardigan", need: null, split: holdout19}
+  - {text: "I do apologise for the bother, but I'm feeling rather chilly this evening.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout19}
+  - {text: "Excuse me, would you happen to know what day it is today?", reject: QUESTION, split: holdout19}
+  - {text: "robot go to the playroom and then the garden and then the kitchen!!", level: 1, steps: "nav playroom, nav garden, nav kitchen", location: "playroom", object: null, need: null, split: holdout19}
+  - {text: "can you get my dinosaur from under the bed", level: 2, steps: "nav bed, take dinosaur", location: "bed", object: "dinosaur", need: null, split: holdout19}
+  - {text: "i want my teddy bear", level: 3, steps: "bring teddy bear", location: null, object: "teddy bear", need: null, split: holdout19}
+  - {text: "my tummy is all rumbly", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout19}
+  - {text: "my cat is called mister fluffles and he is orange", reject: NONSENSE, split: holdout19}
+  - {text: "Navigate to the workshop, then to the utility room, then return to the study.", level: 1, steps: "nav workshop, nav utility room, nav study", location: "workshop", object: null, need: null, split: holdout19}
+  - {text: "Proceed to the garage and locate the torque wrench.", level: 2, steps: "nav garage, find torque wrench", location: "garage", object: "torque wrench", need: null, split: holdout19}
+  - {text: "Retrieve the soldering iron and deliver it to the workbench.", level: 3, steps: "bring soldering iron > workbench", location: null, object: "soldering iron", need: null, split: holdout19}
+  - {text: "I need to determine the exact width of this doorway.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout19}
+  - {text: "Set the thermostat to twenty-one degrees Celsius.", reject: UNKNOWN_ACTION, split: holdout19}
+  - {text: "ugh, go to the laundry room. then the attic. whatever.", level: 1, steps: "nav laundry room, nav attic", location: "laundry room", object: null, need: null, split: holdout19}
+  - {text: "would it kill you to fetch me a soda from the fridge", level: 2, steps: "nav fridge, bring soda", location: "fridge", object: "soda", need: null, split: holdout19}
+  - {text: "bring my phone charger. like, now.", level: 3, steps: "bring phone charger", location: null, object: "phone charger", need: null, split: holdout19}
+  - {text: "i'm so thirsty i could literally die", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout19}
+  - {text: "don't go into my bedroom. ever.", reject: NEGATION, split: holdout19}
+  - {text: "Now then, toddle along to the porch and then on to the parlour", level: 1, steps: "nav porch, nav parlour", location: "porch", object: null, need: null, split: holdout19}
+  - {text: "Fetch my pipe from the mantelpiece, would you, lad", level: 2, steps: "nav mantelpiece, bring pipe", location: "mantelpiece", object: "pipe", need: null, split: holdout19}
+  - {text: "I could do with my walking stick", level: 3, steps: "bring walking stick", location: null, object: "walking stick", need: null, split: holdout19}
+  - {text: "I fancy a good read this afternoon", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout19}
+  - {text: "Go and find my grandson Tommy, he's out in the garden somewhere", reject: OUT_OF_SCOPE, split: holdout19}
+  - {text: "Head to the nursery, then the bathroom, then the landing, quick as you can", level: 1, steps: "nav nursery, nav bathroom, nav landing", location: "nursery", object: null, need: null, split: holdout19}
+  - {text: "Grab the nappy bag off the changing table", level: 2, steps: "nav changing table, take nappy bag", location: "changing table", object: "nappy bag", need: null, split: holdout19}
+  - {text: "Bring me a bib, please, fast", level: 3, steps: "bring bib", location: null, object: "bib", need: null, split: holdout19}
+  - {text: "The baby's just tipped her juice everywhere", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout19}
+  - {text: "Sorry, ignore me, it's been one of those days", reject: NONSENSE, split: holdout19}
+  - {text: "Please go to kitchen, after go to living room", level: 1, steps: "nav kitchen, nav living room", location: "kitchen", object: null, need: null, split: holdout19}
+  - {text: "Please in bedroom search my wallet", level: 2, steps: "nav bedroom, find wallet", location: "bedroom", object: "wallet", need: null, split: holdout19}
+  - {text: "Please give me umbrella", level: 3, steps: "bring umbrella", location: null, object: "umbrella", need: null, split: holdout19}
+  - {text: "I need write something down, please", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout19}
+  - {text: "What time the shop is closing?", reject: QUESTION, split: holdout19}
+  - {text: "right, go to the hallway, then the bedroom, then the bathroom", level: 1, steps: "nav hallway, nav bedroom, nav bathroom", location: "hallway", object: null, need: null, split: holdout19}
+  - {text: "Fetch my alarm clock from the bedside table", level: 2, steps: "nav bedside table, bring alarm clock", location: "bedside table", object: "alarm clock", need: null, split: holdout19}
+  - {text: "pick up my pillow, would you", level: 3, steps: "take pillow", location: null, object: "pillow", need: null, split: holdout19}
+  - {text: "I'm absolutely knackered, I need a kip", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout19}
+  - {text: "uhh...", reject: EMPTY, split: holdout19}
+  - {text: "pop over to the pantry and then the stove", level: 1, steps: "nav pantry, nav stove", location: "pantry", object: null, need: null, split: holdout19}
+  - {text: "could you bring me the rolling pin from the dresser", level: 2, steps: "nav dresser, bring rolling pin", location: "dresser", object: "rolling pin", need: null, split: holdout19}
+  - {text: "find the colander for me", level: 3, steps: "find colander", location: null, object: "colander", need: null, split: holdout19}
+  - {text: "I'm about to start cooking tonight's dinner", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout19}
+  - {text: "Stir the sauce for me, would you", reject: UNKNOWN_ACTION, split: holdout19}
+  - {text: "head over to the desk, then the filing cabinet, then the bookcase", level: 1, steps: "nav desk, nav filing cabinet, nav bookcase", location: "desk", object: null, need: null, split: holdout19}
+  - {text: "look for the hole punch in the study", level: 2, steps: "nav study, find hole punch", location: "study", object: "hole punch", need: null, split: holdout19}
+  - {text: "bring the laptop to the dining table", level: 3, steps: "bring laptop > dining table", location: null, object: "laptop", need: null, split: holdout19}
+  - {text: "I need to staple these together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout19}
+  - {text: "Put the files on my desk", reject: OUT_OF_SCOPE, split: holdout19}
+  - {text: "pop out to the shed, then the driveway", level: 1, steps: "nav shed, nav driveway", location: "shed", object: null, need: null, split: holdout19}
+  - {text: "grab the spirit level off the windowsill", level: 2, steps: "nav windowsill, take spirit level", location: "windowsill", object: "spirit level", need: null, split: holdout19}
+  - {text: "fetch the tape measure", level: 3, steps: "bring tape measure", location: null, object: "tape measure", need: null, split: holdout19}
+  - {text: "I need to make a hole in this wall", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout19}
+  - {text: "Don't touch the paint tins", reject: NEGATION, split: holdout19}
+  - {text: "can you go to the couch and then the coffee table", level: 1, steps: "nav couch, nav coffee table", location: "couch", object: null, need: null, split: holdout19}
+  - {text: "could you find my highlighter on the desk", level: 2, steps: "nav desk, find highlighter", location: "desk", object: "highlighter", need: null, split: holdout19}
+  - {text: "any chance you could hand me the calculator please", level: 3, steps: "bring calculator", location: null, object: "calculator", need: null, split: holdout19}
+  - {text: "I have to draw a diagram for my biology homework", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout19}
+  - {text: "exams are the worst, honestly", reject: NONSENSE, split: holdout19}
+  - {text: "Could you go into the sitting room, dear, and then over to the bay window?", level: 1, steps: "nav sitting room, nav bay window", location: "sitting room", object: null, need: null, split: holdout19}
+  - {text: "Bring me my hearing aid from the bedside cabinet, dear", level: 2, steps: "nav bedside cabinet, bring hearing aid", location: "bedside cabinet", object: "hearing aid", need: null, split: holdout19}
+  - {text: "Please fetch my shawl, dear", level: 3, steps: "bring shawl", location: null, object: "shawl", need: null, split: holdout19}
+  - {text: "Oh, I'd so love to ring my sister", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout19}
+  - {text: "Would you fetch me, please", reject: MISSING_TARGET, split: holdout19}
+  - {text: "jog over to the balcony and then the garden", level: 1, steps: "nav balcony, nav garden", location: "balcony", object: null, need: null, split: holdout19}
+  - {text: "bring my water bottle from the hallway", level: 2, steps: "nav hallway, bring water bottle", location: "hallway", object: "water bottle", need: null, split: holdout19}
+  - {text: "find my skipping rope", level: 3, steps: "find skipping rope", location: null, object: "skipping rope", need: null, split: holdout19}
+  - {text: "just got back from a run and I'm soaked from the rain", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout19}
+  - {text: "!!", reject: EMPTY, split: holdout19}
+  - {text: "go to the dining room, then the kitchen, then the patio", level: 1, steps: "nav dining room, nav kitchen, nav patio", location: "dining room", object: null, need: null, split: holdout19}
+  - {text: "fetch the ice bucket from the freezer", level: 2, steps: "nav freezer, bring ice bucket", location: "freezer", object: "ice bucket", need: null, split: holdout19}
+  - {text: "bring the cheese board to the patio", level: 3, steps: "bring cheese board > patio", location: null, object: "cheese board", need: null, split: holdout19}
+  - {text: "the guests are arriving and someone needs to hand round the drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout19}
+  - {text: "welcome the guests as they come in", reject: OUT_OF_SCOPE, split: holdout19}
+  - {text: "yo, roll over to the den and then the kitchen", level: 1, steps: "nav den, nav kitchen", location: "den", object: null, need: null, split: holdout19}
+  - {text: "get the game controller from the tv stand", level: 2, steps: "nav tv stand, take game controller", location: "tv stand", object: "game controller", need: null, split: holdout19}
+  - {text: "bring me a can of energy drink", level: 3, steps: "bring can of energy drink", location: null, object: "can of energy drink", need: null, split: holdout19}
+  - {text: "I wanna watch the match tonight", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout19}
+  - {text: "what's the wifi password?", reject: QUESTION, split: holdout19}
+  - {text: "wander down to the greenhouse, then the compost heap, then the shed", level: 1, steps: "nav greenhouse, nav compost heap, nav shed", location: "greenhouse", object: null, need: null, split: holdout19}
+  - {text: "find the secateurs in the greenhouse", level: 2, steps: "nav greenhouse, find secateurs", location: "greenhouse", object: "secateurs", need: null, split: holdout19}
+  - {text: "pick up the watering can", level: 3, steps: "take watering can", location: null, object: "watering can", need: null, split: holdout19}
+  - {text: "my hands are absolutely caked in mud", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout19}
+  - {text: "mow the lawn", reject: UNKNOWN_ACTION, split: holdout19}
+  - {text: "go to the kitchen and then the breakfast bar", level: 1, steps: "nav kitchen, nav breakfast bar", location: "kitchen", object: null, need: null, split: holdout19}
+  - {text: "fetch the cereal from the pantry", level: 2, steps: "nav pantry, bring cereal", location: "pantry", object: "cereal", need: null, split: holdout19}
+  - {text: "bring me a spoon", level: 3, steps: "bring spoon", location: null, object: "spoon", need: null, split: holdout19}
+  - {text: "I need to be up at six tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout19}
+  - {text: "Okay so tomorrow morning I want you to be up before me, go down to the kitchen, put the kettle on, well I suppose you can't actually do that, but at least get the mugs out, then check whether we've still got milk in the fridge, and if we haven't then make a note of it somewhere, and after that come up and tell me what the weather looks like outside", reject: TOO_LONG, split: holdout19}

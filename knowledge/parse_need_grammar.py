@@ -224,6 +224,8 @@ def said_of_something(token: Token, clause: Span) -> bool:
 def speaker_needs(label: Span, clause: Span) -> bool:
     """Whether the grammar says the need label states a need of the speaker (module docstring, 2)."""
     root = label.root
+    if root.tag_ == "VBN" and any(c.dep_ == "oprd" for c in root.children):
+        return False  # a name: "my cat is called Mister Fluffles"
     if len(label) == len([t for t in clause if not t.is_punct]):
         return True  # the whole clause: "hungry", "something to drink"
     if any(t.dep_ in {"nsubj", "nsubjpass", "expl"} and label.start <= t.head.i < label.end for t in label):

@@ -122,7 +122,16 @@ class NeedReader:
 
     def spans(self, doc: Doc) -> list[Span]:
         spans = filter_spans([doc[s:e] for _, s, e in self._lower(doc)] + [doc[s:e] for _, s, e in self._lemma(doc)])
+        spans = [s for s in spans if not self._ends_a_name(s)]
         return filter_spans(spans + self._lexicon_spans(doc, spans))
+
+    def _ends_a_name(self, span: Span) -> bool:
+        """Whether a noun need label is the last word of a longer name WordNet has: "my walking
+        *stick*" is no sticking."""
+        if self._lexicon is None or span.start == 0 or span.root.pos_ != "NOUN":
+            return False
+        before = span.doc[span.start - 1]
+        return before.is_alpha and before.pos_ != "DET" and bool(self._lexicon.relatives(f"{before.lower_} {span.text.lower()}", "n"))
 
     def _lexicon_spans(self, doc: Doc, labelled: list[Span]) -> list[Span]:
         """State words with no label whose WordNet relatives name a need ("I'm *knackered*": tired,

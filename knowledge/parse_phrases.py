@@ -173,8 +173,10 @@ class PhraseReader:
             ) and tok.i not in label_at:
                 i += 1
                 continue
+            to_a_label = low in rules.DESTINATION_PREPOSITIONS and i + 1 < n and tokens[i + 1].i in label_at
             if tok.i not in label_at and tok.i not in nounish and (
-                    tok.pos_ in {"ADP", "SCONJ"} or (tok.dep_ == "prep" and tok.pos_ != "NOUN")):
+                    tok.pos_ in {"ADP", "SCONJ"} or (tok.dep_ == "prep" and tok.pos_ != "NOUN")
+                    or to_a_label):
                 prep = low
                 i += 1
                 continue
@@ -189,6 +191,10 @@ class PhraseReader:
                 while j < n and _in_np(tokens, j, label_at, nounish) and tokens[j].i not in adverbial:
                     if j > i and tokens[j].i not in label_at and tokens[j].pos_ == "DET":
                         break
+                    if j > i and tokens[j].pos_ == "NUM" and tokens[j - 1].pos_ in {"NOUN", "PROPN"}:
+                        break  # "get from the fridge one chocomel": a number starts the next phrase
+                    if j > i and tokens[j].lower_ in rules.DESTINATION_PREPOSITIONS and j + 1 < n and tokens[j + 1].i in label_at:
+                        break  # "bring the nutella to kitchen", "to" tagged an infinitive's
                     j += 1
                 np_tokens = list(tokens[i:j])
                 # "X of Y": partitives name Y, containers keep "X of Y", other "of" phrases are X
@@ -254,6 +260,8 @@ class PhraseReader:
             return None
         if len(kept) == 1 and kept[0].lower_ in rejections.PEOPLE:
             return Phrase(kept[0].lower_, prep, kept[0].i, kept[0].i + 1, role="person")
+        if len(kept) > 1 and kept[0].lower_ in rejections.PEOPLE and all(t.pos_ == "PROPN" for t in kept[1:]):
+            return Phrase(kept[0].lower_, prep, kept[0].i, kept[-1].i + 1, role="person")  # "my grandson Tommy"
         words = [t.lower_ for t in kept]
         last = kept[-1]
         as_said = " ".join(words)

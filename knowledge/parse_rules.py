@@ -13,7 +13,7 @@ import re
 _LEAD = re.compile(
     r"^(?:(?:hey|hi|hello|ok|okay|oh|oops|so|um+|uh+|erm+|er|hmm+|well|alright|all right|right|now|yo|robot|errand|"
     r"buddy|bot|please|kindly|first(?: of all)?|and|then|also|just|quickly|actually|next|finally|y'all|you guys|"
-    r"dear robot|excuse me|sorry|thank you|thanks|cheers"
+    r"dear robot|excuse me|sorry|thank you|thanks|cheers|ignore me|never ?mind|forget it|no worries"
     # a word of address before the request, said without a comma in speech: "please dear bring me ..."
     r"|(?:dear|love|darling|sweetie|sweetheart|mate|pal)(?=[,!.]|\s+(?:please|could|can|would|will|go|bring|fetch|"
     r"get|grab|find|take|pick|head|look|hand|pass|run|pop)\b))\b[,!.:;]*\s*)+",
@@ -34,7 +34,7 @@ _SOUNDALIKE = re.compile(r"(?<=\w )(two|too|four|form)(?= (?:the|my|your|our)\b)
 _SOUNDALIKE_WORD = {"two": "to", "too": "to", "four": "for", "form": "from"}
 _NOT_BEFORE_SOUNDALIKE = frozenset({"the", "a", "an", "this", "that", "my", "your", "our", "to", "will", "can", "me"})
 # Hesitations inside a command ("get the, uh, the corkscrew") and the word said twice around them.
-_HESITATION = re.compile(r"(?:^|(?<=[\s,]))(?:uh+|um+|erm+|er|uhm|hmm+)\b[,.]*\s*", re.IGNORECASE)
+_HESITATION = re.compile(r"(?:^|(?<=[\s,]))(?:uh+|um+|erm+|er|uhm|ehm+|hmm+)\b[,.]*\s*", re.IGNORECASE)
 _REPEATED_DETERMINER = re.compile(r"\b(the|a|an|my|your|some)\b[\s,]+\1\b", re.IGNORECASE)
 # A false start said again whole: "go to the go to the bedroom", "bring me bring me a cup".
 _REPEATED_WORDS = re.compile(r"\b((?:[\w']+ ){1,3}[\w']+)[\s,]+\1\b", re.IGNORECASE)
@@ -43,7 +43,7 @@ _RESTART = re.compile(r"^(?:[\w']+ ){0,4}?(?:uh+|um+|erm+|er)[,.]*\s+(?=(?:could
                       re.IGNORECASE)
 # Thinking aloud before the request: "let me think, go to the porch", "let's see ... bring me".
 _THINKING_ALOUD = re.compile(r"^(?:let me|let's|lets) (?:think|see)\b[,.!]*\s*(?=\w)", re.IGNORECASE)
-_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er|uhm|hmm+|mm+|ah+)\b[\s,.!?;:-]*)+$", re.IGNORECASE)
+_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er|uhm|ehm+|hm+|mm+|ah+)\b[\s,.!?;:-]*)+$", re.IGNORECASE)
 # A self-correction: "go to the kitchen, no, the dining room" -> "go to the dining room". The
 # correction must open with a determiner, so "a glass, no ice" is left alone.
 _CORRECTION = re.compile(
@@ -54,7 +54,9 @@ _CORRECTION = re.compile(
 _DETERMINER = re.compile(r"\b(?:the|a|an|my|your|our|that|this)\b", re.IGNORECASE)
 # A wish that is a request: "it'd be great if you ...", "I'd love it if you ...".
 _WISH = (r"(?:it(?:'d| would)? be (?:great|brilliant|lovely|nice|good|amazing|awesome|wonderful|fab|fantastic|handy|"
-         r"helpful|super|ace|grand|perfect|a big help|a help)|i(?:'d| would) (?:love|like|appreciate) it) if you ")
+         r"helpful|super|ace|grand|perfect|a big help|a help)|i(?:'d| would) (?:love|like|appreciate) it"
+         r"|i(?:'d| would) be (?:most |very |really |so |ever so )?(?:grateful|thankful|obliged|glad|happy|delighted))"
+         r" if you ")
 _FRAME = re.compile(
     r"^(?:would you mind(?: please)?\s+"
     r"|(?:could|can|would|will|won't|wouldn't|cannot|can't) you(?: please| kindly| maybe| possibly| perhaps"
@@ -67,7 +69,7 @@ _FRAME = re.compile(
     r"|go ahead and\s+|(?:is there )?any chance you (?:could|can|might)\s+|(?:would|is) it (?:be )?possible (?:for you )?to\s+"
     r"|off you (?=(?:go|pop|trot|toddle)\b)"
     r"|(?:you should|you can|you could|you need to|you have to|you must|try to|please try to|make sure to)\s+"
-    r"|(?:can|could|may) (?:i|we) (?:please )?(?:ask you to|have you)\s+"
+    r"|(?:can|could|may) (?:i|we) (?:please )?(?:ask you to|have you)\s+|would it (?:kill|hurt) you to\s+"
     r"|i'm asking you to\s+|if you could\s+|help me (?:and )?"
     r"|" + _WISH + r"(?:could |would |can |just )*"
     r"|you(?= (?:go|come|head|get|bring|fetch|find|take|grab|look|pick|run|walk|move|drive|pop)\b)\s+)",
@@ -91,19 +93,33 @@ _TRAIL = re.compile(
     r"if you can|if you could|if possible|when you can|when you get a chance|ok|okay|"
     r"would you|will you|could you|can you|would you mind|would ya|will ya|yeah|"
     r"i think|i reckon|i guess|innit|cheers|thank you so much|thank you very much|thanks so much|thanks a lot|"
-    r"many thanks|ta|real quick|(?:and )?be quick(?: about it)?|(?:and )?hurry(?: up)?|(?:and )?be careful(?: with it)?|chop chop)"
+    r"many thanks|ta|real quick|(?:as )?(?:quick|fast|soon) as you can|fast|on the double|(?:and )?be quick(?: about it)?|(?:and )?hurry(?: up)?|(?:and )?be careful(?: with it)?|chop chop)"
     # a word of address only after a comma: "bring the jar of honey" keeps its honey
     r"|(?:,|(?<=please)|(?<=thanks))\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|"
-    r"sunshine|darling|eh|alright))+"
+    r"sunshine|darling|eh|alright|lad|lass|son|kiddo|hun|hon|babe|bro|dude|sir|madam|ma'am))+"
     r"[\s.!?]*$"
     r"|[\s.!]+$",
     re.IGNORECASE,
 )
-_MAKE_WAY = re.compile(r"\bmake (?:your|my|its) way\b", re.IGNORECASE)
+_MAKE_WAY = re.compile(r"\bmake (?:(?:your|my|its) way|yourself(?= to\b))", re.IGNORECASE)  # "make yourself to": a translation
+# The place said first, the request after it without a comma: "in the pantry search for the jam".
+_PLACE_FIRST = re.compile(r"^((?:in|from|on|at|inside|under|out of) (?:the |my |our )?[\w' -]{1,30}?) "
+                          r"(?=(?:search|look|bring|fetch|get|grab|find|take|pick|hand|give|carry|check)\b)", re.IGNORECASE)
+# A word of manner between the verb's parts: "hand me quick the sambal" (said as in other languages).
+_MANNER_BEFORE_OBJECT = re.compile(r"\b(?:quick|quickly|fast|now|immediately)\s+(?=(?:the|a|an|my|your|our|some)\b)",
+                                   re.IGNORECASE)
 # "have a look for my phone" is "look for my phone" (not a question opening with "have").
 _HAVE_A_LOOK = re.compile(r"\b(?:have|take) a (?:quick |good |little )?(look|peek|search|hunt|rummage)\b",
                           re.IGNORECASE)
 _SPACES = re.compile(r"\s+")
+# A word of address between commas: "go into the sitting room, dear, and then ...".
+_ADDRESS_BETWEEN_COMMAS = re.compile(r",\s*(?:dear|love|mate|darling|sweetie|pet|pal|lad|lass|hun|honey|buddy|sir|madam|"
+                                     r"ma'am|dude|bro)\s*,", re.IGNORECASE)
+# "I could do with a coffee": a want said as an idiom.
+_COULD_DO_WITH = re.compile(r"\b(i|we) could (?:really |definitely |so |just |certainly )?do with\b", re.IGNORECASE)
+# "too dark in here", "way too cold": a state said without its subject.
+_DEGREE_FIRST = re.compile(r"^((?:(?:way|far|much|a bit|bit|a little) )?too \w+)", re.IGNORECASE)
+_HAPPEN_TO = re.compile(r"^((?:would|do|did|could) you) happen to\b", re.IGNORECASE)
 
 
 def strip_polite(text: str) -> str:
@@ -118,13 +134,16 @@ def strip_polite(text: str) -> str:
     body = correct_self(body)
     body = _WHERE_TO_GO.sub(r"go to \1", body)
     body = _LET_ME.sub("I want to ", body)
+    body = _ADDRESS_BETWEEN_COMMAS.sub(",", _COULD_DO_WITH.sub(r"\1 need", body))
+    body = _DEGREE_FIRST.sub(r"it's \1", body)
     body = _WISH_IN_THE_PAST.sub(lambda m: m.group(1) + _WISHED_PAST[m.group(2).lower()], body)
     for _ in range(4):
         before = body
         body = _LEAD.sub("", body)
         body = _ASK_FOR.sub("bring me", body)
-        body = _FRAME.sub("", body)
+        body = _FRAME.sub("", _HAPPEN_TO.sub(r"\1", body))
         body = _TRAIL.sub("", body).strip()
+        body = _MANNER_BEFORE_OBJECT.sub("", _PLACE_FIRST.sub(r"\1, ", body))
         if body == before:
             break
     return _HAVE_A_LOOK.sub(lambda m: "search" if m.group(1).lower() == "search" else "look",

@@ -44,7 +44,7 @@ from knowledge.parse_grounding import Grounder
 from knowledge.parse_needs import NeedReader
 from knowledge.parse_phrases import Phrase, PhraseReader
 from knowledge.parse_steps import StepBuilder
-from knowledge.parse_vocabulary import OntologyLabels, Vocabulary
+from knowledge.parse_vocabulary import PLACE_KINDS, OntologyLabels, Vocabulary
 from knowledge.verb_classes import VerbClass, VerbClassifier
 
 _log = logging.getLogger(__name__)
@@ -189,7 +189,8 @@ class CommandParser:
                 wanted = wanted or converted
                 # ...and to the need its own clause is clearly a situation of: "I need a caffeine
                 # fix before I can think straight" is tea, "I just need the flaps to stay shut" tape.
-                need = self._needs.by_situation(clause.span, speaker_tier=False) if clause.span is not None else None
+                need = (self._needs.by_situation(clause.span, speaker_tier=False)
+                        if clause.span is not None and not _ones_own(converted) else None)
                 if need is not None and (stated is None or need[2] > stated[2]):
                     stated = need
                 continue
@@ -255,7 +256,8 @@ class CommandParser:
         if head.kind not in {"object", None} or (
                 any(len(s) >= words for s in needs_inside) and not (definite and head.kind == "object")):
             return None  # "I'd love a cuppa", "I fancy a game of catch": a need, said as a thing (not "the hammer")
-        if head.kind is None and self._lexicon.label_of(head.text, "n", self._need_labels, within=3):
+        kin = self._lexicon.label_of(head.text, "n", self._need_labels, within=3) if head.kind is None else None
+        if kin is not None and kin != head.text.split()[-1]:  # a "walking stick" is a stick, no sticking
             return None  # "I fancy a kip" (kip -> sleep)
         return Clause("bring", VerbClass.BRING, phrases, span=span)
 
@@ -265,6 +267,11 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
     rest = " ".join(p.text for p in clause.phrases)
     if clause.negated:
         return rejections.negation(clause.span.text if clause.span is not None else f"{verb} {rest}".strip())
+    setting = verb == "set" and clause.span is not None and not any(t.lower_ == "down" for t in clause.span) and not any(
+        p.prep in rules.PLACE_PREPOSITIONS or (p.prep in rules.DESTINATION_PREPOSITIONS and p.kind in PLACE_KINDS)
+        for p in clause.phrases)  # "set the thermostat to 21", "set the table": no placing
+    if clause.verb_class is VerbClass.OUT_OF_SCOPE and setting:
+        return rejections.unknown_action(verb, rest)
     if clause.verb_class is VerbClass.OUT_OF_SCOPE:
         return rejections.out_of_scope(f"'{clause.span.text}' ({rejections.gerund(verb)})"
                                        if clause.span is not None else verb)
@@ -290,6 +297,14 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
     if about:
         return rejections.out_of_scope(f"a request about a person ({about[0].text})")
     return None
+
+
+def _ones_own(clause: Clause) -> bool:
+    """Whether the thing a want names is said as someone's own: "I need my umbrella" is that
+    umbrella, however like a situation of drying it sounds."""
+    doc = clause.span.doc if clause.span is not None else None
+    return doc is not None and any(p.role == "thing" and any(c.tag_ == "PRP$" for c in doc[p.end - 1].children)
+                                   for p in clause.phrases)
 
 
 def _after_its_thing(phrases: list[Phrase], k: int) -> bool:

@@ -27,7 +27,9 @@ PEOPLE = frozenset(
     grandfather grandparent kid kids child children son daughter baby boy girl guest guests friend
     friends brother sister boss neighbor neighbour man woman person people everyone everybody
     somebody someone anybody anyone guy aunt uncle cousin partner boyfriend girlfriend visitor
-    visitors doctor nurse patient cat dog puppy kitten pet roommate flatmate family""".split()
+    visitors doctor nurse patient cat dog puppy kitten pet roommate flatmate family grandson granddaughter
+    grandchild grandchildren grandkid grandkids nephew niece toddler teenager teen hubby nan nana nanna
+    gran grandad granddad auntie husband sibling twin lodger babysitter nanny""".split()
 )
 ANIMALS = frozenset("cat dog puppy kitten pet".split())  # in PEOPLE; feeding one is an action errand lacks
 

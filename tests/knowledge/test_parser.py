@@ -511,3 +511,42 @@ def test_only_hesitation_is_empty(parser: CommandParser, text: str) -> None:
     with pytest.raises(CommandError) as caught:
         parser.parse(text)
     assert caught.value.code == "EMPTY"
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("in the kitchen search for the cup", ["navigate:kitchen", "search:cup", "approach:cup"]),
+        ("please in office search my mug", ["navigate:office", "search:mug", "approach:mug"]),
+        ("bring the mug to kitchen", ["search:mug", "approach:mug", "grasp_ready:mug", "return:kitchen"]),
+        ("hand me quick the cup", [s.format("cup") for s in FETCH]),
+        ("make yourself to the office", ["navigate:office"]),
+        ("go into the office, dear, and then over to the kitchen", ["navigate:office", "navigate:kitchen"]),
+        ("go to the office, then the kitchen, quick as you can", ["navigate:office", "navigate:kitchen"]),
+        ("bring me a cup, please, fast", [s.format("cup") for s in FETCH]),
+        ("would it kill you to fetch me a mug", [s.format("mug") for s in FETCH]),
+        ("I would be most grateful if you could fetch my cup", [s.format("cup") for s in FETCH]),
+        ("I could do with my walking stick", [s.format("walking stick") for s in FETCH]),
+    ],
+)
+def test_word_order_and_idioms_of_other_speakers(parser: CommandParser, command: str, steps: list[str]) -> None:
+    """A place said first, a missing article, a manner word before the object, a word of address
+    between commas, indirect requests and "could do with"."""
+    assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize(
+    ("command", "code"),
+    [
+        ("would you happen to know what day it is", "QUESTION"),
+        ("set the thermostat to twenty degrees", "UNKNOWN_ACTION"),
+        ("set the cup on the table", "OUT_OF_SCOPE"),
+        ("set the cup down on the windowsill", "OUT_OF_SCOPE"),
+        ("find my grandson Tommy", "OUT_OF_SCOPE"),
+        ("sorry, ignore me", "NONSENSE"),
+    ],
+)
+def test_setting_naming_people_and_asking(parser: CommandParser, command: str, code: str) -> None:
+    with pytest.raises(CommandError) as caught:
+        parser.parse(command)
+    assert caught.value.code == code

@@ -116,7 +116,8 @@ def test_guiding_and_no_need(parser: CommandParser, command: str, code: str) -> 
 
 
 @pytest.mark.parametrize("remark", ["I like the colour of the new curtains", "I love autumn",
-                                    "the baby slept through the night", "my sister makes great soup"])
+                                    "the baby slept through the night", "my sister makes great soup",
+                                    "my cat is called Mister Fluffles"])
 def test_remarks_about_likes_habits_and_the_past_are_no_request(remark: str) -> None:
     from knowledge.parser import load_parser
 
@@ -131,3 +132,11 @@ def test_a_drink_without_a_label_spilled_is_a_spill() -> None:
     parser = load_parser()
     for spill in ("I just knocked my red wine over on the rug", "the lemonade went everywhere"):
         assert parser.parse(spill).need == "cleaning_spill", spill  # wine -> alcoholic drink, lemonade -> fruit drink
+
+
+def test_a_want_of_ones_own_thing_is_that_thing() -> None:
+    """"I need my umbrella" is a request for it, though it sounds like a situation of drying."""
+    from knowledge.parser import load_parser
+
+    request = load_parser().parse("I need my umbrella")
+    assert (request.level, request.object) == (3, "umbrella")
