@@ -15,6 +15,7 @@ from spacy.tokens import Span, Token
 
 from knowledge import parse_rules as rules
 from knowledge.parse_clauses import Clause, ClauseReader
+from knowledge.parse_phrases import Phrase
 from knowledge.parse_vocabulary import PLACE_KINDS, THING_KINDS, Vocabulary
 from knowledge.verb_classes import VerbClass
 
@@ -24,8 +25,15 @@ def with_antecedent(reader: ClauseReader, commands: list[Clause], clauses: list[
     """'my mobile's on the nightstand, bring it here': "it" in the first command names the thing
     a clause before it spoke of, and where that thing is becomes the place to look."""
     first = commands[0]
+    if first.span is None:
+        return commands
     anaphor = next((p for p in first.phrases if p.role == "anaphor" and p.prep in {None, "for"}), None)
-    if anaphor is None or first.span is None:
+    if anaphor is None and first.verb_class in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING} and not any(
+            p.role in {"thing", "indefinite", "person"} and p.prep is None for p in first.phrases):
+        # "me need the ladder, you bring": the thing left unsaid is "it"
+        anaphor = Phrase("it", None, first.span.end, first.span.end, role="anaphor")
+        first = dataclasses.replace(first, phrases=[*first.phrases, anaphor])
+    if anaphor is None:
         return commands
     before = [c for c in clauses if c.span is not None and c.span.end <= first.span.start]
     thing = place = None

@@ -278,6 +278,9 @@ class PhraseReader:
             lemma = last.lemma_.lower()
             if self._lexicon is not None and self._lexicon.knows(last.lower_) and not self._lexicon.knows(lemma):
                 lemma = last.lower_  # "thermos", not the tagger's "thermo"
+            if (self._lexicon is not None and not self._lexicon.knows(last.lower_) and not self._lexicon.knows(lemma)
+                    and vocabulary.get(lemma) is None):
+                lemma = last.lower_  # a name English does not have, kept as said: "pringles", "speculoos"
             if lemma and lemma != last.lower_ and lemma.isalpha():
                 singular_text = " ".join([*words[:-1], lemma])
                 # a plural that is the complement of the head ("a box of photos", "chest of drawers")

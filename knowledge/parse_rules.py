@@ -119,6 +119,11 @@ _ADDRESS_BETWEEN_COMMAS = re.compile(r",\s*(?:dear|love|mate|darling|sweetie|pet
 _COULD_DO_WITH = re.compile(r"\b(i|we) could (?:really |definitely |so |just |certainly )?do with\b", re.IGNORECASE)
 # "too dark in here", "way too cold": a state said without its subject.
 _DEGREE_FIRST = re.compile(r"^((?:(?:way|far|much|a bit|bit|a little) )?too \w+)", re.IGNORECASE)
+# Broken English: "me need the ladder", "into the attic you go", "..., please you bring it".
+_ME_FOR_I = re.compile(r"^me (need|want|like|would like)\b", re.IGNORECASE)
+_PLACE_THEN_GO = re.compile(r"^((?:into|to|in|up to|over to|down to) [\w' -]+?),? (?:you )?go\s*[.!]*$", re.IGNORECASE)
+_YOU_BEFORE_VERB = re.compile(r"(?<=[,;] )(please )?you (?=(?:bring|fetch|get|grab|find|take|go|look|pick|carry|hand)\b)",
+                              re.IGNORECASE)
 _HAPPEN_TO = re.compile(r"^((?:would|do|did|could) you) happen to\b", re.IGNORECASE)
 
 
@@ -136,6 +141,7 @@ def strip_polite(text: str) -> str:
     body = _LET_ME.sub("I want to ", body)
     body = _ADDRESS_BETWEEN_COMMAS.sub(",", _COULD_DO_WITH.sub(r"\1 need", body))
     body = _DEGREE_FIRST.sub(r"it's \1", body)
+    body = _YOU_BEFORE_VERB.sub(r"\1", _PLACE_THEN_GO.sub(r"go \1", _ME_FOR_I.sub(r"I \1", body)))
     body = _WISH_IN_THE_PAST.sub(lambda m: m.group(1) + _WISHED_PAST[m.group(2).lower()], body)
     for _ in range(4):
         before = body
@@ -227,7 +233,9 @@ ANAPHORS = frozenset({"it", "them", "this", "that", "these", "those", "one", "on
 INDEFINITES = frozenset({"something", "anything", "stuff", "things", "thing", "whatever", "somethin", "sth"})
 
 # "a piece of paper" names paper; "a glass of water" names a glass of water.
-PARTITIVES = frozenset("piece bit pair slice couple lot bunch handful some few set".split())
+PARTITIVES = frozenset("piece bit pair slice couple lot bunch handful some few set".split()
+                       # and parts of a thing, where to look: "down the side of the couch"
+                       + "side top bottom back front corner end edge middle underside".split())
 CONTAINERS = frozenset("glass cup bottle can box bag carton jar tin mug bowl plate packet pack tube roll bar "
                        "pot kettle jug pitcher flask basket tray".split())
 

@@ -550,3 +550,19 @@ def test_setting_naming_people_and_asking(parser: CommandParser, command: str, c
     with pytest.raises(CommandError) as caught:
         parser.parse(command)
     assert caught.value.code == code
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("me need the mug, you bring please", [s.format("mug") for s in FETCH]),
+        ("into the office you go", ["navigate:office"]),
+        ("in kitchen is my cup, please you bring it", ["navigate:kitchen"] + [s.format("cup") for s in FETCH]),
+        ("have a look down the side of the sofa for the remote", ["navigate:sofa", "search:remote", "approach:remote"]),
+        ("give me the pringles", [s.format("pringles") for s in FETCH]),
+    ],
+)
+def test_broken_english_parts_of_places_and_foreign_names(parser: CommandParser, command: str, steps: list[str]) -> None:
+    """"me need", a place before "you go", "please you bring it"; the side of a sofa is the sofa;
+    a plural English does not have is kept as said."""
+    assert _steps(parser.parse(command)) == steps
