@@ -2567,3 +2567,312 @@ commands:
   - {text: "bring me a spoon", level: 3, steps: "bring spoon", location: null, object: "spoon", need: null, split: holdout19}
   - {text: "I need to be up at six tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout19}
   - {text: "Okay so tomorrow morning I want you to be up before me, go down to the kitchen, put the kettle on, well I suppose you can't actually do that, but at least get the mugs out, then check whether we've still got milk in the fridge, and if we haven't then make a note of it somewhere, and after that come up and tell me what the weather looks like outside", reject: TOO_LONG, split: holdout19}
+# holdout20: written blind, 100 commands from a care home's residents, visitors and staff. First look,
+# with the parser of commit b171dea: L1 17/20, L2 19/20, L3 20/20, L4 18/20, rejections 20/20. Its
+# failures were then read: no longer blind.
+  - {text: "Please go to the day room.", level: 1, steps: "nav day room", location: "day room", object: null, need: null, split: holdout20}
+  - {text: "Kindly proceed to the conservatory, young man.", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout20}
+  - {text: "head along to the nurses station", level: 1, steps: "nav nurses station", location: "nurses station", object: null, need: null, split: holdout20}
+  - {text: "Go to the lift, please", level: 1, steps: "nav lift", location: "lift", object: null, need: null, split: holdout20}
+  - {text: "Could you pop along to the laundry and then the dining hall", level: 1, steps: "nav laundry, nav dining hall", location: "laundry", object: null, need: null, split: holdout20}
+  - {text: "Wander out to the garden, there's a dear", level: 1, steps: "nav garden", location: "garden", object: null, need: null, split: holdout20}
+  - {text: "go back to my bedroom please", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout20}
+  - {text: "Make your way to the lounge, if you would be so good.", level: 1, steps: "nav lounge", location: "lounge", object: null, need: null, split: holdout20}
+  - {text: "go to the dining hall, then the kitchen, then the day room", level: 1, steps: "nav dining hall, nav kitchen, nav day room", location: "dining hall", object: null, need: null, split: holdout20}
+  - {text: "Off you go to the sluice room", level: 1, steps: "nav sluice room", location: "sluice room", object: null, need: null, split: holdout20}
+  - {text: "go to the activity room", level: 1, steps: "nav activity room", location: "activity room", object: null, need: null, split: holdout20}
+  - {text: "Carer here, go to the medication room and then the office", level: 1, steps: "nav medication room, nav office", location: "medication room", object: null, need: null, split: holdout20}
+  - {text: "Kindly go through to the hairdressing salon", level: 1, steps: "nav hairdressing salon", location: "hairdressing salon", object: null, need: null, split: holdout20}
+  - {text: "go over to reception", level: 1, steps: "nav reception", location: "reception", object: null, need: null, split: holdout20}
+  - {text: "Please go to the visitor lounge", level: 1, steps: "nav visitor lounge", location: "visitor lounge", object: null, need: null, split: holdout20}
+  - {text: "Move along to the chapel now", level: 1, steps: "nav chapel", location: "chapel", object: null, need: null, split: holdout20}
+  - {text: "go out to the garden and then on to the greenhouse", level: 1, steps: "nav garden, nav greenhouse", location: "garden", object: null, need: null, split: holdout20}
+  - {text: "I'd be ever so grateful if you'd go up to the landing", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout20}
+  - {text: "Go into the bathroom, please", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout20}
+  - {text: "Nip out to the patio, love", level: 1, steps: "nav patio", location: "patio", object: null, need: null, split: holdout20}
+  - {text: "Go to the day room and fetch my reading glasses", level: 2, steps: "nav day room, bring reading glasses", location: "day room", object: "reading glasses", need: null, split: holdout20}
+  - {text: "Would you get my cardigan from the wardrobe", level: 2, steps: "nav wardrobe, take cardigan", location: "wardrobe", object: "cardigan", need: null, split: holdout20}
+  - {text: "Please bring me the tartan blanket from the lounge", level: 2, steps: "nav lounge, bring blanket", location: "lounge", object: "blanket", need: null, split: holdout20}
+  - {text: "Look for my hearing aid in the dining hall", level: 2, steps: "nav dining hall, find hearing aid", location: "dining hall", object: "hearing aid", need: null, split: holdout20}
+  - {text: "go to the nurses station and get the pill box", level: 2, steps: "nav nurses station, take pill box", location: "nurses station", object: "pill box", need: null, split: holdout20}
+  - {text: "Fetch Mr Hughes's walking frame from the conservatory", level: 2, steps: "nav conservatory, bring walking frame", location: "conservatory", object: "walking frame", need: null, split: holdout20}
+  - {text: "Could you find the remote in the television room", level: 2, steps: "nav television room, find remote", location: "television room", object: "remote", need: null, split: holdout20}
+  - {text: "pick up my slippers from the laundry", level: 2, steps: "nav laundry, take slipper", location: "laundry", object: "slipper", need: null, split: holdout20}
+  - {text: "Search the garden for my sun hat", level: 2, steps: "nav garden, find sun hat", location: "garden", object: "sun hat", need: null, split: holdout20}
+  - {text: "Go to the kitchen and bring a cup of tea", level: 2, steps: "nav kitchen, bring cup of tea", location: "kitchen", object: "cup of tea", need: null, split: holdout20}
+  - {text: "Would you fetch my crossword book from the bedside table", level: 2, steps: "nav bedside table, bring crossword book", location: "bedside table", object: "crossword book", need: null, split: holdout20}
+  - {text: "grab the photo album off the bookshelf", level: 2, steps: "nav bookshelf, take photo album", location: "bookshelf", object: "photo album", need: null, split: holdout20}
+  - {text: "Locate the tea trolley in the corridor", level: 2, steps: "nav corridor, find tea trolley", location: "corridor", object: "tea trolley", need: null, split: holdout20}
+  - {text: "Go up to my flat and fetch my handbag", level: 2, steps: "nav flat, bring handbag", location: "flat", object: "handbag", need: null, split: holdout20}
+  - {text: "Fetch a hot water bottle from the kitchen", level: 2, steps: "nav kitchen, bring hot water bottle", location: "kitchen", object: "hot water bottle", need: null, split: holdout20}
+  - {text: "Take the clean sheets out of the linen cupboard", level: 2, steps: "nav linen cupboard, take sheet", location: "linen cupboard", object: "sheet", need: null, split: holdout20}
+  - {text: "Find my magnifying glass somewhere in the dining hall", level: 2, steps: "nav dining hall, find magnifying glass", location: "dining hall", object: "magnifying glass", need: null, split: holdout20}
+  - {text: "bring me the newspaper from reception", level: 2, steps: "nav reception, bring newspaper", location: "reception", object: "newspaper", need: null, split: holdout20}
+  - {text: "Go into the conservatory and look for Dad's wheelchair", level: 2, steps: "nav conservatory, find wheelchair", location: "conservatory", object: "wheelchair", need: null, split: holdout20}
+  - {text: "Please hand me the knitting bag from the armchair", level: 2, steps: "nav armchair, bring knitting bag", location: "armchair", object: "knitting bag", need: null, split: holdout20}
+  - {text: "Bring me my reading glasses, dear.", level: 3, steps: "bring reading glasses", location: null, object: "reading glasses", need: null, split: holdout20}
+  - {text: "Fetch my hearing aid, would you?", level: 3, steps: "bring hearing aid", location: null, object: "hearing aid", need: null, split: holdout20}
+  - {text: "Could you find my pill box?", level: 3, steps: "find pill box", location: null, object: "pill box", need: null, split: holdout20}
+  - {text: "pick up my handkerchief, I've dropped it", level: 3, steps: "take handkerchief", location: null, object: "handkerchief", need: null, split: holdout20}
+  - {text: "hand me the remote", level: 3, steps: "bring remote", location: null, object: "remote", need: null, split: holdout20}
+  - {text: "bring my cardigan to the dining hall", level: 3, steps: "bring cardigan > dining hall", location: null, object: "cardigan", need: null, split: holdout20}
+  - {text: "Deliver the newspapers to the lounge", level: 3, steps: "bring newspaper > lounge", location: null, object: "newspaper", need: null, split: holdout20}
+  - {text: "Would you be so kind as to fetch my walking frame?", level: 3, steps: "bring walking frame", location: null, object: "walking frame", need: null, split: holdout20}
+  - {text: "Get the box of tissues", level: 3, steps: "take box of tissues", location: null, object: "box of tissues", need: null, split: holdout20}
+  - {text: "Look for my crossword book", level: 3, steps: "find crossword book", location: null, object: "crossword book", need: null, split: holdout20}
+  - {text: "Find my denture pot", level: 3, steps: "find denture pot", location: null, object: "denture pot", need: null, split: holdout20}
+  - {text: "Fetch the photo album, please, I want to show my grandson", level: 3, steps: "bring photo album", location: null, object: "photo album", need: null, split: holdout20}
+  - {text: "bring the laundry basket down to the laundry", level: 3, steps: "bring laundry basket > laundry", location: null, object: "laundry basket", need: null, split: holdout20}
+  - {text: "pick up my biro", level: 3, steps: "take biro", location: null, object: "biro", need: null, split: holdout20}
+  - {text: "Search for my wedding ring", level: 3, steps: "find wedding ring", location: null, object: "wedding ring", need: null, split: holdout20}
+  - {text: "Kindly fetch me a glass of water", level: 3, steps: "bring glass of water", location: null, object: "glass of water", need: null, split: holdout20}
+  - {text: "Bring the wheelchair to the front door", level: 3, steps: "bring wheelchair > front door", location: null, object: "wheelchair", need: null, split: holdout20}
+  - {text: "locate the TV guide", level: 3, steps: "find tv guide", location: null, object: "tv guide", need: null, split: holdout20}
+  - {text: "Grab my slippers", level: 3, steps: "take slipper", location: null, object: "slipper", need: null, split: holdout20}
+  - {text: "Could you bring Mum's hairbrush", level: 3, steps: "bring hairbrush", location: null, object: "hairbrush", need: null, split: holdout20}
+  - {text: "I'm feeling a bit chilly", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout20}
+  - {text: "Mrs Patel has spilt her tea on her lap", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout20}
+  - {text: "I can't read this print", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout20}
+  - {text: "I'm parched, dear", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout20}
+  - {text: "I'd like to make a brew", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout20}
+  - {text: "I'm feeling rather peckish", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout20}
+  - {text: "It's awfully dark in here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout20}
+  - {text: "I'm worn out and could do with a lie-down", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout20}
+  - {text: "I want to telephone my daughter", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout20}
+  - {text: "I should like to write a letter to my sister", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout20}
+  - {text: "My hands are all sticky from the marmalade and I'd like to wash them", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout20}
+  - {text: "I've just come in from the rain and I'm soaked through", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout20}
+  - {text: "I must be up early tomorrow for my hospital appointment", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout20}
+  - {text: "I fancy listening to a bit of Vera Lynn", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout20}
+  - {text: "I'd like to watch the snooker this afternoon", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout20}
+  - {text: "I need to clean my teeth before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout20}
+  - {text: "It's visiting time and we need to hand round refreshments", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout20}
+  - {text: "My soup has arrived but I've nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout20}
+  - {text: "I'd like to send an email to my son in Australia", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout20}
+  - {text: "The hinge on my bedside cabinet needs tightening up", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout20}
+  - {text: "...", reject: EMPTY, split: holdout20}
+  - {text: "erm", reject: EMPTY, split: holdout20}
+  - {text: "My late husband was a postman, you know.", reject: NONSENSE, split: holdout20}
+  - {text: "Lovely day for it.", reject: NONSENSE, split: holdout20}
+  - {text: "wibble flob custard tangle", reject: NONSENSE, split: holdout20}
+  - {text: "Open the window in the day room, it's stuffy", reject: UNKNOWN_ACTION, split: holdout20}
+  - {text: "Water the geraniums in the conservatory", reject: UNKNOWN_ACTION, split: holdout20}
+  - {text: "Iron my best blouse", reject: UNKNOWN_ACTION, split: holdout20}
+  - {text: "What time is lunch?", reject: QUESTION, split: holdout20}
+  - {text: "Where's the lift?", reject: QUESTION, split: holdout20}
+  - {text: "Is it Tuesday today?", reject: QUESTION, split: holdout20}
+  - {text: "Don't go in the laundry, the floor's wet", reject: NEGATION, split: holdout20}
+  - {text: "Please do not bring me any more tea", reject: NEGATION, split: holdout20}
+  - {text: "Fetch Nurse Sarah for me", reject: OUT_OF_SCOPE, split: holdout20}
+  - {text: "Take me to the dining hall", reject: OUT_OF_SCOPE, split: holdout20}
+  - {text: "Put my cup of tea on the side table", reject: OUT_OF_SCOPE, split: holdout20}
+  - {text: "please go to the", reject: MISSING_TARGET, split: holdout20}
+  - {text: "hand me", reject: MISSING_TARGET, split: holdout20}
+  - {text: "Now then, I was saying to my daughter only last week, when she came with the little one and that dog of hers, that I haven't been able to find my good reading glasses since the Tuesday we had the fish, and the girl on nights said she would have a look but she never did, so if you happen to be passing the day room at some point later on this afternoon could you just have a little look around the chairs for me", reject: TOO_LONG, split: holdout20}
+  - {text: "Right, so the thing is, Mr Okafor in flat nine has been asking all morning about his post, and I told him the postman hasn't been yet, but he insists there was a parcel from his nephew, and the office say they signed for something, so when you get a minute, after the tea round and before the lunch bell, could you possibly go and see whether there is anything at reception for him", reject: TOO_LONG, split: holdout20}
+# holdout21: written blind, 100 messages from children and teenagers in a chat app (slang, emoji,
+# typos in small words). First look, with the parser of commit b171dea: L1 13/20, L2 14/20, L3 17/20,
+# L4 19/20, rejections 20/20. Its failures were then read: no longer blind.
+  - {text: "yo robot go to teh kitchen", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout21}
+  - {text: "GO TO MY BEDROOM NOW!!!", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout21}
+  - {text: "can u go to the garage pls", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout21}
+  - {text: "go 2 the living room fam", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout21}
+  - {text: "bruh just go to the bathroom and then the attic", level: 1, steps: "nav bathroom, nav attic", location: "bathroom", object: null, need: null, split: holdout21}
+  - {text: "head to the garden rn 🙏", level: 1, steps: "nav garden", location: "garden", object: null, need: null, split: holdout21}
+  - {text: "robooot go to the landing", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout21}
+  - {text: "pleaseeee go to the playroom", level: 1, steps: "nav playroom", location: "playroom", object: null, need: null, split: holdout21}
+  - {text: "go to the shed adn then the porch", level: 1, steps: "nav shed, nav porch", location: "shed", object: null, need: null, split: holdout21}
+  - {text: "walk over to the sofa lol", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout21}
+  - {text: "go to the basement n then the hallway", level: 1, steps: "nav basement, nav hallway", location: "basement", object: null, need: null, split: holdout21}
+  - {text: "can u go to the laundry room", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout21}
+  - {text: "GO TO THE DINING ROOM", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout21}
+  - {text: "move ur butt to the conservatory 😂", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout21}
+  - {text: "go to the pantry fam", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout21}
+  - {text: "drive over to the front door plz", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout21}
+  - {text: "go to teh office then the kitchen then my bedroom", level: 1, steps: "nav office, nav kitchen, nav bedroom", location: "office", object: null, need: null, split: holdout21}
+  - {text: "robot go to the utility room ty", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout21}
+  - {text: "pls go to the balcony!!!", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout21}
+  - {text: "ok go to the study now", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout21}
+  - {text: "bring me a bevvy from the fridge", level: 2, steps: "nav fridge, bring bevvy", location: "fridge", object: "bevvy", need: null, split: holdout21}
+  - {text: "go to teh kitchen adn get the biscuit tin", level: 2, steps: "nav kitchen, take biscuit tin", location: "kitchen", object: "biscuit tin", need: null, split: holdout21}
+  - {text: "fetch my hoodie fro the bedroom", level: 2, steps: "nav bedroom, bring hoodie", location: "bedroom", object: "hoodie", need: null, split: holdout21}
+  - {text: "find my charger in the living room pls 😭", level: 2, steps: "nav living room, find charger", location: "living room", object: "charger", need: null, split: holdout21}
+  - {text: "GRAB THE FOOTBALL FROM THE GARAGE", level: 2, steps: "nav garage, take football", location: "garage", object: "football", need: null, split: holdout21}
+  - {text: "can u look for my pencil case in the dining room", level: 2, steps: "nav dining room, find pencil case", location: "dining room", object: "pencil case", need: null, split: holdout21}
+  - {text: "go to the shed and bring my helmet", level: 2, steps: "nav shed, bring helmet", location: "shed", object: "helmet", need: null, split: holdout21}
+  - {text: "bring me a packet of crisps from teh pantry bruh", level: 2, steps: "nav pantry, bring packet of crisps", location: "pantry", object: "packet of crisps", need: null, split: holdout21}
+  - {text: "get the nintendo off the sofa", level: 2, steps: "nav sofa, take nintendo", location: "sofa", object: "nintendo", need: null, split: holdout21}
+  - {text: "search for my earbuds in the hallway", level: 2, steps: "nav hallway, find earbud", location: "hallway", object: "earbud", need: null, split: holdout21}
+  - {text: "pleaseeee fetch the ketchup from the fridge", level: 2, steps: "nav fridge, bring ketchup", location: "fridge", object: "ketchup", need: null, split: holdout21}
+  - {text: "go to the attic and find my old teddy", level: 2, steps: "nav attic, find teddy", location: "attic", object: "teddy", need: null, split: holdout21}
+  - {text: "can u grab the xbox controller from the lounge", level: 2, steps: "nav lounge, take xbox controller", location: "lounge", object: "xbox controller", need: null, split: holdout21}
+  - {text: "go to the bathroom n bring my hairbrush", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout21}
+  - {text: "look for my skateboard in teh garden", level: 2, steps: "nav garden, find skateboard", location: "garden", object: "skateboard", need: null, split: holdout21}
+  - {text: "fetch the sellotape from the desk", level: 2, steps: "nav desk, bring sellotape", location: "desk", object: "sellotape", need: null, split: holdout21}
+  - {text: "go 2 the kitchen counter and get the cookie jar", level: 2, steps: "nav kitchen counter, take cookie jar", location: "kitchen counter", object: "cookie jar", need: null, split: holdout21}
+  - {text: "find my homework on the bookshelf 🙏", level: 2, steps: "nav bookshelf, find homework", location: "bookshelf", object: "homework", need: null, split: holdout21}
+  - {text: "bring me the marshmallows fro the cupboard!!!", level: 2, steps: "nav cupboard, bring marshmallow", location: "cupboard", object: "marshmallow", need: null, split: holdout21}
+  - {text: "yo go to my bedroom and grab my phone", level: 2, steps: "nav bedroom, take phone", location: "bedroom", object: "phone", need: null, split: holdout21}
+  - {text: "bring me a juice box fam", level: 3, steps: "bring juice box", location: null, object: "juice box", need: null, split: holdout21}
+  - {text: "FIND MY SHOE!!!", level: 3, steps: "find shoe", location: null, object: "shoe", need: null, split: holdout21}
+  - {text: "can u find my retainer pls 😭", level: 3, steps: "find retainer", location: null, object: "retainer", need: null, split: holdout21}
+  - {text: "pick up the lego", level: 3, steps: "take lego", location: null, object: "lego", need: null, split: holdout21}
+  - {text: "grab my water bottle", level: 3, steps: "take water bottle", location: null, object: "water bottle", need: null, split: holdout21}
+  - {text: "fetch me teh blue crayon", level: 3, steps: "bring crayon", location: null, object: "crayon", need: null, split: holdout21}
+  - {text: "bring the slime to my bedroom", level: 3, steps: "bring slime > bedroom", location: null, object: "slime", need: null, split: holdout21}
+  - {text: "look for my tablet pleaseeee", level: 3, steps: "find tablet", location: null, object: "tablet", need: null, split: holdout21}
+  - {text: "hand me the glue stick bruh", level: 3, steps: "bring glue stick", location: null, object: "glue stick", need: null, split: holdout21}
+  - {text: "get my backpack", level: 3, steps: "take backpack", location: null, object: "backpack", need: null, split: holdout21}
+  - {text: "can u bring me a banana", level: 3, steps: "bring banana", location: null, object: "banana", need: null, split: holdout21}
+  - {text: "bring my socks to teh laundry room", level: 3, steps: "bring sock > laundry room", location: null, object: "sock", need: null, split: holdout21}
+  - {text: "pick up my pokemon cards", level: 3, steps: "take pokemon card", location: null, object: "pokemon card", need: null, split: holdout21}
+  - {text: "FETCH THE CHARGER", level: 3, steps: "bring charger", location: null, object: "charger", need: null, split: holdout21}
+  - {text: "find teh cat toy", level: 3, steps: "find cat toy", location: null, object: "cat toy", need: null, split: holdout21}
+  - {text: "gimme the popcorn", level: 3, steps: "bring popcorn", location: null, object: "popcorn", need: null, split: holdout21}
+  - {text: "grab the frisbee 🙏", level: 3, steps: "take frisbee", location: null, object: "frisbee", need: null, split: holdout21}
+  - {text: "bring the hot chocolate to the sofa", level: 3, steps: "bring hot chocolate > sofa", location: null, object: "hot chocolate", need: null, split: holdout21}
+  - {text: "look for my glasses pls", level: 3, steps: "find glasses", location: null, object: "glasses", need: null, split: holdout21}
+  - {text: "pass me the salt plz", level: 3, steps: "bring salt", location: null, object: "salt", need: null, split: holdout21}
+  - {text: "im staaarving 😭", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout21}
+  - {text: "soooo thirstyyy rn", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout21}
+  - {text: "my hands r all sticky from the slime", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout21}
+  - {text: "i'm bored out of my mind", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout21}
+  - {text: "its SO dark in here i cant see nuthin", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout21}
+  - {text: "bruh im freezinggg", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout21}
+  - {text: "oops i spilled my juice all over teh floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout21}
+  - {text: "i wanna draw a dragon 🐉", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout21}
+  - {text: "i wanna listen to some tunes", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout21}
+  - {text: "i need to ring my nan", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout21}
+  - {text: "im sooo sleepy i need a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout21}
+  - {text: "just got soaked in teh rain lol", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout21}
+  - {text: "i need to cut out pics for my school project", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout21}
+  - {text: "i wanna watch cartoons!!!", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout21}
+  - {text: "my poster keeps falling off the wall, need to stick it back up", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout21}
+  - {text: "gotta brush my teeth b4 bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout21}
+  - {text: "i need to email my teacher about the trip", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout21}
+  - {text: "i got sooo many toys to carry upstairs, need smth to put them in", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout21}
+  - {text: "i need to wake up super early tmrw for the school trip", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout21}
+  - {text: "i wanna read a story", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout21}
+  - {text: "!!!", reject: EMPTY, split: holdout21}
+  - {text: "ummm...", reject: EMPTY, split: holdout21}
+  - {text: "asdfghjkl", reject: NONSENSE, split: holdout21}
+  - {text: "ur so cool robot lol", reject: NONSENSE, split: holdout21}
+  - {text: "my dog is teh best dog ever", reject: NONSENSE, split: holdout21}
+  - {text: "feed my hamster pls", reject: UNKNOWN_ACTION, split: holdout21}
+  - {text: "tidy my room for me pleaseeee 🙏", reject: UNKNOWN_ACTION, split: holdout21}
+  - {text: "open the back door bruh", reject: UNKNOWN_ACTION, split: holdout21}
+  - {text: "wots the wifi password?", reject: QUESTION, split: holdout21}
+  - {text: "what time does school start tmrw?", reject: QUESTION, split: holdout21}
+  - {text: "how old r u robot??", reject: QUESTION, split: holdout21}
+  - {text: "DONT go in my room!!!", reject: NEGATION, split: holdout21}
+  - {text: "dont bring me the broccoli 🤢", reject: NEGATION, split: holdout21}
+  - {text: "find my little sister shes hiding", reject: OUT_OF_SCOPE, split: holdout21}
+  - {text: "follow me fam!!!", reject: OUT_OF_SCOPE, split: holdout21}
+  - {text: "put my cereal bowl in the sink", reject: OUT_OF_SCOPE, split: holdout21}
+  - {text: "fetch me", reject: MISSING_TARGET, split: holdout21}
+  - {text: "go to pls", reject: MISSING_TARGET, split: holdout21}
+  - {text: "ok so like yesterday me and my bestie were playing minecraft adn we built this massive castle with a moat and everything and then my little brother came in and he was being soooo annoying and he unplugged the xbox and we lost everything and mum said it was my fault which is SO unfair so anyway can u maybe go to the living room and get the controller 😭", reject: TOO_LONG, split: holdout21}
+  - {text: "bruh ok listen so tmrw is my friend's birthday party and i need to bring a present but i dont know what to get her cuz she likes horses and slime and also k-pop and i was thinking maybe a hoodie but my mum says thats too expensive so maybe a book or something idk what do u think and also can u find my wrapping paper somewhere", reject: TOO_LONG, split: holdout21}
+# holdout22: written blind, 100 commands with rare rooms, furniture and objects. First look, with the
+# parser of commit b171dea: L1 23/25, L2 23/25, L3 22/25, L4 15/15, rejections 8/10. Its failures were
+# then read: no longer blind.
+  - {text: "head over to the snug", level: 1, steps: "nav snug", location: "snug", object: null, need: null, split: holdout22}
+  - {text: "could you pop into the boot room please", level: 1, steps: "nav boot room", location: "boot room", object: null, need: null, split: holdout22}
+  - {text: "first go to the mudroom, after that the scullery, and finally the orangery", level: 1, steps: "nav mudroom, nav scullery, nav orangery", location: "mudroom", object: null, need: null, split: holdout22}
+  - {text: "make your way up to the box room", level: 1, steps: "nav box room", location: "box room", object: null, need: null, split: holdout22}
+  - {text: "go down to the wine cellar", level: 1, steps: "nav wine cellar", location: "wine cellar", object: null, need: null, split: holdout22}
+  - {text: "roll over to the credenza", level: 1, steps: "nav credenza", location: "credenza", object: null, need: null, split: holdout22}
+  - {text: "please go to the den and then to the games room", level: 1, steps: "nav den, nav games room", location: "den", object: null, need: null, split: holdout22}
+  - {text: "move next to the chaise longue", level: 1, steps: "nav chaise longue", location: "chaise longue", object: null, need: null, split: holdout22}
+  - {text: "navigate to the home gym", level: 1, steps: "nav home gym", location: "home gym", object: null, need: null, split: holdout22}
+  - {text: "I'd like you to go into the walk-in wardrobe", level: 1, steps: "nav walk-in wardrobe", location: "walk-in wardrobe", object: null, need: null, split: holdout22}
+  - {text: "visit the orangery, then the loft conversion", level: 1, steps: "nav orangery, nav loft conversion", location: "orangery", object: null, need: null, split: holdout22}
+  - {text: "head to the en suite", level: 1, steps: "nav en suite", location: "en suite", object: null, need: null, split: holdout22}
+  - {text: "go over to the tallboy", level: 1, steps: "nav tallboy", location: "tallboy", object: null, need: null, split: holdout22}
+  - {text: "start at the breakfast nook, then carry on to the sideboard", level: 1, steps: "nav breakfast nook, nav sideboard", location: "breakfast nook", object: null, need: null, split: holdout22}
+  - {text: "travel to the hall stand", level: 1, steps: "nav hall stand", location: "hall stand", object: null, need: null, split: holdout22}
+  - {text: "please proceed to the bureau", level: 1, steps: "nav bureau", location: "bureau", object: null, need: null, split: holdout22}
+  - {text: "go stand by the ottoman", level: 1, steps: "nav ottoman", location: "ottoman", object: null, need: null, split: holdout22}
+  - {text: "go first to the larder and then to the utility room", level: 1, steps: "nav larder, nav utility room", location: "larder", object: null, need: null, split: holdout22}
+  - {text: "would you go into the snug and after that into the den", level: 1, steps: "nav snug, nav den", location: "snug", object: null, need: null, split: holdout22}
+  - {text: "get yourself over to the games room", level: 1, steps: "nav games room", location: "games room", object: null, need: null, split: holdout22}
+  - {text: "go to the console table", level: 1, steps: "nav console table", location: "console table", object: null, need: null, split: holdout22}
+  - {text: "make a trip to the wine cellar, then the pantry, and finally back to the kitchen", level: 1, steps: "nav wine cellar, nav pantry, nav kitchen", location: "wine cellar", object: null, need: null, split: holdout22}
+  - {text: "kindly go to the footstool", level: 1, steps: "nav footstool", location: "footstool", object: null, need: null, split: holdout22}
+  - {text: "drive to the cloakroom", level: 1, steps: "nav cloakroom", location: "cloakroom", object: null, need: null, split: holdout22}
+  - {text: "go up to the loft conversion, then down to the sunroom", level: 1, steps: "nav loft conversion, nav sunroom", location: "loft conversion", object: null, need: null, split: holdout22}
+  - {text: "go to the scullery and fetch the mandoline slicer", level: 2, steps: "nav scullery, bring mandoline slicer", location: "scullery", object: "mandoline slicer", need: null, split: holdout22}
+  - {text: "find the garlic press in the breakfast nook", level: 2, steps: "nav breakfast nook, find garlic press", location: "breakfast nook", object: "garlic press", need: null, split: holdout22}
+  - {text: "grab the tea strainer from the sideboard", level: 2, steps: "nav sideboard, take tea strainer", location: "sideboard", object: "tea strainer", need: null, split: holdout22}
+  - {text: "bring me the shoehorn by the hall stand", level: 2, steps: "nav hall stand, bring shoehorn", location: "hall stand", object: "shoehorn", need: null, split: holdout22}
+  - {text: "could you get the nutcracker off the credenza", level: 2, steps: "nav credenza, take nutcracker", location: "credenza", object: "nutcracker", need: null, split: holdout22}
+  - {text: "look for the lint roller in the walk-in wardrobe", level: 2, steps: "nav walk-in wardrobe, find lint roller", location: "walk-in wardrobe", object: "lint roller", need: null, split: holdout22}
+  - {text: "head to the boot room and pick up the tin of shoe polish", level: 2, steps: "nav boot room, take tin of shoe polish", location: "boot room", object: "tin of shoe polish", need: null, split: holdout22}
+  - {text: "fetch the bike pump from the mudroom", level: 2, steps: "nav mudroom, bring bike pump", location: "mudroom", object: "bike pump", need: null, split: holdout22}
+  - {text: "go into the den and locate the glue gun", level: 2, steps: "nav den, find glue gun", location: "den", object: "glue gun", need: null, split: holdout22}
+  - {text: "search the box room for the stud finder", level: 2, steps: "nav box room, find stud finder", location: "box room", object: "stud finder", need: null, split: holdout22}
+  - {text: "bring me the pumice stone from the en suite", level: 2, steps: "nav en suite, bring pumice stone", location: "en suite", object: "pumice stone", need: null, split: holdout22}
+  - {text: "hand me the loofah from the shower room", level: 2, steps: "nav shower room, bring loofah", location: "shower room", object: "loofah", need: null, split: holdout22}
+  - {text: "go to the orangery and get the plant mister", level: 2, steps: "nav orangery, take plant mister", location: "orangery", object: "plant mister", need: null, split: holdout22}
+  - {text: "there's a corkscrew in the wine cellar, fetch it for me", level: 2, steps: "nav wine cellar, bring corkscrew", location: "wine cellar", object: "corkscrew", need: null, split: holdout22}
+  - {text: "first go to the games room, after that look for the cue chalk", level: 2, steps: "nav games room, find cue chalk", location: "games room", object: "cue chalk", need: null, split: holdout22}
+  - {text: "pop down to the home gym and grab my skipping rope", level: 2, steps: "nav home gym, take skipping rope", location: "home gym", object: "skipping rope", need: null, split: holdout22}
+  - {text: "take the salad spinner out of the dresser", level: 2, steps: "nav dresser, take salad spinner", location: "dresser", object: "salad spinner", need: null, split: holdout22}
+  - {text: "fetch the pestle and mortar from the scullery", level: 2, steps: "nav scullery, bring pestle and mortar", location: "scullery", object: "pestle and mortar", need: null, split: holdout22}
+  - {text: "can you find the hot glue sticks in the bureau", level: 2, steps: "nav bureau, find hot glue stick", location: "bureau", object: "hot glue stick", need: null, split: holdout22}
+  - {text: "bring me the puzzle book from the snug", level: 2, steps: "nav snug, bring puzzle book", location: "snug", object: "puzzle book", need: null, split: holdout22}
+  - {text: "go to the tallboy and look for my cufflinks", level: 2, steps: "nav tallboy, find cufflink", location: "tallboy", object: "cufflink", need: null, split: holdout22}
+  - {text: "could you bring the egg separator from the larder", level: 2, steps: "nav larder, bring egg separator", location: "larder", object: "egg separator", need: null, split: holdout22}
+  - {text: "go to the console table and pick up the letter opener", level: 2, steps: "nav console table, take letter opener", location: "console table", object: "letter opener", need: null, split: holdout22}
+  - {text: "give me the sewing kit from the ottoman", level: 2, steps: "nav ottoman, bring sewing kit", location: "ottoman", object: "sewing kit", need: null, split: holdout22}
+  - {text: "go to the boot room, then to the mudroom, and fetch the dog lead", level: 2, steps: "nav boot room, nav mudroom, bring dog lead", location: "boot room", object: "dog lead", need: null, split: holdout22}
+  - {text: "could you fetch me the garlic press", level: 3, steps: "bring garlic press", location: null, object: "garlic press", need: null, split: holdout22}
+  - {text: "find the nutcracker", level: 3, steps: "find nutcracker", location: null, object: "nutcracker", need: null, split: holdout22}
+  - {text: "pick up the lint roller", level: 3, steps: "take lint roller", location: null, object: "lint roller", need: null, split: holdout22}
+  - {text: "hand me a tea strainer please", level: 3, steps: "bring tea strainer", location: null, object: "tea strainer", need: null, split: holdout22}
+  - {text: "look for my shoehorn", level: 3, steps: "find shoehorn", location: null, object: "shoehorn", need: null, split: holdout22}
+  - {text: "grab the bike pump", level: 3, steps: "take bike pump", location: null, object: "bike pump", need: null, split: holdout22}
+  - {text: "take the glue gun to the box room", level: 3, steps: "bring glue gun > box room", location: null, object: "glue gun", need: null, split: holdout22}
+  - {text: "deliver the tin of shoe polish to the boot room", level: 3, steps: "bring tin of shoe polish > boot room", location: null, object: "tin of shoe polish", need: null, split: holdout22}
+  - {text: "search for the stud finder", level: 3, steps: "find stud finder", location: null, object: "stud finder", need: null, split: holdout22}
+  - {text: "get the pumice stone", level: 3, steps: "take pumice stone", location: null, object: "pumice stone", need: null, split: holdout22}
+  - {text: "I'd like the loofah, please bring it over", level: 3, steps: "bring loofah", location: null, object: "loofah", need: null, split: holdout22}
+  - {text: "bring the salad spinner to the scullery", level: 3, steps: "bring salad spinner > scullery", location: null, object: "salad spinner", need: null, split: holdout22}
+  - {text: "locate the pestle and mortar", level: 3, steps: "find pestle and mortar", location: null, object: "pestle and mortar", need: null, split: holdout22}
+  - {text: "fetch me some hot glue sticks", level: 3, steps: "bring hot glue stick", location: null, object: "hot glue stick", need: null, split: holdout22}
+  - {text: "give me the melon baller", level: 3, steps: "bring melon baller", location: null, object: "melon baller", need: null, split: holdout22}
+  - {text: "pass me the zester", level: 3, steps: "bring zester", location: null, object: "zester", need: null, split: holdout22}
+  - {text: "please find the cherry pitter", level: 3, steps: "find cherry pitter", location: null, object: "cherry pitter", need: null, split: holdout22}
+  - {text: "pick up the boot jack", level: 3, steps: "take boot jack", location: null, object: "boot jack", need: null, split: holdout22}
+  - {text: "bring the foam roller to the home gym", level: 3, steps: "bring foam roller > home gym", location: null, object: "foam roller", need: null, split: holdout22}
+  - {text: "track down the spirit level", level: 3, steps: "find spirit level", location: null, object: "spirit level", need: null, split: holdout22}
+  - {text: "carry the decanter to the wine cellar", level: 3, steps: "bring decanter > wine cellar", location: null, object: "decanter", need: null, split: holdout22}
+  - {text: "first grab the mandoline slicer, after that the garlic press", level: 3, steps: "take mandoline slicer, take garlic press", location: null, object: "mandoline slicer", need: null, split: holdout22}
+  - {text: "fetch the fondue set for me", level: 3, steps: "bring fondue set", location: null, object: "fondue set", need: null, split: holdout22}
+  - {text: "could you look for the seam ripper", level: 3, steps: "find seam ripper", location: null, object: "seam ripper", need: null, split: holdout22}
+  - {text: "bring the shoehorn to the walk-in wardrobe", level: 3, steps: "bring shoehorn > walk-in wardrobe", location: null, object: "shoehorn", need: null, split: holdout22}
+  - {text: "I'm parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout22}
+  - {text: "my stomach is rumbling", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout22}
+  - {text: "I fancy brewing a pot of coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout22}
+  - {text: "it's absolutely freezing in here", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout22}
+  - {text: "I can't see a thing, it's pitch black", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout22}
+  - {text: "I'm worn out and could do with a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout22}
+  - {text: "I've knocked my juice over and it's all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout22}
+  - {text: "I want to bang a nail into the wall", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout22}
+  - {text: "my hands are filthy", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout22}
+  - {text: "I just got caught in the rain and I'm dripping wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout22}
+  - {text: "I need to ring my sister", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout22}
+  - {text: "I want to know how wide this doorway is", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout22}
+  - {text: "the guests are here and I need to hand round the nibbles", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout22}
+  - {text: "I'd like something to read", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout22}
+  - {text: "I need to cut this plank of wood in half", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout22}
+  - {text: "erm, well, hmm...", reject: EMPTY, split: holdout22}
+  - {text: "the orangery looks lovely in the spring", reject: NONSENSE, split: holdout22}
+  - {text: "polish the sideboard", reject: UNKNOWN_ACTION, split: holdout22}
+  - {text: "wind the grandfather clock in the hall", reject: UNKNOWN_ACTION, split: holdout22}
+  - {text: "is the wine cellar downstairs?", reject: QUESTION, split: holdout22}
+  - {text: "don't touch the mandoline slicer", reject: NEGATION, split: holdout22}
+  - {text: "put the garlic press in the dresser drawer", reject: OUT_OF_SCOPE, split: holdout22}
+  - {text: "take me to the snug", reject: OUT_OF_SCOPE, split: holdout22}
+  - {text: "could you fetch me", reject: MISSING_TARGET, split: holdout22}
+  - {text: "so the thing is that yesterday my aunt came round and she left a whole load of her stuff in the snug and in the boot room and also some in the mudroom and I was wondering whether at some point this afternoon, if you are not too busy, you might possibly go through all of it and work out what belongs to her and what is ours", reject: TOO_LONG, split: holdout22}

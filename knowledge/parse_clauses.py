@@ -101,8 +101,9 @@ def inherit_verbs(clauses: list[Clause]) -> list[Clause]:
 
 
 def is_statement(tokens: list[Token]) -> bool:
-    if tokens[0].lower_ in _STATEMENT_OPENERS:
-        return True
+    if tokens[0].lower_ in _STATEMENT_OPENERS and not (
+            tokens[0].tag_ == "PRP$" and len(tokens) <= 3 and all(t.pos_ in {"NOUN", "PROPN", "ADJ"} for t in tokens[1:])):
+        return True  # but "(then) my bedroom" is a place, no statement
     if len(tokens) > 2 and tokens[0].lower_ == "time" and tokens[1].lower_ == "for":
         return True  # "time for a cuppa"
     inside = {t.i for t in tokens}
@@ -278,6 +279,9 @@ class ClauseReader:
             return Clause(None, None, kind="statement", span=span)  # "... before ordering curtains"
         if not negated and _intends(verb_tok, tokens, i):
             return Clause(None, None, kind="statement", span=span)  # "going to have a nap"
+        if (not negated and i == 0 and verb_tok.pos_ == "ADJ" and verb_tok.dep_ == "conj"
+                and verb_tok.head.i < span.start and listed is None):
+            return Clause(None, None, kind="statement", span=span)  # "... red-faced and desperate for a drink"
         if not negated and _past_without_subject(verb_tok, tokens, i):
             return Clause(None, None, kind="statement", span=span)  # "just got out of the shower"
         if listed is None and not said_as_verb:

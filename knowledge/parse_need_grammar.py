@@ -36,7 +36,8 @@ def wanted_action(span: Span) -> tuple[Token, str] | None:
     Subordinate clauses ('before I forget it') are left out; the one who wants is the speaker or
     someone of the house (``household_subject``), or it is the speaker's "let's"."""
     for tok in span:
-        if tok.pos_ != "VERB" or tok.tag_ not in {"VB", "VBP"}:
+        fancied = tok.tag_ == "VBG" and tok.dep_ == "xcomp" and tok.head.lemma_.lower() == "fancy"  # "I fancy listening to ..."
+        if tok.pos_ != "VERB" or (tok.tag_ not in {"VB", "VBP"} and not fancied):
             continue
         frame = tok.head if tok.dep_ == "xcomp" else tok
         if tok.dep_ == "conj" and tok.head.dep_ == "xcomp":
@@ -48,7 +49,7 @@ def wanted_action(span: Span) -> tuple[Token, str] | None:
                                                               for c in tok.children)  # "let's brew some tea"
         if suggested:
             frame = tok
-        elif frame is not tok and frame.lemma_.lower() not in WANT_FRAMES and frame.lower_ not in WANT_FRAMES:
+        elif frame is not tok and frame.lemma_.lower() not in WANT_FRAMES and frame.lower_ not in WANT_FRAMES and not fancied:
             continue  # (the lemma of "I've got to" is get)
         elif frame is not tok and frame.lemma_.lower() in rules.LIKING_VERBS and not rules.wants(frame):
             continue  # "I like to read in bed" is a habit
@@ -192,6 +193,8 @@ def told_of_others(span: Span) -> bool:
         return False
     if not all(of_the_household(c) for c in subjects):
         return False  # things that happened in the house are situations: "the lights went out"
+    if root.lemma_.lower() == "keep" and any(c.tag_ == "VBG" for c in root.children):
+        return False  # going on now: "grandma keeps shivering"
     return root.tag_ == "VBD" or (root.tag_ == "VBZ" and root.lemma_ != "be" and root.lemma_.lower() not in WANTING)
 
 

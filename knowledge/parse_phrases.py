@@ -135,8 +135,8 @@ class PhraseReader:
             # the hole *punch*" (tagged "the hole" that "punch"es)
             if (tok.tag_ == "VB" and 2 <= j and tokens[j - 1].pos_ == "NOUN" and tokens[j - 2].lower_ in _DETERMINERS
                     and (j + 1 == len(tokens) or tokens[j + 1].pos_ in {"ADP", "PUNCT"})
-                    and self._lexicon.relatives(tok.lower_, "n")):
-                found.add(tok.i)
+                    and (self._lexicon.relatives(tok.lower_, "n") or not self._lexicon.knows(tok.lower_))):
+                found.add(tok.i)  # or a word WordNet lacks: "the cherry *pitter*"
         for tok in tokens:
             misread = tok.pos_ == "VERB" or (tok.pos_ == "ADV" and tok.dep_ in {"dobj", "pobj"})  # "grab a *brolly*"
             if (misread and tok.i not in label_at and tok.is_alpha and self._lexicon.relatives(tok.lower_, "n")

@@ -13,7 +13,7 @@ import re
 _LEAD = re.compile(
     r"^(?:(?:hey|hi|hello|ok|okay|oh|oops|so|um+|uh+|erm+|er|hmm+|well|alright|all right|right|now|yo|robot|errand|"
     r"buddy|bot|please|kindly|first(?: of all)?|and|then|also|just|quickly|actually|next|finally|y'all|you guys|"
-    r"dear robot|excuse me|sorry|thank you|thanks|cheers|ignore me|never ?mind|forget it|no worries"
+    r"dear robot|excuse me|sorry|thank you|thanks|cheers|ignore me|never ?mind|forget it|no worries|bruh|fam|bro|omg|lol"
     # a word of address before the request, said without a comma in speech: "please dear bring me ..."
     r"|(?:dear|love|darling|sweetie|sweetheart|mate|pal)(?=[,!.]|\s+(?:please|could|can|would|will|go|bring|fetch|"
     r"get|grab|find|take|pick|head|look|hand|pass|run|pop)\b))\b[,!.:;]*\s*)+",
@@ -23,15 +23,18 @@ _LEAD = re.compile(
 _SHORTHAND = {"teh": "the", "hte": "the", "u": "you", "ur": "your", "pls": "please", "plz": "please",
               "pleez": "please", "thx": "thanks", "ty": "thanks", "n": "and", "r": "are", "im": "i'm",
               "gimme": "give me", "lemme": "let me", "ya": "you", "outta": "out of", "plees": "please",
-              "pleese": "please", "thanx": "thanks"}
+              "pleese": "please", "thanx": "thanks", "adn": "and", "nad": "and", "rn": "right now",
+              "tho": "though", "u2": "you too"}
 # A letter said three times or more is said once: "pleeease", "quiiick" (no English word has one).
 _ELONGATED = re.compile(r"([a-z])\1{2,}", re.IGNORECASE)
 _SHORTHAND_WORD = re.compile(r"(?<![\w'])(" + "|".join(_SHORTHAND) + r")(?![\w'])", re.IGNORECASE)
 _DIGIT_WORD = re.compile(r"(?<=\w )([24])(?= (?:the|a|an|my|me|your|our|us)\b)", re.IGNORECASE)
 # The same slips as a speech recogniser writes them: "roll over two the study", "the charger form
 # the bedroom" (no English phrase has "two the" or a noun's "form the").
-_SOUNDALIKE = re.compile(r"(?<=\w )(two|too|four|form)(?= (?:the|my|your|our)\b)", re.IGNORECASE)
-_SOUNDALIKE_WORD = {"two": "to", "too": "to", "four": "for", "form": "from"}
+_SOUNDALIKE = re.compile(r"(?<=\w )(two|too|four|form|fro|frm)(?= (?:the|my|your|our|teh)\b)", re.IGNORECASE)
+_SOUNDALIKE_WORD = {"two": "to", "too": "to", "four": "for", "form": "from", "fro": "from", "frm": "from"}
+# Pictographs say nothing errand needs: "grab the frisbee 🙏".
+_PICTOGRAPHS = re.compile("[\U0001F000-\U0001FAFF\u2600-\u27BF\uFE0F\u200D]+")
 _NOT_BEFORE_SOUNDALIKE = frozenset({"the", "a", "an", "this", "that", "my", "your", "our", "to", "will", "can", "me"})
 # Hesitations inside a command ("get the, uh, the corkscrew") and the word said twice around them.
 _HESITATION = re.compile(r"(?:^|(?<=[\s,]))(?:uh+|um+|erm+|er|uhm|ehm+|hmm+)\b[,.]*\s*", re.IGNORECASE)
@@ -43,7 +46,7 @@ _RESTART = re.compile(r"^(?:[\w']+ ){0,4}?(?:uh+|um+|erm+|er)[,.]*\s+(?=(?:could
                       re.IGNORECASE)
 # Thinking aloud before the request: "let me think, go to the porch", "let's see ... bring me".
 _THINKING_ALOUD = re.compile(r"^(?:let me|let's|lets) (?:think|see)\b[,.!]*\s*(?=\w)", re.IGNORECASE)
-_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er|uhm|ehm+|hm+|mm+|ah+)\b[\s,.!?;:-]*)+$", re.IGNORECASE)
+_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er|uhm|ehm+|hm+|mm+|ah+|well)\b[\s,.!?;:-]*)+$", re.IGNORECASE)
 # A self-correction: "go to the kitchen, no, the dining room" -> "go to the dining room". The
 # correction must open with a determiner, so "a glass, no ice" is left alone.
 _CORRECTION = re.compile(
@@ -56,7 +59,7 @@ _DETERMINER = re.compile(r"\b(?:the|a|an|my|your|our|that|this)\b", re.IGNORECAS
 _WISH = (r"(?:it(?:'d| would)? be (?:great|brilliant|lovely|nice|good|amazing|awesome|wonderful|fab|fantastic|handy|"
          r"helpful|super|ace|grand|perfect|a big help|a help)|i(?:'d| would) (?:love|like|appreciate) it"
          r"|i(?:'d| would) be (?:most |very |really |so |ever so )?(?:grateful|thankful|obliged|glad|happy|delighted))"
-         r" if you ")
+         r" if you(?:'d|'ll)? ")
 _FRAME = re.compile(
     r"^(?:would you mind(?: please)?\s+"
     r"|(?:could|can|would|will|won't|wouldn't|cannot|can't) you(?: please| kindly| maybe| possibly| perhaps"
@@ -96,12 +99,21 @@ _TRAIL = re.compile(
     r"many thanks|ta|real quick|(?:as )?(?:quick|fast|soon) as you can|fast|on the double|(?:and )?be quick(?: about it)?|(?:and )?hurry(?: up)?|(?:and )?be careful(?: with it)?|chop chop)"
     # a word of address only after a comma: "bring the jar of honey" keeps its honey
     r"|(?:,|(?<=please)|(?<=thanks))\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|"
-    r"sunshine|darling|eh|alright|lad|lass|son|kiddo|hun|hon|babe|bro|dude|sir|madam|ma'am))+"
+    r"sunshine|darling|eh|alright|lad|lass|son|kiddo|hun|hon|babe|bro|dude|sir|madam|ma'am|young man|young lady|my dear"
+    r"|my love|sweetheart)"
+    r"|\s+(?:fam|bruh|lol|lmao|omg|xx+|x))+"
     r"[\s.!?]*$"
     r"|[\s.!]+$",
     re.IGNORECASE,
 )
-_MAKE_WAY = re.compile(r"\bmake (?:(?:your|my|its) way|yourself(?= to\b))", re.IGNORECASE)  # "make yourself to": a translation
+_MAKE_WAY = re.compile(r"\b(?:make (?:(?:your|my|its) way|yourself(?= to\b)|a (?:quick )?(?:trip|journey|dash|beeline|run)(?= to\b))"
+                       r"|pay a (?:quick )?visit(?= to\b)|(?:move|get|shift) (?:your|ur) (?:butt|bum|behind|backside|self)"
+                       r"(?= (?:to|into|over|up|down)\b))", re.IGNORECASE)
+# "start at the breakfast nook, then ...": the first place of a tour.
+_START_AT = re.compile(r"^(?:start|begin)(?: off)? (?:at|in|by|with) ", re.IGNORECASE)
+# Who is speaking, said first: "Carer here, go to ...", "it's Mum here."
+_SPEAKER_HERE = re.compile(r"^(?:it's |this is )?(?:[A-Z][\w']* ){0,2}(?:[A-Z][\w']*|(?i:carer|nurse|mum|mom|dad|staff|"
+                           r"doctor|grandma|grandpa|gran|nan|me)) here[,.!:;]+\s*(?=\w)")  # "make yourself to": a translation
 # The place said first, the request after it without a comma: "in the pantry search for the jam".
 _PLACE_FIRST = re.compile(r"^((?:in|from|on|at|inside|under|out of) (?:the |my |our )?[\w' -]{1,30}?) "
                           r"(?=(?:search|look|bring|fetch|get|grab|find|take|pick|hand|give|carry|check)\b)", re.IGNORECASE)
@@ -129,7 +141,7 @@ _HAPPEN_TO = re.compile(r"^((?:would|do|did|could) you) happen to\b", re.IGNOREC
 
 def strip_polite(text: str) -> str:
     """The request without greetings, politeness frames and trailing 'please'; '?' is kept."""
-    body = _SPACES.sub(" ", text.strip().replace("’", "'"))
+    body = _SPACES.sub(" ", _PICTOGRAPHS.sub(" ", text).strip().replace("’", "'"))
     body = _SHORTHAND_WORD.sub(lambda m: _SHORTHAND[m.group(1).lower()], _ELONGATED.sub(r"\1", body))
     body = _DIGIT_WORD.sub(lambda m: "to" if m.group(1) == "2" else "for", body)
     body = _SOUNDALIKE.sub(_heard_as, body)
@@ -138,7 +150,7 @@ def strip_polite(text: str) -> str:
     body = _THINKING_ALOUD.sub("", _REPEATED_WORDS.sub(r"\1", body))
     body = correct_self(body)
     body = _WHERE_TO_GO.sub(r"go to \1", body)
-    body = _LET_ME.sub("I want to ", body)
+    body = _LET_ME.sub("I want to ", _START_AT.sub("go to ", _SPEAKER_HERE.sub("", body)))
     body = _ADDRESS_BETWEEN_COMMAS.sub(",", _COULD_DO_WITH.sub(r"\1 need", body))
     body = _DEGREE_FIRST.sub(r"it's \1", body)
     body = _YOU_BEFORE_VERB.sub(r"\1", _PLACE_THEN_GO.sub(r"go \1", _ME_FOR_I.sub(r"I \1", body)))
@@ -252,7 +264,7 @@ DESCRIPTIVE_ADJECTIVES = frozenset(
     large tiny huge clean dirty empty full old new cold hot warm fresh nice favourite favorite other same
     wooden plastic metal heavy long short whole entire cute broken open closed wet dry own last first second
     third next usual spare extra good best lovely beautiful pretty clear sharp blunt round square tall
-    light dark""".split()
+    light dark tartan woolly woollen knitted fluffy soft striped spotty checked plaid velvet leather cotton""".split()
 )
 
 WANT_VERBS = frozenset("want need like love use fancy crave desire require prefer wish".split())

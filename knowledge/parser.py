@@ -141,6 +141,8 @@ class CommandParser:
             elif clause.kind == "statement":
                 statements.append(clause)
             elif clause.kind == "command" and clause.verb is None and not clause.negated:
+                if _all_a_need_word(clause, need_spans):
+                    statements.append(clause)  # "thirsty", "soooo thirsty rn": the tagger's name, a state
                 continue  # a bare phrase, tried last
             elif clause.kind == "command":
                 error = _check_command(clause, self._lexicon)
@@ -282,7 +284,8 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
     people = [p.text for k, p in enumerate(clause.phrases) if p.role == "person" and p.text not in rejections.ANIMALS
               and not _after_its_thing(clause.phrases, k)]
     if cannot and clause.span is not None:  # "tell the kids their tea is ready"
-        people += [t.lower_ for t in clause.span if t.pos_ == "NOUN" and t.lower_ in rejections.PEOPLE - rejections.ANIMALS]
+        people += [t.lower_ for t in clause.span if t.pos_ == "NOUN" and t.lower_ in rejections.PEOPLE - rejections.ANIMALS
+                   and not (t.dep_ == "compound" and lexicon.knows(f"{t.lower_} {t.head.lower_}"))]  # "the grandfather clock"
     if people:  # "wake up my son": whatever the verb, the request is about a person
         return rejections.out_of_scope(f"a request about a person ({people[0]})")
     if clause.verb_class in {VerbClass.TAKE, VerbClass.BRING, VerbClass.NAVIGATE} and _guides_the_user(clause):
@@ -297,6 +300,14 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
     if about:
         return rejections.out_of_scope(f"a request about a person ({about[0].text})")
     return None
+
+
+def _all_a_need_word(clause: Clause, need_spans: list[Span]) -> bool:
+    """Whether a verbless clause is nothing but a need's label ("thirsty", "starving")."""
+    if clause.span is None:
+        return False
+    words = [t for t in clause.span if not t.is_punct]
+    return bool(words) and any(s.start <= words[0].i and words[-1].i < s.end for s in need_spans)
 
 
 def _ones_own(clause: Clause) -> bool:

@@ -566,3 +566,24 @@ def test_broken_english_parts_of_places_and_foreign_names(parser: CommandParser,
     """"me need", a place before "you go", "please you bring it"; the side of a sofa is the sofa;
     a plural English does not have is kept as said."""
     assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("go 2 the office fam", ["navigate:office"]),
+        ("bruh just go to the kitchen adn then the office", ["navigate:kitchen", "navigate:office"]),
+        ("grab the cup fro the kitchen 🙏", ["navigate:kitchen", "search:cup", "approach:cup", "grasp_ready:cup"]),
+        ("move ur butt to the office 😂", ["navigate:office"]),
+        ("go to teh office then the kitchen then my bedroom", ["navigate:office", "navigate:kitchen", "navigate:bedroom"]),
+        ("start at the kitchen, then carry on to the office", ["navigate:kitchen", "navigate:office"]),
+        ("make a trip to the kitchen, then the office", ["navigate:kitchen", "navigate:office"]),
+        ("Carer here, go to the kitchen and then the office", ["navigate:kitchen", "navigate:office"]),
+        ("I'd be ever so grateful if you'd go to the office", ["navigate:office"]),
+        ("Kindly proceed to the office, young man.", ["navigate:office"]),
+        ("bring me the tartan blanket", [s.format("blanket") for s in FETCH]),
+        ("please find the cherry pitter", ["search:cherry pitter", "approach:cherry pitter"]),
+    ],
+)
+def test_chat_slang_care_home_speech_and_rare_names(parser: CommandParser, command: str, steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps

@@ -140,3 +140,23 @@ def test_a_want_of_ones_own_thing_is_that_thing() -> None:
 
     request = load_parser().parse("I need my umbrella")
     assert (request.level, request.object) == (3, "umbrella")
+
+
+@pytest.mark.parametrize(("statement", "need"), [
+    ("soooo thirstyyy rn", "thirst"),                                        # the need word alone
+    ("grandma keeps shivering in her armchair", "keeping_warm"),             # going on now, not a habit
+    ("the kids came in red-faced and desperate for a drink", "thirst"),      # a coordinated state
+    ("I fancy listening to a bit of Vera Lynn", "music"),                    # "fancy" + a gerund is a want
+])
+def test_states_said_short_ongoing_coordinated_or_fancied(statement: str, need: str) -> None:
+    from knowledge.parser import load_parser
+
+    assert load_parser().parse(statement).need == need
+
+
+def test_a_compound_name_with_a_person_word_is_no_person() -> None:
+    from knowledge.parser import load_parser
+
+    with pytest.raises(CommandError) as caught:
+        load_parser().parse("wind the grandfather clock in the hall")
+    assert caught.value.code == "UNKNOWN_ACTION"  # a clock, not a request about a grandfather
