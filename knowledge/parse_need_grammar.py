@@ -143,6 +143,24 @@ def household_subject(verb: Token) -> bool:
     return any(of_the_household(subject) for subject in subjects)
 
 
+def done_by_the_speaker(span: Span) -> dict[int, str]:
+    """Edits (token index -> new word, "" to drop it) that put a household member who did something
+    as "I", and their things as "my": "the toddler just knocked his juice all over the carpet" is
+    read as "I just knocked my juice ...", so the one who did it (a toddler, a baby) does not pull
+    the clause towards feeding or play."""
+    root = span.root
+    subject = next((c for c in root.children if c.dep_ in {"nsubj", "nsubjpass"} and span.start <= c.i < span.end), None)
+    if subject is None or subject.lower_ in SPEAKER or not of_the_household(subject):
+        return {}
+    first, last = subject.left_edge.i, subject.right_edge.i
+    edits = {i: "" for i in range(first, last)}
+    edits[last] = "I"
+    if last + 1 < span.end and span.doc[last + 1].lower_ == "'s":
+        edits[last + 1] = "'ve"  # "the baby's just tipped": has
+    edits.update({t.i: "my" for t in span if t.tag_ == "PRP$" and t.lower_ in {"his", "her", "their"}})
+    return edits
+
+
 def as_the_speaker(span: Span) -> str:
     """The clause with a household member who wants something put as "I": "grandpa wants to catch
     up on the headlines" is compared with the needs' situations as "I want to catch up on the

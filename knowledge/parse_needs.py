@@ -26,6 +26,8 @@ The grammar of these steps (who wants, what, said of whom) is in ``parse_need_gr
 
 from __future__ import annotations
 
+import re
+
 import logging
 from collections.abc import Mapping
 
@@ -82,6 +84,12 @@ LEXICON_ADJECTIVE_RELATIVES = 3
 LEXICON_VERB_RELATIVES = 6
 _LEXICON_SPAN = "lexicon:"
 _DRINK_WORDS = frozenset({"beverage", "drink", "alcohol", "alcoholic drink", "soft drink", "fruit drink", "liquid", "brew"})
+_FOOD_WORDS = frozenset({"food", "foodstuff", "food product", "dish", "dairy product", "legume", "condiment", "sauce",
+                         "pasta", "grain", "sweetener", "preserve", "conserve", "dessert", "vegetable", "edible fruit"})
+# Said of a substance, where it went: "the baby flung her porridge all over the floor", "there's
+# red wine on the rug" - spread about, whatever the substance is for.
+_SPREAD = re.compile(r"\b(?:all over|everywhere|all down|across the|over the (?:floor|carpet|rug|table|tablecloth|sofa|couch|"
+                     r"counter|worktop|bed)|on the (?:floor|carpet|rug|tablecloth|sofa|couch|bed|cushions?))\b")
 # A wanted action's need gives way to a need whose labels open with the same verb (or one of its
 # WordNet relatives) when the whole phrase is at least this similar to it and nearer than to the
 # need found: "cut this plank in two" is sawing (0.6) rather than cutting.
@@ -349,7 +357,8 @@ class NeedReader:
 
     def _situation_readings(self, span: Span) -> list[str] | None:
         """The clause as said, and with any drink named in it read as "liquid" ("I spilled the
-        cola" is like "I spilled a liquid")."""
+        cola" is like "I spilled a liquid"). A substance spread about ("all over the floor") is
+        read only so, food as "food" too, and as done by the speaker (``done_by_the_speaker``)."""
         phrase = grammar.as_the_speaker(span).lower().strip(" .!?,")
         if not any(ch.isalpha() for ch in phrase):
             return None
@@ -360,14 +369,20 @@ class NeedReader:
         if self._lexicon is not None:  # a drink errand has no label for: "the red wine went all over"
             drinks += [span.doc[t.i : t.i + 1] for t in span if t.pos_ == "NOUN" and t.lower_ not in self._labels
                        and self._lexicon.label_of(t.lemma_.lower(), "n", _DRINK_WORDS, within=4)]
-        drinks = sorted(filter_spans(drinks), key=lambda d: d.start)
-        if drinks:
-            words, at = [], span.start
-            for d in drinks:
-                words += [t.text_with_ws for t in span.doc[at : d.start]] + ["liquid" + d[-1].whitespace_]
-                at = d.end
-            words += [t.text_with_ws for t in span.doc[at : span.end]]
-            readings.append("".join(words).lower().strip(" .!?,"))
+        edits: dict[int, str] = {}
+        for drink in filter_spans(drinks):
+            edits.update({i: "" for i in range(drink.start, drink.end - 1)} | {drink.end - 1: "liquid"})
+        spread = _SPREAD.search(phrase) is not None
+        if spread and self._lexicon is not None:  # food spread about is a mess to clean, like a drink
+            edits |= {t.i: "food" for t in span if t.pos_ == "NOUN" and t.i not in edits
+                      and self._lexicon.label_of(t.lemma_.lower(), "n", _FOOD_WORDS, within=4)}
+        if not edits:
+            return readings
+        if spread:  # the substance as said would pull the clause to what it is for, the doer to feeding
+            edits |= grammar.done_by_the_speaker(span)
+            readings = []
+        words = [edits.get(t.i, t.text) + (t.whitespace_ if edits.get(t.i, t.text) else "") for t in span]
+        readings.append("".join(words).lower().strip(" .!?,"))
         return readings
 
     def by_similarity(self, span: Span | None) -> tuple[str, str, float] | None:

@@ -160,3 +160,14 @@ def test_a_compound_name_with_a_person_word_is_no_person() -> None:
     with pytest.raises(CommandError) as caught:
         load_parser().parse("wind the grandfather clock in the hall")
     assert caught.value.code == "UNKNOWN_ACTION"  # a clock, not a request about a grandfather
+
+
+@pytest.mark.parametrize("spill", ["the toddler just knocked his juice all over the carpet",
+                                   "the baby flung her mashed peas all over the floor",
+                                   "there's red wine on the rug"])
+def test_a_substance_spread_about_is_a_spill_whoever_spread_it(spill: str) -> None:
+    """Read as done by the speaker and with the food or drink as a substance, so neither the
+    toddler (feeding, play) nor the peas (hunger) pull the clause away from cleaning."""
+    from knowledge.parser import load_parser
+
+    assert load_parser().parse(spill).need == "cleaning_spill"
