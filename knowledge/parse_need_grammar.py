@@ -247,6 +247,9 @@ def speaker_needs(label: Span, clause: Span) -> bool:
     root = label.root
     if root.tag_ == "VBN" and any(c.dep_ == "oprd" for c in root.children):
         return False  # a name: "my cat is called Mister Fluffles"
+    if root.pos_ == "VERB" and root.dep_ == "ROOT" and any(
+            c.dep_ == "ccomp" and any(g.dep_ in {"nsubj", "nsubjpass"} for g in c.children) for c in root.children):
+        return False  # what was read or heard, reported: "I read somewhere that honey never goes off"
     if len(label) == len([t for t in clause if not t.is_punct]):
         return True  # the whole clause: "hungry", "something to drink"
     if any(t.dep_ in {"nsubj", "nsubjpass", "expl"} and label.start <= t.head.i < label.end for t in label):

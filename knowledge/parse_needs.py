@@ -64,6 +64,10 @@ STRONG_SITUATION_MARGIN = 0.1
 # label's own need's situations by OVERRIDE_MARGIN ("dry" is drying; a dry mouth is thirst).
 OVERRIDE_SIMILARITY = 0.6
 OVERRIDE_MARGIN = 0.1
+# Any one-word need label gives way to a situation reading far clearer than its own need's: "I
+# want to get *stuck* into a good novel" is reading (0.78; sticking's situations 0.41).
+CLEAR_OVERRIDE_SIMILARITY = 0.7
+CLEAR_OVERRIDE_MARGIN = 0.25
 # A statement about the speaker or their surroundings ("my toes are numb", "it's pitch black in
 # here") is a situation at a lower similarity, when its best need also leads the second best.
 SPEAKER_SITUATION_SIMILARITY = 0.4
@@ -193,12 +197,15 @@ class NeedReader:
             need = self.need_in(span, vouched)
             if need is not None:
                 best = max(vouched, key=lambda s: (len(s), -s.start))
-                if self._prototypes is not None and len(best) == 1 and grammar.said_of_something(best[0], span):
+                if self._prototypes is not None and len(best) == 1:
                     scores = self._situation_scores(span)
                     if scores is not None:
                         other, score, _ = scores[0]
                         own = next((sc for n, sc, _ in scores if n == need[1]), -1.0)
-                        if other != need[1] and score >= OVERRIDE_SIMILARITY and score - own >= OVERRIDE_MARGIN:
+                        predicate = grammar.said_of_something(best[0], span)
+                        if other != need[1] and (
+                                (predicate and score >= OVERRIDE_SIMILARITY and score - own >= OVERRIDE_MARGIN)
+                                or (score >= CLEAR_OVERRIDE_SIMILARITY and score - own >= CLEAR_OVERRIDE_MARGIN)):
                             return _said(span), other, round(score, 4)
                 wanted = self._wanted_readings(span)
                 if wanted is not None and best.root.pos_ == "VERB":  # "I need to cut this plank": sawing

@@ -191,8 +191,9 @@ class PhraseReader:
                 while j < n and _in_np(tokens, j, label_at, nounish) and tokens[j].i not in adverbial:
                     if j > i and tokens[j].i not in label_at and tokens[j].pos_ == "DET":
                         break
-                    if j > i and tokens[j].pos_ == "NUM" and tokens[j - 1].pos_ in {"NOUN", "PROPN"}:
-                        break  # "get from the fridge one chocomel": a number starts the next phrase
+                    if (j > i and tokens[j].pos_ == "NUM" and tokens[j - 1].pos_ in {"NOUN", "PROPN"}
+                            and tokens[j].i not in label_at and j + 1 < n and tokens[j + 1].pos_ in {"NOUN", "PROPN"}):
+                        break  # "get from the fridge one chocomel": a count starts the next phrase ("bedroom 2" is a name)
                     if j > i and tokens[j].lower_ in rules.DESTINATION_PREPOSITIONS and j + 1 < n and tokens[j + 1].i in label_at:
                         break  # "bring the nutella to kitchen", "to" tagged an infinitive's
                     j += 1

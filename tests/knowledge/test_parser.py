@@ -121,6 +121,7 @@ WORLD = {
     "guest_bedroom": ("room", "bedroom"),
     "upstairs bathroom": ("room", "bathroom"),
     "mug": ("furniture", "shelf"),  # a world whose shelf is called "mug": a place name that is an object label
+    "bedroom_2": ("room", "bedroom"),
 }
 
 
@@ -134,6 +135,7 @@ WORLD = {
         ("go to the guest bedroom", "guest bedroom", "room", "bedroom"),
         ("go to the upstairs bathroom", "upstairs bathroom", "room", "bathroom"),
         ("go to the mug", "mug", "furniture", "shelf"),
+        ("go to the bedroom_2", "bedroom 2", "room", "bedroom"),  # a number ending a name starts no phrase
     ],
 )
 def test_world_place_names(parser: CommandParser, command: str, target: str, kind: str, cls: str) -> None:
