@@ -6,7 +6,7 @@
     parser.parse_many(["bring me a cup", "sing"])  # -> [ParsedRequest, CommandError]
 
 How a command is read:
-1. Greetings and politeness frames are stripped (``parse_rules.strip_polite``); empty and over-long
+1. Greetings and politeness frames are stripped (``parse_tidy.strip_polite``); empty and over-long
    input is rejected before spaCy runs; a world's place names are put in their spoken form.
 2. spaCy (tagger, parser, lemmatizer; NER disabled) tags the body; the world's place names and the
    ontology labels are marked (``parse_vocabulary``), and the need labels (``parse_needs``).
@@ -35,6 +35,7 @@ from executive.errors import CommandError
 from executive.protocols import Knowledge
 from executive.requests import ParsedRequest
 from knowledge import parse_rules as rules
+from knowledge import parse_tidy as tidy
 from knowledge import parse_context as context
 from knowledge import parse_need_grammar as grammar
 from knowledge import rejections
@@ -115,12 +116,12 @@ class CommandParser:
 
     @staticmethod
     def _prepare(text: str, vocabulary: Vocabulary) -> str:
-        if not isinstance(text, str) or not any(ch.isalnum() for ch in text) or rules.only_hesitation(text):
+        if not isinstance(text, str) or not any(ch.isalnum() for ch in text) or tidy.only_hesitation(text):
             raise rejections.empty()
         words = len(text.split())
         if words > rejections.MAX_WORDS or len(text) > rejections.MAX_CHARS:
             raise rejections.too_long(words)
-        body = rules.strip_polite(vocabulary.rewrite(text).replace("_", " "))
+        body = tidy.strip_polite(vocabulary.rewrite(text).replace("_", " "))
         if not any(ch.isalnum() for ch in body):
             raise rejections.nonsense(text.strip())
         return body

@@ -273,7 +273,7 @@ def test_spoken_disfluencies_and_corrections(parser: CommandParser, command: str
 
 
 def test_a_correction_needs_a_noun_phrase_after_no(parser: CommandParser) -> None:
-    from knowledge.parse_rules import correct_self
+    from knowledge.parse_tidy import correct_self
 
     assert correct_self("bring me a glass, no ice") == "bring me a glass, no ice"
     assert correct_self("fetch the tin from the kitchen, no wait, the pantry") == "fetch the tin from the pantry"
@@ -508,13 +508,6 @@ def test_a_bare_verb_after_the_and_a_noun_ends_the_name(parser: CommandParser) -
     assert parser.parse("get me the hole punch").object == "hole punch"
 
 
-@pytest.mark.parametrize("text", ["um", "uh hmm um", "hmm..."])
-def test_only_hesitation_is_empty(parser: CommandParser, text: str) -> None:
-    with pytest.raises(CommandError) as caught:
-        parser.parse(text)
-    assert caught.value.code == "EMPTY"
-
-
 @pytest.mark.parametrize(
     ("command", "steps"),
     [
@@ -546,9 +539,12 @@ def test_word_order_and_idioms_of_other_speakers(parser: CommandParser, command:
         ("set the cup down on the windowsill", "OUT_OF_SCOPE"),
         ("find my grandson Tommy", "OUT_OF_SCOPE"),
         ("sorry, ignore me", "NONSENSE"),
+        ("um", "EMPTY"),  # only hesitation: said, but empty
+        ("uh hmm um", "EMPTY"),
+        ("hmm...", "EMPTY"),
     ],
 )
-def test_setting_naming_people_and_asking(parser: CommandParser, command: str, code: str) -> None:
+def test_setting_naming_people_asking_and_hesitating(parser: CommandParser, command: str, code: str) -> None:
     with pytest.raises(CommandError) as caught:
         parser.parse(command)
     assert caught.value.code == code

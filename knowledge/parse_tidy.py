@@ -1,0 +1,201 @@
+"""The surface rewrites applied to a command before spaCy sees it: politeness and filler, texting
+and speech slips, false starts, self-corrections, and phrasings of other speakers.
+
+    strip_polite("Robot, could you please bring me a cup?")   # -> "bring me a cup"
+    strip_polite("lemme get uh could ya fetch the paper fro the porch")  # -> "fetch the paper from the porch"
+
+Done with regular expressions on the text, so the tagger parses a plain imperative (it tags
+"head into the bedroom" better than "hey, head ..."); the word lists the later stages use are in
+``parse_rules``.
+"""
+
+from __future__ import annotations
+
+import re
+
+_LEAD = re.compile(
+    r"^(?:(?:hey|hi|hello|ok|okay|oh|oops|so|um+|uh+|erm+|er|hmm+|well|alright|all right|right|now|yo|robot|errand|"
+    r"buddy|bot|please|kindly|first(?: of all)?|and|then|also|just|quickly|actually|next|finally|y'all|you guys|"
+    r"dear robot|excuse me|sorry|thank you|thanks|cheers|ignore me|never ?mind|forget it|no worries|bruh|fam|bro|omg|lol"
+    # a word of address before the request, said without a comma in speech: "please dear bring me ..."
+    r"|(?:dear|love|darling|sweetie|sweetheart|mate|pal)(?=[,!.]|\s+(?:please|could|can|would|will|go|bring|fetch|"
+    r"get|grab|find|take|pick|head|look|hand|pass|run|pop)\b))\b[,!.:;]*\s*)+",
+    re.IGNORECASE,
+)
+# Texting shorthand and the commonest typos, word for word: "go 2 the shed n get the level".
+_SHORTHAND = {"teh": "the", "hte": "the", "u": "you", "ur": "your", "pls": "please", "plz": "please",
+              "pleez": "please", "thx": "thanks", "ty": "thanks", "n": "and", "r": "are", "im": "i'm",
+              "gimme": "give me", "lemme": "let me", "ya": "you", "outta": "out of", "plees": "please",
+              "pleese": "please", "thanx": "thanks", "adn": "and", "nad": "and", "rn": "right now",
+              "tho": "though", "u2": "you too"}
+# A letter said three times or more is said once: "pleeease", "quiiick" (no English word has one).
+_ELONGATED = re.compile(r"([a-z])\1{2,}", re.IGNORECASE)
+_SHORTHAND_WORD = re.compile(r"(?<![\w'])(" + "|".join(_SHORTHAND) + r")(?![\w'])", re.IGNORECASE)
+_DIGIT_WORD = re.compile(r"(?<=\w )([24])(?= (?:the|a|an|my|me|your|our|us)\b)", re.IGNORECASE)
+# The same slips as a speech recogniser writes them: "roll over two the study", "the charger form
+# the bedroom" (no English phrase has "two the" or a noun's "form the").
+_SOUNDALIKE = re.compile(r"(?<=\w )(two|too|four|form|fro|frm)(?= (?:the|my|your|our|teh)\b)", re.IGNORECASE)
+_SOUNDALIKE_WORD = {"two": "to", "too": "to", "four": "for", "form": "from", "fro": "from", "frm": "from"}
+# Pictographs say nothing errand needs: "grab the frisbee 🙏".
+_PICTOGRAPHS = re.compile("[\U0001F000-\U0001FAFF\u2600-\u27BF\uFE0F\u200D]+")
+_NOT_BEFORE_SOUNDALIKE = frozenset({"the", "a", "an", "this", "that", "my", "your", "our", "to", "will", "can", "me"})
+# Hesitations inside a command ("get the, uh, the corkscrew") and the word said twice around them.
+_HESITATION = re.compile(r"(?:^|(?<=[\s,]))(?:uh+|um+|erm+|er|uhm|ehm+|hmm+)\b[,.]*\s*", re.IGNORECASE)
+_REPEATED_DETERMINER = re.compile(r"\b(the|a|an|my|your|some)\b[\s,]+\1\b", re.IGNORECASE)
+# A false start said again whole: "go to the go to the bedroom", "bring me bring me a cup".
+_REPEATED_WORDS = re.compile(r"\b((?:[\w']+ ){1,3}[\w']+)[\s,]+\1\b", re.IGNORECASE)
+# A false start given up for a new request: "lemme get uh could you fetch the paper".
+_RESTART = re.compile(r"^(?:[\w']+ ){0,4}?(?:uh+|um+|erm+|er)[,.]*\s+(?=(?:could|can|would|will) (?:you|u|ya)\b)",
+                      re.IGNORECASE)
+# Thinking aloud before the request: "let me think, go to the porch", "let's see ... bring me".
+_THINKING_ALOUD = re.compile(r"^(?:let me|let's|lets) (?:think|see)\b[,.!]*\s*(?=\w)", re.IGNORECASE)
+_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er|uhm|ehm+|hm+|mm+|ah+|well)\b[\s,.!?;:-]*)+$", re.IGNORECASE)
+# A self-correction: "go to the kitchen, no, the dining room" -> "go to the dining room". The
+# correction must open with a determiner, so "a glass, no ice" is left alone.
+_CORRECTION = re.compile(
+    r",\s*(?:no|sorry|oops|wait|no wait|no sorry|sorry no|or rather|actually|i mean|scratch that)"
+    r"(?:[\s,]+(?:i mean|wait|make that|rather))?[\s,]+(?=(?:the|a|an|my|your|our|that|this)\b)",
+    re.IGNORECASE,
+)
+_DETERMINER = re.compile(r"\b(?:the|a|an|my|your|our|that|this)\b", re.IGNORECASE)
+# A wish that is a request: "it'd be great if you ...", "I'd love it if you ...".
+_WISH = (r"(?:it(?:'d| would)? be (?:great|brilliant|lovely|nice|good|amazing|awesome|wonderful|fab|fantastic|handy|"
+         r"helpful|super|ace|grand|perfect|a big help|a help)|i(?:'d| would) (?:love|like|appreciate) it"
+         r"|i(?:'d| would) be (?:most |very |really |so |ever so )?(?:grateful|thankful|obliged|glad|happy|delighted))"
+         r" if you(?:'d|'ll)? ")
+_FRAME = re.compile(
+    r"^(?:would you mind(?: please)?\s+"
+    r"|(?:could|can|would|will|won't|wouldn't|cannot|can't) you(?: please| kindly| maybe| possibly| perhaps"
+    r"| just)*(?: be so kind as to| go ahead and| quickly)?\s+"
+    r"|(?:would you )?be so kind as to\s+"
+    r"|(?:i(?:'d| would) (?:like|love|want)|i want|i need|i would appreciate it if|i'd appreciate it if) "
+    r"(?:for )?you to\s+"
+    r"|i(?:'d| would) appreciate it if you could\s+"
+    r"|i wonder if you could\s+|i was wondering if you could\s+|do you think you could\s+|do me a favou?r and\s+"
+    r"|go ahead and\s+|(?:is there )?any chance you (?:could|can|might)\s+|(?:would|is) it (?:be )?possible (?:for you )?to\s+"
+    r"|off you (?=(?:go|pop|trot|toddle)\b)"
+    r"|(?:you should|you can|you could|you need to|you have to|you must|try to|please try to|make sure to)\s+"
+    r"|(?:can|could|may) (?:i|we) (?:please )?(?:ask you to|have you)\s+|would it (?:kill|hurt) you to\s+"
+    r"|i'm asking you to\s+|if you could\s+|help me (?:and )?"
+    r"|" + _WISH + r"(?:could |would |can |just )*"
+    r"|you(?= (?:go|come|head|get|bring|fetch|find|take|grab|look|pick|run|walk|move|drive|pop)\b)\s+)",
+    re.IGNORECASE,
+)
+# "I'd love it if you brought me a glass": the wish's past tense is the request's verb.
+_WISHED_PAST = {"brought": "bring", "fetched": "fetch", "got": "get", "took": "take", "went": "go", "found": "find",
+                "grabbed": "grab", "picked": "pick", "carried": "carry", "came": "come", "headed": "head",
+                "popped": "pop", "handed": "hand", "passed": "pass", "looked": "look", "searched": "search"}
+_WISH_IN_THE_PAST = re.compile(r"^(" + _WISH + r")(" + "|".join(_WISHED_PAST) + r")\b", re.IGNORECASE)
+# A place said first and pointed at: "the laundry room is where I want you to go", "the porch,
+# that's where you should go next" -> "go to the laundry room", "go to the porch next".
+_WHERE_TO_GO = re.compile(
+    r"^((?:the |my |our )?[\w' -]+?),? (?:that's|that is|is|'s) where (?:i (?:want|need|would like|'d like) you"
+    r"(?: to (?:go|be))?|you (?:should|need to|must|have to|can|could|ought to) (?:go|be|head))\b", re.IGNORECASE)
+# "let me make a list before I forget": what the speaker means to do, a want of theirs.
+_LET_ME = re.compile(r"^let me (?!know\b|see\b|think\b)", re.IGNORECASE)
+_ASK_FOR = re.compile(r"^(?:can|could|may) (?:i|we) (?:please )?(?:have|get)\b", re.IGNORECASE)
+_TRAIL = re.compile(
+    r"(?:[\s,]+(?:please|thanks|thank you|now|right now|asap|quickly|quick|robot|errand|for me please|"
+    r"if you can|if you could|if possible|when you can|when you get a chance|ok|okay|"
+    r"would you|will you|could you|can you|would you mind|would ya|will ya|yeah|"
+    r"i think|i reckon|i guess|innit|cheers|thank you so much|thank you very much|thanks so much|thanks a lot|"
+    r"many thanks|ta|real quick|(?:as )?(?:quick|fast|soon) as you can|fast|on the double|(?:and )?be quick(?: about it)?|(?:and )?hurry(?: up)?|(?:and )?be careful(?: with it)?|chop chop)"
+    # a word of address only after a comma: "bring the jar of honey" keeps its honey
+    r"|(?:,|(?<=please)|(?<=thanks))\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|"
+    r"sunshine|darling|eh|alright|lad|lass|son|kiddo|hun|hon|babe|bro|dude|sir|madam|ma'am|young man|young lady|my dear"
+    r"|my love|sweetheart)"
+    r"|\s+(?:fam|bruh|lol|lmao|omg|xx+|x))+"
+    r"[\s.!?]*$"
+    r"|[\s.!]+$",
+    re.IGNORECASE,
+)
+_MAKE_WAY = re.compile(r"\b(?:make (?:(?:your|my|its) way|yourself(?= to\b)|a (?:quick )?(?:trip|journey|dash|beeline|run)(?= to\b))"
+                       r"|pay a (?:quick )?visit(?= to\b)|(?:move|get|shift) (?:your|ur) (?:butt|bum|behind|backside|self)"
+                       r"(?= (?:to|into|over|up|down)\b))", re.IGNORECASE)
+# "start at the breakfast nook, then ...": the first place of a tour.
+_START_AT = re.compile(r"^(?:start|begin)(?: off)? (?:at|in|by|with) ", re.IGNORECASE)
+# Who is speaking, said first: "Carer here, go to ...", "it's Mum here."
+_SPEAKER_HERE = re.compile(r"^(?:it's |this is )?(?:[A-Z][\w']* ){0,2}(?:[A-Z][\w']*|(?i:carer|nurse|mum|mom|dad|staff|"
+                           r"doctor|grandma|grandpa|gran|nan|me)) here[,.!:;]+\s*(?=\w)")  # "make yourself to": a translation
+# The place said first, the request after it without a comma: "in the pantry search for the jam".
+_PLACE_FIRST = re.compile(r"^((?:in|from|on|at|inside|under|out of) (?:the |my |our )?[\w' -]{1,30}?) "
+                          r"(?=(?:search|look|bring|fetch|get|grab|find|take|pick|hand|give|carry|check)\b)", re.IGNORECASE)
+# A word of manner between the verb's parts: "hand me quick the sambal" (said as in other languages).
+_MANNER_BEFORE_OBJECT = re.compile(r"\b(?:quick|quickly|fast|now|immediately)\s+(?=(?:the|a|an|my|your|our|some)\b)",
+                                   re.IGNORECASE)
+# "have a look for my phone" is "look for my phone" (not a question opening with "have").
+_HAVE_A_LOOK = re.compile(r"\b(?:have|take) a (?:quick |good |little )?(look|peek|search|hunt|rummage)\b",
+                          re.IGNORECASE)
+_SPACES = re.compile(r"\s+")
+# A word of address between commas: "go into the sitting room, dear, and then ...".
+_ADDRESS_BETWEEN_COMMAS = re.compile(r",\s*(?:dear|love|mate|darling|sweetie|pet|pal|lad|lass|hun|honey|buddy|sir|madam|"
+                                     r"ma'am|dude|bro)\s*,", re.IGNORECASE)
+# "I could do with a coffee": a want said as an idiom.
+_COULD_DO_WITH = re.compile(r"\b(i|we) could (?:really |definitely |so |just |certainly )?do with\b", re.IGNORECASE)
+# "too dark in here", "way too cold": a state said without its subject.
+_DEGREE_FIRST = re.compile(r"^((?:(?:way|far|much|a bit|bit|a little) )?too \w+)", re.IGNORECASE)
+# Broken English: "me need the ladder", "into the attic you go", "..., please you bring it".
+_ME_FOR_I = re.compile(r"^me (need|want|like|would like)\b", re.IGNORECASE)
+_PLACE_THEN_GO = re.compile(r"^((?:into|to|in|up to|over to|down to) [\w' -]+?),? (?:you )?go\s*[.!]*$", re.IGNORECASE)
+_YOU_BEFORE_VERB = re.compile(r"(?<=[,;] )(please )?you (?=(?:bring|fetch|get|grab|find|take|go|look|pick|carry|hand)\b)",
+                              re.IGNORECASE)
+_HAPPEN_TO = re.compile(r"^((?:would|do|did|could) you) happen to\b", re.IGNORECASE)
+
+
+def strip_polite(text: str) -> str:
+    """The request without greetings, politeness frames and trailing 'please'; '?' is kept."""
+    body = _SPACES.sub(" ", _PICTOGRAPHS.sub(" ", text).strip().replace("’", "'"))
+    body = _SHORTHAND_WORD.sub(lambda m: _SHORTHAND[m.group(1).lower()], _ELONGATED.sub(r"\1", body))
+    body = _DIGIT_WORD.sub(lambda m: "to" if m.group(1) == "2" else "for", body)
+    body = _SOUNDALIKE.sub(_heard_as, body)
+    body = _RESTART.sub("", body)
+    body = _REPEATED_DETERMINER.sub(r"\1", _HESITATION.sub("", body)).strip()
+    body = _THINKING_ALOUD.sub("", _REPEATED_WORDS.sub(r"\1", body))
+    body = correct_self(body)
+    body = _WHERE_TO_GO.sub(r"go to \1", body)
+    body = _LET_ME.sub("I want to ", _START_AT.sub("go to ", _SPEAKER_HERE.sub("", body)))
+    body = _ADDRESS_BETWEEN_COMMAS.sub(",", _COULD_DO_WITH.sub(r"\1 need", body))
+    body = _DEGREE_FIRST.sub(r"it's \1", body)
+    body = _YOU_BEFORE_VERB.sub(r"\1", _PLACE_THEN_GO.sub(r"go \1", _ME_FOR_I.sub(r"I \1", body)))
+    body = _WISH_IN_THE_PAST.sub(lambda m: m.group(1) + _WISHED_PAST[m.group(2).lower()], body)
+    for _ in range(4):
+        before = body
+        body = _LEAD.sub("", body)
+        body = _ASK_FOR.sub("bring me", body)
+        body = _FRAME.sub("", _HAPPEN_TO.sub(r"\1", body))
+        body = _TRAIL.sub("", body).strip()
+        body = _MANNER_BEFORE_OBJECT.sub("", _PLACE_FIRST.sub(r"\1, ", body))
+        if body == before:
+            break
+    return _HAVE_A_LOOK.sub(lambda m: "search" if m.group(1).lower() == "search" else "look",
+                            _MAKE_WAY.sub("go", body))
+
+
+def _heard_as(match: re.Match[str]) -> str:
+    before = match.string[: match.start()].split()
+    if before and before[-1].lower() in _NOT_BEFORE_SOUNDALIKE:  # "the form the bank sent"
+        return match.group(1)
+    return _SOUNDALIKE_WORD[match.group(1).lower()]
+
+
+def only_hesitation(text: str) -> bool:
+    """Whether the text is nothing but hesitation sounds ("um", "uh hmm um"): said, but empty."""
+    return bool(_ONLY_HESITATION.match(text))
+
+
+def correct_self(text: str) -> str:
+    """The command as the speaker corrected it: the noun phrase before ", no, the Y" (from its
+    determiner on) becomes "the Y" ("bring the tin from the kitchen, no, the dining room")."""
+    while (m := _CORRECTION.search(text)) is not None:
+        before, correction = text[: m.start()], text[m.end():]
+        starts = [d.start() for d in _DETERMINER.finditer(before)]
+        if not starts:
+            return before + " " + correction
+        text = before[: starts[-1]] + correction
+    return text
+
+
+def had_polite_frame(text: str) -> bool:
+    """Whether the text opens (after greetings) with 'could you', 'can you', 'would you' ..."""
+    body = _LEAD.sub("", _SPACES.sub(" ", text.strip().replace("’", "'")))
+    return bool(_FRAME.match(body) or _ASK_FOR.match(body))
