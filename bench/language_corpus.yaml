@@ -2876,3 +2876,312 @@ commands:
   - {text: "take me to the snug", reject: OUT_OF_SCOPE, split: holdout22}
   - {text: "could you fetch me", reject: MISSING_TARGET, split: holdout22}
   - {text: "so the thing is that yesterday my aunt came round and she left a whole load of her stuff in the snug and in the boot room and also some in the mudroom and I was wondering whether at some point this afternoon, if you are not too busy, you might possibly go through all of it and work out what belongs to her and what is ours", reject: TOO_LONG, split: holdout22}
+# holdout23: written blind, 100 commands as a student's evaluation sheet lists them per level. First
+# look, with the parser of commit 27e999c: L1 20/20, L2 20/20, L3 20/20, L4 20/20, rejections 20/20.
+# Its failures were then read (none): no longer blind.
+  - {text: "Go to the bathroom.", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout23}
+  - {text: "Please go to the kitchen.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout23}
+  - {text: "Drive to the living room.", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout23}
+  - {text: "Move to the garage.", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout23}
+  - {text: "Head to the dining room.", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout23}
+  - {text: "Navigate to the bedroom.", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout23}
+  - {text: "Go to the sofa.", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout23}
+  - {text: "Could you go to the front door, please?", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout23}
+  - {text: "Go to the laundry room.", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout23}
+  - {text: "Go into the study.", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout23}
+  - {text: "Walk to the hallway.", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout23}
+  - {text: "Go to the kitchen and then to the bedroom.", level: 1, steps: "nav kitchen, nav bedroom", location: "kitchen", object: null, need: null, split: holdout23}
+  - {text: "First go to the office, then go to the garden.", level: 1, steps: "nav office, nav garden", location: "office", object: null, need: null, split: holdout23}
+  - {text: "Visit the attic and then the basement.", level: 1, steps: "nav attic, nav basement", location: "attic", object: null, need: null, split: holdout23}
+  - {text: "Go out to the balcony.", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout23}
+  - {text: "Go to the fridge.", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout23}
+  - {text: "Go to the guest room.", level: 1, steps: "nav guest room", location: "guest room", object: null, need: null, split: holdout23}
+  - {text: "Go to the entrance, then to the living room.", level: 1, steps: "nav entrance, nav living room", location: "entrance", object: null, need: null, split: holdout23}
+  - {text: "Go to the pantry.", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout23}
+  - {text: "Move to the bookshelf.", level: 1, steps: "nav bookshelf", location: "bookshelf", object: null, need: null, split: holdout23}
+  - {text: "Go to the kitchen and find the apple.", level: 2, steps: "nav kitchen, find apple", location: "kitchen", object: "apple", need: null, split: holdout23}
+  - {text: "Go to the bedroom and bring me my phone.", level: 2, steps: "nav bedroom, bring phone", location: "bedroom", object: "phone", need: null, split: holdout23}
+  - {text: "Find the book in the living room.", level: 2, steps: "nav living room, find book", location: "living room", object: "book", need: null, split: holdout23}
+  - {text: "Get the towel from the bathroom.", level: 2, steps: "nav bathroom, take towel", location: "bathroom", object: "towel", need: null, split: holdout23}
+  - {text: "Go to the office and look for the stapler.", level: 2, steps: "nav office, find stapler", location: "office", object: "stapler", need: null, split: holdout23}
+  - {text: "Bring me the newspaper from the porch.", level: 2, steps: "nav porch, bring newspaper", location: "porch", object: "newspaper", need: null, split: holdout23}
+  - {text: "Go to the garage and pick up the hammer.", level: 2, steps: "nav garage, take hammer", location: "garage", object: "hammer", need: null, split: holdout23}
+  - {text: "Fetch a bottle of water from the fridge.", level: 2, steps: "nav fridge, bring bottle of water", location: "fridge", object: "bottle of water", need: null, split: holdout23}
+  - {text: "Search the study for my glasses.", level: 2, steps: "nav study, find glasses", location: "study", object: "glasses", need: null, split: holdout23}
+  - {text: "Take the pillow from the bed.", level: 2, steps: "nav bed, take pillow", location: "bed", object: "pillow", need: null, split: holdout23}
+  - {text: "Go to the dining room and grab a plate.", level: 2, steps: "nav dining room, take plate", location: "dining room", object: "plate", need: null, split: holdout23}
+  - {text: "Look for the remote control on the sofa.", level: 2, steps: "nav sofa, find remote control", location: "sofa", object: "remote control", need: null, split: holdout23}
+  - {text: "Bring me the laptop from the desk.", level: 2, steps: "nav desk, bring laptop", location: "desk", object: "laptop", need: null, split: holdout23}
+  - {text: "Go to the pantry and get a can of beans.", level: 2, steps: "nav pantry, take can of beans", location: "pantry", object: "can of beans", need: null, split: holdout23}
+  - {text: "Find my wallet in the hallway.", level: 2, steps: "nav hallway, find wallet", location: "hallway", object: "wallet", need: null, split: holdout23}
+  - {text: "Go to the bathroom and fetch the hairbrush.", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout23}
+  - {text: "Please bring the red umbrella from the entrance.", level: 2, steps: "nav entrance, bring umbrella", location: "entrance", object: "umbrella", need: null, split: holdout23}
+  - {text: "Go to the kitchen counter and take the knife.", level: 2, steps: "nav kitchen counter, take knife", location: "kitchen counter", object: "knife", need: null, split: holdout23}
+  - {text: "Locate the charger in the bedroom.", level: 2, steps: "nav bedroom, find charger", location: "bedroom", object: "charger", need: null, split: holdout23}
+  - {text: "Go to the shed and get the watering can.", level: 2, steps: "nav shed, take watering can", location: "shed", object: "watering can", need: null, split: holdout23}
+  - {text: "Bring me the remote control.", level: 3, steps: "bring remote control", location: null, object: "remote control", need: null, split: holdout23}
+  - {text: "Find my phone.", level: 3, steps: "find phone", location: null, object: "phone", need: null, split: holdout23}
+  - {text: "Pick up the dirty socks.", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout23}
+  - {text: "Hand me the pen.", level: 3, steps: "bring pen", location: null, object: "pen", need: null, split: holdout23}
+  - {text: "Grab the bottle.", level: 3, steps: "take bottle", location: null, object: "bottle", need: null, split: holdout23}
+  - {text: "Fetch my slippers.", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout23}
+  - {text: "Could you bring me a cup of coffee?", level: 3, steps: "bring cup of coffee", location: null, object: "cup of coffee", need: null, split: holdout23}
+  - {text: "Look for the TV remote.", level: 3, steps: "find tv remote", location: null, object: "tv remote", need: null, split: holdout23}
+  - {text: "Bring the plate to the kitchen.", level: 3, steps: "bring plate > kitchen", location: null, object: "plate", need: null, split: holdout23}
+  - {text: "Please bring me a blanket.", level: 3, steps: "bring blanket", location: null, object: "blanket", need: null, split: holdout23}
+  - {text: "Search for the scissors.", level: 3, steps: "find scissors", location: null, object: "scissors", need: null, split: holdout23}
+  - {text: "Give me the notebook.", level: 3, steps: "bring notebook", location: null, object: "notebook", need: null, split: holdout23}
+  - {text: "Pick up the teddy bear.", level: 3, steps: "take teddy bear", location: null, object: "teddy bear", need: null, split: holdout23}
+  - {text: "Deliver this letter to the office.", level: 3, steps: "bring letter > office", location: null, object: "letter", need: null, split: holdout23}
+  - {text: "Find the apple.", level: 3, steps: "find apple", location: null, object: "apple", need: null, split: holdout23}
+  - {text: "Bring me an orange.", level: 3, steps: "bring orange", location: null, object: "orange", need: null, split: holdout23}
+  - {text: "Fetch the umbrella.", level: 3, steps: "bring umbrella", location: null, object: "umbrella", need: null, split: holdout23}
+  - {text: "Locate my wallet.", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout23}
+  - {text: "Grab the tissues.", level: 3, steps: "take tissue", location: null, object: "tissue", need: null, split: holdout23}
+  - {text: "Bring the towels to the bathroom.", level: 3, steps: "bring towel > bathroom", location: null, object: "towel", need: null, split: holdout23}
+  - {text: "I am cold.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout23}
+  - {text: "I'm really hungry.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout23}
+  - {text: "I'm so thirsty.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout23}
+  - {text: "I'm tired and want to take a nap.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout23}
+  - {text: "It is too dark in here.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout23}
+  - {text: "I spilled my juice on the floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout23}
+  - {text: "My hands are dirty.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout23}
+  - {text: "I just got soaked in the rain.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout23}
+  - {text: "Our guests are here and I want to serve them something.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout23}
+  - {text: "I have to wake up early tomorrow morning.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout23}
+  - {text: "Something is broken and I want to repair it.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout23}
+  - {text: "I would like to read for a while.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout23}
+  - {text: "I want to listen to some music.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout23}
+  - {text: "I want to watch my favourite show.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout23}
+  - {text: "I need to phone my sister.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout23}
+  - {text: "I have to check my email.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout23}
+  - {text: "I want to brush my teeth.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout23}
+  - {text: "I want to make some coffee.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout23}
+  - {text: "I need to hammer a nail into the wall.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout23}
+  - {text: "I feel like drawing.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout23}
+  - {text: "...", reject: EMPTY, split: holdout23}
+  - {text: "uhm", reject: EMPTY, split: holdout23}
+  - {text: "asdf qwerty zxcv", reject: NONSENSE, split: holdout23}
+  - {text: "Good morning robot.", reject: NONSENSE, split: holdout23}
+  - {text: "My favourite colour is blue.", reject: NONSENSE, split: holdout23}
+  - {text: "Vacuum the carpet.", reject: UNKNOWN_ACTION, split: holdout23}
+  - {text: "Wash the dishes.", reject: UNKNOWN_ACTION, split: holdout23}
+  - {text: "Close the curtains.", reject: UNKNOWN_ACTION, split: holdout23}
+  - {text: "Where is the bathroom?", reject: QUESTION, split: holdout23}
+  - {text: "What will the weather be like tomorrow?", reject: QUESTION, split: holdout23}
+  - {text: "Is the front door locked?", reject: QUESTION, split: holdout23}
+  - {text: "Do not go into the bedroom.", reject: NEGATION, split: holdout23}
+  - {text: "Don't bring me the knife.", reject: NEGATION, split: holdout23}
+  - {text: "Find my brother.", reject: OUT_OF_SCOPE, split: holdout23}
+  - {text: "Put the book on the shelf.", reject: OUT_OF_SCOPE, split: holdout23}
+  - {text: "Guide me to the exit.", reject: OUT_OF_SCOPE, split: holdout23}
+  - {text: "Go to the", reject: MISSING_TARGET, split: holdout23}
+  - {text: "Please bring me", reject: MISSING_TARGET, split: holdout23}
+  - {text: "Okay so this morning I woke up pretty late because my alarm did not ring and then I had to rush to get ready and I could not find anything, so when you have a moment I would like you to go to the kitchen and then maybe check the living room as well and after that look around the bedroom for my blue notebook that I probably left somewhere near the bed last night.", reject: TOO_LONG, split: holdout23}
+  - {text: "I am writing down this command for the evaluation of my thesis and I want to see how the robot handles a really long sentence, so please listen carefully: first go to the office, then take the stapler from the desk, then go to the kitchen, then bring me a glass of water, and finally come back to the living room and wait there for me until I return.", reject: TOO_LONG, split: holdout23}
+# holdout24: written blind, 100 utterances in smart-speaker style ('OK robot, I'll have a banana').
+# First look, with the parser of commit 27e999c: L1 20/20, L2 19/20, L3 18/20, L4 19/20, rejections
+# 20/20. Its failures were then read: no longer blind.
+  - {text: "Hey robot, go to the kitchen now", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout24}
+  - {text: "OK robot, head to the garage", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout24}
+  - {text: "Robot, I need you to go to the laundry room", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout24}
+  - {text: "Hey robot, move over to the sofa when you get a chance", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout24}
+  - {text: "Please could you go up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout24}
+  - {text: "Let's go to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout24}
+  - {text: "I want you to drive over to the porch in a minute", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout24}
+  - {text: "Hey robot, go to the hallway and then the study", level: 1, steps: "nav hallway, nav study", location: "hallway", object: null, need: null, split: holdout24}
+  - {text: "OK robot, pop over to the pantry", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout24}
+  - {text: "Robot, go to the bathroom, then the bedroom, then come back to the kitchen", level: 1, steps: "nav bathroom, nav bedroom, nav kitchen", location: "bathroom", object: null, need: null, split: holdout24}
+  - {text: "Please could you wander over to the bookshelf", level: 1, steps: "nav bookshelf", location: "bookshelf", object: null, need: null, split: holdout24}
+  - {text: "Hey robot, I need you in the conservatory now", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout24}
+  - {text: "OK robot, roll into the utility room when you get a chance", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout24}
+  - {text: "Robot, make your way to the shed", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout24}
+  - {text: "Hey robot, go to the office first and then the guest room", level: 1, steps: "nav office, nav guest room", location: "office", object: null, need: null, split: holdout24}
+  - {text: "Let's head out to the patio", level: 1, steps: "nav patio", location: "patio", object: null, need: null, split: holdout24}
+  - {text: "Hey robot, could you come over to the desk", level: 1, steps: "nav desk", location: "desk", object: null, need: null, split: holdout24}
+  - {text: "OK robot, navigate to the basement", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout24}
+  - {text: "Robot, I want you to go to the nursery and after that the landing", level: 1, steps: "nav nursery, nav landing", location: "nursery", object: null, need: null, split: holdout24}
+  - {text: "Please go over to the kitchen counter now", level: 1, steps: "nav kitchen counter", location: "kitchen counter", object: null, need: null, split: holdout24}
+  - {text: "Hey robot, can I get the stapler from the office", level: 2, steps: "nav office, bring stapler", location: "office", object: "stapler", need: null, split: holdout24}
+  - {text: "OK robot, go to the kitchen and fetch a whisk", level: 2, steps: "nav kitchen, bring whisk", location: "kitchen", object: "whisk", need: null, split: holdout24}
+  - {text: "Robot, I need you to find my glasses in the bedroom", level: 2, steps: "nav bedroom, find glasses", location: "bedroom", object: "glasses", need: null, split: holdout24}
+  - {text: "I'll have a yoghurt from the fridge", level: 2, steps: "nav fridge, bring yoghurt", location: "fridge", object: "yoghurt", need: null, split: holdout24}
+  - {text: "Please could you go to the garage and pick up the pliers", level: 2, steps: "nav garage, take pliers", location: "garage", object: "pliers", need: null, split: holdout24}
+  - {text: "Hey robot, look for the tv remote on the sofa", level: 2, steps: "nav sofa, find tv remote", location: "sofa", object: "tv remote", need: null, split: holdout24}
+  - {text: "Let's go to the study and get the laptop charger", level: 2, steps: "nav study, take laptop charger", location: "study", object: "laptop charger", need: null, split: holdout24}
+  - {text: "OK robot, bring me the hairbrush from the bathroom when you get a chance", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout24}
+  - {text: "Robot, search the attic for the photo album", level: 2, steps: "nav attic, find photo album", location: "attic", object: "photo album", need: null, split: holdout24}
+  - {text: "Can I get a bottle of lemonade from the pantry", level: 2, steps: "nav pantry, bring bottle of lemonade", location: "pantry", object: "bottle of lemonade", need: null, split: holdout24}
+  - {text: "Hey robot, go to the shed and take the watering can", level: 2, steps: "nav shed, take watering can", location: "shed", object: "watering can", need: null, split: holdout24}
+  - {text: "I want you to fetch the cookbook from the bookshelf now", level: 2, steps: "nav bookshelf, bring cookbook", location: "bookshelf", object: "cookbook", need: null, split: holdout24}
+  - {text: "OK robot, grab the dustpan from the utility room", level: 2, steps: "nav utility room, take dustpan", location: "utility room", object: "dustpan", need: null, split: holdout24}
+  - {text: "Please could you locate my wallet in the hallway", level: 2, steps: "nav hallway, find wallet", location: "hallway", object: "wallet", need: null, split: holdout24}
+  - {text: "Robot, head to the nursery and pick up the teddy bear", level: 2, steps: "nav nursery, take teddy bear", location: "nursery", object: "teddy bear", need: null, split: holdout24}
+  - {text: "Hey robot, get me the corkscrew from the kitchen drawer", level: 2, steps: "nav kitchen drawer, bring corkscrew", location: "kitchen drawer", object: "corkscrew", need: null, split: holdout24}
+  - {text: "Hand me the sellotape from the desk, please", level: 2, steps: "nav desk, bring sellotape", location: "desk", object: "sellotape", need: null, split: holdout24}
+  - {text: "OK robot, go into the living room and look for my sketchbook", level: 2, steps: "nav living room, find sketchbook", location: "living room", object: "sketchbook", need: null, split: holdout24}
+  - {text: "Robot, I need you to go to the garage and bring back the tape measure", level: 2, steps: "nav garage, bring tape measure", location: "garage", object: "tape measure", need: null, split: holdout24}
+  - {text: "Let's go down to the basement and find the torch", level: 2, steps: "nav basement, find torch", location: "basement", object: "torch", need: null, split: holdout24}
+  - {text: "Hey robot, can I get a spoon", level: 3, steps: "bring spoon", location: null, object: "spoon", need: null, split: holdout24}
+  - {text: "I'll have a glass of orange juice", level: 3, steps: "bring glass of orange juice", location: null, object: "glass of orange juice", need: null, split: holdout24}
+  - {text: "OK robot, find my car keys", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout24}
+  - {text: "Robot, I need you to pick up the frisbee", level: 3, steps: "take frisbee", location: null, object: "frisbee", need: null, split: holdout24}
+  - {text: "Please could you fetch me the hand cream", level: 3, steps: "bring hand cream", location: null, object: "hand cream", need: null, split: holdout24}
+  - {text: "Hey robot, bring the laundry basket to the bedroom", level: 3, steps: "bring laundry basket > bedroom", location: null, object: "laundry basket", need: null, split: holdout24}
+  - {text: "I want you to look for my passport", level: 3, steps: "find passport", location: null, object: "passport", need: null, split: holdout24}
+  - {text: "OK robot, grab the umbrella", level: 3, steps: "take umbrella", location: null, object: "umbrella", need: null, split: holdout24}
+  - {text: "Can I get the pepper grinder when you get a chance", level: 3, steps: "bring pepper grinder", location: null, object: "pepper grinder", need: null, split: holdout24}
+  - {text: "Robot, deliver the parcel to the office", level: 3, steps: "bring parcel > office", location: null, object: "parcel", need: null, split: holdout24}
+  - {text: "Let's find the dog lead", level: 3, steps: "find dog lead", location: null, object: "dog lead", need: null, split: holdout24}
+  - {text: "Hey robot, hand me a tissue", level: 3, steps: "bring tissue", location: null, object: "tissue", need: null, split: holdout24}
+  - {text: "Please could you bring the blue folder up to the study", level: 3, steps: "bring folder > study", location: null, object: "folder", need: null, split: holdout24}
+  - {text: "OK robot, I'll have a banana", level: 3, steps: "bring banana", location: null, object: "banana", need: null, split: holdout24}
+  - {text: "Robot, pick up the empty bottles", level: 3, steps: "take bottle", location: null, object: "bottle", need: null, split: holdout24}
+  - {text: "Hey robot, I want the remote control now", level: 3, steps: "bring remote control", location: null, object: "remote control", need: null, split: holdout24}
+  - {text: "Search for my earrings", level: 3, steps: "find earring", location: null, object: "earring", need: null, split: holdout24}
+  - {text: "Can I get a mug of hot chocolate", level: 3, steps: "bring mug of hot chocolate", location: null, object: "mug of hot chocolate", need: null, split: holdout24}
+  - {text: "Please could you get the newspaper", level: 3, steps: "take newspaper", location: null, object: "newspaper", need: null, split: holdout24}
+  - {text: "Robot, deliver the fruit bowl to the dining room", level: 3, steps: "bring fruit bowl > dining room", location: null, object: "fruit bowl", need: null, split: holdout24}
+  - {text: "Hey robot, I'm parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout24}
+  - {text: "OK robot, I'm absolutely starving", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout24}
+  - {text: "Robot, I could really do with a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout24}
+  - {text: "I'm freezing in here", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout24}
+  - {text: "Hey robot, it's pitch black in here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout24}
+  - {text: "I need to jot something down", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout24}
+  - {text: "Oops, I just knocked my drink over on the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout24}
+  - {text: "OK robot, I want to get some reading done", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout24}
+  - {text: "I need to knock a nail into the wall", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout24}
+  - {text: "Hey robot, I've got to ring the dentist", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout24}
+  - {text: "Robot, I'm bored, I want to play a game", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout24}
+  - {text: "I'd like to listen to some music when you get a chance", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout24}
+  - {text: "OK robot, my hands are filthy", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout24}
+  - {text: "I just got soaked in the rain", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout24}
+  - {text: "Robot, I've got to answer some emails", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout24}
+  - {text: "Please could you help, I want to brush my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout24}
+  - {text: "I need to measure the window for curtains", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout24}
+  - {text: "Hey robot, I'd love to brew a coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout24}
+  - {text: "I've got to carry all these groceries upstairs", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout24}
+  - {text: "Let's fix the wobbly chair, I need to tighten a few screws", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout24}
+  - {text: "um, er...", reject: EMPTY, split: holdout24}
+  - {text: "?!...", reject: EMPTY, split: holdout24}
+  - {text: "blorp zindle fax wum", reject: NONSENSE, split: holdout24}
+  - {text: "Hey robot, I watched a brilliant film last night", reject: NONSENSE, split: holdout24}
+  - {text: "OK robot, thanks, that's all for now", reject: NONSENSE, split: holdout24}
+  - {text: "Hey robot, set a timer for ten minutes", reject: UNKNOWN_ACTION, split: holdout24}
+  - {text: "OK robot, play some jazz", reject: UNKNOWN_ACTION, split: holdout24}
+  - {text: "Robot, I need you to vacuum the hallway", reject: UNKNOWN_ACTION, split: holdout24}
+  - {text: "Hey robot, what's the weather like tomorrow?", reject: QUESTION, split: holdout24}
+  - {text: "OK robot, what's on my calendar today?", reject: QUESTION, split: holdout24}
+  - {text: "Robot, is the oven still on?", reject: QUESTION, split: holdout24}
+  - {text: "Hey robot, don't bring me the biscuits", reject: NEGATION, split: holdout24}
+  - {text: "OK robot, please don't go into the nursery now", reject: NEGATION, split: holdout24}
+  - {text: "Robot, I want you to find my daughter", reject: OUT_OF_SCOPE, split: holdout24}
+  - {text: "Please could you put the plates in the sink", reject: OUT_OF_SCOPE, split: holdout24}
+  - {text: "Hey robot, take me to the garden", reject: OUT_OF_SCOPE, split: holdout24}
+  - {text: "OK robot, can I get", reject: MISSING_TARGET, split: holdout24}
+  - {text: "Hey robot, I want you to go to", reject: MISSING_TARGET, split: holdout24}
+  - {text: "Hey robot, so I was thinking that maybe at some point this afternoon, if you are not too busy and the floor is not too cluttered, you could possibly wander around the house and sort of have a look at whatever needs attention, and then maybe, you know, if there is something in the kitchen or the hallway or wherever that looks out of place you could deal with it somehow, but no rush at all really", reject: TOO_LONG, split: holdout24}
+  - {text: "OK robot, listen, my sister is coming round later with the kids and her husband and I am not sure whether they are staying for dinner or only for tea, and the living room is a bit of a mess, and I still have to ring the plumber about the boiler, and honestly I cannot remember where I left half my stuff, so could you just generally help out with everything when you get a chance", reject: TOO_LONG, split: holdout24}
+# holdout25: written blind, 70 needs only hinted and 30 no-need remarks on the same household topics.
+# First look, with the parser of commit 27e999c: L4 54/70, no-need remarks 19/30. Its failures were
+# then read: no longer blind.
+  - {text: "I've been mowing the lawn in this heat for two hours and my mouth feels like sandpaper", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout25}
+  - {text: "Grandpa's lips are all cracked and he hasn't had a sip of anything since lunch", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout25}
+  - {text: "we just got back from a long run and we're both desperate for something cold to gulp down", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout25}
+  - {text: "my stomach has been rumbling all afternoon because I skipped lunch", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout25}
+  - {text: "the kids just got home from football practice and haven't eaten a thing since breakfast", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout25}
+  - {text: "it's nine at night and I haven't had a single bite since this morning", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout25}
+  - {text: "it's seven in the morning and the twins are at the table in their school uniforms waiting for their first meal of the day", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout25}
+  - {text: "I've just rolled out of bed and I never head off to the office without my morning meal", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout25}
+  - {text: "Grandma has a sore throat so I've ladled her a hot bowl of chicken broth, but there's no cutlery at her place", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout25}
+  - {text: "my minestrone is steaming on the tray and I've got nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout25}
+  - {text: "the onions are chopped, the hob is hot and I'm about to start on tonight's stew", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout25}
+  - {text: "my husband is about to fry some sausages and onions in a pan for tonight's dinner", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout25}
+  - {text: "the kettle has just boiled and my mother-in-law takes hers with milk and two sugars", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout25}
+  - {text: "my dad always has a pot of Earl Grey at four o'clock and it's four now", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout25}
+  - {text: "this parcel is bound with thick plastic strapping and I can't get it open with my fingers", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout25}
+  - {text: "my daughter's birthday banner is printed but the letters still need separating along the dotted lines", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout25}
+  - {text: "the plumber is reading his number out to me and I have nothing to jot it down with", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout25}
+  - {text: "my son has to fill in his spelling worksheet by hand before school tomorrow", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout25}
+  - {text: "the toddler has a brand-new colouring book and nothing to colour it in with", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout25}
+  - {text: "my son wants to sketch the dinosaur skeleton he saw at the museum today", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout25}
+  - {text: "I've finished my novel and fancy getting stuck into a new story on the sofa", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout25}
+  - {text: "my granddaughter is tucked up in bed waiting for someone to read her a bedtime story", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout25}
+  - {text: "the five loose pages of my report keep sliding apart and need fastening together at the corner", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout25}
+  - {text: "each set of handouts for tomorrow's meeting needs joining at the top-left corner so the pages stay together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout25}
+  - {text: "my son's school collage needs all these magazine cut-outs pasted onto the card", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout25}
+  - {text: "the poster above my bed keeps peeling off the wall", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout25}
+  - {text: "the toddler just knocked a whole carton of orange juice across the kitchen floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout25}
+  - {text: "oh no, someone's tipped red wine all over the white tablecloth", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout25}
+  - {text: "my coffee went flying and now there's a brown puddle spreading across the desk", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout25}
+  - {text: "I've been repotting the geraniums and my fingers are caked in soil", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout25}
+  - {text: "the kids came in from the sandpit with grubby fingers and they're about to sit down to eat", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout25}
+  - {text: "it's bedtime and the twins still have chocolate stuck all over their teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout25}
+  - {text: "I just polished off a garlic baguette and my dental check-up is in twenty minutes", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout25}
+  - {text: "I just got back from walking the dog in a downpour and I'm soaked to the skin", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout25}
+  - {text: "my son has just climbed out of the paddling pool dripping wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout25}
+  - {text: "I've stepped out of the shower and the rail in the bathroom is completely bare", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout25}
+  - {text: "I've been up since four this morning and my eyelids keep drooping", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout25}
+  - {text: "the baby is rubbing her eyes and yawning non-stop", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout25}
+  - {text: "I have to catch a six a.m. flight tomorrow and I always sleep straight through the morning", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout25}
+  - {text: "my teenager never manages to get up in time for school on his own", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout25}
+  - {text: "the boiler has packed in and my teeth are chattering", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout25}
+  - {text: "Grandma's hands feel like ice and she's huddled on the sofa in her coat", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout25}
+  - {text: "there's frost on the inside of the windows and I'm shivering in my nightie", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout25}
+  - {text: "the hallway bulb just blew and I can't see where I'm putting my feet", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout25}
+  - {text: "there's been a power cut and I can't see a thing in here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout25}
+  - {text: "the fuse box is down in the cellar and there's no bulb down there at all", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout25}
+  - {text: "the toddler is bored in her playpen and wants something to keep her amused", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout25}
+  - {text: "my nephew is visiting and he's itching for a kickabout in the garden", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout25}
+  - {text: "it's far too quiet in here while I do the washing-up, I'd love some tunes", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout25}
+  - {text: "the party starts in ten minutes and there's nothing for people to dance to", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout25}
+  - {text: "the match kicks off in five minutes and I'm already on the sofa with my snacks", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout25}
+  - {text: "my favourite series has a new episode starting on channel four right now", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout25}
+  - {text: "I should ring the plumber before his office closes at five", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout25}
+  - {text: "Grandpa wants to wish his sister in Australia a happy birthday and hear her voice", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout25}
+  - {text: "I've got forty unanswered emails in my work inbox before tomorrow's deadline", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout25}
+  - {text: "my essay has to be typed up and uploaded to the university website by midnight", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout25}
+  - {text: "the hinge on the wardrobe door has come loose and the door is hanging crooked", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout25}
+  - {text: "a screw has worked itself loose in the leg of the kitchen chair and now it wobbles", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout25}
+  - {text: "I want to hang the family portrait but the nail is only halfway into the wall", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout25}
+  - {text: "there's a nail sticking up out of the floorboard and it keeps snagging my socks", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout25}
+  - {text: "there are no holes in the brick wall for the new shelf brackets yet", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout25}
+  - {text: "the new curtain rail needs holes bored into the plaster above the window", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout25}
+  - {text: "the new plank for the bookcase is ten centimetres too long for the alcove", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout25}
+  - {text: "a big fallen branch is lying across the garden path and needs cutting into logs for the fire", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout25}
+  - {text: "I want to know whether the new sofa will fit through the front doorway", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout25}
+  - {text: "my daughter wants to see how many centimetres she's grown since her last birthday", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout25}
+  - {text: "I've got a dozen empty jars to take down to the recycling and only two hands", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout25}
+  - {text: "the apples from the tree are piling up on the lawn and I can't hold them all", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout25}
+  - {text: "the guests are all seated in the lounge and nobody has been offered a thing yet", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout25}
+  - {text: "the canapés are ready in the kitchen and the party crowd is mingling out on the patio", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout25}
+  - {text: "we painted the guest bedroom a pale green last autumn", reject: NONSENSE, split: holdout25}
+  - {text: "the kettle we bought in March is still working perfectly", reject: NONSENSE, split: holdout25}
+  - {text: "my sister gave us that toaster as a wedding present", reject: NONSENSE, split: holdout25}
+  - {text: "the twins both had seconds of the shepherd's pie tonight", reject: NONSENSE, split: holdout25}
+  - {text: "I already had a big breakfast this morning", reject: NONSENSE, split: holdout25}
+  - {text: "Grandpa slept really well last night", reject: NONSENSE, split: holdout25}
+  - {text: "the new lamp in the hallway looks lovely", reject: NONSENSE, split: holdout25}
+  - {text: "our dog loves chasing the neighbour's cat around the garden", reject: NONSENSE, split: holdout25}
+  - {text: "the garage was full of junk before we cleared it out last summer", reject: NONSENSE, split: holdout25}
+  - {text: "I finished reading that crime novel on Sunday", reject: NONSENSE, split: holdout25}
+  - {text: "the heating has been working beautifully since the engineer came", reject: NONSENSE, split: holdout25}
+  - {text: "my son won the chess tournament at school", reject: NONSENSE, split: holdout25}
+  - {text: "the new dishwasher is much quieter than the old one", reject: NONSENSE, split: holdout25}
+  - {text: "we watched a lovely film together last night", reject: NONSENSE, split: holdout25}
+  - {text: "my wife used to play the cello in an orchestra", reject: NONSENSE, split: holdout25}
+  - {text: "the shelves in the study were put up by my father years ago", reject: NONSENSE, split: holdout25}
+  - {text: "all the towels in the bathroom were freshly laundered yesterday", reject: NONSENSE, split: holdout25}
+  - {text: "I phoned my aunt yesterday and we chatted for an hour", reject: NONSENSE, split: holdout25}
+  - {text: "the kitchen floor was mopped this morning and it looks spotless", reject: NONSENSE, split: holdout25}
+  - {text: "the children brushed their teeth tonight without being asked", reject: NONSENSE, split: holdout25}
+  - {text: "the tea we drink comes from a little shop in town", reject: NONSENSE, split: holdout25}
+  - {text: "our garden shed is older than the house itself", reject: NONSENSE, split: holdout25}
+  - {text: "the baby had a bath earlier and is sound asleep now", reject: NONSENSE, split: holdout25}
+  - {text: "my laptop is three years old but still runs fine", reject: NONSENSE, split: holdout25}
+  - {text: "the sofa cushions are a lovely shade of blue", reject: NONSENSE, split: holdout25}
+  - {text: "the living room is about five metres long", reject: NONSENSE, split: holdout25}
+  - {text: "we grow tomatoes on the balcony every summer", reject: NONSENSE, split: holdout25}
+  - {text: "my daughter's drawings are stuck all over the fridge door", reject: NONSENSE, split: holdout25}
+  - {text: "the soup we had at lunch was delicious", reject: NONSENSE, split: holdout25}
+  - {text: "it's been a lovely quiet evening at home", reject: NONSENSE, split: holdout25}

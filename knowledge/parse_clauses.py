@@ -262,7 +262,7 @@ class ClauseReader:
                 and len(tokens) > 1 and tokens[1].tag_ in {"DT", "PRP$"} and verb_tok.i not in label_at
                 and self._lexicon is not None and self._lexicon.relatives(verb_tok.lower_, "v")):
             said_as_verb, verb = True, verb_tok.lower_  # "hoover the stairs": a verb, though tagged a name
-        if i == 0 and not negated and (_shares_a_subject(verb_tok) or _continues_a_want(verb_tok)
+        if not negated and (_shares_a_subject(verb_tok) or _continues_a_want(verb_tok)
                                        or _continues_a_statement_noun(verb_tok, span)):
             return Clause(None, None, kind="statement", span=span)  # "I'm building a shed and need to ..."
         if not negated and verb == "let" and i + 2 < len(tokens) and tokens[i + 1].lower_ in {"'s", "us"}:

@@ -18,8 +18,8 @@ STATE_TAGS = frozenset({"JJ", "JJR", "JJS", "VBN"})
 STATE_DEPS = frozenset({"acomp", "ROOT", "attr", "oprd", "conj", "xcomp", "ccomp"})
 PRESENT_TAGS = frozenset({"VBG", "VBP", "VBZ", "VB"})
 SPEAKER = frozenset({"i", "we"})
-PAST_TIMES = frozenset({"yesterday", "ago", "earlier", "formerly", "once"})
-PAST_UNITS = frozenset("night week weekend month year summer winter spring autumn fall time monday tuesday "
+PAST_TIMES = frozenset({"yesterday", "ago", "earlier", "formerly", "once", "already"})
+PAST_UNITS = frozenset("morning afternoon night week weekend month year summer winter spring autumn fall time monday tuesday "
                         "wednesday thursday friday saturday sunday christmas holiday holidays".split())
 WANTING = rules.WANT_VERBS | {"have", "got", "gotta", "wanna", "must", "feel"}
 # Words of longing for a thing whatever their part of speech: "dying for", "desperate for", "time for".
@@ -217,10 +217,15 @@ def told_of_others(span: Span) -> bool:
 
 
 def about_the_past(span: Span) -> bool:
-    """'I read that book last year', 'we went there yesterday': a past verb with a past time."""
-    past_verb = any(t.tag_ == "VBD" and t.dep_ in {"ROOT", "conj", "ccomp"} for t in span)
-    if not past_verb:
-        return False
+    """'I read that book last year', 'we went there yesterday', 'the floor was mopped this
+    morning': a past verb with a past time; or a past habit ('my wife used to play the cello')."""
+    if any(t.lower_ == "used" and t.i + 1 < span.end and span.doc[t.i + 1].lower_ == "to" and t.dep_ in {"ROOT", "conj"}
+           for t in span):
+        return True
+    past_verb = any((t.tag_ == "VBD" and t.dep_ in {"ROOT", "conj", "ccomp"})
+                    or (t.tag_ == "VBD" and t.dep_ in {"aux", "auxpass"} and t.head.dep_ in {"ROOT", "conj"}) for t in span)
+    if not past_verb or any(t.dep_ == "neg" for t in span):
+        return False  # a lack goes on: "I didn't sleep a wink last night"
     for tok in span:
         word = tok.lower_
         since = any(a.lower_ in {"since", "for"} for a in tok.ancestors if a.i >= span.start)
@@ -228,9 +233,27 @@ def about_the_past(span: Span) -> bool:
             continue
         if word in PAST_TIMES:
             return True
-        if word == "last" and tok.head.lower_ in PAST_UNITS:
-            return True
+        if word in {"last", "this"} and tok.head.lower_ in PAST_UNITS:
+            return True  # "last week", "this morning" (with a past verb: gone by)
+        if word in PAST_UNITS and tok.head.lower_ == "on":
+            return True  # "on Sunday"
     return False
+
+
+# Words of praise: a clause whose predicate is one of them, unnegated, states that all is well.
+PRAISE = frozenset("""lovely delicious fine beautiful beautifully great spotless perfect perfectly gorgeous wonderful
+    wonderfully nice brilliant amazing fantastic tasty comfy comfortable cosy cozy excellent superb fabulous marvellous
+    splendid smashing well stunning""".split())
+
+
+def all_is_well(span: Span) -> bool:
+    """'the new lamp in the hallway looks lovely', 'the soup we had at lunch was delicious', 'my
+    laptop still runs fine': praise, no problem a thing could solve."""
+    predicates = [c for v in (span.root, *(c for c in span.root.children if c.dep_ == "conj")) for c in v.children
+                  if c.dep_ in {"acomp", "advmod", "attr", "oprd"}]
+    if any(c.dep_ == "neg" for t in span for c in t.children) or any(t.lower_ in {"too", "not", "never"} for t in span):
+        return False
+    return any(p.lower_ in PRAISE for p in predicates)
 
 
 def said_of_something(token: Token, clause: Span) -> bool:
@@ -247,6 +270,8 @@ def speaker_needs(label: Span, clause: Span) -> bool:
     root = label.root
     if root.tag_ == "VBN" and any(c.dep_ == "oprd" for c in root.children):
         return False  # a name: "my cat is called Mister Fluffles"
+    if root.pos_ == "ADJ" and root.head.lower_ in rules.INDEFINITES:
+        return False  # said of the thing wanted: "desperate for something *cold* to gulp down"
     if root.pos_ == "VERB" and root.dep_ == "ROOT" and any(
             c.dep_ == "ccomp" and any(g.dep_ in {"nsubj", "nsubjpass"} for g in c.children) for c in root.children):
         return False  # what was read or heard, reported: "I read somewhere that honey never goes off"

@@ -333,7 +333,7 @@ class NeedReader:
     def by_situation(self, span: Span, *, speaker_tier: bool = True) -> tuple[str, str, float] | None:
         """The need whose situation sentences the clause is most like, when clearly so (or, with
         ``speaker_tier``, less clearly but of the speaker: "my toes are numb")."""
-        if grammar.told_of_others(span):
+        if grammar.told_of_others(span) or grammar.all_is_well(span):
             return None
         scores = self._situation_scores(span)
         if not scores:

@@ -18,6 +18,8 @@ _LEAD = re.compile(
     r"buddy|bot|please|kindly|first(?: of all)?|and|then|also|just|quickly|actually|next|finally|y'all|you guys|"
     r"dear robot|excuse me|sorry|thank you|thanks|cheers|ignore me|never ?mind|forget it|no worries|bruh|fam|bro|omg|lol"
     # a word of address before the request, said without a comma in speech: "please dear bring me ..."
+    # a plea for help before what it is for: "please could you help, I want to brush my teeth"
+    r"|(?:(?:could|can|would|will) you )?help(?: me)?(?: out)?(?: please)?(?=[,!.:;])"
     r"|(?:dear|love|darling|sweetie|sweetheart|mate|pal)(?=[,!.]|\s+(?:please|could|can|would|will|go|bring|fetch|"
     r"get|grab|find|take|pick|head|look|hand|pass|run|pop)\b))\b[,!.:;]*\s*)+",
     re.IGNORECASE,
@@ -130,8 +132,9 @@ _SPACES = re.compile(r"\s+")
 # A word of address between commas: "go into the sitting room, dear, and then ...".
 _ADDRESS_BETWEEN_COMMAS = re.compile(r",\s*(?:dear|love|mate|darling|sweetie|pet|pal|lad|lass|hun|honey|buddy|sir|madam|"
                                      r"ma'am|dude|bro)\s*,", re.IGNORECASE)
-# "I could do with a coffee": a want said as an idiom.
-_COULD_DO_WITH = re.compile(r"\b(i|we) could (?:really |definitely |so |just |certainly )?do with\b", re.IGNORECASE)
+# "I could do with a coffee", "I'll have a banana": a want said as an idiom, or as an order.
+_COULD_DO_WITH = re.compile(r"\b(i|we)(?: could (?:really |definitely |so |just |certainly )?do with|(?: will|'ll) have(?! to\b))",
+                            re.IGNORECASE)
 # "too dark in here", "way too cold": a state said without its subject.
 _DEGREE_FIRST = re.compile(r"^((?:(?:way|far|much|a bit|bit|a little) )?too \w+)", re.IGNORECASE)
 # Broken English: "me need the ladder", "into the attic you go", "..., please you bring it".

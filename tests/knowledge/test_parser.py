@@ -522,6 +522,7 @@ def test_a_bare_verb_after_the_and_a_noun_ends_the_name(parser: CommandParser) -
         ("would it kill you to fetch me a mug", [s.format("mug") for s in FETCH]),
         ("I would be most grateful if you could fetch my cup", [s.format("cup") for s in FETCH]),
         ("I could do with my walking stick", [s.format("walking stick") for s in FETCH]),
+        ("OK robot, I'll have a cup", [s.format("cup") for s in FETCH]),
     ],
 )
 def test_word_order_and_idioms_of_other_speakers(parser: CommandParser, command: str, steps: list[str]) -> None:

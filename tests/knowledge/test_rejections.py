@@ -117,7 +117,9 @@ def test_guiding_and_no_need(parser: CommandParser, command: str, code: str) -> 
 
 @pytest.mark.parametrize("remark", ["I like the colour of the new curtains", "I love autumn",
                                     "the baby slept through the night", "my sister makes great soup",
-                                    "my cat is called Mister Fluffles"])
+                                    "my cat is called Mister Fluffles", "the soup we had at lunch was delicious",
+                                    "all the towels were freshly laundered yesterday", "my wife used to play the cello",
+                                    "the new lamp in the hallway looks lovely"])
 def test_remarks_about_likes_habits_and_the_past_are_no_request(remark: str) -> None:
     from knowledge.parser import load_parser
 
@@ -147,6 +149,10 @@ def test_a_want_of_ones_own_thing_is_that_thing() -> None:
     ("grandma keeps shivering in her armchair", "keeping_warm"),             # going on now, not a habit
     ("the kids came in red-faced and desperate for a drink", "thirst"),      # a coordinated state
     ("I fancy listening to a bit of Vera Lynn", "music"),                    # "fancy" + a gerund is a want
+    ("I didn't sleep a wink last night", "sleeping"),                        # a lack in the past goes on
+    ("we just got back from a long run and we're both desperate for something cold to gulp down",
+     "thirst"),                                                              # "cold" is the thing's, not ours
+    ("please could you help, I want to brush my teeth", "brushing_teeth"),   # a plea for help is no action
 ])
 def test_states_said_short_ongoing_coordinated_or_fancied(statement: str, need: str) -> None:
     from knowledge.parser import load_parser
