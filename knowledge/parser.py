@@ -305,10 +305,13 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
 
 def _all_a_need_word(clause: Clause, need_spans: list[Span]) -> bool:
     """Whether a verbless clause is nothing but a need's label ("thirsty", "starving")."""
-    if clause.span is None:
-        return False
+    if clause.span is None or (clause.span.start > 0 and clause.span.doc[clause.span.start - 1].lower_ in _SUBORDINATING):
+        return False  # "... haven't eaten a thing since breakfast": a time, no state
     words = [t for t in clause.span if not t.is_punct]
     return bool(words) and any(s.start <= words[0].i and words[-1].i < s.end for s in need_spans)
+
+
+_SUBORDINATING = frozenset({"since", "before", "after", "until", "till", "because", "when", "while", "unless"})
 
 
 def _ones_own(clause: Clause) -> bool:

@@ -177,3 +177,10 @@ def test_a_substance_spread_about_is_a_spill_whoever_spread_it(spill: str) -> No
     from knowledge.parser import load_parser
 
     assert load_parser().parse(spill).need == "cleaning_spill"
+
+
+def test_a_need_word_after_since_is_a_time_not_a_state() -> None:
+    from knowledge.parser import load_parser
+
+    request = load_parser().parse("the kids just got home and haven't eaten a thing since breakfast")
+    assert request.need == "hunger"  # not eating_breakfast, the bare clause "breakfast"
