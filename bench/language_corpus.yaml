@@ -3185,3 +3185,313 @@ commands:
   - {text: "my daughter's drawings are stuck all over the fridge door", reject: NONSENSE, split: holdout25}
   - {text: "the soup we had at lunch was delicious", reject: NONSENSE, split: holdout25}
   - {text: "it's been a lovely quiet evening at home", reject: NONSENSE, split: holdout25}
+# holdout26: written blind, 100 commands on the border of requests and questions, negations and out-of-
+# scope tasks ('why don't you ...?', 'how about fetching ...?', 'no need to hurry, just ...'). First look,
+# with the parser of commit 010ff81: L1 10/20, L2 9/20, L3 11/20, rejections 37/40. Its failures were
+# then read: no longer blind.
+  - {text: "can you go to the garage?", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout26}
+  - {text: "would you mind heading over to the laundry room?", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout26}
+  - {text: "is it possible for you to go to the attic and then the porch?", level: 1, steps: "nav attic, nav porch", location: "attic", object: null, need: null, split: holdout26}
+  - {text: "why don't you go to the study?", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout26}
+  - {text: "how about going to the pantry?", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout26}
+  - {text: "no need to hurry, just go to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout26}
+  - {text: "don't worry about the mess, just head to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout26}
+  - {text: "could you please drive over to the shed?", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout26}
+  - {text: "will you go to the basement for me?", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout26}
+  - {text: "can you go to the hallway and after that the guest bedroom?", level: 1, steps: "nav hallway, nav guest bedroom", location: "hallway", object: null, need: null, split: holdout26}
+  - {text: "don't forget to stop by the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout26}
+  - {text: "would you be so kind as to go to the nursery?", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout26}
+  - {text: "go to the balcony, no rush", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout26}
+  - {text: "is it okay if you head to the library now?", level: 1, steps: "nav library", location: "library", object: null, need: null, split: holdout26}
+  - {text: "mind going to the cellar?", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout26}
+  - {text: "you don't have to hurry, but please go to the playroom", level: 1, steps: "nav playroom", location: "playroom", object: null, need: null, split: holdout26}
+  - {text: "can you move over to the sofa?", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout26}
+  - {text: "why not go over to the bookshelf and then to the desk?", level: 1, steps: "nav bookshelf, nav desk", location: "bookshelf", object: null, need: null, split: holdout26}
+  - {text: "never mind what I said before, go to the kitchen", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout26}
+  - {text: "do me a favour and pop over to the entrance hall, would you?", level: 1, steps: "nav entrance hall", location: "entrance hall", object: null, need: null, split: holdout26}
+  - {text: "can you bring me the stapler from the office?", level: 2, steps: "nav office, bring stapler", location: "office", object: "stapler", need: null, split: holdout26}
+  - {text: "would you mind fetching my slippers from the bedroom?", level: 2, steps: "nav bedroom, bring slipper", location: "bedroom", object: "slipper", need: null, split: holdout26}
+  - {text: "how about fetching the corkscrew from the kitchen?", level: 2, steps: "nav kitchen, bring corkscrew", location: "kitchen", object: "corkscrew", need: null, split: holdout26}
+  - {text: "why don't you go to the garage and grab the tyre pump?", level: 2, steps: "nav garage, take tyre pump", location: "garage", object: "tyre pump", need: null, split: holdout26}
+  - {text: "is it possible for you to find the flashlight in the basement?", level: 2, steps: "nav basement, find flashlight", location: "basement", object: "flashlight", need: null, split: holdout26}
+  - {text: "don't forget to bring the umbrella from the hallway", level: 2, steps: "nav hallway, bring umbrella", location: "hallway", object: "umbrella", need: null, split: holdout26}
+  - {text: "could you look for the sellotape in the study?", level: 2, steps: "nav study, find sellotape", location: "study", object: "sellotape", need: null, split: holdout26}
+  - {text: "no need to rush, just pick up the laundry basket from the utility room", level: 2, steps: "nav utility room, take laundry basket", location: "utility room", object: "laundry basket", need: null, split: holdout26}
+  - {text: "would you go to the pantry and bring me a jar of honey?", level: 2, steps: "nav pantry, bring jar of honey", location: "pantry", object: "jar of honey", need: null, split: holdout26}
+  - {text: "can you grab the charger off the desk?", level: 2, steps: "nav desk, take charger", location: "desk", object: "charger", need: null, split: holdout26}
+  - {text: "is it possible to search the shed for the hedge trimmer?", level: 2, steps: "nav shed, find hedge trimmer", location: "shed", object: "hedge trimmer", need: null, split: holdout26}
+  - {text: "don't bother knocking, just get the tape measure from the workshop", level: 2, steps: "nav workshop, take tape measure", location: "workshop", object: "tape measure", need: null, split: holdout26}
+  - {text: "would you mind going to the bathroom and fetching a towel?", level: 2, steps: "nav bathroom, bring towel", location: "bathroom", object: "towel", need: null, split: holdout26}
+  - {text: "how about looking for my glasses in the living room?", level: 2, steps: "nav living room, find glasses", location: "living room", object: "glasses", need: null, split: holdout26}
+  - {text: "can you please get the blender from the kitchen counter?", level: 2, steps: "nav kitchen counter, take blender", location: "kitchen counter", object: "blender", need: null, split: holdout26}
+  - {text: "why don't you go to the nursery and find the teddy bear?", level: 2, steps: "nav nursery, find teddy bear", location: "nursery", object: "teddy bear", need: null, split: holdout26}
+  - {text: "forget the newspaper, fetch me the magazine from the porch", level: 2, steps: "nav porch, bring magazine", location: "porch", object: "magazine", need: null, split: holdout26}
+  - {text: "could you possibly bring me the hairdryer from the guest bathroom?", level: 2, steps: "nav guest bathroom, bring hairdryer", location: "guest bathroom", object: "hairdryer", need: null, split: holdout26}
+  - {text: "go to the cellar and fetch a bottle of wine, don't be long", level: 2, steps: "nav cellar, bring bottle of wine", location: "cellar", object: "bottle of wine", need: null, split: holdout26}
+  - {text: "would you be able to locate the watering can in the garden?", level: 2, steps: "nav garden, find watering can", location: "garden", object: "watering can", need: null, split: holdout26}
+  - {text: "can you bring me my phone charger?", level: 3, steps: "bring phone charger", location: null, object: "phone charger", need: null, split: holdout26}
+  - {text: "would you mind handing me the remote?", level: 3, steps: "bring remote", location: null, object: "remote", need: null, split: holdout26}
+  - {text: "is it possible for you to find my wallet?", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout26}
+  - {text: "how about fetching me a blanket?", level: 3, steps: "bring blanket", location: null, object: "blanket", need: null, split: holdout26}
+  - {text: "why don't you pick up those socks?", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout26}
+  - {text: "don't forget to give me the lunch box", level: 3, steps: "bring lunch box", location: null, object: "lunch box", need: null, split: holdout26}
+  - {text: "never mind the fork, hand me a spoon", level: 3, steps: "bring spoon", location: null, object: "spoon", need: null, split: holdout26}
+  - {text: "no need to hurry, just look for my notebook", level: 3, steps: "find notebook", location: null, object: "notebook", need: null, split: holdout26}
+  - {text: "could you bring the laptop to the study?", level: 3, steps: "bring laptop > study", location: null, object: "laptop", need: null, split: holdout26}
+  - {text: "would you deliver this parcel to the hallway?", level: 3, steps: "bring parcel > hallway", location: null, object: "parcel", need: null, split: holdout26}
+  - {text: "can you grab the pen?", level: 3, steps: "take pen", location: null, object: "pen", need: null, split: holdout26}
+  - {text: "is it ok for you to pick up the toy car?", level: 3, steps: "take toy car", location: null, object: "toy car", need: null, split: holdout26}
+  - {text: "will you look for the tv guide?", level: 3, steps: "find tv guide", location: null, object: "tv guide", need: null, split: holdout26}
+  - {text: "don't worry about the dishes, just bring me a napkin", level: 3, steps: "bring napkin", location: null, object: "napkin", need: null, split: holdout26}
+  - {text: "how about handing me the paper towels?", level: 3, steps: "bring paper towel", location: null, object: "paper towel", need: null, split: holdout26}
+  - {text: "would you search for my earring?", level: 3, steps: "find earring", location: null, object: "earring", need: null, split: holdout26}
+  - {text: "can you fetch the sunscreen?", level: 3, steps: "bring sunscreen", location: null, object: "sunscreen", need: null, split: holdout26}
+  - {text: "stop what you're doing and bring me the first aid kit", level: 3, steps: "bring first aid kit", location: null, object: "first aid kit", need: null, split: holdout26}
+  - {text: "you don't need to rush, but please locate the spare battery", level: 3, steps: "find battery", location: null, object: "battery", need: null, split: holdout26}
+  - {text: "is there any chance you could bring me a glass of milk?", level: 3, steps: "bring glass of milk", location: null, object: "glass of milk", need: null, split: holdout26}
+  - {text: "is there any juice left in the fridge?", reject: QUESTION, split: holdout26}
+  - {text: "where did I put my car keys?", reject: QUESTION, split: holdout26}
+  - {text: "do we have any more light bulbs?", reject: QUESTION, split: holdout26}
+  - {text: "have you seen my sunglasses anywhere?", reject: QUESTION, split: holdout26}
+  - {text: "is the back door locked?", reject: QUESTION, split: holdout26}
+  - {text: "what's for dinner tonight?", reject: QUESTION, split: holdout26}
+  - {text: "can you tell me where the scissors are?", reject: QUESTION, split: holdout26}
+  - {text: "is it possible that I left my wallet in the car?", reject: QUESTION, split: holdout26}
+  - {text: "why is the kitchen light still on?", reject: QUESTION, split: holdout26}
+  - {text: "did anyone take the charger from my desk?", reject: QUESTION, split: holdout26}
+  - {text: "which room is the vacuum cleaner in?", reject: QUESTION, split: holdout26}
+  - {text: "how long will your battery last?", reject: QUESTION, split: holdout26}
+  - {text: "why don't we have any bread?", reject: QUESTION, split: holdout26}
+  - {text: "is the laundry done yet?", reject: QUESTION, split: holdout26}
+  - {text: "don't touch the vase in the hallway", reject: NEGATION, split: holdout26}
+  - {text: "stop, don't go into the nursery", reject: NEGATION, split: holdout26}
+  - {text: "please don't bring me any more coffee", reject: NEGATION, split: holdout26}
+  - {text: "never go into the master bedroom", reject: NEGATION, split: holdout26}
+  - {text: "do not pick up the cat's bowl", reject: NEGATION, split: holdout26}
+  - {text: "don't fetch the newspaper today", reject: NEGATION, split: holdout26}
+  - {text: "no, don't go to the garage", reject: NEGATION, split: holdout26}
+  - {text: "you shouldn't go in the basement", reject: NEGATION, split: holdout26}
+  - {text: "don't look for my keys, I found them", reject: NEGATION, split: holdout26}
+  - {text: "don't you dare take my chocolate", reject: NEGATION, split: holdout26}
+  - {text: "please do not enter the office while I'm on a call", reject: NEGATION, split: holdout26}
+  - {text: "don't grab the knife from the counter", reject: NEGATION, split: holdout26}
+  - {text: "can you find my son?", reject: OUT_OF_SCOPE, split: holdout26}
+  - {text: "would you mind fetching grandma from the garden?", reject: OUT_OF_SCOPE, split: holdout26}
+  - {text: "is it possible for you to follow me upstairs?", reject: OUT_OF_SCOPE, split: holdout26}
+  - {text: "please tell Sarah that dinner is ready", reject: OUT_OF_SCOPE, split: holdout26}
+  - {text: "how many eggs are left in the fridge?", reject: OUT_OF_SCOPE, split: holdout26}
+  - {text: "count the chairs in the dining room", reject: OUT_OF_SCOPE, split: holdout26}
+  - {text: "could you take me to the garage?", reject: OUT_OF_SCOPE, split: holdout26}
+  - {text: "show me the way to the laundry room", reject: OUT_OF_SCOPE, split: holdout26}
+  - {text: "would you guide our guest to the living room?", reject: OUT_OF_SCOPE, split: holdout26}
+  - {text: "put the keys on the hook by the door", reject: OUT_OF_SCOPE, split: holdout26}
+  - {text: "could you place the vase on the windowsill?", reject: OUT_OF_SCOPE, split: holdout26}
+  - {text: "would you mind putting the plates back in the cupboard?", reject: OUT_OF_SCOPE, split: holdout26}
+  - {text: "don't forget to put the milk back in the fridge", reject: OUT_OF_SCOPE, split: holdout26}
+  - {text: "why don't you go and say hello to the neighbours?", reject: OUT_OF_SCOPE, split: holdout26}
+# holdout27: written blind, 100 multi-step commands ('once you're done', 'it should be in the hallway',
+# 'there too'). First look, with the parser of commit 010ff81: L1 32/35, L2 29/35, L3 27/30. Its failures
+# were then read: no longer blind.
+  - {text: "first go to the kitchen, then head to the laundry room", level: 1, steps: "nav kitchen, nav laundry room", location: "kitchen", object: null, need: null, split: holdout27}
+  - {text: "go to the garage, after that the shed, and finally the patio", level: 1, steps: "nav garage, nav shed, nav patio", location: "garage", object: null, need: null, split: holdout27}
+  - {text: "please make your way to the attic and then to the spare bedroom", level: 1, steps: "nav attic, nav bedroom", location: "attic", object: null, need: null, split: holdout27}
+  - {text: "head over to the dining room first, next the hallway", level: 1, steps: "nav dining room, nav hallway", location: "dining room", object: null, need: null, split: holdout27}
+  - {text: "Could you drive to the sofa, then over to the bookshelf, and after that to the fireplace?", level: 1, steps: "nav sofa, nav bookshelf, nav fireplace", location: "sofa", object: null, need: null, split: holdout27}
+  - {text: "go to the pantry first and then move on to the cellar", level: 1, steps: "nav pantry, nav cellar", location: "pantry", object: null, need: null, split: holdout27}
+  - {text: "I'd like you to visit the nursery, then the playroom, then the bathroom, and finally the landing", level: 1, steps: "nav nursery, nav playroom, nav bathroom, nav landing", location: "nursery", object: null, need: null, split: holdout27}
+  - {text: "go to my desk, and once you're done there, go to the armchair", level: 1, steps: "nav desk, nav armchair", location: "desk", object: null, need: null, split: holdout27}
+  - {text: "roll over to the porch and after that come to the kitchen", level: 1, steps: "nav porch, nav kitchen", location: "porch", object: null, need: null, split: holdout27}
+  - {text: "go upstairs to the bedroom, then the bathroom", level: 1, steps: "nav bedroom, nav bathroom", location: "bedroom", object: null, need: null, split: holdout27}
+  - {text: "please go to the living room first, then the study, and finally the conservatory", level: 1, steps: "nav living room, nav study, nav conservatory", location: "living room", object: null, need: null, split: holdout27}
+  - {text: "head to the garden, then the greenhouse, then back to the kitchen", level: 1, steps: "nav garden, nav greenhouse, nav kitchen", location: "garden", object: null, need: null, split: holdout27}
+  - {text: "move to the coffee table and next to the tv stand", level: 1, steps: "nav coffee table, nav tv stand", location: "coffee table", object: null, need: null, split: holdout27}
+  - {text: "go to the washing machine, then over to the sink", level: 1, steps: "nav washing machine, nav sink", location: "washing machine", object: null, need: null, split: holdout27}
+  - {text: "Hey robot, go to the basement. After that, go to the garage.", level: 1, steps: "nav basement, nav garage", location: "basement", object: null, need: null, split: holdout27}
+  - {text: "could you please go to the guest room and then the balcony", level: 1, steps: "nav guest room, nav balcony", location: "guest room", object: null, need: null, split: holdout27}
+  - {text: "navigate to the wardrobe first, then the dresser, and finally the bed", level: 1, steps: "nav wardrobe, nav dresser, nav bed", location: "wardrobe", object: null, need: null, split: holdout27}
+  - {text: "go to the entrance hall, then the mudroom", level: 1, steps: "nav entrance hall, nav mudroom", location: "entrance hall", object: null, need: null, split: holdout27}
+  - {text: "walk to the loft, then down to the utility room, and after that to the workshop", level: 1, steps: "nav loft, nav utility room, nav workshop", location: "loft", object: null, need: null, split: holdout27}
+  - {text: "Go to the kitchen counter. Then go to the fridge. Then go to the dining table.", level: 1, steps: "nav kitchen counter, nav fridge, nav dining table", location: "kitchen counter", object: null, need: null, split: holdout27}
+  - {text: "pop into the library and then the music room", level: 1, steps: "nav library, nav music room", location: "library", object: null, need: null, split: holdout27}
+  - {text: "go to the gym first, and when you're finished there head to the sauna", level: 1, steps: "nav gym, nav sauna", location: "gym", object: null, need: null, split: holdout27}
+  - {text: "head to the bathtub and then to the shower", level: 1, steps: "nav bathtub, nav shower", location: "bathtub", object: null, need: null, split: holdout27}
+  - {text: "I need you to go to the office, after that the kitchen, next the lounge and finally the porch", level: 1, steps: "nav office, nav kitchen, nav lounge, nav porch", location: "office", object: null, need: null, split: holdout27}
+  - {text: "go to the nightstand, then the window seat", level: 1, steps: "nav nightstand, nav window seat", location: "nightstand", object: null, need: null, split: holdout27}
+  - {text: "go to the shed and then come back to the kitchen", level: 1, steps: "nav shed, nav kitchen", location: "shed", object: null, need: null, split: holdout27}
+  - {text: "please visit the boiler room first and then the storage room", level: 1, steps: "nav boiler room, nav storage room", location: "boiler room", object: null, need: null, split: holdout27}
+  - {text: "go into the den, after that into the kitchen", level: 1, steps: "nav den, nav kitchen", location: "den", object: null, need: null, split: holdout27}
+  - {text: "go to the hallway and once you're there continue to the staircase", level: 1, steps: "nav hallway, nav staircase", location: "hallway", object: null, need: null, split: holdout27}
+  - {text: "go to the piano, then the bookcase, then the desk", level: 1, steps: "nav piano, nav bookcase, nav desk", location: "piano", object: null, need: null, split: holdout27}
+  - {text: "make your way over to the couch, then the recliner", level: 1, steps: "nav couch, nav recliner", location: "couch", object: null, need: null, split: holdout27}
+  - {text: "Go to the laundry room, then the pantry. Once you're done, go to the garage.", level: 1, steps: "nav laundry room, nav pantry, nav garage", location: "laundry room", object: null, need: null, split: holdout27}
+  - {text: "first head to the terrace and then to the pool", level: 1, steps: "nav terrace, nav pool", location: "terrace", object: null, need: null, split: holdout27}
+  - {text: "drive to the porch, next to the driveway, and finally to the mailbox", level: 1, steps: "nav porch, nav driveway, nav mailbox", location: "porch", object: null, need: null, split: holdout27}
+  - {text: "go to the closet, then the bedroom, then the bathroom, and after that the kitchen", level: 1, steps: "nav closet, nav bedroom, nav bathroom, nav kitchen", location: "closet", object: null, need: null, split: holdout27}
+  - {text: "find my wallet, it should be in the hallway, and bring it to me", level: 2, steps: "nav hallway, bring wallet", location: "hallway", object: "wallet", need: null, split: holdout27}
+  - {text: "go to the garage first, then grab the bike pump", level: 2, steps: "nav garage, take bike pump", location: "garage", object: "bike pump", need: null, split: holdout27}
+  - {text: "head to the kitchen, find the colander there and bring it to me", level: 2, steps: "nav kitchen, bring colander", location: "kitchen", object: "colander", need: null, split: holdout27}
+  - {text: "go to the office and fetch me the stapler, then the hole punch", level: 2, steps: "nav office, bring stapler, bring hole punch", location: "office", object: "stapler", need: null, split: holdout27}
+  - {text: "get the charger from the bedroom and take it to the study", level: 2, steps: "nav bedroom, bring charger > study", location: "bedroom", object: "charger", need: null, split: holdout27}
+  - {text: "go to the pantry, then the larder, and grab a jar of honey from there", level: 2, steps: "nav pantry, nav larder, take jar of honey", location: "pantry", object: "jar of honey", need: null, split: holdout27}
+  - {text: "go to the shed and look for the trowel", level: 2, steps: "nav shed, find trowel", location: "shed", object: "trowel", need: null, split: holdout27}
+  - {text: "first go to the bathroom, then bring me a towel", level: 2, steps: "nav bathroom, bring towel", location: "bathroom", object: "towel", need: null, split: holdout27}
+  - {text: "go to the living room and pick up the cushions, then bring them to the bedroom", level: 2, steps: "nav living room, bring cushion > bedroom", location: "living room", object: "cushion", need: null, split: holdout27}
+  - {text: "bring the tray from the kitchen to the dining room", level: 2, steps: "nav kitchen, bring tray > dining room", location: "kitchen", object: "tray", need: null, split: holdout27}
+  - {text: "go up to the attic and, once you're there, find the old suitcase", level: 2, steps: "nav attic, find suitcase", location: "attic", object: "suitcase", need: null, split: holdout27}
+  - {text: "my glasses should be on the nightstand, could you fetch them for me", level: 2, steps: "nav nightstand, bring glasses", location: "nightstand", object: "glasses", need: null, split: holdout27}
+  - {text: "go to the desk, grab my notebook and then hand it to me", level: 2, steps: "nav desk, bring notebook", location: "desk", object: "notebook", need: null, split: holdout27}
+  - {text: "head to the utility room, grab the mop and bring it to the kitchen", level: 2, steps: "nav utility room, bring mop > kitchen", location: "utility room", object: "mop", need: null, split: holdout27}
+  - {text: "go to the garage and fetch the toolbox, then go to the shed and fetch the ladder", level: 2, steps: "nav garage, bring toolbox, nav shed, bring ladder", location: "garage", object: "toolbox", need: null, split: holdout27}
+  - {text: "Could you go to the kitchen and bring me a fork and a spoon?", level: 2, steps: "nav kitchen, bring fork, bring spoon", location: "kitchen", object: "fork", need: null, split: holdout27}
+  - {text: "search the study for my passport, and once you find it bring it here", level: 2, steps: "nav study, bring passport", location: "study", object: "passport", need: null, split: holdout27}
+  - {text: "go to the couch, the tv remote should be there, and hand it to me", level: 2, steps: "nav couch, bring tv remote", location: "couch", object: "tv remote", need: null, split: holdout27}
+  - {text: "in the bathroom there's a hairbrush, please get it and take it to the bedroom", level: 2, steps: "nav bathroom, bring hairbrush > bedroom", location: "bathroom", object: "hairbrush", need: null, split: holdout27}
+  - {text: "go to the fridge, take out the butter, and bring it to the kitchen counter", level: 2, steps: "nav fridge, bring butter > kitchen counter", location: "fridge", object: "butter", need: null, split: holdout27}
+  - {text: "first go to the laundry room, next pick up the laundry basket, and finally bring it to the bedroom", level: 2, steps: "nav laundry room, bring laundry basket > bedroom", location: "laundry room", object: "laundry basket", need: null, split: holdout27}
+  - {text: "go to the playroom and look for the teddy bear, then look for the rattle in the nursery", level: 2, steps: "nav playroom, find teddy bear, nav nursery, find rattle", location: "playroom", object: "teddy bear", need: null, split: holdout27}
+  - {text: "grab the umbrella from the closet, then bring it to the porch", level: 2, steps: "nav closet, bring umbrella > porch", location: "closet", object: "umbrella", need: null, split: holdout27}
+  - {text: "go to the bookshelf, then get me the atlas and the dictionary", level: 2, steps: "nav bookshelf, bring atlas, bring dictionary", location: "bookshelf", object: "atlas", need: null, split: holdout27}
+  - {text: "head into the cellar, find a bottle of wine, and bring it up to the dining room", level: 2, steps: "nav cellar, bring bottle of wine > dining room", location: "cellar", object: "bottle of wine", need: null, split: holdout27}
+  - {text: "go to the workbench, pick up the big screwdriver and hand it to me", level: 2, steps: "nav workbench, bring screwdriver", location: "workbench", object: "screwdriver", need: null, split: holdout27}
+  - {text: "take the watering can from the greenhouse to the patio", level: 2, steps: "nav greenhouse, bring watering can > patio", location: "greenhouse", object: "watering can", need: null, split: holdout27}
+  - {text: "go to the kitchen, then to the dining room, and look for my phone there", level: 2, steps: "nav kitchen, nav dining room, find phone", location: "kitchen", object: "phone", need: null, split: holdout27}
+  - {text: "please go to the bedroom, find my hoodie, and bring it down to the living room", level: 2, steps: "nav bedroom, bring hoodie > living room", location: "bedroom", object: "hoodie", need: null, split: holdout27}
+  - {text: "get a pillow from the guest room and then a duvet from the linen closet", level: 2, steps: "nav guest room, take pillow, nav linen closet, take duvet", location: "guest room", object: "pillow", need: null, split: holdout27}
+  - {text: "my keys are probably on the shoe rack, could you find them and bring them to me", level: 2, steps: "nav shoe rack, bring key", location: "shoe rack", object: "key", need: null, split: holdout27}
+  - {text: "go to the conservatory, and once you're there, pick up the magazine", level: 2, steps: "nav conservatory, take magazine", location: "conservatory", object: "magazine", need: null, split: holdout27}
+  - {text: "go to the kitchen, then the pantry, and finally the garage, and bring me the step stool from there", level: 2, steps: "nav kitchen, nav pantry, nav garage, bring step stool", location: "kitchen", object: "step stool", need: null, split: holdout27}
+  - {text: "head to the garage, fetch the extension cord and deliver it to the garden", level: 2, steps: "nav garage, bring extension cord > garden", location: "garage", object: "extension cord", need: null, split: holdout27}
+  - {text: "the flashlight is in the basement, go get it and bring it to me please", level: 2, steps: "nav basement, bring flashlight", location: "basement", object: "flashlight", need: null, split: holdout27}
+  - {text: "carry the laundry basket to the utility room, then bring me the newspaper", level: 3, steps: "bring laundry basket > utility room, bring newspaper", location: null, object: "laundry basket", need: null, split: holdout27}
+  - {text: "first find my car keys, then bring me my jacket", level: 3, steps: "find car key, bring jacket", location: null, object: "car key", need: null, split: holdout27}
+  - {text: "pick up the chew toy and then take it to the garden", level: 3, steps: "bring chew toy > garden", location: null, object: "chew toy", need: null, split: holdout27}
+  - {text: "fetch me a pencil, and after that a sharpener", level: 3, steps: "bring pencil, bring sharpener", location: null, object: "pencil", need: null, split: holdout27}
+  - {text: "find the tape measure and bring it to the workshop", level: 3, steps: "bring tape measure > workshop", location: null, object: "tape measure", need: null, split: holdout27}
+  - {text: "grab the hot water bottle, then bring me a blanket", level: 3, steps: "take hot water bottle, bring blanket", location: null, object: "hot water bottle", need: null, split: holdout27}
+  - {text: "please bring the empty bottles to the recycling bin", level: 3, steps: "bring bottle > recycling bin", location: null, object: "bottle", need: null, split: holdout27}
+  - {text: "take the shopping bags to the kitchen and then bring me the receipt", level: 3, steps: "bring shopping bag > kitchen, bring receipt", location: null, object: "shopping bag", need: null, split: holdout27}
+  - {text: "look for my glasses and once you find them bring them to me", level: 3, steps: "bring glasses", location: null, object: "glasses", need: null, split: holdout27}
+  - {text: "find the tin opener, then find the can of soup", level: 3, steps: "find tin opener, find can of soup", location: null, object: "tin opener", need: null, split: holdout27}
+  - {text: "bring the dirty plates to the sink and the cups to the dishwasher", level: 3, steps: "bring plate > sink, bring cup > dishwasher", location: null, object: "plate", need: null, split: holdout27}
+  - {text: "give me the tv remote, and then fetch the cushion", level: 3, steps: "bring tv remote, bring cushion", location: null, object: "tv remote", need: null, split: holdout27}
+  - {text: "first pick up the toys, next bring me the storage box", level: 3, steps: "take toy, bring storage box", location: null, object: "toy", need: null, split: holdout27}
+  - {text: "could you bring the yoga mat to the bedroom and after that bring my water bottle to the bedroom too", level: 3, steps: "bring yoga mat > bedroom, bring water bottle > bedroom", location: null, object: "yoga mat", need: null, split: holdout27}
+  - {text: "search for my passport, and after that look for my boarding pass", level: 3, steps: "find passport, find boarding pass", location: null, object: "passport", need: null, split: holdout27}
+  - {text: "take the vase to the dining room, then the candles to the living room", level: 3, steps: "bring vase > dining room, bring candle > living room", location: null, object: "vase", need: null, split: holdout27}
+  - {text: "hand me the whisk, then the spatula, and finally the ladle", level: 3, steps: "bring whisk, bring spatula, bring ladle", location: null, object: "whisk", need: null, split: holdout27}
+  - {text: "grab my umbrella and bring it to me, then fetch my scarf", level: 3, steps: "bring umbrella, bring scarf", location: null, object: "umbrella", need: null, split: holdout27}
+  - {text: "find the stapler and take it to the study", level: 3, steps: "bring stapler > study", location: null, object: "stapler", need: null, split: holdout27}
+  - {text: "please bring my laptop to the office, and once you're done bring me the charger", level: 3, steps: "bring laptop > office, bring charger", location: null, object: "laptop", need: null, split: holdout27}
+  - {text: "locate the torch, pick it up, and bring it to the cellar", level: 3, steps: "bring torch > cellar", location: null, object: "torch", need: null, split: holdout27}
+  - {text: "get the broom and then take it to the porch", level: 3, steps: "bring broom > porch", location: null, object: "broom", need: null, split: holdout27}
+  - {text: "bring me a banana, then an apple, then a pear", level: 3, steps: "bring banana, bring apple, bring pear", location: null, object: "banana", need: null, split: holdout27}
+  - {text: "first find the scissors, then the glue, then the masking tape", level: 3, steps: "find scissors, find glue, find masking tape", location: null, object: "scissors", need: null, split: holdout27}
+  - {text: "carry the ironing board to the laundry room and then bring the iron to me", level: 3, steps: "bring ironing board > laundry room, bring iron", location: null, object: "ironing board", need: null, split: holdout27}
+  - {text: "pick up the newspaper and after that hand me my coffee mug", level: 3, steps: "take newspaper, bring coffee mug", location: null, object: "newspaper", need: null, split: holdout27}
+  - {text: "take the wet towels to the washing machine, and after that bring the mop to the bathroom", level: 3, steps: "bring towel > washing machine, bring mop > bathroom", location: null, object: "towel", need: null, split: holdout27}
+  - {text: "find the baby monitor and bring it to the nursery", level: 3, steps: "bring baby monitor > nursery", location: null, object: "baby monitor", need: null, split: holdout27}
+  - {text: "look for the dustpan, then get the brush", level: 3, steps: "find dustpan, take brush", location: null, object: "dustpan", need: null, split: holdout27}
+  - {text: "bring the chess set to the conservatory and the board games there too", level: 3, steps: "bring chess set > conservatory, bring board game > conservatory", location: null, object: "chess set", need: null, split: holdout27}
+# holdout28: written blind, 64 needs said directly (a third of others in the house) and 36 no-need
+# remarks. First look, with the parser of commit 010ff81: L4 63/64, no-need remarks 30/36. Its
+# failures were then read: no longer blind.
+  - {text: "I'm really thirsty", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout28}
+  - {text: "Grandma is thirsty", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout28}
+  - {text: "I'm starving, I need something to eat", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout28}
+  - {text: "The kids are hungry", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout28}
+  - {text: "I want to have breakfast", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout28}
+  - {text: "I'd like to eat my breakfast now", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout28}
+  - {text: "I'm going to eat some soup", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout28}
+  - {text: "Dad wants to eat his soup", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout28}
+  - {text: "I need to cook dinner", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout28}
+  - {text: "My husband wants to start cooking", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout28}
+  - {text: "I'd like to make some tea", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout28}
+  - {text: "Grandpa wants to make himself a coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout28}
+  - {text: "I need to cut something out", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout28}
+  - {text: "My daughter needs to cut out shapes for her school project", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout28}
+  - {text: "I need to write something down", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout28}
+  - {text: "I have to write a letter", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout28}
+  - {text: "I feel like drawing", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout28}
+  - {text: "The kids want to draw", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout28}
+  - {text: "I'd like to read for a while", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout28}
+  - {text: "I want something to read before bed", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout28}
+  - {text: "I need to staple these pages together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout28}
+  - {text: "I have a report to staple", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout28}
+  - {text: "I need to tape up a parcel", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout28}
+  - {text: "My son needs to glue pictures into his scrapbook", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout28}
+  - {text: "I've spilled juice all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout28}
+  - {text: "The baby knocked over her milk", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout28}
+  - {text: "I need to wash my hands", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout28}
+  - {text: "My hands are filthy, I need to wash them", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout28}
+  - {text: "I want to brush my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout28}
+  - {text: "Our daughter needs to brush her teeth before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout28}
+  - {text: "I just got out of the shower and I'm soaking wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout28}
+  - {text: "Dad got caught in the rain and he's dripping wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout28}
+  - {text: "I'm exhausted and want a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout28}
+  - {text: "The baby is sleepy", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout28}
+  - {text: "I need to wake up at six tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout28}
+  - {text: "I have to be up at 5 am tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout28}
+  - {text: "I'm so cold", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout28}
+  - {text: "Grandpa is shivering", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout28}
+  - {text: "It's too dark in here, I can't see", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout28}
+  - {text: "Mom can't see, it's too dark for her", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout28}
+  - {text: "I'm bored, I want to play a game", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout28}
+  - {text: "The children want to play", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout28}
+  - {text: "I want to listen to some music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout28}
+  - {text: "I'd love some music right now", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout28}
+  - {text: "I'd like to watch TV", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout28}
+  - {text: "Grandpa wants to watch the news on TV", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout28}
+  - {text: "I need to call my sister", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout28}
+  - {text: "Mum has to phone the doctor", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout28}
+  - {text: "I have to answer some emails", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout28}
+  - {text: "My wife needs to send an email for work", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout28}
+  - {text: "The door handle is loose and I need to fix it", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout28}
+  - {text: "I have to repair a broken drawer", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout28}
+  - {text: "I need to hammer a nail into the wall", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout28}
+  - {text: "Grandpa needs to hammer some nails into the fence", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout28}
+  - {text: "I have to drill a hole in the wall", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout28}
+  - {text: "I need to make a couple of holes in this board with a drill", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout28}
+  - {text: "I need to saw this plank in half", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout28}
+  - {text: "Dad needs to saw some boards", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout28}
+  - {text: "I need to measure how wide the window is", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout28}
+  - {text: "I want to measure the curtains", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout28}
+  - {text: "I have too many things to carry", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout28}
+  - {text: "Grandma needs something to carry her shopping in", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout28}
+  - {text: "Our guests are here and I need to serve drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout28}
+  - {text: "I have to serve snacks to our visitors", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout28}
+  - {text: "We had pasta for dinner last night", reject: NONSENSE, split: holdout28}
+  - {text: "The soup at that restaurant was delicious", reject: NONSENSE, split: holdout28}
+  - {text: "It rained all day yesterday", reject: NONSENSE, split: holdout28}
+  - {text: "What a lovely sunny morning", reject: NONSENSE, split: holdout28}
+  - {text: "I was so tired last week, but I feel fine now", reject: NONSENSE, split: holdout28}
+  - {text: "The baby slept really well last night", reject: NONSENSE, split: holdout28}
+  - {text: "My son loves jazz", reject: NONSENSE, split: holdout28}
+  - {text: "Grandma has always liked classical music", reject: NONSENSE, split: holdout28}
+  - {text: "That cooking show on Sunday was really good", reject: NONSENSE, split: holdout28}
+  - {text: "We finished watching the whole series over the weekend", reject: NONSENSE, split: holdout28}
+  - {text: "My sister called me this morning", reject: NONSENSE, split: holdout28}
+  - {text: "I spoke to Grandpa on the phone yesterday", reject: NONSENSE, split: holdout28}
+  - {text: "Dad fixed the leaking tap last month", reject: NONSENSE, split: holdout28}
+  - {text: "The plumber repaired the boiler on Tuesday", reject: NONSENSE, split: holdout28}
+  - {text: "I already had breakfast", reject: NONSENSE, split: holdout28}
+  - {text: "The kids ate all their vegetables today", reject: NONSENSE, split: holdout28}
+  - {text: "It's been warm all week", reject: NONSENSE, split: holdout28}
+  - {text: "Last winter was really cold", reject: NONSENSE, split: holdout28}
+  - {text: "My husband makes the best coffee", reject: NONSENSE, split: holdout28}
+  - {text: "I read a great book on holiday", reject: NONSENSE, split: holdout28}
+  - {text: "Our neighbour has a new car", reject: NONSENSE, split: holdout28}
+  - {text: "My daughter drew a lovely picture at school", reject: NONSENSE, split: holdout28}
+  - {text: "The football match last night was exciting", reject: NONSENSE, split: holdout28}
+  - {text: "I love that song they play on the radio", reject: NONSENSE, split: holdout28}
+  - {text: "We painted the fence last spring", reject: NONSENSE, split: holdout28}
+  - {text: "Mum is a really good cook", reject: NONSENSE, split: holdout28}
+  - {text: "The electrician came and fixed the lights yesterday", reject: NONSENSE, split: holdout28}
+  - {text: "I've already brushed my teeth", reject: NONSENSE, split: holdout28}
+  - {text: "The kids played outside all afternoon", reject: NONSENSE, split: holdout28}
+  - {text: "My wife watched a documentary about whales", reject: NONSENSE, split: holdout28}
+  - {text: "I had a long nap on Sunday", reject: NONSENSE, split: holdout28}
+  - {text: "Dad was exhausted after work yesterday, but he's rested now", reject: NONSENSE, split: holdout28}
+  - {text: "Thanks, that was a lovely dinner", reject: NONSENSE, split: holdout28}
+  - {text: "The weather forecast says it will be sunny tomorrow", reject: NONSENSE, split: holdout28}
+  - {text: "Grandpa used to be a carpenter", reject: NONSENSE, split: holdout28}
+  - {text: "I had a nice chat with my brother on the phone", reject: NONSENSE, split: holdout28}

@@ -95,6 +95,13 @@ def inherit_verbs(clauses: list[Clause]) -> list[Clause]:
             continue
         if clause.kind == "command" and clause.verb is None and not clause.negated and previous is not None:
             clause.verb, clause.verb_class = previous.verb, previous.verb_class
+            # and whom it is for, and where "there" is: "get me the atlas and the dictionary",
+            # "bring the chess set to the conservatory and the board games there too"
+            whom = [p for p in previous.phrases if p.role == "user" and p.prep is None
+                    and not any(q.role == "user" for q in clause.phrases)]
+            there = [p for p in previous.phrases if p.prep in rules.DESTINATION_PREPOSITIONS][-1:] if (
+                clause.span is not None and any(t.lower_ == "there" for t in clause.span)) else []
+            clause.phrases = [*whom, *clause.phrases, *there]
         if clause.kind == "command" and clause.verb is not None:
             previous = clause
     return clauses
@@ -107,8 +114,11 @@ def is_statement(tokens: list[Token]) -> bool:
     if len(tokens) > 2 and tokens[0].lower_ == "time" and tokens[1].lower_ == "for":
         return True  # "time for a cuppa"
     inside = {t.i for t in tokens}
-    # a subject of a verb in this clause ("the kitchen island, go there": "island" is no subject here)
-    return any(t.dep_ in {"nsubj", "nsubjpass", "expl"} and t.i < t.head.i and t.head.i in inside for t in tokens)
+    # a subject of a verb in this clause ("the kitchen island, go there": "island" is no subject here),
+    # not of a bare verb ending a name ("(then) the hole punch")
+    return any(t.dep_ in {"nsubj", "nsubjpass", "expl"} and t.i < t.head.i and t.head.i in inside
+               and not (t.head.tag_ == "VB" and t.head.i == tokens[-1].i and not any(c.dep_ == "aux" for c in t.head.children))
+               for t in tokens)
 
 
 def _shares_a_subject(verb: Token) -> bool:
@@ -116,7 +126,10 @@ def _shares_a_subject(verb: Token) -> bool:
     bored and want a game"): a statement, though its clause starts with the verb like a command."""
     if verb.dep_ != "conj" or verb.pos_ not in {"VERB", "AUX"}:
         return False
-    subjects = [c for c in verb.head.children if c.dep_ in {"nsubj", "nsubjpass", "expl"}]
+    doc = verb.doc
+    subjects = [c for c in verb.head.children if c.dep_ in {"nsubj", "nsubjpass", "expl"}
+                # not a "subject" the tagger found across a clause break: "head into the cellar, find ..."
+                and not any(t.lower_ in rules.CLAUSE_BREAKS for t in doc[min(c.i, verb.head.i) + 1 : max(c.i, verb.head.i)])]
     if subjects and all(c.dep_ == "expl" for c in subjects):
         return False  # "in the pantry there's a tin opener, fetch it": no one to share
     if verb.tag_ == "VB":  # a base form shares a subject other than "you" ("I bought a frame and want it up")
@@ -176,6 +189,9 @@ def _is_question(tokens: list[Token]) -> bool:
     lower = tokens[0].lower_
     if tokens[0].dep_ in {"nsubj", "nsubjpass", "dobj"} and tokens[0].head.dep_ == "relcl" and tokens[-1].text != "?":
         return False  # "my brother supports Arsenal, *which* causes endless arguments": a relative clause
+    if lower in {"what", "how"} and len(tokens) > 1 and tokens[1].lower_ in {"a", "an", "lovely", "nice", "beautiful"} \
+            and tokens[-1].text != "?":
+        return False  # an exclamation: "what a lovely sunny morning"
     return lower in rejections.QUESTION_WORDS or (
         lower in rejections.QUESTION_AUXILIARIES
         and len(tokens) > 1
@@ -210,8 +226,9 @@ class ClauseReader:
         """A leading word to skip: a filler ("then", "please"), an interjection, or a word that is
         no English word before a statement ("lol my brother ...", "omg I'm starving")."""
         first = tokens[0]
-        if first.lower_ in rules.CLAUSE_FILLERS:
-            return True
+        if first.lower_ in rules.CLAUSE_FILLERS or (first.lower_ == "that" and first.i > 0
+                                                     and first.doc[first.i - 1].lower_ == "after"):
+            return True  # "then", "please", the "that" of "after that"
         if len(tokens) < 2:
             return False
         if first.dep_ == "intj":
@@ -275,7 +292,9 @@ class ClauseReader:
         if (not negated and i == 0 and len(tokens) > 1 and verb_tok.lower_ in {"would", "'d", "should"}
                 and tokens[1].lemma_.lower() in rules.WANT_VERBS):
             return Clause(None, None, kind="statement", span=span)  # "I'm poorly and would love some soup"
-        if not negated and i == 0 and verb_tok.tag_ == "VBG" and verb_tok.lower_ != "going" and span.start > 0:
+        coordinated_request = verb_tok.dep_ == "conj" and verb_tok.head.tag_ == "VBG" and verb_tok.head.dep_ == "ROOT"
+        if (not negated and i == 0 and verb_tok.tag_ == "VBG" and verb_tok.lower_ != "going" and span.start > 0
+                and not coordinated_request):  # but "(mind) going to the bathroom and *fetching* a towel"
             return Clause(None, None, kind="statement", span=span)  # "... before ordering curtains"
         if not negated and _intends(verb_tok, tokens, i):
             return Clause(None, None, kind="statement", span=span)  # "going to have a nap"

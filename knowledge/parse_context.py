@@ -22,9 +22,11 @@ from knowledge.verb_classes import VerbClass
 
 def with_antecedent(reader: ClauseReader, commands: list[Clause], clauses: list[Clause], label_at: dict[int, Span],
                      vocabulary: Vocabulary) -> list[Clause]:
-    """'my mobile's on the nightstand, bring it here': "it" in the first command names the thing
-    a clause before it spoke of, and where that thing is becomes the place to look."""
-    first = commands[0]
+    """'my mobile's on the nightstand, bring it here': "it" in the first command that takes a
+    thing names the thing a clause before it spoke of, and where that thing is becomes the place
+    to look ("go to the couch, the remote should be there, and hand it to me")."""
+    at = next((k for k, c in enumerate(commands) if c.verb_class in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING}), 0)
+    first = commands[at]
     if first.span is None:
         return commands
     anaphor = next((p for p in first.phrases if p.role == "anaphor" and p.prep in {None, "for"}), None)
@@ -55,7 +57,7 @@ def with_antecedent(reader: ClauseReader, commands: list[Clause], clauses: list[
     verb_class = first.verb_class
     if verb_class is VerbClass.TAKE and any(speaker_wants(c) for c in before):
         verb_class = VerbClass.BRING  # "I need my glasses, can you get them": for the speaker
-    return [dataclasses.replace(first, phrases=phrases, verb_class=verb_class), *commands[1:]]
+    return [*commands[:at], dataclasses.replace(first, phrases=phrases, verb_class=verb_class), *commands[at + 1:]]
 
 
 def _does_to_another(head: Token, clause: Span) -> bool:
@@ -69,14 +71,18 @@ def _does_to_another(head: Token, clause: Span) -> bool:
 def with_place_after(reader: ClauseReader, commands: list[Clause], clauses: list[Clause], label_at: dict[int, Span],
                       vocabulary: Vocabulary) -> list[Clause]:
     """'bring me the torch, it's in the hall': a statement after the command saying where "it"
-    is gives the place to look, when the command names none."""
-    last = commands[-1]
-    if last.span is None or last.verb_class not in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING}:
-        return commands
-    if any(p.prep in rules.PLACE_PREPOSITIONS and p.role == "thing" for p in last.phrases):
-        return commands
+    is gives the place to look, when the command names none (the last command before the
+    statement: "find my wallet, it should be in the hallway, and bring it to me")."""
     for clause in clauses:
-        if clause.kind != "statement" or clause.span is None or clause.span.start < last.span.end:
+        if clause.kind != "statement" or clause.span is None:
+            continue
+        at = next((k for k in range(len(commands) - 1, -1, -1) if commands[k].span is not None
+                   and commands[k].span.end <= clause.span.start), None)
+        if at is None:
+            continue
+        last = commands[at]
+        if last.verb_class not in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING} or any(
+                p.prep in rules.PLACE_PREPOSITIONS and p.role == "thing" for p in last.phrases):
             continue
         tokens = [t for t in clause.span if not t.is_punct]
         while len(tokens) > 2 and (tokens[0].lower_ in {"probably", "maybe", "perhaps"} or (
@@ -88,7 +94,7 @@ def with_place_after(reader: ClauseReader, commands: list[Clause], clauses: list
             if (phrase.role == "thing" and phrase.prep in rules.PLACE_PREPOSITIONS
                     and (phrase.kind in PLACE_KINDS or phrase.unknown_noun)):
                 where = dataclasses.replace(phrase, prep="on" if phrase.prep not in {"in", "inside"} else "in")
-                return [*commands[:-1], dataclasses.replace(last, phrases=[*last.phrases, where])]
+                return [*commands[:at], dataclasses.replace(last, phrases=[*last.phrases, where]), *commands[at + 1:]]
     return commands
 
 

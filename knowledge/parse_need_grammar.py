@@ -202,8 +202,11 @@ def about_the_speaker(span: Span) -> bool:
 
 def told_of_others(span: Span) -> bool:
     """A finished event or a habit of someone else in the house: "the baby slept through the night",
-    "my sister makes great soup" (but not "the baby just flung her peas all over the floor")."""
+    "my sister makes great soup" (but not "the baby just flung her peas all over the floor", nor
+    a thing knocked over: "the baby knocked over her milk")."""
     root = span.root
+    if any(c.lower_ in {"over", "down"} and c.dep_ in {"prt", "prep"} for c in root.children) and root.tag_ == "VBD":
+        return False  # "knocked over", "tipped over", "knocked down": it is lying there now
     subjects = [c for c in root.children if c.dep_ in {"nsubj", "nsubjpass"}]
     if not subjects or any(c.lower_ in SPEAKER | {"it", "there", "this", "that"} for c in subjects):
         return False
@@ -222,6 +225,8 @@ def about_the_past(span: Span) -> bool:
     if any(t.lower_ == "used" and t.i + 1 < span.end and span.doc[t.i + 1].lower_ == "to" and t.dep_ in {"ROOT", "conj"}
            for t in span):
         return True
+    if any(t.lower_ == "already" for t in span) and any(t.tag_ == "VBN" and t.dep_ in {"ROOT", "conj"} for t in span):
+        return True  # done: "I've already brushed my teeth"
     past_verb = any((t.tag_ == "VBD" and t.dep_ in {"ROOT", "conj", "ccomp"})
                     or (t.tag_ == "VBD" and t.dep_ in {"aux", "auxpass"} and t.head.dep_ in {"ROOT", "conj"}) for t in span)
     if not past_verb or any(t.dep_ == "neg" for t in span):
@@ -235,8 +240,8 @@ def about_the_past(span: Span) -> bool:
             return True
         if word in {"last", "this"} and tok.head.lower_ in PAST_UNITS:
             return True  # "last week", "this morning" (with a past verb: gone by)
-        if word in PAST_UNITS and tok.head.lower_ == "on":
-            return True  # "on Sunday"
+        if word in PAST_UNITS and tok.head.lower_ in {"on", "over", "during", "at"}:
+            return True  # "on Sunday", "over the weekend"
     return False
 
 
@@ -244,6 +249,13 @@ def about_the_past(span: Span) -> bool:
 PRAISE = frozenset("""lovely delicious fine beautiful beautifully great spotless perfect perfectly gorgeous wonderful
     wonderfully nice brilliant amazing fantastic tasty comfy comfortable cosy cozy excellent superb fabulous marvellous
     splendid smashing well stunning""".split())
+
+
+def a_liking(span: Span) -> bool:
+    """'Grandma has always liked classical music', 'I love autumn': a taste, not a want (that
+    needs "would": "I'd love some music")."""
+    root = span.root
+    return root.lemma_.lower() in rules.LIKING_VERBS and not rules.wants(root)
 
 
 def all_is_well(span: Span) -> bool:

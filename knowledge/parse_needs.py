@@ -92,7 +92,7 @@ _FOOD_WORDS = frozenset({"food", "foodstuff", "food product", "dish", "dairy pro
                          "pasta", "grain", "sweetener", "preserve", "conserve", "dessert", "vegetable", "edible fruit"})
 # Said of a substance, where it went: "the baby flung her porridge all over the floor", "there's
 # red wine on the rug" - spread about, whatever the substance is for.
-_SPREAD = re.compile(r"\b(?:all over|everywhere|all down|across the|over the (?:floor|carpet|rug|table|tablecloth|sofa|couch|"
+_SPREAD = re.compile(r"\b(?:all over|everywhere|all down|across the|(?:knock|knocked|tip|tipped) over|over the (?:floor|carpet|rug|table|tablecloth|sofa|couch|"
                      r"counter|worktop|bed)|on the (?:floor|carpet|rug|tablecloth|sofa|couch|bed|cushions?))\b")
 # A wanted action's need gives way to a need whose labels open with the same verb (or one of its
 # WordNet relatives) when the whole phrase is at least this similar to it and nearer than to the
@@ -333,7 +333,7 @@ class NeedReader:
     def by_situation(self, span: Span, *, speaker_tier: bool = True) -> tuple[str, str, float] | None:
         """The need whose situation sentences the clause is most like, when clearly so (or, with
         ``speaker_tier``, less clearly but of the speaker: "my toes are numb")."""
-        if grammar.told_of_others(span) or grammar.all_is_well(span):
+        if grammar.told_of_others(span) or grammar.all_is_well(span) or grammar.a_liking(span):
             return None
         scores = self._situation_scores(span)
         if not scores:

@@ -46,7 +46,7 @@ CLAUSE_BREAKS = frozenset({",", ";", "and", "then", "afterwards", "afterward", "
                            "plus", "but", "&", ":", "before", "while", "because", "since", "unless", "until", "when",
                            "?", "!"})  # "where's my phone? find it please": a question, then the request
 CLAUSE_FILLERS = frozenset(
-    "then and also next finally first now please just quickly afterwards afterward after that so ok okay "
+    "then and also next finally first now please just quickly afterwards afterward after so ok okay "
     "then, immediately again".split()
 )
 

@@ -68,7 +68,7 @@ _WISH = (r"(?:it(?:'d| would)? be (?:great|brilliant|lovely|nice|good|amazing|aw
 _FRAME = re.compile(
     r"^(?:would you mind(?: please)?\s+"
     r"|(?:could|can|would|will|won't|wouldn't|cannot|can't) you(?: please| kindly| maybe| possibly| perhaps"
-    r"| just)*(?: be so kind as to| go ahead and| quickly)?\s+"
+    r"| just)*(?: be so kind as to| be able to| go ahead and| quickly)?\s+"
     r"|(?:would you )?be so kind as to\s+"
     r"|(?:i(?:'d| would) (?:like|love|want)|i want|i need|i would appreciate it if|i'd appreciate it if) "
     r"(?:for )?you to\s+"
@@ -80,7 +80,10 @@ _FRAME = re.compile(
     r"|(?:can|could|may) (?:i|we) (?:please )?(?:ask you to|have you)\s+|would it (?:kill|hurt) you to\s+"
     r"|i'm asking you to\s+|if you could\s+|help me (?:and )?"
     r"|" + _WISH + r"(?:could |would |can |just )*"
-    r"|you(?= (?:go|come|head|get|bring|fetch|find|take|grab|look|pick|run|walk|move|drive|pop)\b)\s+)",
+    r"|you(?= (?:go|come|head|get|bring|fetch|find|take|grab|look|pick|run|walk|move|drive|pop)\b)\s+"
+    # a suggestion is a request: "why don't you go to the study?", "how about fetching the corkscrew?"
+    r"|why (?:don't|do not|dont) you\s+|why not\s+|(?:how|what) about\s+(?=\w+ing\b)|mind\s+(?=\w+ing\b)"
+    r"|is it (?:ok|okay|alright|all right) (?:if you|for you to)\s+)",
     re.IGNORECASE,
 )
 # "I'd love it if you brought me a glass": the wish's past tense is the request's verb.
@@ -101,7 +104,7 @@ _TRAIL = re.compile(
     r"if you can|if you could|if possible|when you can|when you get a chance|ok|okay|"
     r"would you|will you|could you|can you|would you mind|would ya|will ya|yeah|"
     r"i think|i reckon|i guess|innit|cheers|thank you so much|thank you very much|thanks so much|thanks a lot|"
-    r"many thanks|ta|real quick|(?:as )?(?:quick|fast|soon) as you can|fast|on the double|(?:and )?be quick(?: about it)?|(?:and )?hurry(?: up)?|(?:and )?be careful(?: with it)?|chop chop)"
+    r"many thanks|ta|real quick|no rush|no hurry|take your time|(?:and )?don't be (?:too )?long|(?:as )?(?:quick|fast|soon) as you can|fast|on the double|(?:and )?be quick(?: about it)?|(?:and )?hurry(?: up)?|(?:and )?be careful(?: with it)?|chop chop)"
     # a word of address only after a comma: "bring the jar of honey" keeps its honey
     r"|(?:,|(?<=please)|(?<=thanks))\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|"
     r"sunshine|darling|eh|alright|lad|lass|son|kiddo|hun|hon|babe|bro|dude|sir|madam|ma'am|young man|young lady|my dear"
@@ -142,6 +145,21 @@ _ME_FOR_I = re.compile(r"^me (need|want|like|would like)\b", re.IGNORECASE)
 _PLACE_THEN_GO = re.compile(r"^((?:into|to|in|up to|over to|down to) [\w' -]+?),? (?:you )?go\s*[.!]*$", re.IGNORECASE)
 _YOU_BEFORE_VERB = re.compile(r"(?<=[,;] )(please )?you (?=(?:bring|fetch|get|grab|find|take|go|look|pick|carry|hand)\b)",
                               re.IGNORECASE)
+# Said before the request, and no request of its own: "forget the newspaper, fetch me the
+# magazine", "stop what you're doing and bring me the first aid kit", "no need to hurry, just go to
+# the study", "don't worry about the mess, just ...", "don't forget to bring the umbrella".
+_CANCELLED = re.compile(r"^(?:forget|never ?mind|scratch|skip)(?: about)? (?:the|my|that|this|those|these) [^,]+,\s*",
+                        re.IGNORECASE)
+_STOP_WHAT_YOU_DO = re.compile(r"^(?:stop|drop|leave) what(?:ever)? you(?:'re| are) doing(?:,| and| then)*\s*", re.IGNORECASE)
+_REASSURANCE = re.compile(r"^(?:there's )?(?:no need to|you (?:don't|do not) (?:have|need) to|(?:don't|do not) (?:worry|bother|"
+                          r"fret|panic|fuss))\b[^,]*,\s*(?=(?:but |and |so )?(?:just|please|instead)\b)", re.IGNORECASE)
+_REMEMBER_TO = re.compile(r"\b(?:(?:don't|do not|dont) forget|remember|be sure) to\s+", re.IGNORECASE)
+# The end of one step said before the next: "when you're finished there head to the sauna", "once
+# you find them bring them to me" -> "then head to ...", "then bring them ...".
+_ONCE_DONE = re.compile(r"(?:[,.;]\s*|\s)(?:and\s+)?(?:when|once|after|as soon as) you(?:'re| are|'ve| have)?\s*"
+                        r"(?:(?:finished|done|through|there|back)(?: there| here| with (?:that|it|them))?"
+                        r"|(?:find|found|get|got|have|grab|grabbed) (?:it|them|that|those))[,.]?\s+", re.IGNORECASE)
+_READY_FIRST = re.compile(r"^(?:when|once) you(?:'re| are) (?:done|finished|ready),?\s+", re.IGNORECASE)
 _HAPPEN_TO = re.compile(r"^((?:would|do|did|could) you) happen to\b", re.IGNORECASE)
 
 
@@ -154,7 +172,8 @@ def strip_polite(text: str) -> str:
     body = _RESTART.sub("", body)
     body = _REPEATED_DETERMINER.sub(r"\1", _HESITATION.sub("", body)).strip()
     body = _THINKING_ALOUD.sub("", _REPEATED_WORDS.sub(r"\1", body))
-    body = correct_self(body)
+    body = _ONCE_DONE.sub(", then ", _REMEMBER_TO.sub("", correct_self(body)))
+    body = _READY_FIRST.sub("", body)
     body = _WHERE_TO_GO.sub(r"go to \1", body)
     body = _LET_ME.sub("I want to ", _START_AT.sub("go to ", _SPEAKER_HERE.sub("", body)))
     body = _ADDRESS_BETWEEN_COMMAS.sub(",", _COULD_DO_WITH.sub(r"\1 need", body))
@@ -163,7 +182,7 @@ def strip_polite(text: str) -> str:
     body = _WISH_IN_THE_PAST.sub(lambda m: m.group(1) + _WISHED_PAST[m.group(2).lower()], body)
     for _ in range(4):
         before = body
-        body = _LEAD.sub("", body)
+        body = _REASSURANCE.sub("", _STOP_WHAT_YOU_DO.sub("", _CANCELLED.sub("", _LEAD.sub("", body))))
         body = _ASK_FOR.sub("bring me", body)
         body = _FRAME.sub("", _HAPPEN_TO.sub(r"\1", body))
         body = _TRAIL.sub("", body).strip()

@@ -285,8 +285,11 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
     people = [p.text for k, p in enumerate(clause.phrases) if p.role == "person" and p.text not in rejections.ANIMALS
               and not _after_its_thing(clause.phrases, k)]
     if cannot and clause.span is not None:  # "tell the kids their tea is ready"
-        people += [t.lower_ for t in clause.span if t.pos_ == "NOUN" and t.lower_ in rejections.PEOPLE - rejections.ANIMALS
+        people += [t.lower_ for t in clause.span if t.pos_ == "NOUN"
+                   and {t.lower_, t.lemma_.lower()} & (rejections.PEOPLE - rejections.ANIMALS)
                    and not (t.dep_ == "compound" and lexicon.knows(f"{t.lower_} {t.head.lower_}"))]  # "the grandfather clock"
+        people += [t.text for t in clause.span if t.pos_ == "PROPN" and t.dep_ in {"dobj", "dative"}
+                   and t.head.lemma_.lower() in rejections.TELLING_VERBS]  # "please tell Sarah that dinner is ready"
     if people:  # "wake up my son": whatever the verb, the request is about a person
         return rejections.out_of_scope(f"a request about a person ({people[0]})")
     if clause.verb_class in {VerbClass.TAKE, VerbClass.BRING, VerbClass.NAVIGATE} and _guides_the_user(clause):

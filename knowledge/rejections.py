@@ -32,6 +32,8 @@ PEOPLE = frozenset(
     gran grandad granddad auntie husband sibling twin lodger babysitter nanny""".split()
 )
 ANIMALS = frozenset("cat dog puppy kitten pet".split())  # in PEOPLE; feeding one is an action errand lacks
+# Verbs whose object, when a name, is a person: "tell Sarah", "wake Tom".
+TELLING_VERBS = frozenset("tell ask remind wake call greet thank help text email phone ring".split())
 
 
 def empty() -> CommandError:

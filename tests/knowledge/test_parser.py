@@ -540,6 +540,8 @@ def test_word_order_and_idioms_of_other_speakers(parser: CommandParser, command:
         ("set the cup down on the windowsill", "OUT_OF_SCOPE"),
         ("find my grandson Tommy", "OUT_OF_SCOPE"),
         ("sorry, ignore me", "NONSENSE"),
+        ("please tell Sarah that dinner is ready", "OUT_OF_SCOPE"),  # a name told something is a person
+        ("go and say hello to the neighbours", "OUT_OF_SCOPE"),
         ("um", "EMPTY"),  # only hesitation: said, but empty
         ("uh hmm um", "EMPTY"),
         ("hmm...", "EMPTY"),
@@ -585,4 +587,44 @@ def test_broken_english_parts_of_places_and_foreign_names(parser: CommandParser,
     ],
 )
 def test_chat_slang_care_home_speech_and_rare_names(parser: CommandParser, command: str, steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("why don't you go to the office?", ["navigate:office"]),
+        ("how about fetching the mug from the kitchen?", ["navigate:kitchen"] + [s.format("mug") for s in FETCH]),
+        ("would you mind going to the kitchen and fetching a cup?", ["navigate:kitchen"] + [s.format("cup") for s in FETCH]),
+        ("would you be able to find the mug in the office?", ["navigate:office", "search:mug", "approach:mug"]),
+        ("no need to hurry, just go to the office", ["navigate:office"]),
+        ("don't worry about the mess, just bring me a cup", [s.format("cup") for s in FETCH]),
+        ("don't forget to bring the mug from the kitchen", ["navigate:kitchen"] + [s.format("mug") for s in FETCH]),
+        ("forget the cup, fetch me the mug", [s.format("mug") for s in FETCH]),
+        ("stop what you're doing and bring me the cup", [s.format("cup") for s in FETCH]),
+        ("go to the office, no rush", ["navigate:office"]),
+    ],
+)
+def test_suggestions_reassurances_and_cancellations_are_requests(parser: CommandParser, command: str,
+                                                                  steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("go to the kitchen first, and when you're finished there head to the office", ["navigate:kitchen", "navigate:office"]),
+        ("look for my mug and once you find it bring it to me", [s.format("mug") for s in FETCH]),
+        ("find my mug, it should be in the kitchen, and bring it to me", ["navigate:kitchen"] + [s.format("mug") for s in FETCH]),
+        ("go to the sofa, the remote should be there, and hand it to me", ["navigate:sofa"] + [s.format("remote") for s in FETCH]),
+        ("go to the office, then get me the mug and the cup", ["navigate:office"] + [s.format("mug") for s in FETCH]
+         + [s.format("cup") for s in FETCH]),
+        ("bring the mug to the kitchen and the cup there too", ["search:mug", "approach:mug", "grasp_ready:mug", "return:kitchen",
+                                                                 "search:cup", "approach:cup", "grasp_ready:cup", "return:kitchen"]),
+        ("go to the office and fetch me the mug, then the hole punch", ["navigate:office"] + [s.format("mug") for s in FETCH]
+         + [s.format("hole punch") for s in FETCH]),
+    ],
+)
+def test_steps_that_end_before_the_next_and_say_it_there_and_me_once(parser: CommandParser, command: str,
+                                                                       steps: list[str]) -> None:
     assert _steps(parser.parse(command)) == steps

@@ -119,7 +119,10 @@ def test_guiding_and_no_need(parser: CommandParser, command: str, code: str) -> 
                                     "the baby slept through the night", "my sister makes great soup",
                                     "my cat is called Mister Fluffles", "the soup we had at lunch was delicious",
                                     "all the towels were freshly laundered yesterday", "my wife used to play the cello",
-                                    "the new lamp in the hallway looks lovely"])
+                                    "the new lamp in the hallway looks lovely", "What a lovely sunny morning",
+                                    "Thanks, that was a lovely dinner", "Grandma has always liked classical music",
+                                    "We finished watching the whole series over the weekend",
+                                    "I've already brushed my teeth"])
 def test_remarks_about_likes_habits_and_the_past_are_no_request(remark: str) -> None:
     from knowledge.parser import load_parser
 
@@ -170,7 +173,7 @@ def test_a_compound_name_with_a_person_word_is_no_person() -> None:
 
 @pytest.mark.parametrize("spill", ["the toddler just knocked his juice all over the carpet",
                                    "the baby flung her mashed peas all over the floor",
-                                   "there's red wine on the rug"])
+                                   "there's red wine on the rug", "The baby knocked over her milk"])
 def test_a_substance_spread_about_is_a_spill_whoever_spread_it(spill: str) -> None:
     """Read as done by the speaker and with the food or drink as a substance, so neither the
     toddler (feeding, play) nor the peas (hunger) pull the clause away from cleaning."""
