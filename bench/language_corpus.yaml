@@ -3495,3 +3495,311 @@ commands:
   - {text: "The weather forecast says it will be sunny tomorrow", reject: NONSENSE, split: holdout28}
   - {text: "Grandpa used to be a carpenter", reject: NONSENSE, split: holdout28}
   - {text: "I had a nice chat with my brother on the phone", reject: NONSENSE, split: holdout28}
+# holdout29: written blind, 100 commands naming things by quantity, possessor and compound ('a few
+# napkins', 'another one', 'the washing-up liquid'). First look, with the parser of commit 91ec86a:
+# L1 15/15, L2 28/35, L3 24/35, rejections 12/15. Its failures were then read: no longer blind.
+  - {text: "head to the utility room please", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout29}
+  - {text: "could you go to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout29}
+  - {text: "go to my son's bedroom", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout29}
+  - {text: "go to the conservatory and then to the porch", level: 1, steps: "nav conservatory, nav porch", location: "conservatory", object: null, need: null, split: holdout29}
+  - {text: "move over to the coffee table", level: 1, steps: "nav coffee table", location: "coffee table", object: null, need: null, split: holdout29}
+  - {text: "please go into the living room", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout29}
+  - {text: "go to the washing machine", level: 1, steps: "nav washing machine", location: "washing machine", object: null, need: null, split: holdout29}
+  - {text: "make your way to Grandpa's study", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout29}
+  - {text: "go to the hallway, then the garage", level: 1, steps: "nav hallway, nav garage", location: "hallway", object: null, need: null, split: holdout29}
+  - {text: "navigate to the kitchen counter", level: 1, steps: "nav kitchen counter", location: "kitchen counter", object: null, need: null, split: holdout29}
+  - {text: "go over to the TV cabinet", level: 1, steps: "nav tv cabinet", location: "tv cabinet", object: null, need: null, split: holdout29}
+  - {text: "go up to the attic and after that the landing", level: 1, steps: "nav attic, nav landing", location: "attic", object: null, need: null, split: holdout29}
+  - {text: "walk to the kids' playroom", level: 1, steps: "nav playroom", location: "playroom", object: null, need: null, split: holdout29}
+  - {text: "go to the fridge freezer", level: 1, steps: "nav fridge freezer", location: "fridge freezer", object: null, need: null, split: holdout29}
+  - {text: "head over to the shoe rack", level: 1, steps: "nav shoe rack", location: "shoe rack", object: null, need: null, split: holdout29}
+  - {text: "go to the kitchen and bring me two apples", level: 2, steps: "nav kitchen, bring apple", location: "kitchen", object: "apple", need: null, split: holdout29}
+  - {text: "fetch a few napkins from the dining room", level: 2, steps: "nav dining room, bring napkin", location: "dining room", object: "napkin", need: null, split: holdout29}
+  - {text: "grab a couple of pillows from the linen cupboard", level: 2, steps: "nav linen cupboard, take pillow", location: "linen cupboard", object: "pillow", need: null, split: holdout29}
+  - {text: "go to the pantry and get some rice", level: 2, steps: "nav pantry, take rice", location: "pantry", object: "rice", need: null, split: holdout29}
+  - {text: "find Mum's reading glasses in the lounge", level: 2, steps: "nav lounge, find reading glasses", location: "lounge", object: "reading glasses", need: null, split: holdout29}
+  - {text: "go to the hallway and fetch the dog's lead", level: 2, steps: "nav hallway, bring lead", location: "hallway", object: "lead", need: null, split: holdout29}
+  - {text: "pick up the kids' toys in the playroom", level: 2, steps: "nav playroom, take toy", location: "playroom", object: "toy", need: null, split: holdout29}
+  - {text: "look for Grandpa's walking stick in the conservatory", level: 2, steps: "nav conservatory, find walking stick", location: "conservatory", object: "walking stick", need: null, split: holdout29}
+  - {text: "go into the living room and bring me the TV remote", level: 2, steps: "nav living room, bring tv remote", location: "living room", object: "tv remote", need: null, split: holdout29}
+  - {text: "go to the kitchen and fetch the washing-up liquid", level: 2, steps: "nav kitchen, bring washing-up liquid", location: "kitchen", object: "washing-up liquid", need: null, split: holdout29}
+  - {text: "grab a handful of grapes from the kitchen table", level: 2, steps: "nav kitchen table, take grape", location: "kitchen table", object: "grape", need: null, split: holdout29}
+  - {text: "go to the hall cupboard and bring me the red woollen scarf", level: 2, steps: "nav hall cupboard, bring scarf", location: "hall cupboard", object: "scarf", need: null, split: holdout29}
+  - {text: "search the bathroom for Dad's shaving foam", level: 2, steps: "nav bathroom, find shaving foam", location: "bathroom", object: "shaving foam", need: null, split: holdout29}
+  - {text: "could you fetch some water from the kitchen?", level: 2, steps: "nav kitchen, bring water", location: "kitchen", object: "water", need: null, split: holdout29}
+  - {text: "head to the study and bring me the iPad", level: 2, steps: "nav study, bring ipad", location: "study", object: "ipad", need: null, split: holdout29}
+  - {text: "grab the Hoover from the utility room", level: 2, steps: "nav utility room, take hoover", location: "utility room", object: "hoover", need: null, split: holdout29}
+  - {text: "go to the shed and find the green plastic watering can", level: 2, steps: "nav shed, find watering can", location: "shed", object: "watering can", need: null, split: holdout29}
+  - {text: "fetch half a dozen eggs from the fridge", level: 2, steps: "nav fridge, bring egg", location: "fridge", object: "egg", need: null, split: holdout29}
+  - {text: "go to the bedroom and get my sister's hairdryer", level: 2, steps: "nav bedroom, take hairdryer", location: "bedroom", object: "hairdryer", need: null, split: holdout29}
+  - {text: "find the baby's dummy in the nursery", level: 2, steps: "nav nursery, find dummy", location: "nursery", object: "dummy", need: null, split: holdout29}
+  - {text: "bring me three teaspoons from the cutlery drawer", level: 2, steps: "nav cutlery drawer, bring teaspoon", location: "cutlery drawer", object: "teaspoon", need: null, split: holdout29}
+  - {text: "go to the porch and bring me the children's umbrella", level: 2, steps: "nav porch, bring umbrella", location: "porch", object: "umbrella", need: null, split: holdout29}
+  - {text: "pick up both cushions from the sofa", level: 2, steps: "nav sofa, take cushion", location: "sofa", object: "cushion", need: null, split: holdout29}
+  - {text: "go to the dining room and fetch the lace tablecloth", level: 2, steps: "nav dining room, bring tablecloth", location: "dining room", object: "tablecloth", need: null, split: holdout29}
+  - {text: "my pen has run out, find another one on the desk", level: 2, steps: "nav desk, find pen", location: "desk", object: "pen", need: null, split: holdout29}
+  - {text: "this light bulb has blown, grab a new one from the garage", level: 2, steps: "nav garage, take light bulb", location: "garage", object: "light bulb", need: null, split: holdout29}
+  - {text: "these batteries are flat, fetch some fresh ones from the kitchen drawer", level: 2, steps: "nav kitchen drawer, bring battery", location: "kitchen drawer", object: "battery", need: null, split: holdout29}
+  - {text: "go to the airing cupboard and fetch a couple of towels", level: 2, steps: "nav airing cupboard, bring towel", location: "airing cupboard", object: "towel", need: null, split: holdout29}
+  - {text: "go to the lounge and get the PlayStation controller", level: 2, steps: "nav lounge, take playstation controller", location: "lounge", object: "playstation controller", need: null, split: holdout29}
+  - {text: "find the Sellotape in the office", level: 2, steps: "nav office, find sellotape", location: "office", object: "sellotape", need: null, split: holdout29}
+  - {text: "grab the Thermos from the kitchen counter", level: 2, steps: "nav kitchen counter, take thermos", location: "kitchen counter", object: "thermos", need: null, split: holdout29}
+  - {text: "look for the old leather wallet in the guest room", level: 2, steps: "nav guest room, find wallet", location: "guest room", object: "wallet", need: null, split: holdout29}
+  - {text: "fetch some ice cubes from the freezer", level: 2, steps: "nav freezer, bring ice cube", location: "freezer", object: "ice cube", need: null, split: holdout29}
+  - {text: "go to the larder and bring me a bottle of Coke", level: 2, steps: "nav larder, bring bottle of coke", location: "larder", object: "bottle of coke", need: null, split: holdout29}
+  - {text: "go down to the cellar and fetch the camping lantern", level: 2, steps: "nav cellar, bring camping lantern", location: "cellar", object: "camping lantern", need: null, split: holdout29}
+  - {text: "bring me two bananas", level: 3, steps: "bring banana", location: null, object: "banana", need: null, split: holdout29}
+  - {text: "fetch me a few paper towels", level: 3, steps: "bring paper towel", location: null, object: "paper towel", need: null, split: holdout29}
+  - {text: "can you grab a couple of coat hangers", level: 3, steps: "take coat hanger", location: null, object: "coat hanger", need: null, split: holdout29}
+  - {text: "bring me some water please", level: 3, steps: "bring water", location: null, object: "water", need: null, split: holdout29}
+  - {text: "hand me a handful of peanuts", level: 3, steps: "bring peanut", location: null, object: "peanut", need: null, split: holdout29}
+  - {text: "find Nan's knitting needles", level: 3, steps: "find knitting needle", location: null, object: "knitting needle", need: null, split: holdout29}
+  - {text: "fetch the dog's bowl", level: 3, steps: "bring bowl", location: null, object: "bowl", need: null, split: holdout29}
+  - {text: "pick up the kids' crayons", level: 3, steps: "take crayon", location: null, object: "crayon", need: null, split: holdout29}
+  - {text: "find Grandpa's hearing aid", level: 3, steps: "find hearing aid", location: null, object: "hearing aid", need: null, split: holdout29}
+  - {text: "give me the TV remote", level: 3, steps: "bring tv remote", location: null, object: "tv remote", need: null, split: holdout29}
+  - {text: "look for the cheese grater", level: 3, steps: "find cheese grater", location: null, object: "cheese grater", need: null, split: holdout29}
+  - {text: "bring the washing-up liquid over to the sink", level: 3, steps: "bring washing-up liquid > sink", location: null, object: "washing-up liquid", need: null, split: holdout29}
+  - {text: "fetch me my grey wool jumper", level: 3, steps: "bring jumper", location: null, object: "jumper", need: null, split: holdout29}
+  - {text: "this cup is chipped, bring me another one", level: 3, steps: "bring cup", location: null, object: "cup", need: null, split: holdout29}
+  - {text: "my biro has died, fetch me a new one", level: 3, steps: "bring biro", location: null, object: "biro", need: null, split: holdout29}
+  - {text: "that's the wrong charger, bring me the other one", level: 3, steps: "bring charger", location: null, object: "charger", need: null, split: holdout29}
+  - {text: "hand me a few clothes pegs", level: 3, steps: "bring clothes peg", location: null, object: "clothes peg", need: null, split: holdout29}
+  - {text: "bring the kids' schoolbags to the hallway", level: 3, steps: "bring schoolbag > hallway", location: null, object: "schoolbag", need: null, split: holdout29}
+  - {text: "pick up the Lego, please", level: 3, steps: "take lego", location: null, object: "lego", need: null, split: holdout29}
+  - {text: "find my daughter's Kindle", level: 3, steps: "find kindle", location: null, object: "kindle", need: null, split: holdout29}
+  - {text: "fetch me a Kleenex", level: 3, steps: "bring kleenex", location: null, object: "kleenex", need: null, split: holdout29}
+  - {text: "grab the blue ceramic teapot", level: 3, steps: "take teapot", location: null, object: "teapot", need: null, split: holdout29}
+  - {text: "look for the silver candlesticks", level: 3, steps: "find candlestick", location: null, object: "candlestick", need: null, split: holdout29}
+  - {text: "bring a dozen eggs to the kitchen", level: 3, steps: "bring egg > kitchen", location: null, object: "egg", need: null, split: holdout29}
+  - {text: "get the baby's bottle", level: 3, steps: "take bottle", location: null, object: "bottle", need: null, split: holdout29}
+  - {text: "search for the garlic press", level: 3, steps: "find garlic press", location: null, object: "garlic press", need: null, split: holdout29}
+  - {text: "please fetch me my husband's phone charger", level: 3, steps: "bring phone charger", location: null, object: "phone charger", need: null, split: holdout29}
+  - {text: "pick up the dog's chew toy", level: 3, steps: "take chew toy", location: null, object: "chew toy", need: null, split: holdout29}
+  - {text: "bring the neighbour's parcel to the front door", level: 3, steps: "bring parcel > front door", location: null, object: "parcel", need: null, split: holdout29}
+  - {text: "hand me the big metal ladle", level: 3, steps: "bring ladle", location: null, object: "ladle", need: null, split: holdout29}
+  - {text: "this plaster has come off, fetch me another one", level: 3, steps: "bring plaster", location: null, object: "plaster", need: null, split: holdout29}
+  - {text: "could you grab three wine glasses?", level: 3, steps: "take wine glass", location: null, object: "wine glass", need: null, split: holdout29}
+  - {text: "find the car keys", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout29}
+  - {text: "bring some logs to the living room", level: 3, steps: "bring log > living room", location: null, object: "log", need: null, split: holdout29}
+  - {text: "fetch a can of Pepsi", level: 3, steps: "bring can of pepsi", location: null, object: "can of pepsi", need: null, split: holdout29}
+  - {text: "bring me one", reject: MISSING_TARGET, split: holdout29}
+  - {text: "fetch it, please", reject: MISSING_TARGET, split: holdout29}
+  - {text: "could you grab a couple for me?", reject: MISSING_TARGET, split: holdout29}
+  - {text: "hand me another one", reject: MISSING_TARGET, split: holdout29}
+  - {text: "fetch some", reject: MISSING_TARGET, split: holdout29}
+  - {text: "how many apples are left?", reject: OUT_OF_SCOPE, split: holdout29}
+  - {text: "count the eggs in the fridge", reject: OUT_OF_SCOPE, split: holdout29}
+  - {text: "tell me how many biscuits are in the tin", reject: OUT_OF_SCOPE, split: holdout29}
+  - {text: "put the kids' toys back in the toy box", reject: OUT_OF_SCOPE, split: holdout29}
+  - {text: "go and find Grandpa", reject: OUT_OF_SCOPE, split: holdout29}
+  - {text: "where are the kids' wellies?", reject: QUESTION, split: holdout29}
+  - {text: "iron Dad's work shirts", reject: UNKNOWN_ACTION, split: holdout29}
+  - {text: "don't bring me any more apples", reject: NEGATION, split: holdout29}
+  - {text: "Grandpa's walking stick is made of oak", reject: NONSENSE, split: holdout29}
+  - {text: "um...", reject: EMPTY, split: holdout29}
+# holdout30: written blind, 100 commands on sources and destinations ('the top shelf of the bookcase',
+# 'carry the ladder round to the back garden'). First look, with the parser of commit 91ec86a: L1 18/20,
+# L2 38/40, L3 39/40. Its failures were then read: no longer blind.
+  - {text: "go and stand by the window", level: 1, steps: "nav window", location: "window", object: null, need: null, split: holdout30}
+  - {text: "please wait at the front door", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout30}
+  - {text: "go over to the fireplace and then the bookcase", level: 1, steps: "nav fireplace, nav bookcase", location: "fireplace", object: null, need: null, split: holdout30}
+  - {text: "head to the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout30}
+  - {text: "could you go and wait next to the fridge", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout30}
+  - {text: "move over to the dining table please", level: 1, steps: "nav dining table", location: "dining table", object: null, need: null, split: holdout30}
+  - {text: "go to the wardrobe, then the bed, then the dresser", level: 1, steps: "nav wardrobe, nav bed, nav dresser", location: "wardrobe", object: null, need: null, split: holdout30}
+  - {text: "drive over to the washing machine", level: 1, steps: "nav washing machine", location: "washing machine", object: null, need: null, split: holdout30}
+  - {text: "go and park yourself beside the radiator", level: 1, steps: "nav radiator", location: "radiator", object: null, need: null, split: holdout30}
+  - {text: "visit the pantry and after that the back door", level: 1, steps: "nav pantry, nav back door", location: "pantry", object: null, need: null, split: holdout30}
+  - {text: "go and wait at the bottom of the stairs", level: 1, steps: "nav stairs", location: "stairs", object: null, need: null, split: holdout30}
+  - {text: "please go to the coffee table", level: 1, steps: "nav coffee table", location: "coffee table", object: null, need: null, split: holdout30}
+  - {text: "go to the kitchen counter and then over to the sink", level: 1, steps: "nav kitchen counter, nav sink", location: "kitchen counter", object: null, need: null, split: holdout30}
+  - {text: "make your way to the armchair", level: 1, steps: "nav armchair", location: "armchair", object: null, need: null, split: holdout30}
+  - {text: "wait by the garage door, please", level: 1, steps: "nav garage door", location: "garage door", object: null, need: null, split: holdout30}
+  - {text: "go over to the bookshelf, then the piano, and finally the window", level: 1, steps: "nav bookshelf, nav piano, nav window", location: "bookshelf", object: null, need: null, split: holdout30}
+  - {text: "head over to the shoe rack", level: 1, steps: "nav shoe rack", location: "shoe rack", object: null, need: null, split: holdout30}
+  - {text: "can you go to the bathtub", level: 1, steps: "nav bathtub", location: "bathtub", object: null, need: null, split: holdout30}
+  - {text: "go to the porch and then the garden shed", level: 1, steps: "nav porch, nav garden shed", location: "porch", object: null, need: null, split: holdout30}
+  - {text: "go and wait by the oven", level: 1, steps: "nav oven", location: "oven", object: null, need: null, split: holdout30}
+  - {text: "bring me the mug on the kitchen counter", level: 2, steps: "nav kitchen counter, bring mug", location: "kitchen counter", object: "mug", need: null, split: holdout30}
+  - {text: "fetch the atlas from the top shelf of the bookcase", level: 2, steps: "nav bookcase, bring atlas", location: "bookcase", object: "atlas", need: null, split: holdout30}
+  - {text: "grab the batteries in the drawer under the tv", level: 2, steps: "nav drawer, take battery", location: "drawer", object: "battery", need: null, split: holdout30}
+  - {text: "pick up the cushion off the sofa", level: 2, steps: "nav sofa, take cushion", location: "sofa", object: "cushion", need: null, split: holdout30}
+  - {text: "fetch a yoghurt out of the fridge", level: 2, steps: "nav fridge, bring yoghurt", location: "fridge", object: "yoghurt", need: null, split: holdout30}
+  - {text: "find the umbrella by the front door", level: 2, steps: "nav front door, find umbrella", location: "front door", object: "umbrella", need: null, split: holdout30}
+  - {text: "look for my wallet on the nightstand", level: 2, steps: "nav nightstand, find wallet", location: "nightstand", object: "wallet", need: null, split: holdout30}
+  - {text: "could you hand me the remote that's on the armchair", level: 2, steps: "nav armchair, bring remote", location: "armchair", object: "remote", need: null, split: holdout30}
+  - {text: "take the tea towel off the radiator", level: 2, steps: "nav radiator, take tea towel", location: "radiator", object: "tea towel", need: null, split: holdout30}
+  - {text: "search the garage for the tyre pump", level: 2, steps: "nav garage, find tyre pump", location: "garage", object: "tyre pump", need: null, split: holdout30}
+  - {text: "look in the wardrobe for my scarf", level: 2, steps: "nav wardrobe, find scarf", location: "wardrobe", object: "scarf", need: null, split: holdout30}
+  - {text: "bring me the hairbrush from the bathroom", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout30}
+  - {text: "fetch the charger lying on the desk", level: 2, steps: "nav desk, bring charger", location: "desk", object: "charger", need: null, split: holdout30}
+  - {text: "get the colander out of the cupboard under the sink", level: 2, steps: "nav cupboard, take colander", location: "cupboard", object: "colander", need: null, split: holdout30}
+  - {text: "go to the shed and get the rake", level: 2, steps: "nav shed, take rake", location: "shed", object: "rake", need: null, split: holdout30}
+  - {text: "pop into the pantry and bring me a tin of tomatoes", level: 2, steps: "nav pantry, bring tin of tomatoes", location: "pantry", object: "tin of tomatoes", need: null, split: holdout30}
+  - {text: "grab the dog lead from beside the back door", level: 2, steps: "nav back door, take dog lead", location: "back door", object: "dog lead", need: null, split: holdout30}
+  - {text: "find the stapler on the desk in the office", level: 2, steps: "nav desk, find stapler", location: "desk", object: "stapler", need: null, split: holdout30}
+  - {text: "fetch my glasses from the bedside table", level: 2, steps: "nav bedside table, bring glasses", location: "bedside table", object: "glasses", need: null, split: holdout30}
+  - {text: "pick up the toys in the living room", level: 2, steps: "nav living room, take toy", location: "living room", object: "toy", need: null, split: holdout30}
+  - {text: "bring me the box of decorations from the attic", level: 2, steps: "nav attic, bring box of decorations", location: "attic", object: "box of decorations", need: null, split: holdout30}
+  - {text: "could you get the blender off the worktop", level: 2, steps: "nav worktop, take blender", location: "worktop", object: "blender", need: null, split: holdout30}
+  - {text: "grab a beer from the fridge in the garage", level: 2, steps: "nav fridge, take beer", location: "fridge", object: "beer", need: null, split: holdout30}
+  - {text: "find the torch down in the cellar", level: 2, steps: "nav cellar, find torch", location: "cellar", object: "torch", need: null, split: holdout30}
+  - {text: "hand me the cookbook on the windowsill", level: 2, steps: "nav windowsill, bring cookbook", location: "windowsill", object: "cookbook", need: null, split: holdout30}
+  - {text: "bring the laptop over from the dining table", level: 2, steps: "nav dining table, bring laptop", location: "dining table", object: "laptop", need: null, split: holdout30}
+  - {text: "would you fetch the sunscreen from the porch", level: 2, steps: "nav porch, bring sunscreen", location: "porch", object: "sunscreen", need: null, split: holdout30}
+  - {text: "take the jar of honey off the top shelf of the pantry", level: 2, steps: "nav pantry, take jar of honey", location: "pantry", object: "jar of honey", need: null, split: holdout30}
+  - {text: "look for the tape measure on the workbench", level: 2, steps: "nav workbench, find tape measure", location: "workbench", object: "tape measure", need: null, split: holdout30}
+  - {text: "get the ironing board from the utility room", level: 2, steps: "nav utility room, take ironing board", location: "utility room", object: "ironing board", need: null, split: holdout30}
+  - {text: "locate my passport in the filing cabinet", level: 2, steps: "nav filing cabinet, find passport", location: "filing cabinet", object: "passport", need: null, split: holdout30}
+  - {text: "fetch the blanket that's folded on the ottoman", level: 2, steps: "nav ottoman, bring blanket", location: "ottoman", object: "blanket", need: null, split: holdout30}
+  - {text: "grab the spatula next to the stove", level: 2, steps: "nav stove, take spatula", location: "stove", object: "spatula", need: null, split: holdout30}
+  - {text: "bring me the newspaper from the doormat", level: 2, steps: "nav doormat, bring newspaper", location: "doormat", object: "newspaper", need: null, split: holdout30}
+  - {text: "go to the laundry room and pick up the basket", level: 2, steps: "nav laundry room, take basket", location: "laundry room", object: "basket", need: null, split: holdout30}
+  - {text: "search the bathroom cabinet for plasters", level: 2, steps: "nav bathroom cabinet, find plaster", location: "bathroom cabinet", object: "plaster", need: null, split: holdout30}
+  - {text: "please pick up the keys from the hall table", level: 2, steps: "nav hall table, take key", location: "hall table", object: "key", need: null, split: holdout30}
+  - {text: "fetch my slippers from under the bed", level: 2, steps: "nav bed, bring slipper", location: "bed", object: "slipper", need: null, split: holdout30}
+  - {text: "find the picture frame on the mantelpiece", level: 2, steps: "nav mantelpiece, find picture frame", location: "mantelpiece", object: "picture frame", need: null, split: holdout30}
+  - {text: "grab the watering can out of the greenhouse", level: 2, steps: "nav greenhouse, take watering can", location: "greenhouse", object: "watering can", need: null, split: holdout30}
+  - {text: "take the laundry basket through to the utility room", level: 3, steps: "bring laundry basket > utility room", location: null, object: "laundry basket", need: null, split: holdout30}
+  - {text: "carry the chairs out into the garden", level: 3, steps: "bring chair > garden", location: null, object: "chair", need: null, split: holdout30}
+  - {text: "bring my slippers up to the bedroom", level: 3, steps: "bring slipper > bedroom", location: null, object: "slipper", need: null, split: holdout30}
+  - {text: "bring me the newspaper", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout30}
+  - {text: "take the empty bottles out to the recycling bin", level: 3, steps: "bring bottle > recycling bin", location: null, object: "bottle", need: null, split: holdout30}
+  - {text: "could you carry this box up to the attic", level: 3, steps: "bring box > attic", location: null, object: "box", need: null, split: holdout30}
+  - {text: "deliver the parcel to the front door", level: 3, steps: "bring parcel > front door", location: null, object: "parcel", need: null, split: holdout30}
+  - {text: "take the clean towels to the bathroom", level: 3, steps: "bring towel > bathroom", location: null, object: "towel", need: null, split: holdout30}
+  - {text: "bring the flowers to the dining table", level: 3, steps: "bring flower > dining table", location: null, object: "flower", need: null, split: holdout30}
+  - {text: "take the shopping bags into the kitchen", level: 3, steps: "bring shopping bag > kitchen", location: null, object: "shopping bag", need: null, split: holdout30}
+  - {text: "carry the firewood over to the fireplace", level: 3, steps: "bring firewood > fireplace", location: null, object: "firewood", need: null, split: holdout30}
+  - {text: "bring the cushions back to the sofa", level: 3, steps: "bring cushion > sofa", location: null, object: "cushion", need: null, split: holdout30}
+  - {text: "take the dirty plates to the sink", level: 3, steps: "bring plate > sink", location: null, object: "plate", need: null, split: holdout30}
+  - {text: "would you bring the vacuum cleaner upstairs to the landing", level: 3, steps: "bring vacuum cleaner > landing", location: null, object: "vacuum cleaner", need: null, split: holdout30}
+  - {text: "take the tennis racket down to the garage", level: 3, steps: "bring tennis racket > garage", location: null, object: "tennis racket", need: null, split: holdout30}
+  - {text: "bring the teapot over to the coffee table", level: 3, steps: "bring teapot > coffee table", location: null, object: "teapot", need: null, split: holdout30}
+  - {text: "deliver this letter to the office", level: 3, steps: "bring letter > office", location: null, object: "letter", need: null, split: holdout30}
+  - {text: "carry the paint tins out to the shed", level: 3, steps: "bring paint tin > shed", location: null, object: "paint tin", need: null, split: holdout30}
+  - {text: "take the baby monitor to the nursery", level: 3, steps: "bring baby monitor > nursery", location: null, object: "baby monitor", need: null, split: holdout30}
+  - {text: "bring the wet umbrella to the porch", level: 3, steps: "bring umbrella > porch", location: null, object: "umbrella", need: null, split: holdout30}
+  - {text: "take my gym bag to the hallway", level: 3, steps: "bring gym bag > hallway", location: null, object: "gym bag", need: null, split: holdout30}
+  - {text: "carry the ladder round to the back garden", level: 3, steps: "bring ladder > back garden", location: null, object: "ladder", need: null, split: holdout30}
+  - {text: "fetch my glasses, please", level: 3, steps: "bring glasses", location: null, object: "glasses", need: null, split: holdout30}
+  - {text: "hand me the tv remote", level: 3, steps: "bring tv remote", location: null, object: "tv remote", need: null, split: holdout30}
+  - {text: "could you bring me a blanket", level: 3, steps: "bring blanket", location: null, object: "blanket", need: null, split: holdout30}
+  - {text: "give me the scissors", level: 3, steps: "bring scissors", location: null, object: "scissors", need: null, split: holdout30}
+  - {text: "fetch the post for me", level: 3, steps: "bring post", location: null, object: "post", need: null, split: holdout30}
+  - {text: "bring me my phone charger", level: 3, steps: "bring phone charger", location: null, object: "phone charger", need: null, split: holdout30}
+  - {text: "find my keys, wherever they've got to", level: 3, steps: "find key", location: null, object: "key", need: null, split: holdout30}
+  - {text: "look for the hamster ball wherever it rolled", level: 3, steps: "find hamster ball", location: null, object: "hamster ball", need: null, split: holdout30}
+  - {text: "locate my phone, I don't know where I left it", level: 3, steps: "find phone", location: null, object: "phone", need: null, split: holdout30}
+  - {text: "pick up the sock, wherever it is", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout30}
+  - {text: "grab the lighter, wherever you can find it", level: 3, steps: "take lighter", location: null, object: "lighter", need: null, split: holdout30}
+  - {text: "fetch the thermometer from wherever it is", level: 3, steps: "bring thermometer", location: null, object: "thermometer", need: null, split: holdout30}
+  - {text: "find the tennis ball", level: 3, steps: "find tennis ball", location: null, object: "tennis ball", need: null, split: holdout30}
+  - {text: "I can't find the remote anywhere, could you look for it", level: 3, steps: "find remote", location: null, object: "remote", need: null, split: holdout30}
+  - {text: "bring me the sellotape, it's around here somewhere", level: 3, steps: "bring sellotape", location: null, object: "sellotape", need: null, split: holdout30}
+  - {text: "pick up the crayons", level: 3, steps: "take crayon", location: null, object: "crayon", need: null, split: holdout30}
+  - {text: "get the hoover", level: 3, steps: "take hoover", location: null, object: "hoover", need: null, split: holdout30}
+  - {text: "please search for my purse, it could be anywhere", level: 3, steps: "find purse", location: null, object: "purse", need: null, split: holdout30}
+# holdout31: written blind, 100 rejections of every kind. First look, with the parser of commit
+# 91ec86a: 97/100. Its failures were then read: no longer blind.
+  - {text: "cook some pasta for dinner", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "could you wash up the dishes from lunch", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "please iron my white shirt for tomorrow", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "hoover the hallway carpet", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "open the back door, it's stuffy in here", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "close the curtains in the bedroom", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "lock the front door before you go", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "switch off the lights in the garage", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "switch on the dishwasher please", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "charge the hoover battery overnight", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "water the tomatoes on the balcony", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "feed the cat, she's been meowing all morning", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "make the bed in the guest room", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "take out the bin, it's collection day tomorrow", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "mop the kitchen floor", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "dust the shelves in the study", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "empty the dishwasher when it's finished", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "can you defrost the freezer", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "peel the potatoes for me", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "polish my black shoes", reject: UNKNOWN_ACTION, split: holdout31}
+  - {text: "find my husband", reject: OUT_OF_SCOPE, split: holdout31}
+  - {text: "go and say hello to our visitors", reject: OUT_OF_SCOPE, split: holdout31}
+  - {text: "follow me into the garden", reject: OUT_OF_SCOPE, split: holdout31}
+  - {text: "wake up Grandma, it's nine o'clock already", reject: OUT_OF_SCOPE, split: holdout31}
+  - {text: "look for the kids upstairs", reject: OUT_OF_SCOPE, split: holdout31}
+  - {text: "count the chairs in the dining room", reject: OUT_OF_SCOPE, split: holdout31}
+  - {text: "how many eggs are left in the fridge", reject: OUT_OF_SCOPE, split: holdout31}
+  - {text: "take me to the toilet please", reject: OUT_OF_SCOPE, split: holdout31}
+  - {text: "show our guest the way to the spare room", reject: OUT_OF_SCOPE, split: holdout31}
+  - {text: "put the keys on the hook by the door", reject: OUT_OF_SCOPE, split: holdout31}
+  - {text: "hang my coat up in the hallway", reject: OUT_OF_SCOPE, split: holdout31}
+  - {text: "leave the parcel next to the front door", reject: OUT_OF_SCOPE, split: holdout31}
+  - {text: "stack the plates in the cupboard", reject: OUT_OF_SCOPE, split: holdout31}
+  - {text: "greet whoever is at the door", reject: OUT_OF_SCOPE, split: holdout31}
+  - {text: "could you lead Mrs Patel to the conservatory", reject: OUT_OF_SCOPE, split: holdout31}
+  - {text: "go to", reject: MISSING_TARGET, split: holdout31}
+  - {text: "bring me", reject: MISSING_TARGET, split: holdout31}
+  - {text: "fetch", reject: MISSING_TARGET, split: holdout31}
+  - {text: "can you find", reject: MISSING_TARGET, split: holdout31}
+  - {text: "grab that", reject: MISSING_TARGET, split: holdout31}
+  - {text: "pick up", reject: MISSING_TARGET, split: holdout31}
+  - {text: "please go to the", reject: MISSING_TARGET, split: holdout31}
+  - {text: "could you bring me", reject: MISSING_TARGET, split: holdout31}
+  - {text: "look for", reject: MISSING_TARGET, split: holdout31}
+  - {text: "give me", reject: MISSING_TARGET, split: holdout31}
+  - {text: "hand me that", reject: MISSING_TARGET, split: holdout31}
+  - {text: "take it", reject: MISSING_TARGET, split: holdout31}
+  - {text: "search for", reject: MISSING_TARGET, split: holdout31}
+  - {text: "navigate to", reject: MISSING_TARGET, split: holdout31}
+  - {text: "get it for me please", reject: MISSING_TARGET, split: holdout31}
+  - {text: "is the garage door locked?", reject: QUESTION, split: holdout31}
+  - {text: "what's the weather going to be like tomorrow?", reject: QUESTION, split: holdout31}
+  - {text: "what time is it in Tokyo right now?", reject: QUESTION, split: holdout31}
+  - {text: "what's for dinner tonight?", reject: QUESTION, split: holdout31}
+  - {text: "is the oven still on?", reject: QUESTION, split: holdout31}
+  - {text: "did anyone ring while I was out?", reject: QUESTION, split: holdout31}
+  - {text: "what day is it today?", reject: QUESTION, split: holdout31}
+  - {text: "why is the fridge beeping?", reject: QUESTION, split: holdout31}
+  - {text: "how long until the washing machine finishes?", reject: QUESTION, split: holdout31}
+  - {text: "which room is the warmest?", reject: QUESTION, split: holdout31}
+  - {text: "are you fully charged?", reject: QUESTION, split: holdout31}
+  - {text: "what's your name?", reject: QUESTION, split: holdout31}
+  - {text: "when does the post usually arrive?", reject: QUESTION, split: holdout31}
+  - {text: "what is the capital of Portugal?", reject: QUESTION, split: holdout31}
+  - {text: "how do you spell necessary?", reject: QUESTION, split: holdout31}
+  - {text: "don't bring me anything", reject: NEGATION, split: holdout31}
+  - {text: "do not go into the nursery", reject: NEGATION, split: holdout31}
+  - {text: "never touch my laptop", reject: NEGATION, split: holdout31}
+  - {text: "don't fetch the scissors after all", reject: NEGATION, split: holdout31}
+  - {text: "please don't go in the basement", reject: NEGATION, split: holdout31}
+  - {text: "stop, don't pick up the vase", reject: NEGATION, split: holdout31}
+  - {text: "no, don't look for my phone", reject: NEGATION, split: holdout31}
+  - {text: "do not enter the bathroom while I'm in there", reject: NEGATION, split: holdout31}
+  - {text: "don't bother getting me a drink", reject: NEGATION, split: holdout31}
+  - {text: "you mustn't take the cake out of the pantry", reject: NEGATION, split: holdout31}
+  - {text: "asdfgh jkl", reject: NONSENSE, split: holdout31}
+  - {text: "blorp snig wazzle", reject: NONSENSE, split: holdout31}
+  - {text: "good morning robot", reject: NONSENSE, split: holdout31}
+  - {text: "my sister lives in Leeds", reject: NONSENSE, split: holdout31}
+  - {text: "the cat is asleep on the radiator", reject: NONSENSE, split: holdout31}
+  - {text: "purple", reject: NONSENSE, split: holdout31}
+  - {text: "lovely sunset this evening", reject: NONSENSE, split: holdout31}
+  - {text: "I went swimming yesterday", reject: NONSENSE, split: holdout31}
+  - {text: "thanks mate", reject: NONSENSE, split: holdout31}
+  - {text: "qwerty uiop zxcv", reject: NONSENSE, split: holdout31}
+  - {text: "the football was rubbish last night", reject: NONSENSE, split: holdout31}
+  - {text: "Tuesday", reject: NONSENSE, split: holdout31}
+  - {text: "nice to meet you", reject: NONSENSE, split: holdout31}
+  - {text: "I'm a maths teacher", reject: NONSENSE, split: holdout31}
+  - {text: "gravity", reject: NONSENSE, split: holdout31}
+  - {text: "   ", reject: EMPTY, split: holdout31}
+  - {text: "...", reject: EMPTY, split: holdout31}
+  - {text: "!!!", reject: EMPTY, split: holdout31}
+  - {text: "umm", reject: EMPTY, split: holdout31}
+  - {text: "erm... uh", reject: EMPTY, split: holdout31}
+  - {text: "so this morning I was thinking that maybe, if you are not too busy and the floor is not too slippery after the cleaner came, you could possibly go through to the kitchen and have a look around the counter near the toaster, because I think I might have left my reading glasses there, or perhaps it was the windowsill, I honestly cannot remember anymore, it has been one of those weeks", reject: TOO_LONG, split: holdout31}
+  - {text: "right, listen, my brother is coming round later with his two dogs and his new girlfriend whom I have never met, and I want everything to look nice, so I was wondering whether you could maybe sort out the cushions on the sofa, then check if we still have those biscuits in the tin, and after that keep an eye on the door in case they turn up early like last time", reject: TOO_LONG, split: holdout31}
+  - {text: "okay so the thing is I need the blue folder from the study but only if it is the one with the tax papers in it and not the one with the old receipts, because last time you brought the wrong one and I had to go upstairs myself which was annoying with my knee, and then if you have time afterwards could you also see whether the printer has any paper left in it", reject: TOO_LONG, split: holdout31}
+  - {text: "I don't really know how to say this but the living room has been feeling a bit strange lately, like the lamp flickers and the telly makes a buzzing noise, and I was hoping you might go in there and sort of check on things, maybe look behind the cabinet for the cable, and if you see my slippers while you are in there that would be great too, thanks a million", reject: TOO_LONG, split: holdout31}
+  - {text: "first of all good morning, I hope you slept well or charged well or whatever it is you do at night, and secondly I was hoping that at some point today, not now necessarily but maybe after lunch, you could go out to the shed and find the old green watering can, unless it is in the garage, in which case just leave it, and let me know what you find when you are done", reject: TOO_LONG, split: holdout31}

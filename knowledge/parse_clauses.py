@@ -21,7 +21,7 @@ from spacy.tokens import Doc, Span, Token
 from knowledge import parse_rules as rules
 from knowledge import rejections
 from knowledge.lexicon import Lexicon
-from knowledge.parse_phrases import Phrase, PhraseReader
+from knowledge.parse_phrases import Phrase, PhraseReader, after_a_hyphen
 from knowledge.parse_vocabulary import Vocabulary
 from knowledge.verb_classes import ACTION_CLASSES, VERB_LEXICON, VerbClass, VerbClassifier
 
@@ -137,6 +137,8 @@ def _shares_a_subject(verb: Token) -> bool:
         # an imperative unless a modal makes it a statement ("I should ring Mum and wish her ..."),
         # nor a relative clause ("the charger I was using earlier, find it for me")
         modal = any(c.dep_ == "aux" and c.tag_ == "MD" for c in verb.head.children)
+        if not modal and any(t.text in {",", ";"} for t in doc[verb.head.i + 1 : verb.i]):
+            return False  # an imperative after a comma: "this cup is chipped, bring me another one"
         return (any(c.lower_ != "you" for c in subjects) and (verb.head.tag_ != "VB" or modal)
                 and verb.head.dep_ != "relcl"
                 and (verb.head.lemma_ != "be" or verb.lemma_.lower() in rules.WANT_VERBS))  # "I'm ill and fancy some soup"
@@ -310,6 +312,9 @@ class ClauseReader:
                 # no verb: a phrase continuing the previous clause ("... and then the office")
                 phrases = self._phrases.read(tokens[i:], label_at, vocabulary)
                 return Clause(None, None, phrases, negated=negated, kind="command", span=span)
+        if verb in _ASKING_VERBS and any(t.lower_ == "how" and t.i + 1 < span.end and span.doc[t.i + 1].lower_ in {"many", "much"}
+                                         for t in tokens[i + 1 :]):
+            return Clause("count", VerbClass.OUT_OF_SCOPE, kind="command", span=span)  # "tell me how many biscuits ..."
         if verb in _ASKING_VERBS and any(t.lower_ in rejections.QUESTION_WORDS for t in tokens[i + 1 :]):
             return Clause(None, None, kind="question", span=span)  # "tell me where the kitchen is"
         if negated:  # rejected whatever the verb is; no need to ground it
@@ -335,7 +340,7 @@ class ClauseReader:
         if verb_class is not VerbClass.NAVIGATE:
             # "pick up the spoon", "bring over the tablet", "pick the pen up"
             rest = [t for t in rest if not (t.lower_ in rules.VERB_PARTICLES and (t.dep_ == "prt" or t is rest[0]
-                                            or t is rest[-1]))]
+                                            or t is rest[-1]) and not after_a_hyphen(t))]  # "washing-up liquid"
         phrases = self._phrases.read(rest, label_at, vocabulary)
         if (verb_class is None or (verb_class is VerbClass.CANNOT and verb in rules.POSTURE_VERBS)) \
                 and _goes_to_a_place(phrases, posture=verb in rules.POSTURE_VERBS):

@@ -58,7 +58,12 @@ def singular(text: str) -> str:
 
 
 def _content(tokens: list[Token]) -> list[Token]:
-    return [t for t in tokens if t.pos_ not in {"DET", "NUM", "PART"} and t.tag_ != "PRP$"]
+    return [t for t in tokens if (t.pos_ not in {"DET", "NUM", "PART"} or after_a_hyphen(t)) and t.tag_ != "PRP$"]
+
+
+def after_a_hyphen(tok: Token) -> bool:
+    """The "up" of "washing-up liquid": part of a hyphenated word, whatever its tag."""
+    return tok.i > 0 and tok.doc[tok.i - 1].tag_ == "HYPH" and not tok.doc[tok.i - 1].whitespace_
 
 
 def _multiword_prep(tokens: Sequence[Token], i: int) -> tuple[str, int] | None:
@@ -196,6 +201,9 @@ class PhraseReader:
                         break  # "get from the fridge one chocomel": a count starts the next phrase ("bedroom 2" is a name)
                     if j > i and tokens[j].lower_ in rules.DESTINATION_PREPOSITIONS and j + 1 < n and tokens[j + 1].i in label_at:
                         break  # "bring the nutella to kitchen", "to" tagged an infinitive's
+                    if (j > i and tokens[j].lower_ in rules.MOTION_PARTICLES and tokens[j].i not in label_at and j + 1 < n
+                            and tokens[j + 1].lower_ in rules.PATH_PREPOSITIONS):
+                        break  # "carry the ladder *round* to the back garden", tagged a noun
                     j += 1
                 np_tokens = list(tokens[i:j])
                 # "X of Y": partitives name Y, containers keep "X of Y", other "of" phrases are X
@@ -248,7 +256,9 @@ class PhraseReader:
         kept = [
             t for t in np_tokens
             if t.i in label_at or not (
-                t.pos_ in {"DET", "NUM", "PART"} or t.tag_ == "PRP$"
+                (t.pos_ in {"DET", "NUM", "PART"} and not after_a_hyphen(t))  # but "washing-up liquid"
+                or t.tag_ == "PRP$"
+                or (t.lower_ in rules.QUANTITIES and t is not np_tokens[-1])  # "a few napkins", "half a dozen eggs"
                 or (t.lower_ in rules.DESCRIPTIVE_ADJECTIVES and t.pos_ in {"ADJ", "NOUN", "PROPN", "VERB"}
                     and t is not np_tokens[-1]
                     and not self._names_a_kind([w.lower_ for w in np_tokens[np_tokens.index(t):]]))
@@ -259,6 +269,9 @@ class PhraseReader:
             kept = kept[2:]  # a label such as "pair of scissors" still names scissors
         if not kept:
             return None
+        if kept[-1].lower_ in {"one", "ones"} or (len(kept) == 1 and kept[0].lower_ in rules.QUANTITIES):
+            # "another one", "a new one", "some fresh ones", "a couple": the thing said before
+            return Phrase("it", prep, kept[0].i, kept[-1].i + 1, role="anaphor")
         if len(kept) == 1 and kept[0].lower_ in rejections.PEOPLE:
             return Phrase(kept[0].lower_, prep, kept[0].i, kept[0].i + 1, role="person")
         if len(kept) > 1 and kept[0].lower_ in rejections.PEOPLE and all(t.pos_ == "PROPN" for t in kept[1:]):
@@ -272,7 +285,8 @@ class PhraseReader:
             if container.tag_ == "NNS" and container.lemma_.lower() in rules.CONTAINERS:
                 words[of_at - 1] = container.lemma_.lower()
         # "my glasses", "your reading glasses": spectacles, not drinking glasses ("the glasses")
-        spectacles = last.lower_ == "glasses" and (any(t.tag_ == "PRP$" for t in np_tokens) or len(words) > 1)
+        spectacles = last.lower_ == "glasses" and (any(t.tag_ == "PRP$" for t in np_tokens) or (
+            len(words) > 1 and words[-2] in {"reading", "sun", "safety", "swimming", "ski", "spare"}))
         if (last.lower_ not in rules.PLURALIA_TANTUM and not spectacles
                 and (last.tag_ in {"NNS", "NNPS"} or (last.tag_ == "VBZ" and len(words) > 1))
                 and not vocabulary.is_place(as_said)):

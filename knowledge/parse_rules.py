@@ -39,8 +39,8 @@ BODY_PARTS = frozenset("""hand finger foot toe head mouth tooth teeth nose eye b
     throat skin hair lip ear face neck shoulder knee body""".split())
 REFLEXIVES = frozenset({"yourself", "yourselves", "itself"})
 # Words between a motion verb and its preposition ("walk over to", "go straight to").
-VERB_PARTICLES = frozenset("up over back down out along away around".split())
-MOTION_PARTICLES = frozenset("over back down up straight right directly across around out away along on".split())
+VERB_PARTICLES = frozenset("up over back down out along away around round".split())
+MOTION_PARTICLES = frozenset("over back down up straight right directly across around round out away along on".split())
 
 CLAUSE_BREAKS = frozenset({",", ";", "and", "then", "afterwards", "afterward", "after", "next", "finally", "also",
                            "plus", "but", "&", ":", "before", "while", "because", "since", "unless", "until", "when",
@@ -57,14 +57,14 @@ INDEFINITES = frozenset({"something", "anything", "stuff", "things", "thing", "w
 # "a piece of paper" names paper; "a glass of water" names a glass of water.
 PARTITIVES = frozenset("piece bit pair slice couple lot bunch handful some few set".split()
                        # and parts of a thing, where to look: "down the side of the couch"
-                       + "side top bottom back front corner end edge middle underside".split())
+                       + "side top bottom back front corner end edge middle underside shelf foot".split())
 CONTAINERS = frozenset("glass cup bottle can box bag carton jar tin mug bowl plate packet pack tube roll bar "
                        "pot kettle jug pitcher flask basket tray".split())
 
 # Words naming a plural thing ("scissors"): kept plural instead of singularised.
 PLURALIA_TANTUM = frozenset(
     """scissors pliers headphones earphones earbuds sunglasses binoculars tongs tweezers trousers jeans pants
-    shorts pajamas pyjamas clothes chips crisps dice lego goggles tights leggings shears clippers glasses_case
+    shorts pajamas pyjamas clothes chips crisps dice lego goggles tights leggings shears clippers glasses_case stairs
     cutlery news""".split()
 )
 
@@ -74,7 +74,12 @@ DESCRIPTIVE_ADJECTIVES = frozenset(
     large tiny huge clean dirty empty full old new cold hot warm fresh nice favourite favorite other same
     wooden plastic metal heavy long short whole entire cute broken open closed wet dry own last first second
     third next usual spare extra good best lovely beautiful pretty clear sharp blunt round square tall
-    light dark tartan woolly woollen knitted fluffy soft striped spotty checked plaid velvet leather cotton""".split()
+    light dark tartan woolly woollen knitted fluffy soft striped spotty checked plaid velvet leather cotton
+    wrong lace wool silk linen denim suede porcelain ceramic copper bamboo wicker cashmere satin tweed corduroy""".split()
+)
+# Words of how many, dropped from a name ("a few napkins", "half a dozen eggs"); alone, the thing
+# said before ("grab a couple").
+QUANTITIES = frozenset("few several dozen half couple lots plenty various numerous many".split()
 )
 
 WANT_VERBS = frozenset("want need like love use fancy crave desire require prefer wish".split())

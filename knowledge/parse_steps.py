@@ -25,7 +25,7 @@ from knowledge.verb_classes import VerbClass
 _CHAIN = ("search", "approach", "grasp_ready", "return")
 _GOAL_STAGE = {VerbClass.FIND: 2, VerbClass.TAKE: 3, VerbClass.BRING: 4}
 _NAVIGATION_PREPOSITIONS = frozenset({None, "to", "into", "towards", "toward", "in", "at", "inside", "onto",
-                                      "near", "by", "for", "past"})
+                                      "near", "by", "beside", "behind", "under", "outside", "for", "past"})
 
 
 def as_object(phrase: Phrase) -> Phrase:

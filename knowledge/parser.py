@@ -140,7 +140,8 @@ class CommandParser:
             if clause.kind == "question":
                 questions += 1
             elif clause.kind == "statement":
-                statements.append(clause)
+                if not (questions and _after_a_subordinating_word(clause)):  # "how long until the wash finishes?"
+                    statements.append(clause)
             elif clause.kind == "command" and clause.verb is None and not clause.negated:
                 if _all_a_need_word(clause, need_spans):
                     statements.append(clause)  # "thirsty", "soooo thirsty rn": the tagger's name, a state
@@ -287,7 +288,7 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
     if cannot and clause.span is not None:  # "tell the kids their tea is ready"
         people += [t.lower_ for t in clause.span if t.pos_ == "NOUN"
                    and {t.lower_, t.lemma_.lower()} & (rejections.PEOPLE - rejections.ANIMALS)
-                   and not (t.dep_ == "compound" and lexicon.knows(f"{t.lower_} {t.head.lower_}"))]  # "the grandfather clock"
+                   and not (t.dep_ == "compound" and verb not in rejections.TELLING_VERBS)]  # "the grandfather clock"
         people += [t.text for t in clause.span if t.pos_ == "PROPN" and t.dep_ in {"dobj", "dative"}
                    and t.head.lemma_.lower() in rejections.TELLING_VERBS]  # "please tell Sarah that dinner is ready"
     if people:  # "wake up my son": whatever the verb, the request is about a person
@@ -308,13 +309,18 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
 
 def _all_a_need_word(clause: Clause, need_spans: list[Span]) -> bool:
     """Whether a verbless clause is nothing but a need's label ("thirsty", "starving")."""
-    if clause.span is None or (clause.span.start > 0 and clause.span.doc[clause.span.start - 1].lower_ in _SUBORDINATING):
+    if clause.span is None or _after_a_subordinating_word(clause):
         return False  # "... haven't eaten a thing since breakfast": a time, no state
     words = [t for t in clause.span if not t.is_punct]
     return bool(words) and any(s.start <= words[0].i and words[-1].i < s.end for s in need_spans)
 
 
 _SUBORDINATING = frozenset({"since", "before", "after", "until", "till", "because", "when", "while", "unless"})
+
+
+def _after_a_subordinating_word(clause: Clause) -> bool:
+    span = clause.span
+    return span is not None and span.start > 0 and span.doc[span.start - 1].lower_ in _SUBORDINATING
 
 
 def _ones_own(clause: Clause) -> bool:

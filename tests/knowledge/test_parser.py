@@ -542,6 +542,11 @@ def test_word_order_and_idioms_of_other_speakers(parser: CommandParser, command:
         ("sorry, ignore me", "NONSENSE"),
         ("please tell Sarah that dinner is ready", "OUT_OF_SCOPE"),  # a name told something is a person
         ("go and say hello to the neighbours", "OUT_OF_SCOPE"),
+        ("tell me how many cups are in the kitchen", "OUT_OF_SCOPE"),  # counting, however asked
+        ("hand me another one", "MISSING_TARGET"),  # nothing said before it
+        ("could you grab a couple for me?", "MISSING_TARGET"),
+        ("how long until the kettle boils?", "QUESTION"),  # the clause after "until" is the question's
+        ("make the bed in the guest room", "UNKNOWN_ACTION"),  # a guest room is no guest
         ("um", "EMPTY"),  # only hesitation: said, but empty
         ("uh hmm um", "EMPTY"),
         ("hmm...", "EMPTY"),
@@ -627,4 +632,24 @@ def test_suggestions_reassurances_and_cancellations_are_requests(parser: Command
 )
 def test_steps_that_end_before_the_next_and_say_it_there_and_me_once(parser: CommandParser, command: str,
                                                                        steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("fetch a few mugs from the kitchen", ["navigate:kitchen"] + [s.format("mug") for s in FETCH]),
+        ("bring half a dozen cups to the kitchen", ["search:cup", "approach:cup", "grasp_ready:cup", "return:kitchen"]),
+        ("go to the kitchen and fetch the washing-up liquid", ["navigate:kitchen"] + [s.format("washing-up liquid") for s in FETCH]),
+        ("this cup is chipped, bring me another one", [s.format("cup") for s in FETCH]),
+        ("my mug has cracked, fetch me a new one", [s.format("mug") for s in FETCH]),
+        ("grab the blue ceramic teapot", ["search:teapot", "approach:teapot", "grasp_ready:teapot"]),
+        ("could you grab three wine glasses?", ["search:wine glass", "approach:wine glass", "grasp_ready:wine glass"]),
+        ("fetch the mug from the top shelf of the bookcase", ["navigate:bookcase"] + [s.format("mug") for s in FETCH]),
+        ("carry the mug round to the kitchen", ["search:mug", "approach:mug", "grasp_ready:mug", "return:kitchen"]),
+        ("go and park yourself beside the sofa", ["navigate:sofa"]),
+        ("go and wait at the bottom of the stairs", ["navigate:stairs"]),
+    ],
+)
+def test_quantities_new_ones_materials_and_parts_of_places(parser: CommandParser, command: str, steps: list[str]) -> None:
     assert _steps(parser.parse(command)) == steps
