@@ -3803,3 +3803,209 @@ commands:
   - {text: "okay so the thing is I need the blue folder from the study but only if it is the one with the tax papers in it and not the one with the old receipts, because last time you brought the wrong one and I had to go upstairs myself which was annoying with my knee, and then if you have time afterwards could you also see whether the printer has any paper left in it", reject: TOO_LONG, split: holdout31}
   - {text: "I don't really know how to say this but the living room has been feeling a bit strange lately, like the lamp flickers and the telly makes a buzzing noise, and I was hoping you might go in there and sort of check on things, maybe look behind the cabinet for the cable, and if you see my slippers while you are in there that would be great too, thanks a million", reject: TOO_LONG, split: holdout31}
   - {text: "first of all good morning, I hope you slept well or charged well or whatever it is you do at night, and secondly I was hoping that at some point today, not now necessarily but maybe after lunch, you could go out to the shed and find the old green watering can, unless it is in the garage, in which case just leave it, and let me know what you find when you are done", reject: TOO_LONG, split: holdout31}
+# holdout32: written blind, 100 requests wrapped in times, conditions and reasons ('in five minutes,
+# ...', 'once you're done charging, ...'). First look, with the parser of commit 9d5706f: L1 23/25,
+# L2 24/25, L3 23/25, L4 14/15, rejections 10/10. Its failures were then read: no longer blind.
+  - {text: "in ten minutes, go to the laundry room", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout32}
+  - {text: "after you've charged, head over to the hallway", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout32}
+  - {text: "when you get a moment, pop into the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout32}
+  - {text: "head into the sunroom because I think I dropped an earring in there", level: 1, steps: "nav sunroom", location: "sunroom", object: null, need: null, split: holdout32}
+  - {text: "once you're done charging, drive to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout32}
+  - {text: "before I forget, go up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout32}
+  - {text: "since you're up, go to the kitchen and then the pantry", level: 1, steps: "nav kitchen, nav pantry", location: "kitchen", object: null, need: null, split: holdout32}
+  - {text: "if you're free, roll over to the porch", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout32}
+  - {text: "tomorrow morning, first thing, go to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout32}
+  - {text: "right after lunch, head down to the basement", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout32}
+  - {text: "in a minute, could you go to the nursery", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout32}
+  - {text: "go to the loft now, my sister is arriving tonight", level: 1, steps: "nav loft", location: "loft", object: null, need: null, split: holdout32}
+  - {text: "when the film finishes, go to the living room", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout32}
+  - {text: "as soon as you can, go to the shed and then the greenhouse", level: 1, steps: "nav shed, nav greenhouse", location: "shed", object: null, need: null, split: holdout32}
+  - {text: "the post has just come, so head to the front door", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout32}
+  - {text: "whenever you're ready, move to the balcony", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout32}
+  - {text: "at six o'clock, go to the bathroom", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout32}
+  - {text: "while I'm on this call, go to the landing", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout32}
+  - {text: "after dinner, please go to the office", level: 1, steps: "nav office", location: "office", object: null, need: null, split: holdout32}
+  - {text: "if it's not too much trouble, go down to the cellar", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout32}
+  - {text: "later on, when it's quiet, go to the library", level: 1, steps: "nav library", location: "library", object: null, need: null, split: holdout32}
+  - {text: "since you're already in the hallway, go on to the study", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout32}
+  - {text: "in half an hour go to the garage, then come back to the lounge", level: 1, steps: "nav garage, nav lounge", location: "garage", object: null, need: null, split: holdout32}
+  - {text: "before the guests arrive, go to the dining room and then the veranda", level: 1, steps: "nav dining room, nav veranda", location: "dining room", object: null, need: null, split: holdout32}
+  - {text: "go to the guest bedroom because I think I left the radiator on", level: 1, steps: "nav guest bedroom", location: "guest bedroom", object: null, need: null, split: holdout32}
+  - {text: "I'm off to work soon so fetch my briefcase from the study", level: 2, steps: "nav study, bring briefcase", location: "study", object: "briefcase", need: null, split: holdout32}
+  - {text: "when you get a second, grab the parcel from the porch", level: 2, steps: "nav porch, take parcel", location: "porch", object: "parcel", need: null, split: holdout32}
+  - {text: "in five minutes, go to the kitchen and bring me the teapot", level: 2, steps: "nav kitchen, bring teapot", location: "kitchen", object: "teapot", need: null, split: holdout32}
+  - {text: "after you've recharged, find my glasses in the bedroom", level: 2, steps: "nav bedroom, find glasses", location: "bedroom", object: "glasses", need: null, split: holdout32}
+  - {text: "before I head out, get my keys from the hall table", level: 2, steps: "nav hall table, take key", location: "hall table", object: "key", need: null, split: holdout32}
+  - {text: "since it's raining, bring my umbrella from the garage", level: 2, steps: "nav garage, bring umbrella", location: "garage", object: "umbrella", need: null, split: holdout32}
+  - {text: "if you're not busy, look for the stapler in the office", level: 2, steps: "nav office, find stapler", location: "office", object: "stapler", need: null, split: holdout32}
+  - {text: "my arms are tired, so grab the laundry basket from the utility room", level: 2, steps: "nav utility room, take laundry basket", location: "utility room", object: "laundry basket", need: null, split: holdout32}
+  - {text: "once the bath is run, go to the bathroom and fetch the bath mat", level: 2, steps: "nav bathroom, bring bath mat", location: "bathroom", object: "bath mat", need: null, split: holdout32}
+  - {text: "at eight tonight, bring me the blanket from the sofa", level: 2, steps: "nav sofa, bring blanket", location: "sofa", object: "blanket", need: null, split: holdout32}
+  - {text: "the match starts soon, so fetch the tv remote from the bedroom", level: 2, steps: "nav bedroom, bring tv remote", location: "bedroom", object: "tv remote", need: null, split: holdout32}
+  - {text: "because I'm baking later, get the rolling pin from the pantry", level: 2, steps: "nav pantry, take rolling pin", location: "pantry", object: "rolling pin", need: null, split: holdout32}
+  - {text: "whenever you're free, search the attic for my old photo album", level: 2, steps: "nav attic, find photo album", location: "attic", object: "photo album", need: null, split: holdout32}
+  - {text: "before bed, bring my slippers from the wardrobe", level: 2, steps: "nav wardrobe, bring slipper", location: "wardrobe", object: "slipper", need: null, split: holdout32}
+  - {text: "in a bit, pick up the watering can from the shed", level: 2, steps: "nav shed, take watering can", location: "shed", object: "watering can", need: null, split: holdout32}
+  - {text: "my tea's getting cold, so hurry to the kitchen and bring the milk jug", level: 2, steps: "nav kitchen, bring milk jug", location: "kitchen", object: "milk jug", need: null, split: holdout32}
+  - {text: "when you've finished charging, locate the spirit level in the garage", level: 2, steps: "nav garage, find spirit level", location: "garage", object: "spirit level", need: null, split: holdout32}
+  - {text: "I have a meeting at nine, so go to the study and fetch my laptop", level: 2, steps: "nav study, bring laptop", location: "study", object: "laptop", need: null, split: holdout32}
+  - {text: "seeing as you're going that way anyway, grab my hoodie from the bedroom", level: 2, steps: "nav bedroom, take hoodie", location: "bedroom", object: "hoodie", need: null, split: holdout32}
+  - {text: "after breakfast, fetch the newspaper from the front step", level: 2, steps: "nav front step, bring newspaper", location: "front step", object: "newspaper", need: null, split: holdout32}
+  - {text: "if you have time, go to the cellar and get a bottle of wine", level: 2, steps: "nav cellar, take bottle of wine", location: "cellar", object: "bottle of wine", need: null, split: holdout32}
+  - {text: "tonight, bring me the hairbrush from the dressing table", level: 2, steps: "nav dressing table, bring hairbrush", location: "dressing table", object: "hairbrush", need: null, split: holdout32}
+  - {text: "the baby's asleep, so quietly fetch the muslin cloth from the nursery", level: 2, steps: "nav nursery, bring muslin cloth", location: "nursery", object: "muslin cloth", need: null, split: holdout32}
+  - {text: "in twenty minutes, find the thermometer in the bathroom cabinet", level: 2, steps: "nav bathroom cabinet, find thermometer", location: "bathroom cabinet", object: "thermometer", need: null, split: holdout32}
+  - {text: "since the sun's out, get my sun hat from the hallway", level: 2, steps: "nav hallway, take sun hat", location: "hallway", object: "sun hat", need: null, split: holdout32}
+  - {text: "in five minutes, bring me my vitamins", level: 3, steps: "bring vitamin", location: null, object: "vitamin", need: null, split: holdout32}
+  - {text: "before I forget, grab my scarf", level: 3, steps: "take scarf", location: null, object: "scarf", need: null, split: holdout32}
+  - {text: "since you're already in the kitchen, bring me a teaspoon", level: 3, steps: "bring teaspoon", location: null, object: "teaspoon", need: null, split: holdout32}
+  - {text: "if you aren't doing anything, find my wallet", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout32}
+  - {text: "fetch me a bath towel, I'm about to have a bath", level: 3, steps: "bring bath towel", location: null, object: "bath towel", need: null, split: holdout32}
+  - {text: "when you have a moment, look for my phone charger", level: 3, steps: "find phone charger", location: null, object: "phone charger", need: null, split: holdout32}
+  - {text: "after you charge, bring me the crossword", level: 3, steps: "bring crossword", location: null, object: "crossword", need: null, split: holdout32}
+  - {text: "I'm heading out in ten minutes, so fetch my coat", level: 3, steps: "bring coat", location: null, object: "coat", need: null, split: holdout32}
+  - {text: "because my hands are sticky, hand me a napkin", level: 3, steps: "bring napkin", location: null, object: "napkin", need: null, split: holdout32}
+  - {text: "in a sec, pick up the dog lead", level: 3, steps: "take dog lead", location: null, object: "dog lead", need: null, split: holdout32}
+  - {text: "once the film's over, bring the popcorn bowl to the kitchen", level: 3, steps: "bring popcorn bowl > kitchen", location: null, object: "popcorn bowl", need: null, split: holdout32}
+  - {text: "it's about to pour down, so grab my raincoat", level: 3, steps: "take raincoat", location: null, object: "raincoat", need: null, split: holdout32}
+  - {text: "when you're done, take the empty mugs to the sink", level: 3, steps: "bring mug > sink", location: null, object: "mug", need: null, split: holdout32}
+  - {text: "could you find the torch before the storm starts", level: 3, steps: "find torch", location: null, object: "torch", need: null, split: holdout32}
+  - {text: "as soon as you're charged, hand me the hand cream", level: 3, steps: "bring hand cream", location: null, object: "hand cream", need: null, split: holdout32}
+  - {text: "I've got a headache, so bring me the paracetamol", level: 3, steps: "bring paracetamol", location: null, object: "paracetamol", need: null, split: holdout32}
+  - {text: "tomorrow at seven, bring me a cup of coffee", level: 3, steps: "bring cup of coffee", location: null, object: "cup of coffee", need: null, split: holdout32}
+  - {text: "my friend is coming over, so look for the board game", level: 3, steps: "find board game", location: null, object: "board game", need: null, split: holdout32}
+  - {text: "while I finish this email, fetch my notebook", level: 3, steps: "bring notebook", location: null, object: "notebook", need: null, split: holdout32}
+  - {text: "if it's no bother, fetch the sellotape", level: 3, steps: "bring sellotape", location: null, object: "sellotape", need: null, split: holdout32}
+  - {text: "since I'm going jogging, bring me my trainers", level: 3, steps: "bring trainer", location: null, object: "trainer", need: null, split: holdout32}
+  - {text: "before dinner, bring the salt shaker to the dining table", level: 3, steps: "bring salt shaker > dining table", location: null, object: "salt shaker", need: null, split: holdout32}
+  - {text: "after my nap, search for the puzzle book", level: 3, steps: "find puzzle book", location: null, object: "puzzle book", need: null, split: holdout32}
+  - {text: "when the kids are in bed, pick up the toy car", level: 3, steps: "take toy car", location: null, object: "toy car", need: null, split: holdout32}
+  - {text: "I'm going to shave now, so bring me the razor", level: 3, steps: "bring razor", location: null, object: "razor", need: null, split: holdout32}
+  - {text: "I can't get comfy on the sofa because it's so chilly", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout32}
+  - {text: "the power's gone out and I can't see a thing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout32}
+  - {text: "I've just come in from the rain and I'm soaking wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout32}
+  - {text: "I skipped lunch because of meetings and now I'm starving", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout32}
+  - {text: "after that run I'm really parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout32}
+  - {text: "before I forget, I need to write down this address", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout32}
+  - {text: "the kids are bored and want to play a game because it's raining", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout32}
+  - {text: "the cup slipped and now there's juice all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout32}
+  - {text: "my shelf is wobbly because a screw came loose and I need to tighten it", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout32}
+  - {text: "I need to ring my mum because it's her birthday today", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout32}
+  - {text: "I've been up all night with the baby and I'm exhausted", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout32}
+  - {text: "I have to send an urgent email before the office closes", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout32}
+  - {text: "I want to check how wide the alcove is because I'm ordering a bookcase", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout32}
+  - {text: "I'm off to bed soon so I need to brush my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout32}
+  - {text: "I've got an early flight tomorrow so I need something to wake me up", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout32}
+  - {text: "after lunch, hoover the stairs", reject: UNKNOWN_ACTION, split: holdout32}
+  - {text: "tonight, please don't go into the nursery because the baby is asleep", reject: NEGATION, split: holdout32}
+  - {text: "before I forget, what day is the bin collection?", reject: QUESTION, split: holdout32}
+  - {text: "since you're free, follow me to the garage", reject: OUT_OF_SCOPE, split: holdout32}
+  - {text: "if you're not busy, could you fetch me", reject: MISSING_TARGET, split: holdout32}
+  - {text: "it was sunny yesterday because the wind changed", reject: NONSENSE, split: holdout32}
+  - {text: "um... er...", reject: EMPTY, split: holdout32}
+  - {text: "when grandma arrives, greet her at the door", reject: OUT_OF_SCOPE, split: holdout32}
+  - {text: "after dinner, put the plates in the dishwasher", reject: OUT_OF_SCOPE, split: holdout32}
+  - {text: "so this afternoon, after my sister has gone home and once you have finished charging, and only if the dog is not asleep in the hallway because he gets scared of you, I would like you to maybe think about going somewhere near the kitchen or possibly the pantry, I am not totally sure which, and then perhaps later tonight when the football is over we could talk about whether you should bring something or not", reject: TOO_LONG, split: holdout32}
+# holdout34: written blind, 100 US-English acceptance tests. First look, with the parser of commit
+# 9d5706f: L1 20/20, L2 19/20, L3 20/20, L4 19/20, rejections 20/20. Its failures were then read: no
+# longer blind.
+  - {text: "Please head to the living room.", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout34}
+  - {text: "go to the den", level: 1, steps: "nav den", location: "den", object: null, need: null, split: holdout34}
+  - {text: "Could you go to the family room, please?", level: 1, steps: "nav family room", location: "family room", object: null, need: null, split: holdout34}
+  - {text: "Go to the mudroom and then the garage.", level: 1, steps: "nav mudroom, nav garage", location: "mudroom", object: null, need: null, split: holdout34}
+  - {text: "Head into the pantry.", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout34}
+  - {text: "Move to the laundry room.", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout34}
+  - {text: "Would you mind going down to the basement?", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout34}
+  - {text: "Go to the kitchen. Right now.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout34}
+  - {text: "Drive over to the dining room and then swing by the den.", level: 1, steps: "nav dining room, nav den", location: "dining room", object: null, need: null, split: holdout34}
+  - {text: "Please go to the nursery.", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout34}
+  - {text: "Head upstairs to the guest room.", level: 1, steps: "nav guest room", location: "guest room", object: null, need: null, split: holdout34}
+  - {text: "Please make your way to the closet.", level: 1, steps: "nav closet", location: "closet", object: null, need: null, split: holdout34}
+  - {text: "Go out to the porch.", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout34}
+  - {text: "Go to the bathroom, then the kitchen, then the garage.", level: 1, steps: "nav bathroom, nav kitchen, nav garage", location: "bathroom", object: null, need: null, split: holdout34}
+  - {text: "Hey robot, go on over to the sunroom.", level: 1, steps: "nav sunroom", location: "sunroom", object: null, need: null, split: holdout34}
+  - {text: "Navigate to the office, please and thank you.", level: 1, steps: "nav office", location: "office", object: null, need: null, split: holdout34}
+  - {text: "I'd like you to go to the patio.", level: 1, steps: "nav patio", location: "patio", object: null, need: null, split: holdout34}
+  - {text: "Move over to the kitchen counter.", level: 1, steps: "nav kitchen counter", location: "kitchen counter", object: null, need: null, split: holdout34}
+  - {text: "Go over by the couch.", level: 1, steps: "nav couch", location: "couch", object: null, need: null, split: holdout34}
+  - {text: "Proceed to the bedroom and afterwards the bathroom.", level: 1, steps: "nav bedroom, nav bathroom", location: "bedroom", object: null, need: null, split: holdout34}
+  - {text: "Go to the pantry and bring me the cookies.", level: 2, steps: "nav pantry, bring cookie", location: "pantry", object: "cookie", need: null, split: holdout34}
+  - {text: "Grab a soda from the fridge.", level: 2, steps: "nav fridge, take soda", location: "fridge", object: "soda", need: null, split: holdout34}
+  - {text: "Could you find the flashlight in the garage?", level: 2, steps: "nav garage, find flashlight", location: "garage", object: "flashlight", need: null, split: holdout34}
+  - {text: "Look for my cellphone in the den.", level: 2, steps: "nav den, find cellphone", location: "den", object: "cellphone", need: null, split: holdout34}
+  - {text: "Go to the mudroom and fetch the stroller.", level: 2, steps: "nav mudroom, bring stroller", location: "mudroom", object: "stroller", need: null, split: holdout34}
+  - {text: "Please get the eraser from the desk.", level: 2, steps: "nav desk, take eraser", location: "desk", object: "eraser", need: null, split: holdout34}
+  - {text: "Head to the nursery and grab a pacifier.", level: 2, steps: "nav nursery, take pacifier", location: "nursery", object: "pacifier", need: null, split: holdout34}
+  - {text: "Go to the closet and look for my gray sweater.", level: 2, steps: "nav closet, find sweater", location: "closet", object: "sweater", need: null, split: holdout34}
+  - {text: "Bring me the Band-Aids from the bathroom.", level: 2, steps: "nav bathroom, bring band-aid", location: "bathroom", object: "band-aid", need: null, split: holdout34}
+  - {text: "Go to the laundry room and pick up the comforter.", level: 2, steps: "nav laundry room, take comforter", location: "laundry room", object: "comforter", need: null, split: holdout34}
+  - {text: "Would you kindly fetch the diapers from the changing table?", level: 2, steps: "nav changing table, bring diaper", location: "changing table", object: "diaper", need: null, split: holdout34}
+  - {text: "Go into the family room and find the TV remote.", level: 2, steps: "nav family room, find tv remote", location: "family room", object: "tv remote", need: null, split: holdout34}
+  - {text: "Grab the trash bags from under the sink.", level: 2, steps: "nav sink, take trash bag", location: "sink", object: "trash bag", need: null, split: holdout34}
+  - {text: "Get my car keys off the kitchen counter.", level: 2, steps: "nav kitchen counter, take car key", location: "kitchen counter", object: "car key", need: null, split: holdout34}
+  - {text: "Head to the garage and bring back the extension cord.", level: 2, steps: "nav garage, bring extension cord", location: "garage", object: "extension cord", need: null, split: holdout34}
+  - {text: "Find the sunscreen in the linen closet.", level: 2, steps: "nav linen closet, find sunscreen", location: "linen closet", object: "sunscreen", need: null, split: holdout34}
+  - {text: "Go down to the basement and look for the shop vac.", level: 2, steps: "nav basement, find shop vac", location: "basement", object: "shop vac", need: null, split: holdout34}
+  - {text: "Fetch my glasses from the nightstand.", level: 2, steps: "nav nightstand, bring glasses", location: "nightstand", object: "glasses", need: null, split: holdout34}
+  - {text: "Go to the den and grab a coaster.", level: 2, steps: "nav den, take coaster", location: "den", object: "coaster", need: null, split: holdout34}
+  - {text: "Swing by the pantry and grab a bag of chips.", level: 2, steps: "nav pantry, take bag of chips", location: "pantry", object: "bag of chips", need: null, split: holdout34}
+  - {text: "Bring me a soda.", level: 3, steps: "bring soda", location: null, object: "soda", need: null, split: holdout34}
+  - {text: "Find my cellphone.", level: 3, steps: "find cellphone", location: null, object: "cellphone", need: null, split: holdout34}
+  - {text: "Pick up the pacifier.", level: 3, steps: "take pacifier", location: null, object: "pacifier", need: null, split: holdout34}
+  - {text: "Could you please hand me the eraser?", level: 3, steps: "bring eraser", location: null, object: "eraser", need: null, split: holdout34}
+  - {text: "Grab the flashlight.", level: 3, steps: "take flashlight", location: null, object: "flashlight", need: null, split: holdout34}
+  - {text: "Look for my wallet.", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout34}
+  - {text: "Bring the diapers to the nursery.", level: 3, steps: "bring diaper > nursery", location: null, object: "diaper", need: null, split: holdout34}
+  - {text: "Deliver the stroller to the garage.", level: 3, steps: "bring stroller > garage", location: null, object: "stroller", need: null, split: holdout34}
+  - {text: "Fetch me a Band-Aid, quick.", level: 3, steps: "bring band-aid", location: null, object: "band-aid", need: null, split: holdout34}
+  - {text: "Please locate the TV remote.", level: 3, steps: "find tv remote", location: null, object: "tv remote", need: null, split: holdout34}
+  - {text: "Give me the sweater.", level: 3, steps: "bring sweater", location: null, object: "sweater", need: null, split: holdout34}
+  - {text: "Get the comforter.", level: 3, steps: "take comforter", location: null, object: "comforter", need: null, split: holdout34}
+  - {text: "Bring the cookies to the living room.", level: 3, steps: "bring cookie > living room", location: null, object: "cookie", need: null, split: holdout34}
+  - {text: "Search for the measuring cups.", level: 3, steps: "find measuring cup", location: null, object: "measuring cup", need: null, split: holdout34}
+  - {text: "I need you to grab my sunglasses.", level: 3, steps: "take sunglasses", location: null, object: "sunglasses", need: null, split: holdout34}
+  - {text: "Hand me that spatula, would you?", level: 3, steps: "bring spatula", location: null, object: "spatula", need: null, split: holdout34}
+  - {text: "Find the dog leash.", level: 3, steps: "find dog leash", location: null, object: "dog leash", need: null, split: holdout34}
+  - {text: "Pick up the sippy cup.", level: 3, steps: "take sippy cup", location: null, object: "sippy cup", need: null, split: holdout34}
+  - {text: "Bring the laundry basket to the mudroom.", level: 3, steps: "bring laundry basket > mudroom", location: null, object: "laundry basket", need: null, split: holdout34}
+  - {text: "Could you bring me my slippers?", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout34}
+  - {text: "I'm starving.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout34}
+  - {text: "I'm beat.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout34}
+  - {text: "I spilled soda on the couch.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout34}
+  - {text: "I'm parched.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout34}
+  - {text: "It's freezing in here.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout34}
+  - {text: "It's pitch black in here.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout34}
+  - {text: "I need to jot something down.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout34}
+  - {text: "I want to make some coffee.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout34}
+  - {text: "I need to call my mom.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout34}
+  - {text: "I have to check my email.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout34}
+  - {text: "I need to pound a nail into the wall.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout34}
+  - {text: "I feel like watching some TV.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout34}
+  - {text: "I need to figure out how wide this doorway is.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout34}
+  - {text: "I want to listen to some tunes.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout34}
+  - {text: "I just got soaked in the rain.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout34}
+  - {text: "I need to wash up before dinner.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout34}
+  - {text: "I have to get up at 5 a.m. tomorrow.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout34}
+  - {text: "I'm going to cook dinner tonight.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout34}
+  - {text: "I've got a ton of groceries to haul in from the car.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout34}
+  - {text: "We've got company coming over and I need to pass around drinks.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout34}
+  - {text: "...", reject: EMPTY, split: holdout34}
+  - {text: "um, uh", reject: EMPTY, split: holdout34}
+  - {text: "Nice weather we're having.", reject: NONSENSE, split: holdout34}
+  - {text: "I love my golden retriever.", reject: NONSENSE, split: holdout34}
+  - {text: "blorp zizzle wump", reject: NONSENSE, split: holdout34}
+  - {text: "Turn off the faucet in the kitchen.", reject: UNKNOWN_ACTION, split: holdout34}
+  - {text: "Vacuum the family room rug.", reject: UNKNOWN_ACTION, split: holdout34}
+  - {text: "Load the dishwasher.", reject: UNKNOWN_ACTION, split: holdout34}
+  - {text: "Where did I leave my cellphone?", reject: QUESTION, split: holdout34}
+  - {text: "What's the weather going to be like tomorrow?", reject: QUESTION, split: holdout34}
+  - {text: "Don't go in the nursery, the baby's asleep.", reject: NEGATION, split: holdout34}
+  - {text: "Please do not bring me any more soda.", reject: NEGATION, split: holdout34}
+  - {text: "Find my husband.", reject: OUT_OF_SCOPE, split: holdout34}
+  - {text: "Take me to the mudroom.", reject: OUT_OF_SCOPE, split: holdout34}
+  - {text: "Put the trash can out by the curb.", reject: OUT_OF_SCOPE, split: holdout34}
+  - {text: "Bring me", reject: MISSING_TARGET, split: holdout34}
+  - {text: "Go to the", reject: MISSING_TARGET, split: holdout34}
+  - {text: "Could you fetch", reject: MISSING_TARGET, split: holdout34}
+  - {text: "Okay so here's the deal, my sister-in-law is coming over this afternoon with her three kids and I haven't had a second to get ready, so I'm going to need you to go to the kitchen and grab the snacks and then maybe check the den for the kids' toys and also the stroller from the mudroom and honestly whatever else you think might help because I'm totally swamped right now", reject: TOO_LONG, split: holdout34}
+  - {text: "Hey buddy, when you get a chance, and there's no rush really, I was hoping you could head on over to the garage and look around for that old flashlight my dad gave me, the yellow one with the cracked handle, because the power might go out tonight with this storm coming and I'd hate to be stuck in the dark without it like last summer when the whole block lost power", reject: TOO_LONG, split: holdout34}

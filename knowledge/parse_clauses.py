@@ -47,8 +47,11 @@ def split_clauses(doc: Doc, label_at: dict[int, Span]) -> list[Span]:
         if tok.text in {"-", "–", "—"} and tok.whitespace_ and tok.i > 0 and doc[tok.i - 1].whitespace_:
             breaking = True  # "kitchen - grab the kettle" (a spaced dash, not "walk-in")
         if tok.lower_ == "after" and not (tok.i + 1 < len(doc) and doc[tok.i + 1].lower_ == "that"
-                                          and tok.i + 3 < len(doc)):
-            breaking = False  # "after that, go to ..." breaks; "... after that walk" does not
+                                          and tok.i + 3 < len(doc) and not _demonstrative_that(doc, tok.i + 1)):
+            breaking = False  # "after that, go to ..." breaks; "... after that walk", "after that run I'm ..." do not
+        if (tok.lower_ == "so" and tok.i > start and tok.i + 1 < len(doc) and doc[tok.i + 1].tag_ == "VB"
+                and doc[tok.i - 1].pos_ in {"NOUN", "PROPN", "ADV", "ADJ"}):
+            breaking = True  # "I'm off to work soon so fetch my briefcase" (not "I'd so love to ...")
         if tok.lower_ == "next" and tok.i + 1 < len(doc) and doc[tok.i + 1].lower_ == "to":
             breaking = False
         if not breaking and _request_unpunctuated(doc, tok, start):
@@ -63,6 +66,13 @@ def split_clauses(doc: Doc, label_at: dict[int, Span]) -> list[Span]:
     if start < len(doc):
         spans.append(doc[start:])
     return [s for s in spans if any(not t.is_punct for t in s)] or [doc[:]]
+
+
+def _demonstrative_that(doc: Doc, i: int) -> bool:
+    """Whether the "that" at ``i`` (after "after") points at a noun with a clause of its own after
+    it: "after that run I'm parched", not "after that, look for the chalk"."""
+    return (doc[i].lower_ == "that" and i + 2 < len(doc) and doc[i + 1].pos_ == "NOUN"
+            and doc[i + 2].tag_ in {"PRP", "DT", "NNP"})
 
 
 _ACTION_VERBS = frozenset().union(*(VERB_LEXICON[c] for c in ACTION_CLASSES))
@@ -228,8 +238,12 @@ class ClauseReader:
         """A leading word to skip: a filler ("then", "please"), an interjection, or a word that is
         no English word before a statement ("lol my brother ...", "omg I'm starving")."""
         first = tokens[0]
-        if first.lower_ in rules.CLAUSE_FILLERS or (first.lower_ == "that" and first.i > 0
-                                                     and first.doc[first.i - 1].lower_ == "after"):
+        doc = first.doc
+        after_that = first.lower_ == "after" and first.i + 1 < len(doc) and _demonstrative_that(doc, first.i + 1)
+        if after_that or (first.lower_ == "that" and first.i > 0 and doc[first.i - 1].lower_ == "after"
+                          and _demonstrative_that(doc, first.i)):
+            return False  # "after that run I'm parched": a demonstrative, no "after that, ..."
+        if first.lower_ in rules.CLAUSE_FILLERS or (first.lower_ == "that" and first.i > 0 and doc[first.i - 1].lower_ == "after"):
             return True  # "then", "please", the "that" of "after that"
         if len(tokens) < 2:
             return False

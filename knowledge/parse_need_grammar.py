@@ -37,9 +37,12 @@ def wanted_action(span: Span) -> tuple[Token, str] | None:
     someone of the house (``household_subject``), or it is the speaker's "let's"."""
     for tok in span:
         fancied = tok.tag_ == "VBG" and tok.dep_ == "xcomp" and tok.head.lemma_.lower() == "fancy"  # "I fancy listening to ..."
-        if tok.pos_ != "VERB" or (tok.tag_ not in {"VB", "VBP"} and not fancied):
+        felt_like = (tok.tag_ == "VBG" and tok.dep_ == "pcomp" and tok.head.lower_ == "like"
+                     and tok.head.head.lemma_.lower() == "feel")  # "I feel like watching some TV"
+        if tok.pos_ != "VERB" or (tok.tag_ not in {"VB", "VBP"} and not fancied and not felt_like):
             continue
-        frame = tok.head if tok.dep_ == "xcomp" else tok
+        frame = tok.head if tok.dep_ == "xcomp" else tok.head.head if felt_like else tok
+        fancied = fancied or felt_like
         if tok.dep_ == "conj" and tok.head.dep_ == "xcomp":
             frame = tok.head.head  # "I need to answer my emails and update a spreadsheet"
         if tok.dep_ == "relcl" and tok.head.lower_ in rules.INDEFINITES and tok.head.dep_ == "dobj":

@@ -288,11 +288,14 @@ class PhraseReader:
         spectacles = last.lower_ == "glasses" and (any(t.tag_ == "PRP$" for t in np_tokens) or (
             len(words) > 1 and words[-2] in {"reading", "sun", "safety", "swimming", "ski", "spare"}))
         if (last.lower_ not in rules.PLURALIA_TANTUM and not spectacles
-                and (last.tag_ in {"NNS", "NNPS"} or (last.tag_ == "VBZ" and len(words) > 1))
+                and (last.tag_ in {"NNS", "NNPS"} or (last.tag_ == "VBZ" and len(words) > 1)
+                     or (last.tag_ == "NNP" and after_a_hyphen(last) and last.lower_.endswith("s")))  # "Band-Aids"
                 and not vocabulary.is_place(as_said)):
             lemma = last.lemma_.lower()
             if self._lexicon is not None and self._lexicon.knows(last.lower_) and not self._lexicon.knows(lemma):
                 lemma = last.lower_  # "thermos", not the tagger's "thermo"
+            if lemma == last.lower_ and (("-" in last.lower_) or after_a_hyphen(last)):
+                lemma = singular(last.lower_)  # "band-aids": the tagger keeps a hyphenated plural
             if (self._lexicon is not None and not self._lexicon.knows(last.lower_) and not self._lexicon.knows(lemma)
                     and vocabulary.get(lemma) is None):
                 lemma = last.lower_  # a name English does not have, kept as said: "pringles", "speculoos"

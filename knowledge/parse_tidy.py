@@ -159,7 +159,12 @@ _REMEMBER_TO = re.compile(r"\b(?:(?:don't|do not|dont) forget|remember|be sure) 
 _ONCE_DONE = re.compile(r"(?:[,.;]\s*|\s)(?:and\s+)?(?:when|once|after|as soon as) you(?:'re| are|'ve| have)?\s*"
                         r"(?:(?:finished|done|through|there|back)(?: there| here| with (?:that|it|them))?"
                         r"|(?:find|found|get|got|have|grab|grabbed) (?:it|them|that|those))[,.]?\s+", re.IGNORECASE)
-_READY_FIRST = re.compile(r"^(?:when|once) you(?:'re| are) (?:done|finished|ready),?\s+", re.IGNORECASE)
+_READY_FIRST = re.compile(r"^(?:when|once|after) you(?:'re| are|'ve| have) (?:done|finished|ready)(?: \w+ing)?,?\s+", re.IGNORECASE)
+# When, said first or last, is not what: "in five minutes, bring me my vitamins", "in a sec, ...".
+_WHEN = (r"(?:in|within) (?:a|an|one|two|three|four|five|ten|fifteen|twenty|thirty|half an?|a few|a couple of|\d+)? ?"
+         r"(?:sec|secs|second|seconds|min|mins|minute|minutes|hour|hours|bit|while|moment|jiffy|tick)")
+_WHEN_FIRST = re.compile(r"^" + _WHEN + r"\b,?\s*(?=\w)", re.IGNORECASE)
+_WHEN_LAST = re.compile(r",?\s+" + _WHEN + r"\s*[.!]*$", re.IGNORECASE)
 _HAPPEN_TO = re.compile(r"^((?:would|do|did|could) you) happen to\b", re.IGNORECASE)
 
 
@@ -173,7 +178,7 @@ def strip_polite(text: str) -> str:
     body = _REPEATED_DETERMINER.sub(r"\1", _HESITATION.sub("", body)).strip()
     body = _THINKING_ALOUD.sub("", _REPEATED_WORDS.sub(r"\1", body))
     body = _ONCE_DONE.sub(", then ", _REMEMBER_TO.sub("", correct_self(body)))
-    body = _READY_FIRST.sub("", body)
+    body = _WHEN_LAST.sub("", _WHEN_FIRST.sub("", _READY_FIRST.sub("", body)))
     body = _WHERE_TO_GO.sub(r"go to \1", body)
     body = _LET_ME.sub("I want to ", _START_AT.sub("go to ", _SPEAKER_HERE.sub("", body)))
     body = _ADDRESS_BETWEEN_COMMAS.sub(",", _COULD_DO_WITH.sub(r"\1 need", body))

@@ -653,3 +653,18 @@ def test_steps_that_end_before_the_next_and_say_it_there_and_me_once(parser: Com
 )
 def test_quantities_new_ones_materials_and_parts_of_places(parser: CommandParser, command: str, steps: list[str]) -> None:
     assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("once you're done charging, drive to the office", ["navigate:office"]),
+        ("in half an hour go to the kitchen, then come back to the office", ["navigate:kitchen", "navigate:office"]),
+        ("in five minutes, bring me my mug", [s.format("mug") for s in FETCH]),
+        ("I'm off to work soon so fetch my mug from the office", ["navigate:office"] + [s.format("mug") for s in FETCH]),
+        ("first go to the office, after that look for the mug", ["navigate:office", "search:mug", "approach:mug"]),
+        ("Bring me the Band-Aids from the bathroom.", ["navigate:bathroom"] + [s.format("band-aid") for s in FETCH]),
+    ],
+)
+def test_times_and_reasons_around_a_request(parser: CommandParser, command: str, steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps

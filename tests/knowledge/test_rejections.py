@@ -156,6 +156,8 @@ def test_a_want_of_ones_own_thing_is_that_thing() -> None:
     ("we just got back from a long run and we're both desperate for something cold to gulp down",
      "thirst"),                                                              # "cold" is the thing's, not ours
     ("please could you help, I want to brush my teeth", "brushing_teeth"),   # a plea for help is no action
+    ("I feel like watching some TV", "watching_tv"),                         # "feel like" + a gerund is a want
+    ("after that run I'm really parched", "thirst"),                         # "that run": no "after that, ..."
 ])
 def test_states_said_short_ongoing_coordinated_or_fancied(statement: str, need: str) -> None:
     from knowledge.parser import load_parser
