@@ -4009,3 +4009,106 @@ commands:
   - {text: "Could you fetch", reject: MISSING_TARGET, split: holdout34}
   - {text: "Okay so here's the deal, my sister-in-law is coming over this afternoon with her three kids and I haven't had a second to get ready, so I'm going to need you to go to the kitchen and grab the snacks and then maybe check the den for the kids' toys and also the stroller from the mudroom and honestly whatever else you think might help because I'm totally swamped right now", reject: TOO_LONG, split: holdout34}
   - {text: "Hey buddy, when you get a chance, and there's no rush really, I was hoping you could head on over to the garage and look around for that old flashlight my dad gave me, the yellow one with the cracked handle, because the power might go out tonight with this storm coming and I'd hate to be stuck in the dark without it like last summer when the whole block lost power", reject: TOO_LONG, split: holdout34}
+# holdout33: written blind, 100 terse fragments ('conservatory', 'the corkscrew, please', 'charger,
+# bedroom', 'starving'). First look, with the parser of commit 9d5706f: L1 16/25, L2 0/15, L3 10/30,
+# L4 10/15, rejections 15/15. Its failures were then read: no longer blind.
+  - {text: "kitchen please", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout33}
+  - {text: "to the garage!", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout33}
+  - {text: "bedroom, now", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout33}
+  - {text: "attic.", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout33}
+  - {text: "pantry pls", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout33}
+  - {text: "the porch", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout33}
+  - {text: "shed!", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout33}
+  - {text: "laundry room please", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout33}
+  - {text: "office, thanks", level: 1, steps: "nav office", location: "office", object: null, need: null, split: holdout33}
+  - {text: "back to the living room", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout33}
+  - {text: "hallway", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout33}
+  - {text: "to the bathroom, quick", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout33}
+  - {text: "cellar please", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout33}
+  - {text: "dining room!", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout33}
+  - {text: "the balcony, please", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout33}
+  - {text: "conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout33}
+  - {text: "over to the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout33}
+  - {text: "utility room, ta", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout33}
+  - {text: "nursery please", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout33}
+  - {text: "the study.", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout33}
+  - {text: "to the patio", level: 1, steps: "nav patio", location: "patio", object: null, need: null, split: holdout33}
+  - {text: "basement, now!", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout33}
+  - {text: "guest room pls", level: 1, steps: "nav guest room", location: "guest room", object: null, need: null, split: holdout33}
+  - {text: "kitchen, then garage", level: 1, steps: "nav kitchen, nav garage", location: "kitchen", object: null, need: null, split: holdout33}
+  - {text: "lounge, then the den", level: 1, steps: "nav lounge, nav den", location: "lounge", object: null, need: null, split: holdout33}
+  - {text: "charger, bedroom", level: 2, steps: "nav bedroom, bring charger", location: "bedroom", object: "charger", need: null, split: holdout33}
+  - {text: "keys - hallway", level: 2, steps: "nav hallway, bring key", location: "hallway", object: "key", need: null, split: holdout33}
+  - {text: "scissors, office please", level: 2, steps: "nav office, bring scissors", location: "office", object: "scissors", need: null, split: holdout33}
+  - {text: "my book from the bedroom", level: 2, steps: "nav bedroom, bring book", location: "bedroom", object: "book", need: null, split: holdout33}
+  - {text: "garage: the hammer", level: 2, steps: "nav garage, bring hammer", location: "garage", object: "hammer", need: null, split: holdout33}
+  - {text: "kitchen, a spoon", level: 2, steps: "nav kitchen, bring spoon", location: "kitchen", object: "spoon", need: null, split: holdout33}
+  - {text: "the blanket from the sofa please", level: 2, steps: "nav sofa, bring blanket", location: "sofa", object: "blanket", need: null, split: holdout33}
+  - {text: "shed, the trowel", level: 2, steps: "nav shed, bring trowel", location: "shed", object: "trowel", need: null, split: holdout33}
+  - {text: "pantry - crackers", level: 2, steps: "nav pantry, bring cracker", location: "pantry", object: "cracker", need: null, split: holdout33}
+  - {text: "towel from the bathroom", level: 2, steps: "nav bathroom, bring towel", location: "bathroom", object: "towel", need: null, split: holdout33}
+  - {text: "wallet, study", level: 2, steps: "nav study, bring wallet", location: "study", object: "wallet", need: null, split: holdout33}
+  - {text: "the flashlight, basement", level: 2, steps: "nav basement, bring flashlight", location: "basement", object: "flashlight", need: null, split: holdout33}
+  - {text: "attic: the suitcase please", level: 2, steps: "nav attic, bring suitcase", location: "attic", object: "suitcase", need: null, split: holdout33}
+  - {text: "phone off the desk please", level: 2, steps: "nav desk, bring phone", location: "desk", object: "phone", need: null, split: holdout33}
+  - {text: "laundry room, detergent", level: 2, steps: "nav laundry room, bring detergent", location: "laundry room", object: "detergent", need: null, split: holdout33}
+  - {text: "remote!", level: 3, steps: "bring remote", location: null, object: "remote", need: null, split: holdout33}
+  - {text: "the scissors?", level: 3, steps: "bring scissors", location: null, object: "scissors", need: null, split: holdout33}
+  - {text: "my phone please", level: 3, steps: "bring phone", location: null, object: "phone", need: null, split: holdout33}
+  - {text: "a tissue, please", level: 3, steps: "bring tissue", location: null, object: "tissue", need: null, split: holdout33}
+  - {text: "stapler", level: 3, steps: "bring stapler", location: null, object: "stapler", need: null, split: holdout33}
+  - {text: "water bottle please", level: 3, steps: "bring water bottle", location: null, object: "water bottle", need: null, split: holdout33}
+  - {text: "keys!", level: 3, steps: "bring key", location: null, object: "key", need: null, split: holdout33}
+  - {text: "my glasses", level: 3, steps: "bring glasses", location: null, object: "glasses", need: null, split: holdout33}
+  - {text: "charger please", level: 3, steps: "bring charger", location: null, object: "charger", need: null, split: holdout33}
+  - {text: "the tv remote", level: 3, steps: "bring tv remote", location: null, object: "tv remote", need: null, split: holdout33}
+  - {text: "umbrella!", level: 3, steps: "bring umbrella", location: null, object: "umbrella", need: null, split: holdout33}
+  - {text: "tape measure please", level: 3, steps: "bring tape measure", location: null, object: "tape measure", need: null, split: holdout33}
+  - {text: "the corkscrew", level: 3, steps: "bring corkscrew", location: null, object: "corkscrew", need: null, split: holdout33}
+  - {text: "a pen", level: 3, steps: "bring pen", location: null, object: "pen", need: null, split: holdout33}
+  - {text: "the hairbrush, please", level: 3, steps: "bring hairbrush", location: null, object: "hairbrush", need: null, split: holdout33}
+  - {text: "ladle!", level: 3, steps: "bring ladle", location: null, object: "ladle", need: null, split: holdout33}
+  - {text: "my notebook", level: 3, steps: "bring notebook", location: null, object: "notebook", need: null, split: holdout33}
+  - {text: "the torch please", level: 3, steps: "bring torch", location: null, object: "torch", need: null, split: holdout33}
+  - {text: "hot water bottle", level: 3, steps: "bring hot water bottle", location: null, object: "hot water bottle", need: null, split: holdout33}
+  - {text: "tin opener, please", level: 3, steps: "bring tin opener", location: null, object: "tin opener", need: null, split: holdout33}
+  - {text: "thermos", level: 3, steps: "bring thermos", location: null, object: "thermos", need: null, split: holdout33}
+  - {text: "a plaster please", level: 3, steps: "bring plaster", location: null, object: "plaster", need: null, split: holdout33}
+  - {text: "lint roller", level: 3, steps: "bring lint roller", location: null, object: "lint roller", need: null, split: holdout33}
+  - {text: "my inhaler!", level: 3, steps: "bring inhaler", location: null, object: "inhaler", need: null, split: holdout33}
+  - {text: "the leash", level: 3, steps: "bring leash", location: null, object: "leash", need: null, split: holdout33}
+  - {text: "that screwdriver", level: 3, steps: "bring screwdriver", location: null, object: "screwdriver", need: null, split: holdout33}
+  - {text: "that magazine please", level: 3, steps: "bring magazine", location: null, object: "magazine", need: null, split: holdout33}
+  - {text: "batteries please", level: 3, steps: "bring battery", location: null, object: "battery", need: null, split: holdout33}
+  - {text: "my laptop", level: 3, steps: "bring laptop", location: null, object: "laptop", need: null, split: holdout33}
+  - {text: "the whisk?", level: 3, steps: "bring whisk", location: null, object: "whisk", need: null, split: holdout33}
+  - {text: "starving", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout33}
+  - {text: "so cold", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout33}
+  - {text: "thirsty!!", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout33}
+  - {text: "parched.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout33}
+  - {text: "famished, honestly", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout33}
+  - {text: "freezing in here", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout33}
+  - {text: "sleepy...", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout33}
+  - {text: "peckish", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout33}
+  - {text: "too dark!", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout33}
+  - {text: "shivering", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout33}
+  - {text: "soaked to the bone", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout33}
+  - {text: "filthy hands", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout33}
+  - {text: "knackered", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout33}
+  - {text: "can't see a thing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout33}
+  - {text: "dying of thirst", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout33}
+  - {text: "fetch!", reject: MISSING_TARGET, split: holdout33}
+  - {text: "go", reject: MISSING_TARGET, split: holdout33}
+  - {text: "bring", reject: MISSING_TARGET, split: holdout33}
+  - {text: "get me", reject: MISSING_TARGET, split: holdout33}
+  - {text: "find", reject: MISSING_TARGET, split: holdout33}
+  - {text: "cook", reject: UNKNOWN_ACTION, split: holdout33}
+  - {text: "sweep", reject: UNKNOWN_ACTION, split: holdout33}
+  - {text: "tidy up", reject: UNKNOWN_ACTION, split: holdout33}
+  - {text: "dance!", reject: UNKNOWN_ACTION, split: holdout33}
+  - {text: "asdfgh", reject: NONSENSE, split: holdout33}
+  - {text: "blorp zizzle", reject: NONSENSE, split: holdout33}
+  - {text: "qwerty uiop", reject: NONSENSE, split: holdout33}
+  - {text: "?", reject: EMPTY, split: holdout33}
+  - {text: "...", reject: EMPTY, split: holdout33}
+  - {text: "um", reject: EMPTY, split: holdout33}

@@ -119,8 +119,8 @@ def inherit_verbs(clauses: list[Clause]) -> list[Clause]:
 
 def is_statement(tokens: list[Token]) -> bool:
     if tokens[0].lower_ in _STATEMENT_OPENERS and not (
-            tokens[0].tag_ == "PRP$" and len(tokens) <= 3 and all(t.pos_ in {"NOUN", "PROPN", "ADJ"} for t in tokens[1:])):
-        return True  # but "(then) my bedroom" is a place, no statement
+            tokens[0].tag_ == "PRP$" and not any(t.pos_ in {"VERB", "AUX"} or t.tag_ == "POS" for t in tokens)):
+        return True  # but "(then) my bedroom", "my book from the bedroom" are things said, no statement
     if len(tokens) > 2 and tokens[0].lower_ == "time" and tokens[1].lower_ == "for":
         return True  # "time for a cuppa"
     inside = {t.i for t in tokens}
@@ -312,6 +312,9 @@ class ClauseReader:
         if (not negated and i == 0 and verb_tok.tag_ == "VBG" and verb_tok.lower_ != "going" and span.start > 0
                 and not coordinated_request):  # but "(mind) going to the bathroom and *fetching* a towel"
             return Clause(None, None, kind="statement", span=span)  # "... before ordering curtains"
+        if (not negated and i == 0 and span.start == 0 and verb_tok.tag_ == "VBG" and listed not in ACTION_CLASSES
+                and not any(c.dep_ == "dobj" for c in verb_tok.children)):
+            return Clause(None, None, kind="statement", span=span)  # "starving", "freezing in here", "dying of thirst"
         if not negated and _intends(verb_tok, tokens, i):
             return Clause(None, None, kind="statement", span=span)  # "going to have a nap"
         if (not negated and i == 0 and verb_tok.pos_ == "ADJ" and verb_tok.dep_ == "conj"

@@ -41,6 +41,7 @@ from knowledge import parse_need_grammar as grammar
 from knowledge import rejections
 from knowledge.parse_clauses import Clause, ClauseReader, inherit_verbs, split_clauses
 from knowledge.lexicon import Lexicon
+from knowledge.parse_fragments import FragmentReader
 from knowledge.parse_grounding import Grounder
 from knowledge.parse_needs import NeedReader
 from knowledge.parse_phrases import Phrase, PhraseReader
@@ -67,6 +68,7 @@ class CommandParser:
         verbs = VerbClassifier(knowledge)
         self._clauses = ClauseReader(verbs, PhraseReader(self._lexicon), self._lexicon)
         self._needs = NeedReader(self._nlp, knowledge, labels, grounder, self._lexicon)
+        self._fragments = FragmentReader(knowledge, self._lexicon)
         self._need_labels = frozenset(w for w, (kind, _) in labels.items() if kind == "need")
         self._steps = StepBuilder(grounder)
         # The first parse pays for lazy set-up in spaCy and the encoder; pay it here, not on a command.
@@ -160,6 +162,9 @@ class CommandParser:
             served = self._need_behind(hard, hard_clause, statements, need_spans)
             if served is not None:
                 return self._needs.request(text, *served)
+            fragment = self._misread_fragment(hard, hard_clause, clauses, label_at, vocabulary) if not commands else None
+            if fragment is not None:  # "towel from the bathroom", "wallet, study": no verbs at all
+                return self._steps.request(text, fragment)
             raise hard
         if indefinite_need:
             need = self._needs.need_in(indefinite_need[0].span, need_spans)
@@ -208,13 +213,41 @@ class CommandParser:
             return self._needs.request(text, *stated)
         if wanted is not None:
             return self._steps.request(text, [wanted])
+        if not questions:  # "the scissors?" asks for them, as "the scissors, please" does
+            bare = [b for b in (context.bare_phrase(c) for c in clauses) if b is not None]
+            fragment = self._fragments.request_of(clauses)
+            if bare and not (fragment and len(fragment[0].phrases) > len(bare[0].phrases)):
+                # a bare phrase errand knows: "the kitchen", "a glass of water, please"
+                places = context.bare_places(clauses) if bare[0].verb_class is VerbClass.NAVIGATE else []
+                return self._steps.request(text, places if len(places) > 1 else bare[:1])
+            if fragment is not None:  # one it has no label for, or a thing and its place: "charger, bedroom"
+                return self._steps.request(text, fragment)
         if questions or text.strip().endswith("?"):
             raise rejections.question(text.strip())
-        bare = [b for b in (context.bare_phrase(c) for c in clauses) if b is not None]
-        if bare:  # a bare phrase errand knows: "the kitchen", "a glass of water, please"
-            places = context.bare_places(clauses) if bare[0].verb_class is VerbClass.NAVIGATE else []
-            return self._steps.request(text, places if len(places) > 1 else bare[:1])
         raise rejections.nonsense(text.strip())
+
+    def _misread_fragment(self, error: CommandError, clause: Clause | None, clauses: list[Clause],
+                          label_at: dict[int, Span], vocabulary: Vocabulary) -> list[Clause] | None:
+        """The command of a fragment whose noun the tagger took for a verb errand cannot do: a name
+        errand knows said alone ("shed!"), or a noun before a place or another noun ("towel from
+        the bathroom", "water bottle please"); never a verb with its object ("water the plants")."""
+        if error.code not in {"UNKNOWN_ACTION", "NONSENSE"} or clause is None or clause.span is None:
+            return None
+        tokens = [t for t in clause.span if not t.is_punct and t.lower_ not in {"please", "pls"}]
+        if not tokens:
+            return None
+        first, following = tokens[0], tokens[1] if len(tokens) > 1 else None
+        if following is None and first.i not in label_at:
+            return None
+        if following is not None and (
+                not (following.lower_ in rules.PLACE_PREPOSITIONS
+                     or (following.pos_ in {"NOUN", "PROPN"} and following.dep_ not in {"dobj", "poss"}))
+                or following.dep_ == "prt" or self._lexicon.relatives(f"{first.lower_} {following.lower_}", "v")):
+            return None  # "switch on the dishwasher", "iron Dad's work shirts": a verb after all
+        if first.i not in label_at and not self._lexicon.relatives(first.lower_, "n"):
+            return None
+        reread = Clause(None, None, self._clauses.phrases(tokens, label_at, vocabulary), kind="command", span=clause.span)
+        return self._fragments.request_of([reread if c is clause else c for c in clauses])
 
     def _need_behind(self, error: CommandError, clause: Clause | None, statements: list[Clause],
                      need_spans: list[Span]) -> tuple[str, str, float] | None:

@@ -668,3 +668,17 @@ def test_quantities_new_ones_materials_and_parts_of_places(parser: CommandParser
 )
 def test_times_and_reasons_around_a_request(parser: CommandParser, command: str, steps: list[str]) -> None:
     assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("mug, kitchen", ["navigate:kitchen"] + [s.format("mug") for s in FETCH]),
+        ("office: the cup please", ["navigate:office"] + [s.format("cup") for s in FETCH]),
+        ("my mug from the office", ["navigate:office"] + [s.format("mug") for s in FETCH]),
+        ("the mug?", [s.format("mug") for s in FETCH]),
+    ],
+)
+def test_fragments_of_a_thing_and_its_place(parser: CommandParser, command: str, steps: list[str]) -> None:
+    """No verb: a thing errand knows and where it is, in either order, or the thing asked for."""
+    assert _steps(parser.parse(command)) == steps

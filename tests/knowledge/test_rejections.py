@@ -189,3 +189,37 @@ def test_a_need_word_after_since_is_a_time_not_a_state() -> None:
 
     request = load_parser().parse("the kids just got home and haven't eaten a thing since breakfast")
     assert request.need == "hunger"  # not eating_breakfast, the bare clause "breakfast"
+
+
+@pytest.mark.parametrize(("fragment", "steps"), [
+    ("conservatory", [("navigate", "conservatory")]),                           # a building, by WordNet
+    ("the corkscrew, please", [("search", "corkscrew"), ("approach", "corkscrew"),
+                               ("grasp_ready", "corkscrew"), ("return", "user")]),
+    ("charger, bedroom", [("navigate", "bedroom"), ("search", "charger"), ("approach", "charger"),
+                          ("grasp_ready", "charger"), ("return", "user")]),
+    ("towel from the bathroom", [("navigate", "bathroom"), ("search", "towel"), ("approach", "towel"),
+                                 ("grasp_ready", "towel"), ("return", "user")]),  # "towel" tagged a verb
+])
+def test_fragments_errand_has_no_label_for(fragment: str, steps: list[tuple[str, str]]) -> None:
+    from knowledge.parser import load_parser
+
+    assert [(s.action, s.target) for s in load_parser().parse(fragment).steps] == steps
+
+
+@pytest.mark.parametrize(("fragment", "code"), [("Tuesday", "NONSENSE"), ("gravity", "NONSENSE"), ("purple", "NONSENSE"),
+                                                ("blorp zizzle", "NONSENSE"), ("water the plants", "UNKNOWN_ACTION"),
+                                                ("switch on the dishwasher please", "UNKNOWN_ACTION")])
+def test_fragments_of_no_thing_or_place_stay_rejected(fragment: str, code: str) -> None:
+    from knowledge.parser import load_parser
+
+    with pytest.raises(CommandError) as caught:
+        load_parser().parse(fragment)
+    assert caught.value.code == code
+
+
+@pytest.mark.parametrize(("state", "need"), [("starving", "hunger"), ("shivering", "keeping_warm"),
+                                             ("dying of thirst", "thirst")])
+def test_a_state_said_as_a_gerund_alone(state: str, need: str) -> None:
+    from knowledge.parser import load_parser
+
+    assert load_parser().parse(state).need == need
