@@ -4112,3 +4112,209 @@ commands:
   - {text: "?", reject: EMPTY, split: holdout33}
   - {text: "...", reject: EMPTY, split: holdout33}
   - {text: "um", reject: EMPTY, split: holdout33}
+# holdout35: written blind, 100 commands from a hundred homes on the robot's first day. First look,
+# with the parser of commit 3ca0f25: L1 19/20, L2 20/20, L3 19/20, L4 19/20, rejections 19/20. Its
+# failures were then read: no longer blind.
+  - {text: "go to the laundry room", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout35}
+  - {text: "pls head over to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout35}
+  - {text: "Could you drive yourself into the utility room, please?", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout35}
+  - {text: "go to the hallway then the guest bedroom", level: 1, steps: "nav hallway, nav guest bedroom", location: "hallway", object: null, need: null, split: holdout35}
+  - {text: "move to the garage", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout35}
+  - {text: "go to teh basement", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout35}
+  - {text: "Hi robot! Could you go over to the front door?", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout35}
+  - {text: "head to the dining room, then the study, then come back to the lounge", level: 1, steps: "nav dining room, nav study, nav lounge", location: "dining room", object: null, need: null, split: holdout35}
+  - {text: "roll over to the balcony", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout35}
+  - {text: "please go to the nursery, the baby's asleep so be quiet", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout35}
+  - {text: "Go into the pantry.", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout35}
+  - {text: "Navigate to the workshop", level: 1, steps: "nav workshop", location: "workshop", object: null, need: null, split: holdout35}
+  - {text: "can u go upstairs to the landing", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout35}
+  - {text: "visit the cellar and then the shed", level: 1, steps: "nav cellar, nav shed", location: "cellar", object: null, need: null, split: holdout35}
+  - {text: "go and stand next to the fireplace", level: 1, steps: "nav fireplace", location: "fireplace", object: null, need: null, split: holdout35}
+  - {text: "I'd like you to go to the closet", level: 1, steps: "nav closet", location: "closet", object: null, need: null, split: holdout35}
+  - {text: "get yourself to the sunroom please", level: 1, steps: "nav sunroom", location: "sunroom", object: null, need: null, split: holdout35}
+  - {text: "go to the attic first and after that the porch", level: 1, steps: "nav attic, nav porch", location: "attic", object: null, need: null, split: holdout35}
+  - {text: "go over to the mudroom, thanks", level: 1, steps: "nav mudroom", location: "mudroom", object: null, need: null, split: holdout35}
+  - {text: "please move to the kitchen counter", level: 1, steps: "nav kitchen counter", location: "kitchen counter", object: null, need: null, split: holdout35}
+  - {text: "go to the garage and fetch the tyre pump", level: 2, steps: "nav garage, bring tyre pump", location: "garage", object: "tyre pump", need: null, split: holdout35}
+  - {text: "grab the sunscreen from the bathroom cabinet", level: 2, steps: "nav bathroom cabinet, take sunscreen", location: "bathroom cabinet", object: "sunscreen", need: null, split: holdout35}
+  - {text: "could you look for my wallet in the bedroom", level: 2, steps: "nav bedroom, find wallet", location: "bedroom", object: "wallet", need: null, split: holdout35}
+  - {text: "pick up the dog leash from the hallway", level: 2, steps: "nav hallway, take dog leash", location: "hallway", object: "dog leash", need: null, split: holdout35}
+  - {text: "bring me the hole punch from the study", level: 2, steps: "nav study, bring hole punch", location: "study", object: "hole punch", need: null, split: holdout35}
+  - {text: "go to the pantry and find the jar of honey", level: 2, steps: "nav pantry, find jar of honey", location: "pantry", object: "jar of honey", need: null, split: holdout35}
+  - {text: "fetch the ice pack from the freezer", level: 2, steps: "nav freezer, bring ice pack", location: "freezer", object: "ice pack", need: null, split: holdout35}
+  - {text: "search the shed for the hedge trimmer", level: 2, steps: "nav shed, find hedge trimmer", location: "shed", object: "hedge trimmer", need: null, split: holdout35}
+  - {text: "grab a blanket from the linen cupboard pls", level: 2, steps: "nav linen cupboard, take blanket", location: "linen cupboard", object: "blanket", need: null, split: holdout35}
+  - {text: "go to the nursery and bring the baby monitor", level: 2, steps: "nav nursery, bring baby monitor", location: "nursery", object: "baby monitor", need: null, split: holdout35}
+  - {text: "hey, the charger's in the living room somewhere, could you find it", level: 2, steps: "nav living room, find charger", location: "living room", object: "charger", need: null, split: holdout35}
+  - {text: "please fetch the cookbook from the kitchen shelf", level: 2, steps: "nav kitchen shelf, bring cookbook", location: "kitchen shelf", object: "cookbook", need: null, split: holdout35}
+  - {text: "take the umbrella from the porch", level: 2, steps: "nav porch, take umbrella", location: "porch", object: "umbrella", need: null, split: holdout35}
+  - {text: "go into the basement and look for the camping stove", level: 2, steps: "nav basement, find camping stove", location: "basement", object: "camping stove", need: null, split: holdout35}
+  - {text: "bring me teh hairbrush from the bathroom", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout35}
+  - {text: "my slippers are under the bed, can you fetch them", level: 2, steps: "nav bed, bring slipper", location: "bed", object: "slipper", need: null, split: holdout35}
+  - {text: "go to the dining room and pick up the salt shaker", level: 2, steps: "nav dining room, take salt shaker", location: "dining room", object: "salt shaker", need: null, split: holdout35}
+  - {text: "find the tv guide on the coffee table", level: 2, steps: "nav coffee table, find tv guide", location: "coffee table", object: "tv guide", need: null, split: holdout35}
+  - {text: "Could you nip out to the garden and bring back the watering can?", level: 2, steps: "nav garden, bring watering can", location: "garden", object: "watering can", need: null, split: holdout35}
+  - {text: "locate the first aid kit in the carport", level: 2, steps: "nav carport, find first aid kit", location: "carport", object: "first aid kit", need: null, split: holdout35}
+  - {text: "bring me a tissue", level: 3, steps: "bring tissue", location: null, object: "tissue", need: null, split: holdout35}
+  - {text: "fetch my phone charger pls", level: 3, steps: "bring phone charger", location: null, object: "phone charger", need: null, split: holdout35}
+  - {text: "can you find the cat brush", level: 3, steps: "find cat brush", location: null, object: "cat brush", need: null, split: holdout35}
+  - {text: "pick up that sock", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout35}
+  - {text: "I've lost my earrings, can you look for them?", level: 3, steps: "find earring", location: null, object: "earring", need: null, split: holdout35}
+  - {text: "hand me the nail file", level: 3, steps: "bring nail file", location: null, object: "nail file", need: null, split: holdout35}
+  - {text: "grab the lint roller", level: 3, steps: "take lint roller", location: null, object: "lint roller", need: null, split: holdout35}
+  - {text: "please deliver this parcel to the office", level: 3, steps: "bring parcel > office", location: null, object: "parcel", need: null, split: holdout35}
+  - {text: "Would you kindly fetch me a fork?", level: 3, steps: "bring fork", location: null, object: "fork", need: null, split: holdout35}
+  - {text: "search for my passport", level: 3, steps: "find passport", location: null, object: "passport", need: null, split: holdout35}
+  - {text: "get the vacuum cleaner", level: 3, steps: "take vacuum cleaner", location: null, object: "vacuum cleaner", need: null, split: holdout35}
+  - {text: "bring the newspaper to the breakfast table", level: 3, steps: "bring newspaper > breakfast table", location: null, object: "newspaper", need: null, split: holdout35}
+  - {text: "could u bring me the hand cream", level: 3, steps: "bring hand cream", location: null, object: "hand cream", need: null, split: holdout35}
+  - {text: "look for the spare key", level: 3, steps: "find key", location: null, object: "key", need: null, split: holdout35}
+  - {text: "Please pick up the toy car", level: 3, steps: "take toy car", location: null, object: "toy car", need: null, split: holdout35}
+  - {text: "hand me two batteries", level: 3, steps: "bring battery", location: null, object: "battery", need: null, split: holdout35}
+  - {text: "locate my blue umbrella", level: 3, steps: "find umbrella", location: null, object: "umbrella", need: null, split: holdout35}
+  - {text: "bring the ironing board to the laundry room", level: 3, steps: "bring ironing board > laundry room", location: null, object: "ironing board", need: null, split: holdout35}
+  - {text: "fetch me my old jacket, would you", level: 3, steps: "bring jacket", location: null, object: "jacket", need: null, split: holdout35}
+  - {text: "bring the fruit bowl over to the sofa", level: 3, steps: "bring fruit bowl > sofa", location: null, object: "fruit bowl", need: null, split: holdout35}
+  - {text: "I'm parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout35}
+  - {text: "my tummy is rumbling", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout35}
+  - {text: "brrr, I'm shivering", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout35}
+  - {text: "the bulb blew and I can't see anything in here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout35}
+  - {text: "oops, I spilled red wine all over the rug", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout35}
+  - {text: "I just got soaked in the rain", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout35}
+  - {text: "I could really go for a cuppa, can you help me make one", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout35}
+  - {text: "I want to hang a picture, gotta bang a nail into the wall", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout35}
+  - {text: "I need to make a hole in the wall for a rawlplug", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout35}
+  - {text: "I have to saw a plank in half for the shelf", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout35}
+  - {text: "I need to know how wide the doorway is", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout35}
+  - {text: "I feel like listening to some music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout35}
+  - {text: "I need to ring the plumber", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout35}
+  - {text: "I have to send an email to my boss", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout35}
+  - {text: "I'm so sleepy, I need a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout35}
+  - {text: "my hands are filthy after gardening, I need to wash them", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout35}
+  - {text: "my soup is ready but I've got nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout35}
+  - {text: "the guests are here and I need to hand round the drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout35}
+  - {text: "I need to staple these receipts together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout35}
+  - {text: "I have to be up at 5am for my flight tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout35}
+  - {text: "...", reject: EMPTY, split: holdout35}
+  - {text: "uhh", reject: EMPTY, split: holdout35}
+  - {text: "hello there little robot, welcome to the family", reject: NONSENSE, split: holdout35}
+  - {text: "asdf jkl qwerty", reject: NONSENSE, split: holdout35}
+  - {text: "my neighbour's cat is really fat", reject: NONSENSE, split: holdout35}
+  - {text: "vacuum the hallway carpet", reject: UNKNOWN_ACTION, split: holdout35}
+  - {text: "iron my work shirts please", reject: UNKNOWN_ACTION, split: holdout35}
+  - {text: "wash the dishes", reject: UNKNOWN_ACTION, split: holdout35}
+  - {text: "what's the weather going to be like tomorrow?", reject: QUESTION, split: holdout35}
+  - {text: "are you able to climb stairs?", reject: QUESTION, split: holdout35}
+  - {text: "which room is the warmest?", reject: QUESTION, split: holdout35}
+  - {text: "don't touch my guitar", reject: NEGATION, split: holdout35}
+  - {text: "do not go into the study while I'm working", reject: NEGATION, split: holdout35}
+  - {text: "look for my husband, he's somewhere in the garden", reject: OUT_OF_SCOPE, split: holdout35}
+  - {text: "put the mugs in the sink", reject: OUT_OF_SCOPE, split: holdout35}
+  - {text: "escort me to my bedroom", reject: OUT_OF_SCOPE, split: holdout35}
+  - {text: "bring me the", reject: MISSING_TARGET, split: holdout35}
+  - {text: "please go to", reject: MISSING_TARGET, split: holdout35}
+  - {text: "ok so this morning I was looking everywhere for that thing my sister gave me for christmas, you know the little ceramic dish with the gold rim, I think it might be in the kitchen or maybe the living room but honestly it could be anywhere because the kids moved everything around last weekend when they were building that fort, so if you have a moment could you maybe have a look around and let me know", reject: TOO_LONG, split: holdout35}
+  - {text: "Hello robot, welcome to our home, we are very happy to have you here, my name is Margaret and I live here with my husband and our two cats, and today I would like you to please go to the kitchen and bring me the teapot from the shelf above the sink, but be careful because the shelf is wobbly and the teapot belonged to my grandmother so it is very precious to me", reject: TOO_LONG, split: holdout35}
+# holdout36: written blind, 100 commands of a family's month (40 needs in all three forms). First look,
+# with the parser of commit 3ca0f25: L1 14/15, L2 15/15, L3 15/15, L4 38/40, rejections 14/15. Its
+# failures were then read: no longer blind.
+  - {text: "Robot, head up to the loft please", level: 1, steps: "nav loft", location: "loft", object: null, need: null, split: holdout36}
+  - {text: "pop into the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout36}
+  - {text: "go to the nursery and then the landing", level: 1, steps: "nav nursery, nav landing", location: "nursery", object: null, need: null, split: holdout36}
+  - {text: "can you wheel yourself over to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout36}
+  - {text: "go over to the front door", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout36}
+  - {text: "off you go to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout36}
+  - {text: "drive to the garage, then the shed, then back to the kitchen", level: 1, steps: "nav garage, nav shed, nav kitchen", location: "garage", object: null, need: null, split: holdout36}
+  - {text: "go upstairs to the bathroom", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout36}
+  - {text: "please make your way to the study", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout36}
+  - {text: "roll into the laundry room and then the pantry", level: 1, steps: "nav laundry room, nav pantry", location: "laundry room", object: null, need: null, split: holdout36}
+  - {text: "could you go to the playroom", level: 1, steps: "nav playroom", location: "playroom", object: null, need: null, split: holdout36}
+  - {text: "move to the hallway", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout36}
+  - {text: "go to the porch and after that the garden", level: 1, steps: "nav porch, nav garden", location: "porch", object: null, need: null, split: holdout36}
+  - {text: "get yourself down to the cellar", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout36}
+  - {text: "go and stand by the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout36}
+  - {text: "go to the garage and fetch the bike pump", level: 2, steps: "nav garage, bring bike pump", location: "garage", object: "bike pump", need: null, split: holdout36}
+  - {text: "grab the colander from the kitchen", level: 2, steps: "nav kitchen, take colander", location: "kitchen", object: "colander", need: null, split: holdout36}
+  - {text: "look for my glasses in the conservatory", level: 2, steps: "nav conservatory, find glasses", location: "conservatory", object: "glasses", need: null, split: holdout36}
+  - {text: "go to the nursery and bring the baby monitor", level: 2, steps: "nav nursery, bring baby monitor", location: "nursery", object: "baby monitor", need: null, split: holdout36}
+  - {text: "fetch the hairdryer from the bathroom", level: 2, steps: "nav bathroom, bring hairdryer", location: "bathroom", object: "hairdryer", need: null, split: holdout36}
+  - {text: "could you get the laptop charger from the study", level: 2, steps: "nav study, take laptop charger", location: "study", object: "laptop charger", need: null, split: holdout36}
+  - {text: "search the playroom for the skipping rope", level: 2, steps: "nav playroom, find skipping rope", location: "playroom", object: "skipping rope", need: null, split: holdout36}
+  - {text: "pick up the umbrella from the porch", level: 2, steps: "nav porch, take umbrella", location: "porch", object: "umbrella", need: null, split: holdout36}
+  - {text: "head to the shed and bring back the trowel", level: 2, steps: "nav shed, bring trowel", location: "shed", object: "trowel", need: null, split: holdout36}
+  - {text: "go up to the loft and find the Christmas decorations", level: 2, steps: "nav loft, find christmas decoration", location: "loft", object: "christmas decoration", need: null, split: holdout36}
+  - {text: "go to the fridge and bring me the yoghurt", level: 2, steps: "nav fridge, bring yoghurt", location: "fridge", object: "yoghurt", need: null, split: holdout36}
+  - {text: "fetch Grandma's cardigan from her bedroom", level: 2, steps: "nav bedroom, bring cardigan", location: "bedroom", object: "cardigan", need: null, split: holdout36}
+  - {text: "go to the dining room and grab a coaster", level: 2, steps: "nav dining room, take coaster", location: "dining room", object: "coaster", need: null, split: holdout36}
+  - {text: "find the car keys in the hallway", level: 2, steps: "nav hallway, find car key", location: "hallway", object: "car key", need: null, split: holdout36}
+  - {text: "locate the hoover in the utility room", level: 2, steps: "nav utility room, find hoover", location: "utility room", object: "hoover", need: null, split: holdout36}
+  - {text: "bring me a tissue", level: 3, steps: "bring tissue", location: null, object: "tissue", need: null, split: holdout36}
+  - {text: "fetch the baby wipes", level: 3, steps: "bring baby wipe", location: null, object: "baby wipe", need: null, split: holdout36}
+  - {text: "find my phone", level: 3, steps: "find phone", location: null, object: "phone", need: null, split: holdout36}
+  - {text: "pick up that sock", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout36}
+  - {text: "could you grab the newspaper", level: 3, steps: "take newspaper", location: null, object: "newspaper", need: null, split: holdout36}
+  - {text: "hand me the tea towel", level: 3, steps: "bring tea towel", location: null, object: "tea towel", need: null, split: holdout36}
+  - {text: "bring the baby's blanket to the nursery", level: 3, steps: "bring blanket > nursery", location: null, object: "blanket", need: null, split: holdout36}
+  - {text: "please deliver the post to the study", level: 3, steps: "bring post > study", location: null, object: "post", need: null, split: holdout36}
+  - {text: "locate the dog's lead", level: 3, steps: "find lead", location: null, object: "lead", need: null, split: holdout36}
+  - {text: "look for my slippers", level: 3, steps: "find slipper", location: null, object: "slipper", need: null, split: holdout36}
+  - {text: "give me the ketchup", level: 3, steps: "bring ketchup", location: null, object: "ketchup", need: null, split: holdout36}
+  - {text: "fetch my hearing aid", level: 3, steps: "bring hearing aid", location: null, object: "hearing aid", need: null, split: holdout36}
+  - {text: "grab the watering can", level: 3, steps: "take watering can", location: null, object: "watering can", need: null, split: holdout36}
+  - {text: "bring the big torch to the garage", level: 3, steps: "bring torch > garage", location: null, object: "torch", need: null, split: holdout36}
+  - {text: "search for the calculator", level: 3, steps: "find calculator", location: null, object: "calculator", need: null, split: holdout36}
+  - {text: "I'm absolutely parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout36}
+  - {text: "the kids are gasping for a drink after football practice", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout36}
+  - {text: "my stomach won't stop rumbling", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout36}
+  - {text: "Grandad says he's feeling a bit peckish", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout36}
+  - {text: "the twins want their breakfast before the school run", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout36}
+  - {text: "I'd like to eat some soup for lunch", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout36}
+  - {text: "I need to get the dinner on before everyone gets home", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout36}
+  - {text: "Dad wants to bake a cake for the school fair", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout36}
+  - {text: "I fancy a cuppa", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout36}
+  - {text: "Nan wants to make herself a coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout36}
+  - {text: "I need to cut the tags off these new school trousers", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout36}
+  - {text: "I want to write a note for the milkman", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout36}
+  - {text: "Lily wants to draw a picture for her teacher", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout36}
+  - {text: "I'd like to sit down and read for a while", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout36}
+  - {text: "I need to staple these permission slips together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout36}
+  - {text: "a page has torn out of my homework book and I need to stick it back in", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout36}
+  - {text: "Grandpa just knocked his tea all over the carpet", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout36}
+  - {text: "my hands are filthy from gardening", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout36}
+  - {text: "Jack's hands are caked in mud after playing outside", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout36}
+  - {text: "Sam has to brush his teeth before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout36}
+  - {text: "I got caught in the rain and I'm soaked through", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout36}
+  - {text: "the kids have just got out of the bath and they're dripping wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout36}
+  - {text: "I'm completely shattered", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout36}
+  - {text: "the toddler keeps yawning, he needs a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout36}
+  - {text: "I have to be up at five for my early shift tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout36}
+  - {text: "I'm freezing in here", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout36}
+  - {text: "Gran's been shivering all evening", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout36}
+  - {text: "the power's gone off and it's pitch black", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout36}
+  - {text: "the kids are bored stiff and want to play something", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout36}
+  - {text: "I want to listen to some tunes while I do the ironing", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout36}
+  - {text: "I want to catch the football on telly tonight", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout36}
+  - {text: "I need to ring my mum to wish her happy birthday", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout36}
+  - {text: "our lodger needs to send some work emails", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout36}
+  - {text: "the hinge on the wardrobe door has come loose", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout36}
+  - {text: "I want to bang a nail into the wall to hang the calendar", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout36}
+  - {text: "I need to make some holes in the wall for the new shelf", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout36}
+  - {text: "this plank is too long and needs cutting down to size", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout36}
+  - {text: "I want to check whether the new bookcase will fit in the alcove", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout36}
+  - {text: "there's a load of shopping in the car that needs bringing in", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout36}
+  - {text: "the in-laws have arrived and someone needs to hand round the drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout36}
+  - {text: "the cat had kittens last week", reject: NONSENSE, split: holdout36}
+  - {text: "I love this robot", reject: NONSENSE, split: holdout36}
+  - {text: "Grandma's birthday is on Thursday", reject: NONSENSE, split: holdout36}
+  - {text: "good morning everyone", reject: NONSENSE, split: holdout36}
+  - {text: "blorp fizzle wub wub", reject: NONSENSE, split: holdout36}
+  - {text: "our lodger is from Portugal", reject: NONSENSE, split: holdout36}
+  - {text: "the football last night was brilliant", reject: NONSENSE, split: holdout36}
+  - {text: "thanks, that was great", reject: NONSENSE, split: holdout36}
+  - {text: "what's for dinner tonight?", reject: QUESTION, split: holdout36}
+  - {text: "what day do the bins go out?", reject: QUESTION, split: holdout36}
+  - {text: "how old are you?", reject: QUESTION, split: holdout36}
+  - {text: "is it going to rain today?", reject: QUESTION, split: holdout36}
+  - {text: "who left the back door open?", reject: QUESTION, split: holdout36}
+  - {text: "what's the wifi password?", reject: QUESTION, split: holdout36}
+  - {text: "when does Mum get home?", reject: QUESTION, split: holdout36}

@@ -99,6 +99,10 @@ def inherit_verbs(clauses: list[Clause]) -> list[Clause]:
     """A verbless clause takes the verb of the clause before it ("go to X and then the office")."""
     previous: Clause | None = None
     for clause in clauses:
+        if (previous is not None and clause.kind == "command" and not clause.negated and clause.verb in {None, "be"}
+                and clause.phrases and all(p.head_pos == "ADJ" and p.kind is None for p in clause.phrases)):
+            clause.kind = "empty"  # "..., the baby's asleep so be quiet": how things are, no step
+            continue
         if clause.kind == "command" and clause.verb is None and clause.span is not None and any(
                 t.lower_ == "one" and t.i > clause.span.start for t in clause.span[:3]):
             clause.kind = "empty"  # "fetch the soda, the one on the top shelf": a clarification, no step
@@ -349,8 +353,9 @@ class ClauseReader:
                 if following is VerbClass.TAKE:
                     following = VerbClass.BRING
                 verb, verb_class, rest = rest[0].lemma_.lower(), following, rest[1:]
-        if verb == "get" and rest and (rest[0].lower_ in {"to", "into", "back", "over"}):
-            verb_class = VerbClass.NAVIGATE
+        if verb == "get" and rest and (rest[0].lower_ in {"to", "into", "back", "over"} or (
+                len(rest) > 1 and rest[0].lower_ in rules.MOTION_PARTICLES and rest[1].lower_ in rules.PATH_PREPOSITIONS)):
+            verb_class = VerbClass.NAVIGATE  # "get (yourself) down to the cellar"
         if (len(rest) > 1 and (listed is None or rest[0].lower_ == "on") and rest[0].lower_ in rules.MOTION_PARTICLES
                 and rest[1].lower_ in rules.PATH_PREPOSITIONS):
             verb_class = VerbClass.NAVIGATE  # "shoot over to the rec room", "carry on to the landing"

@@ -373,13 +373,13 @@ class NeedReader:
         drinks = [span.doc[a:b] for _, a, b in self._drink_labels(span.doc)
                   if a >= span.start and b <= span.end
                   and span.doc[a:b].root.pos_ in {"NOUN", "PROPN"}]  # not "I *can* hardly ..."
+        spread = _SPREAD.search(phrase) is not None
         if self._lexicon is not None:  # a drink errand has no label for: "the red wine went all over"
-            drinks += [span.doc[t.i : t.i + 1] for t in span if t.pos_ == "NOUN" and t.lower_ not in self._labels
-                       and self._lexicon.label_of(t.lemma_.lower(), "n", _DRINK_WORDS, within=4)]
+            drinks += [span.doc[t.i : t.i + 1] for t in span if t.pos_ == "NOUN" and (spread or t.lower_ not in self._labels)
+                       and self._lexicon.label_of(t.lemma_.lower(), "n", _DRINK_WORDS, within=4)]  # (spread: "his tea")
         edits: dict[int, str] = {}
         for drink in filter_spans(drinks):
             edits.update({i: "" for i in range(drink.start, drink.end - 1)} | {drink.end - 1: "liquid"})
-        spread = _SPREAD.search(phrase) is not None
         if spread and self._lexicon is not None:  # food spread about is a mess to clean, like a drink
             edits |= {t.i: "food" for t in span if t.pos_ == "NOUN" and t.i not in edits
                       and self._lexicon.label_of(t.lemma_.lower(), "n", _FOOD_WORDS, within=4)}

@@ -14,9 +14,10 @@ from __future__ import annotations
 import re
 
 _LEAD = re.compile(
-    r"^(?:(?:hey|hi|hello|ok|okay|oh|oops|so|um+|uh+|erm+|er|hmm+|well|alright|all right|right|now|yo|robot|errand|"
+    r"^(?:(?:(?:hey|hi|hello)(?: there)?|ok|okay|oh|oops|so|um+|uh+|erm+|er|hmm+|well|alright|all right|right|now|yo|robot|errand|"
     r"buddy|bot|please|kindly|first(?: of all)?|and|then|also|just|quickly|actually|next|finally|y'all|you guys|"
     r"dear robot|excuse me|sorry|thank you|thanks|cheers|ignore me|never ?mind|forget it|no worries|bruh|fam|bro|omg|lol"
+    r"|welcome (?:to the family|home|back|aboard)"
     # a word of address before the request, said without a comma in speech: "please dear bring me ..."
     # a plea for help before what it is for: "please could you help, I want to brush my teeth"
     r"|(?:(?:could|can|would|will) you )?help(?: me)?(?: out)?(?: please)?(?=[,!.:;])"
@@ -109,7 +110,8 @@ _TRAIL = re.compile(
     r"|(?:,|(?<=please)|(?<=thanks))\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|"
     r"sunshine|darling|eh|alright|lad|lass|son|kiddo|hun|hon|babe|bro|dude|sir|madam|ma'am|young man|young lady|my dear"
     r"|my love|sweetheart)"
-    r"|\s+(?:fam|bruh|lol|lmao|omg|xx+|x))+"
+    r"|\s+(?:fam|bruh|lol|lmao|omg|xx+|x)"
+    r"|,\s*welcome(?: to the family| home| back| aboard)?)+"  # "hello there little robot, welcome to the family"
     r"[\s.!?]*$"
     r"|[\s.!]+$",
     re.IGNORECASE,
@@ -136,8 +138,8 @@ _SPACES = re.compile(r"\s+")
 _ADDRESS_BETWEEN_COMMAS = re.compile(r",\s*(?:dear|love|mate|darling|sweetie|pet|pal|lad|lass|hun|honey|buddy|sir|madam|"
                                      r"ma'am|dude|bro)\s*,", re.IGNORECASE)
 # "I could do with a coffee", "I'll have a banana": a want said as an idiom, or as an order.
-_COULD_DO_WITH = re.compile(r"\b(i|we)(?: could (?:really |definitely |so |just |certainly )?do with|(?: will|'ll) have(?! to\b))",
-                            re.IGNORECASE)
+_COULD_DO_WITH = re.compile(r"\b(i|we)(?: could (?:really |definitely |so |just |certainly )?(?:do with|go for)"
+                            r"|(?: will|'ll) have(?! to\b))", re.IGNORECASE)
 # "too dark in here", "way too cold": a state said without its subject.
 _DEGREE_FIRST = re.compile(r"^((?:(?:way|far|much|a bit|bit|a little) )?too \w+)", re.IGNORECASE)
 # Broken English: "me need the ladder", "into the attic you go", "..., please you bring it".

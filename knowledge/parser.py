@@ -256,11 +256,11 @@ class CommandParser:
         if error.code != "UNKNOWN_ACTION" or clause is None or clause.span is None:
             return None
         asked = self._needs.need_in(clause.span, need_spans)
-        if asked is None:
+        if asked is None and clause.verb != "help":
             return None
-        for statement in statements:
+        for statement in statements:  # "I could go for a cuppa, can you help me make one": the stated need
             stated = self._needs.in_statement(statement.span, need_spans)
-            if stated is not None and stated[1] == asked[1]:
+            if stated is not None and (asked is None or stated[1] == asked[1]):
                 return stated
         return None
 

@@ -682,3 +682,16 @@ def test_times_and_reasons_around_a_request(parser: CommandParser, command: str,
 def test_fragments_of_a_thing_and_its_place(parser: CommandParser, command: str, steps: list[str]) -> None:
     """No verb: a thing errand knows and where it is, in either order, or the thing asked for."""
     assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("please go to the office, the baby's asleep so be quiet", ["navigate:office"]),
+        ("get yourself down to the kitchen", ["navigate:kitchen"]),
+        ("I've lost my mug, can you look for it?", ["search:mug", "approach:mug"]),
+    ],
+)
+def test_how_things_are_after_a_step_and_getting_oneself_somewhere(parser: CommandParser, command: str,
+                                                                    steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
