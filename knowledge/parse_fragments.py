@@ -54,7 +54,9 @@ class FragmentReader:
     def __init__(self, knowledge: Knowledge, lexicon: Lexicon) -> None:
         self._knowledge = knowledge
         self._lexicon = lexicon
-        self._descriptions: tuple[list[str], np.ndarray] | None = None
+        # embedded once here, so no command pays for the 16 descriptions (about 10 ms)
+        kinds = [k for k, texts in _DESCRIPTIONS.items() for _ in texts]
+        self._descriptions = (kinds, knowledge.embed([t for texts in _DESCRIPTIONS.values() for t in texts]))
 
     def request_of(self, clauses: list[Clause]) -> list[Clause] | None:
         """The command a list of verbless clauses makes, or None when they make none."""
@@ -116,9 +118,6 @@ class FragmentReader:
         return None
 
     def _by_embedding(self, text: str) -> dict[str, float]:
-        if self._descriptions is None:
-            kinds = [k for k, texts in _DESCRIPTIONS.items() for _ in texts]
-            self._descriptions = (kinds, self._knowledge.embed([t for texts in _DESCRIPTIONS.values() for t in texts]))
         kinds, matrix = self._descriptions
         sims = matrix @ self._knowledge.embed([text])[0]
         out: dict[str, float] = {}
