@@ -4318,3 +4318,312 @@ commands:
   - {text: "who left the back door open?", reject: QUESTION, split: holdout36}
   - {text: "what's the wifi password?", reject: QUESTION, split: holdout36}
   - {text: "when does Mum get home?", reject: QUESTION, split: holdout36}
+# holdout37: written blind, 100 commands in Englishes of the world (Indian, Irish, Scottish, Australian,
+# Nigerian, Singaporean, South African, US South). First look, with the parser of commit 39c2913: L1 15/20,
+# L2 16/20, L3 16/20, L4 19/20, rejections 18/20. Its failures were then read: no longer blind.
+  - {text: "kindly go to the drawing room", level: 1, steps: "nav drawing room", location: "drawing room", object: null, need: null, split: holdout37}
+  - {text: "would you ever go down to the kitchen", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout37}
+  - {text: "head over to the laundry, mate", level: 1, steps: "nav laundry", location: "laundry", object: null, need: null, split: holdout37}
+  - {text: "y'all go on out to the porch now", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout37}
+  - {text: "go to the garage and then the shed", level: 1, steps: "nav garage, nav shed", location: "garage", object: null, need: null, split: holdout37}
+  - {text: "go to the verandah first, then the bedroom", level: 1, steps: "nav verandah, nav bedroom", location: "verandah", object: null, need: null, split: holdout37}
+  - {text: "can go to the balcony for me or not?", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout37}
+  - {text: "go to the lounge just now", level: 1, steps: "nav lounge", location: "lounge", object: null, need: null, split: holdout37}
+  - {text: "nip up to the attic there", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout37}
+  - {text: "kindly proceed to the study room", level: 1, steps: "nav study room", location: "study room", object: null, need: null, split: holdout37}
+  - {text: "abeg go to the parlour", level: 1, steps: "nav parlour", location: "parlour", object: null, need: null, split: holdout37}
+  - {text: "go to the store room, then the balcony", level: 1, steps: "nav store room, nav balcony", location: "store room", object: null, need: null, split: holdout37}
+  - {text: "mosey on over to the den", level: 1, steps: "nav den", location: "den", object: null, need: null, split: holdout37}
+  - {text: "away you go to the bathroom", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout37}
+  - {text: "go to the dining room lah", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout37}
+  - {text: "pop down to the cellar and then the utility room", level: 1, steps: "nav cellar, nav utility room", location: "cellar", object: null, need: null, split: holdout37}
+  - {text: "please move to the hall, then the kitchen, then the guest room", level: 1, steps: "nav hall, nav kitchen, nav guest room", location: "hall", object: null, need: null, split: holdout37}
+  - {text: "oya go to the backyard", level: 1, steps: "nav backyard", location: "backyard", object: null, need: null, split: holdout37}
+  - {text: "be a darling and run on over to the pantry", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout37}
+  - {text: "go through to the sitting room, thanks a million", level: 1, steps: "nav sitting room", location: "sitting room", object: null, need: null, split: holdout37}
+  - {text: "kindly go to the bedroom and bring my charger", level: 2, steps: "nav bedroom, bring charger", location: "bedroom", object: "charger", need: null, split: holdout37}
+  - {text: "would you ever go into the kitchen and get the teapot", level: 2, steps: "nav kitchen, take teapot", location: "kitchen", object: "teapot", need: null, split: holdout37}
+  - {text: "fetch us a can of beer from the esky", level: 2, steps: "nav esky, bring can of beer", location: "esky", object: "can of beer", need: null, split: holdout37}
+  - {text: "fetch us the biscuit tin from the press", level: 2, steps: "nav press, bring biscuit tin", location: "press", object: "biscuit tin", need: null, split: holdout37}
+  - {text: "go fetch the boerewors from the fridge just now", level: 2, steps: "nav fridge, bring boerewors", location: "fridge", object: "boerewors", need: null, split: holdout37}
+  - {text: "y'all go on in the kitchen and fetch me the cornbread", level: 2, steps: "nav kitchen, bring cornbread", location: "kitchen", object: "cornbread", need: null, split: holdout37}
+  - {text: "can go to the store room take the folding chair or not?", level: 2, steps: "nav store room, take folding chair", location: "store room", object: "folding chair", need: null, split: holdout37}
+  - {text: "abeg go to the pantry and bring the garri", level: 2, steps: "nav pantry, bring garri", location: "pantry", object: "garri", need: null, split: holdout37}
+  - {text: "look for my torch in the garage", level: 2, steps: "nav garage, find torch", location: "garage", object: "torch", need: null, split: holdout37}
+  - {text: "kindly search for my passport in the almirah", level: 2, steps: "nav almirah, find passport", location: "almirah", object: "passport", need: null, split: holdout37}
+  - {text: "grab the footy from the backyard", level: 2, steps: "nav backyard, take footy", location: "backyard", object: "footy", need: null, split: holdout37}
+  - {text: "go to the living room and get the tv remote", level: 2, steps: "nav living room, take tv remote", location: "living room", object: "tv remote", need: null, split: holdout37}
+  - {text: "go down the cellar and fetch a bottle of wine", level: 2, steps: "nav cellar, bring bottle of wine", location: "cellar", object: "bottle of wine", need: null, split: holdout37}
+  - {text: "find the lunch box on the kitchen counter", level: 2, steps: "nav kitchen counter, find lunch box", location: "kitchen counter", object: "lunch box", need: null, split: holdout37}
+  - {text: "go to the study, collect the stapler and bring it to me", level: 2, steps: "nav study, bring stapler", location: "study", object: "stapler", need: null, split: holdout37}
+  - {text: "would you bring the hot water bottle down from the hot press", level: 2, steps: "nav hot press, bring hot water bottle", location: "hot press", object: "hot water bottle", need: null, split: holdout37}
+  - {text: "go out to the shed and bring the rake", level: 2, steps: "nav shed, bring rake", location: "shed", object: "rake", need: null, split: holdout37}
+  - {text: "fetch the mop from the laundry lah", level: 2, steps: "nav laundry, bring mop", location: "laundry", object: "mop", need: null, split: holdout37}
+  - {text: "kindly locate the tawa in the kitchen", level: 2, steps: "nav kitchen, find tawa", location: "kitchen", object: "tawa", need: null, split: holdout37}
+  - {text: "hand me the jumper from the wardrobe", level: 2, steps: "nav wardrobe, bring jumper", location: "wardrobe", object: "jumper", need: null, split: holdout37}
+  - {text: "kindly do the needful and bring my specs", level: 3, steps: "bring specs", location: null, object: "specs", need: null, split: holdout37}
+  - {text: "would you ever go and get the kettle", level: 3, steps: "take kettle", location: null, object: "kettle", need: null, split: holdout37}
+  - {text: "can help me take the umbrella or not?", level: 3, steps: "take umbrella", location: null, object: "umbrella", need: null, split: holdout37}
+  - {text: "go fetch the braai tongs just now", level: 3, steps: "bring braai tongs", location: null, object: "braai tongs", need: null, split: holdout37}
+  - {text: "y'all fetch me that skillet", level: 3, steps: "bring skillet", location: null, object: "skillet", need: null, split: holdout37}
+  - {text: "hand us the sunnies, mate", level: 3, steps: "bring sunnies", location: null, object: "sunnies", need: null, split: holdout37}
+  - {text: "abeg bring me my phone charger", level: 3, steps: "bring phone charger", location: null, object: "phone charger", need: null, split: holdout37}
+  - {text: "find my car keys, they've gone walkabout", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout37}
+  - {text: "pick up the baby's dummy", level: 3, steps: "take dummy", location: null, object: "dummy", need: null, split: holdout37}
+  - {text: "bring the esky to the patio", level: 3, steps: "bring esky > patio", location: null, object: "esky", need: null, split: holdout37}
+  - {text: "kindly bring the tiffin box to the dining room", level: 3, steps: "bring tiffin box > dining room", location: null, object: "tiffin box", need: null, split: holdout37}
+  - {text: "look for my wallet, please", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout37}
+  - {text: "go and fetch the jug, there's a good lad", level: 3, steps: "bring jug", location: null, object: "jug", need: null, split: holdout37}
+  - {text: "locate the mosquito coil for me, would you", level: 3, steps: "find mosquito coil", location: null, object: "mosquito coil", need: null, split: holdout37}
+  - {text: "bring the cushion to the lounge", level: 3, steps: "bring cushion > lounge", location: null, object: "cushion", need: null, split: holdout37}
+  - {text: "get the hoover, so", level: 3, steps: "take hoover", location: null, object: "hoover", need: null, split: holdout37}
+  - {text: "search for the ladle o", level: 3, steps: "find ladle", location: null, object: "ladle", need: null, split: holdout37}
+  - {text: "deliver this parcel to the office", level: 3, steps: "bring parcel > office", location: null, object: "parcel", need: null, split: holdout37}
+  - {text: "hand me the tea towel", level: 3, steps: "bring tea towel", location: null, object: "tea towel", need: null, split: holdout37}
+  - {text: "could you fetch the panga for me", level: 3, steps: "bring panga", location: null, object: "panga", need: null, split: holdout37}
+  - {text: "I'm parched, so I am", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout37}
+  - {text: "I'm hungry o, my stomach is making noise", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout37}
+  - {text: "load shedding again and it's pitch dark in here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout37}
+  - {text: "I'm perishing with the cold", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout37}
+  - {text: "I'm knackered, I need a kip", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout37}
+  - {text: "I'm gasping for a cuppa", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout37}
+  - {text: "I done spilled sweet tea all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout37}
+  - {text: "I got caught in the rain and I'm drenched", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout37}
+  - {text: "I need to ring me mam", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout37}
+  - {text: "I have to send one urgent email to my boss, kindly help", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout37}
+  - {text: "the cupboard door is loose, the screw needs tightening", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout37}
+  - {text: "I need to knock a nail into the wall for the calendar", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout37}
+  - {text: "need to bore a hole in this plank", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout37}
+  - {text: "I want to cut this piece of timber in half", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout37}
+  - {text: "I need to measure the window for the curtains", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout37}
+  - {text: "I wanna watch the footy on the telly", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout37}
+  - {text: "the kids are bored and want to play", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout37}
+  - {text: "I feel like listening to some music lah", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout37}
+  - {text: "the guests have arrived and I need to pass round the drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout37}
+  - {text: "my meeting got preponed, I must wake up by five tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout37}
+  - {text: "um... ah...", reject: EMPTY, split: holdout37}
+  - {text: "?!", reject: EMPTY, split: holdout37}
+  - {text: "it's a grand soft day, thank God", reject: NONSENSE, split: holdout37}
+  - {text: "flibber jangle woompf skree", reject: NONSENSE, split: holdout37}
+  - {text: "kindly switch on the geyser", reject: UNKNOWN_ACTION, split: holdout37}
+  - {text: "would you ever hang out the washing", reject: UNKNOWN_ACTION, split: holdout37}
+  - {text: "y'all mow the lawn this evening", reject: UNKNOWN_ACTION, split: holdout37}
+  - {text: "where's the esky gone?", reject: QUESTION, split: holdout37}
+  - {text: "what time is it now ah?", reject: QUESTION, split: holdout37}
+  - {text: "is the braai lit yet?", reject: QUESTION, split: holdout37}
+  - {text: "don't go into the shed, it's a tip", reject: NEGATION, split: holdout37}
+  - {text: "do not fetch the tiffin box", reject: NEGATION, split: holdout37}
+  - {text: "no, don't bring the brolly", reject: NEGATION, split: holdout37}
+  - {text: "go and greet the aunties at the gate", reject: OUT_OF_SCOPE, split: holdout37}
+  - {text: "count the stubbies in the esky", reject: OUT_OF_SCOPE, split: holdout37}
+  - {text: "put the pot on the stove", reject: OUT_OF_SCOPE, split: holdout37}
+  - {text: "kindly bring me", reject: MISSING_TARGET, split: holdout37}
+  - {text: "would you ever go to the", reject: MISSING_TARGET, split: holdout37}
+  - {text: "right so listen, would you ever, when you get a minute now, no rush at all, go down to the kitchen, because I think I left the kettle on or maybe it was the toaster, I can't remember, and my sister is coming over later with the kids and the dog and we will need the place looking grand, so have a look around and sort it all out for me, there's a good robot", reject: TOO_LONG, split: holdout37}
+  - {text: "kindly do the needful, my cousin brother is coming from Chennai tomorrow and the function got preponed to morning so everything is in confusion, first go to the bedroom and check whether the suitcase is there, then see if the sweets box from the fridge is still okay, then also tell me if the car keys are on the dining table because I am very much tensed about all these things", reject: TOO_LONG, split: holdout37}
+# holdout38: written blind, 75 needs only hinted (half of others in the house) and 25 no-need remarks.
+# First look, with the parser of commit 39c2913: L4 62/75, no-need remarks 24/25. Its failures were not
+# worked on, but have been read: no longer blind.
+  - {text: "my mouth is as dry as sandpaper after that run", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout38}
+  - {text: "grandpa has been mowing the lawn in this heat for hours and his mouth is parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout38}
+  - {text: "the kids came back from football red-faced with their throats bone dry", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout38}
+  - {text: "my stomach keeps growling and lunch was hours ago", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout38}
+  - {text: "my little brother skipped dinner and his tummy is rumbling", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout38}
+  - {text: "I'd like my usual morning meal before I head off to work", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout38}
+  - {text: "the twins just came down in their pyjamas and want their morning meal before school", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout38}
+  - {text: "I've ladled out some chicken broth and have nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout38}
+  - {text: "dad's minestrone is going cold because nobody laid anything out for him to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout38}
+  - {text: "I'm about to whip up a stir-fry for tonight's dinner", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout38}
+  - {text: "my wife is about to fry onions for the stew and has nothing to fry them in", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout38}
+  - {text: "the water's just boiled and I fancy steeping some leaves", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout38}
+  - {text: "it's four o'clock and mum wants her usual hot brew", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout38}
+  - {text: "I fancy a hot brew with milk and two sugars", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout38}
+  - {text: "this parcel is bound up in so much twine that it's impossible to open", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout38}
+  - {text: "my daughter wants to snip some photos out of an old magazine", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout38}
+  - {text: "the price tag on my new shirt is attached with a tough plastic loop I need to snip", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout38}
+  - {text: "I have to jot down the plumber's number before I forget it", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout38}
+  - {text: "my son needs to fill in his spelling worksheet and has nothing to fill it in with", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout38}
+  - {text: "I want to sign this birthday card for my aunt", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout38}
+  - {text: "my niece wants to sketch the cat curled up on the rug", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout38}
+  - {text: "I feel like doodling some cartoon faces", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout38}
+  - {text: "the kids want to colour in the outlines in their new activity book", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout38}
+  - {text: "I lost my place halfway through chapter twelve and want to carry on", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout38}
+  - {text: "grandma wants to catch up on the morning headlines in print", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout38}
+  - {text: "these five loose pages of my report keep slipping apart and need fastening at the corner", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout38}
+  - {text: "my husband has a pile of invoices that need joining at the top corner before he files them", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout38}
+  - {text: "the flap of this envelope keeps popping open", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout38}
+  - {text: "my son has cut out all the shapes for his collage and now they need to go onto the card", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout38}
+  - {text: "my poster keeps peeling off the wall", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout38}
+  - {text: "I just knocked a full glass of juice all over the table", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout38}
+  - {text: "the baby flung her porridge all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout38}
+  - {text: "the dog tipped over his water bowl and there's a puddle everywhere", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout38}
+  - {text: "my fingers are all greasy from changing the bike chain", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout38}
+  - {text: "the kids came in from the garden with mud caked on their palms", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout38}
+  - {text: "I've been kneading dough and my fingers are caked in flour", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout38}
+  - {text: "I just had garlic bread and my breath is awful", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout38}
+  - {text: "the dentist said my son must scrub his molars after every meal, and he's just finished dinner", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout38}
+  - {text: "I just stepped out of the shower dripping wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout38}
+  - {text: "my daughter got caught in the downpour and came in soaked to the bone", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout38}
+  - {text: "I was up all night with the baby and can barely keep my eyes open", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout38}
+  - {text: "grandpa keeps nodding off in his armchair", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout38}
+  - {text: "my toddler is rubbing her eyes and yawning", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout38}
+  - {text: "I have to be up at half four tomorrow for an early flight", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout38}
+  - {text: "my teenager keeps missing the school bus because he never stirs before eight", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout38}
+  - {text: "my wife starts her shift at six tomorrow and has nothing to rouse her in time", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout38}
+  - {text: "I'm shivering and my toes have gone numb", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout38}
+  - {text: "grandma's teeth are chattering and her fingers have turned blue", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout38}
+  - {text: "the power just went out and it's pitch black in here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout38}
+  - {text: "my son is scared because his room went completely dark in the power cut", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout38}
+  - {text: "the kids are bouncing off the walls with nothing to do on this rainy afternoon", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout38}
+  - {text: "my nephew is visiting and wants something to kick about in the garden", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout38}
+  - {text: "I'm bored out of my mind and fancy a round of something with the family", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout38}
+  - {text: "I feel like dancing to my favourite band", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout38}
+  - {text: "my daughter wants to sing along to her favourite pop songs", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout38}
+  - {text: "the championship final kicks off in five minutes and I want to catch every minute of it", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout38}
+  - {text: "my wife's favourite quiz show is on at eight and it's five to", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout38}
+  - {text: "I have to ring my sister to wish her happy birthday", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout38}
+  - {text: "mum wants to check in with her sister in Spain and hear her voice", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout38}
+  - {text: "my inbox is overflowing with messages from work", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout38}
+  - {text: "my son has to type up his essay and submit it online by midnight", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout38}
+  - {text: "the handle on my wardrobe door is wobbling loose", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout38}
+  - {text: "the hinge on my daughter's cupboard door is coming away from the frame", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout38}
+  - {text: "I want to put up a picture frame and I've already got the nail in my hand", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout38}
+  - {text: "dad is building a birdhouse and has a box of nails but nothing to drive them in with", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout38}
+  - {text: "I have to bore a hole in the brick wall for a shelf bracket", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout38}
+  - {text: "my husband wants to put up a curtain rail and needs holes in the plaster first", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout38}
+  - {text: "I have to shorten these wooden planks by half a metre", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout38}
+  - {text: "dad wants to cut up the thick oak branch that came down in the storm", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout38}
+  - {text: "I need to know exactly how wide the window is for the new curtains", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout38}
+  - {text: "my wife wants to check how tall the kids have grown this year", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout38}
+  - {text: "I've got loads of shopping to haul in from the car", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout38}
+  - {text: "my son is gathering all the windfall apples in the orchard and his arms are full", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout38}
+  - {text: "I'm hosting ten friends tonight and have to hand the canapés round", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout38}
+  - {text: "mum's dinner party guests are all seated and waiting for the first course to be dished out", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout38}
+  - {text: "the kitchen tiles look lovely after the renovation", reject: NONSENSE, split: holdout38}
+  - {text: "my sister baked a fantastic lemon cake last weekend", reject: NONSENSE, split: holdout38}
+  - {text: "our cat sleeps on the windowsill most afternoons", reject: NONSENSE, split: holdout38}
+  - {text: "the new curtains in the lounge are a lovely shade of green", reject: NONSENSE, split: holdout38}
+  - {text: "grandpa used to be a carpenter back in the day", reject: NONSENSE, split: holdout38}
+  - {text: "I finished that crime novel last night and the ending was brilliant", reject: NONSENSE, split: holdout38}
+  - {text: "the kids had a great time at the beach yesterday", reject: NONSENSE, split: holdout38}
+  - {text: "our neighbours painted their front door bright yellow", reject: NONSENSE, split: holdout38}
+  - {text: "I really like the smell of fresh laundry", reject: NONSENSE, split: holdout38}
+  - {text: "my husband's favourite film is an old western", reject: NONSENSE, split: holdout38}
+  - {text: "the garden looks beautiful in the spring", reject: NONSENSE, split: holdout38}
+  - {text: "we bought this house about ten years ago", reject: NONSENSE, split: holdout38}
+  - {text: "my daughter got top marks in her maths test", reject: NONSENSE, split: holdout38}
+  - {text: "the dog had a lovely long walk this morning", reject: NONSENSE, split: holdout38}
+  - {text: "the tomatoes in the greenhouse are finally ripening", reject: NONSENSE, split: holdout38}
+  - {text: "I had a wonderful dinner at my mother's yesterday", reject: NONSENSE, split: holdout38}
+  - {text: "the old clock in the hallway belonged to my great-grandmother", reject: NONSENSE, split: holdout38}
+  - {text: "my son supports the local football team", reject: NONSENSE, split: holdout38}
+  - {text: "the bathroom was redecorated last summer", reject: NONSENSE, split: holdout38}
+  - {text: "the wallpaper in the spare room has a nice floral pattern", reject: NONSENSE, split: holdout38}
+  - {text: "our holiday photos came out really well", reject: NONSENSE, split: holdout38}
+  - {text: "my wife grew up listening to jazz in New Orleans", reject: NONSENSE, split: holdout38}
+  - {text: "the baby took her first steps on Sunday", reject: NONSENSE, split: holdout38}
+  - {text: "the heating bill was lower than expected this winter", reject: NONSENSE, split: holdout38}
+  - {text: "grandma knits scarves for the whole family every Christmas", reject: NONSENSE, split: holdout38}
+# holdout39: written blind, 100 commands from speakers under emotion (ellipses, 'mmm...', 'HURRY
+# HURRY', sarcasm). First look, with the parser of commit 39c2913: L1 12/20, L2 11/20, L3 9/20, L4
+# 19/20, rejections 16/20. Its failures were then read: no longer blind.
+  - {text: "ugh, can you PLEASE just go to the kitchen already", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout39}
+  - {text: "quick quick QUICK, get yourself to the bathroom!!", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout39}
+  - {text: "oh sure, take your time, wander over to the garage whenever you feel like it", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout39}
+  - {text: "you're a darling, pop up to the attic for me would you", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout39}
+  - {text: "mmm... so sleepy... go to the... the bedroom", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout39}
+  - {text: "heyyy robot buddy... go to the... the porch!! hic", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout39}
+  - {text: "for goodness sake, go to the laundry room NOW", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout39}
+  - {text: "hurry hurry, head to the hallway!!!", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout39}
+  - {text: "oh brilliant, you're still here. Go to the study, then the dining room, chop chop", level: 1, steps: "nav study, nav dining room", location: "study", object: null, need: null, split: holdout39}
+  - {text: "aww thank you sweetie, now trot along to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout39}
+  - {text: "yaaawn... go to the living room and then the bathroom please", level: 1, steps: "nav living room, nav bathroom", location: "living room", object: null, need: null, split: holdout39}
+  - {text: "wheee, go to the shed! the SHED!", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout39}
+  - {text: "argh, you're STILL in here! go to the basement", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout39}
+  - {text: "fast, fast, go to the pantry and then the garden!!", level: 1, steps: "nav pantry, nav garden", location: "pantry", object: null, need: null, split: holdout39}
+  - {text: "honey bunny, go over to the sofa for me", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout39}
+  - {text: "zzz... just... go to the nursery", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout39}
+  - {text: "woo! go to the balcony, then the kitchen, then the utility room!!!", level: 1, steps: "nav balcony, nav kitchen, nav utility room", location: "balcony", object: null, need: null, split: holdout39}
+  - {text: "oh wonderful, another day of you standing there. Go to the office.", level: 1, steps: "nav office", location: "office", object: null, need: null, split: holdout39}
+  - {text: "goodness gracious, hurry to the guest room!!", level: 1, steps: "nav guest room", location: "guest room", object: null, need: null, split: holdout39}
+  - {text: "my lovely little helper, head over to the desk please", level: 1, steps: "nav desk", location: "desk", object: null, need: null, split: holdout39}
+  - {text: "ugh, just go to the lounge and get the tv remote, PLEASE", level: 2, steps: "nav lounge, take tv remote", location: "lounge", object: "tv remote", need: null, split: holdout39}
+  - {text: "quick quick, grab the nappy bag from the nursery!!", level: 2, steps: "nav nursery, take nappy bag", location: "nursery", object: "nappy bag", need: null, split: holdout39}
+  - {text: "oh fabulous, it only took you all morning. Now go to the kitchen and fetch the kettle", level: 2, steps: "nav kitchen, bring kettle", location: "kitchen", object: "kettle", need: null, split: holdout39}
+  - {text: "you're a treasure, fetch my hot chocolate from the kitchen counter, sweetheart", level: 2, steps: "nav kitchen counter, bring hot chocolate", location: "kitchen counter", object: "hot chocolate", need: null, split: holdout39}
+  - {text: "mmmh... go to the bathroom and bring... my hairbrush", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout39}
+  - {text: "bring me... the thing... the bag of crisps from the pantry", level: 2, steps: "nav pantry, bring bag of crisps", location: "pantry", object: "bag of crisps", need: null, split: holdout39}
+  - {text: "for crying out loud, find the torch in the garage!!", level: 2, steps: "nav garage, find torch", location: "garage", object: "torch", need: null, split: holdout39}
+  - {text: "HURRY, get the first aid kit from the bathroom cabinet!!!", level: 2, steps: "nav bathroom cabinet, take first aid kit", location: "bathroom cabinet", object: "first aid kit", need: null, split: holdout39}
+  - {text: "oh sure, no rush, just look for my phone charger in the study sometime this century", level: 2, steps: "nav study, find phone charger", location: "study", object: "phone charger", need: null, split: holdout39}
+  - {text: "darling, grab the watering can from the shed for me", level: 2, steps: "nav shed, take watering can", location: "shed", object: "watering can", need: null, split: holdout39}
+  - {text: "so... tired... bring my pillow from the sofa", level: 2, steps: "nav sofa, bring pillow", location: "sofa", object: "pillow", need: null, split: holdout39}
+  - {text: "hehe, go to the fridge and bring me a can of lemonade!!", level: 2, steps: "nav fridge, bring can of lemonade", location: "fridge", object: "can of lemonade", need: null, split: holdout39}
+  - {text: "argh, search the attic for the Christmas wreath, NOW", level: 2, steps: "nav attic, find christmas wreath", location: "attic", object: "christmas wreath", need: null, split: holdout39}
+  - {text: "quick, fetch the fire blanket from the kitchen!!", level: 2, steps: "nav kitchen, bring fire blanket", location: "kitchen", object: "fire blanket", need: null, split: holdout39}
+  - {text: "you angel, go to the bookshelf and pick up my diary", level: 2, steps: "nav bookshelf, take diary", location: "bookshelf", object: "diary", need: null, split: holdout39}
+  - {text: "yawwwn... find my reading lamp in the guest room", level: 2, steps: "nav guest room, find reading lamp", location: "guest room", object: "reading lamp", need: null, split: holdout39}
+  - {text: "oooh, go to the dining room and fetch the corkscrew, whoopsie", level: 2, steps: "nav dining room, bring corkscrew", location: "dining room", object: "corkscrew", need: null, split: holdout39}
+  - {text: "honestly! for the hundredth time, fetch the dustpan from the utility room", level: 2, steps: "nav utility room, bring dustpan", location: "utility room", object: "dustpan", need: null, split: holdout39}
+  - {text: "oh marvellous, the one day I need it. Grab the umbrella from the hallway", level: 2, steps: "nav hallway, take umbrella", location: "hallway", object: "umbrella", need: null, split: holdout39}
+  - {text: "wow wow wow, look for the stapler on the desk!!", level: 2, steps: "nav desk, find stapler", location: "desk", object: "stapler", need: null, split: holdout39}
+  - {text: "ugh, can you PLEASE just hand me the newspaper already", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout39}
+  - {text: "quick quick, the milk's boiling over, grab the oven glove!!", level: 3, steps: "take oven glove", location: null, object: "oven glove", need: null, split: holdout39}
+  - {text: "oh sure, take your time, it's only the teapot I asked for an hour ago", level: 3, steps: "bring teapot", location: null, object: "teapot", need: null, split: holdout39}
+  - {text: "you're a gem, fetch me my cardigan, lovey", level: 3, steps: "bring cardigan", location: null, object: "cardigan", need: null, split: holdout39}
+  - {text: "mmm... bring me... the blanket...", level: 3, steps: "bring blanket", location: null, object: "blanket", need: null, split: holdout39}
+  - {text: "bring me... the thingy... the bottle opener!! hic", level: 3, steps: "bring bottle opener", location: null, object: "bottle opener", need: null, split: holdout39}
+  - {text: "for goodness sake, find my glasses!!", level: 3, steps: "find glasses", location: null, object: "glasses", need: null, split: holdout39}
+  - {text: "HURRY HURRY, fetch the mop!!!", level: 3, steps: "bring mop", location: null, object: "mop", need: null, split: holdout39}
+  - {text: "oh great, just perfect. Pick up the teddy bear, would you", level: 3, steps: "take teddy bear", location: null, object: "teddy bear", need: null, split: holdout39}
+  - {text: "sweetie pie, bring the laundry basket to the bedroom", level: 3, steps: "bring laundry basket > bedroom", location: null, object: "laundry basket", need: null, split: holdout39}
+  - {text: "zzz... grab my eye mask", level: 3, steps: "take eye mask", location: null, object: "eye mask", need: null, split: holdout39}
+  - {text: "wheee! fetch the party hat!!", level: 3, steps: "bring party hat", location: null, object: "party hat", need: null, split: holdout39}
+  - {text: "argh, for the LAST time, find the car keys", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout39}
+  - {text: "fast fast fast, hand me the tweezers!!", level: 3, steps: "bring tweezers", location: null, object: "tweezers", need: null, split: holdout39}
+  - {text: "aww you're the best, bring my empty mug back to the kitchen", level: 3, steps: "bring mug > kitchen", location: null, object: "mug", need: null, split: holdout39}
+  - {text: "wow. Just wow. You forgot the ketchup. Fetch the ketchup!", level: 3, steps: "bring ketchup", location: null, object: "ketchup", need: null, split: holdout39}
+  - {text: "hic... gimme... gimme the nutcracker", level: 3, steps: "bring nutcracker", location: null, object: "nutcracker", need: null, split: holdout39}
+  - {text: "oh please please PLEASE locate my passport", level: 3, steps: "find passport", location: null, object: "passport", need: null, split: holdout39}
+  - {text: "you clever thing, deliver the parcel to the porch", level: 3, steps: "bring parcel > porch", location: null, object: "parcel", need: null, split: holdout39}
+  - {text: "yawn... get my bathrobe", level: 3, steps: "take bathrobe", location: null, object: "bathrobe", need: null, split: holdout39}
+  - {text: "ugh, I'm SO thirsty, my mouth is like sandpaper", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout39}
+  - {text: "quick quick, I've knocked orange juice all over the floor!!", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout39}
+  - {text: "oh lovely, the power's out and it's pitch black in here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout39}
+  - {text: "sweetheart, I'm absolutely starving", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout39}
+  - {text: "mmm... I'm so tired, I need a little nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout39}
+  - {text: "hic... I wanna... I wanna listen to some tunes!!", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout39}
+  - {text: "brrr, brrr, I'm FREEZING!!", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout39}
+  - {text: "oh fantastic, I got soaked in the rain. Again.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout39}
+  - {text: "darling, I really fancy a cuppa", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout39}
+  - {text: "argh! I need to phone my sister RIGHT NOW", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout39}
+  - {text: "whoopsie daisy, I wanna watch telly", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout39}
+  - {text: "hurry, I need to bang a nail into the wall before the guests arrive!!", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout39}
+  - {text: "ugh, this shelf is wobbly again and the screws are all loose", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout39}
+  - {text: "oh wonderful, I have to answer twenty emails before lunch", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout39}
+  - {text: "love, I need to jot down a phone number, quick", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout39}
+  - {text: "sleepy sleepy... I have to brush my teeth before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout39}
+  - {text: "hehe, I wanna draw a funny cat!!", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout39}
+  - {text: "eww, my hands are all sticky and grubby!!", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout39}
+  - {text: "oh marvellous, the guests are here and nobody has handed round the drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout39}
+  - {text: "oops, I need to saw this plank in half for the rabbit hutch", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout39}
+  - {text: "...!!!", reject: EMPTY, split: holdout39}
+  - {text: "umm... err... hmm!!", reject: EMPTY, split: holdout39}
+  - {text: "wheee, I LOVE Tuesdays!!", reject: NONSENSE, split: holdout39}
+  - {text: "oh brilliant, just brilliant, what a day", reject: NONSENSE, split: holdout39}
+  - {text: "blorp zibble wug wug!!!", reject: NONSENSE, split: holdout39}
+  - {text: "quick quick, unplug the toaster!!", reject: UNKNOWN_ACTION, split: holdout39}
+  - {text: "darling, vacuum the rug for me, there's a love", reject: UNKNOWN_ACTION, split: holdout39}
+  - {text: "hic... sing me a song!! a LOUD one", reject: UNKNOWN_ACTION, split: holdout39}
+  - {text: "ugh, where on earth is the remote?!", reject: QUESTION, split: holdout39}
+  - {text: "sweetie, what's for dinner tonight?", reject: QUESTION, split: holdout39}
+  - {text: "zzz... is it morning yet?", reject: QUESTION, split: holdout39}
+  - {text: "NO NO NO, don't go into the garage!!", reject: NEGATION, split: holdout39}
+  - {text: "oh please, do not fetch the hoover, I beg you", reject: NEGATION, split: holdout39}
+  - {text: "quick, fetch Grandma from the garden!!", reject: OUT_OF_SCOPE, split: holdout39}
+  - {text: "hehe, take me to the loo, I'm all wobbly", reject: OUT_OF_SCOPE, split: holdout39}
+  - {text: "ugh, put the plates on the table ALREADY", reject: OUT_OF_SCOPE, split: holdout39}
+  - {text: "argh, just BRING ME!!", reject: MISSING_TARGET, split: holdout39}
+  - {text: "sweetheart, go to the...", reject: MISSING_TARGET, split: holdout39}
+  - {text: "ugh, okay, so listen, I have had the most AWFUL day, the bus was late, my boss shouted at me in front of everyone, I spilled coffee all down my shirt, and then on the way home it started absolutely pouring, and now I am finally back and honestly all I want is for you to go to the kitchen, look in the top cupboard and bring me the big blue mug, PLEASE!!!", reject: TOO_LONG, split: holdout39}
+  - {text: "oh my goodness, oh my goodness, right, so the in-laws are coming in ten minutes and nothing is ready, the living room is a total mess, the cat has been sick on the rug, the oven is smoking, I still have not got dressed, so please, please, PLEASE go and find the tablecloth and the napkins and the nice candles from wherever I hid them last Christmas!!", reject: TOO_LONG, split: holdout39}

@@ -100,9 +100,10 @@ def inherit_verbs(clauses: list[Clause]) -> list[Clause]:
     previous: Clause | None = None
     for clause in clauses:
         if (previous is not None and clause.kind == "command" and not clause.negated and clause.verb in {None, "be"}
-                and clause.phrases and all(p.head_pos == "ADJ" and p.kind is None for p in clause.phrases)):
-            clause.kind = "empty"  # "..., the baby's asleep so be quiet": how things are, no step
-            continue
+                and all((p.head_pos == "ADJ" and p.kind is None)
+                        or (p.role == "indefinite" and previous.verb_class is VerbClass.NAVIGATE) for p in clause.phrases)):
+            clause.kind = "empty"  # "..., the baby's asleep so be quiet": how things are, no step;
+            continue               # "go to the laundry room. then the attic. whatever.": nothing more
         if clause.kind == "command" and clause.verb is None and clause.span is not None and any(
                 t.lower_ == "one" and t.i > clause.span.start for t in clause.span[:3]):
             clause.kind = "empty"  # "fetch the soda, the one on the top shelf": a clarification, no step

@@ -44,7 +44,7 @@ MOTION_PARTICLES = frozenset("over back down up straight right directly across a
 
 CLAUSE_BREAKS = frozenset({",", ";", "and", "then", "afterwards", "afterward", "after", "next", "finally", "also",
                            "plus", "but", "&", ":", "before", "while", "because", "since", "unless", "until", "when",
-                           "?", "!"})  # "where's my phone? find it please": a question, then the request
+                           "?", "!", "."})  # "where's my phone? find it please": a question, then the request
 CLAUSE_FILLERS = frozenset(
     "then and also next finally first now please just quickly afterwards afterward after so ok okay "
     "then, immediately again".split()
@@ -65,6 +65,7 @@ CONTAINERS = frozenset("glass cup bottle can box bag carton jar tin mug bowl pla
 PLURALIA_TANTUM = frozenset(
     """scissors pliers headphones earphones earbuds sunglasses binoculars tongs tweezers trousers jeans pants
     shorts pajamas pyjamas clothes chips crisps dice lego goggles tights leggings shears clippers glasses_case stairs
+    specs
     cutlery news""".split()
 )
 

@@ -25,7 +25,8 @@ from knowledge.verb_classes import VerbClass
 _CHAIN = ("search", "approach", "grasp_ready", "return")
 _GOAL_STAGE = {VerbClass.FIND: 2, VerbClass.TAKE: 3, VerbClass.BRING: 4}
 _NAVIGATION_PREPOSITIONS = frozenset({None, "to", "into", "towards", "toward", "in", "at", "inside", "onto",
-                                      "near", "by", "beside", "behind", "under", "outside", "for", "past"})
+                                      "near", "by", "beside", "behind", "under", "outside", "for", "past",
+                                      "down", "up", "through", "across"})  # "go down the cellar"
 
 
 def as_object(phrase: Phrase) -> Phrase:
@@ -64,6 +65,8 @@ class StepBuilder:
                             continue  # "go into the nursery and stay there"
                         raise rejections.missing_target(clause.verb or "go", VerbClass.NAVIGATE)
                     target = targets[0]
+                    if steps and steps[-1] == TaskStep("navigate", target.text):
+                        continue  # said twice: "go to the shed! the SHED!"
                     steps.append(TaskStep("navigate", target.text))
                     location = location or target.text
                     grounded.append((target, PLACE_GROUNDING))

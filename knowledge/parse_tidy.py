@@ -17,7 +17,8 @@ _LEAD = re.compile(
     r"^(?:(?:(?:hey|hi|hello)(?: there)?|ok|okay|oh|oops|so|um+|uh+|erm+|er|hmm+|well|alright|all right|right|now|yo|robot|errand|"
     r"buddy|bot|please|kindly|first(?: of all)?|and|then|also|just|quickly|actually|next|finally|y'all|you guys|"
     r"dear robot|excuse me|sorry|thank you|thanks|cheers|ignore me|never ?mind|forget it|no worries|bruh|fam|bro|omg|lol"
-    r"|welcome (?:to the family|home|back|aboard)"
+    r"|welcome (?:to the family|home|back|aboard)|hurry(?: up)?|quick|take your time|chop chop|sure|wow|great|fine"
+    r"|oya|abeg|ey|do the needful and"
     # a word of address before the request, said without a comma in speech: "please dear bring me ..."
     # a plea for help before what it is for: "please could you help, I want to brush my teeth"
     r"|(?:(?:could|can|would|will) you )?help(?: me)?(?: out)?(?: please)?(?=[,!.:;])"
@@ -43,7 +44,17 @@ _SOUNDALIKE_WORD = {"two": "to", "too": "to", "four": "for", "form": "from", "fr
 _PICTOGRAPHS = re.compile("[\U0001F000-\U0001FAFF\u2600-\u27BF\uFE0F\u200D]+")
 _NOT_BEFORE_SOUNDALIKE = frozenset({"the", "a", "an", "this", "that", "my", "your", "our", "to", "will", "can", "me"})
 # Hesitations inside a command ("get the, uh, the corkscrew") and the word said twice around them.
-_HESITATION = re.compile(r"(?:^|(?<=[\s,]))(?:uh+|um+|erm+|er|uhm|ehm+|hmm+)\b[,.]*\s*", re.IGNORECASE)
+# Sounds, not words, said once the letters said thrice are said once: "mmm", "zzz", "yaaawn", "hic".
+_SOUNDS = r"(?:uh+|um+|erm+|er+|uhm|ehm+|hm+|mh?|z+|yawn|hic|whe+|aw+|ugh|argh|phew|huh|whoopsie|ooh)"
+_HESITATION = re.compile(r"(?:^|(?<=[\s,]))" + _SOUNDS + r"\b[,.!]*\s*", re.IGNORECASE)
+# A pause written as an ellipsis: inside a phrase it is nothing ("go to the... the bedroom"),
+# after a word that can end one it ends a clause ("so... tired... bring my pillow").
+_ELLIPSIS = re.compile(r"(\w+)?\s*(?:\.{2,}|…)\s*")
+_MID_PHRASE = frozenset("the a an my your our his her their to into from of some that this and me us bring get fetch "
+                        "grab give find go take".split())
+# A placeholder given up for the name: "bring me the thingy, the bottle opener".
+_PLACEHOLDER = re.compile(r"\b(?:the|that|a|this|my) (?:thing|thingy|thingamajig|thingamabob|whatsit|whatchamacallit|doodah|"
+                          r"doohickey)[,.]*\s+(?=(?:the|a|an|my|that|this|your)\b)", re.IGNORECASE)
 _REPEATED_DETERMINER = re.compile(r"\b(the|a|an|my|your|some)\b[\s,]+\1\b", re.IGNORECASE)
 # A false start said again whole: "go to the go to the bedroom", "bring me bring me a cup".
 _REPEATED_WORDS = re.compile(r"\b((?:[\w']+ ){1,3}[\w']+)[\s,]+\1\b", re.IGNORECASE)
@@ -52,7 +63,7 @@ _RESTART = re.compile(r"^(?:[\w']+ ){0,4}?(?:uh+|um+|erm+|er)[,.]*\s+(?=(?:could
                       re.IGNORECASE)
 # Thinking aloud before the request: "let me think, go to the porch", "let's see ... bring me".
 _THINKING_ALOUD = re.compile(r"^(?:let me|let's|lets) (?:think|see)\b[,.!]*\s*(?=\w)", re.IGNORECASE)
-_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er|uhm|ehm+|hm+|mm+|ah+|well)\b[\s,.!?;:-]*)+$", re.IGNORECASE)
+_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er+|uhm|ehm+|hm+|mm+|ah+|well)\b[\s,.!?;:-]*)+$", re.IGNORECASE)
 # A self-correction: "go to the kitchen, no, the dining room" -> "go to the dining room". The
 # correction must open with a determiner, so "a glass, no ice" is left alone.
 _CORRECTION = re.compile(
@@ -76,7 +87,7 @@ _FRAME = re.compile(
     r"|i(?:'d| would) appreciate it if you could\s+"
     r"|i wonder if you could\s+|i was wondering if you could\s+|do you think you could\s+|do me a favou?r and\s+"
     r"|go ahead and\s+|(?:is there )?any chance you (?:could|can|might)\s+|(?:would|is) it (?:be )?possible (?:for you )?to\s+"
-    r"|off you (?=(?:go|pop|trot|toddle)\b)"
+    r"|(?:off|away) you (?=(?:go|pop|trot|toddle)\b)"
     r"|(?:you should|you can|you could|you need to|you have to|you must|try to|please try to|make sure to)\s+"
     r"|(?:can|could|may) (?:i|we) (?:please )?(?:ask you to|have you)\s+|would it (?:kill|hurt) you to\s+"
     r"|i'm asking you to\s+|if you could\s+|help me (?:and )?"
@@ -109,7 +120,9 @@ _TRAIL = re.compile(
     # a word of address only after a comma: "bring the jar of honey" keeps its honey
     r"|(?:,|(?<=please)|(?<=thanks))\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|"
     r"sunshine|darling|eh|alright|lad|lass|son|kiddo|hun|hon|babe|bro|dude|sir|madam|ma'am|young man|young lady|my dear"
-    r"|my love|sweetheart)"
+    r"|my love|sweetheart|lovey|whoopsie|hic)"
+    r"|\s+whenever you (?:feel like it|can|like|want|get a chance|fancy)"
+    r"|\s+(?:or not|lah|leh|lor|sha|o)|,?\s*thanks a million|,?\s*thank (?:god|goodness|heavens)"
     r"|\s+(?:fam|bruh|lol|lmao|omg|xx+|x)"
     r"|,\s*welcome(?: to the family| home| back| aboard)?)+"  # "hello there little robot, welcome to the family"
     r"[\s.!?]*$"
@@ -167,6 +180,10 @@ _WHEN = (r"(?:in|within) (?:a|an|one|two|three|four|five|ten|fifteen|twenty|thir
          r"(?:sec|secs|second|seconds|min|mins|minute|minutes|hour|hours|bit|while|moment|jiffy|tick)")
 _WHEN_FIRST = re.compile(r"^" + _WHEN + r"\b,?\s*(?=\w)", re.IGNORECASE)
 _WHEN_LAST = re.compile(r",?\s+" + _WHEN + r"\s*[.!]*$", re.IGNORECASE)
+# Said without its subject or its "you": "need to bore a hole in this plank", "can go to the
+# balcony for me or not?" (as Singapore English asks).
+_NO_SUBJECT_WANT = re.compile(r"^(need|want|have|got) to\b", re.IGNORECASE)
+_CAN_WITHOUT_YOU = re.compile(r"^can (?=(?:go|help|bring|fetch|get|find|take|grab|pick|look)\b)", re.IGNORECASE)
 _HAPPEN_TO = re.compile(r"^((?:would|do|did|could) you) happen to\b", re.IGNORECASE)
 
 
@@ -175,6 +192,7 @@ def strip_polite(text: str) -> str:
     body = _SPACES.sub(" ", _PICTOGRAPHS.sub(" ", text).strip().replace("’", "'"))
     body = _SHORTHAND_WORD.sub(lambda m: _SHORTHAND[m.group(1).lower()], _ELONGATED.sub(r"\1", body))
     body = _DIGIT_WORD.sub(lambda m: "to" if m.group(1) == "2" else "for", body)
+    body = _PLACEHOLDER.sub("", _ELLIPSIS.sub(_paused, body)).strip(" ,")
     body = _SOUNDALIKE.sub(_heard_as, body)
     body = _RESTART.sub("", body)
     body = _REPEATED_DETERMINER.sub(r"\1", _HESITATION.sub("", body)).strip()
@@ -184,7 +202,7 @@ def strip_polite(text: str) -> str:
     body = _WHERE_TO_GO.sub(r"go to \1", body)
     body = _LET_ME.sub("I want to ", _START_AT.sub("go to ", _SPEAKER_HERE.sub("", body)))
     body = _ADDRESS_BETWEEN_COMMAS.sub(",", _COULD_DO_WITH.sub(r"\1 need", body))
-    body = _DEGREE_FIRST.sub(r"it's \1", body)
+    body = _DEGREE_FIRST.sub(r"it's \1", _NO_SUBJECT_WANT.sub(r"I \1 to", _CAN_WITHOUT_YOU.sub("", body)))
     body = _YOU_BEFORE_VERB.sub(r"\1", _PLACE_THEN_GO.sub(r"go \1", _ME_FOR_I.sub(r"I \1", body)))
     body = _WISH_IN_THE_PAST.sub(lambda m: m.group(1) + _WISHED_PAST[m.group(2).lower()], body)
     for _ in range(4):
@@ -198,6 +216,11 @@ def strip_polite(text: str) -> str:
             break
     return _HAVE_A_LOOK.sub(lambda m: "search" if m.group(1).lower() == "search" else "look",
                             _MAKE_WAY.sub("go", body))
+
+
+def _paused(match: re.Match[str]) -> str:
+    word = match.group(1) or ""
+    return f"{word} " if word.lower() in _MID_PHRASE else f"{word}, " if word else ""
 
 
 def _heard_as(match: re.Match[str]) -> str:

@@ -547,6 +547,7 @@ def test_word_order_and_idioms_of_other_speakers(parser: CommandParser, command:
         ("could you grab a couple for me?", "MISSING_TARGET"),
         ("how long until the kettle boils?", "QUESTION"),  # the clause after "until" is the question's
         ("make the bed in the guest room", "UNKNOWN_ACTION"),  # a guest room is no guest
+        ("umm... err... hmm!!", "EMPTY"),
         ("um", "EMPTY"),  # only hesitation: said, but empty
         ("uh hmm um", "EMPTY"),
         ("hmm...", "EMPTY"),
@@ -694,4 +695,24 @@ def test_fragments_of_a_thing_and_its_place(parser: CommandParser, command: str,
 )
 def test_how_things_are_after_a_step_and_getting_oneself_somewhere(parser: CommandParser, command: str,
                                                                     steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("mmm... so sleepy... go to the... the office", ["navigate:office"]),
+        ("bring me... the thingy... the mug!! hic", [s.format("mug") for s in FETCH]),
+        ("HURRY HURRY, fetch the mug!!!", [s.format("mug") for s in FETCH]),
+        ("oh wonderful, another day of you standing there. Go to the office.", ["navigate:office"]),
+        ("wheee, go to the kitchen! the KITCHEN!", ["navigate:kitchen"]),
+        ("go to the kitchen. then the office. whatever.", ["navigate:kitchen", "navigate:office"]),
+        ("can go to the office for me or not?", ["navigate:office"]),
+        ("away you go to the kitchen", ["navigate:kitchen"]),
+        ("go to the kitchen lah", ["navigate:kitchen"]),
+        ("go down the cellar", ["navigate:cellar"]),
+        ("kindly do the needful and bring my specs", [s.format("specs") for s in FETCH]),
+    ],
+)
+def test_emotion_pauses_and_englishes_of_the_world(parser: CommandParser, command: str, steps: list[str]) -> None:
     assert _steps(parser.parse(command)) == steps
