@@ -4627,3 +4627,312 @@ commands:
   - {text: "sweetheart, go to the...", reject: MISSING_TARGET, split: holdout39}
   - {text: "ugh, okay, so listen, I have had the most AWFUL day, the bus was late, my boss shouted at me in front of everyone, I spilled coffee all down my shirt, and then on the way home it started absolutely pouring, and now I am finally back and honestly all I want is for you to go to the kitchen, look in the top cupboard and bring me the big blue mug, PLEASE!!!", reject: TOO_LONG, split: holdout39}
   - {text: "oh my goodness, oh my goodness, right, so the in-laws are coming in ten minutes and nothing is ready, the living room is a total mess, the cat has been sick on the rug, the oven is smoking, I still have not got dressed, so please, please, PLEASE go and find the tablecloth and the napkins and the nice candles from wherever I hid them last Christmas!!", reject: TOO_LONG, split: holdout39}
+# holdout40: written blind, 100 commands as a second research group's benchmark. First look, with the
+# parser of commit c065446: L1 20/20, L2 19/20, L3 20/20, L4 20/20, rejections 19/20. Its failures were
+# then read: no longer blind.
+  - {text: "head over to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout40}
+  - {text: "please go to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout40}
+  - {text: "drive to the garage and then come back to the hallway", level: 1, steps: "nav garage, nav hallway", location: "garage", object: null, need: null, split: holdout40}
+  - {text: "could you pop into the pantry", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout40}
+  - {text: "go out onto the balcony", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout40}
+  - {text: "go up to the loft, please", level: 1, steps: "nav loft", location: "loft", object: null, need: null, split: holdout40}
+  - {text: "make your way to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout40}
+  - {text: "roll over to the bookshelf", level: 1, steps: "nav bookshelf", location: "bookshelf", object: null, need: null, split: holdout40}
+  - {text: "go to the mudroom, then the garage, and finally the porch", level: 1, steps: "nav mudroom, nav garage, nav porch", location: "mudroom", object: null, need: null, split: holdout40}
+  - {text: "go and stand by the fridge", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout40}
+  - {text: "please head to the nursery", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout40}
+  - {text: "go into the den", level: 1, steps: "nav den", location: "den", object: null, need: null, split: holdout40}
+  - {text: "move to the guest room", level: 1, steps: "nav guest room", location: "guest room", object: null, need: null, split: holdout40}
+  - {text: "can you go to the sauna", level: 1, steps: "nav sauna", location: "sauna", object: null, need: null, split: holdout40}
+  - {text: "visit the cellar first and afterwards the kitchen", level: 1, steps: "nav cellar, nav kitchen", location: "cellar", object: null, need: null, split: holdout40}
+  - {text: "go out to the shed", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout40}
+  - {text: "get yourself to the washroom", level: 1, steps: "nav washroom", location: "washroom", object: null, need: null, split: holdout40}
+  - {text: "go to the verandah and then the lounge room", level: 1, steps: "nav verandah, nav lounge room", location: "verandah", object: null, need: null, split: holdout40}
+  - {text: "navigate to the kitchen counter", level: 1, steps: "nav kitchen counter", location: "kitchen counter", object: null, need: null, split: holdout40}
+  - {text: "go over to the wardrobe and after that the laundry room", level: 1, steps: "nav wardrobe, nav laundry room", location: "wardrobe", object: null, need: null, split: holdout40}
+  - {text: "go to the pantry and bring me a tin of chickpeas", level: 2, steps: "nav pantry, bring tin of chickpeas", location: "pantry", object: "tin of chickpeas", need: null, split: holdout40}
+  - {text: "look for the torch in the shed", level: 2, steps: "nav shed, find torch", location: "shed", object: "torch", need: null, split: holdout40}
+  - {text: "grab the colander from the kitchen", level: 2, steps: "nav kitchen, take colander", location: "kitchen", object: "colander", need: null, split: holdout40}
+  - {text: "fetch my cardigan from the bedroom", level: 2, steps: "nav bedroom, bring cardigan", location: "bedroom", object: "cardigan", need: null, split: holdout40}
+  - {text: "go to the study and find the hole punch", level: 2, steps: "nav study, find hole punch", location: "study", object: "hole punch", need: null, split: holdout40}
+  - {text: "could you get the ladle out of the kitchen drawer", level: 2, steps: "nav kitchen drawer, take ladle", location: "kitchen drawer", object: "ladle", need: null, split: holdout40}
+  - {text: "search the attic for the old suitcase", level: 2, steps: "nav attic, find suitcase", location: "attic", object: "suitcase", need: null, split: holdout40}
+  - {text: "head to the balcony and bring back the watering can", level: 2, steps: "nav balcony, bring watering can", location: "balcony", object: "watering can", need: null, split: holdout40}
+  - {text: "pick up the hoover in the hallway", level: 2, steps: "nav hallway, take hoover", location: "hallway", object: "hoover", need: null, split: holdout40}
+  - {text: "grab the esky from the garage", level: 2, steps: "nav garage, take esky", location: "garage", object: "esky", need: null, split: holdout40}
+  - {text: "bring me the hairbrush from the bathroom", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout40}
+  - {text: "go to the laundry room and fetch the clothes pegs", level: 2, steps: "nav laundry room, bring clothes peg", location: "laundry room", object: "clothes peg", need: null, split: holdout40}
+  - {text: "locate my passport in the office", level: 2, steps: "nav office, find passport", location: "office", object: "passport", need: null, split: holdout40}
+  - {text: "go to the living room and look for the tv remote, then go to the bedroom and grab the doona", level: 2, steps: "nav living room, find tv remote, nav bedroom, take doona", location: "living room", object: "tv remote", need: null, split: holdout40}
+  - {text: "go down to the cellar and bring up a bottle of wine", level: 2, steps: "nav cellar, bring bottle of wine", location: "cellar", object: "bottle of wine", need: null, split: holdout40}
+  - {text: "can you find the rice cooker in the kitchen", level: 2, steps: "nav kitchen, find rice cooker", location: "kitchen", object: "rice cooker", need: null, split: holdout40}
+  - {text: "go to the nightstand and get my phone charger", level: 2, steps: "nav nightstand, take phone charger", location: "nightstand", object: "phone charger", need: null, split: holdout40}
+  - {text: "go to the sofa and pick up the cushion", level: 2, steps: "nav sofa, take cushion", location: "sofa", object: "cushion", need: null, split: holdout40}
+  - {text: "fetch the secateurs from the greenhouse", level: 2, steps: "nav greenhouse, bring secateurs", location: "greenhouse", object: "secateurs", need: null, split: holdout40}
+  - {text: "go to the garage, get the bike pump, then head to the garden", level: 2, steps: "nav garage, take bike pump, nav garden", location: "garage", object: "bike pump", need: null, split: holdout40}
+  - {text: "could you fetch me the tin opener", level: 3, steps: "bring tin opener", location: null, object: "tin opener", need: null, split: holdout40}
+  - {text: "pass me the salt, please", level: 3, steps: "bring salt", location: null, object: "salt", need: null, split: holdout40}
+  - {text: "find my wallet", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout40}
+  - {text: "pick up the dirty socks", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout40}
+  - {text: "get the dustpan", level: 3, steps: "take dustpan", location: null, object: "dustpan", need: null, split: holdout40}
+  - {text: "look for my glasses, would you?", level: 3, steps: "find glasses", location: null, object: "glasses", need: null, split: holdout40}
+  - {text: "bring me the hot water bottle", level: 3, steps: "bring hot water bottle", location: null, object: "hot water bottle", need: null, split: holdout40}
+  - {text: "hand me the corkscrew", level: 3, steps: "bring corkscrew", location: null, object: "corkscrew", need: null, split: holdout40}
+  - {text: "deliver this parcel to the study", level: 3, steps: "bring parcel > study", location: null, object: "parcel", need: null, split: holdout40}
+  - {text: "carry the blanket to the nursery", level: 3, steps: "bring blanket > nursery", location: null, object: "blanket", need: null, split: holdout40}
+  - {text: "search for the tape measure", level: 3, steps: "find tape measure", location: null, object: "tape measure", need: null, split: holdout40}
+  - {text: "grab a yoghurt", level: 3, steps: "take yoghurt", location: null, object: "yoghurt", need: null, split: holdout40}
+  - {text: "please locate the garage door opener", level: 3, steps: "find garage door opener", location: null, object: "garage door opener", need: null, split: holdout40}
+  - {text: "fetch the big blue umbrella", level: 3, steps: "bring umbrella", location: null, object: "umbrella", need: null, split: holdout40}
+  - {text: "fetch me a glass of milk", level: 3, steps: "bring glass of milk", location: null, object: "glass of milk", need: null, split: holdout40}
+  - {text: "give me the tiffin box", level: 3, steps: "bring tiffin box", location: null, object: "tiffin box", need: null, split: holdout40}
+  - {text: "find the hammer", level: 3, steps: "find hammer", location: null, object: "hammer", need: null, split: holdout40}
+  - {text: "bring the baby monitor to the kitchen", level: 3, steps: "bring baby monitor > kitchen", location: null, object: "baby monitor", need: null, split: holdout40}
+  - {text: "please bring me a spoon and a bowl", level: 3, steps: "bring spoon, bring bowl", location: null, object: "spoon", need: null, split: holdout40}
+  - {text: "find the pen and then bring me the notebook", level: 3, steps: "find pen, bring notebook", location: null, object: "pen", need: null, split: holdout40}
+  - {text: "I'm absolutely parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout40}
+  - {text: "I feel a bit peckish", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout40}
+  - {text: "I'm knackered and could really use a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout40}
+  - {text: "brr, I'm freezing", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout40}
+  - {text: "I'm drenched from the rain", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout40}
+  - {text: "my hands feel grimy", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout40}
+  - {text: "I'm bored stiff and fancy a game", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout40}
+  - {text: "I'd like to jot down a shopping list", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout40}
+  - {text: "I want to put some music on", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout40}
+  - {text: "I'd like to give my mum a ring", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout40}
+  - {text: "I want to catch the evening news on the telly", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout40}
+  - {text: "I'd love to sketch the view from the window", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout40}
+  - {text: "I want to brew some coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout40}
+  - {text: "I feel like reading for a while", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout40}
+  - {text: "the power's gone out and it's pitch dark", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout40}
+  - {text: "the baby has spilled milk all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout40}
+  - {text: "the leg of this chair has come loose and needs tightening", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout40}
+  - {text: "our guests have arrived and are waiting for drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout40}
+  - {text: "I've got loads of shopping to lug inside", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout40}
+  - {text: "I have an early flight and must get up at four", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout40}
+  - {text: "...", reject: EMPTY, split: holdout40}
+  - {text: "umm, er", reject: EMPTY, split: holdout40}
+  - {text: "good morning, robot", reject: NONSENSE, split: holdout40}
+  - {text: "the neighbours' cat is adorable", reject: NONSENSE, split: holdout40}
+  - {text: "flimble wozzle kranch", reject: NONSENSE, split: holdout40}
+  - {text: "please iron my work shirts", reject: UNKNOWN_ACTION, split: holdout40}
+  - {text: "sweep the kitchen floor", reject: UNKNOWN_ACTION, split: holdout40}
+  - {text: "lock the back door", reject: UNKNOWN_ACTION, split: holdout40}
+  - {text: "is the oven still on?", reject: QUESTION, split: holdout40}
+  - {text: "what's for dinner tonight?", reject: QUESTION, split: holdout40}
+  - {text: "do we have any milk left?", reject: QUESTION, split: holdout40}
+  - {text: "don't bring me the vase", reject: NEGATION, split: holdout40}
+  - {text: "please do not go into the nursery", reject: NEGATION, split: holdout40}
+  - {text: "could you find Priya for me", reject: OUT_OF_SCOPE, split: holdout40}
+  - {text: "lead me to the front door", reject: OUT_OF_SCOPE, split: holdout40}
+  - {text: "put the plates back in the cupboard", reject: OUT_OF_SCOPE, split: holdout40}
+  - {text: "fetch me", reject: MISSING_TARGET, split: holdout40}
+  - {text: "head over to", reject: MISSING_TARGET, split: holdout40}
+  - {text: "so this morning I was thinking that since my sister is coming over later with her kids and we still haven't sorted out the spare room, maybe you could sort of go round the house and have a look at what needs doing, and if you see anything lying about, like toys or books or whatever, you might bring it over here, unless of course it's too much trouble for you today", reject: TOO_LONG, split: holdout40}
+  - {text: "right, listen, before I forget, my husband said the other day that the garage is an absolute tip and that half of his tools have gone missing, and I told him it probably wasn't me, but anyway if you happen to be passing through there at some point this afternoon could you perhaps go and look for the big red toolbox and, you know, bring it back in here", reject: TOO_LONG, split: holdout40}
+# holdout41: written blind, 100 commands from a crowd-sourcing study. First look, with the parser of
+# commit c065446: L1 19/20, L2 19/20, L3 20/20, L4 20/20, rejections 20/20. Its failures were then
+# read: no longer blind.
+  - {text: "can you go to the laundry room please", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout41}
+  - {text: "Robot, head over to the garage.", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout41}
+  - {text: "please move to the front door", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout41}
+  - {text: "go to the dining room then the hallway", level: 1, steps: "nav dining room, nav hallway", location: "dining room", object: null, need: null, split: holdout41}
+  - {text: "I want you to go down to the basement", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout41}
+  - {text: "Go to the bathroom first and after that the bedroom thanks", level: 1, steps: "nav bathroom, nav bedroom", location: "bathroom", object: null, need: null, split: holdout41}
+  - {text: "move over to the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout41}
+  - {text: "Please navigate to the study.", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout41}
+  - {text: "go to the kitchen counter, then the fridge, then back to the living room", level: 1, steps: "nav kitchen counter, nav fridge, nav living room", location: "kitchen counter", object: null, need: null, split: holdout41}
+  - {text: "Hi robot could you please go into the pantry", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout41}
+  - {text: "walk to the porch", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout41}
+  - {text: "go to the attic pls", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout41}
+  - {text: "Would you mind going to the guest room and then to the balcony", level: 1, steps: "nav guest room, nav balcony", location: "guest room", object: null, need: null, split: holdout41}
+  - {text: "drive over to the bookshelf", level: 1, steps: "nav bookshelf", location: "bookshelf", object: null, need: null, split: holdout41}
+  - {text: "go out to the shed", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout41}
+  - {text: "Please go to the nursery, thank you!", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout41}
+  - {text: "go to the hallway and the kitchen and then the office", level: 1, steps: "nav hallway, nav kitchen, nav office", location: "hallway", object: null, need: null, split: holdout41}
+  - {text: "Robot plese go to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout41}
+  - {text: "can u go over to the desk", level: 1, steps: "nav desk", location: "desk", object: null, need: null, split: holdout41}
+  - {text: "move to the patio and then come back to the kitchen", level: 1, steps: "nav patio, nav kitchen", location: "patio", object: null, need: null, split: holdout41}
+  - {text: "Could you go to the kitchen and bring me a teaspoon please", level: 2, steps: "nav kitchen, bring teaspoon", location: "kitchen", object: "teaspoon", need: null, split: holdout41}
+  - {text: "fetch my phone charger from the bedroom", level: 2, steps: "nav bedroom, bring phone charger", location: "bedroom", object: "phone charger", need: null, split: holdout41}
+  - {text: "look for my wallet in the hallway", level: 2, steps: "nav hallway, find wallet", location: "hallway", object: "wallet", need: null, split: holdout41}
+  - {text: "grab the flashlight from the garage", level: 2, steps: "nav garage, take flashlight", location: "garage", object: "flashlight", need: null, split: holdout41}
+  - {text: "please go to the bathroom and get the hairbrush", level: 2, steps: "nav bathroom, take hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout41}
+  - {text: "search the office for my stapler", level: 2, steps: "nav office, find stapler", location: "office", object: "stapler", need: null, split: holdout41}
+  - {text: "go into the living room and pick up the throw pillow", level: 2, steps: "nav living room, take throw pillow", location: "living room", object: "throw pillow", need: null, split: holdout41}
+  - {text: "bring me the laptop from the study, thanks", level: 2, steps: "nav study, bring laptop", location: "study", object: "laptop", need: null, split: holdout41}
+  - {text: "Can you find the umbrella in the porch", level: 2, steps: "nav porch, find umbrella", location: "porch", object: "umbrella", need: null, split: holdout41}
+  - {text: "go to the pantry and bring back a jar of honey", level: 2, steps: "nav pantry, bring jar of honey", location: "pantry", object: "jar of honey", need: null, split: holdout41}
+  - {text: "hand me the notebook from the desk", level: 2, steps: "nav desk, bring notebook", location: "desk", object: "notebook", need: null, split: holdout41}
+  - {text: "go to the fridge and fetch a yoghurt", level: 2, steps: "nav fridge, bring yoghurt", location: "fridge", object: "yoghurt", need: null, split: holdout41}
+  - {text: "locate the tape measure in the garage pls", level: 2, steps: "nav garage, find tape measure", location: "garage", object: "tape measure", need: null, split: holdout41}
+  - {text: "go to the laundry room and grab the basket", level: 2, steps: "nav laundry room, take basket", location: "laundry room", object: "basket", need: null, split: holdout41}
+  - {text: "Please get the watering can from the shed.", level: 2, steps: "nav shed, take watering can", location: "shed", object: "watering can", need: null, split: holdout41}
+  - {text: "go to the bedroom and look for my slippers, i think they are under the bed somewhere", level: 2, steps: "nav bedroom, find slipper", location: "bedroom", object: "slipper", need: null, split: holdout41}
+  - {text: "bring me the cookbook from the kitchen shelf", level: 2, steps: "nav kitchen shelf, bring cookbook", location: "kitchen shelf", object: "cookbook", need: null, split: holdout41}
+  - {text: "go up to the attic and find the old photo album", level: 2, steps: "nav attic, find photo album", location: "attic", object: "photo album", need: null, split: holdout41}
+  - {text: "Could you pick up the dog leash from the hallway", level: 2, steps: "nav hallway, take dog leash", location: "hallway", object: "dog leash", need: null, split: holdout41}
+  - {text: "head to the dining room and bring me the salt shaker", level: 2, steps: "nav dining room, bring salt shaker", location: "dining room", object: "salt shaker", need: null, split: holdout41}
+  - {text: "bring me a fork please", level: 3, steps: "bring fork", location: null, object: "fork", need: null, split: holdout41}
+  - {text: "could you fetch the newspaper", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout41}
+  - {text: "find my passport", level: 3, steps: "find passport", location: null, object: "passport", need: null, split: holdout41}
+  - {text: "pick up that sock", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout41}
+  - {text: "hand me the tv remote", level: 3, steps: "bring tv remote", location: null, object: "tv remote", need: null, split: holdout41}
+  - {text: "grab the charger pls", level: 3, steps: "take charger", location: null, object: "charger", need: null, split: holdout41}
+  - {text: "Can you look for my earrings, I lost one", level: 3, steps: "find earring", location: null, object: "earring", need: null, split: holdout41}
+  - {text: "please bring the laundry basket to the bedroom", level: 3, steps: "bring laundry basket > bedroom", location: null, object: "laundry basket", need: null, split: holdout41}
+  - {text: "deliver the package to the office", level: 3, steps: "bring package > office", location: null, object: "package", need: null, split: holdout41}
+  - {text: "can you bring me a banana", level: 3, steps: "bring banana", location: null, object: "banana", need: null, split: holdout41}
+  - {text: "search for the lost puzzle piece", level: 3, steps: "find puzzle piece", location: null, object: "puzzle piece", need: null, split: holdout41}
+  - {text: "pick up the toys", level: 3, steps: "take toy", location: null, object: "toy", need: null, split: holdout41}
+  - {text: "give me the hand cream", level: 3, steps: "bring hand cream", location: null, object: "hand cream", need: null, split: holdout41}
+  - {text: "please fetch my glasses", level: 3, steps: "bring glasses", location: null, object: "glasses", need: null, split: holdout41}
+  - {text: "bring the stepladder to the kitchen", level: 3, steps: "bring stepladder > kitchen", location: null, object: "stepladder", need: null, split: holdout41}
+  - {text: "locate the dog bowl", level: 3, steps: "find dog bowl", location: null, object: "dog bowl", need: null, split: holdout41}
+  - {text: "fetch the spare batteries", level: 3, steps: "bring battery", location: null, object: "battery", need: null, split: holdout41}
+  - {text: "bring a couple of pens to the study please", level: 3, steps: "bring pen > study", location: null, object: "pen", need: null, split: holdout41}
+  - {text: "find the big scissors", level: 3, steps: "find scissors", location: null, object: "scissors", need: null, split: holdout41}
+  - {text: "Hi, could you please bring me my vitamins, thank you so much", level: 3, steps: "bring vitamin", location: null, object: "vitamin", need: null, split: holdout41}
+  - {text: "I'm so thirsty, its really hot today", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout41}
+  - {text: "im starving", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout41}
+  - {text: "I haven't had breakfast yet this morning", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout41}
+  - {text: "I want to make myself a cup of tea", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout41}
+  - {text: "I need to cut some paper for a craft project", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout41}
+  - {text: "i have to write a note for my son before he leaves", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout41}
+  - {text: "my daughter wants to draw a picture for her grandma", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout41}
+  - {text: "I need to glue this broken handle back on", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout41}
+  - {text: "spilled juice all over the table, help", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout41}
+  - {text: "my hands are all dirty from gardening", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout41}
+  - {text: "i just got out of the shower and need to dry off", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout41}
+  - {text: "I'm exhausted, I want to take a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout41}
+  - {text: "I have to get up really early tomorrow and I'm worried I'll oversleep", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout41}
+  - {text: "I'm freezing in here", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout41}
+  - {text: "it's too dark in here, I can't see anything", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout41}
+  - {text: "i need to call my mom", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout41}
+  - {text: "I have to check my emails", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout41}
+  - {text: "the chair is wobbly, I think a screw came loose and I want to fix it", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout41}
+  - {text: "I need to drill a hole in the wall for a shelf", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout41}
+  - {text: "I've got too many groceries to carry up by hand", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout41}
+  - {text: "...", reject: EMPTY, split: holdout41}
+  - {text: "umm", reject: EMPTY, split: holdout41}
+  - {text: "this house looks really cozy", reject: NONSENSE, split: holdout41}
+  - {text: "asdfgh jkl", reject: NONSENSE, split: holdout41}
+  - {text: "hello robot, nice to meet you", reject: NONSENSE, split: holdout41}
+  - {text: "please vacuum the carpet", reject: UNKNOWN_ACTION, split: holdout41}
+  - {text: "can you mow the lawn", reject: UNKNOWN_ACTION, split: holdout41}
+  - {text: "turn off the lights in the bedroom please", reject: UNKNOWN_ACTION, split: holdout41}
+  - {text: "what's for dinner tonight?", reject: QUESTION, split: holdout41}
+  - {text: "is the oven still on?", reject: QUESTION, split: holdout41}
+  - {text: "how long does the washing machine take?", reject: QUESTION, split: holdout41}
+  - {text: "don't bring me anything right now", reject: NEGATION, split: holdout41}
+  - {text: "please do not go into the nursery", reject: NEGATION, split: holdout41}
+  - {text: "find my husband, he's somewhere in the house", reject: OUT_OF_SCOPE, split: holdout41}
+  - {text: "how many chairs are in the dining room", reject: OUT_OF_SCOPE, split: holdout41}
+  - {text: "put the books back on the shelf", reject: OUT_OF_SCOPE, split: holdout41}
+  - {text: "can you go to", reject: MISSING_TARGET, split: holdout41}
+  - {text: "could you please find", reject: MISSING_TARGET, split: holdout41}
+  - {text: "ok so basically what I would like is for you to go into the kitchen because I think I left my blue coffee mug somewhere next to the sink or maybe on the counter near the toaster, I'm not totally sure, and then if you find it could you bring it back to me here in the living room because I want to have my coffee while watching the news, thank you so much", reject: TOO_LONG, split: holdout41}
+  - {text: "Hi there robot, I'm not really sure what you can do but I guess I'd want you to help me tidy up a bit, there's a lot of stuff lying around the bedroom like clothes and books and some toys from the kids and honestly I don't know where to start so maybe start with whatever is closest to the door and then work your way round the room okay thanks", reject: TOO_LONG, split: holdout41}
+# holdout42: written blind, 70 needs in all forms (some of others) and 30 no-need remarks. First look,
+# with the parser of commit c065446: L4 62/70, no-need remarks 25/30. Its failures were then read: no
+# longer blind.
+  - {text: "my mouth is as dry as a bone", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout42}
+  - {text: "I could really go for something to drink", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout42}
+  - {text: "grandma hasn't had anything to drink since lunch", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout42}
+  - {text: "I'm absolutely starving", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout42}
+  - {text: "I'd love a little something to nibble on", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout42}
+  - {text: "my son just got back from football practice and his stomach is rumbling", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout42}
+  - {text: "I'd like to have my breakfast now", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout42}
+  - {text: "it's half past seven and the kids still haven't had breakfast", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout42}
+  - {text: "I want to eat my soup while it's still hot", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout42}
+  - {text: "the soup is served but I've got nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout42}
+  - {text: "I feel like baking a cake this afternoon", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout42}
+  - {text: "my husband is about to start making a risotto", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout42}
+  - {text: "I'd love to make myself a coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout42}
+  - {text: "mum always has her afternoon tea around this time", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout42}
+  - {text: "I need to cut this ribbon to size", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout42}
+  - {text: "my sister wants to trim the loose threads on her dress", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout42}
+  - {text: "I need to jot down a shopping list", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout42}
+  - {text: "my son has to write his essay by hand for school", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout42}
+  - {text: "I'm feeling artistic and want to doodle for a bit", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout42}
+  - {text: "my daughter wants to draw a picture of our cat", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout42}
+  - {text: "I feel like reading for a while", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout42}
+  - {text: "grandpa is bored and has nothing to read", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout42}
+  - {text: "I need to staple these pages together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout42}
+  - {text: "my wife's printed report is a pile of loose sheets that need stapling", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout42}
+  - {text: "I want to glue the broken handle back on this vase", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout42}
+  - {text: "the torn page of my notebook needs taping back in", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout42}
+  - {text: "oops, I just knocked my juice all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout42}
+  - {text: "the baby tipped her milk all over the rug", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout42}
+  - {text: "my hands are all sticky and grimy", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout42}
+  - {text: "the kids just came in with muddy hands", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout42}
+  - {text: "my breath smells awful after all that garlic", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout42}
+  - {text: "my little brother still has to brush his teeth before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout42}
+  - {text: "I'm dripping wet from the shower", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout42}
+  - {text: "I'm absolutely drenched from the rain", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout42}
+  - {text: "my daughter just climbed out of the bath, dripping everywhere", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout42}
+  - {text: "I'm exhausted, I can barely keep my eyes open", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout42}
+  - {text: "I want to have a little snooze", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout42}
+  - {text: "the baby keeps yawning and rubbing her eyes", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout42}
+  - {text: "I have to be up at six tomorrow morning", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout42}
+  - {text: "I'm such a heavy sleeper that I always miss my morning bus", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout42}
+  - {text: "brr, I'm absolutely freezing", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout42}
+  - {text: "I'd like to warm up a bit, this house is chilly", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout42}
+  - {text: "grandma has been shivering all evening", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout42}
+  - {text: "it's pitch black in here, I can't see a thing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout42}
+  - {text: "the power just went out and the whole house is dark", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout42}
+  - {text: "I'm bored and want to play a game", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout42}
+  - {text: "my nephew is bored stiff and dying to play", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout42}
+  - {text: "I'd like to listen to some music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout42}
+  - {text: "I'm in the mood for some tunes", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout42}
+  - {text: "I'm in the mood to watch something on the telly", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout42}
+  - {text: "dad wants to catch the evening news on television", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout42}
+  - {text: "I miss my mum and would love to hear her voice", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout42}
+  - {text: "my son wants to phone his grandma for her birthday", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout42}
+  - {text: "I'm stressed, I've got a hundred unread emails", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout42}
+  - {text: "my daughter has an online class in ten minutes", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout42}
+  - {text: "this wobbly door handle is driving me mad", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout42}
+  - {text: "my husband wants to repair the broken toaster", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout42}
+  - {text: "I want to bang a nail in to hang this picture", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout42}
+  - {text: "there's a nail sticking up out of the floorboard", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout42}
+  - {text: "I need to make a hole in the wall for a shelf bracket", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout42}
+  - {text: "dad is putting up curtain rails and needs holes in the wall", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout42}
+  - {text: "I need to cut this plank in two", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout42}
+  - {text: "grandpa wants to cut some logs for the fire", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout42}
+  - {text: "I need to measure the window for new curtains", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout42}
+  - {text: "my wife wants to check how tall the kids have grown", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout42}
+  - {text: "I can't manage all this shopping in my arms", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout42}
+  - {text: "I need something to carry all these apples in", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout42}
+  - {text: "my son can't hold all his schoolbooks at once", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout42}
+  - {text: "our guests have just arrived and they're waiting for drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout42}
+  - {text: "I'd like to offer the visitors some snacks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout42}
+  - {text: "I drank loads of water on my run this morning", reject: NONSENSE, split: holdout42}
+  - {text: "I'm stuffed after that enormous lunch", reject: NONSENSE, split: holdout42}
+  - {text: "we had pancakes for breakfast on Sunday", reject: NONSENSE, split: holdout42}
+  - {text: "the soup at that little café was delicious", reject: NONSENSE, split: holdout42}
+  - {text: "my grandmother used to cook the best stew in town", reject: NONSENSE, split: holdout42}
+  - {text: "I prefer coffee to tea, to be honest", reject: NONSENSE, split: holdout42}
+  - {text: "my handwriting has always been terrible", reject: NONSENSE, split: holdout42}
+  - {text: "I used to paint watercolours when I was younger", reject: NONSENSE, split: holdout42}
+  - {text: "I finished that novel last night, what an ending", reject: NONSENSE, split: holdout42}
+  - {text: "the floor looks spotless after the cleaner came", reject: NONSENSE, split: holdout42}
+  - {text: "I've just washed my hands, they smell of lavender soap", reject: NONSENSE, split: holdout42}
+  - {text: "I brushed my teeth an hour ago", reject: NONSENSE, split: holdout42}
+  - {text: "the rain has stopped and I'm nice and dry now", reject: NONSENSE, split: holdout42}
+  - {text: "I slept like a log last night", reject: NONSENSE, split: holdout42}
+  - {text: "I woke up before my alarm went off today", reject: NONSENSE, split: holdout42}
+  - {text: "it's lovely and warm in here tonight", reject: NONSENSE, split: holdout42}
+  - {text: "the sun is pouring in through the curtains", reject: NONSENSE, split: holdout42}
+  - {text: "the kids had a great time playing football yesterday", reject: NONSENSE, split: holdout42}
+  - {text: "that song on the radio this morning was so catchy", reject: NONSENSE, split: holdout42}
+  - {text: "our television is far too big for this room", reject: NONSENSE, split: holdout42}
+  - {text: "I spoke to my mum on the phone earlier", reject: NONSENSE, split: holdout42}
+  - {text: "my laptop is getting a bit old now", reject: NONSENSE, split: holdout42}
+  - {text: "dad fixed the leaky tap last weekend", reject: NONSENSE, split: holdout42}
+  - {text: "the neighbours are always hammering on Sunday mornings", reject: NONSENSE, split: holdout42}
+  - {text: "the new bookshelf looks great against that wall", reject: NONSENSE, split: holdout42}
+  - {text: "my brother works as a carpenter", reject: NONSENSE, split: holdout42}
+  - {text: "the dinner party last night was a huge success", reject: NONSENSE, split: holdout42}
+  - {text: "I love the smell of freshly cut grass", reject: NONSENSE, split: holdout42}
+  - {text: "what a gorgeous sunset", reject: NONSENSE, split: holdout42}
+  - {text: "flibber wobble snorkeldy pop", reject: NONSENSE, split: holdout42}

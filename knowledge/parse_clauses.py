@@ -19,6 +19,7 @@ import knowledge.spacy_support  # noqa: F401  (before spaCy: it keeps torch out)
 from spacy.tokens import Doc, Span, Token
 
 from knowledge import parse_rules as rules
+from knowledge import parse_need_grammar as grammar
 from knowledge import rejections
 from knowledge.lexicon import Lexicon
 from knowledge.parse_phrases import Phrase, PhraseReader, after_a_hyphen
@@ -54,6 +55,8 @@ def split_clauses(doc: Doc, label_at: dict[int, Span]) -> list[Span]:
             breaking = True  # "I'm off to work soon so fetch my briefcase" (not "I'd so love to ...")
         if tok.lower_ == "next" and tok.i + 1 < len(doc) and doc[tok.i + 1].lower_ == "to":
             breaking = False
+        if tok.lower_ == "and" and 0 < tok.i and doc[tok.i - 1].lower_ in grammar.PRAISE and doc[tok.i - 1].pos_ == "ADJ":
+            breaking = False  # "I'm nice and dry now", "lovely and warm": one state
         if not breaking and _request_unpunctuated(doc, tok, start):
             if tok.i > start:
                 spans.append(doc[start : tok.i])

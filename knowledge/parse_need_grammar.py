@@ -39,6 +39,15 @@ def wanted_action(span: Span) -> tuple[Token, str] | None:
         fancied = tok.tag_ == "VBG" and tok.dep_ == "xcomp" and tok.head.lemma_.lower() == "fancy"  # "I fancy listening to ..."
         felt_like = (tok.tag_ == "VBG" and tok.dep_ == "pcomp" and tok.head.lower_ == "like"
                      and tok.head.head.lemma_.lower() == "feel")  # "I feel like watching some TV"
+        in_the_mood = tok.tag_ == "VB" and any(c.lower_ == "to" and c.dep_ == "aux" for c in tok.children) and any(
+            t.lower_ == "mood" for t in span.doc[max(span.start, tok.i - 4) : tok.i])
+        if in_the_mood:  # "I'm in the mood to watch something on the telly"
+            frame = tok.head if tok.dep_ in {"advcl", "xcomp"} else tok.head.head.head
+            if household_subject(frame):
+                kept = [t for t in tok.subtree if span.start <= t.i < span.end and t.dep_ != "aux" and not t.is_punct]
+                words = [t.lower_ for t in kept if t.tag_ != "PRP$" and t.pos_ != "DET"]
+                if words:
+                    return tok, " ".join(words)
         if tok.pos_ != "VERB" or (tok.tag_ not in {"VB", "VBP"} and not fancied and not felt_like):
             continue
         frame = tok.head if tok.dep_ == "xcomp" else tok.head.head if felt_like else tok
@@ -208,8 +217,10 @@ def told_of_others(span: Span) -> bool:
     "my sister makes great soup" (but not "the baby just flung her peas all over the floor", nor
     a thing knocked over: "the baby knocked over her milk")."""
     root = span.root
-    if any(c.lower_ in {"over", "down"} and c.dep_ in {"prt", "prep"} for c in root.children) and root.tag_ == "VBD":
-        return False  # "knocked over", "tipped over", "knocked down": it is lying there now
+    if root.tag_ == "VBD" and (any(c.lower_ in {"over", "down"} and c.dep_ in {"prt", "prep"} for c in root.children)
+                               or any(t.lower_ in {"everywhere"} or (t.lower_ == "over" and t.i > span.start
+                                                                   and span.doc[t.i - 1].lower_ == "all") for t in span)):
+        return False  # "knocked over", "tipped her milk all over the rug": it is lying there now
     subjects = [c for c in root.children if c.dep_ in {"nsubj", "nsubjpass"}]
     if not subjects or any(c.lower_ in SPEAKER | {"it", "there", "this", "that"} for c in subjects):
         return False
@@ -268,7 +279,8 @@ def all_is_well(span: Span) -> bool:
                   if c.dep_ in {"acomp", "advmod", "attr", "oprd"}]
     if any(c.dep_ == "neg" for t in span for c in t.children) or any(t.lower_ in {"too", "not", "never"} for t in span):
         return False
-    return any(p.lower_ in PRAISE for p in predicates)
+    nice_and = any(t.lower_ in PRAISE and t.i + 1 < span.end and span.doc[t.i + 1].lower_ == "and" for t in span)
+    return nice_and or any(p.lower_ in PRAISE for p in predicates)  # "I'm nice and dry now"
 
 
 def said_of_something(token: Token, clause: Span) -> bool:
@@ -287,6 +299,8 @@ def speaker_needs(label: Span, clause: Span) -> bool:
         return False  # a name: "my cat is called Mister Fluffles"
     if root.pos_ == "ADJ" and root.head.lower_ in rules.INDEFINITES:
         return False  # said of the thing wanted: "desperate for something *cold* to gulp down"
+    if root.dep_ == "conj" and root.head.lower_ in PRAISE:
+        return False  # all is well: "I'm nice and *dry* now", "lovely and *warm*"
     if root.pos_ == "VERB" and root.dep_ == "ROOT" and any(
             c.dep_ == "ccomp" and any(g.dep_ in {"nsubj", "nsubjpass"} for g in c.children) for c in root.children):
         return False  # what was read or heard, reported: "I read somewhere that honey never goes off"

@@ -29,7 +29,7 @@ _LEAD = re.compile(
 # Texting shorthand and the commonest typos, word for word: "go 2 the shed n get the level".
 _SHORTHAND = {"teh": "the", "hte": "the", "u": "you", "ur": "your", "pls": "please", "plz": "please",
               "pleez": "please", "thx": "thanks", "ty": "thanks", "n": "and", "r": "are", "im": "i'm",
-              "gimme": "give me", "lemme": "let me", "ya": "you", "outta": "out of", "plees": "please",
+              "gimme": "give me", "lemme": "let me", "ya": "you", "outta": "out of", "plees": "please", "plese": "please", "pleas": "please",
               "pleese": "please", "thanx": "thanks", "adn": "and", "nad": "and", "rn": "right now",
               "tho": "though", "u2": "you too"}
 # A letter said three times or more is said once: "pleeease", "quiiick" (no English word has one).

@@ -712,6 +712,7 @@ def test_how_things_are_after_a_step_and_getting_oneself_somewhere(parser: Comma
         ("go to the kitchen lah", ["navigate:kitchen"]),
         ("go down the cellar", ["navigate:cellar"]),
         ("kindly do the needful and bring my specs", [s.format("specs") for s in FETCH]),
+        ("Robot plese go to the office", ["navigate:office"]),
     ],
 )
 def test_emotion_pauses_and_englishes_of_the_world(parser: CommandParser, command: str, steps: list[str]) -> None:

@@ -123,7 +123,7 @@ def test_guiding_and_no_need(parser: CommandParser, command: str, code: str) -> 
                                     "Thanks, that was a lovely dinner", "Grandma has always liked classical music",
                                     "We finished watching the whole series over the weekend",
                                     "I've already brushed my teeth", "hello there little robot, welcome to the family",
-                                    "it's a grand soft day, thank God"])
+                                    "it's a grand soft day, thank God", "the rain has stopped and I'm nice and dry now"])
 def test_remarks_about_likes_habits_and_the_past_are_no_request(remark: str) -> None:
     from knowledge.parser import load_parser
 
@@ -162,6 +162,7 @@ def test_a_want_of_ones_own_thing_is_that_thing() -> None:
     ("I could really go for a cuppa, can you help me make one", "making_tea"),  # help with the stated need
     ("Grandpa just knocked his tea all over the carpet", "cleaning_spill"),   # a need's label as the drink
     ("need to bore a hole in this plank", "drilling"),                       # a want without its subject
+    ("I'm in the mood to watch something on the telly", "watching_tv"),      # "in the mood to" is a want
 ])
 def test_states_said_short_ongoing_coordinated_or_fancied(statement: str, need: str) -> None:
     from knowledge.parser import load_parser
