@@ -15,7 +15,9 @@ How a command is read:
 4. Commands become steps (``parse_steps``), the clauses around them filling in what "it" is and
    where to look (``parse_context``); a need stated in a statement, or asked for as "something to
    drink", becomes a level-4 request (``parse_needs``); a bare known phrase ("the kitchen", "a
-   glass of water, please") is a request to go there or to bring it.
+   glass of water, please") is a request to go there or to bring it, and fragments errand has no
+   label for, or a thing with its place ("the corkscrew, please", "charger, bedroom"), are read by
+   ``parse_fragments``.
 """
 
 from __future__ import annotations
