@@ -278,7 +278,11 @@ class ClauseReader:
         span = span.doc[tokens[0].i : tokens[-1].i + 1]
         if len(tokens) > 2 and tokens[0].lower_ == "how" and tokens[1].lower_ in {"many", "much"}:
             return Clause("count", VerbClass.OUT_OF_SCOPE, kind="command", span=span)  # counting, not a question
-        if _is_question(tokens):
+        continued = span.start > 0 and span.doc[span.start - 1].lower_ in {"and", "but", "so"}
+        lacking = continued and len(tokens) > 1 and tokens[0].lower_ in {"has", "have", "had"} and tokens[1].lower_ in {
+            "nothing", "no", "none"}
+        if _is_question(tokens) and not lacking:
+            # (not "my son ... and *has* nothing to fill it in with": the statement goes on)
             return Clause(None, None, kind="question", span=span)
         if (len(tokens) > 2 and tokens[0].lower_ in {"have", "has", "had", "'ve"} and tokens[1].lower_ in {"n't", "not"}
                 and tokens[2].tag_ == "VBN"):

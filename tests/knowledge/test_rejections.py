@@ -228,3 +228,11 @@ def test_a_state_said_as_a_gerund_alone(state: str, need: str) -> None:
     from knowledge.parser import load_parser
 
     assert load_parser().parse(state).need == need
+
+
+def test_a_statement_going_on_with_has_nothing_is_no_question() -> None:
+    from knowledge.parser import load_parser
+
+    with pytest.raises(CommandError) as caught:
+        load_parser().parse("my wife starts her shift at six tomorrow and has nothing to rouse her in time")
+    assert caught.value.code != "QUESTION"  # "and has nothing ...": the statement goes on
