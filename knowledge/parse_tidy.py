@@ -19,18 +19,18 @@ _LEAD = re.compile(
     r"dear robot|excuse me|sorry|thank you|thanks|cheers|ignore me|never ?mind|forget it|no worries|bruh|fam|bro|omg|lol"
     r"|welcome (?:to the family|home|back|aboard)|hurry(?: up)?|quick|take your time|chop chop|sure|wow|great|fine"
     r"|oya|abeg|ey|do the needful and"
-    # a word of address before the request, said without a comma in speech: "please dear bring me ..."
     # a plea for help before what it is for: "please could you help, I want to brush my teeth"
     r"|(?:(?:could|can|would|will) you )?help(?: me)?(?: out)?(?: please)?(?=[,!.:;])"
+    # a word of address before the request, said without a comma in speech: "please dear bring me ..."
     r"|(?:dear|love|darling|sweetie|sweetheart|mate|pal)(?=[,!.]|\s+(?:please|could|can|would|will|go|bring|fetch|"
     r"get|grab|find|take|pick|head|look|hand|pass|run|pop)\b))\b[,!.:;]*\s*)+",
     re.IGNORECASE,
 )
 # Texting shorthand and the commonest typos, word for word: "go 2 the shed n get the level".
 _SHORTHAND = {"teh": "the", "hte": "the", "u": "you", "ur": "your", "pls": "please", "plz": "please",
-              "pleez": "please", "thx": "thanks", "ty": "thanks", "n": "and", "r": "are", "im": "i'm",
-              "gimme": "give me", "lemme": "let me", "ya": "you", "outta": "out of", "plees": "please", "plese": "please", "pleas": "please",
-              "pleese": "please", "thanx": "thanks", "adn": "and", "nad": "and", "rn": "right now",
+              "pleez": "please", "plees": "please", "plese": "please", "pleas": "please", "pleese": "please",
+              "thx": "thanks", "thanx": "thanks", "ty": "thanks", "n": "and", "adn": "and", "nad": "and", "r": "are",
+              "im": "i'm", "gimme": "give me", "lemme": "let me", "ya": "you", "outta": "out of", "rn": "right now",
               "tho": "though", "u2": "you too"}
 # A letter said three times or more is said once: "pleeease", "quiiick" (no English word has one).
 _ELONGATED = re.compile(r"([a-z])\1{2,}", re.IGNORECASE)
@@ -43,8 +43,8 @@ _SOUNDALIKE_WORD = {"two": "to", "too": "to", "four": "for", "form": "from", "fr
 # Pictographs say nothing errand needs: "grab the frisbee 🙏".
 _PICTOGRAPHS = re.compile("[\U0001F000-\U0001FAFF\u2600-\u27BF\uFE0F\u200D]+")
 _NOT_BEFORE_SOUNDALIKE = frozenset({"the", "a", "an", "this", "that", "my", "your", "our", "to", "will", "can", "me"})
-# Hesitations inside a command ("get the, uh, the corkscrew") and the word said twice around them.
-# Sounds, not words, said once the letters said thrice are said once: "mmm", "zzz", "yaaawn", "hic".
+# Hesitations inside a command ("get the, uh, the corkscrew"), and sounds that are no words, once
+# a letter said thrice is said once ("mmm", "zzz", "yaaawn", "hic"); then the word said twice around them.
 _SOUNDS = r"(?:uh+|um+|erm+|er+|uhm|ehm+|hm+|mh?|z+|yawn|hic|whe+|aw+|ugh|argh|phew|huh|whoopsie|ooh)"
 _HESITATION = re.compile(r"(?:^|(?<=[\s,]))" + _SOUNDS + r"\b[,.!]*\s*", re.IGNORECASE)
 # A pause written as an ellipsis: inside a phrase it is nothing ("go to the... the bedroom"),
