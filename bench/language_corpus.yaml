@@ -4936,3 +4936,208 @@ commands:
   - {text: "I love the smell of freshly cut grass", reject: NONSENSE, split: holdout42}
   - {text: "what a gorgeous sunset", reject: NONSENSE, split: holdout42}
   - {text: "flibber wobble snorkeldy pop", reject: NONSENSE, split: holdout42}
+# holdout43: written blind, 100 commands of a first month's usage log. First look, with the parser of
+# commit a2d271b: L1 19/20, L2 20/20, L3 20/20, L4 20/20, rejections 19/20. Its failures were then read:
+# no longer blind.
+  - {text: "Please go to the lounge room.", level: 1, steps: "nav lounge room", location: "lounge room", object: null, need: null, split: holdout43}
+  - {text: "Head to the laundry, would you?", level: 1, steps: "nav laundry", location: "laundry", object: null, need: null, split: holdout43}
+  - {text: "Go to the garage and then the shed.", level: 1, steps: "nav garage, nav shed", location: "garage", object: null, need: null, split: holdout43}
+  - {text: "Could you pop into the study for a sec?", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout43}
+  - {text: "Move to the hallway so you're out of everyone's way.", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout43}
+  - {text: "Roll out to the verandah, please.", level: 1, steps: "nav verandah", location: "verandah", object: null, need: null, split: holdout43}
+  - {text: "Go to the dining room, then the kitchen, then the lounge.", level: 1, steps: "nav dining room, nav kitchen, nav lounge", location: "dining room", object: null, need: null, split: holdout43}
+  - {text: "Go to the hall, the postman's due any minute.", level: 1, steps: "nav hall", location: "hall", object: null, need: null, split: holdout43}
+  - {text: "Can you go to the kids' bathroom?", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout43}
+  - {text: "Off you go to the basement, please.", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout43}
+  - {text: "Go to the conservatory.", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout43}
+  - {text: "Navigate to the utility room and after that the garden.", level: 1, steps: "nav utility room, nav garden", location: "utility room", object: null, need: null, split: holdout43}
+  - {text: "Please go to the nursery quietly, the baby's asleep.", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout43}
+  - {text: "Go over to the sofa, please.", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout43}
+  - {text: "Go to the pantry first and then the cellar.", level: 1, steps: "nav pantry, nav cellar", location: "pantry", object: null, need: null, split: holdout43}
+  - {text: "Could you go to the guest room?", level: 1, steps: "nav guest room", location: "guest room", object: null, need: null, split: holdout43}
+  - {text: "Go back to your dock now, thanks.", level: 1, steps: "nav dock", location: "dock", object: null, need: null, split: holdout43}
+  - {text: "Go to the rumpus room.", level: 1, steps: "nav rumpus room", location: "rumpus room", object: null, need: null, split: holdout43}
+  - {text: "Go to the den and then the bathroom.", level: 1, steps: "nav den, nav bathroom", location: "den", object: null, need: null, split: holdout43}
+  - {text: "Please move over to the bookcase.", level: 1, steps: "nav bookcase", location: "bookcase", object: null, need: null, split: holdout43}
+  - {text: "Go to the kitchen and fetch a teaspoon.", level: 2, steps: "nav kitchen, bring teaspoon", location: "kitchen", object: "teaspoon", need: null, split: holdout43}
+  - {text: "Find the torch in the garage.", level: 2, steps: "nav garage, find torch", location: "garage", object: "torch", need: null, split: holdout43}
+  - {text: "Grab the tea towel from the laundry, please.", level: 2, steps: "nav laundry, take tea towel", location: "laundry", object: "tea towel", need: null, split: holdout43}
+  - {text: "Could you bring me the phone charger from the bedroom?", level: 2, steps: "nav bedroom, bring phone charger", location: "bedroom", object: "phone charger", need: null, split: holdout43}
+  - {text: "Look for my sunnies in the lounge room.", level: 2, steps: "nav lounge room, find sunnies", location: "lounge room", object: "sunnies", need: null, split: holdout43}
+  - {text: "Pick up the dog's lead from the hallway.", level: 2, steps: "nav hallway, take lead", location: "hallway", object: "lead", need: null, split: holdout43}
+  - {text: "Go to the pantry and bring back a tin of tomatoes.", level: 2, steps: "nav pantry, bring tin of tomatoes", location: "pantry", object: "tin of tomatoes", need: null, split: holdout43}
+  - {text: "Fetch the hole punch from the office.", level: 2, steps: "nav office, bring hole punch", location: "office", object: "hole punch", need: null, split: holdout43}
+  - {text: "Search the basement for the extension cord.", level: 2, steps: "nav basement, find extension cord", location: "basement", object: "extension cord", need: null, split: holdout43}
+  - {text: "Go to the garden shed and grab the trowel.", level: 2, steps: "nav garden shed, take trowel", location: "garden shed", object: "trowel", need: null, split: holdout43}
+  - {text: "Get the ice cream out of the freezer, please.", level: 2, steps: "nav freezer, take ice cream", location: "freezer", object: "ice cream", need: null, split: holdout43}
+  - {text: "Please bring the baby monitor from the nursery, I left it up there.", level: 2, steps: "nav nursery, bring baby monitor", location: "nursery", object: "baby monitor", need: null, split: holdout43}
+  - {text: "Go to the fridge and fetch a can of lemonade.", level: 2, steps: "nav fridge, bring can of lemonade", location: "fridge", object: "can of lemonade", need: null, split: holdout43}
+  - {text: "Grab my wallet off the kitchen bench.", level: 2, steps: "nav kitchen bench, take wallet", location: "kitchen bench", object: "wallet", need: null, split: holdout43}
+  - {text: "Could you go to the attic and look for the big suitcase?", level: 2, steps: "nav attic, find suitcase", location: "attic", object: "suitcase", need: null, split: holdout43}
+  - {text: "Bring me the fly swatter from the patio, there's a wasp in here.", level: 2, steps: "nav patio, bring fly swatter", location: "patio", object: "fly swatter", need: null, split: holdout43}
+  - {text: "Get the blue cushion from the sofa.", level: 2, steps: "nav sofa, take cushion", location: "sofa", object: "cushion", need: null, split: holdout43}
+  - {text: "Go to the dining room and fetch the salt shaker, we're about to eat.", level: 2, steps: "nav dining room, bring salt shaker", location: "dining room", object: "salt shaker", need: null, split: holdout43}
+  - {text: "Find the TV remote in the den.", level: 2, steps: "nav den, find tv remote", location: "den", object: "tv remote", need: null, split: holdout43}
+  - {text: "Grab my sneakers from the closet.", level: 2, steps: "nav closet, take sneaker", location: "closet", object: "sneaker", need: null, split: holdout43}
+  - {text: "Bring me a biro, please.", level: 3, steps: "bring biro", location: null, object: "biro", need: null, split: holdout43}
+  - {text: "Could you fetch my slippers? My feet are freezing.", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout43}
+  - {text: "Find my phone.", level: 3, steps: "find phone", location: null, object: "phone", need: null, split: holdout43}
+  - {text: "Pick up that sock, please.", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout43}
+  - {text: "Bring the washing basket to the laundry.", level: 3, steps: "bring washing basket > laundry", location: null, object: "washing basket", need: null, split: holdout43}
+  - {text: "Fetch the newspaper.", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout43}
+  - {text: "Hand me the tissues.", level: 3, steps: "bring tissue", location: null, object: "tissue", need: null, split: holdout43}
+  - {text: "Look for the car keys, I'm running late.", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout43}
+  - {text: "Grab the umbrella, it's bucketing down.", level: 3, steps: "take umbrella", location: null, object: "umbrella", need: null, split: holdout43}
+  - {text: "Please bring a stubby to the deck.", level: 3, steps: "bring stubby > deck", location: null, object: "stubby", need: null, split: holdout43}
+  - {text: "Can you get the mail?", level: 3, steps: "take mail", location: null, object: "mail", need: null, split: holdout43}
+  - {text: "Give me the sellotape.", level: 3, steps: "bring sellotape", location: null, object: "sellotape", need: null, split: holdout43}
+  - {text: "Locate the dummy, the baby won't settle.", level: 3, steps: "find dummy", location: null, object: "dummy", need: null, split: holdout43}
+  - {text: "Bring the drill to the shed.", level: 3, steps: "bring drill > shed", location: null, object: "drill", need: null, split: holdout43}
+  - {text: "Fetch me a jumper, would you?", level: 3, steps: "bring jumper", location: null, object: "jumper", need: null, split: holdout43}
+  - {text: "Search for the TV guide.", level: 3, steps: "find tv guide", location: null, object: "tv guide", need: null, split: holdout43}
+  - {text: "Bring my laptop to the study, thanks.", level: 3, steps: "bring laptop > study", location: null, object: "laptop", need: null, split: holdout43}
+  - {text: "Hand me a spanner, mate.", level: 3, steps: "bring spanner", location: null, object: "spanner", need: null, split: holdout43}
+  - {text: "Please fetch two coasters.", level: 3, steps: "bring coaster", location: null, object: "coaster", need: null, split: holdout43}
+  - {text: "Find the cat's brush, it's shedding everywhere.", level: 3, steps: "find brush", location: null, object: "brush", need: null, split: holdout43}
+  - {text: "I'm absolutely parched.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout43}
+  - {text: "I'm starving, I skipped lunch.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout43}
+  - {text: "I'm knackered, I could do with a nap.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout43}
+  - {text: "My hands feel grimy after gardening.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout43}
+  - {text: "I'm soaked through from the rain.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout43}
+  - {text: "Grandad says he's feeling chilly.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout43}
+  - {text: "I'd like to read for a bit.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout43}
+  - {text: "I want to listen to some music.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout43}
+  - {text: "I feel like making a coffee.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout43}
+  - {text: "I want to watch the footy tonight.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout43}
+  - {text: "I need to ring my sister.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout43}
+  - {text: "The kids want to play a game.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout43}
+  - {text: "I want to write a shopping list.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout43}
+  - {text: "Oh no, I've spilled coffee everywhere.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout43}
+  - {text: "It's pitch dark in here.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout43}
+  - {text: "I need to hang a picture and knock a nail in.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout43}
+  - {text: "I've got to measure the window for blinds.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout43}
+  - {text: "I've got too much shopping to carry in one go.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout43}
+  - {text: "We've got people over and I need to serve the drinks.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout43}
+  - {text: "My son has to staple his project together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout43}
+  - {text: "...", reject: EMPTY, split: holdout43}
+  - {text: "Umm, err.", reject: EMPTY, split: holdout43}
+  - {text: "Good morning, robot!", reject: NONSENSE, split: holdout43}
+  - {text: "Our team won the grand final last night.", reject: NONSENSE, split: holdout43}
+  - {text: "qwfp zxcv blorp", reject: NONSENSE, split: holdout43}
+  - {text: "Water the tomato plants on the balcony.", reject: UNKNOWN_ACTION, split: holdout43}
+  - {text: "Hang the washing out on the line, it's sunny.", reject: UNKNOWN_ACTION, split: holdout43}
+  - {text: "Iron my shirt for tomorrow, please.", reject: UNKNOWN_ACTION, split: holdout43}
+  - {text: "What's the weather doing tomorrow?", reject: QUESTION, split: holdout43}
+  - {text: "Is the back door locked?", reject: QUESTION, split: holdout43}
+  - {text: "How long until you're fully charged?", reject: QUESTION, split: holdout43}
+  - {text: "Don't go into the nursery, the baby's sleeping.", reject: NEGATION, split: holdout43}
+  - {text: "Please don't touch my laptop.", reject: NEGATION, split: holdout43}
+  - {text: "Find Grandma, she's somewhere in the garden.", reject: OUT_OF_SCOPE, split: holdout43}
+  - {text: "Put the milk back in the fridge.", reject: OUT_OF_SCOPE, split: holdout43}
+  - {text: "Take me to the toilet.", reject: OUT_OF_SCOPE, split: holdout43}
+  - {text: "Please fetch me.", reject: MISSING_TARGET, split: holdout43}
+  - {text: "Go to", reject: MISSING_TARGET, split: holdout43}
+  - {text: "Right, so when you get a moment, and there's no rush really, I'd like you to go through to the kitchen, have a look around the counters near the kettle and the toaster, and if you can't see my blue travel mug there then check the dish rack and the drawer by the sink, and if it's not there either try the lounge room or maybe the car, I might have left it there on Tuesday.", reject: TOO_LONG, split: holdout43}
+  - {text: "Okay listen, before the in-laws turn up this arvo I need you to go to the garage and find the folding chairs, then go to the shed for the esky, then bring the big tongs from the kitchen drawer, then check the pantry for serviettes and paper plates, and after that go out to the backyard and wait by the barbie until I tell you what to do next, alright?", reject: TOO_LONG, split: holdout43}
+# holdout44: written blind, 100 documentation and test-plan examples. First look, with the parser of
+# commit a2d271b: 100/100. Its failures were then read (none): no longer blind.
+  - {text: "Go to the laundry room.", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout44}
+  - {text: "Please head over to the garage.", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout44}
+  - {text: "Navigate to the dining room.", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout44}
+  - {text: "Make your way to the porch.", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout44}
+  - {text: "Drive to the study, then to the hallway.", level: 1, steps: "nav study, nav hallway", location: "study", object: null, need: null, split: holdout44}
+  - {text: "Move to the pantry.", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout44}
+  - {text: "Could you go to the attic, please?", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout44}
+  - {text: "Head to the bathroom and then on to the nursery.", level: 1, steps: "nav bathroom, nav nursery", location: "bathroom", object: null, need: null, split: holdout44}
+  - {text: "Proceed to the conservatory.", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout44}
+  - {text: "Return to the living room.", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout44}
+  - {text: "Go to the kitchen counter.", level: 1, steps: "nav kitchen counter", location: "kitchen counter", object: null, need: null, split: holdout44}
+  - {text: "Visit the basement, the garage and then the shed.", level: 1, steps: "nav basement, nav garage, nav shed", location: "basement", object: null, need: null, split: holdout44}
+  - {text: "Roll over to the sofa.", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout44}
+  - {text: "Drive over to the utility room.", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout44}
+  - {text: "Please go to the balcony first and afterwards to the office.", level: 1, steps: "nav balcony, nav office", location: "balcony", object: null, need: null, split: holdout44}
+  - {text: "I'd like you to go to the playroom.", level: 1, steps: "nav playroom", location: "playroom", object: null, need: null, split: holdout44}
+  - {text: "Move over to the fridge.", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout44}
+  - {text: "Go to the garden, then the patio, then back to the kitchen.", level: 1, steps: "nav garden, nav patio, nav kitchen", location: "garden", object: null, need: null, split: holdout44}
+  - {text: "Please navigate to the entrance hall.", level: 1, steps: "nav entrance hall", location: "entrance hall", object: null, need: null, split: holdout44}
+  - {text: "Travel to the cellar.", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout44}
+  - {text: "Go to the garage and fetch the tape measure.", level: 2, steps: "nav garage, bring tape measure", location: "garage", object: "tape measure", need: null, split: holdout44}
+  - {text: "Locate the hole punch on the desk.", level: 2, steps: "nav desk, find hole punch", location: "desk", object: "hole punch", need: null, split: holdout44}
+  - {text: "Grab the charger from the bedroom.", level: 2, steps: "nav bedroom, take charger", location: "bedroom", object: "charger", need: null, split: holdout44}
+  - {text: "Look for my glasses in the study.", level: 2, steps: "nav study, find glasses", location: "study", object: "glasses", need: null, split: holdout44}
+  - {text: "Head to the pantry and bring me a tin of beans.", level: 2, steps: "nav pantry, bring tin of beans", location: "pantry", object: "tin of beans", need: null, split: holdout44}
+  - {text: "Search the attic for the lantern.", level: 2, steps: "nav attic, find lantern", location: "attic", object: "lantern", need: null, split: holdout44}
+  - {text: "Pick up the towel in the bathroom.", level: 2, steps: "nav bathroom, take towel", location: "bathroom", object: "towel", need: null, split: holdout44}
+  - {text: "Go to the kitchen and get the cutting board.", level: 2, steps: "nav kitchen, take cutting board", location: "kitchen", object: "cutting board", need: null, split: holdout44}
+  - {text: "Could you fetch the laptop from the office?", level: 2, steps: "nav office, bring laptop", location: "office", object: "laptop", need: null, split: holdout44}
+  - {text: "Get my phone from the nightstand.", level: 2, steps: "nav nightstand, take phone", location: "nightstand", object: "phone", need: null, split: holdout44}
+  - {text: "Find the vacuum cleaner in the closet.", level: 2, steps: "nav closet, find vacuum cleaner", location: "closet", object: "vacuum cleaner", need: null, split: holdout44}
+  - {text: "Go into the shed and bring back the hedge trimmer.", level: 2, steps: "nav shed, bring hedge trimmer", location: "shed", object: "hedge trimmer", need: null, split: holdout44}
+  - {text: "Please go to the fridge and bring me a bottle of milk.", level: 2, steps: "nav fridge, bring bottle of milk", location: "fridge", object: "bottle of milk", need: null, split: holdout44}
+  - {text: "Look for the remote control on the sofa.", level: 2, steps: "nav sofa, find remote control", location: "sofa", object: "remote control", need: null, split: holdout44}
+  - {text: "Take the woollen blanket from the living room.", level: 2, steps: "nav living room, take blanket", location: "living room", object: "blanket", need: null, split: holdout44}
+  - {text: "Fetch the dustpan from the utility room.", level: 2, steps: "nav utility room, bring dustpan", location: "utility room", object: "dustpan", need: null, split: holdout44}
+  - {text: "Go to the bookshelf and find the atlas.", level: 2, steps: "nav bookshelf, find atlas", location: "bookshelf", object: "atlas", need: null, split: holdout44}
+  - {text: "In the bathroom, grab the hairdryer.", level: 2, steps: "nav bathroom, take hairdryer", location: "bathroom", object: "hairdryer", need: null, split: holdout44}
+  - {text: "Go to the office and bring me the stapler and the paper clips.", level: 2, steps: "nav office, bring stapler, bring paper clip", location: "office", object: "stapler", need: null, split: holdout44}
+  - {text: "Search the garage for the pliers.", level: 2, steps: "nav garage, find pliers", location: "garage", object: "pliers", need: null, split: holdout44}
+  - {text: "Bring me the newspaper.", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout44}
+  - {text: "Fetch my wallet, please.", level: 3, steps: "bring wallet", location: null, object: "wallet", need: null, split: holdout44}
+  - {text: "Can you find the flashlight?", level: 3, steps: "find flashlight", location: null, object: "flashlight", need: null, split: holdout44}
+  - {text: "Pick up that sock.", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout44}
+  - {text: "Grab the screwdriver.", level: 3, steps: "take screwdriver", location: null, object: "screwdriver", need: null, split: holdout44}
+  - {text: "Hand me the phone charger.", level: 3, steps: "bring phone charger", location: null, object: "phone charger", need: null, split: holdout44}
+  - {text: "Locate the passport.", level: 3, steps: "find passport", location: null, object: "passport", need: null, split: holdout44}
+  - {text: "Deliver the parcel to the office.", level: 3, steps: "bring parcel > office", location: null, object: "parcel", need: null, split: holdout44}
+  - {text: "Bring the dirty plates to the kitchen.", level: 3, steps: "bring plate > kitchen", location: null, object: "plate", need: null, split: holdout44}
+  - {text: "Look for the spare batteries.", level: 3, steps: "find battery", location: null, object: "battery", need: null, split: holdout44}
+  - {text: "Could you give me a fork?", level: 3, steps: "bring fork", location: null, object: "fork", need: null, split: holdout44}
+  - {text: "Search for the missing earring.", level: 3, steps: "find earring", location: null, object: "earring", need: null, split: holdout44}
+  - {text: "Pick up the toy car.", level: 3, steps: "take toy car", location: null, object: "toy car", need: null, split: holdout44}
+  - {text: "Fetch the blue notebook and bring it to the study.", level: 3, steps: "bring notebook > study", location: null, object: "notebook", need: null, split: holdout44}
+  - {text: "Bring a pillow to the guest room.", level: 3, steps: "bring pillow > guest room", location: null, object: "pillow", need: null, split: holdout44}
+  - {text: "Grab my sunglasses.", level: 3, steps: "take sunglasses", location: null, object: "sunglasses", need: null, split: holdout44}
+  - {text: "Bring me a bottle of water.", level: 3, steps: "bring bottle of water", location: null, object: "bottle of water", need: null, split: holdout44}
+  - {text: "Deliver these letters to the hallway.", level: 3, steps: "bring letter > hallway", location: null, object: "letter", need: null, split: holdout44}
+  - {text: "Bring me the salt and the pepper.", level: 3, steps: "bring salt, bring pepper", location: null, object: "salt", need: null, split: holdout44}
+  - {text: "Find the tape measure and then the spirit level.", level: 3, steps: "find tape measure, find spirit level", location: null, object: "tape measure", need: null, split: holdout44}
+  - {text: "I'm absolutely starving.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout44}
+  - {text: "I could really use something to drink.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout44}
+  - {text: "I'd like to have my breakfast now.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout44}
+  - {text: "I'm about to start cooking dinner.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout44}
+  - {text: "I want to brew some tea.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout44}
+  - {text: "I need something to cut this ribbon with.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout44}
+  - {text: "I have to write a shopping list.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout44}
+  - {text: "I need to tape this torn page back together.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout44}
+  - {text: "Oops, I knocked over my coffee and it's all over the table.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout44}
+  - {text: "My hands are sticky after baking.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout44}
+  - {text: "I've just stepped out of the shower and I'm dripping wet.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout44}
+  - {text: "I'm so tired I could sleep for a week.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout44}
+  - {text: "It's chilly in this room.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout44}
+  - {text: "I can't see a thing since the power went out.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout44}
+  - {text: "The match is about to start and I want to watch it on TV.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout44}
+  - {text: "I need to call the plumber.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout44}
+  - {text: "The cabinet hinge is wobbly and needs a screw tightened.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout44}
+  - {text: "I have to drill a few holes to hang the shelf.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout44}
+  - {text: "I need to measure the window for new curtains.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout44}
+  - {text: "Our guests are here and I need to serve them drinks.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout44}
+  - {text: "...", reject: EMPTY, split: holdout44}
+  - {text: "uh, hmm", reject: EMPTY, split: holdout44}
+  - {text: "blorf znik wubba tala", reject: NONSENSE, split: holdout44}
+  - {text: "My grandmother used to live in Leeds.", reject: NONSENSE, split: holdout44}
+  - {text: "Vacuum the hallway carpet.", reject: UNKNOWN_ACTION, split: holdout44}
+  - {text: "Iron my shirts for tomorrow.", reject: UNKNOWN_ACTION, split: holdout44}
+  - {text: "Close the curtains in the bedroom.", reject: UNKNOWN_ACTION, split: holdout44}
+  - {text: "Where did I leave my umbrella?", reject: QUESTION, split: holdout44}
+  - {text: "What is on the calendar for tomorrow?", reject: QUESTION, split: holdout44}
+  - {text: "Is the oven still switched on?", reject: QUESTION, split: holdout44}
+  - {text: "Don't fetch the scissors from the drawer.", reject: NEGATION, split: holdout44}
+  - {text: "Never go into the nursery while the baby is asleep.", reject: NEGATION, split: holdout44}
+  - {text: "Go and find Grandpa in the garden.", reject: OUT_OF_SCOPE, split: holdout44}
+  - {text: "Count the chairs in the dining room.", reject: OUT_OF_SCOPE, split: holdout44}
+  - {text: "Take me to the laundry room.", reject: OUT_OF_SCOPE, split: holdout44}
+  - {text: "Place the vase on the windowsill.", reject: OUT_OF_SCOPE, split: holdout44}
+  - {text: "Please head to", reject: MISSING_TARGET, split: holdout44}
+  - {text: "Pick up", reject: MISSING_TARGET, split: holdout44}
+  - {text: "So this morning I was thinking that since my in-laws are coming over this weekend and the house is a complete mess, it would be great if you could possibly go to the kitchen first, then maybe check the living room for any stray toys, and after that, if you have time and the battery is fine, bring me the vacuum cleaner from the garage, although honestly I am not sure it even works anymore.", reject: TOO_LONG, split: holdout44}
+  - {text: "Okay, listen carefully, because I only want to say this once: after lunch, when the kids are finally asleep and the dishwasher has finished its cycle, I would like you to wander over to the study, look around for the old photo album that my mother gave us years ago, which might be on the top shelf or maybe in a box under the desk, and then bring it to me in the conservatory.", reject: TOO_LONG, split: holdout44}

@@ -98,10 +98,25 @@ def _request_unpunctuated(doc: Doc, tok: Token, start: int) -> bool:
             and (after.lower_ in {"it", "them", "me", "us", "the", "my", "a"}))
 
 
+def _is_after_s(pos: Token, span: Span) -> bool:
+    """Whether the "'s" tagged a possessive is "is": no noun follows it as the possessed thing
+    ("the postman's due any minute"; not "the cat's ball", "the cat's red ball")."""
+    after = [t for t in span if t.i > pos.i]
+    if not after:
+        return False
+    if after[0].pos_ in {"NOUN", "PROPN"}:
+        return False
+    return not (after[0].pos_ == "ADJ" and len(after) > 1 and after[1].pos_ in {"NOUN", "PROPN"})
+
+
 def inherit_verbs(clauses: list[Clause]) -> list[Clause]:
     """A verbless clause takes the verb of the clause before it ("go to X and then the office")."""
     previous: Clause | None = None
     for clause in clauses:
+        if (previous is not None and clause.kind == "command" and clause.verb is None and clause.span is not None
+                and any(t.tag_ == "POS" and _is_after_s(t, clause.span) for t in clause.span)):
+            clause.kind = "statement"  # "go to the hall, the postman's due any minute": 's is "is"
+            continue
         if (previous is not None and clause.kind == "command" and not clause.negated and clause.verb in {None, "be"}
                 and all((p.head_pos == "ADJ" and p.kind is None)
                         or (p.role == "indefinite" and previous.verb_class is VerbClass.NAVIGATE) for p in clause.phrases)):

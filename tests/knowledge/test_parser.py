@@ -714,6 +714,7 @@ def test_how_things_are_after_a_step_and_getting_oneself_somewhere(parser: Comma
         ("kindly do the needful and bring my specs", [s.format("specs") for s in FETCH]),
         ("Robot plese go to the office", ["navigate:office"]),
         ("go to the kitchen and is there a mug?", ["navigate:kitchen"]),  # the question asks nothing to do
+        ("Go to the hall, the postman's due any minute.", ["navigate:hall"]),  # 's is "is": no step
     ],
 )
 def test_emotion_pauses_and_englishes_of_the_world(parser: CommandParser, command: str, steps: list[str]) -> None:
