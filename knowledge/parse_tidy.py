@@ -116,7 +116,9 @@ _TRAIL = re.compile(
     r"if you can|if you could|if possible|when you can|when you get a chance|ok|okay|"
     r"would you|will you|could you|can you|would you mind|would ya|will ya|yeah|"
     r"i think|i reckon|i guess|innit|cheers|thank you so much|thank you very much|thanks so much|thanks a lot|"
-    r"many thanks|ta|real quick|no rush|no hurry|take your time|(?:and )?don't be (?:too )?long|(?:as )?(?:quick|fast|soon) as you can|fast|on the double|(?:and )?be quick(?: about it)?|(?:and )?hurry(?: up)?|(?:and )?be careful(?: with it)?|chop chop)"
+    r"many thanks|ta|real quick|no rush|no hurry|take your time|(?:and )?don't be (?:too )?long"
+    r"|(?:as )?(?:quick|fast|soon) as you can|fast|on the double|(?:and )?be quick(?: about it)?|(?:and )?hurry(?: up)?"
+    r"|(?:and )?be careful(?: with it)?|chop chop)"
     # a word of address only after a comma: "bring the jar of honey" keeps its honey
     r"|(?:,|(?<=please)|(?<=thanks))\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|"
     r"sunshine|darling|eh|alright|lad|lass|son|kiddo|hun|hon|babe|bro|dude|sir|madam|ma'am|young man|young lady|my dear"
