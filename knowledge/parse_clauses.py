@@ -24,7 +24,7 @@ from knowledge import rejections
 from knowledge.lexicon import Lexicon
 from knowledge.parse_phrases import Phrase, PhraseReader, after_a_hyphen
 from knowledge.parse_vocabulary import Vocabulary
-from knowledge.verb_classes import ACTION_CLASSES, VERB_LEXICON, VerbClass, VerbClassifier
+from knowledge.verb_classes import ACTION_CLASSES, THING_CLASSES, VERB_LEXICON, VerbClass, VerbClassifier
 
 _STATEMENT_OPENERS = frozenset({"i", "we", "i'm", "im", "my", "our", "it", "it's", "there", "everything", "oops", "ugh"})
 _ASKING_VERBS = frozenset({"tell", "know", "ask", "explain", "wonder"})
@@ -328,7 +328,7 @@ class ClauseReader:
         if not negated and verb == "let" and i + 2 < len(tokens) and tokens[i + 1].lower_ in {"'s", "us"}:
             # "let's go to the kitchen" asks errand to go; "let's put the kettle on" states a wish
             following = self._verbs.listed(tokens[i + 2].lemma_.lower())
-            if following not in {VerbClass.NAVIGATE, VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING}:
+            if following not in ACTION_CLASSES:
                 return Clause(None, None, kind="statement", span=span)
             i, verb_tok = i + 2, tokens[i + 2]
             verb, listed = verb_tok.lemma_.lower(), following
@@ -371,7 +371,7 @@ class ClauseReader:
         # "go get the soap": the motion verb gives way to the action verb that follows it
         if verb_class is VerbClass.NAVIGATE and rest and rest[0].pos_ == "VERB":
             following = self._verbs.listed(rest[0].lemma_.lower())
-            if following in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING}:
+            if following in THING_CLASSES:
                 # "go get the soap" is a fetch: going to take something means bringing it back
                 if following is VerbClass.TAKE:
                     following = VerbClass.BRING

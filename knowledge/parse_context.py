@@ -17,7 +17,7 @@ from knowledge import parse_rules as rules
 from knowledge.parse_clauses import Clause, ClauseReader
 from knowledge.parse_phrases import Phrase
 from knowledge.parse_vocabulary import PLACE_KINDS, THING_KINDS, Vocabulary
-from knowledge.verb_classes import VerbClass
+from knowledge.verb_classes import THING_CLASSES, VerbClass
 
 
 def with_antecedent(reader: ClauseReader, commands: list[Clause], clauses: list[Clause], label_at: dict[int, Span],
@@ -25,12 +25,12 @@ def with_antecedent(reader: ClauseReader, commands: list[Clause], clauses: list[
     """'my mobile's on the nightstand, bring it here': "it" in the first command that takes a
     thing names the thing a clause before it spoke of, and where that thing is becomes the place
     to look ("go to the couch, the remote should be there, and hand it to me")."""
-    at = next((k for k, c in enumerate(commands) if c.verb_class in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING}), 0)
+    at = next((k for k, c in enumerate(commands) if c.verb_class in THING_CLASSES), 0)
     first = commands[at]
     if first.span is None:
         return commands
     anaphor = next((p for p in first.phrases if p.role == "anaphor" and p.prep in {None, "for"}), None)
-    if anaphor is None and first.verb_class in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING} and not any(
+    if anaphor is None and first.verb_class in THING_CLASSES and not any(
             p.role in {"thing", "indefinite", "person"} and p.prep is None for p in first.phrases):
         # "me need the ladder, you bring": the thing left unsaid is "it"
         anaphor = Phrase("it", None, first.span.end, first.span.end, role="anaphor")
@@ -81,7 +81,7 @@ def with_place_after(reader: ClauseReader, commands: list[Clause], clauses: list
         if at is None:
             continue
         last = commands[at]
-        if last.verb_class not in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING} or any(
+        if last.verb_class not in THING_CLASSES or any(
                 p.prep in rules.PLACE_PREPOSITIONS and p.role == "thing" for p in last.phrases):
             continue
         tokens = [t for t in clause.span if not t.is_punct]
@@ -134,7 +134,7 @@ def with_heading_place(commands: list[Clause], clauses: list[Clause]) -> list[Cl
     said_as_place = heading.unknown_noun and heading.prep in rules.PLACE_PREPOSITIONS  # "in the scullery, find the mug"
     if heading.role != "thing" or not (heading.kind in PLACE_KINDS or said_as_place):
         return commands
-    if command.verb_class not in {VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING} or any(
+    if command.verb_class not in THING_CLASSES or any(
             p.prep in rules.PLACE_PREPOSITIONS for p in command.phrases):
         return commands
     where = dataclasses.replace(heading, prep="in")

@@ -16,14 +16,12 @@ from __future__ import annotations
 
 import dataclasses
 
-import numpy as np
-
 from executive.protocols import Knowledge
 from knowledge import parse_rules as rules
 from knowledge.lexicon import Lexicon
 from knowledge.parse_clauses import Clause
 from knowledge.parse_phrases import Phrase, singular
-from knowledge.parse_vocabulary import PLACE_KINDS
+from knowledge.parse_vocabulary import PLACE_KINDS, THING_KINDS
 from knowledge.verb_classes import VerbClass
 
 # WordNet hypernyms (within WORDNET_DEPTH levels of the first WORDNET_SENSES relatives) that make a
@@ -88,11 +86,11 @@ class FragmentReader:
     def kind_of(self, phrase: Phrase) -> str | None:
         """"place", "thing" or None for a noun phrase of a fragment."""
         if phrase.kind is not None:
-            return "place" if phrase.kind in PLACE_KINDS else "thing" if phrase.kind in {"object", "category"} else None
+            return "place" if phrase.kind in PLACE_KINDS else "thing" if phrase.kind in THING_KINDS else None
         if phrase.place_like:
             return "place"
         head = phrase.text.split()[-1]
-        by_wordnet = self._by_wordnet(phrase.text) or self._by_wordnet(head) or self._by_wordnet(singular(head))
+        by_wordnet = next(filter(None, map(self._by_wordnet, dict.fromkeys((phrase.text, head, singular(head))))), None)
         scores = self._by_embedding(phrase.text)
         best = max(scores, key=scores.__getitem__)
         if by_wordnet is not None:

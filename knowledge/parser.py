@@ -235,7 +235,7 @@ class CommandParser:
         the bathroom", "water bottle please"); never a verb with its object ("water the plants")."""
         if error.code not in {"UNKNOWN_ACTION", "NONSENSE"} or clause is None or clause.span is None:
             return None
-        tokens = [t for t in clause.span if not t.is_punct and t.lower_ not in {"please", "pls"}]
+        tokens = [t for t in clause.span if not t.is_punct and t.lower_ != "please"]  # (tidying made "pls" please)
         if not tokens:
             return None
         first, following = tokens[0], tokens[1] if len(tokens) > 1 else None

@@ -33,6 +33,7 @@ class VerbClass(enum.Enum):
 
 
 ACTION_CLASSES = (VerbClass.NAVIGATE, VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING)
+THING_CLASSES = frozenset({VerbClass.FIND, VerbClass.TAKE, VerbClass.BRING})  # the actions done to a thing
 
 VERB_LEXICON: dict[VerbClass, frozenset[str]] = {
     VerbClass.NAVIGATE: frozenset(
