@@ -53,8 +53,11 @@ def split_clauses(doc: Doc, label_at: dict[int, Span]) -> list[Span]:
         if (tok.lower_ == "so" and tok.i > start and tok.i + 1 < len(doc) and doc[tok.i + 1].tag_ == "VB"
                 and doc[tok.i - 1].pos_ in {"NOUN", "PROPN", "ADV", "ADJ"}):
             breaking = True  # "I'm off to work soon so fetch my briefcase" (not "I'd so love to ...")
-        if tok.lower_ == "next" and tok.i + 1 < len(doc) and doc[tok.i + 1].lower_ == "to":
-            breaking = False
+        if tok.lower_ == "next" and ((tok.i + 1 < len(doc) and doc[tok.i + 1].lower_ == "to")
+                                     or (tok.i > 0 and doc[tok.i - 1].tag_ in {"DT", "PRP$"})):
+            breaking = False  # "next to the sofa", "the next chapter"
+        if tok.lower_ in _TIME_PREPOSITIONS and tok.dep_ == "prep" and _a_time_after(tok, label_at):
+            breaking = False  # "before school", "since noon": when, not a clause of its own
         if tok.lower_ == "and" and 0 < tok.i and doc[tok.i - 1].lower_ in grammar.PRAISE and doc[tok.i - 1].pos_ == "ADJ":
             breaking = False  # "I'm nice and dry now", "lovely and warm": one state
         if not breaking and _request_unpunctuated(doc, tok, start):
@@ -69,6 +72,18 @@ def split_clauses(doc: Doc, label_at: dict[int, Span]) -> list[Span]:
     if start < len(doc):
         spans.append(doc[start:])
     return [s for s in spans if any(not t.is_punct for t in s)] or [doc[:]]
+
+
+_TIME_PREPOSITIONS = frozenset({"before", "since"})  # not "until": "go until the front door"
+
+
+def _a_time_after(prep: Token, label_at: dict[int, Span]) -> bool:
+    """Whether a preposition of time governs a bare noun phrase ("before school", "since lunch",
+    "before the weekend") rather than a clause ("before you go, ...") or a place errand knows,
+    which is a step of its own ("go to the kitchen before the office")."""
+    objects = [c for c in prep.children if c.dep_ == "pobj"]
+    return bool(objects) and all(o.pos_ in {"NOUN", "PROPN"} and o.i not in label_at
+                                 and not any(c.dep_ in {"nsubj", "relcl"} for c in o.children) for o in objects)
 
 
 def _demonstrative_that(doc: Doc, i: int) -> bool:

@@ -59,6 +59,15 @@ SITUATION_MARGIN = 0.15
 # match starts in five minutes" (0.73) against "the match ended in a draw" (0.59).
 STRONG_SITUATION_SIMILARITY = 0.65
 STRONG_SITUATION_MARGIN = 0.1
+# Something someone else did or does ("the kids came in from the garden with mud caked on their
+# palms", "my teenager never manages to get up in time") is mostly news or a habit ("my daughter
+# drew a lovely picture at school": 0.71, margin 0.11; "my sister makes great soup": 0.70, margin
+# 0.25); a need only when plainly a situation of one.
+OTHERS_SITUATION_SIMILARITY = 0.65
+OTHERS_SITUATION_MARGIN = 0.3
+# A remark with no verb errand reads ("filthy hands") is a need's situation only when plainly one.
+FRAGMENT_SITUATION_SIMILARITY = 0.6
+FRAGMENT_SITUATION_MARGIN = 0.3
 # A need label said as a predicate of something else ("my mouth feels *dry*") gives way to the
 # situation reading when that names another need with at least OVERRIDE_SIMILARITY and beats the
 # label's own need's situations by OVERRIDE_MARGIN ("dry" is drying; a dry mouth is thirst).
@@ -77,6 +86,7 @@ SPEAKER_SITUATION_LEAD = 0.05
 # is at least this similar to one of the need's labels.
 WANTED_ACTION_SIMILARITY = 0.6
 VERB_OVER_PHRASE_MARGIN = 0.15
+VERB_ALONE_DISCOUNT = 0.2
 LIGHT_VERBS = frozenset("get have make take give put keep let go come set".split())
 DRINK_SCORE = 0.7  # objects_for_need("thirst") score above which an object is a drink
 # A word with no label of its own whose WordNet relatives include a need label ("knackered" ->
@@ -213,22 +223,25 @@ class NeedReader:
                     return self._specialised(wanted[0], wanted[1], need)
                 return need
         self.prefetch([span], need_spans)
-        wanted = self.by_wanted_action(span)
+        wanted, by_verb = self._wanted_action(span)
         if wanted is not None:
-            return self._situation_over_action(span, wanted)
+            return self._situation_over_action(span, wanted, by_verb)
         if self._prototypes is not None:
             return self.by_situation(span)
         return self.need_in(span, inside) or self.by_similarity(span)
 
-    def _situation_over_action(self, span: Span, wanted: tuple[str, str, float]) -> tuple[str, str, float]:
+    def _situation_over_action(self, span: Span, wanted: tuple[str, str, float], by_verb: bool) -> tuple[str, str, float]:
         """The wanted action's need, unless the clause as a whole is clearly a situation of
         another need and at least as near to it: "I need to get it down on paper" is writing
-        (0.80), though "get it down on paper" alone is nearest to cutting (0.67)."""
+        (0.80), though "get it down on paper" alone is nearest to cutting (0.67). A need found by
+        the verb alone counts for less, as the verb's other senses are not weighed: "catch
+        something" is playing (0.83), "I have to catch a six a.m. flight" waking up (0.79)."""
         scores = self._situation_scores(span) if self._prototypes is not None else None
         if not scores:
             return wanted
         need, score, no_need = scores[0]
-        if (need != wanted[1] and score >= OVERRIDE_SIMILARITY and score >= wanted[2]
+        rival = wanted[2] - (VERB_ALONE_DISCOUNT if by_verb else 0.0)
+        if (need != wanted[1] and score >= OVERRIDE_SIMILARITY and score >= rival
                 and score - no_need >= SITUATION_MARGIN):
             return _said(span), need, round(score, 4)
         return wanted
@@ -238,11 +251,16 @@ class NeedReader:
         speaker wants to do, grounded on the need labels by embedding (the action as said and its
         verb alone, so an unusual verb is not outweighed by its object: "phone" is calling, whatever
         "the dentist" is about)."""
+        return self._wanted_action(span)[0]
+
+    def _wanted_action(self, span: Span) -> tuple[tuple[str, str, float] | None, bool]:
+        """``by_wanted_action``'s need, and whether it was found by the verb alone."""
         wanted = self._wanted_readings(span)
         if wanted is None:
-            return None
+            return None, False
         verb, phrase, readings = wanted
         best: tuple[str, str, float] | None = None
+        by_verb = False
         for n, reading in enumerate(readings):
             grounding = self._grounder.resolve(reading, ("need",))
             if grounding.ontology_class is not None:
@@ -259,7 +277,7 @@ class NeedReader:
             if (n > 0 and best is not None and best[1] != hit[0] and readings[0] == phrase
                     and hit[1] < 1.0 and hit[1] - best[2] < VERB_OVER_PHRASE_MARGIN):
                 continue
-            best = (phrase, hit[0], round(hit[1], 4))
+            best, by_verb = (phrase, hit[0], round(hit[1], 4)), reading != phrase
         if best is None:
             best = self._wanted_by_lexicon(verb, phrase)
             # A verb placed only through WordNet is weak evidence: a clear situation of the whole
@@ -267,8 +285,8 @@ class NeedReader:
             # is a kind of cut).
             situation = self.by_situation(span, speaker_tier=False) if best is not None else None
             if situation is not None and situation[1] != best[1]:
-                return situation
-        return self._specialised(verb, phrase, best) if best is not None else None
+                return situation, False
+        return (self._specialised(verb, phrase, best), by_verb) if best is not None else (None, False)
 
     def _specialised(self, action_verb: Token, phrase: str, found: tuple[str, str, float]) -> tuple[str, str, float]:
         """The need of a more specific action with the same verb, when the whole phrase is nearer
@@ -334,18 +352,32 @@ class NeedReader:
     def by_situation(self, span: Span, *, speaker_tier: bool = True) -> tuple[str, str, float] | None:
         """The need whose situation sentences the clause is most like, when clearly so (or, with
         ``speaker_tier``, less clearly but of the speaker: "my toes are numb")."""
-        if grammar.told_of_others(span) or grammar.all_is_well(span) or grammar.a_liking(span):
+        if grammar.all_is_well(span) or grammar.a_liking(span):
             return None
         scores = self._situation_scores(span)
         if not scores:
             return None
         need, score, no_need = scores[0]
+        if grammar.told_of_others(span):  # mostly news or habits, a need only when plainly one
+            plainly = score >= OTHERS_SITUATION_SIMILARITY and score - no_need >= OTHERS_SITUATION_MARGIN
+            return (_said(span), need, round(score, 4)) if plainly else None
         runner_up = scores[1][1] if len(scores) > 1 else -1.0
         clearly = score >= SITUATION_SIMILARITY and score - no_need >= SITUATION_MARGIN
         very_like = score >= STRONG_SITUATION_SIMILARITY and score - no_need >= STRONG_SITUATION_MARGIN  # on a shared topic
         of_the_speaker = (speaker_tier and score >= SPEAKER_SITUATION_SIMILARITY and score - no_need >= SPEAKER_SITUATION_MARGIN
                           and score - runner_up >= SPEAKER_SITUATION_LEAD and grammar.about_the_speaker(span))
         return (_said(span), need, round(score, 4)) if clearly or very_like or of_the_speaker else None
+
+    def by_fragment(self, span: Span) -> tuple[str, str, float] | None:
+        """The need a verbless remark is plainly a situation of ("filthy hands", "this room's like
+        an icebox"), held to more than a statement: greetings are verbless too ("good morning,
+        robot" is 0.65 like breakfast, with a margin of 0.27)."""
+        scores = self._situation_scores(span)
+        if not scores:
+            return None
+        need, score, no_need = scores[0]
+        plainly = score >= FRAGMENT_SITUATION_SIMILARITY and score - no_need >= FRAGMENT_SITUATION_MARGIN
+        return (_said(span), need, round(score, 4)) if plainly else None
 
     def _situation_scores(self, span: Span) -> list[tuple[str, float, float]] | None:
         """(need, best similarity, best no-need similarity) per need, best first."""

@@ -224,6 +224,10 @@ class CommandParser:
                 return self._steps.request(text, places if len(places) > 1 else bare[:1])
             if fragment is not None:  # one it has no label for, or a thing and its place: "charger, bedroom"
                 return self._steps.request(text, fragment)
+            if not statements and all(c.kind == "command" and c.verb is None for c in clauses):
+                remark = self._needs.by_fragment(doc[:])  # "filthy hands", "brr, like an icebox in here"
+                if remark is not None:
+                    return self._needs.request(text, *remark)
         if questions or text.strip().endswith("?"):
             raise rejections.question(text.strip())
         raise rejections.nonsense(text.strip())

@@ -98,3 +98,25 @@ def test_a_command_errand_cannot_do_is_still_refused_without_a_stated_need(parse
 def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, command: str, need: str) -> None:
     request = parser.parse(command)
     assert (request.level, request.need) == (4, need)
+
+
+@pytest.mark.parametrize(
+    ("command", "need"),
+    [("my son came in from the garden with muddy hands", "washing_hands"),  # someone else's, plainly a need
+     ("my husband never wakes up when his alarm goes off", "waking_up"),
+     ("muddy hands", "washing_hands"),  # a verbless remark, plainly a situation
+     ("ice-cold feet", "keeping_warm"),
+     ("I have to catch the first train tomorrow morning", "waking_up"),  # "catch" alone is playing
+     ("I want to talk to my brother", "calling"),
+     ("I'd love to hear my dad's voice", "calling")])
+def test_plain_situations_of_others_and_verbless_remarks(parser: CommandParser, command: str, need: str) -> None:
+    request = parser.parse(command)
+    assert (request.level, request.need) == (4, need)
+
+
+@pytest.mark.parametrize("remark", ["my brother cooks a lovely curry", "my granddaughter painted a lovely picture",
+                                    "good morning robot", "nice weather"])
+def test_news_habits_and_greetings_stay_no_need(parser: CommandParser, remark: str) -> None:
+    with pytest.raises(CommandError) as caught:
+        parser.parse(remark)
+    assert caught.value.code == "NONSENSE"

@@ -665,6 +665,9 @@ def test_quantities_new_ones_materials_and_parts_of_places(parser: CommandParser
         ("I'm off to work soon so fetch my mug from the office", ["navigate:office"] + [s.format("mug") for s in FETCH]),
         ("first go to the office, after that look for the mug", ["navigate:office", "search:mug", "approach:mug"]),
         ("Bring me the Band-Aids from the bathroom.", ["navigate:bathroom"] + [s.format("band-aid") for s in FETCH]),
+        ("bring me my mug before school", [s.format("mug") for s in FETCH]),  # when, not a second thing
+        ("go to the kitchen before the office", ["navigate:kitchen", "navigate:office"]),  # a place: a step
+        ("fetch the next mug from the office", ["navigate:office"] + [s.format("mug") for s in FETCH]),
     ],
 )
 def test_times_and_reasons_around_a_request(parser: CommandParser, command: str, steps: list[str]) -> None:
