@@ -56,6 +56,9 @@ def wanted_action(span: Span) -> tuple[Token, str] | None:
             frame = tok.head.head  # "I need to answer my emails and update a spreadsheet"
         if tok.dep_ == "relcl" and tok.head.lower_ in rules.INDEFINITES and tok.head.dep_ == "dobj":
             frame = tok.head.head  # "I need something to fry these onions in"
+        if (tok.dep_ == "relcl" and tok.head.lower_ == "nothing" and tok.head.dep_ == "dobj"
+                and tok.head.head.lemma_.lower() in {"have", "get"}):
+            frame = tok.head.head  # a lack is a want: "I've got nothing to write with"
         modal = any(c.lower_ in {"must", "should", "gotta"} and c.dep_ == "aux" for c in tok.children)
         suggested = tok.head.lemma_.lower() == "let" and any(c.dep_ == "nsubj" and c.lower_ in {"'s", "us"}
                                                               for c in tok.children)  # "let's brew some tea"

@@ -322,7 +322,11 @@ class NeedReader:
         readings = [phrase]
         # "work out", "hand out" mean more than the verb; a light verb alone means nothing ("get
         # the price tag off this jumper" is no "get something", hunger)
-        if not any(c.dep_ == "prt" for c in verb.children) and verb.lemma_.lower() not in LIGHT_VERBS:
+        # nor does the verb alone when the tool for doing it to a thing is wanted ("nothing to eat
+        # the broth with" is a spoon for soup, though "eat" is hunger's)
+        instrument = len(phrase.split()) > 2 and phrase.split()[-1] == "with"
+        if (not any(c.dep_ == "prt" for c in verb.children) and verb.lemma_.lower() not in LIGHT_VERBS
+                and not instrument):
             readings += [f"{verb.lemma_.lower()} something", verb.lemma_.lower()]
         return verb, phrase, list(dict.fromkeys(readings))
 

@@ -108,7 +108,9 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("ice-cold feet", "keeping_warm"),
      ("I have to catch the first train tomorrow morning", "waking_up"),  # "catch" alone is playing
      ("I want to talk to my brother", "calling"),
-     ("I'd love to hear my dad's voice", "calling")])
+     ("I'd love to hear my dad's voice", "calling"),
+     ("I've got nothing to write with", "writing"),  # a lack is a want
+     ("the soup's ready but I've got nothing to eat it with", "eating_soup")])  # the tool for it, not "eat"
 def test_plain_situations_of_others_and_verbless_remarks(parser: CommandParser, command: str, need: str) -> None:
     request = parser.parse(command)
     assert (request.level, request.need) == (4, need)
