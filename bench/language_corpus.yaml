@@ -5141,3 +5141,209 @@ commands:
   - {text: "Pick up", reject: MISSING_TARGET, split: holdout44}
   - {text: "So this morning I was thinking that since my in-laws are coming over this weekend and the house is a complete mess, it would be great if you could possibly go to the kitchen first, then maybe check the living room for any stray toys, and after that, if you have time and the battery is fine, bring me the vacuum cleaner from the garage, although honestly I am not sure it even works anymore.", reject: TOO_LONG, split: holdout44}
   - {text: "Okay, listen carefully, because I only want to say this once: after lunch, when the kids are finally asleep and the dishwasher has finished its cycle, I would like you to wander over to the study, look around for the old photo album that my mother gave us years ago, which might be on the top shelf or maybe in a box under the desk, and then bring it to me in the conservatory.", reject: TOO_LONG, split: holdout44}
+# holdout45: written blind, a family of five over an ordinary week, 55 of its 100 commands needs only hinted.
+# First look, with the parser of commit 0b07644 (and the same with 82b3036, this session's start):
+# L1 10/10, L2 10/10, L3 10/10, L4 39/55, rejections 14/15. Its failures were then read: no longer blind.
+  - {text: "go to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout45}
+  - {text: "head up to the landing, please", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout45}
+  - {text: "could you pop into the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout45}
+  - {text: "go to the nursery and then the bathroom", level: 1, steps: "nav nursery, nav bathroom", location: "nursery", object: null, need: null, split: holdout45}
+  - {text: "drive over to the patio", level: 1, steps: "nav patio", location: "patio", object: null, need: null, split: holdout45}
+  - {text: "move to the hallway", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout45}
+  - {text: "roll out into the garden and then over to the shed", level: 1, steps: "nav garden, nav shed", location: "garden", object: null, need: null, split: holdout45}
+  - {text: "nip up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout45}
+  - {text: "go to the kitchen, then the dining room, then the porch", level: 1, steps: "nav kitchen, nav dining room, nav porch", location: "kitchen", object: null, need: null, split: holdout45}
+  - {text: "make your way to Sam's bedroom", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout45}
+  - {text: "go to the garden and bring the watering can", level: 2, steps: "nav garden, bring watering can", location: "garden", object: "watering can", need: null, split: holdout45}
+  - {text: "find the hairbrush in the bathroom", level: 2, steps: "nav bathroom, find hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout45}
+  - {text: "grab the colouring books from the playroom", level: 2, steps: "nav playroom, take colouring book", location: "playroom", object: "colouring book", need: null, split: holdout45}
+  - {text: "go to the kitchen and fetch me the oven gloves", level: 2, steps: "nav kitchen, bring oven glove", location: "kitchen", object: "oven glove", need: null, split: holdout45}
+  - {text: "look for Grandpa's slippers under the bed", level: 2, steps: "nav bed, find slipper", location: "bed", object: "slipper", need: null, split: holdout45}
+  - {text: "get the sunscreen from the bathroom cabinet", level: 2, steps: "nav bathroom cabinet, take sunscreen", location: "bathroom cabinet", object: "sunscreen", need: null, split: holdout45}
+  - {text: "pick up the football from the lawn", level: 2, steps: "nav lawn, take football", location: "lawn", object: "football", need: null, split: holdout45}
+  - {text: "go to the garage and get the bike pump", level: 2, steps: "nav garage, take bike pump", location: "garage", object: "bike pump", need: null, split: holdout45}
+  - {text: "search the living room for the baby monitor", level: 2, steps: "nav living room, find baby monitor", location: "living room", object: "baby monitor", need: null, split: holdout45}
+  - {text: "bring a jar of honey from the pantry", level: 2, steps: "nav pantry, bring jar of honey", location: "pantry", object: "jar of honey", need: null, split: holdout45}
+  - {text: "bring me the baby's dummy", level: 3, steps: "bring dummy", location: null, object: "dummy", need: null, split: holdout45}
+  - {text: "fetch the nappy bag", level: 3, steps: "bring nappy bag", location: null, object: "nappy bag", need: null, split: holdout45}
+  - {text: "find my phone charger", level: 3, steps: "find phone charger", location: null, object: "phone charger", need: null, split: holdout45}
+  - {text: "pick up the Lego bricks, please", level: 3, steps: "take lego brick", location: null, object: "lego brick", need: null, split: holdout45}
+  - {text: "hand me the tissues", level: 3, steps: "bring tissue", location: null, object: "tissue", need: null, split: holdout45}
+  - {text: "give me the car keys", level: 3, steps: "bring car key", location: null, object: "car key", need: null, split: holdout45}
+  - {text: "bring the laundry basket up to the bedroom", level: 3, steps: "bring laundry basket > bedroom", location: null, object: "laundry basket", need: null, split: holdout45}
+  - {text: "bring the umbrella to the hallway", level: 3, steps: "bring umbrella > hallway", location: null, object: "umbrella", need: null, split: holdout45}
+  - {text: "look for the little one's teddy", level: 3, steps: "find teddy", location: null, object: "teddy", need: null, split: holdout45}
+  - {text: "could you grab my sunglasses?", level: 3, steps: "take sunglasses", location: null, object: "sunglasses", need: null, split: holdout45}
+  - {text: "Just back from my run and my mouth feels like sandpaper.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout45}
+  - {text: "Grandad's lips are cracked and he hasn't had a drop to drink all afternoon.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout45}
+  - {text: "My stomach has been rumbling since the school run.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout45}
+  - {text: "It's half past two, none of us has eaten a thing since seven this morning, the twins are whining and even Grandma keeps opening and closing the biscuit tin.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout45}
+  - {text: "We leave for school in twenty minutes and nobody has had their first meal of the day yet.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout45}
+  - {text: "I've ladled Grandma's homemade broth into a bowl but there's nothing to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout45}
+  - {text: "I'm about to start frying the onions for tonight's curry.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout45}
+  - {text: "Dad's got the recipe book open and the oven is heating up for the lasagne.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout45}
+  - {text: "The kettle has just boiled and Grandma is waiting for her afternoon cuppa.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout45}
+  - {text: "I can't face the school run without my morning caffeine.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout45}
+  - {text: "The price tag is still fastened to my son's new hoodie with that plastic thread.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout45}
+  - {text: "This birthday ribbon is far too long and I can't tear it.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout45}
+  - {text: "The school wants the permission slip signed and returned by Friday.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout45}
+  - {text: "Quick, I want to jot down the plumber's number before I forget it!", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout45}
+  - {text: "Our youngest wants to do a picture of the cat for Grandma's fridge.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout45}
+  - {text: "I've got the whole afternoon off and want to curl up with a good page-turner.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout45}
+  - {text: "I've printed twenty pages of my essay and they keep sliding apart; they need joining in the top corner.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout45}
+  - {text: "My band poster keeps peeling off the wall.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout45}
+  - {text: "I'm making a collage for Mum's birthday card and the cut-out flowers won't stay put.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout45}
+  - {text: "Oh no, the toddler has just knocked her juice all over the floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout45}
+  - {text: "Grandad's elbow caught his cup and there's tea dripping off the edge of the table.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout45}
+  - {text: "I've been repotting the tomatoes and my fingers are caked in compost.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout45}
+  - {text: "The kids have just been stroking the neighbour's chickens and lunch is on the table.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout45}
+  - {text: "I've just had garlic bread and my meeting starts in ten minutes; my breath is lethal.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout45}
+  - {text: "The twins are in their pyjamas but they've still got bits of toffee stuck in their teeth.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout45}
+  - {text: "I've just stepped out of the shower and I'm dripping all over the bathmat.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout45}
+  - {text: "Our son got caught in the downpour on his bike and is soaked to the skin.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout45}
+  - {text: "The baby keeps yawning.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout45}
+  - {text: "Grandad has been up since four and keeps nodding off mid-sentence.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout45}
+  - {text: "I have to be up at five tomorrow for the airport run.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout45}
+  - {text: "My daughter's got her exam at eight tomorrow morning and she never hears me shouting up the stairs.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout45}
+  - {text: "Boiler's packed in and I can see my breath.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout45}
+  - {text: "Grandma's hands are like ice and she's shivering under two cardigans.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout45}
+  - {text: "There's been a power cut and I can't see my hand in front of my face.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout45}
+  - {text: "The sun's gone down and we can't make out the path back to the house.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout45}
+  - {text: "The little ones are stuck indoors because of the rain and they're climbing the walls.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout45}
+  - {text: "Grandad wants to challenge the kids to a game after dinner.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout45}
+  - {text: "It's far too quiet in here, I fancy a bit of jazz.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout45}
+  - {text: "The match kicks off in five minutes!", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout45}
+  - {text: "The kids' favourite cartoon starts at four and they're already sitting cross-legged waiting for it.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout45}
+  - {text: "I have to ring the dentist to move the twins' check-up.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout45}
+  - {text: "I've got to send my boss the quarterly figures before noon.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout45}
+  - {text: "My son has spent all week on his history project and it has to be typed up and emailed to his teacher before midnight tonight.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout45}
+  - {text: "The cupboard door handle is hanging off by a single screw.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout45}
+  - {text: "A bolt has worked loose on the pushchair and the front wheel is wobbling.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout45}
+  - {text: "I've bought a lovely frame for the family photo but there's no nail in the wall yet.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout45}
+  - {text: "Dad's mounting the telly bracket and needs four holes in the brick wall.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout45}
+  - {text: "I'm putting up a curtain pole and the wall plugs need holes first.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout45}
+  - {text: "These fence planks are about a foot too long for the gap.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout45}
+  - {text: "I want to know whether the new sofa will fit through the front door.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout45}
+  - {text: "The kids want to check how much they've grown since Christmas.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout45}
+  - {text: "I've got all these toys to get upstairs and only two hands.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout45}
+  - {text: "Grandma's out picking apples off the old tree, her apron pockets are already stuffed full and there are loads more still to come down.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout45}
+  - {text: "The neighbours have just arrived for drinks and everyone's standing around empty-handed.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout45}
+  - {text: "Grandma's bridge club is here and the cake is sliced and ready to go round.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout45}
+  - {text: "Grandad used to build all his own furniture when he was young.", reject: NONSENSE, split: holdout45}
+  - {text: "The twins had pancakes every Sunday when we lived in Leeds.", reject: NONSENSE, split: holdout45}
+  - {text: "My daughter finally passed her driving test this morning.", reject: NONSENSE, split: holdout45}
+  - {text: "Grandma reckons this has been the wettest week of the summer.", reject: NONSENSE, split: holdout45}
+  - {text: "The baby took her first steps on the patio yesterday.", reject: NONSENSE, split: holdout45}
+  - {text: "erm...", reject: EMPTY, split: holdout45}
+  - {text: "mow the back lawn", reject: UNKNOWN_ACTION, split: holdout45}
+  - {text: "iron my school shirt for tomorrow", reject: UNKNOWN_ACTION, split: holdout45}
+  - {text: "what time does the school bus come?", reject: QUESTION, split: holdout45}
+  - {text: "is it going to rain this afternoon?", reject: QUESTION, split: holdout45}
+  - {text: "don't bring the muddy football into the living room", reject: NEGATION, split: holdout45}
+  - {text: "put the bowls on the dining table", reject: OUT_OF_SCOPE, split: holdout45}
+  - {text: "follow Grandma out to the garden", reject: OUT_OF_SCOPE, split: holdout45}
+  - {text: "could you go and fetch me", reject: MISSING_TARGET, split: holdout45}
+  - {text: "Right, so this morning has been absolutely chaotic because Grandma's train was delayed and the twins woke up at five and the teenager couldn't find her PE kit anywhere and then the dog was sick on the landing, so what I'd really like, if you don't mind terribly, is for you to go up to the bathroom and bring me the first aid kit from the cabinet under the sink please", reject: TOO_LONG, split: holdout45}
+# holdout46: written blind, a retired couple and their carer in a flat, plain and old-fashioned speech.
+# First look, with the parser of commit 0b07644 (and the same with 82b3036, this session's start):
+# L1 19/20, L2 18/20, L3 17/20, L4 24/25, rejections 14/15. Its failures were then read: no longer blind.
+  - {text: "Go through to the front room", level: 1, steps: "nav front room", location: "front room", object: null, need: null, split: holdout46}
+  - {text: "Would you pop along to the scullery, please", level: 1, steps: "nav scullery", location: "scullery", object: null, need: null, split: holdout46}
+  - {text: "Go... to... the... box room", level: 1, steps: "nav box room", location: "box room", object: null, need: null, split: holdout46}
+  - {text: "Off you go to the landing", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout46}
+  - {text: "Go to the kitchen and then on to the bathroom", level: 1, steps: "nav kitchen, nav bathroom", location: "kitchen", object: null, need: null, split: holdout46}
+  - {text: "Make your way to the larder", level: 1, steps: "nav larder", location: "larder", object: null, need: null, split: holdout46}
+  - {text: "Trundle over to the sideboard, there's a good chap", level: 1, steps: "nav sideboard", location: "sideboard", object: null, need: null, split: holdout46}
+  - {text: "Go into the hall, would you", level: 1, steps: "nav hall", location: "hall", object: null, need: null, split: holdout46}
+  - {text: "Nip into the conservatory for me, love", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout46}
+  - {text: "Go out onto the balcony and then come back to the front room", level: 1, steps: "nav balcony, nav front room", location: "balcony", object: null, need: null, split: holdout46}
+  - {text: "Move over to the window seat", level: 1, steps: "nav window seat", location: "window seat", object: null, need: null, split: holdout46}
+  - {text: "Can you go to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout46}
+  - {text: "Take yourself off to the bedroom", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout46}
+  - {text: "Go to the airing cupboard", level: 1, steps: "nav airing cupboard", location: "airing cupboard", object: null, need: null, split: holdout46}
+  - {text: "Shuffle along to the utility room and then the porch", level: 1, steps: "nav utility room, nav porch", location: "utility room", object: null, need: null, split: holdout46}
+  - {text: "Roll on into the study", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout46}
+  - {text: "Visit the pantry, then the kitchen, then the lounge", level: 1, steps: "nav pantry, nav kitchen, nav lounge", location: "pantry", object: null, need: null, split: holdout46}
+  - {text: "Go to the bureau", level: 1, steps: "nav bureau", location: "bureau", object: null, need: null, split: holdout46}
+  - {text: "Would you kindly proceed to the washroom", level: 1, steps: "nav washroom", location: "washroom", object: null, need: null, split: holdout46}
+  - {text: "Head off to the cloakroom", level: 1, steps: "nav cloakroom", location: "cloakroom", object: null, need: null, split: holdout46}
+  - {text: "Fetch my spectacles from the bedside table", level: 2, steps: "nav bedside table, bring spectacles", location: "bedside table", object: "spectacles", need: null, split: holdout46}
+  - {text: "Go to the scullery and bring me the tin opener", level: 2, steps: "nav scullery, bring tin opener", location: "scullery", object: "tin opener", need: null, split: holdout46}
+  - {text: "Find the wireless in the front room", level: 2, steps: "nav front room, find wireless", location: "front room", object: "wireless", need: null, split: holdout46}
+  - {text: "Get my dressing gown from the wardrobe", level: 2, steps: "nav wardrobe, take dressing gown", location: "wardrobe", object: "dressing gown", need: null, split: holdout46}
+  - {text: "Look for my hearing aid in the bathroom", level: 2, steps: "nav bathroom, find hearing aid", location: "bathroom", object: "hearing aid", need: null, split: holdout46}
+  - {text: "Pop into the larder and fetch a tin of pilchards", level: 2, steps: "nav larder, bring tin of pilchards", location: "larder", object: "tin of pilchards", need: null, split: holdout46}
+  - {text: "Grab the tea cosy from the kitchen", level: 2, steps: "nav kitchen, take tea cosy", location: "kitchen", object: "tea cosy", need: null, split: holdout46}
+  - {text: "Bring the pill organiser from the sideboard", level: 2, steps: "nav sideboard, bring pill organiser", location: "sideboard", object: "pill organiser", need: null, split: holdout46}
+  - {text: "Search the box room for the photo album", level: 2, steps: "nav box room, find photo album", location: "box room", object: "photo album", need: null, split: holdout46}
+  - {text: "Go to the dining room and pick up the footstool", level: 2, steps: "nav dining room, take footstool", location: "dining room", object: "footstool", need: null, split: holdout46}
+  - {text: "Could you fetch my walking stick from the hallway, please", level: 2, steps: "nav hallway, bring walking stick", location: "hallway", object: "walking stick", need: null, split: holdout46}
+  - {text: "Hand me the shoehorn from the hall stand", level: 2, steps: "nav hall stand, bring shoehorn", location: "hall stand", object: "shoehorn", need: null, split: holdout46}
+  - {text: "Locate the antimacassar in the front room", level: 2, steps: "nav front room, find antimacassar", location: "front room", object: "antimacassar", need: null, split: holdout46}
+  - {text: "Go to the airing cupboard and get the eiderdown", level: 2, steps: "nav airing cupboard, take eiderdown", location: "airing cupboard", object: "eiderdown", need: null, split: holdout46}
+  - {text: "Fetch the foot spa from the bathroom", level: 2, steps: "nav bathroom, bring foot spa", location: "bathroom", object: "foot spa", need: null, split: holdout46}
+  - {text: "There's a magnifying glass in the kitchen, bring it to me", level: 2, steps: "nav kitchen, bring magnifying glass", location: "kitchen", object: "magnifying glass", need: null, split: holdout46}
+  - {text: "Fetch the blood pressure monitor off the dresser", level: 2, steps: "nav dresser, bring blood pressure monitor", location: "dresser", object: "blood pressure monitor", need: null, split: holdout46}
+  - {text: "Get the thermos flask from the pantry", level: 2, steps: "nav pantry, take thermos flask", location: "pantry", object: "thermos flask", need: null, split: holdout46}
+  - {text: "Go into the conservatory and look for my secateurs", level: 2, steps: "nav conservatory, find secateurs", location: "conservatory", object: "secateurs", need: null, split: holdout46}
+  - {text: "Fetch my old brown slippers from under the bed", level: 2, steps: "nav bed, bring slipper", location: "bed", object: "slipper", need: null, split: holdout46}
+  - {text: "Fetch my spectacles", level: 3, steps: "bring spectacles", location: null, object: "spectacles", need: null, split: holdout46}
+  - {text: "Bring me the wireless, please", level: 3, steps: "bring wireless", location: null, object: "wireless", need: null, split: holdout46}
+  - {text: "Could you find my pension book", level: 3, steps: "find pension book", location: null, object: "pension book", need: null, split: holdout46}
+  - {text: "Pick up the ball of wool", level: 3, steps: "take ball of wool", location: null, object: "ball of wool", need: null, split: holdout46}
+  - {text: "Hand me the nutcracker", level: 3, steps: "bring nutcracker", location: null, object: "nutcracker", need: null, split: holdout46}
+  - {text: "Carry the teapot through to the scullery", level: 3, steps: "bring teapot > scullery", location: null, object: "teapot", need: null, split: holdout46}
+  - {text: "Fetch... my... cardigan... please", level: 3, steps: "bring cardigan", location: null, object: "cardigan", need: null, split: holdout46}
+  - {text: "Look for the television licence", level: 3, steps: "find television licence", location: null, object: "television licence", need: null, split: holdout46}
+  - {text: "Bring the hot water bottle to the bedroom", level: 3, steps: "bring hot water bottle > bedroom", location: null, object: "hot water bottle", need: null, split: holdout46}
+  - {text: "Grab the fly swatter, quick", level: 3, steps: "take fly swatter", location: null, object: "fly swatter", need: null, split: holdout46}
+  - {text: "Would you be a dear and fetch me the crossword", level: 3, steps: "bring crossword", location: null, object: "crossword", need: null, split: holdout46}
+  - {text: "Find the magnifier, would you", level: 3, steps: "find magnifier", location: null, object: "magnifier", need: null, split: holdout46}
+  - {text: "Pick up my walking frame", level: 3, steps: "take walking frame", location: null, object: "walking frame", need: null, split: holdout46}
+  - {text: "Deliver this letter to the hallway", level: 3, steps: "bring letter > hallway", location: null, object: "letter", need: null, split: holdout46}
+  - {text: "Hand me the bottle of linctus", level: 3, steps: "bring bottle of linctus", location: null, object: "bottle of linctus", need: null, split: holdout46}
+  - {text: "Fetch the shoe brush", level: 3, steps: "bring shoe brush", location: null, object: "shoe brush", need: null, split: holdout46}
+  - {text: "Search for my pocket watch", level: 3, steps: "find pocket watch", location: null, object: "pocket watch", need: null, split: holdout46}
+  - {text: "Bring me the two coasters", level: 3, steps: "bring coaster", location: null, object: "coaster", need: null, split: holdout46}
+  - {text: "Get the tea strainer", level: 3, steps: "take tea strainer", location: null, object: "tea strainer", need: null, split: holdout46}
+  - {text: "Fetch me my big woolly shawl", level: 3, steps: "bring shawl", location: null, object: "shawl", need: null, split: holdout46}
+  - {text: "I'm feeling the cold", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout46}
+  - {text: "It's pitch black in here, I can't see a thing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout46}
+  - {text: "Parched.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout46}
+  - {text: "I'm feeling a bit peckish", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout46}
+  - {text: "I'm ready for my breakfast now", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout46}
+  - {text: "I want to make us a brew", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout46}
+  - {text: "Oh dear, I've knocked my sherry over on the rug", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout46}
+  - {text: "My hands are all mucky from the potting", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout46}
+  - {text: "I need to clean my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout46}
+  - {text: "I've come in soaked from the rain", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout46}
+  - {text: "We've had the grandchildren round all afternoon and I'm quite worn out now, I think I'll need a good long lie down before supper", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout46}
+  - {text: "I need to be up at six for my hospital appointment", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout46}
+  - {text: "I'd like to do a spot of reading", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout46}
+  - {text: "I want to write a letter to our grandson", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout46}
+  - {text: "I ought to ring my sister", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout46}
+  - {text: "I fancy listening to a bit of music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout46}
+  - {text: "I'd like to watch television", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout46}
+  - {text: "The handle on the cupboard has come loose and needs screwing back on", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout46}
+  - {text: "I need to bang a nail in to hang the calendar", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout46}
+  - {text: "I want to measure the window for new curtains", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout46}
+  - {text: "I've a load of washing to carry and nothing to put it in", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout46}
+  - {text: "The neighbours have popped round and I need to hand round the drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout46}
+  - {text: "I need to cut this coupon out of the paper", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout46}
+  - {text: "I'm going to cook us some dinner", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout46}
+  - {text: "I want to stick these photos into the album", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout46}
+  - {text: "...", reject: EMPTY, split: holdout46}
+  - {text: "Erm, well, um", reject: EMPTY, split: holdout46}
+  - {text: "Lovely drop of rain we had last night", reject: NONSENSE, split: holdout46}
+  - {text: "My late mother had a cardigan just like that one", reject: NONSENSE, split: holdout46}
+  - {text: "flibber jabber wocky doo", reject: NONSENSE, split: holdout46}
+  - {text: "Draw the curtains in the front room", reject: UNKNOWN_ACTION, split: holdout46}
+  - {text: "Darn the holes in my husband's socks", reject: UNKNOWN_ACTION, split: holdout46}
+  - {text: "What time does the district nurse come?", reject: QUESTION, split: holdout46}
+  - {text: "Is it Tuesday today?", reject: QUESTION, split: holdout46}
+  - {text: "Don't bring the biscuit tin in here", reject: NEGATION, split: holdout46}
+  - {text: "No, don't go into the bedroom, Harold's asleep", reject: NEGATION, split: holdout46}
+  - {text: "Take me through to the bedroom", reject: OUT_OF_SCOPE, split: holdout46}
+  - {text: "Put my spectacles on the mantelpiece", reject: OUT_OF_SCOPE, split: holdout46}
+  - {text: "Would you fetch me", reject: MISSING_TARGET, split: holdout46}
+  - {text: "Now then, when you've got a minute, and there's no rush at all because the nurse isn't due until after dinner, I wondered if you might possibly go through to the scullery, the one by the back door where we keep the old mangle, and have a good look on the top shelf for the biscuit tin that my sister Edna gave us the Christmas before last, you know the one with the robins on it", reject: TOO_LONG, split: holdout46}
