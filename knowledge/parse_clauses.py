@@ -258,6 +258,9 @@ def _negation_length(tokens: list[Token]) -> int:
     if lower in rejections.NEGATIONS or lower in {"dont", "never"}:
         return 1
     if lower in {"you", "we"} and len(tokens) > 2 and tokens[2].lower_ in rejections.NEGATIONS:
+        if (lower == "we" and tokens[1].lower_ in {"ca", "can", "could"} and len(tokens) > 3
+                and tokens[3].lemma_.lower() not in _ACTION_VERBS):
+            return 0  # "we can't see a thing in here": what we cannot do, not what not to do
         return 3
     if lower == "no" and len(tokens) > 2 and tokens[1].lower_ == "need" and tokens[2].lower_ == "to":
         return 3  # "no need to go to the kitchen"
@@ -337,7 +340,8 @@ class ClauseReader:
                 and len(tokens) > 1 and tokens[1].tag_ in {"DT", "PRP$"} and verb_tok.i not in label_at
                 and self._lexicon is not None and self._lexicon.relatives(verb_tok.lower_, "v")):
             said_as_verb, verb = True, verb_tok.lower_  # "hoover the stairs": a verb, though tagged a name
-        if not negated and (_shares_a_subject(verb_tok) or _continues_a_want(verb_tok)
+        main_verb = verb_tok.head if verb_tok.dep_ in {"aux", "auxpass"} and verb_tok.head.i > verb_tok.i else verb_tok
+        if not negated and (_shares_a_subject(main_verb) or _continues_a_want(verb_tok)
                                        or _continues_a_statement_noun(verb_tok, span)):
             return Clause(None, None, kind="statement", span=span)  # "I'm building a shed and need to ..."
         if not negated and verb == "let" and i + 2 < len(tokens) and tokens[i + 1].lower_ in {"'s", "us"}:

@@ -255,8 +255,10 @@ def about_the_past(span: Span) -> bool:
             continue
         if word in PAST_TIMES:
             return True
-        if word in {"last", "this"} and tok.head.lower_ in PAST_UNITS:
-            return True  # "last week", "this morning" (with a past verb: gone by)
+        if word in {"last", "this", "every"} and tok.head.lower_ in PAST_UNITS:
+            return True  # "last week", "this morning", "every Sunday" (with a past verb: gone by)
+        if word == "when" and tok.dep_ == "advmod" and tok.head.tag_ == "VBD":
+            return True  # "... when we lived in Leeds"
         if word in PAST_UNITS and tok.head.lower_ in {"on", "over", "during", "at"}:
             return True  # "on Sunday", "over the weekend"
     return False

@@ -73,6 +73,7 @@ FRAGMENT_SITUATION_MARGIN = 0.3
 # label's own need's situations by OVERRIDE_MARGIN ("dry" is drying; a dry mouth is thirst).
 OVERRIDE_SIMILARITY = 0.6
 OVERRIDE_MARGIN = 0.1
+LEXICON_OVERRIDE_MARGIN = 0.05
 # Any one-word need label gives way to a situation reading far clearer than its own need's: "I
 # want to get *stuck* into a good novel" is reading (0.78; sticking's situations 0.41).
 CLEAR_OVERRIDE_SIMILARITY = 0.7
@@ -214,8 +215,11 @@ class NeedReader:
                         other, score, _ = scores[0]
                         own = next((sc for n, sc, _ in scores if n == need[1]), -1.0)
                         predicate = grammar.said_of_something(best[0], span)
+                        # a word placed only through WordNet may be in another sense: "mucky" is wet
+                        # (drying) first, but "my hands are all mucky from the potting" is washing
+                        margin = LEXICON_OVERRIDE_MARGIN if best.label_.startswith(_LEXICON_SPAN) else OVERRIDE_MARGIN
                         if other != need[1] and (
-                                (predicate and score >= OVERRIDE_SIMILARITY and score - own >= OVERRIDE_MARGIN)
+                                (predicate and score >= OVERRIDE_SIMILARITY and score - own >= margin)
                                 or (score >= CLEAR_OVERRIDE_SIMILARITY and score - own >= CLEAR_OVERRIDE_MARGIN)):
                             return _said(span), other, round(score, 4)
                 wanted = self._wanted_readings(span)

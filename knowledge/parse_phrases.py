@@ -102,6 +102,7 @@ def _in_np(tokens: Sequence[Token], j: int, label_at: dict[int, Span], nounish: 
         or tok.i in label_at
         or tok.pos_ in _NP_POS
         or (tok.pos_ == "PRON" and tok.tag_ == "PRP$")
+        or (tok.dep_ == "amod" and tok.head.i > tok.i and tok.head.pos_ in {"NOUN", "PROPN"})  # "my big *woolly* shawl", an adverb's tag
         or (tok.pos_ == "VERB" and tok.tag_ in {"VBG", "VBN"} and j + 1 < len(tokens)
             and tokens[j + 1].pos_ in {"NOUN", "PROPN"})
     )
@@ -259,7 +260,7 @@ class PhraseReader:
                 (t.pos_ in {"DET", "NUM", "PART"} and not after_a_hyphen(t))  # but "washing-up liquid"
                 or t.tag_ == "PRP$"
                 or (t.lower_ in rules.QUANTITIES and t is not np_tokens[-1])  # "a few napkins", "half a dozen eggs"
-                or (t.lower_ in rules.DESCRIPTIVE_ADJECTIVES and t.pos_ in {"ADJ", "NOUN", "PROPN", "VERB"}
+                or (t.lower_ in rules.DESCRIPTIVE_ADJECTIVES and (t.pos_ in {"ADJ", "NOUN", "PROPN", "VERB"} or t.dep_ == "amod")
                     and t is not np_tokens[-1]
                     and not self._names_a_kind([w.lower_ for w in np_tokens[np_tokens.index(t):]]))
                 or t.lower_ in {"some", "any", "my", "our", "your", "his", "her", "their", "its"}

@@ -133,7 +133,8 @@ _TRAIL = re.compile(
 )
 _MAKE_WAY = re.compile(r"\b(?:make (?:(?:your|my|its) way|yourself(?= to\b)|a (?:quick )?(?:trip|journey|dash|beeline|run)(?= to\b))"
                        r"|pay a (?:quick )?visit(?= to\b)|(?:move|get|shift) (?:your|ur) (?:butt|bum|behind|backside|self)"
-                       r"(?= (?:to|into|over|up|down)\b))", re.IGNORECASE)
+                       r"(?= (?:to|into|over|up|down)\b)|(?:take|get) yourself(?: off)?(?= (?:to|into|over|up|down)\b))",
+                       re.IGNORECASE)  # "take yourself off to the bedroom"
 # "start at the breakfast nook, then ...": the first place of a tour.
 _START_AT = re.compile(r"^(?:start|begin)(?: off)? (?:at|in|by|with) ", re.IGNORECASE)
 # Who is speaking, said first: "Carer here, go to ...", "it's Mum here."

@@ -110,14 +110,18 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("I want to talk to my brother", "calling"),
      ("I'd love to hear my dad's voice", "calling"),
      ("I've got nothing to write with", "writing"),  # a lack is a want
-     ("the soup's ready but I've got nothing to eat it with", "eating_soup")])  # the tool for it, not "eat"
+     ("the soup's ready but I've got nothing to eat it with", "eating_soup"),  # the tool for it, not "eat"
+     ("we can't see a thing out here", "light"),  # what we cannot do, no negated request
+     ("my daughter fell in the river and is soaked to the skin", "drying"),  # "is soaked" shares her
+     ("My hands are all mucky from the potting", "washing_hands")])  # "mucky" is wet first in WordNet
 def test_plain_situations_of_others_and_verbless_remarks(parser: CommandParser, command: str, need: str) -> None:
     request = parser.parse(command)
     assert (request.level, request.need) == (4, need)
 
 
 @pytest.mark.parametrize("remark", ["my brother cooks a lovely curry", "my granddaughter painted a lovely picture",
-                                    "good morning robot", "nice weather"])
+                                    "good morning robot", "nice weather",
+                                    "we had soup every Friday when we lived in Leeds"])  # a habit gone by
 def test_news_habits_and_greetings_stay_no_need(parser: CommandParser, remark: str) -> None:
     with pytest.raises(CommandError) as caught:
         parser.parse(remark)

@@ -668,6 +668,8 @@ def test_quantities_new_ones_materials_and_parts_of_places(parser: CommandParser
         ("bring me my mug before school", [s.format("mug") for s in FETCH]),  # when, not a second thing
         ("go to the kitchen before the office", ["navigate:kitchen", "navigate:office"]),  # a place: a step
         ("fetch the next mug from the office", ["navigate:office"] + [s.format("mug") for s in FETCH]),
+        ("take yourself off to the kitchen", ["navigate:kitchen"]),
+        ("bring me my big woolly mug", [s.format("mug") for s in FETCH]),  # "woolly" tagged an adverb
     ],
 )
 def test_times_and_reasons_around_a_request(parser: CommandParser, command: str, steps: list[str]) -> None:
