@@ -336,10 +336,10 @@ class ClauseReader:
         if (i == 0 and verb_tok.lower_ == "be" and verb_tok.dep_ == "ROOT" and len(tokens) > 2
                 and tokens[1].lower_ in rules.PLACE_PREPOSITIONS):
             said_as_verb = True  # "(I'd like you to) be in the dining room": be there
-        if (listed is None and not said_as_verb and not negated and i == 0 and verb_tok.pos_ in {"NOUN", "PROPN"}
+        if (listed is None and not said_as_verb and not negated and i == 0 and verb_tok.pos_ in {"NOUN", "PROPN", "INTJ"}
                 and len(tokens) > 1 and tokens[1].tag_ in {"DT", "PRP$"} and verb_tok.i not in label_at
                 and self._lexicon is not None and self._lexicon.relatives(verb_tok.lower_, "v")):
-            said_as_verb, verb = True, verb_tok.lower_  # "hoover the stairs": a verb, though tagged a name
+            said_as_verb, verb = True, verb_tok.lower_  # "hoover the stairs", "darn the socks": a verb, though tagged a name
         main_verb = verb_tok.head if verb_tok.dep_ in {"aux", "auxpass"} and verb_tok.head.i > verb_tok.i else verb_tok
         if not negated and (_shares_a_subject(main_verb) or _continues_a_want(verb_tok)
                                        or _continues_a_statement_noun(verb_tok, span)):

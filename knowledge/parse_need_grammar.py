@@ -242,8 +242,8 @@ def about_the_past(span: Span) -> bool:
     if any(t.lower_ == "used" and t.i + 1 < span.end and span.doc[t.i + 1].lower_ == "to" and t.dep_ in {"ROOT", "conj"}
            for t in span):
         return True
-    if any(t.lower_ == "already" for t in span) and any(t.tag_ == "VBN" and t.dep_ in {"ROOT", "conj"} for t in span):
-        return True  # done: "I've already brushed my teeth"
+    if any(t.lower_ in {"already", "always"} for t in span) and any(t.tag_ == "VBN" and t.dep_ in {"ROOT", "conj"} for t in span):
+        return True  # done: "I've already brushed my teeth"; a trait: "my handwriting has always been awful"
     past_verb = any((t.tag_ == "VBD" and t.dep_ in {"ROOT", "conj", "ccomp"})
                     or (t.tag_ == "VBD" and t.dep_ in {"aux", "auxpass"} and t.head.dep_ in {"ROOT", "conj"}) for t in span)
     if not past_verb or any(t.dep_ == "neg" for t in span):

@@ -112,6 +112,19 @@ _SPREAD = re.compile(r"\b(?:all over|everywhere|all down|across the|(?:knock|kno
 SPECIALISED_SIMILARITY = 0.44
 SPECIALISED_MARGIN = 0.01
 
+def _did_its_own_action(verb: Token, need: str) -> bool:
+    """Whether ``verb`` says the need's own action is done: "I've just *washed* my hands", "I
+    *brushed* my teeth" (washing_hands, brushing_teeth); not "I *spilled* my drink", the cause of a
+    need (cleaning_spill), nor "I haven't *brushed* my teeth", nor "I wanna *read* a story"."""
+    done = ((verb.tag_ == "VBD" and verb.dep_ in {"ROOT", "conj"})
+            or (verb.tag_ == "VBN" and any(c.dep_ == "aux" and c.lemma_ == "have" for c in verb.children)))
+    if not done or any(c.dep_ == "neg" for c in verb.children):
+        return False
+    own = need.split("_")[0]  # the "washing" of washing_hands
+    lemma = verb.lemma_.lower()
+    return own in {lemma + "ing", lemma[:-1] + "ing", lemma + lemma[-1:] + "ing"}  # wash, wake, cut
+
+
 def _said(span: Span) -> str:
     """A clause as the term of the request's candidates: lower-case, no end punctuation."""
     return span.text.lower().strip(" .!?,")
@@ -167,6 +180,8 @@ class NeedReader:
         for tok in doc:
             if tok.i in covered or tok.tag_ not in {"JJ", "VBN"} or tok.lower_ in self._labels:
                 continue
+            if tok.dep_ == "amod" and tok.head.pos_ in {"NOUN", "PROPN"}:
+                continue  # said of a thing, no state: "the *spare* room" (spare -> cut)
             for word in dict.fromkeys((tok.lower_, tok.lemma_.lower())):
                 label = self._lexicon.label_of(word, "a", self._need_of_label, within=LEXICON_ADJECTIVE_RELATIVES)
                 if label is not None:
@@ -191,6 +206,12 @@ class NeedReader:
             return best.text.lower(), grounding.ontology_class, grounding.score
         return best.text.lower(), hit[1], 1.0
 
+    def _done(self, label: Span) -> bool:
+        """Whether a need label says its need's own action is done: "I've just *washed my hands*"."""
+        listed = self._listed_need(label)
+        need = listed[1] if listed is not None else self._grounder.resolve(label.text.lower(), ("need",)).ontology_class
+        return need is not None and _did_its_own_action(label.root, need)
+
     def _listed_need(self, label: Span) -> tuple[str, str] | None:
         """The need label a matched span is, as said or by its lemmas; None for one that must be
         grounded by embedding ("done my teeth")."""
@@ -205,6 +226,8 @@ class NeedReader:
             return None
         inside = [s for s in need_spans if s.start >= span.start and s.end <= span.end]
         vouched = [s for s in inside if grammar.speaker_needs(s, span)]
+        if any(self._done(s) for s in vouched):
+            return None  # met: "I've just washed my hands"
         if vouched:
             need = self.need_in(span, vouched)
             if need is not None:
@@ -366,6 +389,8 @@ class NeedReader:
         if not scores:
             return None
         need, score, no_need = scores[0]
+        if _did_its_own_action(span.root, need):
+            return None  # met: "I brushed my teeth", "I've just dried my hair"
         if grammar.told_of_others(span):  # mostly news or habits, a need only when plainly one
             plainly = score >= OTHERS_SITUATION_SIMILARITY and score - no_need >= OTHERS_SITUATION_MARGIN
             return (_said(span), need, round(score, 4)) if plainly else None

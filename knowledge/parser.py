@@ -327,7 +327,8 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
     if cannot and clause.span is not None:  # "tell the kids their tea is ready"
         people += [t.lower_ for t in clause.span if t.pos_ == "NOUN"
                    and {t.lower_, t.lemma_.lower()} & (rejections.PEOPLE - rejections.ANIMALS)
-                   and not (t.dep_ == "compound" and verb not in rejections.TELLING_VERBS)]  # "the grandfather clock"
+                   and not (t.dep_ == "compound" and verb not in rejections.TELLING_VERBS)  # "the grandfather clock"
+                   and t.dep_ != "poss"]  # "darn my husband's socks": his things, not him
         people += [t.text for t in clause.span if t.pos_ == "PROPN" and t.dep_ in {"dobj", "dative"}
                    and t.head.lemma_.lower() in rejections.TELLING_VERBS]  # "please tell Sarah that dinner is ready"
     if people:  # "wake up my son": whatever the verb, the request is about a person

@@ -121,7 +121,10 @@ def test_plain_situations_of_others_and_verbless_remarks(parser: CommandParser, 
 
 @pytest.mark.parametrize("remark", ["my brother cooks a lovely curry", "my granddaughter painted a lovely picture",
                                     "good morning robot", "nice weather",
-                                    "we had soup every Friday when we lived in Leeds"])  # a habit gone by
+                                    "we had soup every Friday when we lived in Leeds",  # a habit gone by
+                                    "I've just dried my hair", "I brushed my teeth after breakfast",  # met
+                                    "the spare room is freshly painted",  # "spare" said of a room, no state
+                                    "my spelling has always been awful"])  # a trait
 def test_news_habits_and_greetings_stay_no_need(parser: CommandParser, remark: str) -> None:
     with pytest.raises(CommandError) as caught:
         parser.parse(remark)
