@@ -5347,3 +5347,209 @@ commands:
   - {text: "Put my spectacles on the mantelpiece", reject: OUT_OF_SCOPE, split: holdout46}
   - {text: "Would you fetch me", reject: MISSING_TARGET, split: holdout46}
   - {text: "Now then, when you've got a minute, and there's no rush at all because the nurse isn't due until after dinner, I wondered if you might possibly go through to the scullery, the one by the back door where we keep the old mangle, and have a good look on the top shelf for the biscuit tin that my sister Edna gave us the Christmas before last, you know the one with the robins on it", reject: TOO_LONG, split: holdout46}
+# holdout47: written blind, four young adults sharing a rented house, typing casually on their phones.
+# First look, with the parser of commit 8e3867b (and the same with 82b3036, this session's start):
+# L1 19/20, L2 19/20, L3 19/20, L4 22/25, rejections 14/15. Its failures were then read: no longer blind.
+  - {text: "yo head to the garage", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout47}
+  - {text: "go 2 the kitchen pls", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout47}
+  - {text: "can u go up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout47}
+  - {text: "go to the laundry room then the porch", level: 1, steps: "nav laundry room, nav porch", location: "laundry room", object: null, need: null, split: holdout47}
+  - {text: "go hallway now", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout47}
+  - {text: "pop over to the bathroom for me", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout47}
+  - {text: "wander into the living room would ya", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout47}
+  - {text: "head out into the garden", level: 1, steps: "nav garden", location: "garden", object: null, need: null, split: holdout47}
+  - {text: "drive to the shed and then come back to the kitchen", level: 1, steps: "nav shed, nav kitchen", location: "shed", object: null, need: null, split: holdout47}
+  - {text: "hey robot when u get a sec can you head to the conservatory and then the landing", level: 1, steps: "nav conservatory, nav landing", location: "conservatory", object: null, need: null, split: holdout47}
+  - {text: "get urself down to the basement", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout47}
+  - {text: "go to the pantry, then the utility room, then the hall", level: 1, steps: "nav pantry, nav utility room, nav hall", location: "pantry", object: null, need: null, split: holdout47}
+  - {text: "roll over to the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout47}
+  - {text: "go park yourself by the fridge", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout47}
+  - {text: "pls go to the study", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout47}
+  - {text: "could you nip out to the balcony", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout47}
+  - {text: "go over to my desk", level: 1, steps: "nav desk", location: "desk", object: null, need: null, split: holdout47}
+  - {text: "go to the kitchen and after that the garage", level: 1, steps: "nav kitchen, nav garage", location: "kitchen", object: null, need: null, split: holdout47}
+  - {text: "scoot to the guest room", level: 1, steps: "nav guest room", location: "guest room", object: null, need: null, split: holdout47}
+  - {text: "go to teh cellar", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout47}
+  - {text: "go to the kitchen and grab the colander", level: 2, steps: "nav kitchen, take colander", location: "kitchen", object: "colander", need: null, split: holdout47}
+  - {text: "find my phone charger in the living room", level: 2, steps: "nav living room, find phone charger", location: "living room", object: "phone charger", need: null, split: holdout47}
+  - {text: "get the hoover out of the closet", level: 2, steps: "nav closet, take hoover", location: "closet", object: "hoover", need: null, split: holdout47}
+  - {text: "grab the bike pump out of the shed", level: 2, steps: "nav shed, take bike pump", location: "shed", object: "bike pump", need: null, split: holdout47}
+  - {text: "go to the bathroom and bring me the loofah", level: 2, steps: "nav bathroom, bring loofah", location: "bathroom", object: "loofah", need: null, split: holdout47}
+  - {text: "look for my lanyard in the hallway", level: 2, steps: "nav hallway, find lanyard", location: "hallway", object: "lanyard", need: null, split: holdout47}
+  - {text: "fetch the frying pan from the kitchen pls", level: 2, steps: "nav kitchen, bring frying pan", location: "kitchen", object: "frying pan", need: null, split: holdout47}
+  - {text: "can u get the extension lead from the garage", level: 2, steps: "nav garage, take extension lead", location: "garage", object: "extension lead", need: null, split: holdout47}
+  - {text: "head up to the attic and find the camping stove", level: 2, steps: "nav attic, find camping stove", location: "attic", object: "camping stove", need: null, split: holdout47}
+  - {text: "search the lounge for the games controller", level: 2, steps: "nav lounge, find games controller", location: "lounge", object: "games controller", need: null, split: holdout47}
+  - {text: "bring me the hummus from the fridge", level: 2, steps: "nav fridge, bring hummus", location: "fridge", object: "hummus", need: null, split: holdout47}
+  - {text: "when youve got a minute could u grab the ironing board from the utility room, need it for my interview shirt", level: 2, steps: "nav utility room, take ironing board", location: "utility room", object: "ironing board", need: null, split: holdout47}
+  - {text: "go to the desk and pick up the highlighter", level: 2, steps: "nav desk, take highlighter", location: "desk", object: "highlighter", need: null, split: holdout47}
+  - {text: "pls fetch the jar of peanut butter from the pantry", level: 2, steps: "nav pantry, bring jar of peanut butter", location: "pantry", object: "jar of peanut butter", need: null, split: holdout47}
+  - {text: "locate the whisk in the dining room", level: 2, steps: "nav dining room, find whisk", location: "dining room", object: "whisk", need: null, split: holdout47}
+  - {text: "get my hoodie off the sofa", level: 2, steps: "nav sofa, take hoodie", location: "sofa", object: "hoodie", need: null, split: holdout47}
+  - {text: "go to the basement n fetch the mop bucket", level: 2, steps: "nav basement, bring mop bucket", location: "basement", object: "mop bucket", need: null, split: holdout47}
+  - {text: "find the lint roller in the bedroom", level: 2, steps: "nav bedroom, find lint roller", location: "bedroom", object: "lint roller", need: null, split: holdout47}
+  - {text: "take the plunger from the bathroom", level: 2, steps: "nav bathroom, take plunger", location: "bathroom", object: "plunger", need: null, split: holdout47}
+  - {text: "hey go out to the porch and look for my umbrella", level: 2, steps: "nav porch, find umbrella", location: "porch", object: "umbrella", need: null, split: holdout47}
+  - {text: "bring me my beanie", level: 3, steps: "bring beanie", location: null, object: "beanie", need: null, split: holdout47}
+  - {text: "find my lip balm", level: 3, steps: "find lip balm", location: null, object: "lip balm", need: null, split: holdout47}
+  - {text: "pick up that sock", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout47}
+  - {text: "fetch the bottle opener", level: 3, steps: "bring bottle opener", location: null, object: "bottle opener", need: null, split: holdout47}
+  - {text: "can you hand me the lighter", level: 3, steps: "bring lighter", location: null, object: "lighter", need: null, split: holdout47}
+  - {text: "find my student card", level: 3, steps: "find student card", location: null, object: "student card", need: null, split: holdout47}
+  - {text: "bring the laundry basket to the bathroom", level: 3, steps: "bring laundry basket > bathroom", location: null, object: "laundry basket", need: null, split: holdout47}
+  - {text: "get the pizza cutter", level: 3, steps: "take pizza cutter", location: null, object: "pizza cutter", need: null, split: holdout47}
+  - {text: "look for my retainer, cant find it anywhere", level: 3, steps: "find retainer", location: null, object: "retainer", need: null, split: holdout47}
+  - {text: "gimme the sriracha", level: 3, steps: "bring sriracha", location: null, object: "sriracha", need: null, split: holdout47}
+  - {text: "deliver the parcel to the hallway", level: 3, steps: "bring parcel > hallway", location: null, object: "parcel", need: null, split: holdout47}
+  - {text: "search for the wifi router", level: 3, steps: "find wifi router", location: null, object: "wifi router", need: null, split: holdout47}
+  - {text: "bring me a slice of pizza", level: 3, steps: "bring slice of pizza", location: null, object: "slice of pizza", need: null, split: holdout47}
+  - {text: "pls bring the notebook to the living room", level: 3, steps: "bring notebook > living room", location: null, object: "notebook", need: null, split: holdout47}
+  - {text: "hand me the cheese grater", level: 3, steps: "bring cheese grater", location: null, object: "cheese grater", need: null, split: holdout47}
+  - {text: "find the spare key", level: 3, steps: "find key", location: null, object: "key", need: null, split: holdout47}
+  - {text: "grab the yoga mat", level: 3, steps: "take yoga mat", location: null, object: "yoga mat", need: null, split: holdout47}
+  - {text: "bring the big blue thermos to the garage", level: 3, steps: "bring thermos > garage", location: null, object: "thermos", need: null, split: holdout47}
+  - {text: "could you get my glasses", level: 3, steps: "take glasses", location: null, object: "glasses", need: null, split: holdout47}
+  - {text: "sorry to bother u but could you bring my old grey dressing gown up to the bedroom when ur free", level: 3, steps: "bring dressing gown > bedroom", location: null, object: "dressing gown", need: null, split: holdout47}
+  - {text: "starving", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout47}
+  - {text: "sam is parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout47}
+  - {text: "i wanna make a cuppa", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout47}
+  - {text: "my hands are covered in paint and i need to wash them", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout47}
+  - {text: "i knocked juice all over the table", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout47}
+  - {text: "priya says her room is freezing", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout47}
+  - {text: "power went out and i cant see a thing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout47}
+  - {text: "i need to jot down a phone number", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout47}
+  - {text: "need to staple my assignment together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout47}
+  - {text: "leo needs to glue the sole back on his trainer", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout47}
+  - {text: "just got soaked walking home in the rain", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout47}
+  - {text: "im knackered, want a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout47}
+  - {text: "me and leo want to play something", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout47}
+  - {text: "wanna watch the footy", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout47}
+  - {text: "i need to ring my mum", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout47}
+  - {text: "gotta send an email to my boss asap", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout47}
+  - {text: "the hinge on my wardrobe door is loose and needs the screws tightening", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout47}
+  - {text: "jade needs to bang a nail in to hang her mirror", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout47}
+  - {text: "i need to make a hole in the wall for a shelf", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout47}
+  - {text: "i need to measure the doorway before the new sofa arrives", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout47}
+  - {text: "loads of shopping to haul upstairs and nothing to carry it in", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout47}
+  - {text: "friends are coming over and i want to hand round drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout47}
+  - {text: "sam needs to brush his teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout47}
+  - {text: "gonna cook dinner for everyone", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout47}
+  - {text: "i want to eat breakfast", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout47}
+  - {text: "...", reject: EMPTY, split: holdout47}
+  - {text: "umm", reject: EMPTY, split: holdout47}
+  - {text: "jade passed her driving test today", reject: NONSENSE, split: holdout47}
+  - {text: "the new neighbours seem alright", reject: NONSENSE, split: holdout47}
+  - {text: "leo is a massive arsenal fan", reject: NONSENSE, split: holdout47}
+  - {text: "rent is due on friday", reject: NONSENSE, split: holdout47}
+  - {text: "asdfgh jkl qwop", reject: NONSENSE, split: holdout47}
+  - {text: "hoover the stairs pls", reject: UNKNOWN_ACTION, split: holdout47}
+  - {text: "can u unload the dishwasher", reject: UNKNOWN_ACTION, split: holdout47}
+  - {text: "is it still raining outside?", reject: QUESTION, split: holdout47}
+  - {text: "dont go in the bathroom, priya is showering", reject: NEGATION, split: holdout47}
+  - {text: "go find leo", reject: OUT_OF_SCOPE, split: holdout47}
+  - {text: "how many beers are left in the fridge", reject: OUT_OF_SCOPE, split: holdout47}
+  - {text: "can you fetch me", reject: MISSING_TARGET, split: holdout47}
+  - {text: "ok so basically jade is having people round later and the living room is a total state so if you could maybe go into the kitchen first and then have a look around for the big serving tray because i think someone put it somewhere weird last week and after that bring it through to the living room and also keep an eye out for the bottle opener since nobody can ever find it", reject: TOO_LONG, split: holdout47}
+# holdout48: written blind, one person living alone over a year, 60 of its 100 commands needs (a third only hinted).
+# First look, with the parser of commit 8e3867b (and the same with 82b3036, this session's start):
+# L1 8/8, L2 8/8, L3 8/8, L4 56/60, rejections 15/16. Its failures were then read: no longer blind.
+  - {text: "head over to the greenhouse", level: 1, steps: "nav greenhouse", location: "greenhouse", object: null, need: null, split: holdout48}
+  - {text: "could you pop up to the attic please", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout48}
+  - {text: "go to the shed, then the conservatory", level: 1, steps: "nav shed, nav conservatory", location: "shed", object: null, need: null, split: holdout48}
+  - {text: "drive over to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout48}
+  - {text: "wander into the study and then the hallway", level: 1, steps: "nav study, nav hallway", location: "study", object: null, need: null, split: holdout48}
+  - {text: "please make your way to the spare bedroom", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout48}
+  - {text: "roll over to the bookshelf", level: 1, steps: "nav bookshelf", location: "bookshelf", object: null, need: null, split: holdout48}
+  - {text: "go to the laundry room, then the garage, then the pantry", level: 1, steps: "nav laundry room, nav garage, nav pantry", location: "laundry room", object: null, need: null, split: holdout48}
+  - {text: "fetch my trowel from the greenhouse", level: 2, steps: "nav greenhouse, bring trowel", location: "greenhouse", object: "trowel", need: null, split: holdout48}
+  - {text: "go to the pantry and get the flour", level: 2, steps: "nav pantry, take flour", location: "pantry", object: "flour", need: null, split: holdout48}
+  - {text: "look for the sandpaper in the garage", level: 2, steps: "nav garage, find sandpaper", location: "garage", object: "sandpaper", need: null, split: holdout48}
+  - {text: "could you go to the studio and bring me a paintbrush", level: 2, steps: "nav studio, bring paintbrush", location: "studio", object: "paintbrush", need: null, split: holdout48}
+  - {text: "grab the metronome from the music room", level: 2, steps: "nav music room, take metronome", location: "music room", object: "metronome", need: null, split: holdout48}
+  - {text: "search the shed for my secateurs", level: 2, steps: "nav shed, find secateurs", location: "shed", object: "secateurs", need: null, split: holdout48}
+  - {text: "pick up the rolling pin from the kitchen counter", level: 2, steps: "nav kitchen counter, take rolling pin", location: "kitchen counter", object: "rolling pin", need: null, split: holdout48}
+  - {text: "head to the bathroom and fetch the thermometer", level: 2, steps: "nav bathroom, bring thermometer", location: "bathroom", object: "thermometer", need: null, split: holdout48}
+  - {text: "bring me a blanket", level: 3, steps: "bring blanket", location: null, object: "blanket", need: null, split: holdout48}
+  - {text: "could you find my glasses", level: 3, steps: "find glasses", location: null, object: "glasses", need: null, split: holdout48}
+  - {text: "hand me the whisk", level: 3, steps: "bring whisk", location: null, object: "whisk", need: null, split: holdout48}
+  - {text: "pick up the sketchbook", level: 3, steps: "take sketchbook", location: null, object: "sketchbook", need: null, split: holdout48}
+  - {text: "bring the watering can to the patio", level: 3, steps: "bring watering can > patio", location: null, object: "watering can", need: null, split: holdout48}
+  - {text: "bring the casserole dish to the dining room", level: 3, steps: "bring casserole dish > dining room", location: null, object: "casserole dish", need: null, split: holdout48}
+  - {text: "get the spirit level", level: 3, steps: "take spirit level", location: null, object: "spirit level", need: null, split: holdout48}
+  - {text: "look for the ukulele", level: 3, steps: "find ukulele", location: null, object: "ukulele", need: null, split: holdout48}
+  - {text: "I'm parched after all that weeding", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout48}
+  - {text: "I'm absolutely ravenous", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout48}
+  - {text: "I'm ready for my breakfast", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout48}
+  - {text: "I really fancy some soup tonight", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout48}
+  - {text: "I could really do with a brew", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout48}
+  - {text: "I'm in the mood for a bit of drawing", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout48}
+  - {text: "I feel like reading for a while", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout48}
+  - {text: "I'm completely worn out and could do with a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout48}
+  - {text: "I'm absolutely frozen", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout48}
+  - {text: "I feel a bit chilly sitting here", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout48}
+  - {text: "it's far too dark in here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout48}
+  - {text: "I'm in the mood for some music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout48}
+  - {text: "I'm dying for a drink", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout48}
+  - {text: "I'm a bit peckish", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout48}
+  - {text: "I'm in the mood for cooking something nice", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout48}
+  - {text: "I'm gasping for a coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout48}
+  - {text: "I fancy a game of something", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout48}
+  - {text: "I fancy a bit of telly", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout48}
+  - {text: "I'm so sleepy I can barely keep my eyes open", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout48}
+  - {text: "I'm soaked to the skin", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout48}
+  - {text: "I need to eat breakfast before my first meeting", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout48}
+  - {text: "I'd like to have soup for lunch", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout48}
+  - {text: "I want to cook a big pot of chilli for dinner", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout48}
+  - {text: "I need to cut some ribbon for this present", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout48}
+  - {text: "I need to jot down my shopping list", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout48}
+  - {text: "I need to staple these receipts together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout48}
+  - {text: "I want to glue the broken handle back onto my teapot", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout48}
+  - {text: "I need to brush my teeth before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout48}
+  - {text: "I need to be up at five tomorrow for my flight", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout48}
+  - {text: "I need to ring the doctor's surgery", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout48}
+  - {text: "I have to reply to my work emails", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout48}
+  - {text: "I need to tighten the screws on the wobbly cupboard door", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout48}
+  - {text: "I want to knock a nail in to hang my new painting", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout48}
+  - {text: "I need to make a couple of holes in the wall for the shelf bracket", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout48}
+  - {text: "I need to cut this plank of pine in half", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout48}
+  - {text: "I want to measure the window for new curtains", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout48}
+  - {text: "I need something to carry all these apples in from the orchard", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout48}
+  - {text: "I'd like to hand round some drinks to my guests", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout48}
+  - {text: "I want to listen to some jazz", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout48}
+  - {text: "I want to play a game to pass the time", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout48}
+  - {text: "I skipped lunch because of back-to-back meetings and my stomach won't stop rumbling", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout48}
+  - {text: "the kettle's just clicked off", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout48}
+  - {text: "this parcel is tied up with thick string and I can't get it open", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout48}
+  - {text: "the radio presenter is reading out a recipe and I'll never remember the quantities", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout48}
+  - {text: "it's a rainy Sunday afternoon, perfect for curling up with a few chapters", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout48}
+  - {text: "the poster in my studio keeps peeling off the wall", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout48}
+  - {text: "I've just knocked my orange juice all over the desk", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout48}
+  - {text: "my hands are covered in compost from repotting the herbs", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout48}
+  - {text: "I got caught in the downpour on the way back from the shop and I'm dripping all over the hall", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout48}
+  - {text: "I was up half the night with a fever and my eyes keep closing", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout48}
+  - {text: "my train leaves at six in the morning and I always sleep through", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout48}
+  - {text: "the boiler has packed in and there's frost on the inside of the windows", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout48}
+  - {text: "the bulb on the landing just blew and I can't see the stairs", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout48}
+  - {text: "the final episode of my series starts in five minutes", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout48}
+  - {text: "it's mum's birthday today and I still haven't rung her", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout48}
+  - {text: "the quarterly report is due at noon and I haven't typed a single word", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout48}
+  - {text: "there's a nail sticking up out of the floorboard in the hall", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout48}
+  - {text: "these new fence posts are a foot too long", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout48}
+  - {text: "I'm not sure the new sofa will fit through the front door", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout48}
+  - {text: "my book club have just arrived and everyone's waiting for refreshments", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout48}
+  - {text: "the tomatoes in the greenhouse have finally started to ripen", reject: NONSENSE, split: holdout48}
+  - {text: "the radio said a storm is coming in on Thursday", reject: NONSENSE, split: holdout48}
+  - {text: "my sister is coming to stay next weekend", reject: NONSENSE, split: holdout48}
+  - {text: "I baked a lovely sourdough loaf yesterday", reject: NONSENSE, split: holdout48}
+  - {text: "I think the new neighbours seem really friendly", reject: NONSENSE, split: holdout48}
+  - {text: "I finished painting the garden fence last week", reject: NONSENSE, split: holdout48}
+  - {text: "I'm going to repaint the bathroom in the spring", reject: NONSENSE, split: holdout48}
+  - {text: "the doctor reckons I'll be over this flu in a few days", reject: NONSENSE, split: holdout48}
+  - {text: "winter always feels so long up here", reject: NONSENSE, split: holdout48}
+  - {text: "um...", reject: EMPTY, split: holdout48}
+  - {text: "prune the roses by the gate", reject: UNKNOWN_ACTION, split: holdout48}
+  - {text: "is it going to snow tonight?", reject: QUESTION, split: holdout48}
+  - {text: "don't go into the garage while I'm painting", reject: NEGATION, split: holdout48}
+  - {text: "say hello to my brother when he arrives", reject: OUT_OF_SCOPE, split: holdout48}
+  - {text: "fetch me", reject: MISSING_TARGET, split: holdout48}
+  - {text: "so what I was thinking is that maybe at some point this afternoon, once the rain has eased off a bit and I've finished the call with my manager, you could possibly wander out towards the shed, although first you might check whether the back door is still sticking like it was on Tuesday, and then perhaps have a look for the old box of seed packets my aunt left behind last summer", reject: TOO_LONG, split: holdout48}

@@ -198,6 +198,8 @@ def _intends(verb: Token, tokens: list[Token], i: int) -> bool:
     request to go anywhere."""
     if verb.lower_ == "gonna":
         return i + 1 < len(tokens) and tokens[i + 1].pos_ in {"VERB", "AUX"}
+    if verb.lower_ == "gon" and i + 2 < len(tokens) and tokens[i + 1].lower_ == "na":  # the tokenizer's "gonna"
+        return tokens[i + 2].pos_ in {"VERB", "AUX"} and tokens[i + 2].lemma_.lower() != "need"  # (not "gonna need you to")
     return (verb.lower_ == "going" and i + 2 < len(tokens) and tokens[i + 1].lower_ == "to"
             and tokens[i + 2].pos_ in {"VERB", "AUX"} and tokens[i + 2].tag_ == "VB")
 

@@ -13,6 +13,7 @@ from spacy.tokens import Span, Token
 
 from knowledge import parse_rules as rules
 from knowledge import rejections
+from knowledge.verb_classes import VERB_LEXICON, VerbClass
 
 STATE_TAGS = frozenset({"JJ", "JJR", "JJS", "VBN"})
 STATE_DEPS = frozenset({"acomp", "ROOT", "attr", "oprd", "conj", "xcomp", "ccomp"})
@@ -23,7 +24,7 @@ PAST_UNITS = frozenset("morning afternoon night week weekend month year summer w
                         "wednesday thursday friday saturday sunday christmas holiday holidays".split())
 WANTING = rules.WANT_VERBS | {"have", "got", "gotta", "wanna", "must", "feel"}
 # Words of longing for a thing whatever their part of speech: "dying for", "desperate for", "time for".
-LONGING = frozenset("beg die long yearn itch ache desperate time mood ready about".split())  # "about to fry"
+LONGING = frozenset("beg die long yearn itch ache desperate time mood ready about gasp".split())  # "about to fry"
 LONGING_BY_HYPERBOLE = frozenset({"murder", "kill"})  # with "could" or "would" only
 
 
@@ -234,6 +235,13 @@ def told_of_others(span: Span) -> bool:
     if root.lemma_.lower() == "keep" and any(c.tag_ == "VBG" for c in root.children):
         return False  # going on now: "grandma keeps shivering"
     return root.tag_ == "VBD" or (root.tag_ == "VBZ" and root.lemma_ != "be" and root.lemma_.lower() not in WANTING)
+
+
+def plans_to_go(span: Span) -> bool:
+    """'I'm going to go to the kitchen', 'we're gonna head out': the speaker's own plan to go
+    somewhere, which states no need (whatever the place is like)."""
+    return any(t.tag_ == "VB" and t.lemma_.lower() in VERB_LEXICON[VerbClass.NAVIGATE] and t.dep_ == "xcomp"
+               and t.head.lower_ in {"going", "gon"} for t in span)
 
 
 def about_the_past(span: Span) -> bool:

@@ -383,7 +383,7 @@ class NeedReader:
     def by_situation(self, span: Span, *, speaker_tier: bool = True) -> tuple[str, str, float] | None:
         """The need whose situation sentences the clause is most like, when clearly so (or, with
         ``speaker_tier``, less clearly but of the speaker: "my toes are numb")."""
-        if grammar.all_is_well(span) or grammar.a_liking(span):
+        if grammar.all_is_well(span) or grammar.a_liking(span) or grammar.plans_to_go(span):
             return None
         scores = self._situation_scores(span)
         if not scores:

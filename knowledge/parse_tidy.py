@@ -31,7 +31,7 @@ _SHORTHAND = {"teh": "the", "hte": "the", "u": "you", "ur": "your", "pls": "plea
               "pleez": "please", "plees": "please", "plese": "please", "pleas": "please", "pleese": "please",
               "thx": "thanks", "thanx": "thanks", "ty": "thanks", "n": "and", "adn": "and", "nad": "and", "r": "are",
               "im": "i'm", "gimme": "give me", "lemme": "let me", "ya": "you", "outta": "out of", "rn": "right now",
-              "tho": "though", "u2": "you too"}
+              "tho": "though", "u2": "you too", "urself": "yourself"}
 # A letter said three times or more is said once: "pleeease", "quiiick" (no English word has one).
 _ELONGATED = re.compile(r"([a-z])\1{2,}", re.IGNORECASE)
 _SHORTHAND_WORD = re.compile(r"(?<![\w'])(" + "|".join(_SHORTHAND) + r")(?![\w'])", re.IGNORECASE)

@@ -113,7 +113,8 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("the soup's ready but I've got nothing to eat it with", "eating_soup"),  # the tool for it, not "eat"
      ("we can't see a thing out here", "light"),  # what we cannot do, no negated request
      ("my daughter fell in the river and is soaked to the skin", "drying"),  # "is soaked" shares her
-     ("My hands are all mucky from the potting", "washing_hands")])  # "mucky" is wet first in WordNet
+     ("My hands are all mucky from the potting", "washing_hands"),  # "mucky" is wet first in WordNet
+     ("I'm gasping for a cup of coffee", "making_tea")])  # a longing for the thing named
 def test_plain_situations_of_others_and_verbless_remarks(parser: CommandParser, command: str, need: str) -> None:
     request = parser.parse(command)
     assert (request.level, request.need) == (4, need)
@@ -124,7 +125,8 @@ def test_plain_situations_of_others_and_verbless_remarks(parser: CommandParser, 
                                     "we had soup every Friday when we lived in Leeds",  # a habit gone by
                                     "I've just dried my hair", "I brushed my teeth after breakfast",  # met
                                     "the spare room is freshly painted",  # "spare" said of a room, no state
-                                    "my spelling has always been awful"])  # a trait
+                                    "my spelling has always been awful",  # a trait
+                                    "I'm going to go to the kitchen", "we're gonna head to the garden later"])  # plans
 def test_news_habits_and_greetings_stay_no_need(parser: CommandParser, remark: str) -> None:
     with pytest.raises(CommandError) as caught:
         parser.parse(remark)

@@ -669,6 +669,7 @@ def test_quantities_new_ones_materials_and_parts_of_places(parser: CommandParser
         ("go to the kitchen before the office", ["navigate:kitchen", "navigate:office"]),  # a place: a step
         ("fetch the next mug from the office", ["navigate:office"] + [s.format("mug") for s in FETCH]),
         ("take yourself off to the kitchen", ["navigate:kitchen"]),
+        ("get urself down to the kitchen", ["navigate:kitchen"]),
         ("fetch my spectacles", [s.format("spectacles") for s in FETCH]),
         ("bring me my big woolly mug", [s.format("mug") for s in FETCH]),  # "woolly" tagged an adverb
     ],
