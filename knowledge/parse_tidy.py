@@ -186,6 +186,8 @@ _WHEN_LAST = re.compile(r",?\s+" + _WHEN + r"\s*[.!]*$", re.IGNORECASE)
 # Said without its subject or its "you": "need to bore a hole in this plank", "can go to the
 # balcony for me or not?" (as Singapore English asks).
 _NO_SUBJECT_WANT = re.compile(r"^(need|want|have|got) to\b", re.IGNORECASE)
+# "im knackered, want a nap": a want after a statement, its subject left out as in a text message
+_WANT_AFTER_COMMA = re.compile(r"(?<=, )(want|need|fancy) (?=(?:a|an|some)\b)", re.IGNORECASE)
 _CAN_WITHOUT_YOU = re.compile(r"^can (?=(?:go|help|bring|fetch|get|find|take|grab|pick|look)\b)", re.IGNORECASE)
 _HAPPEN_TO = re.compile(r"^((?:would|do|did|could) you) happen to\b", re.IGNORECASE)
 
@@ -206,6 +208,7 @@ def strip_polite(text: str) -> str:
     body = _LET_ME.sub("I want to ", _START_AT.sub("go to ", _SPEAKER_HERE.sub("", body)))
     body = _ADDRESS_BETWEEN_COMMAS.sub(",", _COULD_DO_WITH.sub(r"\1 need", body))
     body = _DEGREE_FIRST.sub(r"it's \1", _NO_SUBJECT_WANT.sub(r"I \1 to", _CAN_WITHOUT_YOU.sub("", body)))
+    body = _WANT_AFTER_COMMA.sub(r"I \1 ", body)
     body = _YOU_BEFORE_VERB.sub(r"\1", _PLACE_THEN_GO.sub(r"go \1", _ME_FOR_I.sub(r"I \1", body)))
     body = _WISH_IN_THE_PAST.sub(lambda m: m.group(1) + _WISHED_PAST[m.group(2).lower()], body)
     for _ in range(4):

@@ -114,7 +114,8 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("we can't see a thing out here", "light"),  # what we cannot do, no negated request
      ("my daughter fell in the river and is soaked to the skin", "drying"),  # "is soaked" shares her
      ("My hands are all mucky from the potting", "washing_hands"),  # "mucky" is wet first in WordNet
-     ("I'm gasping for a cup of coffee", "making_tea")])  # a longing for the thing named
+     ("I'm gasping for a cup of coffee", "making_tea"),  # a longing for the thing named
+     ("so tired, want a nap", "sleeping")])  # a want with its subject left out, after a comma
 def test_plain_situations_of_others_and_verbless_remarks(parser: CommandParser, command: str, need: str) -> None:
     request = parser.parse(command)
     assert (request.level, request.need) == (4, need)
