@@ -19,6 +19,9 @@ A statement ("I am thirsty", "my cat is sleeping", "there is milk all over the f
    sentences (knowledge ``need_prototypes()``: a few per need, written from its meaning, plus
    statements that state no need). The best need is taken when its best sentence is similar
    enough (``SITUATION_SIMILARITY``) and beats the best no-need statement by ``SITUATION_MARGIN``.
+   Said of someone else ("the kids came in with mud on their palms") or without a verb ("filthy
+   hands"), it must be plainly one (``OTHERS_*``, ``FRAGMENT_*``); a need's own action done ("I've
+   just washed my hands") and the speaker's plan to go somewhere state none.
 4. Without prototypes (a knowledge without ``need_prototypes``), the clause is grounded against
    the need labels by embedding similarity.
 The grammar of these steps (who wants, what, said of whom) is in ``parse_need_grammar``.
@@ -73,7 +76,7 @@ FRAGMENT_SITUATION_MARGIN = 0.3
 # label's own need's situations by OVERRIDE_MARGIN ("dry" is drying; a dry mouth is thirst).
 OVERRIDE_SIMILARITY = 0.6
 OVERRIDE_MARGIN = 0.1
-LEXICON_OVERRIDE_MARGIN = 0.05
+LEXICON_OVERRIDE_MARGIN = 0.05  # for a word placed only through WordNet, which may be in another sense
 # Any one-word need label gives way to a situation reading far clearer than its own need's: "I
 # want to get *stuck* into a good novel" is reading (0.78; sticking's situations 0.41).
 CLEAR_OVERRIDE_SIMILARITY = 0.7
@@ -87,7 +90,7 @@ SPEAKER_SITUATION_LEAD = 0.05
 # is at least this similar to one of the need's labels.
 WANTED_ACTION_SIMILARITY = 0.6
 VERB_OVER_PHRASE_MARGIN = 0.15
-VERB_ALONE_DISCOUNT = 0.2
+VERB_ALONE_DISCOUNT = 0.2  # a need found by the verb alone, weighed against a situation (_situation_over_action)
 LIGHT_VERBS = frozenset("get have make take give put keep let go come set".split())
 DRINK_SCORE = 0.7  # objects_for_need("thirst") score above which an object is a drink
 # A word with no label of its own whose WordNet relatives include a need label ("knackered" ->
@@ -111,6 +114,7 @@ _SPREAD = re.compile(r"\b(?:all over|everywhere|all down|across the|(?:knock|kno
 # need found: "cut this plank in two" is sawing (0.6) rather than cutting.
 SPECIALISED_SIMILARITY = 0.44
 SPECIALISED_MARGIN = 0.01
+
 
 def _did_its_own_action(verb: Token, need: str) -> bool:
     """Whether ``verb`` says the need's own action is done: "I've just *washed* my hands", "I
