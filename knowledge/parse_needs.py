@@ -129,6 +129,17 @@ def _did_its_own_action(verb: Token, need: str) -> bool:
     return own in {lemma + "ing", lemma[:-1] + "ing", lemma + lemma[-1:] + "ing"}  # wash, wake, cut
 
 
+def _a_state_of_a_verb_label(span: Span) -> bool:
+    """Whether a word matched a verb label only by its lemma as a participle of state: "chocolate
+    *stuck* all over their teeth", "stuck indoors", "he's *rested* now" are no sticking or rest
+    wanted (but "I've *cut* my hand", a perfect, stays for the reading of what was done)."""
+    if len(span) != 1:
+        return False
+    tok = span[0]
+    return tok.tag_ == "VBN" and tok.lower_ != tok.lemma_.lower() and not any(
+        c.dep_ == "aux" and c.lemma_ == "have" for c in tok.children)
+
+
 def _said(span: Span) -> str:
     """A clause as the term of the request's candidates: lower-case, no end punctuation."""
     return span.text.lower().strip(" .!?,")
@@ -162,7 +173,10 @@ class NeedReader:
                                          if kind == "object" and cls in drinks])
 
     def spans(self, doc: Doc) -> list[Span]:
-        spans = filter_spans([doc[s:e] for _, s, e in self._lower(doc)] + [doc[s:e] for _, s, e in self._lemma(doc)])
+        said = [doc[s:e] for _, s, e in self._lower(doc)]
+        by_lemma = [doc[s:e] for _, s, e in self._lemma(doc)]
+        by_lemma = [s for s in by_lemma if not _a_state_of_a_verb_label(s)]
+        spans = filter_spans(said + by_lemma)
         spans = [s for s in spans if not self._ends_a_name(s)]
         return filter_spans(spans + self._lexicon_spans(doc, spans))
 
