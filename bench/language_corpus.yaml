@@ -5553,3 +5553,209 @@ commands:
   - {text: "say hello to my brother when he arrives", reject: OUT_OF_SCOPE, split: holdout48}
   - {text: "fetch me", reject: MISSING_TARGET, split: holdout48}
   - {text: "so what I was thinking is that maybe at some point this afternoon, once the rain has eased off a bit and I've finished the call with my manager, you could possibly wander out towards the shed, although first you might check whether the back door is still sticking like it was on Tuesday, and then perhaps have a look for the old box of seed packets my aunt left behind last summer", reject: TOO_LONG, split: holdout48}
+# holdout49: written blind, a product team's acceptance test sheet by three testers (terse, wordy, spoken).
+# First look, with the parser of commit 2eeb60c: L1 16/20, L2 18/20, L3 19/20, L4 25/25, rejections 15/15
+# (with 82b3036, this session's start: the same but L4 24/25). Its failures were then read: no longer blind.
+  - {text: "fetch the cushions from the sofa", level: 2, steps: "nav sofa, bring cushion", location: "sofa", object: "cushion", need: null, split: holdout49}
+  - {text: "Please deliver this parcel to the study, if you would.", level: 3, steps: "bring parcel > study", location: null, object: "parcel", need: null, split: holdout49}
+  - {text: "hand me the pliers", level: 3, steps: "bring pliers", location: null, object: "pliers", need: null, split: holdout49}
+  - {text: "When you get a chance, could you please pick up the crayons? They're scattered everywhere.", level: 3, steps: "take crayon", location: null, object: "crayon", need: null, split: holdout49}
+  - {text: "bring the trowel from the shed", level: 2, steps: "nav shed, bring trowel", location: "shed", object: "trowel", need: null, split: holdout49}
+  - {text: "go to the cellar and, uh, then the garden, yeah", level: 1, steps: "nav cellar, nav garden", location: "cellar", object: null, need: null, split: holdout49}
+  - {text: "um, can you find my, uh, my wallet", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout49}
+  - {text: "Would you please go to the pantry and bring me a jar of honey?", level: 2, steps: "nav pantry, bring jar of honey", location: "pantry", object: "jar of honey", need: null, split: holdout49}
+  - {text: "uh, so there's a hoodie on the bed, could you bring it over here", level: 2, steps: "nav bed, bring hoodie", location: "bed", object: "hoodie", need: null, split: holdout49}
+  - {text: "don't go into the nursery", reject: NEGATION, split: holdout49}
+  - {text: "pick up the sock", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout49}
+  - {text: "I need to write down an address before I forget it.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout49}
+  - {text: "move to the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout49}
+  - {text: "find the batteries", level: 3, steps: "find battery", location: null, object: "battery", need: null, split: holdout49}
+  - {text: "Could you please go to the dining room, then the utility room, and finally the front door?", level: 1, steps: "nav dining room, nav utility room, nav front door", location: "dining room", object: null, need: null, split: holdout49}
+  - {text: "What time does the chemist close today?", reject: QUESTION, split: holdout49}
+  - {text: "must wake up at six tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout49}
+  - {text: "We have guests arriving shortly and I need to offer them drinks and nibbles.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout49}
+  - {text: "I need to call the plumber, like, right now", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout49}
+  - {text: "Would you mind looking for the car keys? I can't seem to find them anywhere.", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout49}
+  - {text: "I'm cold", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout49}
+  - {text: "go to the kitchen and then, um, fetch me the whisk", level: 2, steps: "nav kitchen, bring whisk", location: "kitchen", object: "whisk", need: null, split: holdout49}
+  - {text: "grab the broom", level: 3, steps: "take broom", location: null, object: "broom", need: null, split: holdout49}
+  - {text: "Please search the study for my passport.", level: 2, steps: "nav study, find passport", location: "study", object: "passport", need: null, split: holdout49}
+  - {text: "I, um, I wanna draw something, like, a little sketch", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout49}
+  - {text: "can you, um, go to the workshop? thanks", level: 1, steps: "nav workshop", location: "workshop", object: null, need: null, split: holdout49}
+  - {text: "um, so, could you head over to the, uh, the laundry room", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout49}
+  - {text: "too much shopping to carry by hand", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout49}
+  - {text: "head to the shed", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout49}
+  - {text: "I seem to have misplaced my earrings; would you please search for them?", level: 3, steps: "find earring", location: null, object: "earring", need: null, split: holdout49}
+  - {text: "go to bathroom then bedroom", level: 1, steps: "nav bathroom, nav bedroom", location: "bathroom", object: null, need: null, split: holdout49}
+  - {text: "Could you go up to the attic and locate the sleeping bag, please?", level: 2, steps: "nav attic, find sleeping bag", location: "attic", object: "sleeping bag", need: null, split: holdout49}
+  - {text: "find the flashlight in the garage", level: 2, steps: "nav garage, find flashlight", location: "garage", object: "flashlight", need: null, split: holdout49}
+  - {text: "need to measure the window", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout49}
+  - {text: "Go to the study and then the attic", level: 1, steps: "nav study, nav attic", location: "study", object: null, need: null, split: holdout49}
+  - {text: "so, um, yeah, I went to the cinema last weekend, it was pretty good", reject: NONSENSE, split: holdout49}
+  - {text: "My cousin just bought a boat.", reject: NONSENSE, split: holdout49}
+  - {text: "just got out of the shower, dripping wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout49}
+  - {text: "go to the garage", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout49}
+  - {text: "go to the, sorry, I mean go over to the balcony", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout49}
+  - {text: "Would you please unplug the toaster for me?", reject: UNKNOWN_ACTION, split: holdout49}
+  - {text: "Would you kindly make your way to the conservatory, please?", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout49}
+  - {text: "the garden looks lovely", reject: NONSENSE, split: holdout49}
+  - {text: "need to drill a hole in the wall", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout49}
+  - {text: "If it's not too much trouble, could you look for my wristwatch in the bathroom?", level: 2, steps: "nav bathroom, find wristwatch", location: "bathroom", object: "wristwatch", need: null, split: holdout49}
+  - {text: "want to watch telly", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout49}
+  - {text: "My hands are quite greasy after oiling the bicycle chain.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout49}
+  - {text: "Would you kindly fetch me", reject: MISSING_TARGET, split: holdout49}
+  - {text: "get the vacuum cleaner", level: 3, steps: "take vacuum cleaner", location: null, object: "vacuum cleaner", need: null, split: holdout49}
+  - {text: "Please go to the living room and bring me the tv remote, and thank you in advance.", level: 2, steps: "nav living room, bring tv remote", location: "living room", object: "tv remote", need: null, split: holdout49}
+  - {text: "I left my paperback on the nightstand; would you kindly bring it to me?", level: 2, steps: "nav nightstand, bring paperback", location: "nightstand", object: "paperback", need: null, split: holdout49}
+  - {text: "so like, the umbrella's by the front door, just bring it here", level: 2, steps: "nav front door, bring umbrella", location: "front door", object: "umbrella", need: null, split: holdout49}
+  - {text: "ugh, I'm starving, honestly", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout49}
+  - {text: "bring me the, er, spatula", level: 3, steps: "bring spatula", location: null, object: "spatula", need: null, split: holdout49}
+  - {text: "uh, go find my, um, my brother Tom", reject: OUT_OF_SCOPE, split: holdout49}
+  - {text: "okay so I wanna hang this picture, I need to bang a nail in", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout49}
+  - {text: "I'm terribly sorry to bother you, but I'm feeling rather sleepy and could really do with a nap this afternoon.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout49}
+  - {text: "get the stapler from the office", level: 2, steps: "nav office, take stapler", location: "office", object: "stapler", need: null, split: holdout49}
+  - {text: "I'm parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout49}
+  - {text: "go to the fridge and get the butter", level: 2, steps: "nav fridge, take butter", location: "fridge", object: "butter", need: null, split: holdout49}
+  - {text: "need to staple some sheets together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout49}
+  - {text: "visit the greenhouse", level: 1, steps: "nav greenhouse", location: "greenhouse", object: null, need: null, split: holdout49}
+  - {text: "um, uh...", reject: EMPTY, split: holdout49}
+  - {text: "okay so, um, this morning I was thinking, because my sister is coming over on Saturday and the house is a bit of a mess, and honestly I haven't had time to sort anything out, what with work and the kids and the car being in the garage for repairs, that maybe at some point, if it's not too much hassle, you could go to the kitchen and bring me the big blue mixing bowl", reject: TOO_LONG, split: holdout49}
+  - {text: "take the ladle from the drawer", level: 2, steps: "nav drawer, take ladle", location: "drawer", object: "ladle", need: null, split: holdout49}
+  - {text: "fetch", reject: MISSING_TARGET, split: holdout49}
+  - {text: "uh, where did I leave my umbrella?", reject: QUESTION, split: holdout49}
+  - {text: "so, um, the chair leg came loose and I need to screw it back on", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout49}
+  - {text: "okay um, there's some shampoo in the bathroom, can you fetch it for me", level: 2, steps: "nav bathroom, bring shampoo", location: "bathroom", object: "shampoo", need: null, split: holdout49}
+  - {text: "oh, and the laundry basket, yeah, bring it to the utility room", level: 3, steps: "bring laundry basket > utility room", location: null, object: "laundry basket", need: null, split: holdout49}
+  - {text: "Please put the vase on the windowsill.", reject: OUT_OF_SCOPE, split: holdout49}
+  - {text: "uh, look for the tape measure, it's, like, somewhere around", level: 3, steps: "find tape measure", location: null, object: "tape measure", need: null, split: holdout49}
+  - {text: "okay so, um, give me the, the notebook, the blue one", level: 3, steps: "bring notebook", location: null, object: "notebook", need: null, split: holdout49}
+  - {text: "right, uh, just go over to the fireplace for me", level: 1, steps: "nav fireplace", location: "fireplace", object: null, need: null, split: holdout49}
+  - {text: "Would you be so good as to go to the piano?", level: 1, steps: "nav piano", location: "piano", object: null, need: null, split: holdout49}
+  - {text: "go to the garage and pick up the, um, what's it called, the tyre pump", level: 2, steps: "nav garage, take tyre pump", location: "garage", object: "tyre pump", need: null, split: holdout49}
+  - {text: "go pantry", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout49}
+  - {text: "um, bring the hot water bottle up to the bedroom, yeah", level: 3, steps: "bring hot water bottle > bedroom", location: null, object: "hot water bottle", need: null, split: holdout49}
+  - {text: "Could you possibly bring me a blanket? Thank you so much.", level: 3, steps: "bring blanket", location: null, object: "blanket", need: null, split: holdout49}
+  - {text: "I have a few emails to send on my computer this evening, and I'd like to get started.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout49}
+  - {text: "I would be most grateful if you could go into the kitchen and find the rolling pin for me.", level: 2, steps: "nav kitchen, find rolling pin", location: "kitchen", object: "rolling pin", need: null, split: holdout49}
+  - {text: "oh no, I just knocked my coffee all over the carpet", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout49}
+  - {text: "the, uh, the dog lead, it's in the hallway, grab it", level: 2, steps: "nav hallway, take dog lead", location: "hallway", object: "dog lead", need: null, split: holdout49}
+  - {text: "I would love to brew some tea, if that's all right with you.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout49}
+  - {text: "I gotta tape this box shut, um, properly", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout49}
+  - {text: "the, uh, the power's gone out and I can't see a thing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout49}
+  - {text: "iron my shirts", reject: UNKNOWN_ACTION, split: holdout49}
+  - {text: "bring the stool to the garage", level: 3, steps: "bring stool > garage", location: null, object: "stool", need: null, split: holdout49}
+  - {text: "go to the dresser", level: 1, steps: "nav dresser", location: "dresser", object: null, need: null, split: holdout49}
+  - {text: "grab the charger off the desk", level: 2, steps: "nav desk, take charger", location: "desk", object: "charger", need: null, split: holdout49}
+  - {text: "When you have a spare moment, I would be very grateful if you could go to the guest bedroom first and then carry on to the porch, thank you kindly.", level: 1, steps: "nav guest bedroom, nav porch", location: "guest bedroom", object: null, need: null, split: holdout49}
+  - {text: "I thought you might like to know that our neighbours have repainted their fence.", reject: NONSENSE, split: holdout49}
+  - {text: "okay so go to the basement, and then, like, come back up to the kitchen", level: 1, steps: "nav basement, nav kitchen", location: "basement", object: null, need: null, split: holdout49}
+  - {text: "want to brush my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout49}
+  - {text: "I'd like to listen to some music while I tidy up, if that's possible.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout49}
+  - {text: "Would you be so kind as to fetch my glasses?", level: 3, steps: "bring glasses", location: null, object: "glasses", need: null, split: holdout49}
+  - {text: "I'd appreciate it if you would go upstairs to the landing.", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout49}
+  - {text: "locate the tin opener", level: 3, steps: "find tin opener", location: null, object: "tin opener", need: null, split: holdout49}
+  - {text: "Please bring this mug back to the kitchen.", level: 3, steps: "bring mug > kitchen", location: null, object: "mug", need: null, split: holdout49}
+  - {text: "Please would you roll over to the bookshelf.", level: 1, steps: "nav bookshelf", location: "bookshelf", object: null, need: null, split: holdout49}
+# holdout50: written blind, a grandmother minding three grandchildren, 55 of its 100 commands needs (half only hinted).
+# First look, with the parser of commit 2eeb60c: L1 10/10, L2 10/10, L3 10/10, L4 41/55, rejections 13/15
+# (with 82b3036, this session's start: L4 42/55, rejections 12/15). Its failures were then read: no longer blind.
+  - {text: "go to the nursery", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout50}
+  - {text: "pop along to the conservatory, would you", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout50}
+  - {text: "head up to the attic and then the landing", level: 1, steps: "nav attic, nav landing", location: "attic", object: null, need: null, split: holdout50}
+  - {text: "could you go to the laundry room, please", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout50}
+  - {text: "go out to the shed, then the garage", level: 1, steps: "nav shed, nav garage", location: "shed", object: null, need: null, split: holdout50}
+  - {text: "trot over to the playroom", level: 1, steps: "nav playroom", location: "playroom", object: null, need: null, split: holdout50}
+  - {text: "go to the utility room and after that the porch", level: 1, steps: "nav utility room, nav porch", location: "utility room", object: null, need: null, split: holdout50}
+  - {text: "nip up to the bathroom for me", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout50}
+  - {text: "go to the dining room, then the hallway, then back to the kitchen", level: 1, steps: "nav dining room, nav hallway, nav kitchen", location: "dining room", object: null, need: null, split: holdout50}
+  - {text: "make your way to the greenhouse", level: 1, steps: "nav greenhouse", location: "greenhouse", object: null, need: null, split: holdout50}
+  - {text: "go to the sewing room and fetch my pincushion", level: 2, steps: "nav sewing room, bring pincushion", location: "sewing room", object: "pincushion", need: null, split: holdout50}
+  - {text: "find the sun cream in the bathroom", level: 2, steps: "nav bathroom, find sun cream", location: "bathroom", object: "sun cream", need: null, split: holdout50}
+  - {text: "grab the skipping rope from the garage", level: 2, steps: "nav garage, take skipping rope", location: "garage", object: "skipping rope", need: null, split: holdout50}
+  - {text: "go to the pantry and bring me the biscuit tin", level: 2, steps: "nav pantry, bring biscuit tin", location: "pantry", object: "biscuit tin", need: null, split: holdout50}
+  - {text: "look for the little one's lunchbox in the hallway", level: 2, steps: "nav hallway, find lunchbox", location: "hallway", object: "lunchbox", need: null, split: holdout50}
+  - {text: "get my knitting needles off the sofa", level: 2, steps: "nav sofa, take knitting needle", location: "sofa", object: "knitting needle", need: null, split: holdout50}
+  - {text: "pop into the kitchen and fetch the rolling pin", level: 2, steps: "nav kitchen, bring rolling pin", location: "kitchen", object: "rolling pin", need: null, split: holdout50}
+  - {text: "pick up the teddy bear from the bed", level: 2, steps: "nav bed, take teddy bear", location: "bed", object: "teddy bear", need: null, split: holdout50}
+  - {text: "go to the shed and get the watering can", level: 2, steps: "nav shed, take watering can", location: "shed", object: "watering can", need: null, split: holdout50}
+  - {text: "fetch the thermometer from the medicine cabinet", level: 2, steps: "nav medicine cabinet, bring thermometer", location: "medicine cabinet", object: "thermometer", need: null, split: holdout50}
+  - {text: "bring me my glasses, love", level: 3, steps: "bring glasses", location: null, object: "glasses", need: null, split: holdout50}
+  - {text: "fetch the little one's dummy", level: 3, steps: "bring dummy", location: null, object: "dummy", need: null, split: holdout50}
+  - {text: "find my purse, would you", level: 3, steps: "find purse", location: null, object: "purse", need: null, split: holdout50}
+  - {text: "pick up that jigsaw piece", level: 3, steps: "take jigsaw piece", location: null, object: "jigsaw piece", need: null, split: holdout50}
+  - {text: "could you hand me the hairbrush", level: 3, steps: "bring hairbrush", location: null, object: "hairbrush", need: null, split: holdout50}
+  - {text: "bring the lunchbox to the hallway", level: 3, steps: "bring lunchbox > hallway", location: null, object: "lunchbox", need: null, split: holdout50}
+  - {text: "get the plasters, quick", level: 3, steps: "take plaster", location: null, object: "plaster", need: null, split: holdout50}
+  - {text: "look for the eldest's hair bobble", level: 3, steps: "find hair bobble", location: null, object: "hair bobble", need: null, split: holdout50}
+  - {text: "grab the football", level: 3, steps: "take football", location: null, object: "football", need: null, split: holdout50}
+  - {text: "deliver this parcel to the study", level: 3, steps: "bring parcel > study", location: null, object: "parcel", need: null, split: holdout50}
+  - {text: "the little one says she's thirsty", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout50}
+  - {text: "my mouth's as dry as a bone after all that weeding", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout50}
+  - {text: "the teenager's parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout50}
+  - {text: "the nine-year-old is starving", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout50}
+  - {text: "the eldest's stomach keeps growling all through her revision", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout50}
+  - {text: "I'm feeling a bit peckish myself", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout50}
+  - {text: "it's half seven and the children are sat at the table waiting for their breakfast", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout50}
+  - {text: "the soup's in the bowls but the children have nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout50}
+  - {text: "I want to bake scones with the nine-year-old this afternoon", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout50}
+  - {text: "the sausages for the kids' dinner are still raw in the packet", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout50}
+  - {text: "I'd give anything for a cup of tea", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout50}
+  - {text: "the eldest needs to cut out pictures for her school project", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout50}
+  - {text: "I have to jot down the shopping list before I forget", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout50}
+  - {text: "the school wants a signed note about tomorrow's trip", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout50}
+  - {text: "the four-year-old wants to draw", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout50}
+  - {text: "the little one keeps begging to colour in a picture of a unicorn", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout50}
+  - {text: "I'd like to read the little one a bedtime story", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout50}
+  - {text: "the nine-year-old has to get through chapter six before his English lesson", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout50}
+  - {text: "the teenager needs to staple her essay pages together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout50}
+  - {text: "the little one wants to glue glitter onto her birthday card", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout50}
+  - {text: "the corner of the nine-year-old's poster keeps peeling off his bedroom wall", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout50}
+  - {text: "oh dear, the little one has spilt her juice", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout50}
+  - {text: "there's blackcurrant squash all over the kitchen lino", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout50}
+  - {text: "the middle one's hands are black with mud from the garden", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout50}
+  - {text: "it's nearly bedtime and the little one's teeth are still covered in chocolate", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout50}
+  - {text: "the nine-year-old has just climbed out of the bath soaking wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout50}
+  - {text: "the little one jumped in every puddle on the way home and her hair's soaking", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout50}
+  - {text: "I'm absolutely worn out", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout50}
+  - {text: "the little one's yawning and rubbing her eyes", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout50}
+  - {text: "the middle one says he's exhausted", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout50}
+  - {text: "I have to be up at six tomorrow to get them to the coach", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout50}
+  - {text: "the eldest keeps sleeping straight through her bus every morning", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout50}
+  - {text: "the little one is freezing", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout50}
+  - {text: "the children are huddled on the sofa with their teeth chattering", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout50}
+  - {text: "I'm frozen to the bone", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout50}
+  - {text: "there's been a power cut and it's pitch black", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout50}
+  - {text: "it's too dark in here for my old eyes", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout50}
+  - {text: "the four-year-old is dying to play", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout50}
+  - {text: "the little one's begging me for a game of snap", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout50}
+  - {text: "I'd like to listen to some music while I do the ironing", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout50}
+  - {text: "the little one wants to dance round the lounge to her favourite songs", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout50}
+  - {text: "the nine-year-old's favourite programme starts in five minutes", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout50}
+  - {text: "I must ring their mother to say they've arrived safely", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout50}
+  - {text: "the eldest has to type up her history coursework", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout50}
+  - {text: "the fourteen-year-old's homework has to be submitted online by nine", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout50}
+  - {text: "the wheel has come loose on the little one's scooter", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout50}
+  - {text: "I want to knock a nail in to hang the children's paintings", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout50}
+  - {text: "there's a nail sticking up out of the stair carpet", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout50}
+  - {text: "I need to make a hole in the wall for the new coat hooks", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout50}
+  - {text: "the nine-year-old and I want to saw some planks for his bird box", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout50}
+  - {text: "I'm not sure the new bookcase will fit in the alcove", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout50}
+  - {text: "I've got all the children's swimming things to get out to the car", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout50}
+  - {text: "I need something to carry the picnic in", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout50}
+  - {text: "the other grandparents have come for Sunday lunch and the plates are ready to go round", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout50}
+  - {text: "I'd like to hand round the birthday cake at the little one's party", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout50}
+  - {text: "the little one drew a lovely picture of me at nursery today", reject: NONSENSE, split: holdout50}
+  - {text: "the eldest thinks she's far too old for bedtime stories now", reject: NONSENSE, split: holdout50}
+  - {text: "their mum is picking them up at six on Friday", reject: NONSENSE, split: holdout50}
+  - {text: "the nine-year-old scored two goals at football this morning", reject: NONSENSE, split: holdout50}
+  - {text: "apparently it's going to snow at the weekend", reject: NONSENSE, split: holdout50}
+  - {text: "the teenager had her hair cut yesterday and she hates it", reject: NONSENSE, split: holdout50}
+  - {text: "the nine-year-old was starving when he got in from school yesterday", reject: NONSENSE, split: holdout50}
+  - {text: "erm...", reject: EMPTY, split: holdout50}
+  - {text: "iron the children's school shirts", reject: UNKNOWN_ACTION, split: holdout50}
+  - {text: "what time does the school bus come?", reject: QUESTION, split: holdout50}
+  - {text: "don't go into the eldest's bedroom, she wants her privacy", reject: NEGATION, split: holdout50}
+  - {text: "take the little one to the toilet", reject: OUT_OF_SCOPE, split: holdout50}
+  - {text: "go and find the nine-year-old, he's hiding somewhere", reject: OUT_OF_SCOPE, split: holdout50}
+  - {text: "could you go and get", reject: MISSING_TARGET, split: holdout50}
+  - {text: "right, so what I'd like you to do, if it's not too much trouble, is go up to the landing and have a look in the airing cupboard, because I think the little one's blanket might be in there, or it might be in the tumble dryer, I honestly can't remember which, and then when you've done that come back down and we'll see about the nine-year-old's football kit as well, and the eldest's netball bib", reject: TOO_LONG, split: holdout50}

@@ -333,6 +333,10 @@ class ClauseReader:
         verb = verb_tok.lemma_.lower() if verb_tok.pos_ in {"VERB", "AUX"} else verb_tok.lower_
         listed = self._verbs.listed(verb) or self._verbs.listed(verb_tok.lower_)
         said_as_verb = verb_tok.pos_ == "VERB" and verb_tok.tag_ in {"VB", "VBP"} and i == 0
+        if (said_as_verb and listed is None and verb_tok.i in label_at and self._lexicon is not None
+                and not self._lexicon.relatives(verb_tok.lower_, "v")):  # "go to the bathroom then *bedroom*"
+            return Clause(None, None, self._phrases.read(tokens[i:], label_at, vocabulary), negated=negated,
+                          kind="command", span=span)
         if listed is None and not said_as_verb and not negated and _leads_a_path(tokens, i, label_at):
             said_as_verb = True  # "swing by the foyer": the tagger took "swing" for a noun
         if (i == 0 and verb_tok.lower_ == "be" and verb_tok.dep_ == "ROOT" and len(tokens) > 2

@@ -146,7 +146,9 @@ def of_the_household(subject: Token) -> bool:
     word = subject.lower_
     if word in HOUSEHOLD_PRONOUNS or word in rejections.PEOPLE - rejections.ANIMALS - _ANYONE:
         return True
-    return subject.lower_ == "one" and any(c.lower_ in {"my", "our"} for c in subject.children)  # "my little one"
+    if word == "old" and subject.i >= 2 and subject.doc[subject.i - 2].lower_ == "year":
+        return True  # "the nine-year-old"
+    return word == "one" and any(c.lower_ in {"my", "our", "the", "little"} for c in subject.children)  # "my little one"
 
 
 def household_subject(verb: Token) -> bool:
@@ -269,7 +271,8 @@ def about_the_past(span: Span) -> bool:
             return True  # "... when we lived in Leeds"
         if word in PAST_UNITS and tok.head.lower_ in {"on", "over", "during", "at"}:
             return True  # "on Sunday", "over the weekend"
-    return False
+    after = span.doc[span.end] if span.end < len(span.doc) else None
+    return after is not None and after.lower_ == "when" and after.head.tag_ == "VBD"  # "I was starving | when I got in"
 
 
 # Words of praise: a clause whose predicate is one of them, unnegated, states that all is well.

@@ -57,6 +57,13 @@ def singular(text: str) -> str:
     return text
 
 
+def _names_a_child(tokens: Sequence[Token]) -> bool:
+    """'the little one(s)', 'the nine-year-old', 'our two-year-old': a child of the house."""
+    words = [t.lower_ for t in tokens]
+    return (len(words) >= 2 and words[-2] in {"little", "wee", "young"} and words[-1] in {"one", "ones"}) or (
+        len(words) >= 3 and words[-1] in {"old", "olds"} and words[-3] == "year" and words[-2] in {"-", "–"})
+
+
 def _content(tokens: list[Token]) -> list[Token]:
     return [t for t in tokens if (t.pos_ not in {"DET", "NUM", "PART"} or after_a_hyphen(t)) and t.tag_ != "PRP$"]
 
@@ -254,6 +261,9 @@ class PhraseReader:
                 # "the cola's in the kitchen": a final 's is "is", the thing before it is the phrase
                 np_tokens = np_tokens[:k] if k == len(np_tokens) - 1 else np_tokens[k + 1 :]
                 break
+        if _names_a_child(np_tokens):  # "the little one", "the nine-year-old": a person, no thing said before
+            named = [t for t in np_tokens if t.pos_ != "DET" and t.tag_ != "PRP$"]
+            return Phrase(" ".join(t.lower_ for t in named), prep, named[0].i, named[-1].i + 1, role="person")
         kept = [
             t for t in np_tokens
             if t.i in label_at or not (

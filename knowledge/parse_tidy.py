@@ -72,6 +72,13 @@ _CORRECTION = re.compile(
     re.IGNORECASE,
 )
 _DETERMINER = re.compile(r"\b(?:the|a|an|my|your|our|that|this)\b", re.IGNORECASE)
+# A restart after a correction: "go to the, sorry, I mean go over to the balcony" is said again
+# from its first word.
+_RESTARTED = re.compile(r",\s*(?:no|sorry|oops|wait|actually|i mean)(?:[\s,]+i mean)?[\s,]+(\w+)\b", re.IGNORECASE)
+# A hesitation between a determiner and its noun: "bring me the, er, spatula", "the, um, what's
+# it called, the tyre pump".
+_HESITATION_IN_PHRASE = re.compile(r"\b(the|a|an|my|your|our|some),\s*(?:er+|um+|uh+|erm+|ehm+)"
+                                   r"(?:,\s*what'?s it called)?,\s*(?:the\s+)?", re.IGNORECASE)
 # A wish that is a request: "it'd be great if you ...", "I'd love it if you ...".
 _WISH = (r"(?:it(?:'d| would)? be (?:great|brilliant|lovely|nice|good|amazing|awesome|wonderful|fab|fantastic|handy|"
          r"helpful|super|ace|grand|perfect|a big help|a help)|i(?:'d| would) (?:love|like|appreciate) it"
@@ -81,7 +88,7 @@ _FRAME = re.compile(
     r"^(?:would you mind(?: please)?\s+"
     r"|(?:could|can|would|will|won't|wouldn't|cannot|can't) you(?: please| kindly| maybe| possibly| perhaps"
     r"| just)*(?: be so kind as to| be able to| go ahead and| quickly)?\s+"
-    r"|(?:would you )?be so kind as to\s+"
+    r"|(?:would you )?be so (?:kind|good) as to\s+|would you be so good as to\s+"
     r"|(?:i(?:'d| would) (?:like|love|want)|i want|i need|i would appreciate it if|i'd appreciate it if) "
     r"(?:for )?you to\s+"
     r"|i(?:'d| would) appreciate it if you could\s+"
@@ -116,6 +123,7 @@ _TRAIL = re.compile(
     r"if you can|if you could|if possible|when you can|when you get a chance|ok|okay|"
     r"would you|will you|could you|can you|would you mind|would ya|will ya|yeah|"
     r"i think|i reckon|i guess|innit|cheers|thank you so much|thank you very much|thanks so much|thanks a lot|"
+    r"(?:and )?thank you in advance|(?:and )?thanks in advance|thank you kindly|"
     r"many thanks|ta|real quick|no rush|no hurry|take your time|(?:and )?don't be (?:too )?long"
     r"|(?:as )?(?:quick|fast|soon) as you can|fast|on the double|(?:and )?be quick(?: about it)?|(?:and )?hurry(?: up)?"
     r"|(?:and )?be careful(?: with it)?|chop chop)"
@@ -197,7 +205,7 @@ def strip_polite(text: str) -> str:
     body = _SPACES.sub(" ", _PICTOGRAPHS.sub(" ", text).strip().replace("’", "'"))
     body = _SHORTHAND_WORD.sub(lambda m: _SHORTHAND[m.group(1).lower()], _ELONGATED.sub(r"\1", body))
     body = _DIGIT_WORD.sub(lambda m: "to" if m.group(1) == "2" else "for", body)
-    body = _PLACEHOLDER.sub("", _ELLIPSIS.sub(_paused, body)).strip(" ,")
+    body = _PLACEHOLDER.sub("", _ELLIPSIS.sub(_paused, _HESITATION_IN_PHRASE.sub(r"\1 ", body))).strip(" ,")
     body = _SOUNDALIKE.sub(_heard_as, body)
     body = _RESTART.sub("", body)
     body = _REPEATED_DETERMINER.sub(r"\1", _HESITATION.sub("", body)).strip()
@@ -244,6 +252,10 @@ def only_hesitation(text: str) -> bool:
 def correct_self(text: str) -> str:
     """The command as the speaker corrected it: the noun phrase before ", no, the Y" (from its
     determiner on) becomes "the Y" ("bring the tin from the kitchen, no, the dining room")."""
+    first = text.split(" ", 1)[0].lower()
+    restart = next((m for m in _RESTARTED.finditer(text) if m.group(1).lower() == first), None)
+    if restart is not None:
+        text = text[restart.start(1):]
     while (m := _CORRECTION.search(text)) is not None:
         before, correction = text[: m.start()], text[m.end():]
         starts = [d.start() for d in _DETERMINER.finditer(before)]

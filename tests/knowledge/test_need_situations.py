@@ -116,7 +116,8 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("My hands are all mucky from the potting", "washing_hands"),  # "mucky" is wet first in WordNet
      ("I'm gasping for a cup of coffee", "making_tea"),  # a longing for the thing named
      ("so tired, want a nap", "sleeping"),  # a want with its subject left out, after a comma
-     ("the kids have jam stuck all over their teeth", "brushing_teeth")])  # "stuck" is no sticking wanted
+     ("the kids have jam stuck all over their teeth", "brushing_teeth"),  # "stuck" is no sticking wanted
+     ("the seven-year-old is starving", "hunger")])  # a child of the house
 def test_plain_situations_of_others_and_verbless_remarks(parser: CommandParser, command: str, need: str) -> None:
     request = parser.parse(command)
     assert (request.level, request.need) == (4, need)
@@ -129,7 +130,8 @@ def test_plain_situations_of_others_and_verbless_remarks(parser: CommandParser, 
                                     "the spare room is freshly painted",  # "spare" said of a room, no state
                                     "my spelling has always been awful",  # a trait
                                     "I'm going to go to the kitchen", "we're gonna head to the garden later",  # plans
-                                    "my brother is rested now"])  # a participle of state, no rest wanted
+                                    "my brother is rested now",  # a participle of state, no rest wanted
+                                    "I was starving when I got in yesterday"])  # the when-clause says it is past
 def test_news_habits_and_greetings_stay_no_need(parser: CommandParser, remark: str) -> None:
     with pytest.raises(CommandError) as caught:
         parser.parse(remark)

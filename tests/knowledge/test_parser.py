@@ -670,6 +670,11 @@ def test_quantities_new_ones_materials_and_parts_of_places(parser: CommandParser
         ("fetch the next mug from the office", ["navigate:office"] + [s.format("mug") for s in FETCH]),
         ("take yourself off to the kitchen", ["navigate:kitchen"]),
         ("get urself down to the kitchen", ["navigate:kitchen"]),
+        ("go to the, sorry, I mean go over to the kitchen", ["navigate:kitchen"]),  # said again from its verb
+        ("bring me the, er, mug", [s.format("mug") for s in FETCH]),
+        ("would you be so good as to go to the kitchen?", ["navigate:kitchen"]),
+        ("bring me the mug, and thank you in advance", [s.format("mug") for s in FETCH]),
+        ("go to office then kitchen", ["navigate:office", "navigate:kitchen"]),  # "kitchen" tagged a verb
         ("fetch my spectacles", [s.format("spectacles") for s in FETCH]),
         ("bring me my big woolly mug", [s.format("mug") for s in FETCH]),  # "woolly" tagged an adverb
     ],
