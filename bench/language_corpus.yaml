@@ -5759,3 +5759,209 @@ commands:
   - {text: "go and find the nine-year-old, he's hiding somewhere", reject: OUT_OF_SCOPE, split: holdout50}
   - {text: "could you go and get", reject: MISSING_TARGET, split: holdout50}
   - {text: "right, so what I'd like you to do, if it's not too much trouble, is go up to the landing and have a look in the airing cupboard, because I think the little one's blanket might be in there, or it might be in the tumble dryer, I honestly can't remember which, and then when you've done that come back down and we'll see about the nine-year-old's football kit as well, and the eldest's netball bib", reject: TOO_LONG, split: holdout50}
+# holdout51: written blind, a multilingual family speaking English learned as adults, with words of their own languages.
+# First look, with the parser of commit 27bfe07 (and the same with 82b3036, this session's start):
+# L1 15/20, L2 18/20, L3 17/20, L4 25/25, rejections 13/15. Its failures were then read: no longer blind.
+  - {text: "go to kitchen please", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout51}
+  - {text: "To the garage, go", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout51}
+  - {text: "go to the bedroom of my daughter", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout51}
+  - {text: "go to living room and after to the balcony", level: 1, steps: "nav living room, nav balcony", location: "living room", object: null, need: null, split: holdout51}
+  - {text: "Move yourself to the attic, por favor", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout51}
+  - {text: "go quickly to pantry, then to laundry room", level: 1, steps: "nav pantry, nav laundry room", location: "pantry", object: null, need: null, split: holdout51}
+  - {text: "please can you go to porch", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout51}
+  - {text: "go upstairs to the study", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout51}
+  - {text: "walk to dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout51}
+  - {text: "go to the sofa, jaldi jaldi", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout51}
+  - {text: "Robot go to bathroom, then kitchen, and then to hall", level: 1, steps: "nav bathroom, nav kitchen, nav hall", location: "bathroom", object: null, need: null, split: holdout51}
+  - {text: "go out to the shed", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout51}
+  - {text: "go down to basement", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout51}
+  - {text: "drive to office, quick quick", level: 1, steps: "nav office", location: "office", object: null, need: null, split: holdout51}
+  - {text: "go to the guest room and later to the nursery", level: 1, steps: "nav guest room, nav nursery", location: "guest room", object: null, need: null, split: holdout51}
+  - {text: "Please, go to fridge", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout51}
+  - {text: "head to the hallway", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout51}
+  - {text: "go to kitchen counter, proszę", level: 1, steps: "nav kitchen counter", location: "kitchen counter", object: null, need: null, split: holdout51}
+  - {text: "first go in the garage, after that the utility room and at the end the terrace", level: 1, steps: "nav garage, nav utility room, nav terrace", location: "garage", object: null, need: null, split: holdout51}
+  - {text: "Robot, listen to me please, you must go first to the kitchen, then to the living room, and at the end to the bedroom of the kids", level: 1, steps: "nav kitchen, nav living room, nav bedroom", location: "kitchen", object: null, need: null, split: holdout51}
+  - {text: "go to kitchen and bring me the comal", level: 2, steps: "nav kitchen, bring comal", location: "kitchen", object: "comal", need: null, split: holdout51}
+  - {text: "in the garage find the drill please", level: 2, steps: "nav garage, find drill", location: "garage", object: "drill", need: null, split: holdout51}
+  - {text: "from the pantry take the jar of pickles", level: 2, steps: "nav pantry, take jar of pickles", location: "pantry", object: "jar of pickles", need: null, split: holdout51}
+  - {text: "look for my dupatta in the bedroom", level: 2, steps: "nav bedroom, find dupatta", location: "bedroom", object: "dupatta", need: null, split: holdout51}
+  - {text: "grab from the shed the ladder", level: 2, steps: "nav shed, take ladder", location: "shed", object: "ladder", need: null, split: holdout51}
+  - {text: "bring me laptop from office", level: 2, steps: "nav office, bring laptop", location: "office", object: "laptop", need: null, split: holdout51}
+  - {text: "go to the study and search the stapler", level: 2, steps: "nav study, find stapler", location: "study", object: "stapler", need: null, split: holdout51}
+  - {text: "take the kubek from the kitchen counter", level: 2, steps: "nav kitchen counter, take kubek", location: "kitchen counter", object: "kubek", need: null, split: holdout51}
+  - {text: "fetch the tiffin from the fridge, beta", level: 2, steps: "nav fridge, bring tiffin", location: "fridge", object: "tiffin", need: null, split: holdout51}
+  - {text: "Go in the bathroom and pick up the hair dryer", level: 2, steps: "nav bathroom, take hair dryer", location: "bathroom", object: "hair dryer", need: null, split: holdout51}
+  - {text: "you go to garage and you bring the tape measure for me", level: 2, steps: "nav garage, bring tape measure", location: "garage", object: "tape measure", need: null, split: holdout51}
+  - {text: "can you get the thermos from the pantry", level: 2, steps: "nav pantry, take thermos", location: "pantry", object: "thermos", need: null, split: holdout51}
+  - {text: "locate my glasses on the bookshelf", level: 2, steps: "nav bookshelf, find glasses", location: "bookshelf", object: "glasses", need: null, split: holdout51}
+  - {text: "from the attic bring me the old suitcase", level: 2, steps: "nav attic, bring suitcase", location: "attic", object: "suitcase", need: null, split: holdout51}
+  - {text: "go to balcony and take the laundry basket", level: 2, steps: "nav balcony, take laundry basket", location: "balcony", object: "laundry basket", need: null, split: holdout51}
+  - {text: "search in nursery for the teddy bear of my son", level: 2, steps: "nav nursery, find teddy bear", location: "nursery", object: "teddy bear", need: null, split: holdout51}
+  - {text: "go to the dining room and get the masala dabba", level: 2, steps: "nav dining room, take masala dabba", location: "dining room", object: "masala dabba", need: null, split: holdout51}
+  - {text: "bring the rolling pin from the cupboard", level: 2, steps: "nav cupboard, bring rolling pin", location: "cupboard", object: "rolling pin", need: null, split: holdout51}
+  - {text: "find the extension cord in the basement", level: 2, steps: "nav basement, find extension cord", location: "basement", object: "extension cord", need: null, split: holdout51}
+  - {text: "Please robot, go to the kitchen and bring me the molcajete, the heavy one made of stone that my mother gave me for my wedding", level: 2, steps: "nav kitchen, bring molcajete", location: "kitchen", object: "molcajete", need: null, split: holdout51}
+  - {text: "bring me the remote control", level: 3, steps: "bring remote control", location: null, object: "remote control", need: null, split: holdout51}
+  - {text: "give me a banana, please", level: 3, steps: "bring banana", location: null, object: "banana", need: null, split: holdout51}
+  - {text: "find my keys, I am late!", level: 3, steps: "find key", location: null, object: "key", need: null, split: holdout51}
+  - {text: "pick up the toy car", level: 3, steps: "take toy car", location: null, object: "toy car", need: null, split: holdout51}
+  - {text: "hand me the baozi from yesterday", level: 3, steps: "bring baozi", location: null, object: "baozi", need: null, split: holdout51}
+  - {text: "search for my phone charger", level: 3, steps: "find phone charger", location: null, object: "phone charger", need: null, split: holdout51}
+  - {text: "bring the teapot to the living room", level: 3, steps: "bring teapot > living room", location: null, object: "teapot", need: null, split: holdout51}
+  - {text: "grab the umbrella", level: 3, steps: "take umbrella", location: null, object: "umbrella", need: null, split: holdout51}
+  - {text: "fetch me a glass of milk", level: 3, steps: "bring glass of milk", location: null, object: "glass of milk", need: null, split: holdout51}
+  - {text: "look for my passport", level: 3, steps: "find passport", location: null, object: "passport", need: null, split: holdout51}
+  - {text: "please deliver this package to the office", level: 3, steps: "bring package > office", location: null, object: "package", need: null, split: holdout51}
+  - {text: "my little one lost her pink hair clip somewhere, can you look for the hair clip please", level: 3, steps: "find hair clip", location: null, object: "hair clip", need: null, split: holdout51}
+  - {text: "bring for me the rebozo", level: 3, steps: "bring rebozo", location: null, object: "rebozo", need: null, split: holdout51}
+  - {text: "bring the clean towels to the bathroom", level: 3, steps: "bring towel > bathroom", location: null, object: "towel", need: null, split: holdout51}
+  - {text: "you find the tawa for me", level: 3, steps: "find tawa", location: null, object: "tawa", need: null, split: holdout51}
+  - {text: "Give me the salt", level: 3, steps: "bring salt", location: null, object: "salt", need: null, split: holdout51}
+  - {text: "pick up the newspaper", level: 3, steps: "take newspaper", location: null, object: "newspaper", need: null, split: holdout51}
+  - {text: "bring the scissors to me", level: 3, steps: "bring scissors", location: null, object: "scissors", need: null, split: holdout51}
+  - {text: "give me the mantou, xièxie", level: 3, steps: "bring mantou", location: null, object: "mantou", need: null, split: holdout51}
+  - {text: "give me one pączek", level: 3, steps: "bring pączek", location: null, object: "pączek", need: null, split: holdout51}
+  - {text: "Hungry!", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout51}
+  - {text: "I have thirst", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout51}
+  - {text: "I have much cold", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout51}
+  - {text: "I want to make chai", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout51}
+  - {text: "is very dark here, I cannot see nothing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout51}
+  - {text: "I need to cut the onions", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout51}
+  - {text: "the milk fell on the floor, is everywhere", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout51}
+  - {text: "my hands are dirty from garden", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout51}
+  - {text: "I am dead tired, I want to take a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout51}
+  - {text: "tomorrow I must wake up at six", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout51}
+  - {text: "I come from the rain and I am all wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout51}
+  - {text: "the kids are bored, they want to play", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout51}
+  - {text: "I want to listen some music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout51}
+  - {text: "I need to call my mother in Kraków", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout51}
+  - {text: "I must send email to my boss", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout51}
+  - {text: "I need to write a letter to my grandmother", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout51}
+  - {text: "My daughter wants to draw a picture for school", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout51}
+  - {text: "the door of the cupboard is loose, I need to tighten the screws", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout51}
+  - {text: "I have to hammer some nails in the wall", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout51}
+  - {text: "I must make a hole in the wall for the shelf", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout51}
+  - {text: "I need to cut some wood for the fence", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout51}
+  - {text: "the guests arrive soon and I need to serve the drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout51}
+  - {text: "My husband is coming home in ten minutes and I still did not start with the dinner, I must cook something fast for the whole family", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout51}
+  - {text: "I must measure the window for new curtains", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout51}
+  - {text: "I have many groceries to carry from the car", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout51}
+  - {text: "...", reject: EMPTY, split: holdout51}
+  - {text: "ehh...", reject: EMPTY, split: holdout51}
+  - {text: "My son plays football very good", reject: NONSENSE, split: holdout51}
+  - {text: "our neighbours bought a new car", reject: NONSENSE, split: holdout51}
+  - {text: "in my village we had many chickens", reject: NONSENSE, split: holdout51}
+  - {text: "my husband works in hospital", reject: NONSENSE, split: holdout51}
+  - {text: "bla bla zzz qwerty", reject: NONSENSE, split: holdout51}
+  - {text: "please iron my shirt for tomorrow", reject: UNKNOWN_ACTION, split: holdout51}
+  - {text: "wash the dishes, proszę", reject: UNKNOWN_ACTION, split: holdout51}
+  - {text: "where you put my keys?", reject: QUESTION, split: holdout51}
+  - {text: "no, do not go in the garage", reject: NEGATION, split: holdout51}
+  - {text: "find my husband", reject: OUT_OF_SCOPE, split: holdout51}
+  - {text: "put the plates on the table", reject: OUT_OF_SCOPE, split: holdout51}
+  - {text: "bring me the", reject: MISSING_TARGET, split: holdout51}
+  - {text: "So yesterday my cousin from Guadalajara call me and she say that her daughter is coming to visit next month and maybe she stay with us for two weeks, so I was thinking that we need to prepare the guest room, but first I must ask my husband because he always say the guest room is his office now, and then also the kids want to sleep there, so really I do not know what to do with all this", reject: TOO_LONG, split: holdout51}
+# holdout52: written blind, a couple with a baby and a dog over a busy month, 60 of its 100 commands needs (a third only hinted).
+# First look, with the parser of commit 27bfe07: L1 8/8, L2 8/8, L3 8/8, L4 54/60, rejections 15/16
+# (with 82b3036, this session's start: L4 53/60). Its failures were then read: no longer blind.
+  - {text: "head up to the nursery", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout52}
+  - {text: "I'm parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout52}
+  - {text: "go to the nursery and fetch the muslin cloth", level: 2, steps: "nav nursery, bring muslin cloth", location: "nursery", object: "muslin cloth", need: null, split: holdout52}
+  - {text: "I want to brush my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout52}
+  - {text: "the baby has just tipped her juice all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout52}
+  - {text: "hand me the dummy", level: 3, steps: "bring dummy", location: null, object: "dummy", need: null, split: holdout52}
+  - {text: "the baby slept right through the night for the first time", reject: NONSENSE, split: holdout52}
+  - {text: "my partner is really thirsty", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout52}
+  - {text: "I'd like to read for a bit", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout52}
+  - {text: "I've just stepped out of the shower", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout52}
+  - {text: "could you pop into the utility room please", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout52}
+  - {text: "grab the dog lead from the hallway", level: 2, steps: "nav hallway, take dog lead", location: "hallway", object: "dog lead", need: null, split: holdout52}
+  - {text: "the dog is thirsty", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout52}
+  - {text: "I need to ring the health visitor", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout52}
+  - {text: "the power's gone off and it's getting dark", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout52}
+  - {text: "my partner reckons the new drill is far too loud", reject: NONSENSE, split: holdout52}
+  - {text: "please find the padlock", level: 3, steps: "find padlock", location: null, object: "padlock", need: null, split: holdout52}
+  - {text: "I'm absolutely starving", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout52}
+  - {text: "I have to reply to a load of work emails", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout52}
+  - {text: "the heating's packed in and the baby's fingers are icy", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout52}
+  - {text: "um... erm", reject: EMPTY, split: holdout52}
+  - {text: "the baby is hungry", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout52}
+  - {text: "I need to hammer the loose floorboard back down", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout52}
+  - {text: "I've just changed a horrendous nappy", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout52}
+  - {text: "go to the hallway, then the garden", level: 1, steps: "nav hallway, nav garden", location: "hallway", object: null, need: null, split: holdout52}
+  - {text: "look for the baby monitor in the bedroom", level: 2, steps: "nav bedroom, find baby monitor", location: "bedroom", object: "baby monitor", need: null, split: holdout52}
+  - {text: "we're planning to repaint the nursery next weekend", reject: NONSENSE, split: holdout52}
+  - {text: "I'm shattered and need a lie-down", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout52}
+  - {text: "I need to drill some holes for the stair gate", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout52}
+  - {text: "I had garlic bread for lunch and my breath stinks", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout52}
+  - {text: "pick up the chew toy", level: 3, steps: "take chew toy", location: null, object: "chew toy", need: null, split: holdout52}
+  - {text: "iron my work shirts", reject: UNKNOWN_ACTION, split: holdout52}
+  - {text: "my partner is exhausted", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout52}
+  - {text: "I have to saw this plank in half", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout52}
+  - {text: "the dog keeps dropping his ball at my feet", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout52}
+  - {text: "move over to the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout52}
+  - {text: "head out to the shed and get the spirit level", level: 2, steps: "nav shed, take spirit level", location: "shed", object: "spirit level", need: null, split: holdout52}
+  - {text: "that was a lovely dinner you cooked last night", reject: NONSENSE, split: holdout52}
+  - {text: "I'm freezing", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout52}
+  - {text: "I want to check how wide the alcove is", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout52}
+  - {text: "it's so quiet in here, I could do with something to sing along to", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout52}
+  - {text: "what's the weather doing this afternoon?", reject: QUESTION, split: holdout52}
+  - {text: "the baby feels cold", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout52}
+  - {text: "I need to staple these payslips together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout52}
+  - {text: "it's my mum's birthday and I still haven't rung her", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout52}
+  - {text: "deliver the parcel to the porch", level: 3, steps: "bring parcel > porch", location: null, object: "parcel", need: null, split: holdout52}
+  - {text: "go down to the cellar and after that the garage", level: 1, steps: "nav cellar, nav garage", location: "cellar", object: null, need: null, split: holdout52}
+  - {text: "it's too dark in here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout52}
+  - {text: "I want to stick the scan photo into the baby book", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout52}
+  - {text: "my shift starts at six tomorrow and I always sleep through", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout52}
+  - {text: "the news says petrol prices are going up again", reject: NONSENSE, split: holdout52}
+  - {text: "bring me the teething ring from the living room", level: 2, steps: "nav living room, bring teething ring", location: "living room", object: "teething ring", need: null, split: holdout52}
+  - {text: "the dog wants to play", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout52}
+  - {text: "I'd love to make myself a coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout52}
+  - {text: "my manager wants the spreadsheet finished by five", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout52}
+  - {text: "don't go into the nursery, the baby is asleep", reject: NEGATION, split: holdout52}
+  - {text: "bring the baby bath to the bathroom", level: 3, steps: "bring baby bath > bathroom", location: null, object: "baby bath", need: null, split: holdout52}
+  - {text: "my hands are grubby", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout52}
+  - {text: "I'm about to start cooking dinner", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout52}
+  - {text: "the shopping bags split and everything's rolling around the doorstep", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout52}
+  - {text: "wander over to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout52}
+  - {text: "I was freezing on the walk this morning but I've warmed up now", reject: NONSENSE, split: holdout52}
+  - {text: "I'm dripping wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout52}
+  - {text: "I fancy watching the football tonight", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout52}
+  - {text: "I'm not sure the pram will fit through the side gate", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout52}
+  - {text: "search the garage for the sandpaper", level: 2, steps: "nav garage, find sandpaper", location: "garage", object: "sandpaper", need: null, split: holdout52}
+  - {text: "find my partner", reject: OUT_OF_SCOPE, split: holdout52}
+  - {text: "the dog is soaking wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout52}
+  - {text: "I'd like to sketch the dog while he's asleep", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout52}
+  - {text: "the skirting board is a few inches too long and needs the end taking off", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout52}
+  - {text: "grab the stud finder", level: 3, steps: "take stud finder", location: null, object: "stud finder", need: null, split: holdout52}
+  - {text: "I'm in the mood for some music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout52}
+  - {text: "I need to jot down the plumber's number", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout52}
+  - {text: "there's a nail that needs knocking into the wall for the mirror", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout52}
+  - {text: "the dog already had his dinner an hour ago", reject: NONSENSE, split: holdout52}
+  - {text: "please go to the box room", level: 1, steps: "nav box room", location: "box room", object: null, need: null, split: holdout52}
+  - {text: "I'm gasping for a brew", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout52}
+  - {text: "I want to cut out this voucher from the paper", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout52}
+  - {text: "the label keeps peeling off the baby food jar", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout52}
+  - {text: "could you go to the kitchen counter and pick up the bottle warmer", level: 2, steps: "nav kitchen counter, take bottle warmer", location: "kitchen counter", object: "bottle warmer", need: null, split: holdout52}
+  - {text: "empty the dishwasher", reject: UNKNOWN_ACTION, split: holdout52}
+  - {text: "I'm ready for my breakfast", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout52}
+  - {text: "I need to tighten the screws on the high chair", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout52}
+  - {text: "the match kicks off in five minutes", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout52}
+  - {text: "could you locate the paint roller", level: 3, steps: "find paint roller", location: null, object: "paint roller", need: null, split: holdout52}
+  - {text: "our friends are coming round on Saturday", reject: NONSENSE, split: holdout52}
+  - {text: "the baby is bored", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout52}
+  - {text: "I'd like to eat my soup now", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout52}
+  - {text: "the dog's knocked his water all over the lino", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout52}
+  - {text: "please bring me", reject: MISSING_TARGET, split: holdout52}
+  - {text: "make your way to the loft", level: 1, steps: "nav loft", location: "loft", object: null, need: null, split: holdout52}
+  - {text: "the baby is sleepy", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout52}
+  - {text: "I need to be up at half four for an early shift", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout52}
+  - {text: "our friends are all sat down and the nibbles need handing round", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout52}
+  - {text: "fetch the nappy cream from the changing table", level: 2, steps: "nav changing table, bring nappy cream", location: "changing table", object: "nappy cream", need: null, split: holdout52}
+  - {text: "the dog is hungry", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout52}
+  - {text: "I want to hand round drinks to our friends", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout52}
+  - {text: "the shelf brackets need holes in the brick wall", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout52}
+  - {text: "give me the pliers", level: 3, steps: "bring pliers", location: null, object: "pliers", need: null, split: holdout52}
+  - {text: "right so I was thinking that maybe at some point this afternoon, once the baby has gone down for her nap and the dog has finally settled in his basket and my partner is back from the hospital after that long night shift, you could possibly go upstairs and have a good look around the bedroom for that little blue blanket we got from my sister last Christmas, unless it is already in the wash", reject: TOO_LONG, split: holdout52}

@@ -168,13 +168,15 @@ def done_by_the_speaker(span: Span) -> dict[int, str]:
     the clause towards feeding or play."""
     root = span.root
     subject = next((c for c in root.children if c.dep_ in {"nsubj", "nsubjpass"} and span.start <= c.i < span.end), None)
-    if subject is None or subject.lower_ in SPEAKER or not of_the_household(subject):
-        return {}
+    if subject is None or subject.lower_ in SPEAKER or not (of_the_household(subject) or subject.lower_ in rejections.ANIMALS):
+        return {}  # (a pet's mess is the house's too: "the dog's knocked his water all over the lino")
     first, last = subject.left_edge.i, subject.right_edge.i
     edits = {i: "" for i in range(first, last)}
     edits[last] = "I"
     if last + 1 < span.end and span.doc[last + 1].lower_ == "'s":
         edits[last + 1] = "'ve"  # "the baby's just tipped": has
+    if last + 1 < span.end and span.doc[last + 1].lower_ == "has":
+        edits[last + 1] = "have"  # "the baby has just tipped"
     edits.update({t.i: "my" for t in span if t.tag_ == "PRP$" and t.lower_ in {"his", "her", "their"}})
     return edits
 

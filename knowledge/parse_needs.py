@@ -474,6 +474,11 @@ class NeedReader:
             readings = []
         words = [edits.get(t.i, t.text) + (t.whitespace_ if edits.get(t.i, t.text) else "") for t in span]
         readings.append("".join(words).lower().strip(" .!?,"))
+        if spread and span.root.pos_ == "VERB" and span.root.lemma_.lower() != "spill":
+            # however it went there ("tipped", "flung", "knocked"), it is spilt
+            edits[span.root.i] = "spilled"
+            words = [edits.get(t.i, t.text) + (t.whitespace_ if edits.get(t.i, t.text) else "") for t in span]
+            readings.append("".join(words).lower().strip(" .!?,"))
         return readings
 
     def by_similarity(self, span: Span | None) -> tuple[str, str, float] | None:

@@ -18,7 +18,7 @@ _LEAD = re.compile(
     r"buddy|bot|please|kindly|first(?: of all)?|and|then|also|just|quickly|actually|next|finally|y'all|you guys|"
     r"dear robot|excuse me|sorry|thank you|thanks|cheers|ignore me|never ?mind|forget it|no worries|bruh|fam|bro|omg|lol"
     r"|welcome (?:to the family|home|back|aboard)|hurry(?: up)?|quick|take your time|chop chop|sure|wow|great|fine"
-    r"|oya|abeg|ey|do the needful and"
+    r"|oya|abeg|ey|do the needful and|listen(?: to me)?(?: please)?(?=,)"
     # a plea for help before what it is for: "please could you help, I want to brush my teeth"
     r"|(?:(?:could|can|would|will) you )?help(?: me)?(?: out)?(?: please)?(?=[,!.:;])"
     # a word of address before the request, said without a comma in speech: "please dear bring me ..."
@@ -63,7 +63,7 @@ _RESTART = re.compile(r"^(?:[\w']+ ){0,4}?(?:uh+|um+|erm+|er)[,.]*\s+(?=(?:could
                       re.IGNORECASE)
 # Thinking aloud before the request: "let me think, go to the porch", "let's see ... bring me".
 _THINKING_ALOUD = re.compile(r"^(?:let me|let's|lets) (?:think|see)\b[,.!]*\s*(?=\w)", re.IGNORECASE)
-_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er+|uhm|ehm+|hm+|mm+|ah+|well)\b[\s,.!?;:-]*)+$", re.IGNORECASE)
+_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er+|uhm|ehm+|eh+|hm+|mm+|ah+|well)\b[\s,.!?;:-]*)+$", re.IGNORECASE)
 # A self-correction: "go to the kitchen, no, the dining room" -> "go to the dining room". The
 # correction must open with a determiner, so "a glass, no ice" is left alone.
 _CORRECTION = re.compile(
@@ -130,7 +130,11 @@ _TRAIL = re.compile(
     # a word of address only after a comma: "bring the jar of honey" keeps its honey
     r"|(?:,|(?<=please)|(?<=thanks))\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|"
     r"sunshine|darling|eh|alright|lad|lass|son|kiddo|hun|hon|babe|bro|dude|sir|madam|ma'am|young man|young lady|my dear"
-    r"|my love|sweetheart|lovey|whoopsie|hic)"
+    r"|my love|sweetheart|lovey|whoopsie|hic"
+    # other languages' please, thanks and words of address: "por favor", "proszę", "jaldi jaldi", "beta"
+    r"|por favor|porfa|gracias|proszę|prosze|dziękuję|dzięki|bitte|danke|merci|s'il (?:vous|te) pla[iî]t|grazie"
+    r"|per favore|obrigad[oa]|xièxie|xiexie|xie xie|qǐng|jaldi(?: jaldi)?|beta|beti|ji|shukriya|dhanyavaad|habibi"
+    r"|yalla|mija|mijo)"
     r"|\s+whenever you (?:feel like it|can|like|want|get a chance|fancy)"
     r"|\s+(?:or not|lah|leh|lor|sha|o)|,?\s*thanks a million|,?\s*thank (?:god|goodness|heavens)"
     r"|\s+(?:fam|bruh|lol|lmao|omg|xx+|x)"
@@ -169,8 +173,13 @@ _DEGREE_FIRST = re.compile(r"^((?:(?:way|far|much|a bit|bit|a little) )?too \w+)
 # Broken English: "me need the ladder", "into the attic you go", "..., please you bring it".
 _ME_FOR_I = re.compile(r"^me (need|want|like|would like)\b", re.IGNORECASE)
 _PLACE_THEN_GO = re.compile(r"^((?:into|to|in|up to|over to|down to) [\w' -]+?),? (?:you )?go\s*[.!]*$", re.IGNORECASE)
-_YOU_BEFORE_VERB = re.compile(r"(?<=[,;] )(please )?you (?=(?:bring|fetch|get|grab|find|take|go|look|pick|carry|hand)\b)",
+_YOU_BEFORE_VERB = re.compile(r"(?:(?<=[,;] )|(?<=\band ))(please )?you (?=(?:bring|fetch|get|grab|find|take|go|look|pick|carry|hand)\b)",
                               re.IGNORECASE)
+# "..., after that the utility room and at the end the terrace": the last step, said as a learner may
+_AT_THE_END = re.compile(r"\b(?:at|in) the end(?= (?:the|to|go|bring|fetch|find|take|get)\b)", re.IGNORECASE)
+# leftovers, not a place: "hand me the baozi from yesterday"
+_FROM_A_TIME = re.compile(r"\s+from (?:yesterday|last night|this morning|earlier|the other day|lunch|dinner|breakfast)\b",
+                          re.IGNORECASE)
 # Said before the request, and no request of its own: "forget the newspaper, fetch me the
 # magazine", "stop what you're doing and bring me the first aid kit", "no need to hurry, just go to
 # the study", "don't worry about the mess, just ...", "don't forget to bring the umbrella".
@@ -218,6 +227,7 @@ def strip_polite(text: str) -> str:
     body = _DEGREE_FIRST.sub(r"it's \1", _NO_SUBJECT_WANT.sub(r"I \1 to", _CAN_WITHOUT_YOU.sub("", body)))
     body = _WANT_AFTER_COMMA.sub(r"I \1 ", body)
     body = _YOU_BEFORE_VERB.sub(r"\1", _PLACE_THEN_GO.sub(r"go \1", _ME_FOR_I.sub(r"I \1", body)))
+    body = _FROM_A_TIME.sub("", _AT_THE_END.sub("finally", body))
     body = _WISH_IN_THE_PAST.sub(lambda m: m.group(1) + _WISHED_PAST[m.group(2).lower()], body)
     for _ in range(4):
         before = body

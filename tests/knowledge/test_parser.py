@@ -675,6 +675,12 @@ def test_quantities_new_ones_materials_and_parts_of_places(parser: CommandParser
         ("would you be so good as to go to the kitchen?", ["navigate:kitchen"]),
         ("bring me the mug, and thank you in advance", [s.format("mug") for s in FETCH]),
         ("go to office then kitchen", ["navigate:office", "navigate:kitchen"]),  # "kitchen" tagged a verb
+        ("go to the kitchen, por favor", ["navigate:kitchen"]),  # other languages' please and address
+        ("fetch the mug, beta", [s.format("mug") for s in FETCH]),
+        ("go to the office and at the end the kitchen", ["navigate:office", "navigate:kitchen"]),
+        ("listen, bring me the mug", [s.format("mug") for s in FETCH]),
+        ("you go to the office and you bring the mug", ["navigate:office"] + [s.format("mug") for s in FETCH]),
+        ("hand me the mug from yesterday", [s.format("mug") for s in FETCH]),  # a time, no place
         ("fetch my spectacles", [s.format("spectacles") for s in FETCH]),
         ("bring me my big woolly mug", [s.format("mug") for s in FETCH]),  # "woolly" tagged an adverb
     ],
