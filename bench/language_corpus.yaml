@@ -5965,3 +5965,209 @@ commands:
   - {text: "the shelf brackets need holes in the brick wall", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout52}
   - {text: "give me the pliers", level: 3, steps: "bring pliers", location: null, object: "pliers", need: null, split: holdout52}
   - {text: "right so I was thinking that maybe at some point this afternoon, once the baby has gone down for her nap and the dog has finally settled in his basket and my partner is back from the hospital after that long night shift, you could possibly go upstairs and have a good look around the bedroom for that little blue blanket we got from my sister last Christmas, unless it is already in the wash", reject: TOO_LONG, split: holdout52}
+# holdout53: written blind, a wheelchair user living with an assistance robot, direct and practical.
+# First look, with the parser of commit e02bb63 (and the same with 82b3036, this session's start):
+# L1 20/20, L2 20/20, L3 19/20, L4 25/25, rejections 14/15. Its failures were then read: no longer blind.
+  - {text: "go to the hallway", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout53}
+  - {text: "Head over to the front door, someone's knocking", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout53}
+  - {text: "Roll on over to the garage, please", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout53}
+  - {text: "go to the bathroom and then the bedroom", level: 1, steps: "nav bathroom, nav bedroom", location: "bathroom", object: null, need: null, split: holdout53}
+  - {text: "drive to the carport", level: 1, steps: "nav carport", location: "carport", object: null, need: null, split: holdout53}
+  - {text: "Move to the kitchen counter", level: 1, steps: "nav kitchen counter", location: "kitchen counter", object: null, need: null, split: holdout53}
+  - {text: "Hurry over to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout53}
+  - {text: "go to the porch, then the driveway", level: 1, steps: "nav porch, nav driveway", location: "porch", object: null, need: null, split: holdout53}
+  - {text: "please head to the laundry room", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout53}
+  - {text: "Go to the study", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout53}
+  - {text: "I know it's a long trip for your little wheels, but please go down to the cellar", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout53}
+  - {text: "Can you go to the pantry?", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout53}
+  - {text: "Head to the dining room, then the kitchen, then back to the lounge", level: 1, steps: "nav dining room, nav kitchen, nav lounge", location: "dining room", object: null, need: null, split: holdout53}
+  - {text: "scoot over to the desk", level: 1, steps: "nav desk", location: "desk", object: null, need: null, split: holdout53}
+  - {text: "Go out to the garden", level: 1, steps: "nav garden", location: "garden", object: null, need: null, split: holdout53}
+  - {text: "come to the bedroom, I'm in here", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout53}
+  - {text: "go to the shed and after that the garage", level: 1, steps: "nav shed, nav garage", location: "shed", object: null, need: null, split: holdout53}
+  - {text: "Move over to the balcony", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout53}
+  - {text: "Right, off you go to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout53}
+  - {text: "go to the fridge now, chop chop", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout53}
+  - {text: "Go to the bathroom and bring my toothbrush", level: 2, steps: "nav bathroom, bring toothbrush", location: "bathroom", object: "toothbrush", need: null, split: holdout53}
+  - {text: "fetch the parking permit from the hallway", level: 2, steps: "nav hallway, bring parking permit", location: "hallway", object: "parking permit", need: null, split: holdout53}
+  - {text: "Grab my reacher from the bedroom", level: 2, steps: "nav bedroom, take reacher", location: "bedroom", object: "reacher", need: null, split: holdout53}
+  - {text: "find the blue pill organiser in the kitchen", level: 2, steps: "nav kitchen, find pill organiser", location: "kitchen", object: "pill organiser", need: null, split: holdout53}
+  - {text: "Take the flour from the pantry, I can't reach it", level: 2, steps: "nav pantry, take flour", location: "pantry", object: "flour", need: null, split: holdout53}
+  - {text: "go to the garage and bring me the tyre pump", level: 2, steps: "nav garage, bring tyre pump", location: "garage", object: "tyre pump", need: null, split: holdout53}
+  - {text: "Look for my phone charger in the car", level: 2, steps: "nav car, find phone charger", location: "car", object: "phone charger", need: null, split: holdout53}
+  - {text: "Could you bring my cushion from the sofa?", level: 2, steps: "nav sofa, bring cushion", location: "sofa", object: "cushion", need: null, split: holdout53}
+  - {text: "pick up the letter from the front door", level: 2, steps: "nav front door, take letter", location: "front door", object: "letter", need: null, split: holdout53}
+  - {text: "Go to the study and fetch my appointment card", level: 2, steps: "nav study, bring appointment card", location: "study", object: "appointment card", need: null, split: holdout53}
+  - {text: "search the bedroom for my hearing aid", level: 2, steps: "nav bedroom, find hearing aid", location: "bedroom", object: "hearing aid", need: null, split: holdout53}
+  - {text: "Bring me the rain poncho from the coat rack, it's pouring out there", level: 2, steps: "nav coat rack, bring rain poncho", location: "coat rack", object: "rain poncho", need: null, split: holdout53}
+  - {text: "Hand me the tablet that's on the desk", level: 2, steps: "nav desk, bring tablet", location: "desk", object: "tablet", need: null, split: holdout53}
+  - {text: "grab the blanket from the armchair", level: 2, steps: "nav armchair, take blanket", location: "armchair", object: "blanket", need: null, split: holdout53}
+  - {text: "go to the kitchen and get the kettle", level: 2, steps: "nav kitchen, take kettle", location: "kitchen", object: "kettle", need: null, split: holdout53}
+  - {text: "Find the TV guide in the living room", level: 2, steps: "nav living room, find tv guide", location: "living room", object: "tv guide", need: null, split: holdout53}
+  - {text: "fetch the dustpan from the utility room", level: 2, steps: "nav utility room, bring dustpan", location: "utility room", object: "dustpan", need: null, split: holdout53}
+  - {text: "Get my wallet out of the car, I left it there again like an idiot", level: 2, steps: "nav car, take wallet", location: "car", object: "wallet", need: null, split: holdout53}
+  - {text: "go to the fridge and bring me a yoghurt", level: 2, steps: "nav fridge, bring yoghurt", location: "fridge", object: "yoghurt", need: null, split: holdout53}
+  - {text: "Look for the umbrella in the porch", level: 2, steps: "nav porch, find umbrella", location: "porch", object: "umbrella", need: null, split: holdout53}
+  - {text: "bring me my glasses", level: 3, steps: "bring glasses", location: null, object: "glasses", need: null, split: holdout53}
+  - {text: "Pick up the spoon I just dropped", level: 3, steps: "take spoon", location: null, object: "spoon", need: null, split: holdout53}
+  - {text: "fetch my phone", level: 3, steps: "bring phone", location: null, object: "phone", need: null, split: holdout53}
+  - {text: "find my pill bottle", level: 3, steps: "find pill bottle", location: null, object: "pill bottle", need: null, split: holdout53}
+  - {text: "Grab the newspaper", level: 3, steps: "take newspaper", location: null, object: "newspaper", need: null, split: holdout53}
+  - {text: "hand me the back scratcher, my arm won't stretch that far", level: 3, steps: "bring back scratcher", location: null, object: "back scratcher", need: null, split: holdout53}
+  - {text: "Bring the laundry basket to the bedroom", level: 3, steps: "bring laundry basket > bedroom", location: null, object: "laundry basket", need: null, split: holdout53}
+  - {text: "look for my bus pass", level: 3, steps: "find bus pass", location: null, object: "bus pass", need: null, split: holdout53}
+  - {text: "Fetch the blood pressure monitor", level: 3, steps: "bring blood pressure monitor", location: null, object: "blood pressure monitor", need: null, split: holdout53}
+  - {text: "Grab that parcel", level: 3, steps: "take parcel", location: null, object: "parcel", need: null, split: holdout53}
+  - {text: "deliver this mug to the kitchen", level: 3, steps: "bring mug > kitchen", location: null, object: "mug", need: null, split: holdout53}
+  - {text: "Fetch my dressing gown", level: 3, steps: "bring dressing gown", location: null, object: "dressing gown", need: null, split: holdout53}
+  - {text: "hand me the hand cream", level: 3, steps: "bring hand cream", location: null, object: "hand cream", need: null, split: holdout53}
+  - {text: "Locate my spare wheelchair cushion", level: 3, steps: "find wheelchair cushion", location: null, object: "wheelchair cushion", need: null, split: holdout53}
+  - {text: "search for the TV remote, it's vanished again", level: 3, steps: "find tv remote", location: null, object: "tv remote", need: null, split: holdout53}
+  - {text: "Bring the empty bottles to the recycling bin", level: 3, steps: "bring bottle > recycling bin", location: null, object: "bottle", need: null, split: holdout53}
+  - {text: "pick up the magazine", level: 3, steps: "take magazine", location: null, object: "magazine", need: null, split: holdout53}
+  - {text: "bring me the appointment letter, quick", level: 3, steps: "bring appointment letter", location: null, object: "appointment letter", need: null, split: holdout53}
+  - {text: "get the biscuit tin", level: 3, steps: "take biscuit tin", location: null, object: "biscuit tin", need: null, split: holdout53}
+  - {text: "Bring my jacket to the front door, we're leaving in five minutes", level: 3, steps: "bring jacket > front door", location: null, object: "jacket", need: null, split: holdout53}
+  - {text: "I'm parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout53}
+  - {text: "Starving.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout53}
+  - {text: "I want to make some tea", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout53}
+  - {text: "I need to write down my shopping list", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout53}
+  - {text: "It's getting really dark in here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout53}
+  - {text: "I'm freezing, the heating's packed in", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout53}
+  - {text: "I spilled orange juice all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout53}
+  - {text: "I need to ring the clinic and move my appointment", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout53}
+  - {text: "I want to read for a bit", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout53}
+  - {text: "I'm knackered and want a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout53}
+  - {text: "I have to wake up at six for my appointment tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout53}
+  - {text: "A screw on my wheelchair armrest has come loose", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout53}
+  - {text: "I need to measure the doorway to see if my chair will fit through", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout53}
+  - {text: "I want to listen to some music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout53}
+  - {text: "I've just washed my hair and I'm dripping everywhere", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout53}
+  - {text: "My hands are all sticky after lunch", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout53}
+  - {text: "I need to answer some work emails", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout53}
+  - {text: "I need to drill a hole to put up a grab rail", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout53}
+  - {text: "Friends are coming round tonight and I'll need to hand out drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout53}
+  - {text: "I've got shopping in the car and I can't carry it all on my lap", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout53}
+  - {text: "I want to watch the football", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout53}
+  - {text: "Time for breakfast", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout53}
+  - {text: "My teeth feel grotty, I want to brush them", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout53}
+  - {text: "I need to cut a piece of wood for a ramp", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout53}
+  - {text: "I want to cook dinner", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout53}
+  - {text: "...", reject: EMPTY, split: holdout53}
+  - {text: "My physio appointment went really well today", reject: NONSENSE, split: holdout53}
+  - {text: "The lift in my building is broken again", reject: NONSENSE, split: holdout53}
+  - {text: "I love my new wheelchair, it's so zippy", reject: NONSENSE, split: holdout53}
+  - {text: "The bus driver was lovely this morning", reject: NONSENSE, split: holdout53}
+  - {text: "Open the curtains", reject: UNKNOWN_ACTION, split: holdout53}
+  - {text: "unload the dishwasher for me", reject: UNKNOWN_ACTION, split: holdout53}
+  - {text: "what time is my dentist appointment?", reject: QUESTION, split: holdout53}
+  - {text: "is the back door locked?", reject: QUESTION, split: holdout53}
+  - {text: "Don't go into the garage", reject: NEGATION, split: holdout53}
+  - {text: "don't bring me the newspaper today", reject: NEGATION, split: holdout53}
+  - {text: "take me to the car", reject: OUT_OF_SCOPE, split: holdout53}
+  - {text: "put the plate back on the top shelf", reject: OUT_OF_SCOPE, split: holdout53}
+  - {text: "fetch me", reject: MISSING_TARGET, split: holdout53}
+  - {text: "Okay so this morning I need you to first go to the kitchen and look around for my pill organiser, and if it isn't there then check the bedroom and the bathroom too, then bring it to me, and after that I want you to find my car keys because I have a hospital appointment at eleven and the taxi won't wait forever, so honestly you had better hurry up", reject: TOO_LONG, split: holdout53}
+# holdout54: written blind, a farmhouse of three generations over a winter, 60 of its 100 commands needs (a third only hinted).
+# First look, with the parser of commit e02bb63: L1 8/8, L2 8/8, L3 8/8, L4 51/60, rejections 15/16
+# (with 82b3036, this session's start: L4 52/60). Its failures were then read: no longer blind.
+  - {text: "go out to the barn", level: 1, steps: "nav barn", location: "barn", object: null, need: null, split: holdout54}
+  - {text: "head down to the cellar, would you", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout54}
+  - {text: "off you go to the mudroom", level: 1, steps: "nav mudroom", location: "mudroom", object: null, need: null, split: holdout54}
+  - {text: "go up to the attic and then the landing", level: 1, steps: "nav attic, nav landing", location: "attic", object: null, need: null, split: holdout54}
+  - {text: "trot over to the pantry", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout54}
+  - {text: "go to the porch and then on to the woodshed", level: 1, steps: "nav porch, nav woodshed", location: "porch", object: null, need: null, split: holdout54}
+  - {text: "make your way to the scullery", level: 1, steps: "nav scullery", location: "scullery", object: null, need: null, split: holdout54}
+  - {text: "go through to the parlour, then the kitchen, then the dairy", level: 1, steps: "nav parlour, nav kitchen, nav dairy", location: "parlour", object: null, need: null, split: holdout54}
+  - {text: "go to the shed and bring me the oil can", level: 2, steps: "nav shed, bring oil can", location: "shed", object: "oil can", need: null, split: holdout54}
+  - {text: "find the egg basket in the hen house", level: 2, steps: "nav hen house, find egg basket", location: "hen house", object: "egg basket", need: null, split: holdout54}
+  - {text: "fetch the milk jug from the dairy", level: 2, steps: "nav dairy, bring milk jug", location: "dairy", object: "milk jug", need: null, split: holdout54}
+  - {text: "grab the torch off the porch", level: 2, steps: "nav porch, take torch", location: "porch", object: "torch", need: null, split: holdout54}
+  - {text: "look for the pliers in the tack room", level: 2, steps: "nav tack room, find pliers", location: "tack room", object: "pliers", need: null, split: holdout54}
+  - {text: "go down to the cellar and fetch a jar of pickles", level: 2, steps: "nav cellar, bring jar of pickles", location: "cellar", object: "jar of pickles", need: null, split: holdout54}
+  - {text: "pick up the feed bucket from the barn", level: 2, steps: "nav barn, take feed bucket", location: "barn", object: "feed bucket", need: null, split: holdout54}
+  - {text: "bring the almanac from the dresser", level: 2, steps: "nav dresser, bring almanac", location: "dresser", object: "almanac", need: null, split: holdout54}
+  - {text: "fetch me the saddle soap", level: 3, steps: "bring saddle soap", location: null, object: "saddle soap", need: null, split: holdout54}
+  - {text: "find Grandad's pipe", level: 3, steps: "find pipe", location: null, object: "pipe", need: null, split: holdout54}
+  - {text: "pick up the baler twine", level: 3, steps: "take baler twine", location: null, object: "baler twine", need: null, split: holdout54}
+  - {text: "bring the thermos to the barn", level: 3, steps: "bring thermos > barn", location: null, object: "thermos", need: null, split: holdout54}
+  - {text: "hand me the knitting needles, love", level: 3, steps: "bring knitting needle", location: null, object: "knitting needle", need: null, split: holdout54}
+  - {text: "could you look for my gloves", level: 3, steps: "find glove", location: null, object: "glove", need: null, split: holdout54}
+  - {text: "grab the lantern", level: 3, steps: "take lantern", location: null, object: "lantern", need: null, split: holdout54}
+  - {text: "deliver the egg box to the pantry", level: 3, steps: "bring egg box > pantry", location: null, object: "egg box", need: null, split: holdout54}
+  - {text: "I'm fair parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout54}
+  - {text: "been stacking bales since sunup and my throat's dry as chaff", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout54}
+  - {text: "I'm that hungry I could eat a horse", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout54}
+  - {text: "I want something to eat before I go back out", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout54}
+  - {text: "I'm ready for my breakfast now", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout54}
+  - {text: "I want to have my breakfast before I see to the cows", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout54}
+  - {text: "I fancy a drop of soup", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout54}
+  - {text: "it's time I got the dinner cooked", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout54}
+  - {text: "the range is lit and the joint's ready to roast", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout54}
+  - {text: "I could murder a cuppa", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout54}
+  - {text: "I want to brew a strong pot of coffee before milking", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout54}
+  - {text: "I need to cut open this sack of feed", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout54}
+  - {text: "the string round this parcel is knotted too tight to undo", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout54}
+  - {text: "I've got to write a letter to the land agent", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout54}
+  - {text: "the egg tally wants noting down before I forget the numbers", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout54}
+  - {text: "little Rosie wants to draw a picture of the new foal", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout54}
+  - {text: "Tom's got his sketch pad open and nothing to sketch with", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout54}
+  - {text: "I fancy something to read this evening", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout54}
+  - {text: "I want to read for a while once the chores are done", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout54}
+  - {text: "these feed invoices need stapling", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout54}
+  - {text: "I want to tape up this torn seed packet", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout54}
+  - {text: "the label's come off the damson jam and wants gluing back on", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout54}
+  - {text: "I've spilt the gravy all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout54}
+  - {text: "I want to wipe up the milk the baby knocked over", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout54}
+  - {text: "my hands are black with engine grease", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout54}
+  - {text: "I want to wash my hands before I sit down to eat", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout54}
+  - {text: "the lad's teeth want brushing before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout54}
+  - {text: "my breath's something awful after all that garlic", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout54}
+  - {text: "I'm wet through to the skin", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout54}
+  - {text: "I want to dry off after coming in from the sleet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout54}
+  - {text: "I'm dead on my feet", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout54}
+  - {text: "I'd like to have a nap after dinner", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout54}
+  - {text: "I have to wake up at half four for market tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout54}
+  - {text: "I keep sleeping right through milking time", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout54}
+  - {text: "I'm frozen to the bone", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout54}
+  - {text: "there's ice on the inside of the windows this morning", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout54}
+  - {text: "it's pitch black in here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout54}
+  - {text: "I want to be able to see my way across the yard tonight", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout54}
+  - {text: "the grandkids want to play a game", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout54}
+  - {text: "the children are snowed in and itching for something to play with", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout54}
+  - {text: "I'm in the mood for a bit of music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout54}
+  - {text: "it's too quiet in this kitchen, I miss a good tune", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout54}
+  - {text: "I fancy a bit of telly tonight", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout54}
+  - {text: "the big match is on the box in five minutes", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout54}
+  - {text: "I need to ring the vet", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout54}
+  - {text: "the ewe's in a bad way and the vet needs to hear about it straight off", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout54}
+  - {text: "I've a pile of emails to catch up on", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout54}
+  - {text: "the subsidy forms have got to be filled in online by Friday", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout54}
+  - {text: "the henhouse latch needs mending", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout54}
+  - {text: "the screws on the gate hinge have all worked loose", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout54}
+  - {text: "I need to knock a nail into the stable door", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout54}
+  - {text: "there's a nail sticking up out of the floorboards", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout54}
+  - {text: "I want to bore a hole through this fence post", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout54}
+  - {text: "I need to saw this plank in half", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout54}
+  - {text: "this shelf board is a good foot too long for the alcove", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout54}
+  - {text: "I need a measurement of that window for the curtains", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout54}
+  - {text: "I can't manage all these eggs in my two hands", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout54}
+  - {text: "I need something to carry the spuds in from the clamp", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout54}
+  - {text: "I want to hand round the mince pies to the carol singers", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout54}
+  - {text: "the neighbours are coming round tonight and I'll want to offer everyone a drink", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout54}
+  - {text: "the heifer calved in the night, a fine bull calf", reject: NONSENSE, split: holdout54}
+  - {text: "looks like we're in for more snow by Thursday", reject: NONSENSE, split: holdout54}
+  - {text: "I reckon the price of diesel is a downright scandal", reject: NONSENSE, split: holdout54}
+  - {text: "we had the sheep shearer round back in June", reject: NONSENSE, split: holdout54}
+  - {text: "I'm going to plough the bottom field come spring", reject: NONSENSE, split: holdout54}
+  - {text: "the old collie's getting slow in her years", reject: NONSENSE, split: holdout54}
+  - {text: "my father farmed this land before me", reject: NONSENSE, split: holdout54}
+  - {text: "the frost was hard last night but it's lifted now", reject: NONSENSE, split: holdout54}
+  - {text: "we're thinking of getting a few goats next year", reject: NONSENSE, split: holdout54}
+  - {text: "um...", reject: EMPTY, split: holdout54}
+  - {text: "muck out the pigsty", reject: UNKNOWN_ACTION, split: holdout54}
+  - {text: "what time does the feed lorry come?", reject: QUESTION, split: holdout54}
+  - {text: "don't go out to the barn", reject: NEGATION, split: holdout54}
+  - {text: "find the grandkids", reject: OUT_OF_SCOPE, split: holdout54}
+  - {text: "fetch me the", reject: MISSING_TARGET, split: holdout54}
+  - {text: "now when you've a minute I'd like you to go out past the hen house and the old pig sty and round the back of the big barn where your grandad keeps the spare fence posts and see if you can find the blue tarpaulin we had over the silage last winter because the wind took the other one clean off into the next field and I've no idea where it went", reject: TOO_LONG, split: holdout54}

@@ -132,10 +132,13 @@ def _did_its_own_action(verb: Token, need: str) -> bool:
 def _a_state_of_a_verb_label(span: Span) -> bool:
     """Whether a word matched a verb label only by its lemma as a participle of state: "chocolate
     *stuck* all over their teeth", "stuck indoors", "he's *rested* now" are no sticking or rest
-    wanted (but "I've *cut* my hand", a perfect, stays for the reading of what was done)."""
+    wanted (but "I've *cut* my hand", a perfect, stays for the reading of what was done, and "get
+    the dinner *cooked*" is a want)."""
     if len(span) != 1:
         return False
     tok = span[0]
+    if any(t.lemma_.lower() == "get" for t in span.doc[max(0, tok.i - 4) : tok.i]):
+        return False  # wanted done: "it's time I got the dinner *cooked*" (however it is parsed)
     return tok.tag_ == "VBN" and tok.lower_ != tok.lemma_.lower() and not any(
         c.dep_ == "aux" and c.lemma_ == "have" for c in tok.children)
 

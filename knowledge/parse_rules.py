@@ -55,7 +55,7 @@ ANAPHORS = frozenset({"it", "them", "this", "that", "these", "those", "one", "on
 INDEFINITES = frozenset({"something", "anything", "stuff", "things", "thing", "whatever", "somethin", "sth"})
 
 # "a piece of paper" names paper; "a glass of water" names a glass of water.
-PARTITIVES = frozenset("piece bit pair slice couple lot bunch handful some few set".split()
+PARTITIVES = frozenset("piece bit pair slice couple lot bunch handful some few set drop".split()
                        # and parts of a thing, where to look: "down the side of the couch"
                        + "side top bottom back front corner end edge middle underside shelf foot".split())
 CONTAINERS = frozenset("glass cup bottle can box bag carton jar tin mug bowl plate packet pack tube roll bar "

@@ -118,7 +118,8 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("so tired, want a nap", "sleeping"),  # a want with its subject left out, after a comma
      ("the kids have jam stuck all over their teeth", "brushing_teeth"),  # "stuck" is no sticking wanted
      ("the seven-year-old is starving", "hunger"),  # a child of the house
-     ("the dog has just tipped his water all over the rug", "cleaning_spill")])  # spilt, by a pet
+     ("the dog has just tipped his water all over the rug", "cleaning_spill"),  # spilt, by a pet
+     ("it's time I got the roast cooked", "cooking")])  # a participle after "get" is wanted done
 def test_plain_situations_of_others_and_verbless_remarks(parser: CommandParser, command: str, need: str) -> None:
     request = parser.parse(command)
     assert (request.level, request.need) == (4, need)
