@@ -372,6 +372,8 @@ class ClauseReader:
         if (not negated and i == 0 and verb_tok.pos_ == "ADJ" and verb_tok.dep_ == "conj"
                 and verb_tok.head.i < span.start and listed is None):
             return Clause(None, None, kind="statement", span=span)  # "... red-faced and desperate for a drink"
+        if not negated and i == 0 and verb_tok.tag_ == "VBZ" and verb_tok.lower_ in {"looks", "seems", "sounds", "feels"}:
+            return Clause(None, None, kind="statement", span=span)  # "looks like we're in for more snow": it looks
         if not negated and _past_without_subject(verb_tok, tokens, i):
             return Clause(None, None, kind="statement", span=span)  # "just got out of the shower"
         if listed is None and not said_as_verb:

@@ -97,6 +97,7 @@ def test_any_text_gives_a_request_or_a_rejection(parser: CommandParser, text: st
         ("take the little one to the kitchen", "OUT_OF_SCOPE"), # a child, not "one" said before
         ("find the nine-year-old", "OUT_OF_SCOPE"),
         ("ehh...", "EMPTY"),
+        ("looks like we're in for rain by Friday", "NONSENSE"),  # "looks": it looks, no "look for"
     ],
 )
 def test_rejection_edges(parser: CommandParser, command: str, code: str) -> None:
