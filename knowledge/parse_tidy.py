@@ -178,8 +178,8 @@ _YOU_BEFORE_VERB = re.compile(r"(?:(?<=[,;] )|(?<=\band ))(please )?you (?=(?:br
 # "..., after that the utility room and at the end the terrace": the last step, said as a learner may
 _AT_THE_END = re.compile(r"\b(?:at|in) the end(?= (?:the|to|go|bring|fetch|find|take|get)\b)", re.IGNORECASE)
 # leftovers, not a place: "hand me the baozi from yesterday"
-_FROM_A_TIME = re.compile(r"\s+from (?:yesterday|last night|this morning|earlier|the other day|lunch|dinner|breakfast)\b",
-                          re.IGNORECASE)
+_FROM_A_TIME = re.compile(r"\s+from (?:yesterday|last night|this morning|earlier|the other day|lunch|dinner|breakfast)"
+                          r"(?=\s*(?:$|[,.!?;]|and\b|then\b))", re.IGNORECASE)  # (not "from the lunch box")
 # Said before the request, and no request of its own: "forget the newspaper, fetch me the
 # magazine", "stop what you're doing and bring me the first aid kit", "no need to hurry, just go to
 # the study", "don't worry about the mess, just ...", "don't forget to bring the umbrella".
