@@ -116,13 +116,23 @@ SPECIALISED_SIMILARITY = 0.44
 SPECIALISED_MARGIN = 0.01
 
 
+def _perfect(verb: Token) -> bool:
+    """A participle with "have": "I've *cut* my hand"."""
+    return verb.tag_ == "VBN" and any(c.dep_ == "aux" and c.lemma_ == "have" for c in verb.children)
+
+
+def _finished(verb: Token) -> bool:
+    """A main verb in the past or the perfect, not negated: "I *brushed*", "I've just *washed*"
+    (not "I haven't brushed", nor "I wanna *read*", tagged past)."""
+    return (((verb.tag_ == "VBD" and verb.dep_ in {"ROOT", "conj"}) or _perfect(verb))
+            and not any(c.dep_ == "neg" for c in verb.children))
+
+
 def _did_its_own_action(verb: Token, need: str) -> bool:
     """Whether ``verb`` says the need's own action is done: "I've just *washed* my hands", "I
     *brushed* my teeth" (washing_hands, brushing_teeth); not "I *spilled* my drink", the cause of a
     need (cleaning_spill), nor "I haven't *brushed* my teeth", nor "I wanna *read* a story"."""
-    done = ((verb.tag_ == "VBD" and verb.dep_ in {"ROOT", "conj"})
-            or (verb.tag_ == "VBN" and any(c.dep_ == "aux" and c.lemma_ == "have" for c in verb.children)))
-    if not done or any(c.dep_ == "neg" for c in verb.children):
+    if not _finished(verb):
         return False
     own = need.split("_")[0]  # the "washing" of washing_hands
     lemma = verb.lemma_.lower()
@@ -139,8 +149,13 @@ def _a_state_of_a_verb_label(span: Span) -> bool:
     tok = span[0]
     if any(t.lemma_.lower() == "get" for t in span.doc[max(0, tok.i - 4) : tok.i]):
         return False  # wanted done: "it's time I got the dinner *cooked*" (however it is parsed)
-    return tok.tag_ == "VBN" and tok.lower_ != tok.lemma_.lower() and not any(
-        c.dep_ == "aux" and c.lemma_ == "have" for c in tok.children)
+    return tok.tag_ == "VBN" and tok.lower_ != tok.lemma_.lower() and not _perfect(tok)
+
+
+def _edited(span: Span, edits: Mapping[int, str]) -> str:
+    """The clause with words replaced (token index -> new word, "" to drop it), lower-case."""
+    words = [edits.get(t.i, t.text) + (t.whitespace_ if edits.get(t.i, t.text) else "") for t in span]
+    return "".join(words).lower().strip(" .!?,")
 
 
 def _said(span: Span) -> str:
@@ -229,6 +244,8 @@ class NeedReader:
 
     def _done(self, label: Span) -> bool:
         """Whether a need label says its need's own action is done: "I've just *washed my hands*"."""
+        if not _finished(label.root):
+            return False  # (before grounding the label: most are not)
         listed = self._listed_need(label)
         need = listed[1] if listed is not None else self._grounder.resolve(label.text.lower(), ("need",)).ontology_class
         return need is not None and _did_its_own_action(label.root, need)
@@ -271,7 +288,7 @@ class NeedReader:
                     return self._specialised(wanted[0], wanted[1], need)
                 return need
         self.prefetch([span], need_spans)
-        wanted, by_verb = self._wanted_action(span)
+        wanted, by_verb = self.by_wanted_action(span)
         if wanted is not None:
             return self._situation_over_action(span, wanted, by_verb)
         if self._prototypes is not None:
@@ -294,15 +311,11 @@ class NeedReader:
             return _said(span), need, round(score, 4)
         return wanted
 
-    def by_wanted_action(self, span: Span) -> tuple[str, str, float] | None:
+    def by_wanted_action(self, span: Span) -> tuple[tuple[str, str, float] | None, bool]:
         """'I need to scribble down this address', 'I must phone the dentist': the action the
         speaker wants to do, grounded on the need labels by embedding (the action as said and its
         verb alone, so an unusual verb is not outweighed by its object: "phone" is calling, whatever
-        "the dentist" is about)."""
-        return self._wanted_action(span)[0]
-
-    def _wanted_action(self, span: Span) -> tuple[tuple[str, str, float] | None, bool]:
-        """``by_wanted_action``'s need, and whether it was found by the verb alone."""
+        "the dentist" is about); and whether the need was found by the verb alone."""
         wanted = self._wanted_readings(span)
         if wanted is None:
             return None, False
@@ -475,13 +488,10 @@ class NeedReader:
         if spread:  # the substance as said would pull the clause to what it is for, the doer to feeding
             edits |= grammar.done_by_the_speaker(span)
             readings = []
-        words = [edits.get(t.i, t.text) + (t.whitespace_ if edits.get(t.i, t.text) else "") for t in span]
-        readings.append("".join(words).lower().strip(" .!?,"))
+        readings.append(_edited(span, edits))
         if spread and span.root.pos_ == "VERB" and span.root.lemma_.lower() != "spill":
             # however it went there ("tipped", "flung", "knocked"), it is spilt
-            edits[span.root.i] = "spilled"
-            words = [edits.get(t.i, t.text) + (t.whitespace_ if edits.get(t.i, t.text) else "") for t in span]
-            readings.append("".join(words).lower().strip(" .!?,"))
+            readings.append(_edited(span, edits | {span.root.i: "spilled"}))
         return readings
 
     def by_similarity(self, span: Span | None) -> tuple[str, str, float] | None:
