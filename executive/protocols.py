@@ -169,6 +169,11 @@ class Knowledge(Protocol):
         """Object classes that fulfil ``need``, best first, with scores in (0, 1]."""
         ...
 
+    def categories(self, object_class: str) -> tuple[str, ...]:
+        """The categories an object class sits under, nearest first ("apple": Fruit, Food,
+        Consumable); () for a class that is no object."""
+        ...
+
     def room_label(self, object_labels: Iterable[str]) -> RoomLabel:
         """The room type a multiset of seen object (and furniture) labels points to."""
         ...

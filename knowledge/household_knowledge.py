@@ -179,6 +179,9 @@ class HouseholdKnowledge:
                 needs = [(n, s) for n, s in grounding.nearest[:2] if s > 0.3]
         return inference.objects_for_needs(self._ontology, needs, self._label_similarity)
 
+    def categories(self, object_class: str) -> tuple[str, ...]:
+        return self._ontology.ancestors.get(object_class, ()) if object_class in self._ontology.objects else ()
+
     def room_label(self, object_labels: Iterable[str]) -> RoomLabel:
         groundings = []
         for label in object_labels:

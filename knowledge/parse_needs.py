@@ -505,8 +505,12 @@ class NeedReader:
             return phrase, grounding.nearest[0][0], grounding.nearest[0][1]
         return None
 
-    def request(self, text: str, term: str, need: str, score: float) -> ParsedRequest:
+    def request(self, text: str, term: str, need: str, score: float, first: str | None = None) -> ParsedRequest:
+        """The level-4 request for ``need``: fetch its best object, or ``first`` when the speaker
+        named one that fulfils it ("I want an apple")."""
         objects = self._knowledge.objects_for_need(need)
+        if first is not None:
+            objects = sorted(objects, key=lambda o: o[0] != first)
         if not objects:
             raise CommandError(
                 f"understood the need {need!r} (from {term!r}) but no object errand knows fulfils it",

@@ -73,6 +73,8 @@ class CommandParser:
         self._fragments = FragmentReader(knowledge, self._lexicon)
         self._need_labels = frozenset(w for w, (kind, _) in labels.items() if kind == "need")
         self._steps = StepBuilder(grounder)
+        self._knowledge = knowledge
+        self._eaten: dict[str, str] | None = None
         # The first parse pays for lazy set-up in spaCy and the encoder; pay it here, not on a command.
         verbs.prepare()
         for warm_up in ("go to the kitchen", "I need to jot this down"):
@@ -194,6 +196,9 @@ class CommandParser:
         wanted: Clause | None = None
         for clause in statements:
             converted = self._want_as_command(clause, need_spans, vocabulary)
+            eaten = self._eaten_or_drunk(converted, vocabulary) if converted is not None else None
+            if eaten is not None:
+                return self._needs.request(text, *eaten)
             if converted is not None and any(p.kind is not None for p in converted.phrases if p.role == "thing"):
                 return self._steps.request(text, [converted])
             if converted is not None:
@@ -269,6 +274,38 @@ class CommandParser:
             if stated is not None and (asked is None or stated[1] == asked[1]):
                 return stated
         return None
+
+    def _eaten_or_drunk(self, wanted: Clause, vocabulary: Vocabulary) -> tuple[str, str, float, str | None] | None:
+        """The need behind a want of something to eat or drink, with the named food first: "I
+        fancy some soup", "I want my cornflakes", "I could murder a glass of water" (a need the
+        speaker has) against "I want my teddy bear" (a thing to bring). A container said with its
+        contents is read by the contents: "a nice cup of tea" is tea (making tea), not a cup.
+        Term, need, score and the object class to look for first (None: the need's best)."""
+        if wanted.span is not None and any(rules.wants(t) and any(c.dep_ == "aux" and c.lower_ in {"will", "'ll"} for c in t.children)
+                                           for t in wanted.span):
+            return None  # an order: "I'll have a glass of orange juice"
+        head = next((p for p in wanted.phrases if p.role == "thing"), None)
+        if head is None or head.kind != "object" or any(p.prep in rules.PLACE_PREPOSITIONS for p in wanted.phrases):
+            return None  # (not "I want the milk from the fridge": a fetch from a place)
+        contents = head.text.rsplit(" of ", 1)[-1]
+        reading = vocabulary.get(contents) if contents != head.text else None
+        if reading is not None and reading[0] == "need":
+            return contents, reading[1], 1.0, None
+        reading = vocabulary.get(contents)
+        if reading is None or reading[0] != "object" or reading[1] not in self._eaten_for():
+            return None
+        return contents, self._eaten_for()[reading[1]], 1.0, reading[1]
+
+    def _eaten_for(self) -> dict[str, str]:
+        """Each food or drink class -> the need it most fulfils ("cereal_box": eating_breakfast)."""
+        if self._eaten is None:
+            best: dict[str, tuple[float, str]] = {}
+            for need in sorted({c for kind, c in self._knowledge.labels().values() if kind == "need"}):
+                for cls, score in self._knowledge.objects_for_need(need):
+                    if "Consumable" in self._knowledge.categories(cls) and score > best.get(cls, (0.0, ""))[0]:
+                        best[cls] = (score, need)
+            self._eaten = {cls: need for cls, (_, need) in best.items()}
+        return self._eaten
 
     def _want_as_command(self, clause: Clause, need_spans: list[Span], vocabulary: Vocabulary) -> Clause | None:
         """'I want an apple', 'I need the scissors from the office' are requests to bring."""

@@ -91,6 +91,14 @@ _NEEDS = {
     "music": (["music", "some music", "listen to music"], ["speaker"]),
 }
 
+_CATEGORIES = {
+    **dict.fromkeys(["water_bottle", "soda_can", "juice_box", "milk_carton"], ("Drink", "Consumable")),
+    **dict.fromkeys(["apple", "banana"], ("Fruit", "Food", "Consumable")),
+    **dict.fromkeys(["cracker_box", "chips_bag"], ("Snack", "Food", "Consumable")),
+    "soup_can": ("CannedFood", "Food", "Consumable"),
+    **dict.fromkeys(["glass", "cup", "mug"], ("Drinkware", "Tableware", "Kitchenware")),
+}
+
 
 def _trigram_vector(text: str, dim: int = 256) -> np.ndarray:
     padded = f"  {text.lower()} "
@@ -143,6 +151,9 @@ class FakeKnowledge:
     def objects_for_need(self, need: str) -> list[tuple[str, float]]:
         objects = _NEEDS.get(need, ([], []))[1]
         return [(cls, 1.0 / (rank + 1)) for rank, cls in enumerate(objects)]
+
+    def categories(self, object_class: str) -> tuple[str, ...]:
+        return _CATEGORIES.get(object_class, ())
 
     def room_label(self, object_labels: Iterable[str]) -> RoomLabel:
         return RoomLabel(label="unknown", confidence=0.0)

@@ -100,3 +100,9 @@ def test_room_label_abstains_when_nothing_is_telling(knowledge: HouseholdKnowled
     assert label.label == "unknown", label
     assert label.confidence < 0.3
     assert len(label.distribution) == len(knowledge.ontology.rooms)
+
+
+def test_categories_of_an_object_nearest_first(knowledge: HouseholdKnowledge) -> None:
+    assert knowledge.categories("apple") == ("Fruit", "Food", "Consumable")
+    assert "Consumable" not in knowledge.categories("glass")  # a container, not its contents
+    assert knowledge.categories("kitchen") == () and knowledge.categories("xqzzv") == ()

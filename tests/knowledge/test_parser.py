@@ -284,6 +284,30 @@ def test_a_want_of_a_need_label_is_the_need(parser: CommandParser) -> None:
     assert request.level == 4 and request.need == "thirst"
 
 
+@pytest.mark.parametrize(("command", "need", "first"), [
+    ("I want a banana", "hunger", "banana"),  # the named food first, not the need's best
+    ("I fancy some soda", "thirst", "soda_can"),
+    ("I'd like a glass of water", "thirst", "water_bottle"),  # the contents, not the glass
+])
+def test_a_want_of_food_or_drink_is_the_need_with_the_named_food_first(
+        parser: CommandParser, command: str, need: str, first: str) -> None:
+    request = parser.parse(command)
+    assert (request.level, request.need) == (4, need)
+    assert _steps(request) == [s.format(first) for s in FETCH]
+
+
+@pytest.mark.parametrize(("command", "steps"), [
+    ("i want my teddy bear", [s.format("teddy bear") for s in FETCH]),  # a thing, no food
+    ("I want a glass", [s.format("glass") for s in FETCH]),  # the container alone
+    ("I'll have a banana", [s.format("banana") for s in FETCH]),  # an order names what to bring
+    ("I want the apple from the kitchen", ["navigate:kitchen", *[s.format("apple") for s in FETCH]]),
+])
+def test_a_want_of_a_thing_an_order_or_a_fetch_from_a_place_brings_it(
+        parser: CommandParser, command: str, steps: list[str]) -> None:
+    request = parser.parse(command)
+    assert request.level in (2, 3) and _steps(request) == steps
+
+
 _UNKNOWN_THINGS = ["commode", "tin opener", "hairbrush", "corkscrew", "jump rope", "colander"]
 _UNKNOWN_PLACES = ["box room", "scullery", "mudroom", "landing"]
 _L2_FRAMES = [
