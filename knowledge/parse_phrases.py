@@ -115,6 +115,11 @@ def _in_np(tokens: Sequence[Token], j: int, label_at: dict[int, Span], nounish: 
     )
 
 
+# Nouns of time said of the verb: "bring me the paper *tonight*" (WordNet has them as nouns, so
+# the test for a word with no noun sense lets them into the name).
+_DAYS_AND_TIMES = frozenset("tonight tonite today tomorrow yesterday now".split())
+
+
 class PhraseReader:
     """Reads the phrases of a clause's tokens (after its verb)."""
 
@@ -163,8 +168,10 @@ class PhraseReader:
         *brought* to the hallway"; but "the chess *set*")."""
         if self._lexicon is None:
             return frozenset()
-        return frozenset(t.i for t in tokens if t.i not in label_at and not self._lexicon.relatives(t.lower_, "n") and (
-            (t.dep_ == "npadvmod" and t.head.pos_ in {"VERB", "AUX"}) or (t.pos_ == "VERB" and t.tag_ in {"VBN", "VBD"})))
+        return frozenset(t.i for t in tokens if t.i not in label_at and (
+            (t.dep_ == "npadvmod" and t.head.pos_ in {"VERB", "AUX"} and t.lower_ in _DAYS_AND_TIMES)
+            or (not self._lexicon.relatives(t.lower_, "n") and (
+                (t.dep_ == "npadvmod" and t.head.pos_ in {"VERB", "AUX"}) or (t.pos_ == "VERB" and t.tag_ in {"VBN", "VBD"})))))
 
     def read(self, tokens: Sequence[Token], label_at: dict[int, Span], vocabulary: Vocabulary) -> list[Phrase]:
         nounish = self._nounish(tokens, label_at)
@@ -217,8 +224,9 @@ class PhraseReader:
                 # "X of Y": partitives name Y, containers keep "X of Y", other "of" phrases are X
                 if j + 1 < n and tokens[j].lower_ == "of" and tokens[j].i not in label_at:
                     k = j + 1
-                    while k < n and (tokens[k].i in label_at or tokens[k].pos_ in _NP_POS
-                                     or (tokens[k].pos_ == "PRON" and tokens[k].tag_ == "PRP$")):
+                    while k < n and tokens[k].i not in adverbial and (
+                            tokens[k].i in label_at or tokens[k].pos_ in _NP_POS
+                            or (tokens[k].pos_ == "PRON" and tokens[k].tag_ == "PRP$")):
                         k += 1
                     of_tokens = list(tokens[j + 1 : k])
                     head = _content(np_tokens)

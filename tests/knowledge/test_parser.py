@@ -203,6 +203,9 @@ def test_missing_target_examples_fit_the_verb(parser: CommandParser, command: st
         ("the cola's in the kitchen, bring it here please",
          ["navigate:kitchen"] + [s.format("cola") for s in FETCH]),
         ("pick up the mug before the cat gets it", ["search:mug", "approach:mug", "grasp_ready:mug"]),
+        # a noun of time is said of the verb, not part of the name, also after a partitive
+        ("bring me the remote tonight", [s.format("remote") for s in FETCH]),
+        ("fetch a bit of soap tomorrow", [s.format("soap") for s in FETCH]),
     ],
 )
 def test_phrasings_generalised_by_grammar(parser: CommandParser, command: str, steps: list[str]) -> None:
