@@ -162,6 +162,9 @@ def is_statement(tokens: list[Token]) -> bool:
     if len(tokens) > 2 and tokens[0].lower_ == "time" and tokens[1].lower_ == "for":
         return True  # "time for a cuppa"
     inside = {t.i for t in tokens}
+    if any(t.tag_ in {"VBZ", "VBD"} and any(c.dep_ == "det" and c.i < t.i for c in t.children)
+           and any(c.dep_ in {"xcomp", "dobj", "acomp"} for c in t.children) for t in tokens):
+        return True  # "the eldest needs to cut out ...": a finite verb parsed with a determiner, as a name
     # a subject of a verb in this clause ("the kitchen island, go there": "island" is no subject here),
     # not of a bare verb ending a name ("(then) the hole punch")
     return any(t.dep_ in {"nsubj", "nsubjpass", "expl"} and t.i < t.head.i and t.head.i in inside

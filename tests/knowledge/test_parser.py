@@ -344,7 +344,8 @@ def test_get_for_a_speaker_who_wants_it_brings_it_back(parser: CommandParser) ->
 @pytest.mark.parametrize(
     ("command", "need"),
     [("the kids are thirsty", "thirst"), ("grandma is freezing", "keeping_warm"), ("my son is starving", "hunger"),
-     ("the kids are so bored right now", "playing")],
+     ("the kids are so bored right now", "playing"),
+     ("the eldest needs to cut some paper", "cutting")],  # "needs" parsed with "the", as a name
 )
 def test_a_state_of_someone_in_the_house_is_their_need(parser: CommandParser, command: str, need: str) -> None:
     request = parser.parse(command)
