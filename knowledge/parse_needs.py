@@ -45,6 +45,7 @@ from executive.errors import CommandError
 from executive.protocols import Knowledge
 from executive.requests import Candidate, ParsedRequest, TaskStep
 from knowledge import parse_need_grammar as grammar
+from knowledge import rejections
 from knowledge.lexicon import Lexicon
 from knowledge.parse_grounding import Grounder
 
@@ -380,6 +381,7 @@ class NeedReader:
         if action is None:
             return None
         verb, phrase = action
+        phrase = _with_antecedent(span, phrase)
         readings = [phrase]
         # "work out", "hand out" mean more than the verb; a light verb alone means nothing ("get
         # the price tag off this jumper" is no "get something", hunger)
@@ -522,6 +524,25 @@ class NeedReader:
         candidates = [Candidate(term, "need", need, score)]
         candidates += [Candidate(cls, self._grounder.kind_of(cls), cls, s) for cls, s in objects]
         return ParsedRequest(command=text, level=4, steps=steps, need=need, candidates=tuple(candidates))
+
+
+def _with_antecedent(span: Span, phrase: str) -> str:
+    """A wanted tool's action with "it"/"them" put as the thing an earlier clause named: "the
+    soup's in the bowls but the children have nothing to eat *it* with" wants something to eat
+    soup with (as said, "eat it with" is nearest a game's). The subject of the clause before comes
+    first, then its object ("I've baked a cake and need something to cut it with"). Only for a
+    tool: what a tool is for depends on what it is used on, where "I need to take them through" is
+    serving whatever "them" is."""
+    words = phrase.split()
+    at = next((k for k, w in enumerate(words) if w in {"it", "them"}), None)
+    if at is None or span.start == 0 or words[-1] != "with":
+        return phrase
+    before = [t for t in span.doc[: span.start] if t.pos_ == "NOUN" and t.lemma_.lower() not in rejections.PEOPLE]
+    for deps in ({"nsubj", "nsubjpass"}, {"dobj"}):
+        named = [t for t in before if t.dep_ in deps]
+        if named:
+            return " ".join([*words[:at], named[-1].lower_, *words[at + 1 :]])
+    return phrase
 
 
 class _Prototypes:
