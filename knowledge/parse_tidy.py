@@ -169,6 +169,9 @@ _ADDRESS_BETWEEN_COMMAS = re.compile(r",\s*(?:dear|love|mate|darling|sweetie|pet
 _COULD_DO_WITH = re.compile(r"\b(i|we) could (?:really |definitely |so |just |certainly )?(?:do with|go for)", re.IGNORECASE)
 # "I'll have a banana": a want said as an order, which keeps its "will" (an order of food names
 # the thing to bring, where "I want a banana" says the speaker is hungry).
+# "I'm bored and fancy a game": the tagger takes a "fancy" without its subject for an adjective
+# ("fancy/JJ getting/NN"); "would like", the same want, it tags as one.
+_AND_FANCY = re.compile(r"\b(and|but|so|,) fancy\b", re.IGNORECASE)
 _WILL_HAVE = re.compile(r"\b(i|we)(?: will|'ll) have(?! to\b)", re.IGNORECASE)
 # "too dark in here", "way too cold": a state said without its subject.
 _DEGREE_FIRST = re.compile(r"^((?:(?:way|far|much|a bit|bit|a little) )?too \w+)", re.IGNORECASE)
@@ -225,7 +228,7 @@ def strip_polite(text: str) -> str:
     body = _WHEN_LAST.sub("", _WHEN_FIRST.sub("", _READY_FIRST.sub("", body)))
     body = _WHERE_TO_GO.sub(r"go to \1", body)
     body = _LET_ME.sub("I want to ", _START_AT.sub("go to ", _SPEAKER_HERE.sub("", body)))
-    body = _ADDRESS_BETWEEN_COMMAS.sub(",", _WILL_HAVE.sub(r"\1 will need", _COULD_DO_WITH.sub(r"\1 need", body)))
+    body = _ADDRESS_BETWEEN_COMMAS.sub(",", _WILL_HAVE.sub(r"\1 will need", _COULD_DO_WITH.sub(r"\1 need", _AND_FANCY.sub(r"\1 would like", body))))
     body = _DEGREE_FIRST.sub(r"it's \1", _NO_SUBJECT_WANT.sub(r"I \1 to", _CAN_WITHOUT_YOU.sub("", body)))
     body = _WANT_AFTER_COMMA.sub(r"I \1 ", body)
     body = _YOU_BEFORE_VERB.sub(r"\1", _PLACE_THEN_GO.sub(r"go \1", _ME_FOR_I.sub(r"I \1", body)))
