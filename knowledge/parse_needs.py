@@ -63,6 +63,15 @@ SITUATION_MARGIN = 0.15
 # match starts in five minutes" (0.73) against "the match ended in a draw" (0.59).
 STRONG_SITUATION_SIMILARITY = 0.65
 STRONG_SITUATION_MARGIN = 0.1
+# Or like two of a need's situations more than any no-need statement, the nearer at least
+# SUPPORTED_SITUATION_SIMILARITY: a no-need statement sharing only the clause's topic word is one
+# sentence, where the need's situations agree ("the dog is soaking wet": 0.67 and 0.66 like two
+# of drying's, 0.63 like "the dog had a bath on Sunday"). Over the 5 992-command corpus 0.65 gave
+# 3 more needs and no lost rejection; 0.6 and 0.62 let 3 and 1 remarks through, three
+# situations instead of two gained fewer. Not for news of others, whose topics the situations
+# share ("my granddaughter painted a lovely picture" is nearer two of drawing's).
+SUPPORTED_SITUATION_SIMILARITY = 0.65
+SUPPORTING_SITUATIONS = 2
 # Something someone else did or does ("the kids came in from the garden with mud caked on their
 # palms", "my teenager never manages to get up in time") is mostly news or a habit ("my daughter
 # drew a lovely picture at school": 0.71, margin 0.11; "my sister makes great soup": 0.70, margin
@@ -427,15 +436,29 @@ class NeedReader:
         need, score, no_need = scores[0]
         if _did_its_own_action(span.root, need):
             return None  # met: "I brushed my teeth", "I've just dried my hair"
+        found = (_said(span), need, round(score, 4))
         if grammar.told_of_others(span):  # mostly news or habits, a need only when plainly one
             plainly = score >= OTHERS_SITUATION_SIMILARITY and score - no_need >= OTHERS_SITUATION_MARGIN
-            return (_said(span), need, round(score, 4)) if plainly else None
+            return found if plainly else None  # (two of drawing's are nearer "my granddaughter painted a lovely picture")
         runner_up = scores[1][1] if len(scores) > 1 else -1.0
         clearly = score >= SITUATION_SIMILARITY and score - no_need >= SITUATION_MARGIN
         very_like = score >= STRONG_SITUATION_SIMILARITY and score - no_need >= STRONG_SITUATION_MARGIN  # on a shared topic
         of_the_speaker = (speaker_tier and score >= SPEAKER_SITUATION_SIMILARITY and score - no_need >= SPEAKER_SITUATION_MARGIN
                           and score - runner_up >= SPEAKER_SITUATION_LEAD and grammar.about_the_speaker(span))
-        return (_said(span), need, round(score, 4)) if clearly or very_like or of_the_speaker else None
+        return found if clearly or very_like or of_the_speaker or self._supported(span, need, score, no_need) else None
+
+    def _supported(self, span: Span, need: str, score: float, no_need: float) -> bool:
+        """Whether SUPPORTING_SITUATIONS of ``need``'s situation sentences are each nearer to the
+        clause than every no-need statement (``score`` is the nearest's similarity)."""
+        if score < SUPPORTED_SITUATION_SIMILARITY or self._prototypes is None:
+            return False
+        readings = self._situation_readings(span)  # (their vectors are cached by now)
+        if readings is None:
+            return False
+        prototypes = self._prototypes
+        sims = (prototypes.matrix @ self._knowledge.embed(readings).T).max(axis=1)
+        own = np.sort(sims[prototypes.owner == prototypes.needs.index(need)])[::-1]
+        return len(own) >= SUPPORTING_SITUATIONS and float(own[SUPPORTING_SITUATIONS - 1]) > no_need
 
     def by_fragment(self, span: Span) -> tuple[str, str, float] | None:
         """The need a verbless remark is plainly a situation of ("filthy hands", "this room's like
