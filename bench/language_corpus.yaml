@@ -6171,3 +6171,518 @@ commands:
   - {text: "find the grandkids", reject: OUT_OF_SCOPE, split: holdout54}
   - {text: "fetch me the", reject: MISSING_TARGET, split: holdout54}
   - {text: "now when you've a minute I'd like you to go out past the hen house and the old pig sty and round the back of the big barn where your grandad keeps the spare fence posts and see if you can find the blue tarpaulin we had over the silage last winter because the wind took the other one clean off into the next field and I've no idea where it went", reject: TOO_LONG, split: holdout54}
+# holdout55: written blind, a retired couple in a Scottish bungalow, Scots-flavoured everyday English; 100 commands, 40 of them needs (about half only hinted).
+# First look, before any of its failures was read: L1 12/15, L2 15/15, L3 13/15, L4 34/40, rejections 14/15 (88/100),
+# the same with ec8ac6b (the session's start) and with acabf88 (after the session's rules): they did not touch it. Then read: no longer blind.
+  - {text: "Go through to the kitchen, would you", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout55}
+  - {text: "Away ye go to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout55}
+  - {text: "Pop along to the hall and then the bathroom", level: 1, steps: "nav hall, nav bathroom", location: "hall", object: null, need: null, split: holdout55}
+  - {text: "Head out to the shed, son", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout55}
+  - {text: "Move yourself into the lounge", level: 1, steps: "nav lounge", location: "lounge", object: null, need: null, split: holdout55}
+  - {text: "Go to the utility room and then the garage", level: 1, steps: "nav utility room, nav garage", location: "utility room", object: null, need: null, split: holdout55}
+  - {text: "Aye, go up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout55}
+  - {text: "Nip through to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout55}
+  - {text: "Go to the bedroom, then the bathroom, then back to the kitchen", level: 1, steps: "nav bedroom, nav bathroom, nav kitchen", location: "bedroom", object: null, need: null, split: holdout55}
+  - {text: "Could you go out to the porch please", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout55}
+  - {text: "Wander over to the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout55}
+  - {text: "Go and wait by the fireplace", level: 1, steps: "nav fireplace", location: "fireplace", object: null, need: null, split: holdout55}
+  - {text: "Head to the garden first and then the greenhouse", level: 1, steps: "nav garden, nav greenhouse", location: "garden", object: null, need: null, split: holdout55}
+  - {text: "Make your way to the larder", level: 1, steps: "nav larder", location: "larder", object: null, need: null, split: holdout55}
+  - {text: "Go to the wee bedroom, pal", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout55}
+  - {text: "Go through to the kitchen and fetch my glasses", level: 2, steps: "nav kitchen, bring glasses", location: "kitchen", object: "glasses", need: null, split: holdout55}
+  - {text: "Find the biscuit tin in the press", level: 2, steps: "nav press, find biscuit tin", location: "press", object: "biscuit tin", need: null, split: holdout55}
+  - {text: "Grab the shortbread from the pantry", level: 2, steps: "nav pantry, take shortbread", location: "pantry", object: "shortbread", need: null, split: holdout55}
+  - {text: "Go out to the shed and bring back the secateurs", level: 2, steps: "nav shed, bring secateurs", location: "shed", object: "secateurs", need: null, split: holdout55}
+  - {text: "Look for my bunnet in the hall", level: 2, steps: "nav hall, find bunnet", location: "hall", object: "bunnet", need: null, split: holdout55}
+  - {text: "Pick up the newspaper from the porch", level: 2, steps: "nav porch, take newspaper", location: "porch", object: "newspaper", need: null, split: holdout55}
+  - {text: "Nip to the garage and get the foot pump", level: 2, steps: "nav garage, take foot pump", location: "garage", object: "foot pump", need: null, split: holdout55}
+  - {text: "Go to the living room and hand me the tv remote", level: 2, steps: "nav living room, bring tv remote", location: "living room", object: "tv remote", need: null, split: holdout55}
+  - {text: "Search the conservatory for my crossword book", level: 2, steps: "nav conservatory, find crossword book", location: "conservatory", object: "crossword book", need: null, split: holdout55}
+  - {text: "Fetch the tartan blanket off the sofa", level: 2, steps: "nav sofa, bring blanket", location: "sofa", object: "blanket", need: null, split: holdout55}
+  - {text: "Go up to the attic and find the old photo album", level: 2, steps: "nav attic, find photo album", location: "attic", object: "photo album", need: null, split: holdout55}
+  - {text: "Get the kettle from the kitchen counter", level: 2, steps: "nav kitchen counter, take kettle", location: "kitchen counter", object: "kettle", need: null, split: holdout55}
+  - {text: "Away to the bathroom and bring me the hairbrush", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout55}
+  - {text: "Could you fetch a tin of soup from the larder", level: 2, steps: "nav larder, bring tin of soup", location: "larder", object: "tin of soup", need: null, split: holdout55}
+  - {text: "Find the wife's handbag in the dining room", level: 2, steps: "nav dining room, find handbag", location: "dining room", object: "handbag", need: null, split: holdout55}
+  - {text: "Bring me a wee dram", level: 3, steps: "bring dram", location: null, object: "dram", need: null, split: holdout55}
+  - {text: "Fetch my walking stick", level: 3, steps: "bring walking stick", location: null, object: "walking stick", need: null, split: holdout55}
+  - {text: "Can you find my purse", level: 3, steps: "find purse", location: null, object: "purse", need: null, split: holdout55}
+  - {text: "Pick up yon sock", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout55}
+  - {text: "Hand me the hot water bottle", level: 3, steps: "bring hot water bottle", location: null, object: "hot water bottle", need: null, split: holdout55}
+  - {text: "Bring the teapot through to the dining room", level: 3, steps: "bring teapot > dining room", location: null, object: "teapot", need: null, split: holdout55}
+  - {text: "Fetch the magnifying glass, please", level: 3, steps: "bring magnifying glass", location: null, object: "magnifying glass", need: null, split: holdout55}
+  - {text: "Give me my cardigan", level: 3, steps: "bring cardigan", location: null, object: "cardigan", need: null, split: holdout55}
+  - {text: "Look for my hearing aid", level: 3, steps: "find hearing aid", location: null, object: "hearing aid", need: null, split: holdout55}
+  - {text: "Grab the watering can", level: 3, steps: "take watering can", location: null, object: "watering can", need: null, split: holdout55}
+  - {text: "Deliver the post to the study", level: 3, steps: "bring post > study", location: null, object: "post", need: null, split: holdout55}
+  - {text: "Find the wife's knitting needles", level: 3, steps: "find knitting needle", location: null, object: "knitting needle", need: null, split: holdout55}
+  - {text: "Fetch my pills", level: 3, steps: "bring pill", location: null, object: "pill", need: null, split: holdout55}
+  - {text: "Bring the big umbrella out to the porch", level: 3, steps: "bring umbrella > porch", location: null, object: "umbrella", need: null, split: holdout55}
+  - {text: "Search for the tin opener", level: 3, steps: "find tin opener", location: null, object: "tin opener", need: null, split: holdout55}
+  - {text: "I'm gasping for a drink", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout55}
+  - {text: "Ma mouth's as dry as a bone after that walk up the brae", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout55}
+  - {text: "I'm starving, so I am", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout55}
+  - {text: "I've not had a bite since the morning and it's nearly four o'clock", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout55}
+  - {text: "I'm ready for my breakfast now", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout55}
+  - {text: "I've poured the broth into my bowl but there's nothing to sup it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout55}
+  - {text: "I need to cook the dinner", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout55}
+  - {text: "I'm about to start on the mince and tatties for tonight", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout55}
+  - {text: "I'd like to make a pot of tea", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout55}
+  - {text: "The label on my new jumper is scratching me, it needs snipped off", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout55}
+  - {text: "I need to write a letter to my brother in Canada", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout55}
+  - {text: "The council sent a paper form and I've to fill it in by Friday", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout55}
+  - {text: "The wee one wants to draw a picture", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout55}
+  - {text: "I'd like to read for a wee while before my bed", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout55}
+  - {text: "I need to staple these receipts together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout55}
+  - {text: "I need to tape up this parcel for the post office", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout55}
+  - {text: "Och, I've just knocked my tea all over the carpet", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout55}
+  - {text: "My hands are clarty from the garden", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout55}
+  - {text: "I need to brush my teeth before I go to the dentist", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout55}
+  - {text: "I got caught in the rain coming back from the shops and I'm drookit", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout55}
+  - {text: "I was up half the night with my back and my eyes are closing", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout55}
+  - {text: "I'm fair wabbit, I want a wee nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout55}
+  - {text: "We've to be up at six for the early bus to Oban", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout55}
+  - {text: "It's baltic in this room, the heating's packed in", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout55}
+  - {text: "The bulb's gone in the hall and I cannae see my hand in front of my face", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout55}
+  - {text: "The grandweans are coming over this afternoon and they'll be wanting something to do", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout55}
+  - {text: "I'd like to listen to some music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout55}
+  - {text: "I'm in the mood for a few Scottish country dance tunes", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout55}
+  - {text: "The Scotland match is starting in five minutes and I don't want to miss it", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout55}
+  - {text: "I need to phone the doctor's surgery", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout55}
+  - {text: "I promised to give my sister a ring tonight", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout55}
+  - {text: "I need to check my email", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout55}
+  - {text: "I want to order the messages online from Tesco this week", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout55}
+  - {text: "The door of the press is hanging off, one of the hinges has come loose", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout55}
+  - {text: "I need to bang a nail into the wall for the calendar", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout55}
+  - {text: "I need to drill a hole in the garage wall", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout55}
+  - {text: "I have to saw this plank in two", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout55}
+  - {text: "I'm not sure the new armchair will fit through the living room door", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout55}
+  - {text: "I've a pile of messages to bring in from the car", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout55}
+  - {text: "I need a hand serving the drinks to our visitors", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout55}
+  - {text: "...", reject: EMPTY, split: holdout55}
+  - {text: "erm, eh", reject: EMPTY, split: holdout55}
+  - {text: "Grand weather for the time of year", reject: NONSENSE, split: holdout55}
+  - {text: "fnarg blimp wozzle", reject: NONSENSE, split: holdout55}
+  - {text: "Hoover the stair carpet", reject: UNKNOWN_ACTION, split: holdout55}
+  - {text: "Iron my good shirt for the kirk on Sunday", reject: UNKNOWN_ACTION, split: holdout55}
+  - {text: "Is it going to rain the day?", reject: QUESTION, split: holdout55}
+  - {text: "Where did I leave my bunnet?", reject: QUESTION, split: holdout55}
+  - {text: "Don't go out to the shed, it's pouring", reject: NEGATION, split: holdout55}
+  - {text: "Do not bring me any more biscuits", reject: NEGATION, split: holdout55}
+  - {text: "Go and find Isobel", reject: OUT_OF_SCOPE, split: holdout55}
+  - {text: "Put the milk back in the fridge", reject: OUT_OF_SCOPE, split: holdout55}
+  - {text: "Fetch me", reject: MISSING_TARGET, split: holdout55}
+  - {text: "Go through to", reject: MISSING_TARGET, split: holdout55}
+  - {text: "Right, now listen, before you do anything else I want you to mind that the wife said this morning that the grandweans are coming on Saturday, so what I was thinking was maybe you could go through to the kitchen and have a look to see whether there's enough milk and bread and a few biscuits in the press, and then after that come back and tell me, and also have a wee look at the back door because it's been sticking all week", reject: TOO_LONG, split: holdout55}
+# holdout56: written blind, four students sharing a house, typed on phones (lower case, slang, abbreviations, typos); 100 commands, 40 of them needs (about half only hinted).
+# First look, before any of its failures was read: L1 14/15, L2 15/15, L3 14/15, L4 29/40, rejections 14/15 (86/100),
+# the same with ec8ac6b (the session's start) and with acabf88 (after the session's rules): they did not touch it. Then read: no longer blind.
+  - {text: "can u go to the kitchen rn", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout56}
+  - {text: "head to the garage pls", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout56}
+  - {text: "go to the bathroom then the hallway", level: 1, steps: "nav bathroom, nav hallway", location: "bathroom", object: null, need: null, split: holdout56}
+  - {text: "move to the living room plz", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout56}
+  - {text: "go to my bedroom asap", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout56}
+  - {text: "head over to the porch and then the shed", level: 1, steps: "nav porch, nav shed", location: "porch", object: null, need: null, split: holdout56}
+  - {text: "pls go to the kitchen then the lounge then teh bathroom", level: 1, steps: "nav kitchen, nav lounge, nav bathroom", location: "kitchen", object: null, need: null, split: holdout56}
+  - {text: "pop over to the hallway pls", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout56}
+  - {text: "go to the utility room rn", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout56}
+  - {text: "go over to the sofa pls ty", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout56}
+  - {text: "go to the pantry and then the cellar", level: 1, steps: "nav pantry, nav cellar", location: "pantry", object: null, need: null, split: holdout56}
+  - {text: "cn u navigate to the dining room ty", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout56}
+  - {text: "go out onto the balcony pls", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout56}
+  - {text: "head to the study first then the garden", level: 1, steps: "nav study, nav garden", location: "study", object: null, need: null, split: holdout56}
+  - {text: "mate go to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout56}
+  - {text: "go to the kitchen and grab the ketchup", level: 2, steps: "nav kitchen, take ketchup", location: "kitchen", object: "ketchup", need: null, split: holdout56}
+  - {text: "can u get my charger from the bedroom", level: 2, steps: "nav bedroom, take charger", location: "bedroom", object: "charger", need: null, split: holdout56}
+  - {text: "find the hoover in the hallway", level: 2, steps: "nav hallway, find hoover", location: "hallway", object: "hoover", need: null, split: holdout56}
+  - {text: "pls fetch the frying pan from the kitchen", level: 2, steps: "nav kitchen, bring frying pan", location: "kitchen", object: "frying pan", need: null, split: holdout56}
+  - {text: "go to the garage n bring me the bike pump", level: 2, steps: "nav garage, bring bike pump", location: "garage", object: "bike pump", need: null, split: holdout56}
+  - {text: "look for my hoodie in the lounge pls", level: 2, steps: "nav lounge, find hoodie", location: "lounge", object: "hoodie", need: null, split: holdout56}
+  - {text: "grab the extension lead from the study rn", level: 2, steps: "nav study, take extension lead", location: "study", object: "extension lead", need: null, split: holdout56}
+  - {text: "go to the bathroom and pick up the plunger", level: 2, steps: "nav bathroom, take plunger", location: "bathroom", object: "plunger", need: null, split: holdout56}
+  - {text: "fetch the ironing board from the utility room pls", level: 2, steps: "nav utility room, bring ironing board", location: "utility room", object: "ironing board", need: null, split: holdout56}
+  - {text: "search the attic for the suitcase", level: 2, steps: "nav attic, find suitcase", location: "attic", object: "suitcase", need: null, split: holdout56}
+  - {text: "go to the fridge and bring me the hummus", level: 2, steps: "nav fridge, bring hummus", location: "fridge", object: "hummus", need: null, split: holdout56}
+  - {text: "pick up the parcel from the porch", level: 2, steps: "nav porch, take parcel", location: "porch", object: "parcel", need: null, split: holdout56}
+  - {text: "get the wok off the kitchen counter", level: 2, steps: "nav kitchen counter, take wok", location: "kitchen counter", object: "wok", need: null, split: holdout56}
+  - {text: "go to the shed and find the lawnmower", level: 2, steps: "nav shed, find lawnmower", location: "shed", object: "lawnmower", need: null, split: holdout56}
+  - {text: "pls bring the tupperware from the dining room", level: 2, steps: "nav dining room, bring tupperware", location: "dining room", object: "tupperware", need: null, split: holdout56}
+  - {text: "bring me the hot sauce pls", level: 3, steps: "bring hot sauce", location: null, object: "hot sauce", need: null, split: holdout56}
+  - {text: "can u find my student card", level: 3, steps: "find student card", location: null, object: "student card", need: null, split: holdout56}
+  - {text: "grab the lighter", level: 3, steps: "take lighter", location: null, object: "lighter", need: null, split: holdout56}
+  - {text: "fetch me a bowl rn", level: 3, steps: "bring bowl", location: null, object: "bowl", need: null, split: holdout56}
+  - {text: "pick up the empty pizza box", level: 3, steps: "take pizza box", location: null, object: "pizza box", need: null, split: holdout56}
+  - {text: "bring the laundry basket to the bathroom", level: 3, steps: "bring laundry basket > bathroom", location: null, object: "laundry basket", need: null, split: holdout56}
+  - {text: "look for my glasses they were here like 5 min ago", level: 3, steps: "find glasses", location: null, object: "glasses", need: null, split: holdout56}
+  - {text: "hand me the aux cable", level: 3, steps: "bring aux cable", location: null, object: "aux cable", need: null, split: holdout56}
+  - {text: "deliver this box to the attic", level: 3, steps: "bring box > attic", location: null, object: "box", need: null, split: holdout56}
+  - {text: "find the bottle opener", level: 3, steps: "find bottle opener", location: null, object: "bottle opener", need: null, split: holdout56}
+  - {text: "can u get the mop", level: 3, steps: "take mop", location: null, object: "mop", need: null, split: holdout56}
+  - {text: "bring the game controller to the lounge", level: 3, steps: "bring game controller > lounge", location: null, object: "game controller", need: null, split: holdout56}
+  - {text: "grab my umbrella", level: 3, steps: "take umbrella", location: null, object: "umbrella", need: null, split: holdout56}
+  - {text: "search for the spare key", level: 3, steps: "find key", location: null, object: "key", need: null, split: holdout56}
+  - {text: "cn u bring the 2 dirty mugs to the kitchen", level: 3, steps: "bring mug > kitchen", location: null, object: "mug", need: null, split: holdout56}
+  - {text: "im so thirsty rn", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout56}
+  - {text: "my mouth is so dry after that curry", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout56}
+  - {text: "lowkey starving ngl", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout56}
+  - {text: "havent eaten a thing all day and its 9pm", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout56}
+  - {text: "i want some breakfast pls", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout56}
+  - {text: "just rolled outta bed, time for brekkie", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout56}
+  - {text: "wanna eat my soup b4 it gets cold", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout56}
+  - {text: "i gotta cook dinner tonight", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout56}
+  - {text: "its my turn on the dinner rota tonight", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout56}
+  - {text: "could really go for a cuppa rn", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout56}
+  - {text: "wanna make a coffee pls", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout56}
+  - {text: "need to cut smth", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout56}
+  - {text: "this parcel is taped up so tight i cant get it open", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout56}
+  - {text: "gotta leave a note for the landlord about the boiler", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout56}
+  - {text: "i wanna draw for a bit", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout56}
+  - {text: "i feel like reading b4 bed", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout56}
+  - {text: "need to staple some stuff together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout56}
+  - {text: "my poster keeps falling off the wall", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout56}
+  - {text: "ugh just knocked my pint over all over the carpet", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout56}
+  - {text: "just changed my bike chain and my hands r covered in grease", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout56}
+  - {text: "just ate a load of garlic bread and my dates in 20 min", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout56}
+  - {text: "got caught in the rain on the way home and im soaked", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout56}
+  - {text: "pulled an all nighter and i can barely keep my eyes open", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout56}
+  - {text: "im knackered, need a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout56}
+  - {text: "got a 9am exam tmrw and i always oversleep", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout56}
+  - {text: "im freezing cold rn", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout56}
+  - {text: "my teeth r literally chattering", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout56}
+  - {text: "power cut and its pitch black in here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout56}
+  - {text: "i wanna play smth fun", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout56}
+  - {text: "i wanna listen to some music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout56}
+  - {text: "the match kicks off in 5 mins", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout56}
+  - {text: "its my mums birthday and i still havent rung her", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout56}
+  - {text: "gotta check my emails rn", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout56}
+  - {text: "my chair is wobbly af, one of the legs is coming loose", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout56}
+  - {text: "i need to hammer smth", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout56}
+  - {text: "putting up shelves and gotta make holes in the brick wall", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout56}
+  - {text: "this plank is way too long for the shelf im building", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout56}
+  - {text: "need to measure my room b4 i buy a rug", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout56}
+  - {text: "got way too much stuff to lug to the car in one trip", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout56}
+  - {text: "can u help me serve at the party tonight", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout56}
+  - {text: "...", reject: EMPTY, split: holdout56}
+  - {text: "umm", reject: EMPTY, split: holdout56}
+  - {text: "asdfgh jkl", reject: NONSENSE, split: holdout56}
+  - {text: "omg this house is chaos lol", reject: NONSENSE, split: holdout56}
+  - {text: "pls hoover the lounge", reject: UNKNOWN_ACTION, split: holdout56}
+  - {text: "can u iron my shirt for tmrw", reject: UNKNOWN_ACTION, split: holdout56}
+  - {text: "whens the landlord coming round?", reject: QUESTION, split: holdout56}
+  - {text: "is there any milk left", reject: QUESTION, split: holdout56}
+  - {text: "dont go in my room pls", reject: NEGATION, split: holdout56}
+  - {text: "pls dont grab my charger again", reject: NEGATION, split: holdout56}
+  - {text: "can u find sam hes not answering his phone", reject: OUT_OF_SCOPE, split: holdout56}
+  - {text: "put the milk back in the fridge", reject: OUT_OF_SCOPE, split: holdout56}
+  - {text: "pls fetch me", reject: MISSING_TARGET, split: holdout56}
+  - {text: "go to the", reject: MISSING_TARGET, split: holdout56}
+  - {text: "ok so basically jake left his stuff everywhere again and i know its not really ur job but could u maybe go to the kitchen and grab the big pan and then also check if theres any milk left in the fridge cos i wanna make pancakes later and also if u see my charger anywhere on the way pls bring it to me bc my phone is on like 3 percent rn thanks", reject: TOO_LONG, split: holdout56}
+# holdout57: written blind, a tired, terse night-shift nurse living alone, about her shifts, body and plans; 100 commands, 40 of them needs (about half only hinted).
+# First look, before any of its failures was read: L1 15/15, L2 15/15, L3 14/15, L4 33/40, rejections 15/15 (92/100),
+# the same with ec8ac6b (the session's start) and with acabf88 (after the session's rules): they did not touch it. Then read: no longer blind.
+  - {text: "just in off a twelve-hour shift, head to the bedroom please", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout57}
+  - {text: "on again at seven, so go to the kitchen now", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout57}
+  - {text: "go into the hallway and then the bathroom", level: 1, steps: "nav hallway, nav bathroom", location: "hallway", object: null, need: null, split: holdout57}
+  - {text: "go out to the balcony", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout57}
+  - {text: "could you pop over to the airing cupboard", level: 1, steps: "nav airing cupboard", location: "airing cupboard", object: null, need: null, split: holdout57}
+  - {text: "move to the sofa, then the bedroom", level: 1, steps: "nav sofa, nav bedroom", location: "sofa", object: null, need: null, split: holdout57}
+  - {text: "feet are killing me, just go to the living room", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout57}
+  - {text: "go to the front door", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout57}
+  - {text: "wander over to the kitchen counter please", level: 1, steps: "nav kitchen counter", location: "kitchen counter", object: null, need: null, split: holdout57}
+  - {text: "drive to the bathroom and after that to the bedroom", level: 1, steps: "nav bathroom, nav bedroom", location: "bathroom", object: null, need: null, split: holdout57}
+  - {text: "off to the utility room with you", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout57}
+  - {text: "go to the wardrobe", level: 1, steps: "nav wardrobe", location: "wardrobe", object: null, need: null, split: holdout57}
+  - {text: "please make your way to the study", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout57}
+  - {text: "head to the laundry room, then the kitchen, then the hall", level: 1, steps: "nav laundry room, nav kitchen, nav hall", location: "laundry room", object: null, need: null, split: holdout57}
+  - {text: "go quietly over to the bedside table, neighbours are still asleep", level: 1, steps: "nav bedside table", location: "bedside table", object: null, need: null, split: holdout57}
+  - {text: "go to the bathroom and bring my hairbrush", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout57}
+  - {text: "fetch my lanyard from the hallway", level: 2, steps: "nav hallway, bring lanyard", location: "hallway", object: "lanyard", need: null, split: holdout57}
+  - {text: "grab the ibuprofen from the bathroom cabinet", level: 2, steps: "nav bathroom cabinet, take ibuprofen", location: "bathroom cabinet", object: "ibuprofen", need: null, split: holdout57}
+  - {text: "look for my fob watch in the bedroom", level: 2, steps: "nav bedroom, find fob watch", location: "bedroom", object: "fob watch", need: null, split: holdout57}
+  - {text: "go to the kitchen and get the kettle", level: 2, steps: "nav kitchen, take kettle", location: "kitchen", object: "kettle", need: null, split: holdout57}
+  - {text: "find my clogs in the hall", level: 2, steps: "nav hall, find clog", location: "hall", object: "clog", need: null, split: holdout57}
+  - {text: "bring my tunic from the wardrobe", level: 2, steps: "nav wardrobe, bring tunic", location: "wardrobe", object: "tunic", need: null, split: holdout57}
+  - {text: "go to the living room and fetch the blanket", level: 2, steps: "nav living room, bring blanket", location: "living room", object: "blanket", need: null, split: holdout57}
+  - {text: "pick up my phone charger from the bedside table", level: 2, steps: "nav bedside table, take phone charger", location: "bedside table", object: "phone charger", need: null, split: holdout57}
+  - {text: "search the kitchen for my travel mug", level: 2, steps: "nav kitchen, find travel mug", location: "kitchen", object: "travel mug", need: null, split: holdout57}
+  - {text: "head to the fridge and bring me the yoghurt", level: 2, steps: "nav fridge, bring yoghurt", location: "fridge", object: "yoghurt", need: null, split: holdout57}
+  - {text: "could you go to the bathroom and grab my earplugs", level: 2, steps: "nav bathroom, take earplug", location: "bathroom", object: "earplug", need: null, split: holdout57}
+  - {text: "locate the thermometer in the medicine cabinet", level: 2, steps: "nav medicine cabinet, find thermometer", location: "medicine cabinet", object: "thermometer", need: null, split: holdout57}
+  - {text: "get the sleep mask off the bed", level: 2, steps: "nav bed, take sleep mask", location: "bed", object: "sleep mask", need: null, split: holdout57}
+  - {text: "bring my payslip from the desk", level: 2, steps: "nav desk, bring payslip", location: "desk", object: "payslip", need: null, split: holdout57}
+  - {text: "bring me my slippers", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout57}
+  - {text: "fetch the hand cream", level: 3, steps: "bring hand cream", location: null, object: "hand cream", need: null, split: holdout57}
+  - {text: "find my badge, I need it for tonight", level: 3, steps: "find badge", location: null, object: "badge", need: null, split: holdout57}
+  - {text: "pick up my stethoscope", level: 3, steps: "take stethoscope", location: null, object: "stethoscope", need: null, split: holdout57}
+  - {text: "give me the paracetamol", level: 3, steps: "bring paracetamol", location: null, object: "paracetamol", need: null, split: holdout57}
+  - {text: "grab my dressing gown", level: 3, steps: "take dressing gown", location: null, object: "dressing gown", need: null, split: holdout57}
+  - {text: "hand me the hot water bottle", level: 3, steps: "bring hot water bottle", location: null, object: "hot water bottle", need: null, split: holdout57}
+  - {text: "deliver this parcel to the hallway", level: 3, steps: "bring parcel > hallway", location: null, object: "parcel", need: null, split: holdout57}
+  - {text: "bring the laundry bag to the bathroom", level: 3, steps: "bring laundry bag > bathroom", location: null, object: "laundry bag", need: null, split: holdout57}
+  - {text: "look for my watch", level: 3, steps: "find watch", location: null, object: "watch", need: null, split: holdout57}
+  - {text: "fetch the lip balm", level: 3, steps: "bring lip balm", location: null, object: "lip balm", need: null, split: holdout57}
+  - {text: "search for my pager", level: 3, steps: "find pager", location: null, object: "pager", need: null, split: holdout57}
+  - {text: "pick up the pillow", level: 3, steps: "take pillow", location: null, object: "pillow", need: null, split: holdout57}
+  - {text: "bring the fleece blanket to the sofa", level: 3, steps: "bring blanket > sofa", location: null, object: "blanket", need: null, split: holdout57}
+  - {text: "bring me a banana, haven't eaten since noon", level: 3, steps: "bring banana", location: null, object: "banana", need: null, split: holdout57}
+  - {text: "I want breakfast before I go to sleep", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout57}
+  - {text: "I want to eat my soup now", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout57}
+  - {text: "I need to make a coffee before I drop", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout57}
+  - {text: "I have to cook something for tomorrow's packed lunch", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout57}
+  - {text: "I need to cut this bandage", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout57}
+  - {text: "I have to write down my handover notes before I forget", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout57}
+  - {text: "I feel like doodling for a bit", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout57}
+  - {text: "I want to read for a while before I sleep", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout57}
+  - {text: "I need to staple my timesheets", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout57}
+  - {text: "I need to wash my hands, I stink of hospital gel", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout57}
+  - {text: "I need to brush my teeth before I crash", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout57}
+  - {text: "I need to dry off", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout57}
+  - {text: "I want some music on while I unwind", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout57}
+  - {text: "I want to watch a bit of telly", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout57}
+  - {text: "I need to phone the ward", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout57}
+  - {text: "I need to check my work email", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout57}
+  - {text: "I need to tighten a loose screw", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout57}
+  - {text: "I need to measure the alcove for a shelf", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout57}
+  - {text: "I need to drill a couple of holes in the wall", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout57}
+  - {text: "the girls from work are here, I need to hand round some drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout57}
+  - {text: "just in from a twelve-hour shift and my eyes won't stay open", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout57}
+  - {text: "on again at seven and I sleep through anything", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout57}
+  - {text: "my mouth is dry as a bone after that shift", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout57}
+  - {text: "haven't eaten a thing since the start of my shift", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout57}
+  - {text: "heating's off again and I can't stop shivering", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout57}
+  - {text: "the bulb's gone and I can't see my own hands", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout57}
+  - {text: "just knocked my cocoa all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout57}
+  - {text: "got caught in the rain walking home from the bus, I'm soaked", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout57}
+  - {text: "my breath is rank after all that vending machine coffee", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout57}
+  - {text: "bought too much at the late-night shop and can't manage it all in my arms", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout57}
+  - {text: "this parcel is taped up so tight I can't get into it", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout57}
+  - {text: "the plank for my new shelf is a good foot too long", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout57}
+  - {text: "want to order curtains but no idea how wide the window is", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout57}
+  - {text: "the corner of the wallpaper keeps peeling off", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout57}
+  - {text: "my mandatory online training is due by tomorrow morning", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout57}
+  - {text: "haven't spoken to my mum in over a week", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout57}
+  - {text: "my favourite quiz show starts in five minutes", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout57}
+  - {text: "three chapters left and I'm dying to know who did it", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout57}
+  - {text: "the nail for my picture is sticking halfway out of the wall", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout57}
+  - {text: "my niece is staying over and she's bouncing off the walls with nothing to do", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout57}
+  - {text: "...", reject: EMPTY, split: holdout57}
+  - {text: "erm", reject: EMPTY, split: holdout57}
+  - {text: "long night, three admissions and a fall on bay four", reject: NONSENSE, split: holdout57}
+  - {text: "qwpo zzlk fff", reject: NONSENSE, split: holdout57}
+  - {text: "iron my tunic for tomorrow", reject: UNKNOWN_ACTION, split: holdout57}
+  - {text: "close the blinds, the sun's coming up", reject: UNKNOWN_ACTION, split: holdout57}
+  - {text: "what time is my shift tomorrow?", reject: QUESTION, split: holdout57}
+  - {text: "did anyone ring while I was at work?", reject: QUESTION, split: holdout57}
+  - {text: "don't go into the bedroom, I'm sleeping", reject: NEGATION, split: holdout57}
+  - {text: "do not bring me any more coffee tonight", reject: NEGATION, split: holdout57}
+  - {text: "take me to the bathroom, I'm dizzy", reject: OUT_OF_SCOPE, split: holdout57}
+  - {text: "put my keys on the hook by the door", reject: OUT_OF_SCOPE, split: holdout57}
+  - {text: "fetch me", reject: MISSING_TARGET, split: holdout57}
+  - {text: "head to", reject: MISSING_TARGET, split: holdout57}
+  - {text: "right so I've just got in and it was an absolute nightmare of a shift with two discharges that fell through and a man on bay six who kept pulling his cannula out and the agency nurse never turned up so I'm running on fumes and I think I left something somewhere in the flat but honestly I can't even remember what it was or where I put it", reject: TOO_LONG, split: holdout57}
+# holdout58: written blind, a hurried parent at home with a toddler and a new puppy, often mid-task; 100 commands, 40 of them needs (about half only hinted).
+# First look, before any of its failures was read: L1 14/15, L2 14/15, L3 13/15, L4 35/40, rejections 12/15 (88/100),
+# the same with ec8ac6b (the session's start) and with acabf88 (after the session's rules): they did not touch it. Then read: no longer blind.
+  - {text: "she's finally napping, so head to the kitchen for me", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout58}
+  - {text: "go out to the garden, the pup's been out there on his own for ages", level: 1, steps: "nav garden", location: "garden", object: null, need: null, split: holdout58}
+  - {text: "head over to the utility room and then the hallway", level: 1, steps: "nav utility room, nav hallway", location: "utility room", object: null, need: null, split: holdout58}
+  - {text: "hang on, she's screaming, go up to the landing", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout58}
+  - {text: "can you go to the playroom please, I'm mid nappy change", level: 1, steps: "nav playroom", location: "playroom", object: null, need: null, split: holdout58}
+  - {text: "move to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout58}
+  - {text: "go into the cloakroom and then the laundry room", level: 1, steps: "nav cloakroom, nav laundry room", location: "cloakroom", object: null, need: null, split: holdout58}
+  - {text: "we're off out in a minute, make your way to the entrance hall", level: 1, steps: "nav entrance hall", location: "entrance hall", object: null, need: null, split: holdout58}
+  - {text: "drive over to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout58}
+  - {text: "go to the garage, then the shed, then back to the kitchen", level: 1, steps: "nav garage, nav shed, nav kitchen", location: "garage", object: null, need: null, split: holdout58}
+  - {text: "off you go to the study", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout58}
+  - {text: "pop into the pantry, quick", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout58}
+  - {text: "go and stand by the sofa, she keeps trying to climb over the back of it", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout58}
+  - {text: "roll through to the bathroom, I'm running her bath", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout58}
+  - {text: "go to the porch and then the driveway, I think the pup's slipped out", level: 1, steps: "nav porch, nav driveway", location: "porch", object: null, need: null, split: holdout58}
+  - {text: "the pup's chewed through the lead, grab another lead from the hall cupboard", level: 2, steps: "nav hall cupboard, take lead", location: "hall cupboard", object: "lead", need: null, split: holdout58}
+  - {text: "she's got yoghurt in her hair, fetch the baby wipes from the bathroom", level: 2, steps: "nav bathroom, bring baby wipe", location: "bathroom", object: "baby wipe", need: null, split: holdout58}
+  - {text: "go to the kitchen and get the dog treats, he's sat so nicely", level: 2, steps: "nav kitchen, take dog treat", location: "kitchen", object: "dog treat", need: null, split: holdout58}
+  - {text: "find the sippy cup in the living room, she's lobbed it somewhere", level: 2, steps: "nav living room, find sippy cup", location: "living room", object: "sippy cup", need: null, split: holdout58}
+  - {text: "look for the chew toy in the garden before he starts on my slippers", level: 2, steps: "nav garden, find chew toy", location: "garden", object: "chew toy", need: null, split: holdout58}
+  - {text: "go up to the nursery and bring down the baby monitor", level: 2, steps: "nav nursery, bring baby monitor", location: "nursery", object: "baby monitor", need: null, split: holdout58}
+  - {text: "pick up the dummy from under the sofa", level: 2, steps: "nav sofa, take dummy", location: "sofa", object: "dummy", need: null, split: holdout58}
+  - {text: "grab her other shoe from the hallway, we're running late", level: 2, steps: "nav hallway, take shoe", location: "hallway", object: "shoe", need: null, split: holdout58}
+  - {text: "head to the utility room and fetch the puppy pads", level: 2, steps: "nav utility room, bring puppy pad", location: "utility room", object: "puppy pad", need: null, split: holdout58}
+  - {text: "search the playroom for her bunny, she won't go down without it", level: 2, steps: "nav playroom, find bunny", location: "playroom", object: "bunny", need: null, split: holdout58}
+  - {text: "get the nappy cream off the changing table", level: 2, steps: "nav changing table, take nappy cream", location: "changing table", object: "nappy cream", need: null, split: holdout58}
+  - {text: "bring me the kitchen roll from the worktop, quick", level: 2, steps: "nav worktop, bring kitchen roll", location: "worktop", object: "kitchen roll", need: null, split: holdout58}
+  - {text: "go to the garage and find the dog crate", level: 2, steps: "nav garage, find dog crate", location: "garage", object: "dog crate", need: null, split: holdout58}
+  - {text: "locate the car keys on the porch, the pup's due at the vet", level: 2, steps: "nav porch, find car key", location: "porch", object: "car key", need: null, split: holdout58}
+  - {text: "fetch the stair gate key from the kitchen drawer", level: 2, steps: "nav kitchen drawer, bring stair gate key", location: "kitchen drawer", object: "stair gate key", need: null, split: holdout58}
+  - {text: "bring me a muslin, she's just been sick down my jumper", level: 3, steps: "bring muslin", location: null, object: "muslin", need: null, split: holdout58}
+  - {text: "find the pup's lead, he's desperate for a wee", level: 3, steps: "find lead", location: null, object: "lead", need: null, split: holdout58}
+  - {text: "pick up that sock before the puppy swallows it", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout58}
+  - {text: "hand me a nappy, quick, quick", level: 3, steps: "bring nappy", location: null, object: "nappy", need: null, split: holdout58}
+  - {text: "grab the teething ring, her gums are killing her", level: 3, steps: "take teething ring", location: null, object: "teething ring", need: null, split: holdout58}
+  - {text: "could you fetch my phone, I've got an armful of puppy", level: 3, steps: "bring phone", location: null, object: "phone", need: null, split: holdout58}
+  - {text: "bring the muddy towel to the utility room", level: 3, steps: "bring towel > utility room", location: null, object: "towel", need: null, split: holdout58}
+  - {text: "bring the high chair tray through to the kitchen", level: 3, steps: "bring high chair tray > kitchen", location: null, object: "high chair tray", need: null, split: holdout58}
+  - {text: "look for the telly remote, I think she's posted it somewhere", level: 3, steps: "find telly remote", location: null, object: "telly remote", need: null, split: holdout58}
+  - {text: "fetch me a bottle of milk, she's getting grumpy", level: 3, steps: "bring bottle of milk", location: null, object: "bottle of milk", need: null, split: holdout58}
+  - {text: "pick up the chewed-up slipper", level: 3, steps: "take slipper", location: null, object: "slipper", need: null, split: holdout58}
+  - {text: "find her comfort blanket, she won't settle without it", level: 3, steps: "find comfort blanket", location: null, object: "comfort blanket", need: null, split: holdout58}
+  - {text: "give me the poo bags, he's circling", level: 3, steps: "bring poo bag", location: null, object: "poo bag", need: null, split: holdout58}
+  - {text: "locate the puppy's harness", level: 3, steps: "find harness", location: null, object: "harness", need: null, split: holdout58}
+  - {text: "bring the dog bowl out to the patio", level: 3, steps: "bring dog bowl > patio", location: null, object: "dog bowl", need: null, split: holdout58}
+  - {text: "I'm so thirsty, she's been climbing on me all morning", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout58}
+  - {text: "my mouth's dry as a bone after singing her to sleep", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout58}
+  - {text: "I haven't eaten since six this morning, I'm starving", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout58}
+  - {text: "she's pointing at the fridge shouting 'num num'", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout58}
+  - {text: "neither of us has had breakfast and it's nearly ten", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout58}
+  - {text: "the pup's had his kibble, now it's our turn for the first meal of the day", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout58}
+  - {text: "I'd like to eat my soup before it goes cold", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout58}
+  - {text: "I've got to cook dinner while the pup's asleep", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout58}
+  - {text: "I've got a pan on the hob and nothing to stir the sauce with", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout58}
+  - {text: "I'd kill for a cuppa right now", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout58}
+  - {text: "I need to cut the label out of her new dungarees", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout58}
+  - {text: "she's got a bit of thread wound round her toe and I need it snipped off", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout58}
+  - {text: "I need to write a note for the childminder", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout58}
+  - {text: "let me jot down the vet's number before I forget it", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout58}
+  - {text: "she wants to draw a picture of the puppy", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout58}
+  - {text: "she keeps scribbling on the walls, she needs something she's actually allowed to colour with", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout58}
+  - {text: "she's asking for a bedtime story", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout58}
+  - {text: "I have to staple the nursery forms together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout58}
+  - {text: "she's torn her painting in half and wants it stuck back together", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout58}
+  - {text: "the pup's knocked his water all over the kitchen floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout58}
+  - {text: "her hands are covered in paint and she's heading for the curtains", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout58}
+  - {text: "time to brush her teeth before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout58}
+  - {text: "the puppy's just come in from the rain absolutely soaked", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout58}
+  - {text: "I'm shattered, I need a nap while she's down", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout58}
+  - {text: "I was up all night with the puppy howling, I can barely keep my eyes open", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout58}
+  - {text: "I need to wake up early tomorrow, puppy class is at eight", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout58}
+  - {text: "it's freezing in here and she's only in a vest", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout58}
+  - {text: "the power's gone and I can't see a thing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout58}
+  - {text: "she's bored stiff and keeps pulling the puppy's ears", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout58}
+  - {text: "she'll only calm down if she hears some nursery rhymes", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout58}
+  - {text: "she wants to watch her cartoons", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout58}
+  - {text: "I need to ring the vet, the pup's eaten a crayon", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout58}
+  - {text: "I need to email work and tell them she's poorly", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout58}
+  - {text: "the pup's chewed the cot and a screw's come loose", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout58}
+  - {text: "I need to knock a nail in to hang her picture", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout58}
+  - {text: "I need to drill some holes to fit the stair gate", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout58}
+  - {text: "I need to saw a bit off the plank for the puppy ramp", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout58}
+  - {text: "I've got to check how wide the doorway is before I order the stair gate", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout58}
+  - {text: "I need something to carry all her toys upstairs in", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout58}
+  - {text: "my in-laws have just turned up to meet the puppy and I've got nothing out for them", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout58}
+  - {text: "...", reject: EMPTY, split: holdout58}
+  - {text: "erm", reject: EMPTY, split: holdout58}
+  - {text: "the puppy looks so cute when he's asleep", reject: NONSENSE, split: holdout58}
+  - {text: "she said 'doggy' for the first time today!", reject: NONSENSE, split: holdout58}
+  - {text: "walk the puppy round the block for me", reject: UNKNOWN_ACTION, split: holdout58}
+  - {text: "change her nappy, I'm stuck on the phone", reject: UNKNOWN_ACTION, split: holdout58}
+  - {text: "where's the puppy got to?", reject: QUESTION, split: holdout58}
+  - {text: "what time is her nap meant to be?", reject: QUESTION, split: holdout58}
+  - {text: "don't go in the nursery, she's only just dropped off", reject: NEGATION, split: holdout58}
+  - {text: "do not pick up the puppy, he's covered in mud", reject: NEGATION, split: holdout58}
+  - {text: "keep an eye on my daughter while I jump in the shower", reject: OUT_OF_SCOPE, split: holdout58}
+  - {text: "put her beaker on the top shelf out of reach", reject: OUT_OF_SCOPE, split: holdout58}
+  - {text: "go over to", reject: MISSING_TARGET, split: holdout58}
+  - {text: "quick, fetch me", reject: MISSING_TARGET, split: holdout58}
+  - {text: "right so she's got yoghurt in her hair and the puppy's just chewed through his lead again and I was meant to be on a work call ten minutes ago and my mum's coming round at four and I haven't even looked at the washing yet so if you could possibly go into the kitchen and find whatever's left of that lead and bring it here that would be brilliant thanks", reject: TOO_LONG, split: holdout58}
+# holdout59: written blind, an elderly, courteous widower with poor eyesight in a large old house, formal old-fashioned wording; 100 commands, 40 of them needs (about half only hinted).
+# First look, before any of its failures was read: L1 12/15, L2 15/15, L3 14/15, L4 35/40, rejections 13/15 (89/100),
+# the same with ec8ac6b (the session's start) and with acabf88 (after the session's rules): they did not touch it. Then read: no longer blind.
+  - {text: "Would you kindly make your way to the scullery, my good fellow.", level: 1, steps: "nav scullery", location: "scullery", object: null, need: null, split: holdout59}
+  - {text: "Pray go along to the drawing room.", level: 1, steps: "nav drawing room", location: "drawing room", object: null, need: null, split: holdout59}
+  - {text: "Be so good as to proceed to the larder and thereafter to the dining room.", level: 1, steps: "nav larder, nav dining room", location: "larder", object: null, need: null, split: holdout59}
+  - {text: "I should be much obliged if you would go up to the attic.", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout59}
+  - {text: "Kindly pop down to the cellar, there's a good chap.", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout59}
+  - {text: "Go to the conservatory, if you please, and then on to the library.", level: 1, steps: "nav conservatory, nav library", location: "conservatory", object: null, need: null, split: holdout59}
+  - {text: "Would you be good enough to go into the study?", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout59}
+  - {text: "Make your way to the front hall, please.", level: 1, steps: "nav front hall", location: "front hall", object: null, need: null, split: holdout59}
+  - {text: "Kindly go out to the potting shed.", level: 1, steps: "nav potting shed", location: "potting shed", object: null, need: null, split: holdout59}
+  - {text: "Please head to the morning room, then the parlour, and finally the kitchen.", level: 1, steps: "nav morning room, nav parlour, nav kitchen", location: "morning room", object: null, need: null, split: holdout59}
+  - {text: "I'd be most grateful if you would go over to the sideboard.", level: 1, steps: "nav sideboard", location: "sideboard", object: null, need: null, split: holdout59}
+  - {text: "Toddle along to the boot room for me, would you.", level: 1, steps: "nav boot room", location: "boot room", object: null, need: null, split: holdout59}
+  - {text: "Go upstairs to the landing, please.", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout59}
+  - {text: "Would you be so kind as to go to my late wife's sewing room.", level: 1, steps: "nav sewing room", location: "sewing room", object: null, need: null, split: holdout59}
+  - {text: "Kindly go through to the billiard room and afterwards to the greenhouse.", level: 1, steps: "nav billiard room, nav greenhouse", location: "billiard room", object: null, need: null, split: holdout59}
+  - {text: "Would you go to the larder and fetch me a jar of marmalade.", level: 2, steps: "nav larder, bring jar of marmalade", location: "larder", object: "jar of marmalade", need: null, split: holdout59}
+  - {text: "Kindly look for my spectacles in the drawing room.", level: 2, steps: "nav drawing room, find spectacles", location: "drawing room", object: "spectacles", need: null, split: holdout59}
+  - {text: "Please fetch the wireless from the kitchen.", level: 2, steps: "nav kitchen, bring wireless", location: "kitchen", object: "wireless", need: null, split: holdout59}
+  - {text: "Be so good as to go to the study and find my fountain pen.", level: 2, steps: "nav study, find fountain pen", location: "study", object: "fountain pen", need: null, split: holdout59}
+  - {text: "Pop down to the cellar and get a bottle of claret, would you.", level: 2, steps: "nav cellar, take bottle of claret", location: "cellar", object: "bottle of claret", need: null, split: holdout59}
+  - {text: "Would you search the bedroom for my pocket handkerchief?", level: 2, steps: "nav bedroom, find pocket handkerchief", location: "bedroom", object: "pocket handkerchief", need: null, split: holdout59}
+  - {text: "Go into the scullery and pick up the old kettle, please.", level: 2, steps: "nav scullery, take kettle", location: "scullery", object: "kettle", need: null, split: holdout59}
+  - {text: "Kindly fetch my walking stick from the front hall.", level: 2, steps: "nav front hall, bring walking stick", location: "front hall", object: "walking stick", need: null, split: holdout59}
+  - {text: "Take the magnifying glass from the writing desk, if you would.", level: 2, steps: "nav writing desk, take magnifying glass", location: "writing desk", object: "magnifying glass", need: null, split: holdout59}
+  - {text: "Go to the pantry and bring me the tin of shortbread.", level: 2, steps: "nav pantry, bring tin of shortbread", location: "pantry", object: "tin of shortbread", need: null, split: holdout59}
+  - {text: "Would you be so kind as to locate the photograph album in the library.", level: 2, steps: "nav library, find photograph album", location: "library", object: "photograph album", need: null, split: holdout59}
+  - {text: "Please grab my brown cardigan from the wardrobe.", level: 2, steps: "nav wardrobe, take cardigan", location: "wardrobe", object: "cardigan", need: null, split: holdout59}
+  - {text: "Go up to the attic and look for the carriage clock, there's a good fellow.", level: 2, steps: "nav attic, find carriage clock", location: "attic", object: "carriage clock", need: null, split: holdout59}
+  - {text: "Would you get the shoe polish from the boot room.", level: 2, steps: "nav boot room, take shoe polish", location: "boot room", object: "shoe polish", need: null, split: holdout59}
+  - {text: "Kindly go to the dining room and bring me the pepper mill.", level: 2, steps: "nav dining room, bring pepper mill", location: "dining room", object: "pepper mill", need: null, split: holdout59}
+  - {text: "Would you be so kind as to bring me my spectacles.", level: 3, steps: "bring spectacles", location: null, object: "spectacles", need: null, split: holdout59}
+  - {text: "Fetch me a clean pocket handkerchief, there's a good fellow.", level: 3, steps: "bring pocket handkerchief", location: null, object: "pocket handkerchief", need: null, split: holdout59}
+  - {text: "Kindly find my pipe; I cannot think where I have put it.", level: 3, steps: "find pipe", location: null, object: "pipe", need: null, split: holdout59}
+  - {text: "Please pick up the newspaper.", level: 3, steps: "take newspaper", location: null, object: "newspaper", need: null, split: holdout59}
+  - {text: "Be so good as to deliver this letter to the study.", level: 3, steps: "bring letter > study", location: null, object: "letter", need: null, split: holdout59}
+  - {text: "Hand me the wireless, would you.", level: 3, steps: "bring wireless", location: null, object: "wireless", need: null, split: holdout59}
+  - {text: "Kindly locate my hearing aid.", level: 3, steps: "find hearing aid", location: null, object: "hearing aid", need: null, split: holdout59}
+  - {text: "Bring the tartan rug to the conservatory, please.", level: 3, steps: "bring rug > conservatory", location: null, object: "rug", need: null, split: holdout59}
+  - {text: "Could you get my pocket watch?", level: 3, steps: "take pocket watch", location: null, object: "pocket watch", need: null, split: holdout59}
+  - {text: "Search for my gold cufflinks, if you please.", level: 3, steps: "find cufflink", location: null, object: "cufflink", need: null, split: holdout59}
+  - {text: "Give me the magnifying glass, my eyes are not what they were.", level: 3, steps: "bring magnifying glass", location: null, object: "magnifying glass", need: null, split: holdout59}
+  - {text: "Would you look for the tin opener.", level: 3, steps: "find tin opener", location: null, object: "tin opener", need: null, split: holdout59}
+  - {text: "Pick up my walking stick; I seem to have dropped it.", level: 3, steps: "take walking stick", location: null, object: "walking stick", need: null, split: holdout59}
+  - {text: "Kindly deliver the parcel to the front hall.", level: 3, steps: "bring parcel > front hall", location: null, object: "parcel", need: null, split: holdout59}
+  - {text: "Please bring the hot water bottle up to my bedroom.", level: 3, steps: "bring hot water bottle > bedroom", location: null, object: "hot water bottle", need: null, split: holdout59}
+  - {text: "I am dreadfully thirsty, I'm afraid, my good fellow.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout59}
+  - {text: "My throat is as dry as a biscuit after all that weeding.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout59}
+  - {text: "I confess I am rather hungry this afternoon.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout59}
+  - {text: "I have not eaten a morsel since seven o'clock this morning.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout59}
+  - {text: "I should like to have my breakfast now, if it is no trouble.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout59}
+  - {text: "Mrs Hughes has ladled out my soup, but there is nothing on the tray to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout59}
+  - {text: "I have a mind to do a spot of cooking this evening.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout59}
+  - {text: "It is four o'clock, and at four o'clock I have always brewed a pot, ever since I was a boy.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout59}
+  - {text: "I should like to make myself some coffee.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout59}
+  - {text: "I need to cut the string on this parcel.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout59}
+  - {text: "I must write a letter to my sister in Bournemouth.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout59}
+  - {text: "The morning light on the old elm is so lovely that I have a notion to sketch it.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout59}
+  - {text: "I should like to read a little before I turn in.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout59}
+  - {text: "I need to staple these pages of my memoirs together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout59}
+  - {text: "The label has come unstuck from my marmalade jar.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout59}
+  - {text: "Oh dear, I have knocked my sherry all over the carpet.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout59}
+  - {text: "I have spilt the milk and it wants mopping up.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout59}
+  - {text: "My hands are black with soot from laying the fire.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout59}
+  - {text: "I have not yet brushed my teeth this morning.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout59}
+  - {text: "I have just come in from the rain and I am soaked to the skin.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout59}
+  - {text: "I am quite worn out and should like a nap.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout59}
+  - {text: "I can scarcely keep my eyes open after that heavy luncheon.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout59}
+  - {text: "I must be up at six tomorrow to catch the early train to London.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout59}
+  - {text: "I am terribly cold this evening.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout59}
+  - {text: "The boiler has packed up again and this house is like an ice house.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout59}
+  - {text: "It is very dark in here and I cannot see a thing.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout59}
+  - {text: "The electricity has failed in the storm and the whole house has gone black.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout59}
+  - {text: "My grandson is coming to stay and he will want something to amuse himself with.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout59}
+  - {text: "I should like to listen to some music.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout59}
+  - {text: "The cricket is on the television shortly and I should not like to miss it.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout59}
+  - {text: "I must telephone my daughter in Canada.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout59}
+  - {text: "It is my brother's birthday and I ought to give him a tinkle.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout59}
+  - {text: "I must send an email to my solicitor.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout59}
+  - {text: "The hinge on the wardrobe door has worked loose.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout59}
+  - {text: "I want to knock a nail into the wall to hang my late wife's portrait.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout59}
+  - {text: "I need to drill a hole for the new curtain rail.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout59}
+  - {text: "This plank is a good foot too long for the bookshelf and must be cut down.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout59}
+  - {text: "Before I order new curtains I must know exactly how wide the bay window is.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout59}
+  - {text: "I have picked a great many apples and have nothing to put them in.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout59}
+  - {text: "The vicar and his wife are coming to tea, and somebody will have to hand round the cakes.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout59}
+  - {text: "...", reject: EMPTY, split: holdout59}
+  - {text: "Ahem, well, er, hmm.", reject: EMPTY, split: holdout59}
+  - {text: "My dear Margaret always loved the roses in June.", reject: NONSENSE, split: holdout59}
+  - {text: "Blesh wummity crandle pof.", reject: NONSENSE, split: holdout59}
+  - {text: "Kindly wind the grandfather clock in the hall.", reject: UNKNOWN_ACTION, split: holdout59}
+  - {text: "Would you polish the brass door knocker, please.", reject: UNKNOWN_ACTION, split: holdout59}
+  - {text: "What day of the week is it today?", reject: QUESTION, split: holdout59}
+  - {text: "Is it still raining outside?", reject: QUESTION, split: holdout59}
+  - {text: "Do not go into the cellar, the stairs are treacherous.", reject: NEGATION, split: holdout59}
+  - {text: "Please don't fetch the wireless, I have changed my mind.", reject: NEGATION, split: holdout59}
+  - {text: "Kindly show me the way to the lavatory.", reject: OUT_OF_SCOPE, split: holdout59}
+  - {text: "Please put my spectacles on the mantelpiece.", reject: OUT_OF_SCOPE, split: holdout59}
+  - {text: "Would you be so kind as to fetch me", reject: MISSING_TARGET, split: holdout59}
+  - {text: "Be a good fellow and go to", reject: MISSING_TARGET, split: holdout59}
+  - {text: "My good fellow, when you have a moment, and there is no hurry whatsoever, I should be most obliged if you would go down to the larder, which you will recall is the cold little room beyond the scullery where my dear wife used to keep her preserves, and have a look about on the upper shelves, behind the pickled onions and the old biscuit tins, for that jar of damson jam the vicar's wife brought round last Whitsun.", reject: TOO_LONG, split: holdout59}

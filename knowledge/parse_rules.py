@@ -77,7 +77,8 @@ DESCRIPTIVE_ADJECTIVES = frozenset(
     third next usual spare extra good best lovely beautiful pretty clear sharp blunt round square tall
     light dark tartan woolly woollen knitted fluffy soft striped spotty checked plaid velvet leather cotton
     wrong lace wool silk linen denim suede porcelain ceramic copper bamboo wicker cashmere satin tweed corduroy lost
-    missing""".split()
+    missing muddy dusty greasy grubby smelly soggy sandy filthy mucky damp stained torn ripped cracked chipped
+    wee yon gold""".split()
 )
 # Words of how many, dropped from a name ("a few napkins", "half a dozen eggs"); alone, the thing
 # said before ("grab a couple").
