@@ -277,7 +277,7 @@ class CommandParser:
 
     def _eaten_or_drunk(self, wanted: Clause, vocabulary: Vocabulary) -> tuple[str, str, float, str | None] | None:
         """The need behind a want of something to eat or drink, with the named food first: "I
-        fancy some soup", "I want my cornflakes", "I could murder a glass of water" (a need the
+        fancy some soup", "I want my cornflakes", "I'd like a glass of water" (a need the
         speaker has) against "I want my teddy bear" (a thing to bring). A container said with its
         contents is read by the contents: "a nice cup of tea" is tea (making tea), not a cup.
         Term, need, score and the object class to look for first (None: the need's best)."""
@@ -288,13 +288,14 @@ class CommandParser:
         if head is None or head.kind != "object" or any(p.prep in rules.PLACE_PREPOSITIONS for p in wanted.phrases):
             return None  # (not "I want the milk from the fridge": a fetch from a place)
         contents = head.text.rsplit(" of ", 1)[-1]
-        reading = vocabulary.get(contents) if contents != head.text else None
-        if reading is not None and reading[0] == "need":
-            return contents, reading[1], 1.0, None
         reading = vocabulary.get(contents)
-        if reading is None or reading[0] != "object" or reading[1] not in self._eaten_for():
+        if reading is None:
             return None
-        return contents, self._eaten_for()[reading[1]], 1.0, reading[1]
+        kind, cls = reading
+        if kind == "need":
+            return contents, cls, 1.0, None  # "a nice cup of tea": tea
+        eaten = self._eaten_for().get(cls) if kind == "object" else None
+        return (contents, eaten, 1.0, cls) if eaten is not None else None
 
     def _eaten_for(self) -> dict[str, str]:
         """Each food or drink class -> the need it most fulfils ("cereal_box": eating_breakfast)."""
