@@ -93,8 +93,10 @@ CLEAR_OVERRIDE_SIMILARITY = 0.7
 CLEAR_OVERRIDE_MARGIN = 0.25
 # A statement about the speaker or their surroundings ("my toes are numb", "it's pitch black in
 # here") is a situation at a lower similarity, when its best need also leads the second best.
+# (The margin was 0.12 with 1 110 situation sentences; with 1 838, 0.14 kept one more remark out
+# and one more need in over the corpus.)
 SPEAKER_SITUATION_SIMILARITY = 0.4
-SPEAKER_SITUATION_MARGIN = 0.12
+SPEAKER_SITUATION_MARGIN = 0.14
 SPEAKER_SITUATION_LEAD = 0.05
 # The action a speaker wants to do ("I need to jot this down") names a need when it, or its verb,
 # is at least this similar to one of the need's labels.

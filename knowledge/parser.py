@@ -206,7 +206,8 @@ class CommandParser:
                 # ...and to the need its own clause is clearly a situation of: "I need a caffeine
                 # fix before I can think straight" is tea, "I just need the flaps to stay shut" tape.
                 need = (self._needs.by_situation(clause.span, speaker_tier=False)
-                        if clause.span is not None and not _ones_own(converted) else None)
+                        if clause.span is not None and not _ones_own(converted)
+                        and converted.verb_class is not VerbClass.NAVIGATE else None)  # (not "I need you in the conservatory")
                 if need is not None and (stated is None or need[2] > stated[2]):
                     stated = need
                 continue
