@@ -6686,3 +6686,312 @@ commands:
   - {text: "Would you be so kind as to fetch me", reject: MISSING_TARGET, split: holdout59}
   - {text: "Be a good fellow and go to", reject: MISSING_TARGET, split: holdout59}
   - {text: "My good fellow, when you have a moment, and there is no hurry whatsoever, I should be most obliged if you would go down to the larder, which you will recall is the cold little room beyond the scullery where my dear wife used to keep her preserves, and have a look about on the upper shelves, behind the pickled onions and the old biscuit tins, for that jar of damson jam the vicar's wife brought round last Whitsun.", reject: TOO_LONG, split: holdout59}
+# holdout60: written blind, a family in a city flat (two parents, a teenage son, a visiting grandfather); 100 commands, 40 of them needs (about half only hinted).
+# First look with a2df0f8: L1 13/15, L2 14/15, L3 14/15, L4 35/40, rejections 15/15 (91/100; ec8ac6b, the session's start: 279/300
+# over holdout60..62). Then used once, to decide on the added situation sentences: with them L4 36/40 (92/100). No longer blind.
+  - {text: "Head to the hallway, please.", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout60}
+  - {text: "Right, off you go to the balcony.", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout60}
+  - {text: "yo robot go to the bathroom", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout60}
+  - {text: "Would you be so kind as to make your way to the sitting room?", level: 1, steps: "nav sitting room", location: "sitting room", object: null, need: null, split: holdout60}
+  - {text: "Pop along to the study and then the utility room.", level: 1, steps: "nav study, nav utility room", location: "study", object: null, need: null, split: holdout60}
+  - {text: "Go to the laundry room, then the kitchen, then back to the living room.", level: 1, steps: "nav laundry room, nav kitchen, nav living room", location: "laundry room", object: null, need: null, split: holdout60}
+  - {text: "move to the dining room lol", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout60}
+  - {text: "Could you nip into the guest room for me?", level: 1, steps: "nav guest room", location: "guest room", object: null, need: null, split: holdout60}
+  - {text: "Trundle off to the pantry, old bean.", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout60}
+  - {text: "go over to the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout60}
+  - {text: "Toddle off to the storage room, there's a good chap.", level: 1, steps: "nav storage room", location: "storage room", object: null, need: null, split: holdout60}
+  - {text: "Go to the bedroom first and then the bathroom.", level: 1, steps: "nav bedroom, nav bathroom", location: "bedroom", object: null, need: null, split: holdout60}
+  - {text: "roll over to the fridge", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout60}
+  - {text: "Kindly proceed to the entrance hall.", level: 1, steps: "nav entrance hall", location: "entrance hall", object: null, need: null, split: holdout60}
+  - {text: "Make your way to the kitchen counter and then the balcony, chop chop.", level: 1, steps: "nav kitchen counter, nav balcony", location: "kitchen counter", object: null, need: null, split: holdout60}
+  - {text: "Go to the kitchen and fetch the colander.", level: 2, steps: "nav kitchen, bring colander", location: "kitchen", object: "colander", need: null, split: holdout60}
+  - {text: "grab my phone charger from the bedroom", level: 2, steps: "nav bedroom, take phone charger", location: "bedroom", object: "phone charger", need: null, split: holdout60}
+  - {text: "Be a dear and look for my pipe in the sitting room.", level: 2, steps: "nav sitting room, find pipe", location: "sitting room", object: "pipe", need: null, split: holdout60}
+  - {text: "Nip to the storage room and bring back the bike pump.", level: 2, steps: "nav storage room, bring bike pump", location: "storage room", object: "bike pump", need: null, split: holdout60}
+  - {text: "Find the cheese grater in the pantry.", level: 2, steps: "nav pantry, find cheese grater", location: "pantry", object: "cheese grater", need: null, split: holdout60}
+  - {text: "can u get the controller from the living room", level: 2, steps: "nav living room, take controller", location: "living room", object: "controller", need: null, split: holdout60}
+  - {text: "Would you fetch my slippers from the hallway?", level: 2, steps: "nav hallway, bring slipper", location: "hallway", object: "slipper", need: null, split: holdout60}
+  - {text: "Go to the study and pick up the hole punch.", level: 2, steps: "nav study, take hole punch", location: "study", object: "hole punch", need: null, split: holdout60}
+  - {text: "Search the bathroom for my hairbrush.", level: 2, steps: "nav bathroom, find hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout60}
+  - {text: "go to the kitchen and bring me a can of lemonade", level: 2, steps: "nav kitchen, bring can of lemonade", location: "kitchen", object: "can of lemonade", need: null, split: holdout60}
+  - {text: "Fetch the newspaper from the balcony, there's a good chap.", level: 2, steps: "nav balcony, bring newspaper", location: "balcony", object: "newspaper", need: null, split: holdout60}
+  - {text: "Have a look for the car keys in the entrance hall.", level: 2, steps: "nav entrance hall, find car key", location: "entrance hall", object: "car key", need: null, split: holdout60}
+  - {text: "Grab the butter out of the fridge.", level: 2, steps: "nav fridge, take butter", location: "fridge", object: "butter", need: null, split: holdout60}
+  - {text: "go to the bathroom and grab the hair gel", level: 2, steps: "nav bathroom, take hair gel", location: "bathroom", object: "hair gel", need: null, split: holdout60}
+  - {text: "Pop into the bedroom and find my walking stick, would you?", level: 2, steps: "nav bedroom, find walking stick", location: "bedroom", object: "walking stick", need: null, split: holdout60}
+  - {text: "Bring me the oven gloves.", level: 3, steps: "bring oven glove", location: null, object: "oven glove", need: null, split: holdout60}
+  - {text: "fetch my skateboard", level: 3, steps: "bring skateboard", location: null, object: "skateboard", need: null, split: holdout60}
+  - {text: "Hand me my crossword, would you?", level: 3, steps: "bring crossword", location: null, object: "crossword", need: null, split: holdout60}
+  - {text: "Locate the corkscrew, my good robot.", level: 3, steps: "find corkscrew", location: null, object: "corkscrew", need: null, split: holdout60}
+  - {text: "Pick up those dirty socks.", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout60}
+  - {text: "grab my hoodie", level: 3, steps: "take hoodie", location: null, object: "hoodie", need: null, split: holdout60}
+  - {text: "Find my hearing aid, please, I've mislaid it.", level: 3, steps: "find hearing aid", location: null, object: "hearing aid", need: null, split: holdout60}
+  - {text: "Bring the watering can to the balcony.", level: 3, steps: "bring watering can > balcony", location: null, object: "watering can", need: null, split: holdout60}
+  - {text: "Deliver the clean towels to the bathroom.", level: 3, steps: "bring towel > bathroom", location: null, object: "towel", need: null, split: holdout60}
+  - {text: "look for my phone", level: 3, steps: "find phone", location: null, object: "phone", need: null, split: holdout60}
+  - {text: "Fetch my cardigan, there's a good lad.", level: 3, steps: "bring cardigan", location: null, object: "cardigan", need: null, split: holdout60}
+  - {text: "Give me the bottle opener, quick.", level: 3, steps: "bring bottle opener", location: null, object: "bottle opener", need: null, split: holdout60}
+  - {text: "Bring the shopping bags to the kitchen.", level: 3, steps: "bring shopping bag > kitchen", location: null, object: "shopping bag", need: null, split: holdout60}
+  - {text: "search for my trainers", level: 3, steps: "find trainer", location: null, object: "trainer", need: null, split: holdout60}
+  - {text: "Could you bring my pills to the bedroom?", level: 3, steps: "bring pill > bedroom", location: null, object: "pill", need: null, split: holdout60}
+  - {text: "I'm parched.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout60}
+  - {text: "my throat's so dry after the gym", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout60}
+  - {text: "im starving", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout60}
+  - {text: "Lunch was hours ago and dinner's not till eight.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout60}
+  - {text: "need to eat breakfast before school, quick", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout60}
+  - {text: "Grandad's soup is going cold and he hasn't got anything to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout60}
+  - {text: "I'm about to make spaghetti bolognese for everyone.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout60}
+  - {text: "My tea's gone stone cold, I'll brew a fresh pot.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout60}
+  - {text: "I need something to cut with.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout60}
+  - {text: "I need to scribble a note for the plumber.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout60}
+  - {text: "I've got to sign this pension form.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout60}
+  - {text: "there's a picture in my head i need to get down on paper before i forget", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout60}
+  - {text: "I fancy a good read this afternoon.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout60}
+  - {text: "I need to staple these receipts together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout60}
+  - {text: "the poster keeps falling off my wall", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout60}
+  - {text: "I've just knocked my orange juice all over the floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout60}
+  - {text: "bro the cat knocked the milk over and it's everywhere", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout60}
+  - {text: "My hands are covered in flour.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout60}
+  - {text: "Just had a garlicky curry and my breath is awful.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout60}
+  - {text: "got caught in the rain walking home, im dripping", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout60}
+  - {text: "I'm shattered, I need a nap.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout60}
+  - {text: "These old bones are worn out, I can hardly keep my eyes open.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout60}
+  - {text: "I've got an early train at six tomorrow and I'll never wake up on my own.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout60}
+  - {text: "I'm a bit chilly, my old joints feel it.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout60}
+  - {text: "Brr, I can see my breath in here.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout60}
+  - {text: "It's far too dark in here to see anything.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout60}
+  - {text: "the power's out and the sun's already gone down", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout60}
+  - {text: "Young Tom and I fancy playing something together.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout60}
+  - {text: "It's awfully quiet in here, I'd love a bit of Sinatra.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout60}
+  - {text: "the match starts in five minutes", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout60}
+  - {text: "I need to ring the landlord about the rent.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout60}
+  - {text: "I haven't heard from my brother in weeks, I ought to give him a tinkle.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout60}
+  - {text: "My boss wants that spreadsheet finished by tonight.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout60}
+  - {text: "This wobbly chair leg needs tightening up.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout60}
+  - {text: "I need to hammer a nail into the wall for this mirror.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout60}
+  - {text: "I need to drill a couple of holes for the new curtain rail.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout60}
+  - {text: "I have to saw this plank down to size.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout60}
+  - {text: "I want to know whether this armchair will fit through the doorway.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout60}
+  - {text: "I've got loads of bits and bobs to move round the flat in one go.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout60}
+  - {text: "Our guests have arrived and I need to hand round the nibbles.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout60}
+  - {text: "um... er...", reject: EMPTY, split: holdout60}
+  - {text: "skrrt blorp zang", reject: NONSENSE, split: holdout60}
+  - {text: "In my day we walked five miles to school.", reject: NONSENSE, split: holdout60}
+  - {text: "Iron my blouse for tomorrow.", reject: UNKNOWN_ACTION, split: holdout60}
+  - {text: "Defrost the freezer, please.", reject: UNKNOWN_ACTION, split: holdout60}
+  - {text: "what's the wifi password?", reject: QUESTION, split: holdout60}
+  - {text: "Is it going to rain this afternoon?", reject: QUESTION, split: holdout60}
+  - {text: "Don't touch the birthday cake in the fridge.", reject: NEGATION, split: holdout60}
+  - {text: "do not go in my bedroom", reject: NEGATION, split: holdout60}
+  - {text: "Go and find my grandson, he's somewhere in the flat.", reject: OUT_OF_SCOPE, split: holdout60}
+  - {text: "Put the milk back in the fridge.", reject: OUT_OF_SCOPE, split: holdout60}
+  - {text: "Walk me to the bathroom, my knee's playing up.", reject: OUT_OF_SCOPE, split: holdout60}
+  - {text: "Right, go to.", reject: MISSING_TARGET, split: holdout60}
+  - {text: "yo fetch me the", reject: MISSING_TARGET, split: holdout60}
+  - {text: "Now listen here, when I was a young man we didn't have robots, we had to do everything ourselves, and my dear late wife used to say that a house without a bit of elbow grease was no house at all, so what I'd like you to do, if it's not too much trouble, is go along to the kitchen, have a rummage about, and see whether there's any of that shortbread left in the tin.", reject: TOO_LONG, split: holdout60}
+# holdout61: written blind, a person recovering at home from knee surgery, on crutches; 100 commands, 40 of them needs (about half only hinted).
+# First look with a2df0f8: L1 14/15, L2 15/15, L3 15/15, L4 37/40, rejections 14/15 (95/100; ec8ac6b, the session's start: 279/300
+# over holdout60..62). Then used once, to decide on the added situation sentences: with them L4 39/40 (97/100). No longer blind.
+  - {text: "go to the laundry room", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout61}
+  - {text: "could you head into the hallway please", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout61}
+  - {text: "go over to the armchair", level: 1, steps: "nav armchair", location: "armchair", object: null, need: null, split: holdout61}
+  - {text: "drive to the garage and then come back to the bedroom", level: 1, steps: "nav garage, nav bedroom", location: "garage", object: null, need: null, split: holdout61}
+  - {text: "I can't manage the stairs, so please go up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout61}
+  - {text: "please go to the porch, then the kitchen", level: 1, steps: "nav porch, nav kitchen", location: "porch", object: null, need: null, split: holdout61}
+  - {text: "head to the pantry", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout61}
+  - {text: "go into the dining room and then the study", level: 1, steps: "nav dining room, nav study", location: "dining room", object: null, need: null, split: holdout61}
+  - {text: "can you go to the front door", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout61}
+  - {text: "roll over to the bookshelf", level: 1, steps: "nav bookshelf", location: "bookshelf", object: null, need: null, split: holdout61}
+  - {text: "go to the conservatory please", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout61}
+  - {text: "head to the basement, then the garage, then back to the living room", level: 1, steps: "nav basement, nav garage, nav living room", location: "basement", object: null, need: null, split: holdout61}
+  - {text: "move to the kitchen counter", level: 1, steps: "nav kitchen counter", location: "kitchen counter", object: null, need: null, split: holdout61}
+  - {text: "go out onto the patio", level: 1, steps: "nav patio", location: "patio", object: null, need: null, split: holdout61}
+  - {text: "go to my bedroom and after that the bathroom", level: 1, steps: "nav bedroom, nav bathroom", location: "bedroom", object: null, need: null, split: holdout61}
+  - {text: "go to the bedroom and fetch my crutch pads", level: 2, steps: "nav bedroom, bring crutch pad", location: "bedroom", object: "crutch pad", need: null, split: holdout61}
+  - {text: "grab the ice pack from the freezer", level: 2, steps: "nav freezer, take ice pack", location: "freezer", object: "ice pack", need: null, split: holdout61}
+  - {text: "find my knee brace in the bathroom", level: 2, steps: "nav bathroom, find knee brace", location: "bathroom", object: "knee brace", need: null, split: holdout61}
+  - {text: "get the painkillers from the kitchen cupboard", level: 2, steps: "nav kitchen cupboard, take painkiller", location: "kitchen cupboard", object: "painkiller", need: null, split: holdout61}
+  - {text: "go to the hallway and bring me my slippers", level: 2, steps: "nav hallway, bring slipper", location: "hallway", object: "slipper", need: null, split: holdout61}
+  - {text: "look for the tv remote on the sofa", level: 2, steps: "nav sofa, find tv remote", location: "sofa", object: "tv remote", need: null, split: holdout61}
+  - {text: "could you fetch the pillow from the guest room", level: 2, steps: "nav guest room, bring pillow", location: "guest room", object: "pillow", need: null, split: holdout61}
+  - {text: "pick up the book from the nightstand", level: 2, steps: "nav nightstand, take book", location: "nightstand", object: "book", need: null, split: holdout61}
+  - {text: "go to the study and find my laptop charger", level: 2, steps: "nav study, find laptop charger", location: "study", object: "laptop charger", need: null, split: holdout61}
+  - {text: "bring me the blanket from the linen closet", level: 2, steps: "nav linen closet, bring blanket", location: "linen closet", object: "blanket", need: null, split: holdout61}
+  - {text: "search the garage for my old walking stick", level: 2, steps: "nav garage, find walking stick", location: "garage", object: "walking stick", need: null, split: holdout61}
+  - {text: "take the water bottle out of the fridge", level: 2, steps: "nav fridge, take water bottle", location: "fridge", object: "water bottle", need: null, split: holdout61}
+  - {text: "head to the office and grab the footstool", level: 2, steps: "nav office, take footstool", location: "office", object: "footstool", need: null, split: holdout61}
+  - {text: "fetch the cushion off the armchair", level: 2, steps: "nav armchair, bring cushion", location: "armchair", object: "cushion", need: null, split: holdout61}
+  - {text: "go to the kitchen and get my pill organizer", level: 2, steps: "nav kitchen, take pill organizer", location: "kitchen", object: "pill organizer", need: null, split: holdout61}
+  - {text: "bring me my dressing gown", level: 3, steps: "bring dressing gown", location: null, object: "dressing gown", need: null, split: holdout61}
+  - {text: "hand me the grabber tool", level: 3, steps: "bring grabber tool", location: null, object: "grabber tool", need: null, split: holdout61}
+  - {text: "find my phone charger", level: 3, steps: "find phone charger", location: null, object: "phone charger", need: null, split: holdout61}
+  - {text: "pick up the sock I dropped", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout61}
+  - {text: "could you fetch the heating pad", level: 3, steps: "bring heating pad", location: null, object: "heating pad", need: null, split: holdout61}
+  - {text: "grab the knee pillow", level: 3, steps: "take knee pillow", location: null, object: "knee pillow", need: null, split: holdout61}
+  - {text: "bring the empty plate to the kitchen", level: 3, steps: "bring plate > kitchen", location: null, object: "plate", need: null, split: holdout61}
+  - {text: "bring the wet towel to the laundry room", level: 3, steps: "bring towel > laundry room", location: null, object: "towel", need: null, split: holdout61}
+  - {text: "locate my glasses", level: 3, steps: "find glasses", location: null, object: "glasses", need: null, split: holdout61}
+  - {text: "look for my other sneaker", level: 3, steps: "find sneaker", location: null, object: "sneaker", need: null, split: holdout61}
+  - {text: "fetch the footrest so I can prop my leg up", level: 3, steps: "bring footrest", location: null, object: "footrest", need: null, split: holdout61}
+  - {text: "bring the dirty mug to the sink", level: 3, steps: "bring mug > sink", location: null, object: "mug", need: null, split: holdout61}
+  - {text: "hand me the pill bottle, please", level: 3, steps: "bring pill bottle", location: null, object: "pill bottle", need: null, split: holdout61}
+  - {text: "pick up the crutch that fell over", level: 3, steps: "take crutch", location: null, object: "crutch", need: null, split: holdout61}
+  - {text: "please bring the spare cushion to the bedroom", level: 3, steps: "bring cushion > bedroom", location: null, object: "cushion", need: null, split: holdout61}
+  - {text: "I'm so thirsty", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout61}
+  - {text: "I have to take my pills and there's nothing to wash them down with", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout61}
+  - {text: "I'm starving, I haven't eaten properly since the hospital", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout61}
+  - {text: "my stomach keeps growling and the kitchen feels miles away", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout61}
+  - {text: "I want to have my breakfast", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout61}
+  - {text: "my neighbour left me a pot of soup and I've got nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout61}
+  - {text: "I want to cook dinner sitting down tonight", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout61}
+  - {text: "I'd like to make myself a coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout61}
+  - {text: "I need to cut this old dressing off", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout61}
+  - {text: "the price tags on my new knee sleeve won't come off", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout61}
+  - {text: "I need to write down when I took each painkiller", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout61}
+  - {text: "the nurse is about to read out my dosage and I've got nothing to jot it on", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout61}
+  - {text: "I'm bored stiff, I'd like to do some drawing", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout61}
+  - {text: "I want to read in bed for a bit", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout61}
+  - {text: "I finished my novel last night and I've got a whole day on the couch ahead of me", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout61}
+  - {text: "I need to staple these insurance papers together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout61}
+  - {text: "the corner of my bandage keeps peeling off my skin", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout61}
+  - {text: "oh no, I just knocked my orange juice all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout61}
+  - {text: "I want to wash my hands before I eat", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout61}
+  - {text: "I need to brush my teeth before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout61}
+  - {text: "I just had a sponge bath and I'm dripping wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout61}
+  - {text: "I got soaked in the rain hobbling in from the taxi", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout61}
+  - {text: "I'm worn out and want to take a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout61}
+  - {text: "these painkillers are making me so drowsy I can barely keep my eyes open", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout61}
+  - {text: "I have to be up at six for my physio appointment tomorrow", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout61}
+  - {text: "I've got goosebumps and my toes are like ice", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout61}
+  - {text: "the power went out and I can't see where I'm stepping", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout61}
+  - {text: "my grandkids are visiting and they're bouncing off the walls with boredom", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout61}
+  - {text: "I'd love to listen to some music while I do my exercises", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout61}
+  - {text: "the big match kicks off in five minutes and I'm stuck on the couch", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout61}
+  - {text: "I need to phone the surgeon's office about my stitches", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout61}
+  - {text: "my daughter is waiting to hear from me that I got home safely", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout61}
+  - {text: "I need to answer some work emails", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout61}
+  - {text: "one of the screws on my crutch has worked loose", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout61}
+  - {text: "there's a nail poking up from the floorboard and my crutch keeps catching on it", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout61}
+  - {text: "I want to put up a grab rail in the shower so I need to drill some holes", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout61}
+  - {text: "I'm not sure the wheelchair will fit through the bathroom door", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout61}
+  - {text: "with both hands on my crutches I have no way to move my things from room to room", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout61}
+  - {text: "the neighbours just dropped by and I can't get up to offer them drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout61}
+  - {text: "I need to saw this plank to make a little ramp for the back step", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout61}
+  - {text: "...", reject: EMPTY, split: holdout61}
+  - {text: "uh, hmm", reject: EMPTY, split: holdout61}
+  - {text: "the surgeon said the operation went really well", reject: NONSENSE, split: holdout61}
+  - {text: "blorp snick wuzzle frap", reject: NONSENSE, split: holdout61}
+  - {text: "open the curtains for me", reject: UNKNOWN_ACTION, split: holdout61}
+  - {text: "load the dishwasher please", reject: UNKNOWN_ACTION, split: holdout61}
+  - {text: "what time is my physio appointment?", reject: QUESTION, split: holdout61}
+  - {text: "is it going to rain today?", reject: QUESTION, split: holdout61}
+  - {text: "don't bring me any more water", reject: NEGATION, split: holdout61}
+  - {text: "do not go into the bedroom, my wife is sleeping", reject: NEGATION, split: holdout61}
+  - {text: "help me walk to the bathroom", reject: OUT_OF_SCOPE, split: holdout61}
+  - {text: "put the ice pack on my knee", reject: OUT_OF_SCOPE, split: holdout61}
+  - {text: "fetch me", reject: MISSING_TARGET, split: holdout61}
+  - {text: "can you go to", reject: MISSING_TARGET, split: holdout61}
+  - {text: "so this morning I was trying to get comfortable on the sofa and my leg started throbbing again, and I thought maybe I should get up and move around like the physio said, but then I remembered the crutches were over by the door, and anyway I really wanted something from the kitchen but I honestly cannot remember what it was now, so could you maybe sort all that out for me", reject: TOO_LONG, split: holdout61}
+# holdout62: written blind, a couple running a bed-and-breakfast in their own house; 100 commands, 40 of them needs (about half only hinted).
+# First look with a2df0f8: L1 15/15, L2 14/15, L3 14/15, L4 37/40, rejections 14/15 (94/100; ec8ac6b, the session's start: 279/300
+# over holdout60..62). Then used once, to decide on the added situation sentences: with them L4 37/40 (94/100). No longer blind.
+  - {text: "head over to the breakfast room", level: 1, steps: "nav breakfast room", location: "breakfast room", object: null, need: null, split: holdout62}
+  - {text: "pop up to the attic please", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout62}
+  - {text: "go to the guest bedroom and then the laundry room", level: 1, steps: "nav guest bedroom, nav laundry room", location: "guest bedroom", object: null, need: null, split: holdout62}
+  - {text: "could you wander over to the porch", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout62}
+  - {text: "move to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout62}
+  - {text: "make your way to the linen cupboard", level: 1, steps: "nav linen cupboard", location: "linen cupboard", object: null, need: null, split: holdout62}
+  - {text: "please go to the dining room, then the pantry", level: 1, steps: "nav dining room, nav pantry", location: "dining room", object: null, need: null, split: holdout62}
+  - {text: "drive over to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout62}
+  - {text: "head to the hallway", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout62}
+  - {text: "go to the honeymoon suite", level: 1, steps: "nav honeymoon suite", location: "honeymoon suite", object: null, need: null, split: holdout62}
+  - {text: "roll into the garden room and after that the kitchen", level: 1, steps: "nav garden room, nav kitchen", location: "garden room", object: null, need: null, split: holdout62}
+  - {text: "go down to the cellar", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout62}
+  - {text: "nip down to the basement, love", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout62}
+  - {text: "go to the reception desk", level: 1, steps: "nav reception desk", location: "reception desk", object: null, need: null, split: holdout62}
+  - {text: "head to the garden, then the shed, then the garage", level: 1, steps: "nav garden, nav shed, nav garage", location: "garden", object: null, need: null, split: holdout62}
+  - {text: "go to the pantry and bring back a jar of marmalade", level: 2, steps: "nav pantry, bring jar of marmalade", location: "pantry", object: "jar of marmalade", need: null, split: holdout62}
+  - {text: "fetch the clean pillowcases from the linen cupboard", level: 2, steps: "nav linen cupboard, bring pillowcase", location: "linen cupboard", object: "pillowcase", need: null, split: holdout62}
+  - {text: "look for the guest book in the hallway", level: 2, steps: "nav hallway, find guest book", location: "hallway", object: "guest book", need: null, split: holdout62}
+  - {text: "grab the toaster from the utility room", level: 2, steps: "nav utility room, take toaster", location: "utility room", object: "toaster", need: null, split: holdout62}
+  - {text: "go to the dining room and get the butter dish", level: 2, steps: "nav dining room, take butter dish", location: "dining room", object: "butter dish", need: null, split: holdout62}
+  - {text: "could you find the hoover in the broom cupboard", level: 2, steps: "nav broom cupboard, find hoover", location: "broom cupboard", object: "hoover", need: null, split: holdout62}
+  - {text: "pick up the breakfast tray from the guest bedroom", level: 2, steps: "nav guest bedroom, take breakfast tray", location: "guest bedroom", object: "breakfast tray", need: null, split: holdout62}
+  - {text: "go to the kitchen and fetch the egg timer", level: 2, steps: "nav kitchen, bring egg timer", location: "kitchen", object: "egg timer", need: null, split: holdout62}
+  - {text: "search the garage for the deckchairs", level: 2, steps: "nav garage, find deckchair", location: "garage", object: "deckchair", need: null, split: holdout62}
+  - {text: "get the cafetiere off the kitchen counter", level: 2, steps: "nav kitchen counter, take cafetiere", location: "kitchen counter", object: "cafetiere", need: null, split: holdout62}
+  - {text: "bring me the wifi card from the reception desk", level: 2, steps: "nav reception desk, bring wifi card", location: "reception desk", object: "wifi card", need: null, split: holdout62}
+  - {text: "head to the cellar and grab a bottle of elderflower cordial", level: 2, steps: "nav cellar, take bottle of elderflower cordial", location: "cellar", object: "bottle of elderflower cordial", need: null, split: holdout62}
+  - {text: "locate the feather duster in the attic", level: 2, steps: "nav attic, find feather duster", location: "attic", object: "feather duster", need: null, split: holdout62}
+  - {text: "hand me the napkins from the sideboard", level: 2, steps: "nav sideboard, bring napkin", location: "sideboard", object: "napkin", need: null, split: holdout62}
+  - {text: "go to the laundry room and take the ironing board", level: 2, steps: "nav laundry room, take ironing board", location: "laundry room", object: "ironing board", need: null, split: holdout62}
+  - {text: "bring me the teapot", level: 3, steps: "bring teapot", location: null, object: "teapot", need: null, split: holdout62}
+  - {text: "fetch the croissants, would you", level: 3, steps: "bring croissant", location: null, object: "croissant", need: null, split: holdout62}
+  - {text: "find the spare duvet", level: 3, steps: "find duvet", location: null, object: "duvet", need: null, split: holdout62}
+  - {text: "pick up the muddy doormat", level: 3, steps: "take doormat", location: null, object: "doormat", need: null, split: holdout62}
+  - {text: "bring the fresh towels to the twin room", level: 3, steps: "bring towel > twin room", location: null, object: "towel", need: null, split: holdout62}
+  - {text: "could you grab the milk jug", level: 3, steps: "take milk jug", location: null, object: "milk jug", need: null, split: holdout62}
+  - {text: "look for my glasses, I've lost them again", level: 3, steps: "find glasses", location: null, object: "glasses", need: null, split: holdout62}
+  - {text: "hand me the bread knife", level: 3, steps: "bring bread knife", location: null, object: "bread knife", need: null, split: holdout62}
+  - {text: "deliver the breakfast menu to the dining room", level: 3, steps: "bring breakfast menu > dining room", location: null, object: "breakfast menu", need: null, split: holdout62}
+  - {text: "search for the corkscrew", level: 3, steps: "find corkscrew", location: null, object: "corkscrew", need: null, split: holdout62}
+  - {text: "get the big frying pan", level: 3, steps: "take frying pan", location: null, object: "frying pan", need: null, split: holdout62}
+  - {text: "give me the guest register", level: 3, steps: "bring guest register", location: null, object: "guest register", need: null, split: holdout62}
+  - {text: "bring the ice bucket up to the honeymoon suite", level: 3, steps: "bring ice bucket > honeymoon suite", location: null, object: "ice bucket", need: null, split: holdout62}
+  - {text: "pick up that crumpled bedsheet", level: 3, steps: "take bedsheet", location: null, object: "bedsheet", need: null, split: holdout62}
+  - {text: "locate the padlock for me", level: 3, steps: "find padlock", location: null, object: "padlock", need: null, split: holdout62}
+  - {text: "I'm really thirsty after changing all the beds", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout62}
+  - {text: "I'm so hungry I could eat a horse", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout62}
+  - {text: "I still need to have my own breakfast", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout62}
+  - {text: "I fancy eating some soup for lunch", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout62}
+  - {text: "I need to cook the sausages for the guests", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout62}
+  - {text: "I'd like to make some coffee for the early risers", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout62}
+  - {text: "I need to cut out the discount vouchers", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout62}
+  - {text: "I need to write a welcome note for the new guests", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout62}
+  - {text: "I have to staple these invoices together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout62}
+  - {text: "I need to wash my hands before I do the breakfasts", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout62}
+  - {text: "I want to brush my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout62}
+  - {text: "I need to phone the laundry service", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout62}
+  - {text: "I have to reply to the booking emails", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout62}
+  - {text: "I need to tighten a few screws", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout62}
+  - {text: "I need to measure the window for the new curtains", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout62}
+  - {text: "I need to hammer in a few nails", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout62}
+  - {text: "I need to drill a hole for the towel rail", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout62}
+  - {text: "I'd like to listen to some music while I do the ironing", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout62}
+  - {text: "I want to watch television this evening", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout62}
+  - {text: "I need to hand round the drinks to our guests", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout62}
+  - {text: "a guest has just knocked orange juice all over the breakfast table", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout62}
+  - {text: "I've just come in from the rain and I'm dripping wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout62}
+  - {text: "I have to be up at five to start the breakfasts", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout62}
+  - {text: "the children staying with us are bored stiff", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout62}
+  - {text: "the little boy in the family room wants to colour in some pictures", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout62}
+  - {text: "my stomach is rumbling", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout62}
+  - {text: "my mouth is bone dry after all that hoovering", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout62}
+  - {text: "the landing bulb has gone and I can't see a thing up here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout62}
+  - {text: "the boiler's packed up and I'm shivering", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout62}
+  - {text: "I can barely keep my eyes open", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout62}
+  - {text: "the corner of the wallpaper is peeling away again", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout62}
+  - {text: "I've been gutting fish and my hands stink", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout62}
+  - {text: "my breath reeks of garlic and the new guests are arriving any minute", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout62}
+  - {text: "this branch is too long to fit in the wood burner", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout62}
+  - {text: "I'm doing the big shop for the week's breakfasts and I've only got two hands", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout62}
+  - {text: "there's a big match on tonight and the guests want to see it", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout62}
+  - {text: "the booking website needs our availability updated before tonight", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout62}
+  - {text: "I'm not sure the new bed will fit in the alcove", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout62}
+  - {text: "I've got a quiet hour before check-in and I'd like to curl up with a good story", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout62}
+  - {text: "the new shelf has to go up on the brick wall and there are no holes yet", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout62}
+  - {text: "...", reject: EMPTY, split: holdout62}
+  - {text: "erm", reject: EMPTY, split: holdout62}
+  - {text: "the couple in the twin room were absolutely lovely", reject: NONSENSE, split: holdout62}
+  - {text: "blorp fizzle wub wub", reject: NONSENSE, split: holdout62}
+  - {text: "change the sheets in the twin room", reject: UNKNOWN_ACTION, split: holdout62}
+  - {text: "iron the tablecloths please", reject: UNKNOWN_ACTION, split: holdout62}
+  - {text: "what time do the guests check out?", reject: QUESTION, split: holdout62}
+  - {text: "is there any bacon left in the fridge?", reject: QUESTION, split: holdout62}
+  - {text: "don't go into the guest bedroom", reject: NEGATION, split: holdout62}
+  - {text: "please don't bring the teapot yet", reject: NEGATION, split: holdout62}
+  - {text: "show the new guests up to their room", reject: OUT_OF_SCOPE, split: holdout62}
+  - {text: "put the marmalade on the dining table", reject: OUT_OF_SCOPE, split: holdout62}
+  - {text: "fetch me", reject: MISSING_TARGET, split: holdout62}
+  - {text: "go over to", reject: MISSING_TARGET, split: holdout62}
+  - {text: "right so this morning the couple from the attic room said the shower was a bit lukewarm and then the gentleman in the honeymoon suite wanted his eggs poached not fried and my husband forgot the toast again so I was running around like a headless chicken and then the postman came with a parcel and I still have not even had a sit down so could you maybe go to the kitchen and bring me the kettle please", reject: TOO_LONG, split: holdout62}

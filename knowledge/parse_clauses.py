@@ -50,9 +50,9 @@ def split_clauses(doc: Doc, label_at: dict[int, Span]) -> list[Span]:
         if tok.lower_ == "after" and not (tok.i + 1 < len(doc) and doc[tok.i + 1].lower_ == "that"
                                           and tok.i + 3 < len(doc) and not _demonstrative_that(doc, tok.i + 1)):
             breaking = False  # "after that, go to ..." breaks; "... after that walk", "after that run I'm ..." do not
-        if (tok.lower_ == "so" and tok.i > start and tok.i + 1 < len(doc) and doc[tok.i + 1].tag_ == "VB"
-                and doc[tok.i - 1].pos_ in {"NOUN", "PROPN", "ADV", "ADJ"}):
-            breaking = True  # "I'm off to work soon so fetch my briefcase" (not "I'd so love to ...")
+        if (tok.lower_ == "so" and tok.i > start and _a_request_after(doc, tok.i + 1)
+                and doc[tok.i - 1].pos_ in {"NOUN", "PROPN", "ADV", "ADJ", "PRON"}):
+            breaking = True  # "I'm off to work soon so fetch my briefcase", "I can't reach it so could you ..." (not "I'd so love to ...")
         if tok.lower_ == "next" and ((tok.i + 1 < len(doc) and doc[tok.i + 1].lower_ == "to")
                                      or (tok.i > 0 and doc[tok.i - 1].tag_ in {"DT", "PRP$"})):
             breaking = False  # "next to the sofa", "the next chapter"
@@ -172,6 +172,15 @@ def is_statement(tokens: list[Token]) -> bool:
                for t in tokens)
 
 
+def _a_request_after(doc: Doc, i: int) -> bool:
+    """Whether a request starts at ``i``: a bare verb, "please ...", or "could/can/would you"."""
+    if i >= len(doc):
+        return False
+    if doc[i].tag_ == "VB" or doc[i].lower_ == "please":
+        return True
+    return doc[i].lower_ in {"could", "can", "would", "will"} and i + 1 < len(doc) and doc[i + 1].lower_ == "you"
+
+
 def _shares_a_subject(verb: Token) -> bool:
     """A verb coordinated with a verb that has a subject says more of that subject ("the kids are
     bored and want a game"): a statement, though its clause starts with the verb like a command."""
@@ -187,6 +196,11 @@ def _shares_a_subject(verb: Token) -> bool:
         # but not after a statement of where a thing is ("there is an apple, bring it to me"), nor
         # an imperative unless a modal makes it a statement ("I should ring Mum and wish her ..."),
         # nor a relative clause ("the charger I was using earlier, find it for me")
+        before = verb.i - 1
+        while before > 0 and doc[before].lower_ in {"please", "just", "kindly"}:
+            before -= 1
+        if before >= 0 and doc[before].lower_ == "so":
+            return False  # a request the statement gives the reason for: "I can't manage the stairs, so please go up"
         modal = any(c.dep_ == "aux" and c.tag_ == "MD" for c in verb.head.children)
         if not modal and any(t.text in {",", ";"} for t in doc[verb.head.i + 1 : verb.i]):
             return False  # an imperative after a comma: "this cup is chipped, bring me another one"

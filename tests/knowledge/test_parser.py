@@ -205,6 +205,9 @@ def test_missing_target_examples_fit_the_verb(parser: CommandParser, command: st
         ("the cola's in the kitchen, bring it here please",
          ["navigate:kitchen"] + [s.format("cola") for s in FETCH]),
         ("pick up the mug before the cat gets it", ["search:mug", "approach:mug", "grasp_ready:mug"]),
+        # a request after "so" is a request, its reason before it
+        ("I can't reach it so could you fetch the mug", [s.format("mug") for s in FETCH]),
+        ("I can't manage the stairs, so please go up to the office", ["navigate:office"]),
         # a noun of time is said of the verb, not part of the name, also after a partitive
         ("bring me the remote tonight", [s.format("remote") for s in FETCH]),
         ("fetch a bit of soap tomorrow", [s.format("soap") for s in FETCH]),
