@@ -356,6 +356,9 @@ class ClauseReader:
                           kind="command", span=span)
         if listed is None and not said_as_verb and not negated and _leads_a_path(tokens, i, label_at):
             said_as_verb = True  # "swing by the foyer": the tagger took "swing" for a noun
+        if (listed is None and not said_as_verb and not negated and self._lexicon is not None
+                and self._lexicon.relatives(verb_tok.lower_, "v") and _leads_a_path(tokens, i, label_at, label_ok=True)):
+            said_as_verb = True  # "Pop along to the study": a way of going, though "pop" is also a drink
         if (i == 0 and verb_tok.lower_ == "be" and verb_tok.dep_ == "ROOT" and len(tokens) > 2
                 and tokens[1].lower_ in rules.PLACE_PREPOSITIONS):
             said_as_verb = True  # "(I'd like you to) be in the dining room": be there
@@ -437,10 +440,11 @@ class ClauseReader:
         return Clause(verb, verb_class, phrases, negated=negated, kind="command", span=span)
 
 
-def _leads_a_path(tokens: list[Token], i: int, label_at: dict[int, Span]) -> bool:
-    """Whether the clause's first word, not a label, is followed (after motion particles) by a path
-    preposition: then it is a verb whatever its tag ("swing by the foyer", "nip over to the den")."""
-    if i != 0 or tokens[i].i in label_at or not tokens[i].is_alpha:
+def _leads_a_path(tokens: list[Token], i: int, label_at: dict[int, Span], *, label_ok: bool = False) -> bool:
+    """Whether the clause's first word, not a label (unless ``label_ok``), is followed (after motion
+    particles) by a path preposition: then it is a verb whatever its tag ("swing by the foyer",
+    "nip over to the den")."""
+    if i != 0 or (tokens[i].i in label_at and not label_ok) or not tokens[i].is_alpha:
         return False
     j = i + 1
     while j < len(tokens) and tokens[j].lower_ in rules.MOTION_PARTICLES:

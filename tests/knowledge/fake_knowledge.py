@@ -46,7 +46,7 @@ _OBJECTS = {
     "fork": ["fork"],
     "spoon": ["spoon"],
     "water_bottle": ["water bottle", "bottle", "water"],
-    "soda_can": ["soda can", "soda", "coke", "cola"],
+    "soda_can": ["soda can", "soda", "coke", "cola", "pop"],
     "juice_box": ["juice box", "juice", "orange juice"],
     "milk_carton": ["milk"],
     "apple": ["apple"],

@@ -188,6 +188,7 @@ def test_missing_target_examples_fit_the_verb(parser: CommandParser, command: st
     [
         # a verb errand does not know, followed by a path to a place, is a way of going there
         ("pop into the kitchen for a sec", ["navigate:kitchen"]),
+        ("Pop into the kitchen and find the mug", ["navigate:kitchen", "search:mug", "approach:mug"]),  # "pop" a drink too
         ("swing by the office", ["navigate:office"]),
         ("could you nip over to the bedside table", ["navigate:bedside table"]),
         ("get yourself to the kitchen", ["navigate:kitchen"]),
