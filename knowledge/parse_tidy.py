@@ -31,7 +31,8 @@ _SHORTHAND = {"teh": "the", "hte": "the", "u": "you", "ur": "your", "pls": "plea
               "pleez": "please", "plees": "please", "plese": "please", "pleas": "please", "pleese": "please",
               "thx": "thanks", "thanx": "thanks", "ty": "thanks", "n": "and", "adn": "and", "nad": "and", "r": "are",
               "im": "i'm", "gimme": "give me", "lemme": "let me", "ya": "you", "outta": "out of", "rn": "right now",
-              "tho": "though", "u2": "you too", "urself": "yourself"}
+              "tho": "though", "u2": "you too", "urself": "yourself", "cn": "can", "cud": "could", "wud": "would",
+              "ye": "you"}
 # A letter said three times or more is said once: "pleeease", "quiiick" (no English word has one).
 _ELONGATED = re.compile(r"([a-z])\1{2,}", re.IGNORECASE)
 _SHORTHAND_WORD = re.compile(r"(?<![\w'])(" + "|".join(_SHORTHAND) + r")(?![\w'])", re.IGNORECASE)
@@ -82,13 +83,14 @@ _HESITATION_IN_PHRASE = re.compile(r"\b(the|a|an|my|your|our|some),\s*(?:er+|um+
 # A wish that is a request: "it'd be great if you ...", "I'd love it if you ...".
 _WISH = (r"(?:it(?:'d| would)? be (?:great|brilliant|lovely|nice|good|amazing|awesome|wonderful|fab|fantastic|handy|"
          r"helpful|super|ace|grand|perfect|a big help|a help)|i(?:'d| would) (?:love|like|appreciate) it"
-         r"|i(?:'d| would) be (?:most |very |really |so |ever so )?(?:grateful|thankful|obliged|glad|happy|delighted))"
+         r"|i(?:'d| would| should) be (?:most |very |really |so |ever so |much )?(?:grateful|thankful|obliged|glad|happy|delighted))"
          r" if you(?:'d|'ll)? ")
 _FRAME = re.compile(
     r"^(?:would you mind(?: please)?\s+"
     r"|(?:could|can|would|will|won't|wouldn't|cannot|can't) you(?: please| kindly| maybe| possibly| perhaps"
     r"| just)*(?: be so kind as to| be able to| go ahead and| quickly)?\s+"
     r"|(?:would you )?be so (?:kind|good) as to\s+|would you be so good as to\s+"
+    r"|(?:would you )?be (?:good|kind) enough to\s+|be a (?:good fellow|dear|love|pal|sport|darling|gem) and\s+"
     r"|(?:i(?:'d| would) (?:like|love|want)|i want|i need|i would appreciate it if|i'd appreciate it if) "
     r"(?:for )?you to\s+"
     r"|i(?:'d| would) appreciate it if you could\s+"

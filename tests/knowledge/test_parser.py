@@ -274,6 +274,9 @@ def test_a_verb_coordinated_with_a_wanted_action_is_no_command(parser: CommandPa
         ("any chance you could bring me the cup?", FETCH_CUP),
         ("bring me the cup, would ya", FETCH_CUP),
         ("fetch the cup, partner", FETCH_CUP),
+        ("I should be much obliged if you would go to the office.", ["navigate:office"]),  # formal frames
+        ("Would you be good enough to go into the office?", ["navigate:office"]),
+        ("cn u bring me the cup", FETCH_CUP), ("away ye go to the kitchen", ["navigate:kitchen"]),  # shorthand, dialect
         ("look in the attic for the suitcase", ["navigate:attic", "search:suitcase", "approach:suitcase"]),
     ],
 )
