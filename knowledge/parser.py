@@ -49,7 +49,7 @@ from knowledge.parse_needs import NeedReader
 from knowledge.parse_phrases import Phrase, PhraseReader
 from knowledge.parse_steps import StepBuilder
 from knowledge.parse_vocabulary import PLACE_KINDS, OntologyLabels, Vocabulary
-from knowledge.verb_classes import VerbClass, VerbClassifier
+from knowledge.verb_classes import THING_CLASSES, VerbClass, VerbClassifier
 
 _log = logging.getLogger(__name__)
 
@@ -344,6 +344,16 @@ class CommandParser:
         return Clause("bring", VerbClass.BRING, phrases, span=span)
 
 
+def _a_bare_name(phrase: Phrase, span: Span) -> bool:
+    """Whether a thing to find or fetch is a person's name said alone: one proper noun errand has
+    no label for, with no determiner or possessor ("find Priya", "go find leo"; but "find the
+    Nutella", "my iPad" are things)."""
+    if phrase.role != "thing" or phrase.kind is not None or phrase.end - phrase.start != 1 or phrase.prep is not None:
+        return False
+    token = span.doc[phrase.start]
+    return token.tag_ == "NNP" and not any(c.dep_ in {"det", "poss"} for c in token.children)
+
+
 def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
     verb = clause.verb or ""
     rest = " ".join(p.text for p in clause.phrases)
@@ -370,6 +380,8 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
                    and t.dep_ != "poss"]  # "darn my husband's socks": his things, not him
         people += [t.text for t in clause.span if t.pos_ == "PROPN" and t.dep_ in {"dobj", "dative"}
                    and t.head.lemma_.lower() in rejections.TELLING_VERBS]  # "please tell Sarah that dinner is ready"
+    if clause.verb_class in THING_CLASSES and clause.span is not None:
+        people += [p.text for p in clause.phrases if _a_bare_name(p, clause.span)]  # "go and find Isobel"
     if people:  # "wake up my son": whatever the verb, the request is about a person
         return rejections.out_of_scope(f"a request about a person ({people[0]})")
     if clause.verb_class in {VerbClass.TAKE, VerbClass.BRING, VerbClass.NAVIGATE} and _guides_the_user(clause):

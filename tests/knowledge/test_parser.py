@@ -42,6 +42,7 @@ FETCH = ["search:{0}", "approach:{0}", "grasp_ready:{0}", "return:user"]
          None, "mug"),
         ("get me the orange juice", 3, [s.format("orange juice") for s in FETCH], None, "orange juice"),
         ("bring me the red mugs", 3, [s.format("mug") for s in FETCH], None, "mug"),
+        ("find the Nutella", 3, ["search:nutella", "approach:nutella"], None, "nutella"),  # a name with "the": a thing
         ("bring me the muddy towel", 3, [s.format("towel") for s in FETCH], None, "towel"),  # a state, no kind
         ("fetch the wee spoon", 3, [s.format("spoon") for s in FETCH], None, "spoon"),
         ("fetch me a pair of scissors", 3, [s.format("scissors") for s in FETCH], None, "scissors"),

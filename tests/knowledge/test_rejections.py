@@ -96,6 +96,7 @@ def test_any_text_gives_a_request_or_a_rejection(parser: CommandParser, text: st
         ("darn my son's jumper", "UNKNOWN_ACTION"),             # tagged an interjection; his jumper, not him
         ("take the little one to the kitchen", "OUT_OF_SCOPE"), # a child, not "one" said before
         ("find the nine-year-old", "OUT_OF_SCOPE"),
+        ("go and find Priya", "OUT_OF_SCOPE"),                   # a name said alone is a person
         ("ehh...", "EMPTY"),
         ("looks like we're in for rain by Friday", "NONSENSE"),  # "looks": it looks, no "look for"
     ],
