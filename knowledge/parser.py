@@ -68,6 +68,7 @@ class CommandParser:
         self._vocabulary = OntologyLabels(self._nlp, labels)
         grounder = Grounder(knowledge, labels)
         verbs = VerbClassifier(knowledge)
+        self._verb_classes = verbs
         self._clauses = ClauseReader(verbs, PhraseReader(self._lexicon), self._lexicon)
         self._needs = NeedReader(self._nlp, knowledge, labels, grounder, self._lexicon)
         self._fragments = FragmentReader(knowledge, self._lexicon)
@@ -153,7 +154,7 @@ class CommandParser:
                     statements.append(clause)  # "thirsty", "soooo thirsty rn": the tagger's name, a state
                 continue  # a bare phrase, tried last
             elif clause.kind == "command":
-                error = _check_command(clause, self._lexicon)
+                error = _check_command(clause, self._lexicon, self._verb_classes)
                 if error is not None:
                     # a negation says most of what was meant: "no, leave the remote, don't pick it up"
                     if hard is None or (error.code == "NEGATION" and hard.code != "NEGATION"):
@@ -344,6 +345,16 @@ class CommandParser:
         return Clause("bring", VerbClass.BRING, phrases, span=span)
 
 
+def _does_something_to(phrase: Phrase, span: Span | None) -> bool:
+    """Whether a verb read as going has a thing for its direct object, no place: "change the
+    sheets", "walk the puppy round the block" act on something ("visit the scullery", "enter the
+    study" name where to go)."""
+    if span is None or phrase.prep is not None or phrase.role != "thing" or phrase.kind in PLACE_KINDS or phrase.place_like:
+        return False
+    head = span.doc[phrase.end - 1]
+    return head.dep_ == "dobj" or any(t.dep_ == "dobj" for t in span.doc[phrase.start : phrase.end])
+
+
 def _a_bare_name(phrase: Phrase, span: Span) -> bool:
     """Whether a thing to find or fetch is a person's name said alone: one proper noun errand has
     no label for, with no determiner or possessor ("find Priya", "go find leo"; but "find the
@@ -354,7 +365,7 @@ def _a_bare_name(phrase: Phrase, span: Span) -> bool:
     return token.tag_ == "NNP" and not any(c.dep_ in {"det", "poss"} for c in token.children)
 
 
-def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
+def _check_command(clause: Clause, lexicon: Lexicon, verbs: VerbClassifier) -> CommandError | None:
     verb = clause.verb or ""
     rest = " ".join(p.text for p in clause.phrases)
     if clause.negated:
@@ -371,6 +382,10 @@ def _check_command(clause: Clause, lexicon: Lexicon) -> CommandError | None:
     if clause.verb_class is VerbClass.NAVIGATE and clause.span is not None and any(
             t.dep_ == "dobj" and t.lower_ in rejections.ANIMALS for t in clause.span):
         cannot = True  # "walk the dog round the block": not a way to go somewhere
+    if (clause.verb_class is VerbClass.NAVIGATE and clause.phrases and _does_something_to(clause.phrases[0], clause.span)
+            and (verbs.listed(clause.verb or "") is None
+                 or any(w in rejections.ANIMALS for w in clause.phrases[0].text.split()))):
+        cannot = True  # "change the sheets": a verb near "move" by embedding, done to a thing ("visit the greenhouse" goes)
     people = [p.text for k, p in enumerate(clause.phrases) if p.role == "person" and p.text not in rejections.ANIMALS
               and not _after_its_thing(clause.phrases, k)]
     if cannot and clause.span is not None:  # "tell the kids their tea is ready"
