@@ -159,8 +159,9 @@ def is_statement(tokens: list[Token]) -> bool:
     if tokens[0].lower_ in _STATEMENT_OPENERS and not (
             tokens[0].tag_ == "PRP$" and not any(t.pos_ in {"VERB", "AUX"} or t.tag_ == "POS" for t in tokens)):
         return True  # but "(then) my bedroom", "my book from the bedroom" are things said, no statement
-    if len(tokens) > 2 and tokens[0].lower_ == "time" and tokens[1].lower_ == "for":
-        return True  # "time for a cuppa"
+    if len(tokens) > 2 and tokens[0].lower_ == "time" and (
+            tokens[1].lower_ == "for" or (tokens[1].lower_ == "to" and tokens[2].tag_ == "VB")):
+        return True  # "time for a cuppa", "time to brush her teeth"
     inside = {t.i for t in tokens}
     if any(t.tag_ in {"VBZ", "VBD"} and any(c.dep_ == "det" and c.i < t.i for c in t.children)
            and any(c.dep_ in {"xcomp", "dobj", "acomp"} for c in t.children) for t in tokens):
@@ -192,6 +193,9 @@ def _shares_a_subject(verb: Token) -> bool:
                 and not any(t.lower_ in rules.CLAUSE_BREAKS for t in doc[min(c.i, verb.head.i) + 1 : max(c.i, verb.head.i)])]
     if subjects and all(c.dep_ == "expl" for c in subjects):
         return False  # "in the pantry there's a tin opener, fetch it": no one to share
+    if verb.tag_ == "VBP" and subjects and all(c.lower_ in {"she", "he", "it"} or c.tag_ in {"NN", "NNP"} for c in subjects) \
+            and any(t.text in {",", ";"} for t in doc[verb.head.i + 1 : verb.i]):
+        return False  # no agreement, an imperative: "she's got yoghurt in her hair, fetch the baby wipes"
     if verb.tag_ == "VB":  # a base form shares a subject other than "you" ("I bought a frame and want it up")
         # but not after a statement of where a thing is ("there is an apple, bring it to me"), nor
         # an imperative unless a modal makes it a statement ("I should ring Mum and wish her ..."),

@@ -252,7 +252,8 @@ class PhraseReader:
         if low in rules.USER_WORDS:
             return "user"
         if low in rules.ANAPHORS and (i + 1 >= len(tokens) or tokens[i + 1].pos_ not in {"NOUN", "PROPN", "ADJ"}) \
-                and not (tok.dep_ == "det" and tok.head.i == tokens[i + 1].i if i + 1 < len(tokens) else False) \
+                and not (tok.dep_ == "det" and tok.head.i > tok.i and tok.head.i <= tokens[-1].i
+                         and tok.head.pos_ in {"NOUN", "PROPN"}) \
                 and not (i + 1 < len(tokens) and _noun_after_determiner(tokens, i + 1)):
             return "anaphor"  # but "that whisk", even when the tagger took "whisk" for a verb
         if low in rules.INDEFINITES:

@@ -19,6 +19,7 @@ _LEAD = re.compile(
     r"dear robot|excuse me|sorry|thank you|thanks|cheers|ignore me|never ?mind|forget it|no worries|bruh|fam|bro|omg|lol"
     r"|welcome (?:to the family|home|back|aboard)|hurry(?: up)?|quick|take your time|chop chop|sure|wow|great|fine"
     r"|oya|abeg|ey|do the needful and|listen(?: to me)?(?: please)?(?=,)"
+    r"|(?:hang|hold) on(?: a (?:sec|second|minute|mo|moment))?(?=[,!.])|wait a (?:sec|second|minute|mo|moment)(?=[,!.])"
     # a plea for help before what it is for: "please could you help, I want to brush my teeth"
     r"|(?:(?:could|can|would|will) you )?help(?: me)?(?: out)?(?: please)?(?=[,!.:;])"
     # a word of address before the request, said without a comma in speech: "please dear bring me ..."
@@ -131,6 +132,7 @@ _TRAIL = re.compile(
     r"|(?:and )?be careful(?: with it)?|chop chop)"
     # a word of address only after a comma: "bring the jar of honey" keeps its honey
     r"|(?:,|(?<=please)|(?<=thanks))\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|"
+    r"my good (?:fellow|man|chap|friend|robot|sir)|old (?:bean|chap|boy|girl|thing|son|fruit|friend)|"
     r"sunshine|darling|eh|alright|lad|lass|son|kiddo|hun|hon|babe|bro|dude|sir|madam|ma'am|young man|young lady|my dear"
     r"|my love|sweetheart|lovey|whoopsie|hic"
     # other languages' please, thanks and words of address: "por favor", "proszę", "jaldi jaldi", "beta"

@@ -278,6 +278,10 @@ def test_a_verb_coordinated_with_a_wanted_action_is_no_command(parser: CommandPa
         ("I should be much obliged if you would go to the office.", ["navigate:office"]),  # formal frames
         ("Would you be good enough to go into the office?", ["navigate:office"]),
         ("cn u bring me the cup", FETCH_CUP), ("away ye go to the kitchen", ["navigate:kitchen"]),  # shorthand, dialect
+        ("hang on, go to the kitchen", ["navigate:kitchen"]), ("fetch the cup, my good fellow", FETCH_CUP),
+        ("pick up that crumpled towel", ["search:towel", "approach:towel", "grasp_ready:towel"]),  # "that" a determiner
+        ("she's got jam on her hands, fetch the soap from the bathroom",  # "fetch" no verb of "she"
+         ["navigate:bathroom", "search:soap", "approach:soap", "grasp_ready:soap", "return:user"]),
         ("look in the attic for the suitcase", ["navigate:attic", "search:suitcase", "approach:suitcase"]),
     ],
 )
