@@ -65,7 +65,8 @@ _RESTART = re.compile(r"^(?:[\w']+ ){0,4}?(?:uh+|um+|erm+|er)[,.]*\s+(?=(?:could
                       re.IGNORECASE)
 # Thinking aloud before the request: "let me think, go to the porch", "let's see ... bring me".
 _THINKING_ALOUD = re.compile(r"^(?:let me|let's|lets) (?:think|see)\b[,.!]*\s*(?=\w)", re.IGNORECASE)
-_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er+|uhm|ehm+|eh+|hm+|mm+|ah+|well)\b[\s,.!?;:-]*)+$", re.IGNORECASE)
+_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er+|uhm|ehm+|eh+|hm+|mm+|ah+|ahem|well)\b[\s,.!?;:-]*)+$",
+                              re.IGNORECASE)
 # A self-correction: "go to the kitchen, no, the dining room" -> "go to the dining room". The
 # correction must open with a determiner, so "a glass, no ice" is left alone.
 _CORRECTION = re.compile(

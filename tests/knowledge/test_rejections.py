@@ -99,7 +99,7 @@ def test_any_text_gives_a_request_or_a_rejection(parser: CommandParser, text: st
         ("go and find Priya", "OUT_OF_SCOPE"),                   # a name said alone is a person
         ("change the sheets in the bedroom", "UNKNOWN_ACTION"),  # near "move" by embedding, but done to a thing
         ("walk the puppy round the block", "UNKNOWN_ACTION"),    # (the tagger made "puppy" a compound)
-        ("ehh...", "EMPTY"),
+        ("ehh...", "EMPTY"), ("Ahem, well, er, hmm.", "EMPTY"),
         ("looks like we're in for rain by Friday", "NONSENSE"),  # "looks": it looks, no "look for"
     ],
 )
