@@ -177,6 +177,9 @@ _COULD_DO_WITH = re.compile(r"\b(i|we) could (?:really |definitely |so |just |ce
 # "I'm bored and fancy a game": the tagger takes a "fancy" without its subject for an adjective
 # ("fancy/JJ getting/NN"); "would like", the same want, it tags as one.
 _AND_FANCY = re.compile(r"\b(and|but|so|,) fancy\b", re.IGNORECASE)
+# "help me walk to the bathroom" asks errand to guide the speaker, as "take me to" does.
+_HELP_ME_WALK = re.compile(r"\bhelp me (?:to )?(?:walk|get|go|hobble|limp|climb|move|make my way)\s+"
+                           r"(?=(?:to|into|up|down|over|across|out|back|along)\b)", re.IGNORECASE)
 _WILL_HAVE = re.compile(r"\b(i|we)(?: will|'ll) have(?! to\b)", re.IGNORECASE)
 # "too dark in here", "way too cold": a state said without its subject.
 _DEGREE_FIRST = re.compile(r"^((?:(?:way|far|much|a bit|bit|a little) )?too \w+)", re.IGNORECASE)
@@ -231,7 +234,7 @@ def strip_polite(text: str) -> str:
     body = _THINKING_ALOUD.sub("", _REPEATED_WORDS.sub(r"\1", body))
     body = _ONCE_DONE.sub(", then ", _REMEMBER_TO.sub("", correct_self(body)))
     body = _WHEN_LAST.sub("", _WHEN_FIRST.sub("", _READY_FIRST.sub("", body)))
-    body = _WHERE_TO_GO.sub(r"go to \1", body)
+    body = _HELP_ME_WALK.sub("take me ", _WHERE_TO_GO.sub(r"go to \1", body))
     body = _LET_ME.sub("I want to ", _START_AT.sub("go to ", _SPEAKER_HERE.sub("", body)))
     body = _ADDRESS_BETWEEN_COMMAS.sub(",", _WILL_HAVE.sub(r"\1 will need", _COULD_DO_WITH.sub(r"\1 need", _AND_FANCY.sub(r"\1 would like", body))))
     body = _DEGREE_FIRST.sub(r"it's \1", _NO_SUBJECT_WANT.sub(r"I \1 to", _CAN_WITHOUT_YOU.sub("", body)))

@@ -100,6 +100,7 @@ def test_any_text_gives_a_request_or_a_rejection(parser: CommandParser, text: st
         ("change the sheets in the bedroom", "UNKNOWN_ACTION"),  # near "move" by embedding, but done to a thing
         ("walk the puppy round the block", "UNKNOWN_ACTION"),    # (the tagger made "puppy" a compound)
         ("ehh...", "EMPTY"), ("Ahem, well, er, hmm.", "EMPTY"),
+        ("help me walk to the kitchen", "OUT_OF_SCOPE"),         # guiding, as "take me to the kitchen"
         ("looks like we're in for rain by Friday", "NONSENSE"),  # "looks": it looks, no "look for"
     ],
 )
