@@ -120,6 +120,23 @@ def _in_np(tokens: Sequence[Token], j: int, label_at: dict[int, Span], nounish: 
 _DAYS_AND_TIMES = frozenset("tonight tonite today tomorrow yesterday now".split())
 
 
+def _without_a_dropped_words_hyphen(tokens: list[Token]) -> list[Token]:
+    """The name without the rest of a hyphenated word whose first part was left out: "the
+    chewed-up slipper" is a slipper (not "- up slipper"), "worn-out trainers" trainers."""
+    out: list[Token] = []
+    skip_particle = False
+    for t in tokens:
+        if t.tag_ == "HYPH" and not (out and out[-1].i == t.i - 1):
+            skip_particle = True
+            continue
+        if skip_particle and t.tag_ == "RP":
+            skip_particle = False
+            continue
+        skip_particle = False
+        out.append(t)
+    return out
+
+
 class PhraseReader:
     """Reads the phrases of a clause's tokens (after its verb)."""
 
@@ -285,6 +302,7 @@ class PhraseReader:
                 or t.lower_ in {"some", "any", "my", "our", "your", "his", "her", "their", "its"}
             )
         ]
+        kept = _without_a_dropped_words_hyphen(kept)
         while len(kept) > 2 and kept[0].lemma_.lower() in rules.PARTITIVES and kept[1].lower_ == "of":
             kept = kept[2:]  # a label such as "pair of scissors" still names scissors
         if not kept:
