@@ -179,6 +179,13 @@ class PhraseReader:
                 found.add(tok.i)
         return frozenset(found)
 
+    def _two_words(self, word: str) -> bool:
+        """Whether a word WordNet lacks is two English nouns written as one ("deckchair",
+        "cufflink"), so an English plural (unlike "pringles")."""
+        lexicon = self._lexicon
+        return lexicon is not None and any(
+            lexicon.relatives(word[:k], "n") and lexicon.relatives(word[k:], "n") for k in range(3, len(word) - 2))
+
     def _adverbial(self, tokens: Sequence[Token], label_at: dict[int, Span]) -> frozenset[int]:
         """Words that end no name, having no WordNet noun: said of the verb though tagged a noun
         ("get to the utility room *pronto*"), or a participle after the thing ("I'd like my wallet
@@ -335,7 +342,8 @@ class PhraseReader:
             if lemma == last.lower_ and (("-" in last.lower_) or after_a_hyphen(last)):
                 lemma = singular(last.lower_)  # "band-aids": the tagger keeps a hyphenated plural
             if (self._lexicon is not None and not self._lexicon.knows(last.lower_) and not self._lexicon.knows(lemma)
-                    and vocabulary.get(lemma) is None):
+                    and vocabulary.get(lemma) is None
+                    and (vocabulary.get(last.lower_) is not None or not self._two_words(lemma))):
                 lemma = last.lower_  # a name English does not have, kept as said: "pringles", "speculoos"
             if lemma and lemma != last.lower_ and lemma.isalpha():
                 singular_text = " ".join([*words[:-1], lemma])

@@ -46,6 +46,7 @@ FETCH = ["search:{0}", "approach:{0}", "grasp_ready:{0}", "return:user"]
         ("bring me the muddy towel", 3, [s.format("towel") for s in FETCH], None, "towel"),  # a state, no kind
         ("fetch the wee spoon", 3, [s.format("spoon") for s in FETCH], None, "spoon"),
         ("bring me the chewed-up ball", 3, [s.format("ball") for s in FETCH], None, "ball"),  # the rest of "chewed-up"
+        ("find my cufflinks", 3, ["search:cufflink", "approach:cufflink"], None, "cufflink"),  # two English words
         ("fetch me a pair of scissors", 3, [s.format("scissors") for s in FETCH], None, "scissors"),
     ],
 )
