@@ -97,7 +97,7 @@ def test_a_command_errand_cannot_do_is_still_refused_without_a_stated_need(parse
      ("the soup's in the bowls but the children have nothing to eat it with", "eating_soup"),  # a tool for soup
      ("I fancy a drop of soup", "eating_soup"), ("I want my cornflakes", "eating_breakfast"),  # food wanted
      ("I fancy a bit of telly tonight", "watching_tv"),  # "tonight" is no part of the name
-     ("I'm curled up on the sofa and fancy getting lost in a good novel", "reading"),  # "and fancy": a want
+     ("I'm home from work and fancy getting lost in a good novel", "reading"),  # "and fancy": a want
      ("the dog is soaking wet", "drying"),
      ("time to brush her teeth before bed", "brushing_teeth"),  # "time to ...", like "time for ..."  # two of drying's situations nearer than "the dog had a bath on Sunday"
      ("I want to measure the window for new curtains", "measuring")])  # "make up one's mind" no kin of "make a hole"  # very like a need; a no-need remark on its topic
