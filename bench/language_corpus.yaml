@@ -6995,3 +6995,312 @@ commands:
   - {text: "fetch me", reject: MISSING_TARGET, split: holdout62}
   - {text: "go over to", reject: MISSING_TARGET, split: holdout62}
   - {text: "right so this morning the couple from the attic room said the shower was a bit lukewarm and then the gentleman in the honeymoon suite wanted his eggs poached not fried and my husband forgot the toast again so I was running around like a headless chicken and then the postman came with a parcel and I still have not even had a sit down so could you maybe go to the kitchen and bring me the kettle please", reject: TOO_LONG, split: holdout62}
+# holdout63: written blind, a young couple both working from home in a small terraced house, with a cat; 100 commands, 40 of them needs (about half only hinted).
+# First look with 1c1b3a7: L1 15/15, L2 15/15, L3 15/15, L4 39/40, rejections 14/15 (98/100); with ec8ac6b (the session's
+# start) L4 40/40, rejections 13/15: 98; with eb25b3a (a second round of situation sentences, adopted on the corpus alone) the same. Then read.
+  - {text: "quick, pop into the kitchen", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout63}
+  - {text: "head up to the loft please", level: 1, steps: "nav loft", location: "loft", object: null, need: null, split: holdout63}
+  - {text: "can you go to the box room", level: 1, steps: "nav box room", location: "box room", object: null, need: null, split: holdout63}
+  - {text: "go to the hallway and then come back to the study", level: 1, steps: "nav hallway, nav study", location: "hallway", object: null, need: null, split: holdout63}
+  - {text: "nip into the bathroom for me", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout63}
+  - {text: "go through to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout63}
+  - {text: "go out to the garden, then the shed", level: 1, steps: "nav garden, nav shed", location: "garden", object: null, need: null, split: holdout63}
+  - {text: "off you go to the landing", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout63}
+  - {text: "move over to my desk, I'm on a call", level: 1, steps: "nav desk", location: "desk", object: null, need: null, split: holdout63}
+  - {text: "roll over to the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout63}
+  - {text: "go to the bedroom, then the bathroom, then the kitchen", level: 1, steps: "nav bedroom, nav bathroom, nav kitchen", location: "bedroom", object: null, need: null, split: holdout63}
+  - {text: "get yourself to the porch", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout63}
+  - {text: "drive to the dining room please", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout63}
+  - {text: "head to the kitchen counter", level: 1, steps: "nav kitchen counter", location: "kitchen counter", object: null, need: null, split: holdout63}
+  - {text: "go to the loo and after that the landing", level: 1, steps: "nav loo, nav landing", location: "loo", object: null, need: null, split: holdout63}
+  - {text: "go to the kitchen and grab the cat bowl", level: 2, steps: "nav kitchen, take cat bowl", location: "kitchen", object: "cat bowl", need: null, split: holdout63}
+  - {text: "fetch my headset from the bedroom", level: 2, steps: "nav bedroom, bring headset", location: "bedroom", object: "headset", need: null, split: holdout63}
+  - {text: "can you find the laptop charger in the box room", level: 2, steps: "nav box room, find laptop charger", location: "box room", object: "laptop charger", need: null, split: holdout63}
+  - {text: "grab the webcam off my desk", level: 2, steps: "nav desk, take webcam", location: "desk", object: "webcam", need: null, split: holdout63}
+  - {text: "look for the cat brush in the utility room", level: 2, steps: "nav utility room, find cat brush", location: "utility room", object: "cat brush", need: null, split: holdout63}
+  - {text: "go up to the loft and fetch the fan", level: 2, steps: "nav loft, bring fan", location: "loft", object: "fan", need: null, split: holdout63}
+  - {text: "pick up the notebook from the dining table", level: 2, steps: "nav dining table, take notebook", location: "dining table", object: "notebook", need: null, split: holdout63}
+  - {text: "search the hallway for my umbrella", level: 2, steps: "nav hallway, find umbrella", location: "hallway", object: "umbrella", need: null, split: holdout63}
+  - {text: "go into the shed and get the extension lead", level: 2, steps: "nav shed, take extension lead", location: "shed", object: "extension lead", need: null, split: holdout63}
+  - {text: "bring me the mouse mat from the study", level: 2, steps: "nav study, bring mouse mat", location: "study", object: "mouse mat", need: null, split: holdout63}
+  - {text: "head to the bathroom and fetch the hairbrush", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout63}
+  - {text: "in the kitchen, find the cafetiere", level: 2, steps: "nav kitchen, find cafetiere", location: "kitchen", object: "cafetiere", need: null, split: holdout63}
+  - {text: "get the ring light from the landing, quick", level: 2, steps: "nav landing, take ring light", location: "landing", object: "ring light", need: null, split: holdout63}
+  - {text: "go to the sofa and find the laser pointer", level: 2, steps: "nav sofa, find laser pointer", location: "sofa", object: "laser pointer", need: null, split: holdout63}
+  - {text: "hand me the stapler off the bookshelf", level: 2, steps: "nav bookshelf, bring stapler", location: "bookshelf", object: "stapler", need: null, split: holdout63}
+  - {text: "bring me my glasses, quick", level: 3, steps: "bring glasses", location: null, object: "glasses", need: null, split: holdout63}
+  - {text: "fetch my phone charger please", level: 3, steps: "bring phone charger", location: null, object: "phone charger", need: null, split: holdout63}
+  - {text: "find the flea comb", level: 3, steps: "find flea comb", location: null, object: "flea comb", need: null, split: holdout63}
+  - {text: "grab a highlighter", level: 3, steps: "take highlighter", location: null, object: "highlighter", need: null, split: holdout63}
+  - {text: "can you pick up the hair tie", level: 3, steps: "take hair tie", location: null, object: "hair tie", need: null, split: holdout63}
+  - {text: "hand me my grey hoodie", level: 3, steps: "bring hoodie", location: null, object: "hoodie", need: null, split: holdout63}
+  - {text: "look for my wallet", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout63}
+  - {text: "bring the laundry basket to the bedroom", level: 3, steps: "bring laundry basket > bedroom", location: null, object: "laundry basket", need: null, split: holdout63}
+  - {text: "bring the cat carrier down to the hallway", level: 3, steps: "bring cat carrier > hallway", location: null, object: "cat carrier", need: null, split: holdout63}
+  - {text: "fetch me a biscuit", level: 3, steps: "bring biscuit", location: null, object: "biscuit", need: null, split: holdout63}
+  - {text: "find the lint roller, there's cat hair all over my jumper", level: 3, steps: "find lint roller", location: null, object: "lint roller", need: null, split: holdout63}
+  - {text: "pick up that sock", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout63}
+  - {text: "could you fetch my flask", level: 3, steps: "bring flask", location: null, object: "flask", need: null, split: holdout63}
+  - {text: "deliver this parcel to the porch", level: 3, steps: "bring parcel > porch", location: null, object: "parcel", need: null, split: holdout63}
+  - {text: "locate the spare key", level: 3, steps: "find key", location: null, object: "key", need: null, split: holdout63}
+  - {text: "my throat's gone dry after three back-to-back calls", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout63}
+  - {text: "I'm starving, skipped lunch for a meeting", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout63}
+  - {text: "my stomach's been rumbling all through this meeting", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout63}
+  - {text: "I want some breakfast before standup", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout63}
+  - {text: "I fancy having soup for lunch", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout63}
+  - {text: "I need to cook dinner for us tonight", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout63}
+  - {text: "I'm about to make a stir fry for dinner", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout63}
+  - {text: "I want to make us both a coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout63}
+  - {text: "I can't face this call without caffeine", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout63}
+  - {text: "I need to cut some wrapping paper for mum's present", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout63}
+  - {text: "the tag on my new jumper is scratching and won't pull off", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout63}
+  - {text: "I need to write down a phone number quick", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout63}
+  - {text: "the client's about to read out their reference number and I've nothing to note it on", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout63}
+  - {text: "I want to sketch a diagram for my presentation", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout63}
+  - {text: "I'd like to read for a bit on my lunch break", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout63}
+  - {text: "I need to staple these invoices together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout63}
+  - {text: "the cat ripped my letter, I need to stick it back together", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout63}
+  - {text: "this envelope flap just won't stay shut", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout63}
+  - {text: "I've spilt milk all over the kitchen floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout63}
+  - {text: "the cat just knocked my drink flying across the desk", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout63}
+  - {text: "my fingers are all sticky from that jam doughnut", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout63}
+  - {text: "I've got awful garlic breath and a client call in ten", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout63}
+  - {text: "got caught in a downpour on the way back from the shop, I'm dripping", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout63}
+  - {text: "I'm knackered, I want a quick nap between calls", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout63}
+  - {text: "I can barely keep my eyes open this afternoon", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout63}
+  - {text: "I've got to be up at five tomorrow for an early train", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout63}
+  - {text: "the heating's packed in and I can't feel my toes", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout63}
+  - {text: "the power's just gone and I can't see a thing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout63}
+  - {text: "I want to play with the cat for a bit", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout63}
+  - {text: "I'd like to listen to some music while I work", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout63}
+  - {text: "the match kicks off in five minutes", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout63}
+  - {text: "I need to phone the vet about the cat", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout63}
+  - {text: "my boss wants that spreadsheet updated before the end of the day", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout63}
+  - {text: "the hinge on the bathroom cabinet has come loose", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout63}
+  - {text: "there's a nail poking up out of the floorboard", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout63}
+  - {text: "I need to drill a hole to put up the shelf", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout63}
+  - {text: "I need to saw this plank in half", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout63}
+  - {text: "I want to check if the new desk will fit in the alcove", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout63}
+  - {text: "I've got loads of groceries to lug in from the car", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout63}
+  - {text: "our mates have just arrived, I need to serve the nibbles", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout63}
+  - {text: "...", reject: EMPTY, split: holdout63}
+  - {text: "um, er", reject: EMPTY, split: holdout63}
+  - {text: "sdfkj qwpoe zzzz", reject: NONSENSE, split: holdout63}
+  - {text: "honestly love working from home, best decision ever", reject: NONSENSE, split: holdout63}
+  - {text: "feed the cat please, she's yowling", reject: UNKNOWN_ACTION, split: holdout63}
+  - {text: "vacuum the stairs while I'm on this call", reject: UNKNOWN_ACTION, split: holdout63}
+  - {text: "where did I leave my headset?", reject: QUESTION, split: holdout63}
+  - {text: "is the kettle on?", reject: QUESTION, split: holdout63}
+  - {text: "don't come into the office, I'm presenting", reject: NEGATION, split: holdout63}
+  - {text: "do not bring the cat in here", reject: NEGATION, split: holdout63}
+  - {text: "find Tom, his meeting's starting", reject: OUT_OF_SCOPE, split: holdout63}
+  - {text: "put these mugs in the sink", reject: OUT_OF_SCOPE, split: holdout63}
+  - {text: "quick, fetch me", reject: MISSING_TARGET, split: holdout63}
+  - {text: "head over to the", reject: MISSING_TARGET, split: holdout63}
+  - {text: "right so basically I've got a call in two minutes and Dan is on his own call in the kitchen and the cat keeps jumping up on the desk and knocking everything over and I was wondering if at some point when you're not too busy you could maybe have a proper look around the house for that charger I lost last week, I think it might be upstairs somewhere but honestly it could be anywhere by now", reject: TOO_LONG, split: holdout63}
+# holdout64: written blind, a keen amateur carpenter and gardener, practical and direct, often mid-project; 100 commands, 40 of them needs (about half only hinted).
+# First look with 1c1b3a7: L1 15/15, L2 15/15, L3 14/15, L4 36/40, rejections 15/15 (95/100); with ec8ac6b (the session's
+# start) the same: 95; with eb25b3a (a second round of situation sentences, adopted on the corpus alone) the same. Then read.
+  - {text: "head out to the workshop", level: 1, steps: "nav workshop", location: "workshop", object: null, need: null, split: holdout64}
+  - {text: "go to the greenhouse, please", level: 1, steps: "nav greenhouse", location: "greenhouse", object: null, need: null, split: holdout64}
+  - {text: "could you pop over to the potting shed", level: 1, steps: "nav potting shed", location: "potting shed", object: null, need: null, split: holdout64}
+  - {text: "go to the garage and then the shed", level: 1, steps: "nav garage, nav shed", location: "garage", object: null, need: null, split: holdout64}
+  - {text: "make your way out to the porch", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout64}
+  - {text: "drive over to the workbench", level: 1, steps: "nav workbench", location: "workbench", object: null, need: null, split: holdout64}
+  - {text: "go to the utility room, then the kitchen, then the hallway", level: 1, steps: "nav utility room, nav kitchen, nav hallway", location: "utility room", object: null, need: null, split: holdout64}
+  - {text: "move to the cellar", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout64}
+  - {text: "please go to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout64}
+  - {text: "head to the tool shed and after that the veranda", level: 1, steps: "nav tool shed, nav veranda", location: "tool shed", object: null, need: null, split: holdout64}
+  - {text: "go over to the compost heap", level: 1, steps: "nav compost heap", location: "compost heap", object: null, need: null, split: holdout64}
+  - {text: "get yourself to the laundry room", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout64}
+  - {text: "visit the attic and then the landing", level: 1, steps: "nav attic, nav landing", location: "attic", object: null, need: null, split: holdout64}
+  - {text: "roll over to the vegetable patch", level: 1, steps: "nav vegetable patch", location: "vegetable patch", object: null, need: null, split: holdout64}
+  - {text: "go out to the garden", level: 1, steps: "nav garden", location: "garden", object: null, need: null, split: holdout64}
+  - {text: "go to the workshop and bring me the chisel", level: 2, steps: "nav workshop, bring chisel", location: "workshop", object: "chisel", need: null, split: holdout64}
+  - {text: "grab the pruning shears from the shed", level: 2, steps: "nav shed, take pruning shears", location: "shed", object: "pruning shears", need: null, split: holdout64}
+  - {text: "find the spirit level in the garage", level: 2, steps: "nav garage, find spirit level", location: "garage", object: "spirit level", need: null, split: holdout64}
+  - {text: "fetch the trowel from the greenhouse", level: 2, steps: "nav greenhouse, bring trowel", location: "greenhouse", object: "trowel", need: null, split: holdout64}
+  - {text: "go to the garage and get the belt sander", level: 2, steps: "nav garage, take belt sander", location: "garage", object: "belt sander", need: null, split: holdout64}
+  - {text: "could you look for the wood glue in the workshop", level: 2, steps: "nav workshop, find wood glue", location: "workshop", object: "wood glue", need: null, split: holdout64}
+  - {text: "pick up the watering can from the patio", level: 2, steps: "nav patio, take watering can", location: "patio", object: "watering can", need: null, split: holdout64}
+  - {text: "head to the kitchen and bring me a flask", level: 2, steps: "nav kitchen, bring flask", location: "kitchen", object: "flask", need: null, split: holdout64}
+  - {text: "search the cellar for the seed trays", level: 2, steps: "nav cellar, find seed tray", location: "cellar", object: "seed tray", need: null, split: holdout64}
+  - {text: "go to the shed and fetch the hedge trimmer", level: 2, steps: "nav shed, bring hedge trimmer", location: "shed", object: "hedge trimmer", need: null, split: holdout64}
+  - {text: "get the sandpaper off the workbench", level: 2, steps: "nav workbench, take sandpaper", location: "workbench", object: "sandpaper", need: null, split: holdout64}
+  - {text: "bring me the mallet from the garage", level: 2, steps: "nav garage, bring mallet", location: "garage", object: "mallet", need: null, split: holdout64}
+  - {text: "locate the clamps in the workshop", level: 2, steps: "nav workshop, find clamp", location: "workshop", object: "clamp", need: null, split: holdout64}
+  - {text: "go to the greenhouse and grab the plant labels", level: 2, steps: "nav greenhouse, take plant label", location: "greenhouse", object: "plant label", need: null, split: holdout64}
+  - {text: "fetch the secateurs from the kitchen counter", level: 2, steps: "nav kitchen counter, bring secateurs", location: "kitchen counter", object: "secateurs", need: null, split: holdout64}
+  - {text: "bring me the block plane", level: 3, steps: "bring block plane", location: null, object: "block plane", need: null, split: holdout64}
+  - {text: "find my marking gauge", level: 3, steps: "find marking gauge", location: null, object: "marking gauge", need: null, split: holdout64}
+  - {text: "pick up the offcut", level: 3, steps: "take offcut", location: null, object: "offcut", need: null, split: holdout64}
+  - {text: "could you fetch the dovetail saw", level: 3, steps: "bring dovetail saw", location: null, object: "dovetail saw", need: null, split: holdout64}
+  - {text: "bring the bag of compost to the greenhouse", level: 3, steps: "bring bag of compost > greenhouse", location: null, object: "bag of compost", need: null, split: holdout64}
+  - {text: "hand me the countersink bit", level: 3, steps: "bring countersink bit", location: null, object: "countersink bit", need: null, split: holdout64}
+  - {text: "grab the dust mask", level: 3, steps: "take dust mask", location: null, object: "dust mask", need: null, split: holdout64}
+  - {text: "look for the allen keys", level: 3, steps: "find allen key", location: null, object: "allen key", need: null, split: holdout64}
+  - {text: "please bring the seed packets to the potting shed", level: 3, steps: "bring seed packet > potting shed", location: null, object: "seed packet", need: null, split: holdout64}
+  - {text: "give me the kneeling pad", level: 3, steps: "bring kneeling pad", location: null, object: "kneeling pad", need: null, split: holdout64}
+  - {text: "search for the router bits", level: 3, steps: "find router bit", location: null, object: "router bit", need: null, split: holdout64}
+  - {text: "deliver the pruning saw to the workshop", level: 3, steps: "bring pruning saw > workshop", location: null, object: "pruning saw", need: null, split: holdout64}
+  - {text: "pick up that bucket", level: 3, steps: "take bucket", location: null, object: "bucket", need: null, split: holdout64}
+  - {text: "fetch the twine, would you", level: 3, steps: "bring twine", location: null, object: "twine", need: null, split: holdout64}
+  - {text: "could you find the wood filler", level: 3, steps: "find wood filler", location: null, object: "wood filler", need: null, split: holdout64}
+  - {text: "I've been digging the beds all afternoon in the heat and my mouth is bone dry", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout64}
+  - {text: "I'm really thirsty after mowing the lawn", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout64}
+  - {text: "I skipped lunch to finish the shed roof and my stomach is rumbling", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout64}
+  - {text: "I'm starving", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout64}
+  - {text: "I'm just sitting down to breakfast", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout64}
+  - {text: "I've got a bowl of leek soup in front of me and nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout64}
+  - {text: "I want to cook a stew with the veg from the garden", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout64}
+  - {text: "the kettle's just boiled", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout64}
+  - {text: "I fancy making a pot of coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout64}
+  - {text: "I need to cut some lengths of twine for the beans", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout64}
+  - {text: "I want to jot down which seeds went in which row", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout64}
+  - {text: "I want to sketch out the layout for the new raised beds", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout64}
+  - {text: "I fancy reading in the deckchair for a while", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout64}
+  - {text: "I need to staple these receipts together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout64}
+  - {text: "I need to tape up this torn seed packet", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout64}
+  - {text: "I've just knocked a tin of wood stain over on the kitchen floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout64}
+  - {text: "my hands are caked in potting compost", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout64}
+  - {text: "I need to brush my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout64}
+  - {text: "I just got caught in a downpour and I'm dripping wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout64}
+  - {text: "I can barely keep my eyes open, it's been a long day in the garden", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout64}
+  - {text: "I mustn't oversleep tomorrow, the timber delivery comes at six", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout64}
+  - {text: "my fingers are going numb out here in the frost", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout64}
+  - {text: "I'm chilled to the bone", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout64}
+  - {text: "the power's gone off and I can't see a thing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout64}
+  - {text: "the grandchildren are bored stiff this afternoon", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout64}
+  - {text: "it's far too quiet out here, I want something to sing along to", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout64}
+  - {text: "the cup final kicks off in five minutes", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout64}
+  - {text: "I need to ring the timber yard about my order", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout64}
+  - {text: "I've got a stack of emails to answer", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout64}
+  - {text: "the handle on the shed door has come loose and the screw keeps dropping out", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout64}
+  - {text: "I need to repair the hinge on the garden gate", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout64}
+  - {text: "a couple of nails are sticking up out of the decking", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout64}
+  - {text: "I need to knock some nails into this fence panel", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout64}
+  - {text: "these fence posts need holes bored through them for the bolts", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout64}
+  - {text: "I want to drill some pilot holes", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout64}
+  - {text: "this plank is a good foot too long for the shelf", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout64}
+  - {text: "I need to saw this batten in half", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout64}
+  - {text: "I'm not sure how wide the gap for the new cupboard is", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout64}
+  - {text: "I've picked far too many runner beans to hold in my arms", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout64}
+  - {text: "the neighbours have just arrived and I need to hand round the refreshments", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout64}
+  - {text: "...", reject: EMPTY, split: holdout64}
+  - {text: "erm", reject: EMPTY, split: holdout64}
+  - {text: "the roses are looking lovely this year", reject: NONSENSE, split: holdout64}
+  - {text: "fjdkl qwop zzt", reject: NONSENSE, split: holdout64}
+  - {text: "deadhead the roses", reject: UNKNOWN_ACTION, split: holdout64}
+  - {text: "sharpen the chisels", reject: UNKNOWN_ACTION, split: holdout64}
+  - {text: "when did I last oil the lawnmower?", reject: QUESTION, split: holdout64}
+  - {text: "what's the best time to plant garlic?", reject: QUESTION, split: holdout64}
+  - {text: "don't go into the greenhouse", reject: NEGATION, split: holdout64}
+  - {text: "don't bring me the hammer", reject: NEGATION, split: holdout64}
+  - {text: "put the chisel back on the workbench", reject: OUT_OF_SCOPE, split: holdout64}
+  - {text: "take me to the greenhouse", reject: OUT_OF_SCOPE, split: holdout64}
+  - {text: "fetch me", reject: MISSING_TARGET, split: holdout64}
+  - {text: "head over to the", reject: MISSING_TARGET, split: holdout64}
+  - {text: "so what I was thinking is that once I have finished sanding the legs of the little oak side table I have been making for my daughter, and after the first coat of oil has gone on and had a chance to dry overnight, you could maybe go out to the shed and have a good rummage around for the old tin of beeswax that I am fairly sure is somewhere on the top shelf behind the paint pots", reject: TOO_LONG, split: holdout64}
+# holdout65: written blind, a household whose parents speak English as a second language, and their school-age children; 100 commands, 40 of them needs (about half only hinted).
+# First look with 1c1b3a7: L1 15/15, L2 15/15, L3 15/15, L4 37/40, rejections 14/15 (96/100); with ec8ac6b (the session's
+# start) the same: 96; with eb25b3a (a second round of situation sentences, adopted on the corpus alone) the same. Then read.
+  - {text: "go kitchen please", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout65}
+  - {text: "robot, you go now to the garage", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout65}
+  - {text: "go in the bedroom of the kids", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout65}
+  - {text: "first go to laundry room and after to the balcony", level: 1, steps: "nav laundry room, nav balcony", location: "laundry room", object: null, need: null, split: holdout65}
+  - {text: "hey robot, head over to the study", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout65}
+  - {text: "please you go to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout65}
+  - {text: "go up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout65}
+  - {text: "drive to the basement and then come in the kitchen", level: 1, steps: "nav basement, nav kitchen", location: "basement", object: null, need: null, split: holdout65}
+  - {text: "move to the entrance hall", level: 1, steps: "nav entrance hall", location: "entrance hall", object: null, need: null, split: holdout65}
+  - {text: "go by the sofa, please", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout65}
+  - {text: "go to the bathroom, then the bedroom, then the kitchen", level: 1, steps: "nav bathroom, nav bedroom, nav kitchen", location: "bathroom", object: null, need: null, split: holdout65}
+  - {text: "you must go to the pantry now", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout65}
+  - {text: "walk to the garden please", level: 1, steps: "nav garden", location: "garden", object: null, need: null, split: holdout65}
+  - {text: "could you roll over to the porch?", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout65}
+  - {text: "the living room, go there", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout65}
+  - {text: "go in kitchen and bring me the bread knife", level: 2, steps: "nav kitchen, bring bread knife", location: "kitchen", object: "bread knife", need: null, split: holdout65}
+  - {text: "from the fridge take the yogurt", level: 2, steps: "nav fridge, take yogurt", location: "fridge", object: "yogurt", need: null, split: holdout65}
+  - {text: "in the garage please find the bicycle pump", level: 2, steps: "nav garage, find bicycle pump", location: "garage", object: "bicycle pump", need: null, split: holdout65}
+  - {text: "go to the bathroom, bring the hairbrush", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout65}
+  - {text: "grab my hoodie from the bedroom", level: 2, steps: "nav bedroom, take hoodie", location: "bedroom", object: "hoodie", need: null, split: holdout65}
+  - {text: "look in the shed for the watering can", level: 2, steps: "nav shed, find watering can", location: "shed", object: "watering can", need: null, split: holdout65}
+  - {text: "go to the pantry and fetch a bag of rice", level: 2, steps: "nav pantry, bring bag of rice", location: "pantry", object: "bag of rice", need: null, split: holdout65}
+  - {text: "on the bookshelf search the dictionary", level: 2, steps: "nav bookshelf, find dictionary", location: "bookshelf", object: "dictionary", need: null, split: holdout65}
+  - {text: "take the pillow from my bed", level: 2, steps: "nav bed, take pillow", location: "bed", object: "pillow", need: null, split: holdout65}
+  - {text: "go to laundry room and bring the iron", level: 2, steps: "nav laundry room, bring iron", location: "laundry room", object: "iron", need: null, split: holdout65}
+  - {text: "from the living room bring me my phone please", level: 2, steps: "nav living room, bring phone", location: "living room", object: "phone", need: null, split: holdout65}
+  - {text: "go to the desk and pick up the calculator", level: 2, steps: "nav desk, take calculator", location: "desk", object: "calculator", need: null, split: holdout65}
+  - {text: "find the umbrella in the hallway", level: 2, steps: "nav hallway, find umbrella", location: "hallway", object: "umbrella", need: null, split: holdout65}
+  - {text: "go to the attic and bring down the old suitcase", level: 2, steps: "nav attic, bring suitcase", location: "attic", object: "suitcase", need: null, split: holdout65}
+  - {text: "take from the kitchen counter the lunchbox", level: 2, steps: "nav kitchen counter, take lunchbox", location: "kitchen counter", object: "lunchbox", need: null, split: holdout65}
+  - {text: "the blue blanket, bring me please", level: 3, steps: "bring blanket", location: null, object: "blanket", need: null, split: holdout65}
+  - {text: "give me one spoon", level: 3, steps: "bring spoon", location: null, object: "spoon", need: null, split: holdout65}
+  - {text: "please find for me my glasses", level: 3, steps: "find glasses", location: null, object: "glasses", need: null, split: holdout65}
+  - {text: "pick up the teddy bear", level: 3, steps: "take teddy bear", location: null, object: "teddy bear", need: null, split: holdout65}
+  - {text: "fetch my skateboard", level: 3, steps: "bring skateboard", location: null, object: "skateboard", need: null, split: holdout65}
+  - {text: "bring the laundry basket to the bathroom", level: 3, steps: "bring laundry basket > bathroom", location: null, object: "laundry basket", need: null, split: holdout65}
+  - {text: "bring the dirty plates to the kitchen", level: 3, steps: "bring plate > kitchen", location: null, object: "plate", need: null, split: holdout65}
+  - {text: "look for my wallet, I lose it again", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout65}
+  - {text: "grab the ladder", level: 3, steps: "take ladder", location: null, object: "ladder", need: null, split: holdout65}
+  - {text: "search my passport, is very important", level: 3, steps: "find passport", location: null, object: "passport", need: null, split: holdout65}
+  - {text: "hand me the salt", level: 3, steps: "bring salt", location: null, object: "salt", need: null, split: holdout65}
+  - {text: "get the vacuum cleaner", level: 3, steps: "take vacuum cleaner", location: null, object: "vacuum cleaner", need: null, split: holdout65}
+  - {text: "bring two apples for me", level: 3, steps: "bring apple", location: null, object: "apple", need: null, split: holdout65}
+  - {text: "can you find my pencil case", level: 3, steps: "find pencil case", location: null, object: "pencil case", need: null, split: holdout65}
+  - {text: "bring the parcel to the garage", level: 3, steps: "bring parcel > garage", location: null, object: "parcel", need: null, split: holdout65}
+  - {text: "I am thirsty very much", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout65}
+  - {text: "whole morning I drink nothing, my mouth is dry like sand", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout65}
+  - {text: "I am hungry, please something to eat", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout65}
+  - {text: "since lunch nothing in my stomach, it make noises", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout65}
+  - {text: "I want to have breakfast now", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout65}
+  - {text: "the soup is hot and ready but I have nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout65}
+  - {text: "I want to cook dinner for the family tonight", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout65}
+  - {text: "I want make tea for me and my husband", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout65}
+  - {text: "I have to cut out pictures for my school project", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout65}
+  - {text: "the price tag on my new shirt, I cannot pull it off", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout65}
+  - {text: "I need to write a shopping list", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout65}
+  - {text: "I have to sign this school paper today", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout65}
+  - {text: "I want to draw a dragon for my little brother", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout65}
+  - {text: "I would like to read something this evening", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout65}
+  - {text: "I need to staple my worksheets together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout65}
+  - {text: "the corner of my poster keeps peeling off the wall", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout65}
+  - {text: "oops, I spilled my drink everywhere", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout65}
+  - {text: "my hands are full of dirt after the gardening", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout65}
+  - {text: "I want to brush my teeth now", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout65}
+  - {text: "I come in from the rain and I am wet everywhere", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout65}
+  - {text: "I am so tired, I want a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout65}
+  - {text: "tomorrow I must wake up at five o'clock", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout65}
+  - {text: "I'm scared I'll oversleep tomorrow, the bus is at six", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout65}
+  - {text: "so cold I am, my feet are like ice", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout65}
+  - {text: "the heating is broken again and the whole house is freezing", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout65}
+  - {text: "it is too dark, I cannot see anything", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout65}
+  - {text: "the electricity is gone and everything is black", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout65}
+  - {text: "I want to play a game with my sister", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout65}
+  - {text: "it is so quiet in this house, I feel like dancing", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout65}
+  - {text: "my favourite show is starting in five minutes", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout65}
+  - {text: "I must phone my brother in Romania", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout65}
+  - {text: "I have to send an email to my boss", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout65}
+  - {text: "the door handle is loose and wobbling", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout65}
+  - {text: "I want hang the picture of grandma, must knock a nail in the wall", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout65}
+  - {text: "I must make holes in the wall for the new shelf", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout65}
+  - {text: "the wooden board is twenty centimetres too long, I must make it shorter", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout65}
+  - {text: "I need to know the size of the window for the new curtains", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout65}
+  - {text: "I have many things to bring upstairs and only two hands", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout65}
+  - {text: "the guests come soon, I need to serve them drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout65}
+  - {text: "our visitors are here and I want to offer everybody something", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout65}
+  - {text: "...", reject: EMPTY, split: holdout65}
+  - {text: "ehh, um, hmm", reject: EMPTY, split: holdout65}
+  - {text: "my son is very good in football", reject: NONSENSE, split: holdout65}
+  - {text: "blorp zanki fetu mozz", reject: NONSENSE, split: holdout65}
+  - {text: "please you iron my shirts", reject: UNKNOWN_ACTION, split: holdout65}
+  - {text: "wash the dishes for me", reject: UNKNOWN_ACTION, split: holdout65}
+  - {text: "where you put my keys?", reject: QUESTION, split: holdout65}
+  - {text: "is it raining outside?", reject: QUESTION, split: holdout65}
+  - {text: "no, do not bring me the coffee", reject: NEGATION, split: holdout65}
+  - {text: "never go in the garage", reject: NEGATION, split: holdout65}
+  - {text: "find my husband, he is somewhere outside", reject: OUT_OF_SCOPE, split: holdout65}
+  - {text: "put the milk back in the fridge", reject: OUT_OF_SCOPE, split: holdout65}
+  - {text: "go to the", reject: MISSING_TARGET, split: holdout65}
+  - {text: "fetch for me", reject: MISSING_TARGET, split: holdout65}
+  - {text: "ok so listen, today is very busy day, first my husband he call me from work and say the car is broken again, then the school of the kids send message that tomorrow is trip and they need lunch packed, and I still have to clean everything before my mother in law comes on Saturday, so please can you maybe help me with all of this somehow today", reject: TOO_LONG, split: holdout65}
