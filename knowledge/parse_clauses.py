@@ -358,11 +358,11 @@ class ClauseReader:
                 and not self._lexicon.relatives(verb_tok.lower_, "v")):  # "go to the bathroom then *bedroom*"
             return Clause(None, None, self._phrases.read(tokens[i:], label_at, vocabulary), negated=negated,
                           kind="command", span=span)
-        if listed is None and not said_as_verb and not negated and _leads_a_path(tokens, i, label_at):
-            said_as_verb = True  # "swing by the foyer": the tagger took "swing" for a noun
-        if (listed is None and not said_as_verb and not negated and self._lexicon is not None
-                and self._lexicon.relatives(verb_tok.lower_, "v") and _leads_a_path(tokens, i, label_at, label_ok=True)):
-            said_as_verb = True  # "Pop along to the study": a way of going, though "pop" is also a drink
+        # "swing by the foyer": the tagger took "swing" for a noun; "Pop along to the study": a way of
+        # going, though "pop" is also a drink (a label, but an English verb too)
+        a_verb_too = verb_tok.i in label_at and self._lexicon is not None and bool(self._lexicon.relatives(verb_tok.lower_, "v"))
+        if listed is None and not said_as_verb and not negated and _leads_a_path(tokens, i, label_at, label_ok=a_verb_too):
+            said_as_verb = True
         if (i == 0 and verb_tok.lower_ == "be" and verb_tok.dep_ == "ROOT" and len(tokens) > 2
                 and tokens[1].lower_ in rules.PLACE_PREPOSITIONS):
             said_as_verb = True  # "(I'd like you to) be in the dining room": be there

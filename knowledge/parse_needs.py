@@ -392,13 +392,14 @@ class NeedReader:
         if action is None:
             return None
         verb, phrase = action
-        phrase = _with_antecedent(span, phrase)
+        instrument = len(phrase.split()) > 2 and phrase.split()[-1] == "with"  # a tool wanted: "eat it with"
+        if instrument:
+            phrase = _with_antecedent(span, phrase)
         readings = [phrase]
         # "work out", "hand out" mean more than the verb; a light verb alone means nothing ("get
         # the price tag off this jumper" is no "get something", hunger)
         # nor does the verb alone when the tool for doing it to a thing is wanted ("nothing to eat
         # the broth with" is a spoon for soup, though "eat" is hunger's)
-        instrument = len(phrase.split()) > 2 and phrase.split()[-1] == "with"
         if (not any(c.dep_ == "prt" for c in verb.children) and verb.lemma_.lower() not in LIGHT_VERBS
                 and not instrument):
             readings += [f"{verb.lemma_.lower()} something", verb.lemma_.lower()]
@@ -454,11 +455,10 @@ class NeedReader:
         clause than every no-need statement (``score`` is the nearest's similarity)."""
         if score < SUPPORTED_SITUATION_SIMILARITY or self._prototypes is None:
             return False
-        readings = self._situation_readings(span)  # (their vectors are cached by now)
-        if readings is None:
+        sims = self._prototype_similarities(span)  # (the readings' vectors are cached by now)
+        if sims is None:
             return False
         prototypes = self._prototypes
-        sims = (prototypes.matrix @ self._knowledge.embed(readings).T).max(axis=1)
         own = np.sort(sims[prototypes.owner == prototypes.needs.index(need)])[::-1]
         return len(own) >= SUPPORTING_SITUATIONS and float(own[SUPPORTING_SITUATIONS - 1]) > no_need
 
@@ -475,19 +475,26 @@ class NeedReader:
 
     def _situation_scores(self, span: Span) -> list[tuple[str, float, float]] | None:
         """(need, best similarity, best no-need similarity) per need, best first."""
+        sims = self._prototype_similarities(span)
+        if sims is None:
+            return None
+        per_need = np.full(len(self._prototypes.needs), -1.0, dtype=np.float32)
+        np.maximum.at(per_need, self._prototypes.owner, sims)
+        no_need = float(per_need[-1])
+        order = np.argsort(-per_need[:-1], kind="stable")
+        _log.debug("situation %r: %s %.3f, no-need %.3f", span.text, self._prototypes.needs[order[0]],
+                   per_need[order[0]], no_need)
+        return [(self._prototypes.needs[i], float(per_need[i]), no_need) for i in order]
+
+    def _prototype_similarities(self, span: Span) -> np.ndarray | None:
+        """Each situation sentence's best similarity to the clause's readings; None without
+        prototypes or readings."""
         if self._prototypes is None:
             return None
         readings = self._situation_readings(span)
         if readings is None:
             return None
-        sims = (self._prototypes.matrix @ self._knowledge.embed(readings).T).max(axis=1)
-        per_need = np.full(len(self._prototypes.needs), -1.0, dtype=np.float32)
-        np.maximum.at(per_need, self._prototypes.owner, sims)
-        no_need = float(per_need[-1])
-        order = np.argsort(-per_need[:-1], kind="stable")
-        _log.debug("situation %r: %s %.3f, no-need %.3f", readings, self._prototypes.needs[order[0]],
-                   per_need[order[0]], no_need)
-        return [(self._prototypes.needs[i], float(per_need[i]), no_need) for i in order]
+        return (self._prototypes.matrix @ self._knowledge.embed(readings).T).max(axis=1)
 
     def _situation_readings(self, span: Span) -> list[str] | None:
         """The clause as said, and with any drink named in it read as "liquid" ("I spilled the
@@ -555,12 +562,12 @@ def _with_antecedent(span: Span, phrase: str) -> str:
     """A wanted tool's action with "it"/"them" put as the thing an earlier clause named: "the
     soup's in the bowls but the children have nothing to eat *it* with" wants something to eat
     soup with (as said, "eat it with" is nearest a game's). The subject of the clause before comes
-    first, then its object ("I've baked a cake and need something to cut it with"). Only for a
-    tool: what a tool is for depends on what it is used on, where "I need to take them through" is
-    serving whatever "them" is."""
+    first, then its object ("I've baked a cake and need something to cut it with"). Called only
+    for a tool: what a tool is for depends on what it is used on, where "I need to take them
+    through" is serving whatever "them" is."""
     words = phrase.split()
     at = next((k for k, w in enumerate(words) if w in {"it", "them"}), None)
-    if at is None or span.start == 0 or words[-1] != "with":
+    if at is None or span.start == 0:
         return phrase
     before = [t for t in span.doc[: span.start] if t.pos_ == "NOUN" and t.lemma_.lower() not in rejections.PEOPLE]
     for deps in ({"nsubj", "nsubjpass"}, {"dobj"}):

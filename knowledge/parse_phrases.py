@@ -187,15 +187,21 @@ class PhraseReader:
             lexicon.relatives(word[:k], "n") and lexicon.relatives(word[k:], "n") for k in range(3, len(word) - 2))
 
     def _adverbial(self, tokens: Sequence[Token], label_at: dict[int, Span]) -> frozenset[int]:
-        """Words that end no name, having no WordNet noun: said of the verb though tagged a noun
-        ("get to the utility room *pronto*"), or a participle after the thing ("I'd like my wallet
-        *brought* to the hallway"; but "the chess *set*")."""
+        """Words that end no name: a noun of time said of the verb ("bring me the paper *tonight*"),
+        or, having no WordNet noun, a word said of the verb though tagged a noun ("get to the
+        utility room *pronto*") or a participle after the thing ("I'd like my wallet *brought* to
+        the hallway"; but "the chess *set*")."""
         if self._lexicon is None:
             return frozenset()
-        return frozenset(t.i for t in tokens if t.i not in label_at and (
-            (t.dep_ == "npadvmod" and t.head.pos_ in {"VERB", "AUX"} and t.lower_ in _DAYS_AND_TIMES)
-            or (not self._lexicon.relatives(t.lower_, "n") and (
-                (t.dep_ == "npadvmod" and t.head.pos_ in {"VERB", "AUX"}) or (t.pos_ == "VERB" and t.tag_ in {"VBN", "VBD"})))))
+        lexicon = self._lexicon
+
+        def adverbial(t: Token) -> bool:
+            of_the_verb = t.dep_ == "npadvmod" and t.head.pos_ in {"VERB", "AUX"}
+            if of_the_verb and t.lower_ in _DAYS_AND_TIMES:
+                return True
+            return not lexicon.relatives(t.lower_, "n") and (of_the_verb or (t.pos_ == "VERB" and t.tag_ in {"VBN", "VBD"}))
+
+        return frozenset(t.i for t in tokens if t.i not in label_at and adverbial(t))
 
     def read(self, tokens: Sequence[Token], label_at: dict[int, Span], vocabulary: Vocabulary) -> list[Phrase]:
         nounish = self._nounish(tokens, label_at)

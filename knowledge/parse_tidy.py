@@ -172,14 +172,14 @@ _ADDRESS_BETWEEN_COMMAS = re.compile(r",\s*(?:dear|love|mate|darling|sweetie|pet
                                      r"ma'am|dude|bro)\s*,", re.IGNORECASE)
 # "I could do with a coffee": a want said as an idiom.
 _COULD_DO_WITH = re.compile(r"\b(i|we) could (?:really |definitely |so |just |certainly )?(?:do with|go for)", re.IGNORECASE)
-# "I'll have a banana": a want said as an order, which keeps its "will" (an order of food names
-# the thing to bring, where "I want a banana" says the speaker is hungry).
 # "I'm bored and fancy a game": the tagger takes a "fancy" without its subject for an adjective
 # ("fancy/JJ getting/NN"); "would like", the same want, it tags as one.
 _AND_FANCY = re.compile(r"\b(and|but|so|,) fancy\b", re.IGNORECASE)
 # "help me walk to the bathroom" asks errand to guide the speaker, as "take me to" does.
 _HELP_ME_WALK = re.compile(r"\bhelp me (?:to )?(?:walk|get|go|hobble|limp|climb|move|make my way)\s+"
                            r"(?=(?:to|into|up|down|over|across|out|back|along)\b)", re.IGNORECASE)
+# "I'll have a banana": a want said as an order, which keeps its "will" (an order of food names
+# the thing to bring, where "I want a banana" says the speaker is hungry).
 _WILL_HAVE = re.compile(r"\b(i|we)(?: will|'ll) have(?! to\b)", re.IGNORECASE)
 # "too dark in here", "way too cold": a state said without its subject.
 _DEGREE_FIRST = re.compile(r"^((?:(?:way|far|much|a bit|bit|a little) )?too \w+)", re.IGNORECASE)
@@ -236,7 +236,8 @@ def strip_polite(text: str) -> str:
     body = _WHEN_LAST.sub("", _WHEN_FIRST.sub("", _READY_FIRST.sub("", body)))
     body = _HELP_ME_WALK.sub("take me ", _WHERE_TO_GO.sub(r"go to \1", body))
     body = _LET_ME.sub("I want to ", _START_AT.sub("go to ", _SPEAKER_HERE.sub("", body)))
-    body = _ADDRESS_BETWEEN_COMMAS.sub(",", _WILL_HAVE.sub(r"\1 will need", _COULD_DO_WITH.sub(r"\1 need", _AND_FANCY.sub(r"\1 would like", body))))
+    body = _COULD_DO_WITH.sub(r"\1 need", _AND_FANCY.sub(r"\1 would like", body))
+    body = _ADDRESS_BETWEEN_COMMAS.sub(",", _WILL_HAVE.sub(r"\1 will need", body))
     body = _DEGREE_FIRST.sub(r"it's \1", _NO_SUBJECT_WANT.sub(r"I \1 to", _CAN_WITHOUT_YOU.sub("", body)))
     body = _WANT_AFTER_COMMA.sub(r"I \1 ", body)
     body = _YOU_BEFORE_VERB.sub(r"\1", _PLACE_THEN_GO.sub(r"go \1", _ME_FOR_I.sub(r"I \1", body)))

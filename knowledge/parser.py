@@ -345,14 +345,21 @@ class CommandParser:
         return Clause("bring", VerbClass.BRING, phrases, span=span)
 
 
-def _does_something_to(phrase: Phrase, span: Span | None) -> bool:
-    """Whether a verb read as going has a thing for its direct object, no place: "change the
-    sheets", "walk the puppy round the block" act on something ("visit the scullery", "enter the
-    study" name where to go)."""
-    if span is None or phrase.prep is not None or phrase.role != "thing" or phrase.kind in PLACE_KINDS or phrase.place_like:
+def _acts_on_a_thing(clause: Clause, verbs: VerbClassifier) -> bool:
+    """Whether a verb read as going acts on what follows it: an animal it is done to ("walk the dog
+    round the block", "walk the puppy ..." tagged a compound), or a thing, no place, as the direct
+    object of a verb read as going only by its embedding ("change the sheets"; but "visit the
+    greenhouse", "enter the study" name where to go)."""
+    span = clause.span
+    if span is None:
         return False
-    head = span.doc[phrase.end - 1]
-    return head.dep_ == "dobj" or any(t.dep_ == "dobj" for t in span.doc[phrase.start : phrase.end])
+    if any(t.dep_ == "dobj" and t.lower_ in rejections.ANIMALS for t in span):
+        return True
+    first = clause.phrases[0] if clause.phrases else None
+    if (first is None or first.prep is not None or first.role != "thing" or first.kind in PLACE_KINDS or first.place_like
+            or not any(t.dep_ == "dobj" for t in span.doc[first.start : first.end])):
+        return False
+    return verbs.listed(clause.verb or "") is None or any(w in rejections.ANIMALS for w in first.text.split())
 
 
 def _a_bare_name(phrase: Phrase, span: Span) -> bool:
@@ -379,13 +386,8 @@ def _check_command(clause: Clause, lexicon: Lexicon, verbs: VerbClassifier) -> C
         return rejections.out_of_scope(f"'{clause.span.text}' ({rejections.gerund(verb)})"
                                        if clause.span is not None else verb)
     cannot = clause.verb_class is VerbClass.CANNOT or (clause.verb_class is None and clause.verb is not None)
-    if clause.verb_class is VerbClass.NAVIGATE and clause.span is not None and any(
-            t.dep_ == "dobj" and t.lower_ in rejections.ANIMALS for t in clause.span):
-        cannot = True  # "walk the dog round the block": not a way to go somewhere
-    if (clause.verb_class is VerbClass.NAVIGATE and clause.phrases and _does_something_to(clause.phrases[0], clause.span)
-            and (verbs.listed(clause.verb or "") is None
-                 or any(w in rejections.ANIMALS for w in clause.phrases[0].text.split()))):
-        cannot = True  # "change the sheets": a verb near "move" by embedding, done to a thing ("visit the greenhouse" goes)
+    if clause.verb_class is VerbClass.NAVIGATE and _acts_on_a_thing(clause, verbs):
+        cannot = True  # "walk the dog round the block", "change the sheets": not a way to go somewhere
     people = [p.text for k, p in enumerate(clause.phrases) if p.role == "person" and p.text not in rejections.ANIMALS
               and not _after_its_thing(clause.phrases, k)]
     if cannot and clause.span is not None:  # "tell the kids their tea is ready"
