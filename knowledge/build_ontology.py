@@ -7,7 +7,8 @@
 ``need_prototypes.npz`` holds the embedded situation sentences of the needs (``situations`` in
 the table; ``need`` = the need's name) and the table's ``statements`` (``need`` = ""), the
 negative prototypes, so that the parser compares a statement with them without encoding
-hundreds of sentences at load.
+hundreds of sentences at load; and the need classifier fitted to them (``classifier_needs``,
+``classifier_weights``, ``classifier_bias``: ``knowledge.need_classifier``).
 
 Deterministic: the same table gives byte-identical files. The OWL file is what errand reads at
 run time; the table is only its readable source.
@@ -41,6 +42,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from knowledge import need_classifier
 from knowledge.ontology import (
     ONTOLOGY_FILE,
     ONTOLOGY_IRI,
@@ -308,14 +310,23 @@ def vectors_npz(texts: list[str], vectors: np.ndarray, extra: dict[str, np.ndarr
     return buffer.getvalue()
 
 
+# Arrays compared with a tolerance by --check: the vectors, and the classifier fitted to them,
+# whose weights (of magnitude up to about 10) move with a last-bit change of its inputs.
+_TOLERANCES = {"vectors": 1e-5, "classifier_weights": 1e-2, "classifier_bias": 1e-2}
+
+
 def build(source: Path, out_dir: Path) -> tuple[Path, Path, Path]:
     classes = read_source(source)
     owl_bytes = build_owl(classes)
     texts = label_texts(classes)
     npz_bytes = vectors_npz(texts, compute_vectors(texts))
     sentences, owners = prototype_rows(classes, read_statements(source))
-    prototypes_bytes = vectors_npz(sentences, compute_vectors(sentences),
-                                   {"needs": np.array(owners, dtype=np.str_)})
+    sentence_vectors = compute_vectors(sentences)
+    classifier_needs, weights, bias = need_classifier.train(sentence_vectors, owners)
+    prototypes_bytes = vectors_npz(sentences, sentence_vectors,
+                                   {"needs": np.array(owners, dtype=np.str_),
+                                    "classifier_needs": np.array(classifier_needs, dtype=np.str_),
+                                    "classifier_weights": weights, "classifier_bias": bias})
     owl_path, npz_path = out_dir / ONTOLOGY_FILE, out_dir / VECTORS_FILE
     prototypes_path = out_dir / PROTOTYPES_FILE
     for path, payload in ((owl_path, owl_bytes), (npz_path, npz_bytes), (prototypes_path, prototypes_bytes)):
@@ -340,7 +351,7 @@ def main(argv: list[str] | None = None) -> int:
                 if owl_path.read_bytes() != (args.out_dir / ONTOLOGY_FILE).read_bytes():
                     stale.append(ONTOLOGY_FILE)
                 # BLAS may round the last bit differently with another thread count: compare
-                # the vectors with a tolerance, the texts exactly.
+                # the vectors (and the classifier fitted to them) with a tolerance, the texts exactly.
                 for fresh_path, name in ((npz_path, VECTORS_FILE), (prototypes_path, PROTOTYPES_FILE)):
                     shipped_path = args.out_dir / name
                     if not shipped_path.is_file():
@@ -348,8 +359,9 @@ def main(argv: list[str] | None = None) -> int:
                         continue
                     with np.load(fresh_path) as fresh, np.load(shipped_path) as shipped:
                         if set(fresh.files) != set(shipped.files) or any(
-                            list(fresh[k]) != list(shipped[k]) for k in fresh.files if k != "vectors"
-                        ) or not np.allclose(fresh["vectors"], shipped["vectors"], atol=1e-5):
+                            list(fresh[k]) != list(shipped[k]) for k in fresh.files if k not in _TOLERANCES
+                        ) or not all(np.allclose(fresh[k], shipped[k], atol=atol)
+                                     for k, atol in _TOLERANCES.items() if k in fresh.files):
                             stale.append(name)
             if stale:
                 print(f"out of date: {', '.join(stale)}; run python -m knowledge.build_ontology", file=sys.stderr)

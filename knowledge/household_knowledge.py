@@ -7,6 +7,7 @@ Implements ``executive.protocols.Knowledge`` with plain Python types in and out.
     knowledge.room_distribution("glass")            # {"kitchen": 0.4, ...} over every room type
     knowledge.objects_for_need("thirst")            # [("water_bottle", 1.0), ("glass", 0.98), ...]
     texts, needs, vectors = knowledge.need_prototypes()   # situation sentences per need ("" = no need)
+    knowledge.need_classifier().probabilities(vectors)    # a softmax regression trained on them
 
 Loading reads the OWL file and the precomputed label vectors only; the MiniLM encoder is loaded
 the first time a phrase that is not a label must be embedded.
@@ -26,6 +27,7 @@ import numpy as np
 from executive.messages import Grounding, RoomLabel
 from knowledge import inference
 from knowledge.embeddings import EMBEDDING_DIM, CachedEmbedder, MiniLMEncoder
+from knowledge.need_classifier import NeedClassifier
 from knowledge.ontology import (
     KINDS,
     PROTOTYPES_FILE,
@@ -57,6 +59,7 @@ class HouseholdKnowledge:
         encoder_factory: Callable[[], MiniLMEncoder] = MiniLMEncoder.load,
         grounding_threshold: float = GROUNDING_THRESHOLD,
         need_prototypes: tuple[Sequence[str], Sequence[str], np.ndarray] | None = None,
+        need_classifier: NeedClassifier | None = None,
     ) -> None:
         if label_vectors.shape != (len(label_texts), EMBEDDING_DIM):
             raise ValueError(
@@ -89,6 +92,7 @@ class HouseholdKnowledge:
         self._class_kind = np.asarray([KINDS.index(ontology.classes[n].kind) for n in class_names])
         self._resolve_cache: OrderedDict[tuple[str, tuple[str, ...] | None], Grounding] = OrderedDict()
         self._prototypes = _check_prototypes(need_prototypes, ontology)
+        self._classifier = _check_classifier(need_classifier, ontology)
 
     # -- construction -------------------------------------------------------------------------
 
@@ -101,7 +105,7 @@ class HouseholdKnowledge:
             ontology = load_ontology()
             texts, vectors = load_label_vectors()
             _INSTANCE = cls(ontology=ontology, label_texts=texts, label_vectors=vectors,
-                            need_prototypes=load_need_prototypes())
+                            need_prototypes=load_need_prototypes(), need_classifier=load_need_classifier())
             _log.debug("household knowledge loaded in %.3f s", time.perf_counter() - started)
         return _INSTANCE
 
@@ -149,6 +153,11 @@ class HouseholdKnowledge:
         texts += [clean(s) or s for s in sentences]
         if texts:
             self._embedder.embed(list(dict.fromkeys(texts)))
+
+    def need_classifier(self) -> NeedClassifier | None:
+        """The classifier of statements into needs trained on the situation sentences, or None
+        when none was shipped."""
+        return self._classifier
 
     def need_prototypes(self) -> tuple[list[str], list[str], np.ndarray]:
         """Situation sentences of the needs, the need each describes ("" for a sentence that
@@ -271,6 +280,26 @@ def _check_prototypes(
         raise ValueError(f"need prototypes name needs the ontology does not have: {unknown}")
     vectors.setflags(write=False)
     return texts, needs, vectors
+
+
+def _check_classifier(classifier: NeedClassifier | None, ontology: Ontology) -> NeedClassifier | None:
+    if classifier is not None:
+        unknown = sorted({n for n in classifier.needs if n and (n not in ontology.classes or ontology.classes[n].kind != "need")})
+        if unknown:
+            raise ValueError(f"the need classifier names needs the ontology does not have: {unknown}")
+    return classifier
+
+
+def load_need_classifier(path: Path | None = None) -> NeedClassifier | None:
+    """The need classifier shipped beside the situation sentences, or None when not shipped
+    (a table built before it had one)."""
+    source = path if path is not None else Path(str(importlib.resources.files("knowledge").joinpath(PROTOTYPES_FILE)))
+    if not source.is_file():
+        return None
+    with np.load(source, allow_pickle=False) as data:
+        if "classifier_weights" not in data.files:
+            return None
+        return NeedClassifier([str(n) for n in data["classifier_needs"]], data["classifier_weights"], data["classifier_bias"])
 
 
 def load_need_prototypes(path: Path | None = None) -> tuple[list[str], list[str], np.ndarray] | None:

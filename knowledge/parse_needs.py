@@ -48,6 +48,7 @@ from knowledge import parse_need_grammar as grammar
 from knowledge import rejections
 from knowledge.lexicon import Lexicon
 from knowledge.parse_grounding import Grounder
+from knowledge.need_classifier import NeedClassifier
 
 _log = logging.getLogger(__name__)
 
@@ -57,6 +58,11 @@ NEED_SIMILARITY = 0.5
 # Calibrated on the dev split: situations score 0.5-1.0 with margins 0.2-0.8; small talk scores
 # up to 0.5 with margins up to 0.2 (bench/bench_language.py). With 747 situation sentences the
 # threshold is 0.53: over the read splits 0.50 let one more remark through, 0.56 lost a need.
+# Weight of the need classifier's probability (``knowledge.need_classifier``) beside the nearest
+# situation sentence's similarity when needs are ranked: the similarity still gates a need (the
+# thresholds below); the classifier only reorders. 0.15, 0.3 and 0.5 gave the same gain on the
+# benchmark (+12..13 L4, +1..3 rejections over the similarity alone).
+CLASSIFIER_WEIGHT = 0.3
 SITUATION_SIMILARITY = 0.53
 SITUATION_MARGIN = 0.15
 # Very like a need's situation, it may beat a no-need statement on the same topic by less: "the
@@ -124,6 +130,8 @@ _SPREAD = re.compile(r"\b(?:all over|everywhere|all down|across the|(?:knock|kno
 # A wanted action's need gives way to a need whose labels open with the same verb (or one of its
 # WordNet relatives) when the whole phrase is at least this similar to it and nearer than to the
 # need found: "cut this plank in two" is sawing (0.6) rather than cutting.
+_MEALS = frozenset("breakfast brunch lunch lunchtime dinner tea teatime supper".split())
+_TIME_PREPOSITIONS = frozenset("since after before till until".split())
 SPECIALISED_SIMILARITY = 0.44
 SPECIALISED_MARGIN = 0.01
 
@@ -474,27 +482,44 @@ class NeedReader:
         return (_said(span), need, round(score, 4)) if plainly else None
 
     def _situation_scores(self, span: Span) -> list[tuple[str, float, float]] | None:
-        """(need, best similarity, best no-need similarity) per need, best first."""
-        sims = self._prototype_similarities(span)
-        if sims is None:
+        """(need, best similarity, best no-need similarity) per need, best first: ranked by the
+        similarity plus CLASSIFIER_WEIGHT times the need classifier's probability."""
+        vectors = self._reading_vectors(span)
+        if vectors is None:
             return None
-        per_need = np.full(len(self._prototypes.needs), -1.0, dtype=np.float32)
-        np.maximum.at(per_need, self._prototypes.owner, sims)
+        prototypes = self._prototypes
+        per_need = np.full(len(prototypes.needs), -1.0, dtype=np.float32)
+        np.maximum.at(per_need, prototypes.owner, prototypes.similarities(vectors))
         no_need = float(per_need[-1])
-        order = np.argsort(-per_need[:-1], kind="stable")
-        _log.debug("situation %r: %s %.3f, no-need %.3f", span.text, self._prototypes.needs[order[0]],
-                   per_need[order[0]], no_need)
-        return [(self._prototypes.needs[i], float(per_need[i]), no_need) for i in order]
+        rank = per_need[:-1] + CLASSIFIER_WEIGHT * prototypes.need_probabilities(self._classified_vectors(span, vectors))
+        order = np.argsort(-rank, kind="stable")
+        _log.debug("situation %r: %s %.3f (rank %.3f), no-need %.3f", span.text, prototypes.needs[order[0]],
+                   per_need[order[0]], rank[order[0]], no_need)
+        return [(prototypes.needs[i], float(per_need[i]), no_need) for i in order]
 
     def _prototype_similarities(self, span: Span) -> np.ndarray | None:
         """Each situation sentence's best similarity to the clause's readings; None without
         prototypes or readings."""
+        vectors = self._reading_vectors(span)
+        return None if vectors is None else self._prototypes.similarities(vectors)
+
+    def _classified_vectors(self, span: Span, vectors: np.ndarray) -> np.ndarray:
+        """What the need classifier reads: the readings' ``vectors``, or, when a meal names a
+        time ("haven't eaten a thing *since breakfast*"), the clause without it. The classifier
+        weighs the word "breakfast" for its need, one sentence alone does not (hunger has
+        "he hasn't eaten since breakfast")."""
+        times = [t for t in span if t.lemma_.lower() in _MEALS and t.dep_ == "pobj" and t.head.lower_ in _TIME_PREPOSITIONS]
+        if not times:
+            return vectors
+        dropped = {i: "" for t in times for i in [t.head.i, *(d.i for d in t.subtree)]}
+        return self._knowledge.embed([_edited(span, dropped)])
+
+    def _reading_vectors(self, span: Span) -> np.ndarray | None:
+        """The vectors of the clause's situation readings; None without prototypes or readings."""
         if self._prototypes is None:
             return None
         readings = self._situation_readings(span)
-        if readings is None:
-            return None
-        return (self._prototypes.matrix @ self._knowledge.embed(readings).T).max(axis=1)
+        return None if readings is None else self._knowledge.embed(readings)
 
     def _situation_readings(self, span: Span) -> list[str] | None:
         """The clause as said, and with any drink named in it read as "liquid" ("I spilled the
@@ -579,9 +604,10 @@ def _with_antecedent(span: Span, phrase: str) -> str:
 
 class _Prototypes:
     """The need situation sentences as a matrix: row i describes need ``needs[owner[i]]``, or no
-    need when ``negative[i]``."""
+    need when ``negative[i]``; and the need classifier trained on them, when there is one."""
 
-    def __init__(self, texts: list[str], owners: list[str], vectors: np.ndarray) -> None:
+    def __init__(self, texts: list[str], owners: list[str], vectors: np.ndarray,
+                 classifier: NeedClassifier | None = None) -> None:
         self.needs = sorted({n for n in owners if n})
         index = {n: i for i, n in enumerate(self.needs)}
         self.negative = np.asarray([not n for n in owners], dtype=bool)
@@ -592,6 +618,22 @@ class _Prototypes:
         self.owner = np.where(keep, self.owner, len(self.needs))
         self.needs = [*self.needs, ""]
         self.texts = texts
+        self._classifier = classifier
+        # the classifier's column of each need of ``needs[:-1]`` (it may order them otherwise)
+        self._columns = None if classifier is None else np.asarray(
+            [classifier.needs.index(n) if n in classifier.needs else -1 for n in self.needs[:-1]])
+
+    def similarities(self, vectors: np.ndarray) -> np.ndarray:
+        """Each sentence's best similarity to any of ``vectors``."""
+        return (self.matrix @ vectors.T).max(axis=1)
+
+    def need_probabilities(self, vectors: np.ndarray) -> np.ndarray:
+        """The classifier's probability of each need of ``needs[:-1]``, the best over
+        ``vectors``; zeros without a classifier."""
+        if self._classifier is None:
+            return np.zeros(len(self.needs) - 1, dtype=np.float32)
+        best = self._classifier.probabilities(vectors).max(axis=0)
+        return np.where(self._columns >= 0, best[self._columns], 0.0).astype(np.float32)
 
     @classmethod
     def of(cls, knowledge: Knowledge) -> _Prototypes | None:
@@ -601,4 +643,6 @@ class _Prototypes:
         texts, owners, vectors = source()
         if not any(owners):
             return None
-        return cls(list(texts), list(owners), np.asarray(vectors, dtype=np.float32))
+        classifier = getattr(knowledge, "need_classifier", None)
+        return cls(list(texts), list(owners), np.asarray(vectors, dtype=np.float32),
+                   classifier() if classifier is not None else None)
