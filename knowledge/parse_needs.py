@@ -124,14 +124,15 @@ _FOOD_WORDS = frozenset({"food", "foodstuff", "food product", "dish", "dairy pro
                          "pasta", "grain", "sweetener", "preserve", "conserve", "dessert", "vegetable", "edible fruit"})
 # Said of a substance, where it went: "the baby flung her porridge all over the floor", "there's
 # red wine on the rug" - spread about, whatever the substance is for.
-_SPREAD = re.compile(r"\b(?:all over|everywhere|all down|across the|(?:knock|knocked|tip|tipped) over"
+# A meal after one of these names a time, not the meal wanted ("since breakfast": _classified_vectors).
+_MEALS = frozenset("breakfast brunch lunch lunchtime dinner tea teatime supper".split())
+_TIME_PREPOSITIONS = frozenset("since after before till until".split())
+_SPREAD = re.compile(r"\b(?:all over|everywhere|all down|across the|(?:knock|knocked|tip|tipped)(?: \w+){0,3}? over"
                      r"|over the (?:floor|carpet|rug|table|tablecloth|sofa|couch|counter|worktop|bed)"
                      r"|on the (?:floor|carpet|rug|tablecloth|sofa|couch|bed|cushions?))\b")
 # A wanted action's need gives way to a need whose labels open with the same verb (or one of its
 # WordNet relatives) when the whole phrase is at least this similar to it and nearer than to the
 # need found: "cut this plank in two" is sawing (0.6) rather than cutting.
-_MEALS = frozenset("breakfast brunch lunch lunchtime dinner tea teatime supper".split())
-_TIME_PREPOSITIONS = frozenset("since after before till until".split())
 SPECIALISED_SIMILARITY = 0.44
 SPECIALISED_MARGIN = 0.01
 

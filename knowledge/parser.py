@@ -31,7 +31,7 @@ from collections.abc import Iterable, Mapping
 
 import knowledge.spacy_support  # noqa: F401  (before spaCy: it keeps torch out)
 import spacy
-from spacy.tokens import Doc, Span
+from spacy.tokens import Doc, Span, Token
 
 from executive.errors import CommandError
 from executive.protocols import Knowledge
@@ -311,13 +311,18 @@ class CommandParser:
         return self._eaten
 
     def _want_as_command(self, clause: Clause, need_spans: list[Span], vocabulary: Vocabulary) -> Clause | None:
-        """'I want an apple', 'I need the scissors from the office' are requests to bring."""
+        """'I want an apple', 'I need the scissors from the office' are requests to bring; so is
+        a want of someone the speaker looks after ("Mr Patel needs his zimmer frame", "she wants
+        her cardigan from the wardrobe"): the robot brings it to the speaker."""
         span = clause.span
         if span is None:
             return None
         want = next((t for t in span if rules.wants(t) and t.pos_ == "VERB"), None)
-        if want is None or not any(c.dep_ == "nsubj" and c.lower_ in {"i", "we"} for c in want.children):
+        subject = next((c for c in want.children if c.dep_ == "nsubj"), None) if want is not None else None
+        if subject is None or not _a_wanter(subject):
             return None  # (not "I have to ring my mum to *wish* her a happy birthday")
+        if subject.lower_ not in {"i", "we"} and (want.tag_ not in {"VBP", "VBZ"} or any(c.dep_ == "neg" for c in want.children)):
+            return None  # another's want that is not now: "he wanted his tea at six"
         after = span.doc[want.i + 1 : span.end]
         if len(after) > 2 and after[0].lower_ == "you":  # "I need you in the office": go there
             places = [p for p in self._clauses.phrases(list(after[1:]), vocabulary.label_at(span.doc), vocabulary)
@@ -343,6 +348,14 @@ class CommandParser:
         if kin is not None and kin != head.text.split()[-1]:  # a "walking stick" is a stick, no sticking
             return None  # "I fancy a kip" (kip -> sleep)
         return Clause("bring", VerbClass.BRING, phrases, span=span)
+
+
+def _a_wanter(subject: Token) -> bool:
+    """Whether the subject of a want is one the robot serves: the speaker, or a person of the
+    household (a pronoun, a word for a person, or a name)."""
+    word = subject.lower_
+    return (word in {"i", "we", "he", "she", "they"} or subject.lemma_.lower() in rejections.PEOPLE
+            or subject.tag_ == "NNP")
 
 
 def _acts_on_a_thing(clause: Clause, verbs: VerbClassifier) -> bool:

@@ -781,3 +781,22 @@ def test_how_things_are_after_a_step_and_getting_oneself_somewhere(parser: Comma
 )
 def test_emotion_pauses_and_englishes_of_the_world(parser: CommandParser, command: str, steps: list[str]) -> None:
     assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("Mr Patel needs his mug", [s.format("mug") for s in FETCH]),
+        ("my son wants the cup from the office", ["navigate:office"] + [s.format("cup") for s in FETCH]),
+        ("she needs her thick mug", [s.format("mug") for s in FETCH]),  # "thick" describes this one
+    ],
+)
+def test_the_want_of_someone_the_speaker_looks_after_is_brought(parser: CommandParser, command: str,
+                                                               steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize("command", ["he wanted his mug at six", "the cup wants the mug"])
+def test_a_want_gone_by_or_of_no_person_is_no_request(parser: CommandParser, command: str) -> None:
+    with pytest.raises(CommandError):
+        parser.parse(command)

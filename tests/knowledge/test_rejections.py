@@ -190,7 +190,8 @@ def test_a_compound_name_with_a_person_word_is_no_person() -> None:
 
 @pytest.mark.parametrize("spill", ["the toddler just knocked his juice all over the carpet",
                                    "the baby flung her mashed peas all over the floor",
-                                   "there's red wine on the rug", "The baby knocked over her milk"])
+                                   "there's red wine on the rug", "The baby knocked over her milk",
+                                   "he's knocked his tea over"])
 def test_a_substance_spread_about_is_a_spill_whoever_spread_it(spill: str) -> None:
     """Read as done by the speaker and with the food or drink as a substance, so neither the
     toddler (feeding, play) nor the peas (hunger) pull the clause away from cleaning."""
