@@ -7304,3 +7304,312 @@ commands:
   - {text: "go to the", reject: MISSING_TARGET, split: holdout65}
   - {text: "fetch for me", reject: MISSING_TARGET, split: holdout65}
   - {text: "ok so listen, today is very busy day, first my husband he call me from work and say the car is broken again, then the school of the kids send message that tomorrow is trip and they need lunch packed, and I still have to clean everything before my mother in law comes on Saturday, so please can you maybe help me with all of this somehow today", reject: TOO_LONG, split: holdout65}
+# holdout66: written blind, a retired couple in a bungalow with a big garden, a greenhouse and a garage workshop, grandchildren often visiting; plain, slightly old-fashioned British speech; 100 commands, 40 of them needs (mostly only hinted).
+# First look with d9b1def (the need classifier): L1 15/15, L2 15/15, L3 15/15, L4 38/40, rejections 14/15 (97/100);
+# with bf3d454 (the session's start) L4 37/40: 96. Then read; 545a5fd mends others' wants of a thing, a drink knocked over, 'thick'.
+  - {text: "Pop along to the greenhouse, would you?", level: 1, steps: "nav greenhouse", location: "greenhouse", object: null, need: null, split: holdout66}
+  - {text: "Go out to the shed, please.", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout66}
+  - {text: "Head to the conservatory and then the kitchen.", level: 1, steps: "nav conservatory, nav kitchen", location: "conservatory", object: null, need: null, split: holdout66}
+  - {text: "Would you mind going into the garage, dear?", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout66}
+  - {text: "Go up to the loft for me.", level: 1, steps: "nav loft", location: "loft", object: null, need: null, split: holdout66}
+  - {text: "Go to the utility room, then the porch.", level: 1, steps: "nav utility room, nav porch", location: "utility room", object: null, need: null, split: holdout66}
+  - {text: "Make your way to the patio, please.", level: 1, steps: "nav patio", location: "patio", object: null, need: null, split: holdout66}
+  - {text: "Nip into the larder, there's a good chap.", level: 1, steps: "nav larder", location: "larder", object: null, need: null, split: holdout66}
+  - {text: "Please go to the hallway.", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout66}
+  - {text: "Go to the dining room, then the lounge, and then the kitchen.", level: 1, steps: "nav dining room, nav lounge, nav kitchen", location: "dining room", object: null, need: null, split: holdout66}
+  - {text: "Off you go to the bathroom.", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout66}
+  - {text: "Could you go through to the sitting room?", level: 1, steps: "nav sitting room", location: "sitting room", object: null, need: null, split: holdout66}
+  - {text: "Go out into the garden, please, love.", level: 1, steps: "nav garden", location: "garden", object: null, need: null, split: holdout66}
+  - {text: "Go to the study and after that the greenhouse.", level: 1, steps: "nav study, nav greenhouse", location: "study", object: null, need: null, split: holdout66}
+  - {text: "Move over by the fireplace, please.", level: 1, steps: "nav fireplace", location: "fireplace", object: null, need: null, split: holdout66}
+  - {text: "Go to the greenhouse and fetch my secateurs.", level: 2, steps: "nav greenhouse, bring secateurs", location: "greenhouse", object: "secateurs", need: null, split: holdout66}
+  - {text: "Find the trowel in the shed.", level: 2, steps: "nav shed, find trowel", location: "shed", object: "trowel", need: null, split: holdout66}
+  - {text: "Grab the watering can from the patio.", level: 2, steps: "nav patio, take watering can", location: "patio", object: "watering can", need: null, split: holdout66}
+  - {text: "Pop into the garage and bring me the spirit level, would you?", level: 2, steps: "nav garage, bring spirit level", location: "garage", object: "spirit level", need: null, split: holdout66}
+  - {text: "Have a look for my glasses in the conservatory.", level: 2, steps: "nav conservatory, find glasses", location: "conservatory", object: "glasses", need: null, split: holdout66}
+  - {text: "Go to the kitchen and get the biscuit tin.", level: 2, steps: "nav kitchen, take biscuit tin", location: "kitchen", object: "biscuit tin", need: null, split: holdout66}
+  - {text: "Fetch the seed catalogue from the bureau, please.", level: 2, steps: "nav bureau, bring seed catalogue", location: "bureau", object: "seed catalogue", need: null, split: holdout66}
+  - {text: "Search the workshop for the oil can.", level: 2, steps: "nav workshop, find oil can", location: "workshop", object: "oil can", need: null, split: holdout66}
+  - {text: "Go to the lounge and pick up the puzzle book.", level: 2, steps: "nav lounge, take puzzle book", location: "lounge", object: "puzzle book", need: null, split: holdout66}
+  - {text: "Pick up the grandchildren's football from the lawn.", level: 2, steps: "nav lawn, take football", location: "lawn", object: "football", need: null, split: holdout66}
+  - {text: "Nip to the larder and fetch a jar of marmalade.", level: 2, steps: "nav larder, bring jar of marmalade", location: "larder", object: "jar of marmalade", need: null, split: holdout66}
+  - {text: "Bring my cardigan from the bedroom, love.", level: 2, steps: "nav bedroom, bring cardigan", location: "bedroom", object: "cardigan", need: null, split: holdout66}
+  - {text: "Get the hosepipe out of the shed.", level: 2, steps: "nav shed, take hosepipe", location: "shed", object: "hosepipe", need: null, split: holdout66}
+  - {text: "Go to the dresser and find the gravy boat.", level: 2, steps: "nav dresser, find gravy boat", location: "dresser", object: "gravy boat", need: null, split: holdout66}
+  - {text: "Hand me the pliers off the workbench, please.", level: 2, steps: "nav workbench, bring pliers", location: "workbench", object: "pliers", need: null, split: holdout66}
+  - {text: "Fetch me my walking stick, there's a dear.", level: 3, steps: "bring walking stick", location: null, object: "walking stick", need: null, split: holdout66}
+  - {text: "Could you find the TV guide?", level: 3, steps: "find tv guide", location: null, object: "tv guide", need: null, split: holdout66}
+  - {text: "Pick up that flowerpot, please.", level: 3, steps: "take flowerpot", location: null, object: "flowerpot", need: null, split: holdout66}
+  - {text: "Bring the toolbox to the garage, please.", level: 3, steps: "bring toolbox > garage", location: null, object: "toolbox", need: null, split: holdout66}
+  - {text: "Look for my hearing aid, would you?", level: 3, steps: "find hearing aid", location: null, object: "hearing aid", need: null, split: holdout66}
+  - {text: "Hand me the newspaper, love.", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout66}
+  - {text: "Grab the dustpan.", level: 3, steps: "take dustpan", location: null, object: "dustpan", need: null, split: holdout66}
+  - {text: "Could you bring the fruit bowl to the dining room?", level: 3, steps: "bring fruit bowl > dining room", location: null, object: "fruit bowl", need: null, split: holdout66}
+  - {text: "Search for Grandad's pipe.", level: 3, steps: "find pipe", location: null, object: "pipe", need: null, split: holdout66}
+  - {text: "Please fetch a hot water bottle.", level: 3, steps: "bring hot water bottle", location: null, object: "hot water bottle", need: null, split: holdout66}
+  - {text: "Pick up the teddy bear, please.", level: 3, steps: "take teddy bear", location: null, object: "teddy bear", need: null, split: holdout66}
+  - {text: "Find the padlock key.", level: 3, steps: "find padlock key", location: null, object: "padlock key", need: null, split: holdout66}
+  - {text: "Deliver the parish magazine to the study.", level: 3, steps: "bring parish magazine > study", location: null, object: "parish magazine", need: null, split: holdout66}
+  - {text: "Hand me the trug.", level: 3, steps: "bring trug", location: null, object: "trug", need: null, split: holdout66}
+  - {text: "Would you bring the old photo album to the conservatory?", level: 3, steps: "bring photo album > conservatory", location: null, object: "photo album", need: null, split: holdout66}
+  - {text: "I'm absolutely parched after all that digging.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout66}
+  - {text: "My tummy's rumbling something rotten.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout66}
+  - {text: "Time for my breakfast, I think.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout66}
+  - {text: "I've a lovely pan of leek and potato soup on the go and nothing to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout66}
+  - {text: "I'm about to make a start on the Sunday roast.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout66}
+  - {text: "I could murder a cuppa.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout66}
+  - {text: "I need to snip the labels off the grandchildren's new school jumpers.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout66}
+  - {text: "I must jot down the milkman's number before I forget it.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout66}
+  - {text: "Our granddaughter wants to do a picture of the greenhouse.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout66}
+  - {text: "I fancy a quiet read before bed.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout66}
+  - {text: "These gas bills need stapling together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout66}
+  - {text: "The label's come off the jam jar and needs sticking back on.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout66}
+  - {text: "Oh dear, the little one's knocked her squash all over the carpet.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout66}
+  - {text: "My hands are filthy from potting up the seedlings.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout66}
+  - {text: "The children need to do their teeth before bed.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout66}
+  - {text: "I've just come in from the rain and I'm soaked through.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout66}
+  - {text: "I'm ready for forty winks after lunch.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout66}
+  - {text: "I need to be up at six tomorrow for the flower show.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout66}
+  - {text: "I'm chilled to the bone.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout66}
+  - {text: "It's pitch black out here by the compost heap.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout66}
+  - {text: "The grandchildren are bored stiff and want something to do.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout66}
+  - {text: "It's ever so quiet in here; a bit of Vera Lynn would be nice.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout66}
+  - {text: "The snooker's about to start.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout66}
+  - {text: "I must ring our daughter to let her know the children have arrived safely.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout66}
+  - {text: "I need to send an email to the allotment society.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout66}
+  - {text: "The hinge on the shed door has worked loose.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout66}
+  - {text: "There's a nail sticking up out of the garden bench.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout66}
+  - {text: "I want to put up a bird box, so I need a couple of holes in the fence post.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout66}
+  - {text: "This plank is too long for the raised bed and wants cutting down.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout66}
+  - {text: "I'd like to know how wide the greenhouse doorway is.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout66}
+  - {text: "There are far too many tomatoes to carry in by hand.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout66}
+  - {text: "The family's arriving for Sunday lunch and the drinks will need handing round.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout66}
+  - {text: "I'm ever so thirsty.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout66}
+  - {text: "The children are starving after playing out in the garden.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout66}
+  - {text: "Brr, my feet are like blocks of ice.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout66}
+  - {text: "I'm dead on my feet and need a lie down.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout66}
+  - {text: "Grandad's spilt his tea all over the kitchen table.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout66}
+  - {text: "It's gone awfully dark in here.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout66}
+  - {text: "The grandchildren have been in the paddling pool and they're dripping wet.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout66}
+  - {text: "The wheelbarrow's got a wobbly wheel that wants tightening.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout66}
+  - {text: "...", reject: EMPTY, split: holdout66}
+  - {text: "Um, er, well.", reject: EMPTY, split: holdout66}
+  - {text: "The sweet peas are coming on a treat this year.", reject: NONSENSE, split: holdout66}
+  - {text: "blibber wobb zang", reject: NONSENSE, split: holdout66}
+  - {text: "Water the tomatoes in the greenhouse.", reject: UNKNOWN_ACTION, split: holdout66}
+  - {text: "Mow the lawn, please.", reject: UNKNOWN_ACTION, split: holdout66}
+  - {text: "What time are the grandchildren due?", reject: QUESTION, split: holdout66}
+  - {text: "Is it going to rain this afternoon?", reject: QUESTION, split: holdout66}
+  - {text: "Don't go in the greenhouse, the floor's wet.", reject: NEGATION, split: holdout66}
+  - {text: "Please don't fetch the hedge trimmer.", reject: NEGATION, split: holdout66}
+  - {text: "Find my husband, he's somewhere down the garden.", reject: OUT_OF_SCOPE, split: holdout66}
+  - {text: "Put the scones on the cake stand.", reject: OUT_OF_SCOPE, split: holdout66}
+  - {text: "Fetch me the", reject: MISSING_TARGET, split: holdout66}
+  - {text: "Pop along to", reject: MISSING_TARGET, split: holdout66}
+  - {text: "Now then, when you've got a minute, and there's no rush at all because the grandchildren aren't due until after lunch, I was wondering whether you might go out to the greenhouse and have a look at the tomatoes to see if any are ripe yet, and then nip round to the shed and see if you can find that pair of shears Grandad put away last autumn, and bring them back here to me.", reject: TOO_LONG, split: holdout66}
+# holdout67: written blind, a suburban American family (two teenagers, a dog, a home office, a basement, a backyard); American English; 100 commands, 40 of them needs (mostly only hinted).
+# First look with d9b1def (the need classifier): L1 14/15, L2 15/15, L3 15/15, L4 39/40, rejections 13/15 (96/100);
+# with bf3d454 (the session's start) the same: 96. Then read; 545a5fd mends others' wants of a thing, a drink knocked over, 'thick'.
+  - {text: "head down to the basement", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout67}
+  - {text: "roll on over to the home office", level: 1, steps: "nav home office", location: "home office", object: null, need: null, split: holdout67}
+  - {text: "scoot out to the backyard, please", level: 1, steps: "nav backyard", location: "backyard", object: null, need: null, split: holdout67}
+  - {text: "go to the garage and then swing by the laundry room", level: 1, steps: "nav garage, nav laundry room", location: "garage", object: null, need: null, split: holdout67}
+  - {text: "go park yourself next to the couch", level: 1, steps: "nav couch", location: "couch", object: null, need: null, split: holdout67}
+  - {text: "get on up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout67}
+  - {text: "drive over to the mudroom", level: 1, steps: "nav mudroom", location: "mudroom", object: null, need: null, split: holdout67}
+  - {text: "go to the dining room and then the family room", level: 1, steps: "nav dining room, nav family room", location: "dining room", object: null, need: null, split: holdout67}
+  - {text: "head out to the porch", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout67}
+  - {text: "come on into the den", level: 1, steps: "nav den", location: "den", object: null, need: null, split: holdout67}
+  - {text: "go to my daughter's bedroom", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout67}
+  - {text: "go wait by the coat closet", level: 1, steps: "nav coat closet", location: "coat closet", object: null, need: null, split: holdout67}
+  - {text: "navigate to the kitchen island", level: 1, steps: "nav kitchen island", location: "kitchen island", object: null, need: null, split: holdout67}
+  - {text: "go to the pantry, then the basement, and then back to the kitchen", level: 1, steps: "nav pantry, nav basement, nav kitchen", location: "pantry", object: null, need: null, split: holdout67}
+  - {text: "would you mind heading to the sunroom", level: 1, steps: "nav sunroom", location: "sunroom", object: null, need: null, split: holdout67}
+  - {text: "go to the garage and grab the tire gauge", level: 2, steps: "nav garage, take tire gauge", location: "garage", object: "tire gauge", need: null, split: holdout67}
+  - {text: "find the leash in the mudroom", level: 2, steps: "nav mudroom, find leash", location: "mudroom", object: "leash", need: null, split: holdout67}
+  - {text: "get the flashlight from the basement", level: 2, steps: "nav basement, take flashlight", location: "basement", object: "flashlight", need: null, split: holdout67}
+  - {text: "head into the home office and bring me the stapler", level: 2, steps: "nav home office, bring stapler", location: "home office", object: "stapler", need: null, split: holdout67}
+  - {text: "could you look for my phone charger in the den", level: 2, steps: "nav den, find phone charger", location: "den", object: "phone charger", need: null, split: holdout67}
+  - {text: "grab a can of root beer out of the fridge", level: 2, steps: "nav fridge, take can of root beer", location: "fridge", object: "can of root beer", need: null, split: holdout67}
+  - {text: "run out to the backyard and fetch the frisbee", level: 2, steps: "nav backyard, bring frisbee", location: "backyard", object: "frisbee", need: null, split: holdout67}
+  - {text: "search the laundry room for my hoodie", level: 2, steps: "nav laundry room, find hoodie", location: "laundry room", object: "hoodie", need: null, split: holdout67}
+  - {text: "go up to the attic and look for the sleeping bag", level: 2, steps: "nav attic, find sleeping bag", location: "attic", object: "sleeping bag", need: null, split: holdout67}
+  - {text: "get the spatula from the kitchen", level: 2, steps: "nav kitchen, take spatula", location: "kitchen", object: "spatula", need: null, split: holdout67}
+  - {text: "bring me the tv remote from the couch", level: 2, steps: "nav couch, bring tv remote", location: "couch", object: "tv remote", need: null, split: holdout67}
+  - {text: "go to the pantry and bring back a bag of chips", level: 2, steps: "nav pantry, bring bag of chips", location: "pantry", object: "bag of chips", need: null, split: holdout67}
+  - {text: "fetch my glasses off the nightstand", level: 2, steps: "nav nightstand, bring glasses", location: "nightstand", object: "glasses", need: null, split: holdout67}
+  - {text: "go in the basement and pick up the basketball", level: 2, steps: "nav basement, take basketball", location: "basement", object: "basketball", need: null, split: holdout67}
+  - {text: "grab the trash bags from the closet", level: 2, steps: "nav closet, take trash bag", location: "closet", object: "trash bag", need: null, split: holdout67}
+  - {text: "bring me a cold soda", level: 3, steps: "bring soda", location: null, object: "soda", need: null, split: holdout67}
+  - {text: "find the dog's chew toy", level: 3, steps: "find chew toy", location: null, object: "chew toy", need: null, split: holdout67}
+  - {text: "grab my backpack", level: 3, steps: "take backpack", location: null, object: "backpack", need: null, split: holdout67}
+  - {text: "fetch the bug spray", level: 3, steps: "bring bug spray", location: null, object: "bug spray", need: null, split: holdout67}
+  - {text: "could you find my retainer", level: 3, steps: "find retainer", location: null, object: "retainer", need: null, split: holdout67}
+  - {text: "hand me the pizza cutter", level: 3, steps: "bring pizza cutter", location: null, object: "pizza cutter", need: null, split: holdout67}
+  - {text: "pick up those dirty socks", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout67}
+  - {text: "deliver the package to the home office", level: 3, steps: "bring package > home office", location: null, object: "package", need: null, split: holdout67}
+  - {text: "bring the dog bowl to the patio", level: 3, steps: "bring dog bowl > patio", location: null, object: "dog bowl", need: null, split: holdout67}
+  - {text: "look for the garage door opener", level: 3, steps: "find garage door opener", location: null, object: "garage door opener", need: null, split: holdout67}
+  - {text: "get the leaf blower", level: 3, steps: "take leaf blower", location: null, object: "leaf blower", need: null, split: holdout67}
+  - {text: "please find my son's permission slip", level: 3, steps: "find permission slip", location: null, object: "permission slip", need: null, split: holdout67}
+  - {text: "could you bring me the checkbook", level: 3, steps: "bring checkbook", location: null, object: "checkbook", need: null, split: holdout67}
+  - {text: "bring the extension cord down to the basement", level: 3, steps: "bring extension cord > basement", location: null, object: "extension cord", need: null, split: holdout67}
+  - {text: "locate my daughter's volleyball", level: 3, steps: "find volleyball", location: null, object: "volleyball", need: null, split: holdout67}
+  - {text: "dang, I'm parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout67}
+  - {text: "just got back from a five-mile run in this heat and my mouth is like sandpaper", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout67}
+  - {text: "I'm starving", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout67}
+  - {text: "I skipped lunch and my stomach won't stop growling", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout67}
+  - {text: "I'm gonna be late for the bus and I haven't eaten breakfast", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout67}
+  - {text: "I just ladled out some tomato soup but forgot to grab something to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout67}
+  - {text: "I'm gonna fry up some burgers for dinner", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout67}
+  - {text: "I can't function until I've had my morning coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout67}
+  - {text: "I wanna brew some tea", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout67}
+  - {text: "the price tag on my new hoodie needs to come off", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout67}
+  - {text: "I gotta jot down this phone number real quick", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout67}
+  - {text: "my daughter wants to sketch the dog for art class", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout67}
+  - {text: "I'm bored and want something to read", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout67}
+  - {text: "these pages of my report need to be fastened together at the corner", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout67}
+  - {text: "the corner of my poster keeps peeling off the wall", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout67}
+  - {text: "the dog just knocked his water bowl over all over the kitchen floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout67}
+  - {text: "oops, I spilled grape juice on the couch", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout67}
+  - {text: "my hands are all greasy from working on the lawnmower", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout67}
+  - {text: "it's bedtime and I still need to brush my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout67}
+  - {text: "just got out of the pool and I'm dripping wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout67}
+  - {text: "got caught in the rain walking the dog and I'm soaked", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout67}
+  - {text: "I'm beat, I could use a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout67}
+  - {text: "I'm exhausted", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout67}
+  - {text: "I have to be up at five tomorrow to catch my flight", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout67}
+  - {text: "it's freezing down here in the basement", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout67}
+  - {text: "I'm chilly", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout67}
+  - {text: "the power's out and I can't see a thing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout67}
+  - {text: "the teens are bored stiff and wanna play a game", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout67}
+  - {text: "the dog keeps nudging me, he wants to play", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout67}
+  - {text: "it's way too quiet in here, let's get some tunes going", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout67}
+  - {text: "kickoff is in five minutes and I don't wanna miss the game", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout67}
+  - {text: "I need to call my mom and wish her happy birthday", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout67}
+  - {text: "I have a bunch of work emails to answer", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout67}
+  - {text: "the handle on the kitchen cabinet is wobbly, one of the screws came loose", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout67}
+  - {text: "I wanna hang this family photo, gotta pound a nail into the wall", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout67}
+  - {text: "I need to make a couple holes in the wall to mount the tv", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout67}
+  - {text: "this two-by-four is too long for the shelf I'm building", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout67}
+  - {text: "I wanna know if the new couch will fit through the front door", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout67}
+  - {text: "I've got a ton of groceries to haul in from the car", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout67}
+  - {text: "the neighbors are coming over for a barbecue and I need to pass snacks around to everyone", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout67}
+  - {text: "...", reject: EMPTY, split: holdout67}
+  - {text: "um", reject: EMPTY, split: holdout67}
+  - {text: "blorf snizzle wop", reject: NONSENSE, split: holdout67}
+  - {text: "y'all have a good one", reject: NONSENSE, split: holdout67}
+  - {text: "turn off the kitchen faucet", reject: UNKNOWN_ACTION, split: holdout67}
+  - {text: "mow the lawn out back", reject: UNKNOWN_ACTION, split: holdout67}
+  - {text: "where'd the dog run off to?", reject: QUESTION, split: holdout67}
+  - {text: "what's the wifi password?", reject: QUESTION, split: holdout67}
+  - {text: "don't go down to the basement", reject: NEGATION, split: holdout67}
+  - {text: "do not touch my laptop", reject: NEGATION, split: holdout67}
+  - {text: "find my daughter, she's somewhere upstairs", reject: OUT_OF_SCOPE, split: holdout67}
+  - {text: "put the leash on the hook by the door", reject: OUT_OF_SCOPE, split: holdout67}
+  - {text: "go fetch", reject: MISSING_TARGET, split: holdout67}
+  - {text: "head on over to", reject: MISSING_TARGET, split: holdout67}
+  - {text: "okay so here's the thing, my sister is coming over later tonight with her three kids and the dog has been acting kinda weird all morning and I'm not totally sure if the basement is clean enough for all of them to sleep down there, so maybe at some point if you get a chance could you sorta see what's going on down there and also maybe bring up that thing from the garage", reject: TOO_LONG, split: holdout67}
+# holdout68: written blind, a home carer looking after an elderly man with limited mobility in his flat, speaking for herself and on his behalf; clipped, practical speech; 100 commands, 40 of them needs (mostly only hinted).
+# First look with d9b1def (the need classifier): L1 14/15, L2 14/15, L3 12/15, L4 37/40, rejections 15/15 (92/100);
+# with bf3d454 (the session's start) the same: 92. Then read; 545a5fd mends others' wants of a thing, a drink knocked over, 'thick'.
+  - {text: "head to the kitchen", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout68}
+  - {text: "go through to his bedroom, please", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout68}
+  - {text: "move over to the front door", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout68}
+  - {text: "pop into the bathroom and then come back to the lounge", level: 1, steps: "nav bathroom, nav lounge", location: "bathroom", object: null, need: null, split: holdout68}
+  - {text: "go to the hallway", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout68}
+  - {text: "drive over to his armchair", level: 1, steps: "nav armchair", location: "armchair", object: null, need: null, split: holdout68}
+  - {text: "off to the utility room, please", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout68}
+  - {text: "go out on the balcony and then to the kitchen", level: 1, steps: "nav balcony, nav kitchen", location: "balcony", object: null, need: null, split: holdout68}
+  - {text: "go and stand by the wardrobe", level: 1, steps: "nav wardrobe", location: "wardrobe", object: null, need: null, split: holdout68}
+  - {text: "make your way to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout68}
+  - {text: "go to the bathroom, then the bedroom, then the hall", level: 1, steps: "nav bathroom, nav bedroom, nav hall", location: "bathroom", object: null, need: null, split: holdout68}
+  - {text: "come through to the living room", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout68}
+  - {text: "go over to the bookcase", level: 1, steps: "nav bookcase", location: "bookcase", object: null, need: null, split: holdout68}
+  - {text: "roll over to the kitchen counter", level: 1, steps: "nav kitchen counter", location: "kitchen counter", object: null, need: null, split: holdout68}
+  - {text: "Move to the airing cupboard now.", level: 1, steps: "nav airing cupboard", location: "airing cupboard", object: null, need: null, split: holdout68}
+  - {text: "get his pill organiser from the kitchen", level: 2, steps: "nav kitchen, take pill organiser", location: "kitchen", object: "pill organiser", need: null, split: holdout68}
+  - {text: "fetch the blood pressure monitor from the bedroom", level: 2, steps: "nav bedroom, bring blood pressure monitor", location: "bedroom", object: "blood pressure monitor", need: null, split: holdout68}
+  - {text: "go to the bathroom and bring his denture cup", level: 2, steps: "nav bathroom, bring denture cup", location: "bathroom", object: "denture cup", need: null, split: holdout68}
+  - {text: "look for his hearing aid in the living room", level: 2, steps: "nav living room, find hearing aid", location: "living room", object: "hearing aid", need: null, split: holdout68}
+  - {text: "grab the spare blanket from the airing cupboard", level: 2, steps: "nav airing cupboard, take blanket", location: "airing cupboard", object: "blanket", need: null, split: holdout68}
+  - {text: "go to the hallway and find his walking stick", level: 2, steps: "nav hallway, find walking stick", location: "hallway", object: "walking stick", need: null, split: holdout68}
+  - {text: "bring me the thermometer from the bathroom cabinet", level: 2, steps: "nav bathroom cabinet, bring thermometer", location: "bathroom cabinet", object: "thermometer", need: null, split: holdout68}
+  - {text: "pick up the post from the doormat", level: 2, steps: "nav doormat, take post", location: "doormat", object: "post", need: null, split: holdout68}
+  - {text: "search the bedside table for his glasses", level: 2, steps: "nav bedside table, find glasses", location: "bedside table", object: "glasses", need: null, split: holdout68}
+  - {text: "nip into the kitchen and fetch the potato peeler", level: 2, steps: "nav kitchen, bring potato peeler", location: "kitchen", object: "potato peeler", need: null, split: holdout68}
+  - {text: "Mr Patel wants his cardigan from the wardrobe", level: 2, steps: "nav wardrobe, bring cardigan", location: "wardrobe", object: "cardigan", need: null, split: holdout68}
+  - {text: "pop to the bathroom and get a flannel", level: 2, steps: "nav bathroom, take flannel", location: "bathroom", object: "flannel", need: null, split: holdout68}
+  - {text: "from the fridge, bring his yoghurt", level: 2, steps: "nav fridge, bring yoghurt", location: "fridge", object: "yoghurt", need: null, split: holdout68}
+  - {text: "locate the TV guide on the coffee table", level: 2, steps: "nav coffee table, find tv guide", location: "coffee table", object: "tv guide", need: null, split: holdout68}
+  - {text: "hand me the hand cream off the dressing table", level: 2, steps: "nav dressing table, bring hand cream", location: "dressing table", object: "hand cream", need: null, split: holdout68}
+  - {text: "bring me his inhaler", level: 3, steps: "bring inhaler", location: null, object: "inhaler", need: null, split: holdout68}
+  - {text: "find the remote control for him", level: 3, steps: "find remote control", location: null, object: "remote control", need: null, split: holdout68}
+  - {text: "pick up the tissue he dropped", level: 3, steps: "take tissue", location: null, object: "tissue", need: null, split: holdout68}
+  - {text: "fetch a clean towel, please", level: 3, steps: "bring towel", location: null, object: "towel", need: null, split: holdout68}
+  - {text: "bring his empty mug to the kitchen", level: 3, steps: "bring mug > kitchen", location: null, object: "mug", need: null, split: holdout68}
+  - {text: "could you hand me the pill cutter", level: 3, steps: "bring pill cutter", location: null, object: "pill cutter", need: null, split: holdout68}
+  - {text: "look for his wristwatch", level: 3, steps: "find wristwatch", location: null, object: "wristwatch", need: null, split: holdout68}
+  - {text: "grab the shoehorn", level: 3, steps: "take shoehorn", location: null, object: "shoehorn", need: null, split: holdout68}
+  - {text: "Mr Patel needs his zimmer frame", level: 3, steps: "bring zimmer frame", location: null, object: "zimmer frame", need: null, split: holdout68}
+  - {text: "get me a beaker of squash", level: 3, steps: "bring beaker of squash", location: null, object: "beaker of squash", need: null, split: holdout68}
+  - {text: "search for his pension book", level: 3, steps: "find pension book", location: null, object: "pension book", need: null, split: holdout68}
+  - {text: "deliver the laundry basket to the bedroom", level: 3, steps: "bring laundry basket > bedroom", location: null, object: "laundry basket", need: null, split: holdout68}
+  - {text: "pass me the magnifying glass", level: 3, steps: "bring magnifying glass", location: null, object: "magnifying glass", need: null, split: holdout68}
+  - {text: "pick up that cushion", level: 3, steps: "take cushion", location: null, object: "cushion", need: null, split: holdout68}
+  - {text: "give me his thick woolly blanket", level: 3, steps: "bring blanket", location: null, object: "blanket", need: null, split: holdout68}
+  - {text: "Mr Patel's mouth is really dry", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout68}
+  - {text: "I'm parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout68}
+  - {text: "he's a bit peckish", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout68}
+  - {text: "his stomach keeps rumbling, he's not eaten since this morning", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout68}
+  - {text: "he hasn't had his breakfast yet", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout68}
+  - {text: "his soup's ready, he just needs something to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout68}
+  - {text: "I want to make him a coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout68}
+  - {text: "I'm about to start cooking his dinner", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout68}
+  - {text: "I need to cut open this parcel for him", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout68}
+  - {text: "I have to jot down his blood pressure reading", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout68}
+  - {text: "I need to fill in his care notes before I go", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout68}
+  - {text: "he'd like to sketch the birds on the feeder", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout68}
+  - {text: "he wants something to read", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout68}
+  - {text: "these prescription forms need stapling together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout68}
+  - {text: "the corner of his calendar has torn, I need to stick it back on", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout68}
+  - {text: "he's knocked his tea over", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout68}
+  - {text: "there's milk all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout68}
+  - {text: "his hands are sticky after lunch and he wants to wash them", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout68}
+  - {text: "his teeth need doing before he settles down for the night", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout68}
+  - {text: "he's finished his wash and he's dripping", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout68}
+  - {text: "I got soaked in the rain on the way over", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout68}
+  - {text: "he keeps nodding off", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout68}
+  - {text: "he's worn out and wants a little nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout68}
+  - {text: "he has to be up at seven tomorrow for his hospital appointment", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout68}
+  - {text: "he's shivering", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout68}
+  - {text: "it's freezing in here", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout68}
+  - {text: "the bulb's gone and he can barely see a thing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout68}
+  - {text: "he's bored and fancies a game", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout68}
+  - {text: "he'd like to listen to some of his old songs", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout68}
+  - {text: "his quiz show starts in five minutes", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout68}
+  - {text: "he wants to ring his daughter", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout68}
+  - {text: "I have to phone the GP surgery about his repeat prescription", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout68}
+  - {text: "he wants to check his emails", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout68}
+  - {text: "a screw on his walking frame has worked loose", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout68}
+  - {text: "I need to knock a nail in to hang his photo", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout68}
+  - {text: "the grab rail can't go up until there are holes in the wall", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout68}
+  - {text: "this wooden plank needs cutting to size for his ramp", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout68}
+  - {text: "I need to check how wide the doorway is for his wheelchair", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout68}
+  - {text: "there's too much of his shopping for me to carry in my arms", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout68}
+  - {text: "his nephews are visiting and I need to serve them snacks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout68}
+  - {text: "...", reject: EMPTY, split: holdout68}
+  - {text: "erm", reject: EMPTY, split: holdout68}
+  - {text: "he used to drive buses in Leicester", reject: NONSENSE, split: holdout68}
+  - {text: "blorp fizzle wugga", reject: NONSENSE, split: holdout68}
+  - {text: "change his bedsheets", reject: UNKNOWN_ACTION, split: holdout68}
+  - {text: "hoover the carpet", reject: UNKNOWN_ACTION, split: holdout68}
+  - {text: "what time is his next dose?", reject: QUESTION, split: holdout68}
+  - {text: "is the heating on?", reject: QUESTION, split: holdout68}
+  - {text: "don't bring him any more biscuits", reject: NEGATION, split: holdout68}
+  - {text: "do not go in his bedroom, he's asleep", reject: NEGATION, split: holdout68}
+  - {text: "help Mr Patel to the toilet", reject: OUT_OF_SCOPE, split: holdout68}
+  - {text: "put his plate on the side table", reject: OUT_OF_SCOPE, split: holdout68}
+  - {text: "fetch me", reject: MISSING_TARGET, split: holdout68}
+  - {text: "could you pick up", reject: MISSING_TARGET, split: holdout68}
+  - {text: "right, so what I need you to do, and I know it's a lot, is first have a good look around because Mr Patel thinks he might have left his glasses somewhere yesterday evening, possibly by the telly or maybe in the bathroom when he was having his wash, and then after that, if you have time, it would be lovely if you could sort out something for his lunch as well", reject: TOO_LONG, split: holdout68}
