@@ -427,9 +427,8 @@ class ClauseReader:
                 if following is VerbClass.TAKE:
                     following = VerbClass.BRING
                 verb, verb_class, rest = rest[0].lemma_.lower(), following, rest[1:]
-        if verb == "get" and rest and (rest[0].lower_ in {"to", "into", "back", "over"} or (
-                len(rest) > 1 and rest[0].lower_ in rules.MOTION_PARTICLES and rest[1].lower_ in rules.PATH_PREPOSITIONS)):
-            verb_class = VerbClass.NAVIGATE  # "get (yourself) down to the cellar"
+        if verb == "get" and rest and (rest[0].lower_ in {"to", "into", "back", "over"} or _particles_then_a_path(rest)):
+            verb_class = VerbClass.NAVIGATE  # "get (yourself) down to the cellar", "get on up to the attic"
         if (len(rest) > 1 and (listed is None or rest[0].lower_ == "on") and rest[0].lower_ in rules.MOTION_PARTICLES
                 and rest[1].lower_ in rules.PATH_PREPOSITIONS):
             verb_class = VerbClass.NAVIGATE  # "shoot over to the rec room", "carry on to the landing"
@@ -469,3 +468,12 @@ def _goes_to_a_place(phrases: list[Phrase], *, posture: bool) -> bool:
     if first.kind is not None and first.kind not in {"room", "furniture"}:
         return False
     return not any(p.prep is None and p.role == "thing" for p in phrases)
+
+
+def _particles_then_a_path(rest: list[Token]) -> bool:
+    """'down to the cellar', 'on up to the attic': one or two particles of motion, then a path."""
+    for at in (1, 2):
+        if len(rest) > at and all(t.lower_ in rules.MOTION_PARTICLES for t in rest[:at]) \
+                and rest[at].lower_ in rules.PATH_PREPOSITIONS:
+            return True
+    return False

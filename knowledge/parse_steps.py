@@ -24,7 +24,7 @@ from knowledge.verb_classes import VerbClass
 
 _CHAIN = ("search", "approach", "grasp_ready", "return")
 _GOAL_STAGE = {VerbClass.FIND: 2, VerbClass.TAKE: 3, VerbClass.BRING: 4}
-_NAVIGATION_PREPOSITIONS = frozenset({None, "to", "into", "towards", "toward", "in", "at", "inside", "onto",
+_NAVIGATION_PREPOSITIONS = frozenset({None, "to", "into", "towards", "toward", "in", "at", "inside", "onto", "on",
                                       "near", "by", "beside", "behind", "under", "outside", "for", "past",
                                       "down", "up", "through", "across"})  # "go down the cellar"
 

@@ -800,3 +800,21 @@ def test_the_want_of_someone_the_speaker_looks_after_is_brought(parser: CommandP
 def test_a_want_gone_by_or_of_no_person_is_no_request(parser: CommandParser, command: str) -> None:
     with pytest.raises(CommandError):
         parser.parse(command)
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("go out on the balcony and then to the kitchen", ["navigate:balcony", "navigate:kitchen"]),
+        ("get on up to the attic", ["navigate:attic"]),  # two particles, then the path
+    ],
+)
+def test_ways_of_going_out_on_and_on_up_to(parser: CommandParser, command: str, steps: list[str]) -> None:
+    assert _steps(parser.parse(command)) == steps
+
+
+@pytest.mark.parametrize("command", ["go fetch", "go and get"])
+def test_going_to_do_something_to_nothing_misses_its_target(parser: CommandParser, command: str) -> None:
+    with pytest.raises(CommandError) as caught:
+        parser.parse(command)
+    assert caught.value.code == "MISSING_TARGET"
