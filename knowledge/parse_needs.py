@@ -305,6 +305,10 @@ class NeedReader:
                                 or (score >= CLEAR_OVERRIDE_SIMILARITY and score - own >= CLEAR_OVERRIDE_MARGIN)):
                             return _said(span), other, round(score, 4)
                 wanted = self._wanted_readings(span)
+                if wanted is not None and wanted[1].split()[-1] == "with":
+                    tool, _ = self.by_wanted_action(span)
+                    if tool is not None:  # "something to eat it with" is for the soup: no food
+                        return tool
                 if wanted is not None and best.root.pos_ == "VERB":  # "I need to cut this plank": sawing
                     return self._specialised(wanted[0], wanted[1], need)
                 return need

@@ -54,6 +54,7 @@ def test_situations_are_only_for_needs(tmp_path: Path) -> None:
         ("I'm parched", "thirst"),                                # a state label as predicate
         ("I'd like to read something", "reading"),                # a label under a want
         ("it's too quiet in here, play some music", "music"),     # errand cannot play; it serves the need
+        ("his soup's ready, he just needs something to eat it with", "eating_soup"),  # a tool, not food
     ],
 )
 def test_statements_state_needs(parser: CommandParser, command: str, need: str) -> None:
