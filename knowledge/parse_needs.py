@@ -47,22 +47,22 @@ from executive.requests import Candidate, ParsedRequest, TaskStep
 from knowledge import parse_need_grammar as grammar
 from knowledge import rejections
 from knowledge.lexicon import Lexicon
-from knowledge.parse_grounding import Grounder
 from knowledge.need_classifier import NeedClassifier
+from knowledge.parse_grounding import Grounder
 
 _log = logging.getLogger(__name__)
 
 NEED_SIMILARITY = 0.5
-# A statement is a need's situation when its cosine similarity with one of the need's situation
-# sentences is at least SITUATION_SIMILARITY and beats every no-need statement by SITUATION_MARGIN.
-# Calibrated on the dev split: situations score 0.5-1.0 with margins 0.2-0.8; small talk scores
-# up to 0.5 with margins up to 0.2 (bench/bench_language.py). With 747 situation sentences the
-# threshold is 0.53: over the read splits 0.50 let one more remark through, 0.56 lost a need.
 # Weight of the need classifier's probability (``knowledge.need_classifier``) beside the nearest
 # situation sentence's similarity when needs are ranked: the similarity still gates a need (the
 # thresholds below); the classifier only reorders. 0.15, 0.3 and 0.5 gave the same gain on the
 # benchmark (+12..13 L4, +1..3 rejections over the similarity alone).
 CLASSIFIER_WEIGHT = 0.3
+# A statement is a need's situation when its cosine similarity with one of the need's situation
+# sentences is at least SITUATION_SIMILARITY and beats every no-need statement by SITUATION_MARGIN.
+# Calibrated on the dev split: situations score 0.5-1.0 with margins 0.2-0.8; small talk scores
+# up to 0.5 with margins up to 0.2 (bench/bench_language.py). With 747 situation sentences the
+# threshold is 0.53: over the read splits 0.50 let one more remark through, 0.56 lost a need.
 SITUATION_SIMILARITY = 0.53
 SITUATION_MARGIN = 0.15
 # Very like a need's situation, it may beat a no-need statement on the same topic by less: "the
@@ -122,11 +122,11 @@ _LEXICON_SPAN = "lexicon:"
 _DRINK_WORDS = frozenset({"beverage", "drink", "alcohol", "alcoholic drink", "soft drink", "fruit drink", "liquid", "brew"})
 _FOOD_WORDS = frozenset({"food", "foodstuff", "food product", "dish", "dairy product", "legume", "condiment", "sauce",
                          "pasta", "grain", "sweetener", "preserve", "conserve", "dessert", "vegetable", "edible fruit"})
-# Said of a substance, where it went: "the baby flung her porridge all over the floor", "there's
-# red wine on the rug" - spread about, whatever the substance is for.
 # A meal after one of these names a time, not the meal wanted ("since breakfast": _classified_vectors).
 _MEALS = frozenset("breakfast brunch lunch lunchtime dinner tea teatime supper".split())
 _TIME_PREPOSITIONS = frozenset("since after before till until".split())
+# Said of a substance, where it went: "the baby flung her porridge all over the floor", "there's
+# red wine on the rug" - spread about, whatever the substance is for.
 _SPREAD = re.compile(r"\b(?:all over|everywhere|all down|across the|(?:knock|knocked|tip|tipped)(?: \w+){0,3}? over"
                      r"|over the (?:floor|carpet|rug|table|tablecloth|sofa|couch|counter|worktop|bed)"
                      r"|on the (?:floor|carpet|rug|tablecloth|sofa|couch|bed|cushions?))\b")
