@@ -267,6 +267,16 @@ def _check_kinds(kinds: Iterable[str] | None) -> tuple[str, ...] | None:
     return wanted
 
 
+def _unknown_needs(names: Sequence[str], ontology: Ontology) -> list[str]:
+    """The names ("" = no need, allowed) that are no need of the ontology."""
+    return sorted({n for n in names if n and (n not in ontology.classes or ontology.classes[n].kind != "need")})
+
+
+def _package_file(name: str, path: Path | None) -> Path:
+    """``path``, or the package data file ``name`` beside this module."""
+    return path if path is not None else Path(str(importlib.resources.files("knowledge").joinpath(name)))
+
+
 def _check_prototypes(
     prototypes: tuple[Sequence[str], Sequence[str], np.ndarray] | None, ontology: Ontology
 ) -> tuple[list[str], list[str], np.ndarray] | None:
@@ -275,7 +285,7 @@ def _check_prototypes(
     texts, needs, vectors = list(prototypes[0]), list(prototypes[1]), np.asarray(prototypes[2], dtype=np.float32)
     if vectors.shape != (len(texts), EMBEDDING_DIM) or len(needs) != len(texts):
         raise ValueError(f"need prototypes: {len(texts)} texts, {len(needs)} needs, vectors {vectors.shape}")
-    unknown = sorted({n for n in needs if n and (n not in ontology.classes or ontology.classes[n].kind != "need")})
+    unknown = _unknown_needs(needs, ontology)
     if unknown:
         raise ValueError(f"need prototypes name needs the ontology does not have: {unknown}")
     vectors.setflags(write=False)
@@ -284,7 +294,7 @@ def _check_prototypes(
 
 def _check_classifier(classifier: NeedClassifier | None, ontology: Ontology) -> NeedClassifier | None:
     if classifier is not None:
-        unknown = sorted({n for n in classifier.needs if n and (n not in ontology.classes or ontology.classes[n].kind != "need")})
+        unknown = _unknown_needs(classifier.needs, ontology)
         if unknown:
             raise ValueError(f"the need classifier names needs the ontology does not have: {unknown}")
     return classifier
@@ -293,7 +303,7 @@ def _check_classifier(classifier: NeedClassifier | None, ontology: Ontology) -> 
 def load_need_classifier(path: Path | None = None) -> NeedClassifier | None:
     """The need classifier shipped beside the situation sentences, or None when not shipped
     (a table built before it had one)."""
-    source = path if path is not None else Path(str(importlib.resources.files("knowledge").joinpath(PROTOTYPES_FILE)))
+    source = _package_file(PROTOTYPES_FILE, path)
     if not source.is_file():
         return None
     with np.load(source, allow_pickle=False) as data:
@@ -304,7 +314,7 @@ def load_need_classifier(path: Path | None = None) -> NeedClassifier | None:
 
 def load_need_prototypes(path: Path | None = None) -> tuple[list[str], list[str], np.ndarray] | None:
     """The precomputed need situation sentences (package data), or None when not shipped."""
-    source = path if path is not None else Path(str(importlib.resources.files("knowledge").joinpath(PROTOTYPES_FILE)))
+    source = _package_file(PROTOTYPES_FILE, path)
     if not source.is_file():
         _log.warning("%s is missing: statements are read by need labels only; rebuild with "
                      "python -m knowledge.build_ontology", source)
@@ -316,7 +326,7 @@ def load_need_prototypes(path: Path | None = None) -> tuple[list[str], list[str]
 
 def load_label_vectors(path: Path | None = None) -> tuple[list[str], np.ndarray]:
     """The precomputed label vectors (package data): labels and a (n, 384) float32 matrix."""
-    source = path if path is not None else Path(str(importlib.resources.files("knowledge").joinpath(VECTORS_FILE)))
+    source = _package_file(VECTORS_FILE, path)
     with np.load(source, allow_pickle=False) as data:
         texts = [str(t) for t in data["labels"]]
         vectors = np.asarray(data["vectors"], dtype=np.float32)

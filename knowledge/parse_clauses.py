@@ -419,8 +419,9 @@ class ClauseReader:
         rest = [t for t in tokens[i + 1 :] if t.lower_ not in rules.REFLEXIVES]  # "get yourself to ..."
         if verb_class is VerbClass.TAKE and len(rest) > 1 and rest[0].lower_ == "hold" and rest[1].lower_ == "of":
             rest = rest[2:]  # "get hold of the wrench"
-        # "go get the soap": the motion verb gives way to the action verb that follows it
-        if verb_class is VerbClass.NAVIGATE and rest and rest[0].pos_ == "VERB":
+        # "go get the soap": the motion verb gives way to the action verb that follows it, also
+        # one said alone that the tagger took for a noun ("go fetch": fetch what?)
+        if verb_class is VerbClass.NAVIGATE and rest and (rest[0].pos_ == "VERB" or len(rest) == 1):
             following = self._verbs.listed(rest[0].lemma_.lower())
             if following in THING_CLASSES:
                 # "go get the soap" is a fetch: going to take something means bringing it back
@@ -449,9 +450,7 @@ def _leads_a_path(tokens: list[Token], i: int, label_at: dict[int, Span], *, lab
     "nip over to the den")."""
     if i != 0 or (tokens[i].i in label_at and not label_ok) or not tokens[i].is_alpha:
         return False
-    j = i + 1
-    while j < len(tokens) and tokens[j].lower_ in rules.MOTION_PARTICLES:
-        j += 1
+    j = _past_particles(tokens, i + 1)
     return (j < len(tokens) and j > i and tokens[j].lower_ in rules.PATH_PREPOSITIONS and j + 1 < len(tokens)
             and not (tokens[j].tag_ == "TO" and tokens[j + 1].pos_ in {"VERB", "AUX"}))  # "nothing to read"
 
@@ -472,8 +471,12 @@ def _goes_to_a_place(phrases: list[Phrase], *, posture: bool) -> bool:
 
 def _particles_then_a_path(rest: list[Token]) -> bool:
     """'down to the cellar', 'on up to the attic': one or two particles of motion, then a path."""
-    for at in (1, 2):
-        if len(rest) > at and all(t.lower_ in rules.MOTION_PARTICLES for t in rest[:at]) \
-                and rest[at].lower_ in rules.PATH_PREPOSITIONS:
-            return True
-    return False
+    j = _past_particles(rest, 0)
+    return j in (1, 2) and j < len(rest) and rest[j].lower_ in rules.PATH_PREPOSITIONS
+
+
+def _past_particles(tokens: list[Token], j: int) -> int:
+    """The index of the first token from ``j`` on that is no particle of motion ("over", "on")."""
+    while j < len(tokens) and tokens[j].lower_ in rules.MOTION_PARTICLES:
+        j += 1
+    return j

@@ -305,7 +305,7 @@ class NeedReader:
                                 or (score >= CLEAR_OVERRIDE_SIMILARITY and score - own >= CLEAR_OVERRIDE_MARGIN)):
                             return _said(span), other, round(score, 4)
                 wanted = self._wanted_readings(span)
-                if wanted is not None and wanted[1].split()[-1] == "with":
+                if wanted is not None and _a_tool_for(wanted[1]):
                     tool, _ = self.by_wanted_action(span)
                     if tool is not None:  # "something to eat it with" is for the soup: no food
                         return tool
@@ -405,7 +405,7 @@ class NeedReader:
         if action is None:
             return None
         verb, phrase = action
-        instrument = len(phrase.split()) > 2 and phrase.split()[-1] == "with"  # a tool wanted: "eat it with"
+        instrument = _a_tool_for(phrase)
         if instrument:
             phrase = _with_antecedent(span, phrase)
         readings = [phrase]
@@ -586,6 +586,12 @@ class NeedReader:
         candidates = [Candidate(term, "need", need, score)]
         candidates += [Candidate(cls, self._grounder.kind_of(cls), cls, s) for cls, s in objects]
         return ParsedRequest(command=text, level=4, steps=steps, need=need, candidates=tuple(candidates))
+
+
+def _a_tool_for(action: str) -> bool:
+    """Whether a wanted action asks for a tool to do it with: "eat it with", "cut the tape with"."""
+    words = action.split()
+    return len(words) > 2 and words[-1] == "with"
 
 
 def _with_antecedent(span: Span, phrase: str) -> str:

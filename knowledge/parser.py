@@ -49,7 +49,7 @@ from knowledge.parse_needs import NeedReader
 from knowledge.parse_phrases import Phrase, PhraseReader
 from knowledge.parse_steps import StepBuilder
 from knowledge.parse_vocabulary import PLACE_KINDS, OntologyLabels, Vocabulary
-from knowledge.verb_classes import THING_CLASSES, VERB_LEXICON, VerbClass, VerbClassifier
+from knowledge.verb_classes import THING_CLASSES, VerbClass, VerbClassifier
 
 _log = logging.getLogger(__name__)
 
@@ -358,13 +358,6 @@ def _a_wanter(subject: Token) -> bool:
             or subject.tag_ == "NNP")
 
 
-def _a_verb_of_a_thing_alone(clause: Clause) -> bool:
-    """'go fetch', 'go and find': the going ends with the verb of what to do there, read as a
-    place (a noun to the tagger), and nothing to do it to."""
-    return (len(clause.phrases) == 1 and clause.phrases[0].prep is None and clause.phrases[0].kind is None
-            and any(clause.phrases[0].text in VERB_LEXICON[c] for c in THING_CLASSES))
-
-
 def _acts_on_a_thing(clause: Clause, verbs: VerbClassifier) -> bool:
     """Whether a verb read as going acts on what follows it: an animal it is done to ("walk the dog
     round the block", "walk the puppy ..." tagged a compound), or a thing, no place, as the direct
@@ -406,9 +399,6 @@ def _check_command(clause: Clause, lexicon: Lexicon, verbs: VerbClassifier) -> C
         return rejections.out_of_scope(f"'{clause.span.text}' ({rejections.gerund(verb)})"
                                        if clause.span is not None else verb)
     cannot = clause.verb_class is VerbClass.CANNOT or (clause.verb_class is None and clause.verb is not None)
-    if clause.verb_class is VerbClass.NAVIGATE and _a_verb_of_a_thing_alone(clause):
-        verb_class = next(c for c in THING_CLASSES if clause.phrases[0].text in VERB_LEXICON[c])
-        return rejections.missing_target(clause.phrases[0].text, verb_class)  # "go fetch": fetch what?
     if clause.verb_class is VerbClass.NAVIGATE and _acts_on_a_thing(clause, verbs):
         cannot = True  # "walk the dog round the block", "change the sheets": not a way to go somewhere
     people = [p.text for k, p in enumerate(clause.phrases) if p.role == "person" and p.text not in rejections.ANIMALS

@@ -215,6 +215,9 @@ def test_missing_target_examples_fit_the_verb(parser: CommandParser, command: st
         # a noun of time is said of the verb, not part of the name, also after a partitive
         ("bring me the remote tonight", [s.format("remote") for s in FETCH]),
         ("fetch a bit of soap tomorrow", [s.format("soap") for s in FETCH]),
+        # "on" says where to go; one or two particles may come before the path
+        ("go out on the balcony and then to the kitchen", ["navigate:balcony", "navigate:kitchen"]),
+        ("get on up to the attic", ["navigate:attic"]),
     ],
 )
 def test_phrasings_generalised_by_grammar(parser: CommandParser, command: str, steps: list[str]) -> None:
@@ -800,17 +803,6 @@ def test_the_want_of_someone_the_speaker_looks_after_is_brought(parser: CommandP
 def test_a_want_gone_by_or_of_no_person_is_no_request(parser: CommandParser, command: str) -> None:
     with pytest.raises(CommandError):
         parser.parse(command)
-
-
-@pytest.mark.parametrize(
-    ("command", "steps"),
-    [
-        ("go out on the balcony and then to the kitchen", ["navigate:balcony", "navigate:kitchen"]),
-        ("get on up to the attic", ["navigate:attic"]),  # two particles, then the path
-    ],
-)
-def test_ways_of_going_out_on_and_on_up_to(parser: CommandParser, command: str, steps: list[str]) -> None:
-    assert _steps(parser.parse(command)) == steps
 
 
 @pytest.mark.parametrize("command", ["go fetch", "go and get"])
