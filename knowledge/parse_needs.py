@@ -119,6 +119,11 @@ LEXICON_SCORE = 0.8
 LEXICON_ADJECTIVE_RELATIVES = 3
 LEXICON_VERB_RELATIVES = 6
 _LEXICON_SPAN = "lexicon:"
+# A need label "adjective noun" said as a predicate of the noun: "my *mouth's* so *dry*" is the
+# label "dry mouth" (thirst), not the adjective alone ("dry": drying); "a *screw's* come *loose*".
+_PREDICATE_SPAN = "predicate:"
+PREDICATE_GAP = 4  # words at most between the noun and its adjective
+_PREDICATE_LINKS = frozenset({"VBZ", "VBP", "VBD", "VBN", "VB", "POS", "RB", "MD"})
 _DRINK_WORDS = frozenset({"beverage", "drink", "alcohol", "alcoholic drink", "soft drink", "fruit drink", "liquid", "brew"})
 _FOOD_WORDS = frozenset({"food", "foodstuff", "food product", "dish", "dairy product", "legume", "condiment", "sauce",
                          "pasta", "grain", "sweetener", "preserve", "conserve", "dessert", "vegetable", "edible fruit"})
@@ -202,7 +207,11 @@ class NeedReader:
         self._lower = PhraseMatcher(nlp.vocab, attr="LOWER")
         self._lemma = PhraseMatcher(nlp.vocab, attr="LEMMA")
         self._lower.add("NEED", [nlp.make_doc(w) for w in need_labels])
-        self._lemma.add("NEED", list(nlp.pipe(need_labels, disable=["parser", "ner"])))  # lemmas need tags only
+        label_docs = list(nlp.pipe(need_labels, disable=["parser", "ner"]))  # lemmas need tags only
+        self._lemma.add("NEED", label_docs)
+        self._predicates = {(d[1].lemma_.lower(), d[0].lemma_.lower()): self._need_of_label[w]
+                            for w, d in zip(need_labels, label_docs)
+                            if len(d) == 2 and d[0].pos_ == "ADJ" and d[1].pos_ == "NOUN"}
         self._prototypes = _Prototypes.of(knowledge)
         # Labels of drinks, said as "liquid" in a second reading of a statement: "there is milk
         # all over the floor" is a situation of liquid on the floor, whatever the liquid.
@@ -217,7 +226,23 @@ class NeedReader:
         by_lemma = [s for s in by_lemma if not _a_state_of_a_verb_label(s)]
         spans = filter_spans(said + by_lemma)
         spans = [s for s in spans if not self._ends_a_name(s)]
-        return filter_spans(spans + self._lexicon_spans(doc, spans))
+        return filter_spans(spans + self._lexicon_spans(doc, spans) + self._predicate_spans(doc))
+
+    def _predicate_spans(self, doc: Doc) -> list[Span]:
+        """Spans from a noun to its adjective where the two make a need label "adjective noun"
+        and only verbs and adverbs come between ("my throat is so dry"), labelled with the need."""
+        found = []
+        for noun in doc:
+            if noun.pos_ not in {"NOUN", "PROPN"}:
+                continue
+            for adjective in doc[noun.i + 1:noun.i + 2 + PREDICATE_GAP]:
+                need = self._predicates.get((noun.lemma_.lower(), adjective.lemma_.lower()))
+                if need is not None:
+                    found.append(Span(doc, noun.i, adjective.i + 1, label=_PREDICATE_SPAN + need))
+                    break
+                if adjective.tag_ not in _PREDICATE_LINKS and adjective.lower_ not in {"all", "so", "as"}:
+                    break
+        return found
 
     def _ends_a_name(self, span: Span) -> bool:
         """Whether a noun need label is the last word of a longer name WordNet has: "my walking
@@ -255,6 +280,8 @@ class NeedReader:
         best = max(inside, key=lambda s: (len(s), -s.start))
         if best.label_.startswith(_LEXICON_SPAN):
             return best.text.lower(), best.label_[len(_LEXICON_SPAN):], LEXICON_SCORE
+        if best.label_.startswith(_PREDICATE_SPAN):
+            return best.text.lower(), best.label_[len(_PREDICATE_SPAN):], 1.0
         hit = self._listed_need(best)
         if hit is None:
             grounding = self._grounder.resolve(best.text.lower(), ("need",))

@@ -85,6 +85,20 @@ def test_a_command_errand_cannot_do_is_still_refused_without_a_stated_need(parse
 
 @pytest.mark.parametrize(
     ("command", "need"),
+    [
+        ("my mouth's dry as a bone after singing her to sleep", "thirst"),  # "dry mouth", not "dry" (drying)
+        ("been stacking bales since sunup and my throat's dry as chaff", "thirst"),
+        ("the pup's chewed the cot and a screw's come loose", "fixing"),  # "loose screw"; 's is "is"
+        ("my hands are wet", "drying"),
+    ],
+)
+def test_a_noun_and_its_predicate_adjective_make_a_two_word_label(parser: CommandParser, command: str, need: str) -> None:
+    request = parser.parse(command)
+    assert request.level == 4 and request.need == need
+
+
+@pytest.mark.parametrize(
+    ("command", "need"),
     [("there's a picture hook that needs knocking into the plaster", "hammering"),  # a thing that needs doing
      ("the nut on the cupboard needs tightening", "fixing"),
      ("this plank needs cutting down to size", "sawing"),
