@@ -37,7 +37,9 @@ def wanted_action(span: Span) -> tuple[Token, str] | None:
     Subordinate clauses ('before I forget it') are left out; the one who wants is the speaker or
     someone of the house (``household_subject``), or it is the speaker's "let's"."""
     for tok in span:
-        fancied = tok.tag_ == "VBG" and tok.dep_ == "xcomp" and tok.head.lemma_.lower() == "fancy"  # "I fancy listening to ..."
+        fancied = tok.tag_ == "VBG" and tok.dep_ == "xcomp" and (  # "I fancy listening to ..."
+            tok.head.lemma_.lower() == "fancy"  # (and "I would like steeping ...", as tidying says it)
+            or (tok.head.lower_ == "like" and any(c.lower_ in {"would", "'d"} for c in tok.head.children)))
         felt_like = (tok.tag_ == "VBG" and tok.dep_ == "pcomp" and tok.head.lower_ == "like"
                      and tok.head.head.lemma_.lower() == "feel")  # "I feel like watching some TV"
         in_the_mood = tok.tag_ == "VB" and any(c.lower_ == "to" and c.dep_ == "aux" for c in tok.children) and any(

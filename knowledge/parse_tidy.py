@@ -173,8 +173,9 @@ _ADDRESS_BETWEEN_COMMAS = re.compile(r",\s*(?:dear|love|mate|darling|sweetie|pet
 # "I could do with a coffee": a want said as an idiom.
 _COULD_DO_WITH = re.compile(r"\b(i|we) could (?:really |definitely |so |just |certainly )?(?:do with|go for)", re.IGNORECASE)
 # "I'm bored and fancy a game": the tagger takes a "fancy" without its subject for an adjective
-# ("fancy/JJ getting/NN"); "would like", the same want, it tags as one.
-_AND_FANCY = re.compile(r"\b(and|but|so|,) fancy\b", re.IGNORECASE)
+# ("fancy/JJ getting/NN"), and often with it too ("I fancy/JJ reading/NN in the deckchair");
+# "would like", the same want, it tags as one.
+_AND_FANCY = re.compile(r"\b(and|but|so|,|i|we) fancy\b", re.IGNORECASE)
 # "help me walk to the bathroom" asks errand to guide the speaker, as "take me to" does.
 _HELP_ME_WALK = re.compile(r"\bhelp me (?:to )?(?:walk|get|go|hobble|limp|climb|move|make my way)\s+"
                            r"(?=(?:to|into|up|down|over|across|out|back|along)\b)", re.IGNORECASE)

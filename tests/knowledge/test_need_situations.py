@@ -113,6 +113,8 @@ def test_a_noun_and_its_predicate_adjective_make_a_two_word_label(parser: Comman
      ("I fancy a drop of soup", "eating_soup"), ("I want my cornflakes", "eating_breakfast"),  # food wanted
      ("I fancy a bit of telly tonight", "watching_tv"),  # "tonight" is no part of the name
      ("I'm home from work and fancy getting lost in a good novel", "reading"),  # "and fancy": a want
+     ("I fancy reading in the deckchair for a while", "reading"),  # "fancy/JJ reading/NN" as tagged
+     ("the water's just boiled and I fancy steeping some leaves", "making_tea"),  # "would like steeping"
      ("the dog is soaking wet", "drying"),
      ("time to brush her teeth before bed", "brushing_teeth"),  # "time to ...", like "time for ..."  # two of drying's situations nearer than "the dog had a bath on Sunday"
      ("I want to measure the window for new curtains", "measuring")])  # "make up one's mind" no kin of "make a hole"  # very like a need; a no-need remark on its topic
