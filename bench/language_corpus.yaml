@@ -7613,3 +7613,312 @@ commands:
   - {text: "fetch me", reject: MISSING_TARGET, split: holdout68}
   - {text: "could you pick up", reject: MISSING_TARGET, split: holdout68}
   - {text: "right, so what I need you to do, and I know it's a lot, is first have a good look around because Mr Patel thinks he might have left his glasses somewhere yesterday evening, possibly by the telly or maybe in the bathroom when he was having his wash, and then after that, if you have time, it would be lovely if you could sort out something for his lunch as well", reject: TOO_LONG, split: holdout68}
+# holdout69: written blind, a Welsh hobby baker on a farm with a husband, two dogs and grown-up children (the Aga, baking, the garden, the animals); chatty, Welsh-English turns of phrase; 100 commands, 40 of them needs.
+# First look with 74a58d4 (the session's second commit): L1 13/15, L2 15/15, L3 15/15, L4 38/40, rejections 15/15 (96/100); with e46704d (the session's start) the same, command
+# for command. Then read.
+  - {text: "pop along to the pantry for me, there's a love", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout69}
+  - {text: "head out to the porch now in a minute", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout69}
+  - {text: "off you go to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout69}
+  - {text: "go over to the Aga, cariad", level: 1, steps: "nav aga", location: "aga", object: null, need: null, split: holdout69}
+  - {text: "trot down to the cellar", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout69}
+  - {text: "go to the greenhouse and then the shed", level: 1, steps: "nav greenhouse, nav shed", location: "greenhouse", object: null, need: null, split: holdout69}
+  - {text: "go upstairs to the landing please", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout69}
+  - {text: "nip to the conservatory and then come back to the kitchen", level: 1, steps: "nav conservatory, nav kitchen", location: "conservatory", object: null, need: null, split: holdout69}
+  - {text: "go through to the dining room, would you", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout69}
+  - {text: "head to the boot room, then the hallway, then the lounge", level: 1, steps: "nav boot room, nav hallway, nav lounge", location: "boot room", object: null, need: null, split: holdout69}
+  - {text: "make your way to the front door please", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout69}
+  - {text: "go to the larder, love", level: 1, steps: "nav larder", location: "larder", object: null, need: null, split: holdout69}
+  - {text: "trundle over to the study for me", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout69}
+  - {text: "go out to the barn and after that the orchard", level: 1, steps: "nav barn, nav orchard", location: "barn", object: null, need: null, split: holdout69}
+  - {text: "shift yourself over to the kitchen table, tidy", level: 1, steps: "nav kitchen table", location: "kitchen table", object: null, need: null, split: holdout69}
+  - {text: "go to the pantry and fetch me the flour", level: 2, steps: "nav pantry, bring flour", location: "pantry", object: "flour", need: null, split: holdout69}
+  - {text: "grab the rolling pin from the kitchen", level: 2, steps: "nav kitchen, take rolling pin", location: "kitchen", object: "rolling pin", need: null, split: holdout69}
+  - {text: "find the dog lead in the boot room", level: 2, steps: "nav boot room, find dog lead", location: "boot room", object: "dog lead", need: null, split: holdout69}
+  - {text: "could you look for my glasses in the conservatory, I've lost them again", level: 2, steps: "nav conservatory, find glasses", location: "conservatory", object: "glasses", need: null, split: holdout69}
+  - {text: "go out to the shed and bring me the trowel", level: 2, steps: "nav shed, bring trowel", location: "shed", object: "trowel", need: null, split: holdout69}
+  - {text: "pick up the tea towel off the kitchen counter", level: 2, steps: "nav kitchen counter, take tea towel", location: "kitchen counter", object: "tea towel", need: null, split: holdout69}
+  - {text: "fetch the cake tin from the larder, there's a love", level: 2, steps: "nav larder, bring cake tin", location: "larder", object: "cake tin", need: null, split: holdout69}
+  - {text: "search the utility room for the dog brush", level: 2, steps: "nav utility room, find dog brush", location: "utility room", object: "dog brush", need: null, split: holdout69}
+  - {text: "go to the dining room and get the cake stand", level: 2, steps: "nav dining room, take cake stand", location: "dining room", object: "cake stand", need: null, split: holdout69}
+  - {text: "bring me the secateurs from the greenhouse", level: 2, steps: "nav greenhouse, bring secateurs", location: "greenhouse", object: "secateurs", need: null, split: holdout69}
+  - {text: "hand me the piping bag from the dresser", level: 2, steps: "nav dresser, bring piping bag", location: "dresser", object: "piping bag", need: null, split: holdout69}
+  - {text: "have a look for the bunting up in the attic", level: 2, steps: "nav attic, find bunting", location: "attic", object: "bunting", need: null, split: holdout69}
+  - {text: "get the dog biscuits out of the hall cupboard", level: 2, steps: "nav hall cupboard, take dog biscuit", location: "hall cupboard", object: "dog biscuit", need: null, split: holdout69}
+  - {text: "nip to the barn and fetch the hoof pick", level: 2, steps: "nav barn, bring hoof pick", location: "barn", object: "hoof pick", need: null, split: holdout69}
+  - {text: "go up to the bedroom and get my cardigan, now in a minute", level: 2, steps: "nav bedroom, take cardigan", location: "bedroom", object: "cardigan", need: null, split: holdout69}
+  - {text: "bring me my pinny, love", level: 3, steps: "bring pinny", location: null, object: "pinny", need: null, split: holdout69}
+  - {text: "fetch the proving basket", level: 3, steps: "bring proving basket", location: null, object: "proving basket", need: null, split: holdout69}
+  - {text: "find my oven gloves, I've put them down somewhere", level: 3, steps: "find oven glove", location: null, object: "oven glove", need: null, split: holdout69}
+  - {text: "pick up the dog's chew toy", level: 3, steps: "take chew toy", location: null, object: "chew toy", need: null, split: holdout69}
+  - {text: "could you hand me the palette knife", level: 3, steps: "bring palette knife", location: null, object: "palette knife", need: null, split: holdout69}
+  - {text: "bring the scones through to the dining room", level: 3, steps: "bring scone > dining room", location: null, object: "scone", need: null, split: holdout69}
+  - {text: "look for the egg timer", level: 3, steps: "find egg timer", location: null, object: "egg timer", need: null, split: holdout69}
+  - {text: "grab the jar of honey, would you", level: 3, steps: "take jar of honey", location: null, object: "jar of honey", need: null, split: holdout69}
+  - {text: "fetch me a tin of treacle", level: 3, steps: "bring tin of treacle", location: null, object: "tin of treacle", need: null, split: holdout69}
+  - {text: "deliver the Welsh cakes to the lounge", level: 3, steps: "bring welsh cake > lounge", location: null, object: "welsh cake", need: null, split: holdout69}
+  - {text: "find the tennis ball the dogs keep losing", level: 3, steps: "find tennis ball", location: null, object: "tennis ball", need: null, split: holdout69}
+  - {text: "give me the measuring jug", level: 3, steps: "bring measuring jug", location: null, object: "measuring jug", need: null, split: holdout69}
+  - {text: "bring the jam jars to the utility room", level: 3, steps: "bring jam jar > utility room", location: null, object: "jam jar", need: null, split: holdout69}
+  - {text: "pick up my slipper, the dog's had it again", level: 3, steps: "take slipper", location: null, object: "slipper", need: null, split: holdout69}
+  - {text: "would you fetch my knitting bag please", level: 3, steps: "bring knitting bag", location: null, object: "knitting bag", need: null, split: holdout69}
+  - {text: "I'm parched, I've been kneading dough all morning", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout69}
+  - {text: "ooh I'm thirsty as anything after weeding the veg patch", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout69}
+  - {text: "I'm famished, I skipped lunch to get the bara brith in the oven", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout69}
+  - {text: "I'm a bit peckish now", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout69}
+  - {text: "I've only just come down and I haven't had my breakfast yet", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout69}
+  - {text: "I've made a big pot of cawl and I've nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout69}
+  - {text: "I'm about to make a start on the Sunday roast", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout69}
+  - {text: "I want to make a pot of tea for when the kids arrive", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout69}
+  - {text: "I'd like to brew myself a strong coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout69}
+  - {text: "I need to cut the string off this joint of lamb", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout69}
+  - {text: "I want to jot down this recipe before I forget it", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout69}
+  - {text: "I'd love to sketch the view of the hills from the window", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout69}
+  - {text: "I fancy curling up with a good story by the fire", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout69}
+  - {text: "I need to staple together the entry forms for the village show", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout69}
+  - {text: "the label's come off my damson jam and I want to stick it back on", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout69}
+  - {text: "oh flip, I've knocked the milk all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout69}
+  - {text: "the dog's tipped his water bowl over on the lino", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout69}
+  - {text: "my hands are caked in pastry", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout69}
+  - {text: "I want to clean my teeth after all that toffee", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout69}
+  - {text: "I've just come in soaked from walking the dogs in the rain", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout69}
+  - {text: "I'm out of the bath and dripping wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout69}
+  - {text: "I'm shattered, I could do with forty winks", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout69}
+  - {text: "I'm ever so sleepy", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout69}
+  - {text: "I've got to be up at five tomorrow to get the bread on", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout69}
+  - {text: "I'm perished, the Aga's gone out", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout69}
+  - {text: "I'm feeling chilly", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout69}
+  - {text: "it's pitch black in here, the power's gone off", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout69}
+  - {text: "I can't see what I'm doing, it's gone dark", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout69}
+  - {text: "the grandchildren are bored and want something to play with", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout69}
+  - {text: "I'd like something to sing along to while I ice the cake", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout69}
+  - {text: "I want to catch the Bake Off on the telly tonight", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout69}
+  - {text: "I must ring my sister in Aberystwyth about the bake sale", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout69}
+  - {text: "I need to email my scone recipe to the ladies at the WI", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout69}
+  - {text: "the handle on the back door has gone wobbly, the screws want tightening", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout69}
+  - {text: "the gate latch needs a nail knocking back in", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout69}
+  - {text: "I want to put up a shelf for my cookbooks so I've got to make holes in the wall", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout69}
+  - {text: "a branch has come down in the lane and I want to cut it into logs for the stove", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout69}
+  - {text: "I need to check this tin is twenty centimetres across", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout69}
+  - {text: "I've too many jars to lug down to the car on my own, I need something to put them in", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout69}
+  - {text: "the family's arriving any minute and I'll have to pass drinks round to everyone", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout69}
+  - {text: "...", reject: EMPTY, split: holdout69}
+  - {text: "um, er, well", reject: EMPTY, split: holdout69}
+  - {text: "the bara brith came out lush today", reject: NONSENSE, split: holdout69}
+  - {text: "wibble flump cwtchy doo", reject: NONSENSE, split: holdout69}
+  - {text: "feed the chickens for me", reject: UNKNOWN_ACTION, split: holdout69}
+  - {text: "knead this dough for ten minutes", reject: UNKNOWN_ACTION, split: holdout69}
+  - {text: "what temperature do scones want in the oven?", reject: QUESTION, split: holdout69}
+  - {text: "is the Aga hot yet?", reject: QUESTION, split: holdout69}
+  - {text: "don't go out to the shed, it's pouring", reject: NEGATION, split: holdout69}
+  - {text: "don't fetch the dogs' towels yet", reject: NEGATION, split: holdout69}
+  - {text: "find Gareth, he's out in the yard somewhere", reject: OUT_OF_SCOPE, split: holdout69}
+  - {text: "put the loaf on the cooling rack", reject: OUT_OF_SCOPE, split: holdout69}
+  - {text: "can you fetch", reject: MISSING_TARGET, split: holdout69}
+  - {text: "go on then, go to the", reject: MISSING_TARGET, split: holdout69}
+  - {text: "right then, now in a minute when you've got a sec I'd like you to go into the kitchen, but mind the dogs because they're always under your feet, and then have a look on the side by the Aga for that mixing bowl my mother gave me, the one with the chip on the rim, and if it isn't there try the pantry or maybe the dresser, and bring it out to me in the garden because I want to make a start on the bara brith before the children come on Saturday", reject: TOO_LONG, split: holdout69}
+# holdout70: written blind, a 16-year-old gamer in a London flat; fast casual typing, slang, lowercase, few apostrophes, u/pls/rn; 100 commands, 40 of them needs.
+# First look with 74a58d4 (the session's second commit): L1 15/15, L2 15/15, L3 14/15, L4 31/40, rejections 14/15 (89/100); with e46704d (the session's start) the same, command
+# for command. Then read.
+  - {text: "yo head to the kitchen rn", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout70}
+  - {text: "go in my bedroom pls", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout70}
+  - {text: "go to the hallway then the balcony", level: 1, steps: "nav hallway, nav balcony", location: "hallway", object: null, need: null, split: holdout70}
+  - {text: "move to the living room fam", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout70}
+  - {text: "roll over to the sofa", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout70}
+  - {text: "go to the bathroom and then come back to the lounge", level: 1, steps: "nav bathroom, nav lounge", location: "bathroom", object: null, need: null, split: holdout70}
+  - {text: "head up to the loft", level: 1, steps: "nav loft", location: "loft", object: null, need: null, split: holdout70}
+  - {text: "get yourself to the garden innit", level: 1, steps: "nav garden", location: "garden", object: null, need: null, split: holdout70}
+  - {text: "go to the kitchen then the bathroom then my bedroom", level: 1, steps: "nav kitchen, nav bathroom, nav bedroom", location: "kitchen", object: null, need: null, split: holdout70}
+  - {text: "drive to the garage pls", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout70}
+  - {text: "go over to my desk", level: 1, steps: "nav desk", location: "desk", object: null, need: null, split: holdout70}
+  - {text: "pls go to the fridge", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout70}
+  - {text: "go to the utility room and after that the porch", level: 1, steps: "nav utility room, nav porch", location: "utility room", object: null, need: null, split: holdout70}
+  - {text: "walk to the tv stand", level: 1, steps: "nav tv stand", location: "tv stand", object: null, need: null, split: holdout70}
+  - {text: "go to the dining room quick", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout70}
+  - {text: "go to the kitchen and bring me a can of fanta", level: 2, steps: "nav kitchen, bring can of fanta", location: "kitchen", object: "can of fanta", need: null, split: holdout70}
+  - {text: "find my headset in the living room", level: 2, steps: "nav living room, find headset", location: "living room", object: "headset", need: null, split: holdout70}
+  - {text: "grab the controller off the sofa", level: 2, steps: "nav sofa, take controller", location: "sofa", object: "controller", need: null, split: holdout70}
+  - {text: "go to my bedroom and get my charger", level: 2, steps: "nav bedroom, take charger", location: "bedroom", object: "charger", need: null, split: holdout70}
+  - {text: "look for my lanyard in the hallway", level: 2, steps: "nav hallway, find lanyard", location: "hallway", object: "lanyard", need: null, split: holdout70}
+  - {text: "fetch the biscuit tin from the cupboard", level: 2, steps: "nav cupboard, bring biscuit tin", location: "cupboard", object: "biscuit tin", need: null, split: holdout70}
+  - {text: "go garage and find the bike pump", level: 2, steps: "nav garage, find bike pump", location: "garage", object: "bike pump", need: null, split: holdout70}
+  - {text: "bring me my hoodie from the bed", level: 2, steps: "nav bed, bring hoodie", location: "bed", object: "hoodie", need: null, split: holdout70}
+  - {text: "pick up the pizza box from the kitchen counter", level: 2, steps: "nav kitchen counter, take pizza box", location: "kitchen counter", object: "pizza box", need: null, split: holdout70}
+  - {text: "search the bathroom for my retainer", level: 2, steps: "nav bathroom, find retainer", location: "bathroom", object: "retainer", need: null, split: holdout70}
+  - {text: "go to the shed and fetch a torch", level: 2, steps: "nav shed, bring torch", location: "shed", object: "torch", need: null, split: holdout70}
+  - {text: "get my laptop from the dining table", level: 2, steps: "nav dining table, take laptop", location: "dining table", object: "laptop", need: null, split: holdout70}
+  - {text: "hand me the hdmi cable from the tv stand", level: 2, steps: "nav tv stand, bring hdmi cable", location: "tv stand", object: "hdmi cable", need: null, split: holdout70}
+  - {text: "locate my mouse mat on the desk", level: 2, steps: "nav desk, find mouse mat", location: "desk", object: "mouse mat", need: null, split: holdout70}
+  - {text: "go to the fridge and bring me the milk", level: 2, steps: "nav fridge, bring milk", location: "fridge", object: "milk", need: null, split: holdout70}
+  - {text: "bring me my beanie", level: 3, steps: "bring beanie", location: null, object: "beanie", need: null, split: holdout70}
+  - {text: "pls fetch a plaster", level: 3, steps: "bring plaster", location: null, object: "plaster", need: null, split: holdout70}
+  - {text: "find my phone fam", level: 3, steps: "find phone", location: null, object: "phone", need: null, split: holdout70}
+  - {text: "grab the gamepad", level: 3, steps: "take gamepad", location: null, object: "gamepad", need: null, split: holdout70}
+  - {text: "pick up the lego brick", level: 3, steps: "take lego brick", location: null, object: "lego brick", need: null, split: holdout70}
+  - {text: "can u bring me a fork", level: 3, steps: "bring fork", location: null, object: "fork", need: null, split: holdout70}
+  - {text: "bring the dirty plates to the kitchen", level: 3, steps: "bring plate > kitchen", location: null, object: "plate", need: null, split: holdout70}
+  - {text: "deliver the parcel to the hallway", level: 3, steps: "bring parcel > hallway", location: null, object: "parcel", need: null, split: holdout70}
+  - {text: "look for my oyster card", level: 3, steps: "find oyster card", location: null, object: "oyster card", need: null, split: holdout70}
+  - {text: "hand me the charger", level: 3, steps: "bring charger", location: null, object: "charger", need: null, split: holdout70}
+  - {text: "get my school bag", level: 3, steps: "take school bag", location: null, object: "school bag", need: null, split: holdout70}
+  - {text: "fetch my hairbrush", level: 3, steps: "bring hairbrush", location: null, object: "hairbrush", need: null, split: holdout70}
+  - {text: "search for the tv remote", level: 3, steps: "find tv remote", location: null, object: "tv remote", need: null, split: holdout70}
+  - {text: "bring my sisters teddy to her bed", level: 3, steps: "bring teddy > bed", location: null, object: "teddy", need: null, split: holdout70}
+  - {text: "give me a bag of popcorn", level: 3, steps: "bring bag of popcorn", location: null, object: "bag of popcorn", need: null, split: holdout70}
+  - {text: "been gaming for 4 hours and my throat is dry as anything", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout70}
+  - {text: "bare thirsty rn", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout70}
+  - {text: "my stomach is rumbling so loud rn", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout70}
+  - {text: "im starving fam", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout70}
+  - {text: "havent had breakfast and school starts in 20 mins", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout70}
+  - {text: "mum left soup in the pot, i need something to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout70}
+  - {text: "gonna cook some noodles for me and my sis", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout70}
+  - {text: "wanna make mum a brew for when she gets back from her night shift", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout70}
+  - {text: "need to cut out some pictures for my art project", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout70}
+  - {text: "need to jot down my homework before i forget", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout70}
+  - {text: "wanna sketch my fave anime character", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout70}
+  - {text: "bored of screens, wanna read for a bit", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout70}
+  - {text: "my coursework pages keep coming loose, need to staple them", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout70}
+  - {text: "my poster keeps peeling off the wall", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout70}
+  - {text: "the cover came off my book, need to stick it back on", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout70}
+  - {text: "my sister just knocked her ribena all over the carpet", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout70}
+  - {text: "just spilt my drink on the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout70}
+  - {text: "my hands are well sticky from the doritos", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout70}
+  - {text: "gotta do my teeth before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout70}
+  - {text: "just got out the shower and im dripping everywhere", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout70}
+  - {text: "got drenched in the rain walking back from school", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout70}
+  - {text: "cant keep my eyes open, need a kip", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout70}
+  - {text: "im knackered", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout70}
+  - {text: "need to be up at 7 for school tomorrow and i always oversleep", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout70}
+  - {text: "its freezing in my room cos the heating is off", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout70}
+  - {text: "im cold innit", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout70}
+  - {text: "its pitch black in here i cant see a thing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout70}
+  - {text: "my little sister is bored and wants to play", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout70}
+  - {text: "too quiet in here, wanna listen to some tunes", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout70}
+  - {text: "the arsenal game starts in 5 mins", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout70}
+  - {text: "i wanna watch telly with my sis", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout70}
+  - {text: "i need to ring my mum at work", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout70}
+  - {text: "gotta email my coursework to my teacher tonight", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout70}
+  - {text: "the screw on my gaming chair came loose", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout70}
+  - {text: "need to knock a nail in the wall to hang a picture", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout70}
+  - {text: "gotta make a hole in the wall for my new shelf", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout70}
+  - {text: "this plank is too long for my shelf, need to cut it down", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout70}
+  - {text: "need to check how wide my desk is before i order the new monitor", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout70}
+  - {text: "got bare stuff to move to my room and only two hands", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout70}
+  - {text: "my mates just came round and i gotta hand out the drinks and snacks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout70}
+  - {text: "...", reject: EMPTY, split: holdout70}
+  - {text: "umm", reject: EMPTY, split: holdout70}
+  - {text: "fortnite is actually peak innit", reject: NONSENSE, split: holdout70}
+  - {text: "asdfghjkl lol", reject: NONSENSE, split: holdout70}
+  - {text: "hoover my room pls", reject: UNKNOWN_ACTION, split: holdout70}
+  - {text: "iron my school shirt", reject: UNKNOWN_ACTION, split: holdout70}
+  - {text: "what time does mum finish work?", reject: QUESTION, split: holdout70}
+  - {text: "is it raining outside?", reject: QUESTION, split: holdout70}
+  - {text: "dont go in my room", reject: NEGATION, split: holdout70}
+  - {text: "dont grab my sisters juice", reject: NEGATION, split: holdout70}
+  - {text: "find my little sister", reject: OUT_OF_SCOPE, split: holdout70}
+  - {text: "how many cans of coke are left in the fridge", reject: OUT_OF_SCOPE, split: holdout70}
+  - {text: "fetch me", reject: MISSING_TARGET, split: holdout70}
+  - {text: "yo go to", reject: MISSING_TARGET, split: holdout70}
+  - {text: "ok so basically mum is on nights again and my sister keeps nicking my snacks and i was tryna finish this ranked match but the wifi kept dropping and then i remembered i got a maths test tomorrow so can u like go sort of check the kitchen and maybe see if theres anything left and also the living room cos i think i left something there and then come back and tell me innit", reject: TOO_LONG, split: holdout70}
+# holdout71: written blind, an 82-year-old retired schoolteacher living alone in Brisbane; precise, polite, Australian words (arvo, brekkie, esky, doona); 100 commands, 40 of them needs.
+# First look with 74a58d4 (the session's second commit): L1 15/15, L2 14/15, L3 12/15, L4 35/40, rejections 15/15 (91/100); with e46704d (the session's start) the same, command
+# for command. Then read.
+  - {text: "Would you pop out to the verandah, love?", level: 1, steps: "nav verandah", location: "verandah", object: null, need: null, split: holdout71}
+  - {text: "Head down to the laundry please", level: 1, steps: "nav laundry", location: "laundry", object: null, need: null, split: holdout71}
+  - {text: "Off you go to the shed, there's a dear", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout71}
+  - {text: "Go into the sewing room and then out to the porch", level: 1, steps: "nav sewing room, nav porch", location: "sewing room", object: null, need: null, split: holdout71}
+  - {text: "Please go through to the lounge room", level: 1, steps: "nav lounge room", location: "lounge room", object: null, need: null, split: holdout71}
+  - {text: "Toddle off to the carport for me, would you", level: 1, steps: "nav carport", location: "carport", object: null, need: null, split: holdout71}
+  - {text: "Go to the study, then the pantry and after that the hallway", level: 1, steps: "nav study, nav pantry, nav hallway", location: "study", object: null, need: null, split: holdout71}
+  - {text: "Nip out to the driveway, dear", level: 1, steps: "nav driveway", location: "driveway", object: null, need: null, split: holdout71}
+  - {text: "Kindly make your way to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout71}
+  - {text: "Wander up to the attic when you get a moment", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout71}
+  - {text: "Take yourself to the bedroom and then the ensuite", level: 1, steps: "nav bedroom, nav ensuite", location: "bedroom", object: null, need: null, split: holdout71}
+  - {text: "Move over to the bookcase please", level: 1, steps: "nav bookcase", location: "bookcase", object: null, need: null, split: holdout71}
+  - {text: "Go to the garage first, then the laundry", level: 1, steps: "nav garage, nav laundry", location: "garage", object: null, need: null, split: holdout71}
+  - {text: "Scoot across to the sofa, love", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout71}
+  - {text: "Be a sweetheart and go to the bathroom", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout71}
+  - {text: "Go to the bedroom and fetch my glasses, I can't read the clues without them", level: 2, steps: "nav bedroom, bring glasses", location: "bedroom", object: "glasses", need: null, split: holdout71}
+  - {text: "Grab the secateurs from the shed, love", level: 2, steps: "nav shed, take secateurs", location: "shed", object: "secateurs", need: null, split: holdout71}
+  - {text: "Could you find the crossword book in the lounge room?", level: 2, steps: "nav lounge room, find crossword book", location: "lounge room", object: "crossword book", need: null, split: holdout71}
+  - {text: "Pop into the pantry and bring me a tin of peaches", level: 2, steps: "nav pantry, bring tin of peaches", location: "pantry", object: "tin of peaches", need: null, split: holdout71}
+  - {text: "Look for the cat brush in the laundry", level: 2, steps: "nav laundry, find cat brush", location: "laundry", object: "cat brush", need: null, split: holdout71}
+  - {text: "Fetch the esky from the garage, the grandkids are coming for a picnic", level: 2, steps: "nav garage, bring esky", location: "garage", object: "esky", need: null, split: holdout71}
+  - {text: "Go to the bathroom and get my hot water bottle", level: 2, steps: "nav bathroom, take hot water bottle", location: "bathroom", object: "hot water bottle", need: null, split: holdout71}
+  - {text: "Search the sewing room for my thimble", level: 2, steps: "nav sewing room, find thimble", location: "sewing room", object: "thimble", need: null, split: holdout71}
+  - {text: "Grab my sunhat from the hallway before we go out", level: 2, steps: "nav hallway, take sunhat", location: "hallway", object: "sunhat", need: null, split: holdout71}
+  - {text: "Head to the study and bring me the dictionary", level: 2, steps: "nav study, bring dictionary", location: "study", object: "dictionary", need: null, split: holdout71}
+  - {text: "Go to the linen cupboard and fetch the thick doona", level: 2, steps: "nav linen cupboard, bring doona", location: "linen cupboard", object: "doona", need: null, split: holdout71}
+  - {text: "Locate the watering can in the garden", level: 2, steps: "nav garden, find watering can", location: "garden", object: "watering can", need: null, split: holdout71}
+  - {text: "Go to the fridge and fetch the butter, please", level: 2, steps: "nav fridge, bring butter", location: "fridge", object: "butter", need: null, split: holdout71}
+  - {text: "Pick up the empty flowerpot from the verandah", level: 2, steps: "nav verandah, take flowerpot", location: "verandah", object: "flowerpot", need: null, split: holdout71}
+  - {text: "Go to the kitchen counter and grab the tea towel", level: 2, steps: "nav kitchen counter, take tea towel", location: "kitchen counter", object: "tea towel", need: null, split: holdout71}
+  - {text: "Bring me my pills please, it's gone eight", level: 3, steps: "bring pill", location: null, object: "pill", need: null, split: holdout71}
+  - {text: "Could you fetch the fly swat, dear?", level: 3, steps: "bring fly swat", location: null, object: "fly swat", need: null, split: holdout71}
+  - {text: "Find my hearing aid", level: 3, steps: "find hearing aid", location: null, object: "hearing aid", need: null, split: holdout71}
+  - {text: "Pick up that ball of wool, the cat's been at it again", level: 3, steps: "take ball of wool", location: null, object: "ball of wool", need: null, split: holdout71}
+  - {text: "Hand me the magnifying glass, the print in this paper is tiny", level: 3, steps: "bring magnifying glass", location: null, object: "magnifying glass", need: null, split: holdout71}
+  - {text: "Look for my walking stick, I've gone and misplaced it", level: 3, steps: "find walking stick", location: null, object: "walking stick", need: null, split: holdout71}
+  - {text: "Bring my cardigan to the bedroom", level: 3, steps: "bring cardigan > bedroom", location: null, object: "cardigan", need: null, split: holdout71}
+  - {text: "Grab the sunscreen, would you", level: 3, steps: "take sunscreen", location: null, object: "sunscreen", need: null, split: holdout71}
+  - {text: "Fetch me a glass of cordial, love", level: 3, steps: "bring glass of cordial", location: null, object: "glass of cordial", need: null, split: holdout71}
+  - {text: "Deliver the newspaper to the verandah, please", level: 3, steps: "bring newspaper > verandah", location: null, object: "newspaper", need: null, split: holdout71}
+  - {text: "Locate the telly remote", level: 3, steps: "find telly remote", location: null, object: "telly remote", need: null, split: holdout71}
+  - {text: "Please get the biscuit tin down for me", level: 3, steps: "take biscuit tin", location: null, object: "biscuit tin", need: null, split: holdout71}
+  - {text: "Search for my slipper, the cat's dragged it off somewhere", level: 3, steps: "find slipper", location: null, object: "slipper", need: null, split: holdout71}
+  - {text: "Give me the pencil sharpener", level: 3, steps: "bring pencil sharpener", location: null, object: "pencil sharpener", need: null, split: holdout71}
+  - {text: "Bring the fruit bowl to the dining table", level: 3, steps: "bring fruit bowl > dining table", location: null, object: "fruit bowl", need: null, split: holdout71}
+  - {text: "I'm absolutely parched, this heat is something else", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout71}
+  - {text: "I'm feeling a bit peckish this arvo", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout71}
+  - {text: "I haven't had my brekkie yet and it's nearly nine", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout71}
+  - {text: "The pumpkin soup is hot and ready but I've nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout71}
+  - {text: "I'd like to do a spot of cooking before the grandkids arrive on Sunday", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout71}
+  - {text: "I'd like to make myself a cuppa", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout71}
+  - {text: "I fancy brewing some coffee before I start the crossword", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout71}
+  - {text: "I want to cut this recipe out of the Women's Weekly", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout71}
+  - {text: "I must jot down a reminder for the chemist before I forget", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout71}
+  - {text: "I'd like to write a birthday card for my grandson", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout71}
+  - {text: "My granddaughter wants to do some sketching when she comes over", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout71}
+  - {text: "I'd like to settle in and read for an hour or so", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout71}
+  - {text: "These pages of the church newsletter need stapling together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout71}
+  - {text: "The label on my marmalade jar has come unstuck and I'd like to fix it back on", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout71}
+  - {text: "Oh bother, I've knocked my cordial all over the lino", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout71}
+  - {text: "My hands are grubby from weeding the vegie patch", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout71}
+  - {text: "I must give my teeth a good brush before the dentist this arvo", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout71}
+  - {text: "I got caught in a downpour walking back from the servo and I'm soaked through", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout71}
+  - {text: "I've just hopped out of the shower and I'm dripping", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout71}
+  - {text: "I'm utterly knackered and could do with a lie-down", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout71}
+  - {text: "I've got to be up at half past five tomorrow for the specialist", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout71}
+  - {text: "It's a nippy winter's night and my arthritic fingers are freezing", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout71}
+  - {text: "The power's gone off in the storm and I can't see my hand in front of my face", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout71}
+  - {text: "It's getting terribly gloomy in here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout71}
+  - {text: "The grandkids are bored stiff and want to play a game", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout71}
+  - {text: "I'd love to listen to a bit of Slim Dusty", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout71}
+  - {text: "The cricket's about to start and I don't want to miss the first over", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout71}
+  - {text: "I need to ring my daughter in Perth", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout71}
+  - {text: "I should check my emails, my nephew said he'd send some photos", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout71}
+  - {text: "The hinge on my sewing box has a loose screw that wants tightening", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout71}
+  - {text: "I'd like to bang a nail in so I can hang Grandad's portrait", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout71}
+  - {text: "I want to bore a couple of holes in the wall to put up a shelf", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout71}
+  - {text: "This length of timber needs cutting in half for the raised garden bed", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout71}
+  - {text: "I need to work out how wide the window is before I buy curtains", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout71}
+  - {text: "I've got a dozen jars of jam for the street stall and no way to carry them all", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout71}
+  - {text: "The ladies from the bowls club have arrived and I need to hand round some refreshments", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout71}
+  - {text: "Goodness, I'm as dry as a bone", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout71}
+  - {text: "I could eat a horse", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout71}
+  - {text: "I'm getting sleepy, it's been a long day in the garden", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout71}
+  - {text: "I'm shivering, the southerly has come through", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout71}
+  - {text: "...", reject: EMPTY, split: holdout71}
+  - {text: "er, um", reject: EMPTY, split: holdout71}
+  - {text: "Lovely drop of rain we had overnight", reject: NONSENSE, split: holdout71}
+  - {text: "flibber wompet zanquo", reject: NONSENSE, split: holdout71}
+  - {text: "Please iron my good blouse for church", reject: UNKNOWN_ACTION, split: holdout71}
+  - {text: "Mow the lawn before the grandkids get here", reject: UNKNOWN_ACTION, split: holdout71}
+  - {text: "Is it going to rain this arvo?", reject: QUESTION, split: holdout71}
+  - {text: "What's the temperature outside?", reject: QUESTION, split: holdout71}
+  - {text: "Don't you go near the garage today", reject: NEGATION, split: holdout71}
+  - {text: "Please don't bring me any more biscuits, I'm watching my sugar", reject: NEGATION, split: holdout71}
+  - {text: "Find my neighbour Beryl, she's got my casserole dish", reject: OUT_OF_SCOPE, split: holdout71}
+  - {text: "Put the vase of roses on the mantelpiece", reject: OUT_OF_SCOPE, split: holdout71}
+  - {text: "Fetch me", reject: MISSING_TARGET, split: holdout71}
+  - {text: "Could you please go to", reject: MISSING_TARGET, split: holdout71}
+  - {text: "Now dear, when you have a moment, and there's no rush because my knees aren't what they used to be and the heat has me all in a tizz, I wonder whether you might possibly see your way clear to going out to the shed, the one behind the mango tree that my late husband built in nineteen seventy-two, and having a good look around for the old green watering can", reject: TOO_LONG, split: holdout71}

@@ -33,7 +33,7 @@ _SHORTHAND = {"teh": "the", "hte": "the", "u": "you", "ur": "your", "pls": "plea
               "thx": "thanks", "thanx": "thanks", "ty": "thanks", "n": "and", "adn": "and", "nad": "and", "r": "are",
               "im": "i'm", "gimme": "give me", "lemme": "let me", "ya": "you", "outta": "out of", "rn": "right now",
               "tho": "though", "u2": "you too", "urself": "yourself", "cn": "can", "cud": "could", "wud": "would",
-              "ye": "you"}
+              "ye": "you", "wanna": "want to"}  # ("wanna" the tokenizer keeps whole, and tags a name)
 # A letter said three times or more is said once: "pleeease", "quiiick" (no English word has one).
 _ELONGATED = re.compile(r"([a-z])\1{2,}", re.IGNORECASE)
 _SHORTHAND_WORD = re.compile(r"(?<![\w'])(" + "|".join(_SHORTHAND) + r")(?![\w'])", re.IGNORECASE)
@@ -218,7 +218,8 @@ _WHEN_LAST = re.compile(r",?\s+" + _WHEN + r"\s*[.!]*$", re.IGNORECASE)
 # balcony for me or not?" (as Singapore English asks).
 _NO_SUBJECT_WANT = re.compile(r"^(need|want|have|got) to\b", re.IGNORECASE)
 # "im knackered, want a nap": a want after a statement, its subject left out as in a text message
-_WANT_AFTER_COMMA = re.compile(r"(?<=, )(want|need|fancy) (?=(?:a|an|some)\b)", re.IGNORECASE)
+# ("..., need to cut it down", "bored of screens, wanna read for a bit")
+_WANT_AFTER_COMMA = re.compile(r"(?<=, )(want|need|fancy) (?=(?:a|an|some|to)\b)", re.IGNORECASE)
 _CAN_WITHOUT_YOU = re.compile(r"^can (?=(?:go|help|bring|fetch|get|find|take|grab|pick|look)\b)", re.IGNORECASE)
 _HAPPEN_TO = re.compile(r"^((?:would|do|did|could) you) happen to\b", re.IGNORECASE)
 

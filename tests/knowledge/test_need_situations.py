@@ -139,6 +139,9 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("My hands are all mucky from the potting", "washing_hands"),  # "mucky" is wet first in WordNet
      ("I'm gasping for a cup of coffee", "making_tea"),  # a longing for the thing named
      ("so tired, want a nap", "sleeping"),  # a want with its subject left out, after a comma
+     ("bored of screens, wanna read for a bit", "reading"),  # "wanna" is "want to" ("wanna/NNP" as tagged)
+     ("wanna sketch my fave anime character", "drawing"),
+     ("too quiet in here, wanna listen to some tunes", "music"),  # not "wanna" as a verb of going
      ("the kids have jam stuck all over their teeth", "brushing_teeth"),  # "stuck" is no sticking wanted
      ("the seven-year-old is starving", "hunger"),  # a child of the house
      ("the dog has just tipped his water all over the rug", "cleaning_spill"),  # spilt, by a pet
