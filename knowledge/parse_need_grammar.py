@@ -78,7 +78,8 @@ def wanted_action(span: Span) -> tuple[Token, str] | None:
         kept = [t for t in tok.subtree if span.start <= t.i < span.end
                 and not _in_a_subordinate_clause(t, tok)
                 and t.dep_ != "aux" and not t.is_punct and not (t.dep_ == "nsubj" and t.head is tok)]
-        words = [_antecedent(t, span) or t.lower_ for t in kept if t.tag_ != "PRP$" and t.pos_ != "DET"]
+        tool = bool(kept) and kept[-1].lower_ == "with"  # "something to eat it with": parse_needs._with_antecedent
+        words = [(None if tool else _antecedent(t, span)) or t.lower_ for t in kept if t.tag_ != "PRP$" and t.pos_ != "DET"]
         if words:
             return tok, " ".join(words)
     return needed_doing(span)

@@ -636,7 +636,10 @@ def _with_antecedent(span: Span, phrase: str) -> str:
     for deps in ({"nsubj", "nsubjpass"}, {"dobj"}):
         named = [t for t in before if t.dep_ in deps]
         if named:
-            return " ".join([*words[:at], named[-1].lower_, *words[at + 1 :]])
+            thing = named[-1]
+            contents = [g for c in thing.children if c.lower_ == "of" for g in c.children if g.pos_ == "NOUN"]
+            thing = contents[0] if contents else thing  # "my bowl of *soup* is getting cold"
+            return " ".join([*words[:at], thing.lower_, *words[at + 1 :]])
     return phrase
 
 

@@ -134,6 +134,9 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("I'd love to hear my dad's voice", "calling"),
      ("I've got nothing to write with", "writing"),  # a lack is a want
      ("the soup's ready but I've got nothing to eat it with", "eating_soup"),  # the tool for it, not "eat"
+     ("mum left soup in the pot, i need something to eat it with", "eating_soup"),  # its object, not the last noun
+     ("my minestrone is steaming on the tray and I've got nothing to eat it with", "eating_soup"),  # its subject
+     ("my bowl of soup is getting cold and I have nothing to eat it with", "eating_soup"),  # what the bowl holds
      ("we can't see a thing out here", "light"),  # what we cannot do, no negated request
      ("my daughter fell in the river and is soaked to the skin", "drying"),  # "is soaked" shares her
      ("My hands are all mucky from the potting", "washing_hands"),  # "mucky" is wet first in WordNet
