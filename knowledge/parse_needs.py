@@ -640,6 +640,8 @@ def _with_antecedent(span: Span, phrase: str) -> str:
             contents = [g for c in thing.children if c.lower_ == "of" for g in c.children if g.pos_ == "NOUN"]
             thing = contents[0] if contents else thing  # "my bowl of *soup* is getting cold"
             return " ".join([*words[:at], thing.lower_, *words[at + 1 :]])
+    if before:  # the nearest, when the tagger gave none its role ("the *soup's* ready": a possessive)
+        return " ".join([*words[:at], before[-1].lower_, *words[at + 1 :]])
     return phrase
 
 
