@@ -127,11 +127,11 @@ def _is_after_s(pos: Token, span: Span) -> bool:
 def inherit_verbs(clauses: list[Clause]) -> list[Clause]:
     """A verbless clause takes the verb of the clause before it ("go to X and then the office")."""
     previous: Clause | None = None
-    for n, clause in enumerate(clauses):
-        if (n > 0 and clause.kind == "command" and clause.verb is None and clause.span is not None
+    for clause in clauses:
+        if (clause.kind == "command" and clause.verb is None and clause.span is not None
                 and any(t.tag_ == "POS" and _is_after_s(t, clause.span) for t in clause.span)):
-            clause.kind = "statement"  # "go to the hall, the postman's due any minute": 's is "is"
-            continue                   # (also after a statement: "the pup's chewed it and a screw's come loose")
+            clause.kind = "statement"  # "go to the hall, the postman's due any minute": 's is "is" (or
+            continue                   # "has": "someone's tipped red wine all over the tablecloth")
         if (previous is not None and clause.kind == "command" and not clause.negated and clause.verb in {None, "be"}
                 and all((p.head_pos == "ADJ" and p.kind is None)
                         or (p.role == "indefinite" and previous.verb_class is VerbClass.NAVIGATE) for p in clause.phrases)):
@@ -315,7 +315,8 @@ class ClauseReader:
             return True
         return (self._lexicon is not None and first.is_alpha and not first.is_stop
                 and tokens[1].lower_ in _STATEMENT_OPENERS
-                and not self._lexicon.knows(first.lower_) and not self._verbs.listed(first.lower_))
+                and not self._lexicon.knows(first.lower_) and not self._lexicon.knows(first.lemma_.lower())
+                and not self._verbs.listed(first.lower_))  # ("spilt my drink": WordNet has only "spill")
 
     def phrases(self, tokens: list[Token], label_at: dict[int, Span], vocabulary: Vocabulary) -> list[Phrase]:
         return self._phrases.read(tokens, label_at, vocabulary)

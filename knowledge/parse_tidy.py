@@ -14,7 +14,8 @@ from __future__ import annotations
 import re
 
 _LEAD = re.compile(
-    r"^(?:(?:(?:hey|hi|hello)(?: there)?|ok|okay|oh|oops|so|um+|uh+|erm+|er|hmm+|well|alright|all right|right|now|yo|robot|errand|"
+    # (first, an exclamation of one word after "oh": "oh flip, I've knocked ...", "oh bother, ...")
+    r"^(?:(?:(?:oh|ah|aw|ooh|och) [a-z]+(?=[,!])|(?:hey|hi|hello)(?: there)?|ok|okay|oh|oops|so|um+|uh+|erm+|er|hmm+|well|alright|all right|right|now|yo|robot|errand|"
     r"buddy|bot|please|kindly|first(?: of all)?|and|then|also|just|quickly|actually|next|finally|y'all|you guys|"
     r"dear robot|excuse me|sorry|thank you|thanks|cheers|ignore me|never ?mind|forget it|no worries|bruh|fam|bro|omg|lol"
     r"|welcome (?:to the family|home|back|aboard)|hurry(?: up)?|quick|take your time|chop chop|sure|wow|great|fine"
@@ -33,7 +34,11 @@ _SHORTHAND = {"teh": "the", "hte": "the", "u": "you", "ur": "your", "pls": "plea
               "thx": "thanks", "thanx": "thanks", "ty": "thanks", "n": "and", "adn": "and", "nad": "and", "r": "are",
               "im": "i'm", "gimme": "give me", "lemme": "let me", "ya": "you", "outta": "out of", "rn": "right now",
               "tho": "though", "u2": "you too", "urself": "yourself", "cn": "can", "cud": "could", "wud": "would",
-              "ye": "you", "wanna": "want to"}  # ("wanna" the tokenizer keeps whole, and tags a name)
+              "ye": "you", "wanna": "want to",  # ("wanna" the tokenizer keeps whole, and tags a name)
+              # contractions typed without the apostrophe, which the tokenizer splits as "have" + "nt"
+              **{f"{w}nt": f"{w}n't" for w in "have has had do does did is are was were could would should".split()},
+              "cant": "can't", "wont": "won't", "ive": "I've", "youre": "you're", "theyre": "they're",
+              "thats": "that's", "whats": "what's", "wheres": "where's"}
 # A letter said three times or more is said once: "pleeease", "quiiick" (no English word has one).
 _ELONGATED = re.compile(r"([a-z])\1{2,}", re.IGNORECASE)
 _SHORTHAND_WORD = re.compile(r"(?<![\w'])(" + "|".join(_SHORTHAND) + r")(?![\w'])", re.IGNORECASE)

@@ -148,6 +148,10 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("the kids have jam stuck all over their teeth", "brushing_teeth"),  # "stuck" is no sticking wanted
      ("the seven-year-old is starving", "hunger"),  # a child of the house
      ("the dog has just tipped his water all over the rug", "cleaning_spill"),  # spilt, by a pet
+     ("someone's tipped red wine all over the white tablecloth", "cleaning_spill"),  # 's is "has", not a possessive
+     ("oh flip, I've knocked the milk all over the floor", "cleaning_spill"),  # "oh flip," is an exclamation
+     ("just spilt my drink on the floor", "cleaning_spill"),  # "spilt" is no filler, though WordNet has only "spill"
+     ("havent had breakfast and school starts in 20 mins", "eating_breakfast"),  # "havent" is "haven't"
      ("it's time I got the roast cooked", "cooking")])  # a participle after "get" is wanted done
 def test_plain_situations_of_others_and_verbless_remarks(parser: CommandParser, command: str, need: str) -> None:
     request = parser.parse(command)
