@@ -568,6 +568,9 @@ class NeedReader:
         if self._lexicon is not None:  # a drink errand has no label for: "the red wine went all over"
             drinks += [span.doc[t.i : t.i + 1] for t in span if t.pos_ == "NOUN" and (spread or t.lower_ not in self._labels)
                        and self._lexicon.label_of(t.lemma_.lower(), "n", _DRINK_WORDS, within=4)]  # (spread: "his tea")
+            if spread:  # a word WordNet does not know, spread about, is a drink too: "knocked her ribena all over"
+                drinks += [span.doc[t.i : t.i + 1] for t in span if t.pos_ in {"NOUN", "PROPN"} and t.dep_ == "dobj"
+                           and t.lower_ not in self._labels and not self._lexicon.knows(t.lemma_.lower())]
         edits: dict[int, str] = {}
         for drink in filter_spans(drinks):
             edits.update({i: "" for i in range(drink.start, drink.end - 1)} | {drink.end - 1: "liquid"})

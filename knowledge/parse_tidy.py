@@ -140,7 +140,7 @@ _TRAIL = re.compile(
     r"|(?:,|(?<=please)|(?<=thanks))\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|"
     r"my good (?:fellow|man|chap|friend|robot|sir)|old (?:bean|chap|boy|girl|thing|son|fruit|friend)|"
     r"sunshine|darling|eh|alright|lad|lass|son|kiddo|hun|hon|babe|bro|dude|sir|madam|ma'am|young man|young lady|my dear"
-    r"|my love|sweetheart|lovey|whoopsie|hic"
+    r"|my love|sweetheart|lovey|whoopsie|hic|cariad|bach|petal|chuck|hen"
     # other languages' please, thanks and words of address: "por favor", "proszę", "jaldi jaldi", "beta"
     r"|por favor|porfa|gracias|proszę|prosze|dziękuję|dzięki|bitte|danke|merci|s'il (?:vous|te) pla[iî]t|grazie"
     r"|per favore|obrigad[oa]|xièxie|xiexie|xie xie|qǐng|jaldi(?: jaldi)?|beta|beti|ji|shukriya|dhanyavaad|habibi"
@@ -175,6 +175,8 @@ _SPACES = re.compile(r"\s+")
 # A word of address between commas: "go into the sitting room, dear, and then ...".
 _ADDRESS_BETWEEN_COMMAS = re.compile(r",\s*(?:dear|love|mate|darling|sweetie|pet|pal|lad|lass|hun|honey|buddy|sir|madam|"
                                      r"ma'am|dude|bro)\s*,", re.IGNORECASE)
+# "bring me my pills please, it's gone eight": a "please" before a comma inside the command.
+_PLEASE_BEFORE_COMMA = re.compile(r"\s+please(?=\s*,)", re.IGNORECASE)
 # "I could do with a coffee": a want said as an idiom.
 _COULD_DO_WITH = re.compile(r"\b(i|we) could (?:really |definitely |so |just |certainly )?(?:do with|go for)", re.IGNORECASE)
 # "I'm bored and fancy a game": the tagger takes a "fancy" without its subject for an adjective
@@ -244,7 +246,7 @@ def strip_polite(text: str) -> str:
     body = _HELP_ME_WALK.sub("take me ", _WHERE_TO_GO.sub(r"go to \1", body))
     body = _LET_ME.sub("I want to ", _START_AT.sub("go to ", _SPEAKER_HERE.sub("", body)))
     body = _COULD_DO_WITH.sub(r"\1 need", _AND_FANCY.sub(r"\1 would like", body))
-    body = _ADDRESS_BETWEEN_COMMAS.sub(",", _WILL_HAVE.sub(r"\1 will need", body))
+    body = _ADDRESS_BETWEEN_COMMAS.sub(",", _WILL_HAVE.sub(r"\1 will need", _PLEASE_BEFORE_COMMA.sub("", body)))
     body = _DEGREE_FIRST.sub(r"it's \1", _NO_SUBJECT_WANT.sub(r"I \1 to", _CAN_WITHOUT_YOU.sub("", body)))
     body = _WANT_AFTER_COMMA.sub(r"I \1 ", body)
     body = _YOU_BEFORE_VERB.sub(r"\1", _PLACE_THEN_GO.sub(r"go \1", _ME_FOR_I.sub(r"I \1", body)))

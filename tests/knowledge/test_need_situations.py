@@ -148,6 +148,7 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("the kids have jam stuck all over their teeth", "brushing_teeth"),  # "stuck" is no sticking wanted
      ("the seven-year-old is starving", "hunger"),  # a child of the house
      ("the dog has just tipped his water all over the rug", "cleaning_spill"),  # spilt, by a pet
+     ("my sister just knocked her ribena all over the carpet", "cleaning_spill"),  # an unknown word spread about
      ("someone's tipped red wine all over the white tablecloth", "cleaning_spill"),  # 's is "has", not a possessive
      ("oh flip, I've knocked the milk all over the floor", "cleaning_spill"),  # "oh flip," is an exclamation
      ("just spilt my drink on the floor", "cleaning_spill"),  # "spilt" is no filler, though WordNet has only "spill"
