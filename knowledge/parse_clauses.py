@@ -188,7 +188,9 @@ def _shares_a_subject(verb: Token) -> bool:
     if verb.dep_ != "conj" or verb.pos_ not in {"VERB", "AUX"}:
         return False
     doc = verb.doc
-    subjects = [c for c in verb.head.children if c.dep_ in {"nsubj", "nsubjpass", "expl"}
+    # (the tagger sometimes hangs the subject on the auxiliary: "the grandkids *are* bored stiff and want ...")
+    heads = [verb.head, *(c for c in verb.head.children if c.dep_ in {"aux", "auxpass"} and c.i < verb.head.i)]
+    subjects = [c for h in heads for c in h.children if c.dep_ in {"nsubj", "nsubjpass", "expl"}
                 # not a "subject" the tagger found across a clause break: "head into the cellar, find ..."
                 and not any(t.lower_ in rules.CLAUSE_BREAKS for t in doc[min(c.i, verb.head.i) + 1 : max(c.i, verb.head.i)])]
     if subjects and all(c.dep_ == "expl" for c in subjects):
@@ -311,8 +313,9 @@ class ClauseReader:
             return True  # "then", "please", the "that" of "after that"
         if len(tokens) < 2:
             return False
-        if first.dep_ == "intj":
-            return True
+        if first.dep_ == "intj":  # but not a verb the tagger took for one before its object ("hoover my room")
+            return not (self._lexicon is not None and tokens[1].tag_ in {"PRP$", "DT"}
+                        and bool(self._lexicon.relatives(first.lower_, "v")))
         return (self._lexicon is not None and first.is_alpha and not first.is_stop
                 and tokens[1].lower_ in _STATEMENT_OPENERS
                 and not self._lexicon.knows(first.lower_) and not self._lexicon.knows(first.lemma_.lower())

@@ -94,6 +94,7 @@ def test_any_text_gives_a_request_or_a_rejection(parser: CommandParser, text: st
         ("haven't seen my keys anywhere", "NONSENSE"),          # a state with its subject left out, no request
         ("we can't go to the kitchen", "NEGATION"),             # errand's own action: still not to be done
         ("darn my son's jumper", "UNKNOWN_ACTION"),             # tagged an interjection; his jumper, not him
+        ("hoover my room pls", "UNKNOWN_ACTION"),               # tagged an interjection, no filler before "my room"
         ("take the little one to the kitchen", "OUT_OF_SCOPE"), # a child, not "one" said before
         ("find the nine-year-old", "OUT_OF_SCOPE"),
         ("go and find Priya", "OUT_OF_SCOPE"),                   # a name said alone is a person
