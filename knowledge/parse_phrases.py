@@ -196,7 +196,8 @@ class PhraseReader:
         lexicon = self._lexicon
 
         def adverbial(t: Token) -> bool:
-            of_the_verb = t.dep_ == "npadvmod" and t.head.pos_ in {"VERB", "AUX"}
+            of_the_verb = t.dep_ == "npadvmod" and t.head.pos_ in {"VERB", "AUX"} and not any(
+                c.dep_ == "det" for c in t.children)  # an adverb takes no determiner: "fetch *the esky* from ..."
             if of_the_verb and t.lower_ in _DAYS_AND_TIMES:
                 return True
             return not lexicon.relatives(t.lower_, "n") and (of_the_verb or (t.pos_ == "VERB" and t.tag_ in {"VBN", "VBD"}))
