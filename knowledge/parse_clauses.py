@@ -347,6 +347,8 @@ class ClauseReader:
         if (len(tokens) > 2 and tokens[0].lower_ in {"have", "has", "had", "'ve"} and tokens[1].lower_ in {"n't", "not"}
                 and tokens[2].tag_ == "VBN"):
             return Clause(None, None, kind="statement", span=span)  # "... and haven't had my muesli": a state
+        if tokens[0].lower_ == "no" and tokens[0].dep_ == "det" and _continues_a_statement_noun(tokens[0].head, span):
+            return Clause(None, None, kind="statement", span=span)  # "I've got a dozen jars ... and no way to carry them"
         i = _negation_length(tokens)
         negated = i > 0
         while (i < len(tokens) and tokens[i].pos_ == "ADV" and tokens[i].lower_ not in rules.MOTION_PARTICLES

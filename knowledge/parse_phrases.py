@@ -301,6 +301,11 @@ class PhraseReader:
                 # "the cola's in the kitchen": a final 's is "is", the thing before it is the phrase
                 np_tokens = np_tokens[:k] if k == len(np_tokens) - 1 else np_tokens[k + 1 :]
                 break
+            if (0 < k < len(np_tokens) - 1 and np_tokens[k - 1].tag_ == "PRP$" and np_tokens[k].tag_ == "NNS"
+                    and np_tokens[k].lower_.endswith("s")
+                    and np_tokens[k].lower_[:-1] in rejections.PEOPLE and np_tokens[k + 1].pos_ in {"NOUN", "PROPN"}):
+                np_tokens = np_tokens[k + 1 :]  # typed without its apostrophe: "my sisters teddy" (not "the nurses station")
+                break
         if _names_a_child(np_tokens):  # "the little one", "the nine-year-old": a person, no thing said before
             named = [t for t in np_tokens if t.pos_ != "DET" and t.tag_ != "PRP$"]
             return Phrase(" ".join(t.lower_ for t in named), prep, named[0].i, named[-1].i + 1, role="person")

@@ -142,7 +142,9 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("My hands are all mucky from the potting", "washing_hands"),  # "mucky" is wet first in WordNet
      ("I'm gasping for a cup of coffee", "making_tea"),  # a longing for the thing named
      ("so tired, want a nap", "sleeping"),  # a want with its subject left out, after a comma
-     ("The grandkids are bored stiff and want to play a game", "playing"),  # their want: its subject on "are"
+     ("The grandkids are bored stiff and want to play a game", "playing"),
+     ("I've got a dozen jars of jam for the street stall and no way to carry them all", "carrying"),  # "and no way to"
+     ("Goodness, I'm as dry as a bone", "thirst"), ("I'm perished, the Aga's gone out", "keeping_warm"),  # idioms  # their want: its subject on "are"
      ("bored of screens, wanna read for a bit", "reading"),  # "wanna" is "want to" ("wanna/NNP" as tagged)
      ("wanna sketch my fave anime character", "drawing"),
      ("too quiet in here, wanna listen to some tunes", "music"),  # not "wanna" as a verb of going
