@@ -151,6 +151,8 @@ def of_the_household(subject: Token) -> bool:
         return True
     if word == "old" and subject.i >= 2 and subject.doc[subject.i - 2].lower_ == "year":
         return True  # "the nine-year-old"
+    if word in {"eldest", "youngest", "oldest"} and any(c.lower_ in {"my", "our", "the"} for c in subject.children):
+        return True  # "the eldest", "our youngest"
     return word == "one" and any(c.lower_ in {"my", "our", "the", "little"} for c in subject.children)  # "my little one"
 
 
@@ -343,6 +345,12 @@ def speaker_needs(label: Span, clause: Span) -> bool:
                 c.dep_ == "aux" and c.lower_ in {"could", "would", "'d"} for c in ancestor.children):
             return True  # "I could murder a cuppa", "I'd kill for a brew"
     subjects = [c for c in root.children if c.dep_ in {"nsubj", "nsubjpass"}]
+    if (not subjects and len(label) > 1 and root.tag_ == "VBG" and root.dep_ == "xcomp"
+            and root.head.lemma_.lower() == "keep"):
+        # what keeps happening is a present state: "I keep *sleeping through* milking time" (a
+        # one-word label after "keep" is as often a habit complained of: "she keeps *scribbling*
+        # on the walls, she needs something she's allowed to colour with")
+        subjects = [c for c in root.head.children if c.dep_ == "nsubj"] if root.head.tag_ in PRESENT_TAGS else []
     if subjects and root.tag_ in PRESENT_TAGS and (all(c.lower_ in SPEAKER for c in subjects) or (
             root.tag_ == "VBG" and all(of_the_household(c) for c in subjects))):
         return True  # "I'm shivering", "we are starving", "my son is starving" (not "she goes to bed")

@@ -119,11 +119,15 @@ LEXICON_SCORE = 0.8
 LEXICON_ADJECTIVE_RELATIVES = 3
 LEXICON_VERB_RELATIVES = 6
 _LEXICON_SPAN = "lexicon:"
-# A need label "adjective noun" said as a predicate of the noun: "my *mouth's* so *dry*" is the
-# label "dry mouth" (thirst), not the adjective alone ("dry": drying); "a *screw's* come *loose*".
-_PREDICATE_SPAN = "predicate:"
+# Two-word need labels said with words between them ("split" labels), in two shapes:
+# - "adjective noun" said as a predicate of the noun: "my *mouth's* so *dry*" is the label "dry
+#   mouth" (thirst), not the adjective alone ("dry": drying); "a *screw's* come *loose*";
+# - "verb particle" with adverbs between: "she keeps *sleeping* straight *through* her bus" is
+#   "sleep through" (waking up).
+_SPLIT_SPAN = "split:"
 PREDICATE_GAP = 4  # words at most between the noun and its adjective
 _PREDICATE_LINKS = frozenset({"VBZ", "VBP", "VBD", "VBN", "VB", "POS", "RB", "MD"})
+PARTICLE_GAP = 2  # adverbs at most between a verb and its particle
 _DRINK_WORDS = frozenset({"beverage", "drink", "alcohol", "alcoholic drink", "soft drink", "fruit drink", "liquid", "brew"})
 _FOOD_WORDS = frozenset({"food", "foodstuff", "food product", "dish", "dairy product", "legume", "condiment", "sauce",
                          "pasta", "grain", "sweetener", "preserve", "conserve", "dessert", "vegetable", "edible fruit"})
@@ -209,9 +213,11 @@ class NeedReader:
         self._lower.add("NEED", [nlp.make_doc(w) for w in need_labels])
         label_docs = list(nlp.pipe(need_labels, disable=["parser", "ner"]))  # lemmas need tags only
         self._lemma.add("NEED", label_docs)
+        two_words = [(w, d) for w, d in zip(need_labels, label_docs) if len(d) == 2]
         self._predicates = {(d[1].lemma_.lower(), d[0].lemma_.lower()): self._need_of_label[w]
-                            for w, d in zip(need_labels, label_docs)
-                            if len(d) == 2 and d[0].pos_ == "ADJ" and d[1].pos_ == "NOUN"}
+                            for w, d in two_words if d[0].pos_ == "ADJ" and d[1].pos_ == "NOUN"}
+        self._particles = {(d[0].lemma_.lower(), d[1].lower_): self._need_of_label[w]
+                           for w, d in two_words if d[0].pos_ == "VERB" and d[1].pos_ in {"ADP", "ADV", "PART"}}
         self._prototypes = _Prototypes.of(knowledge)
         # Labels of drinks, said as "liquid" in a second reading of a statement: "there is milk
         # all over the floor" is a situation of liquid on the floor, whatever the liquid.
@@ -226,21 +232,26 @@ class NeedReader:
         by_lemma = [s for s in by_lemma if not _a_state_of_a_verb_label(s)]
         spans = filter_spans(said + by_lemma)
         spans = [s for s in spans if not self._ends_a_name(s)]
-        return filter_spans(spans + self._lexicon_spans(doc, spans) + self._predicate_spans(doc))
+        return filter_spans(spans + self._lexicon_spans(doc, spans) + self._split_label_spans(doc))
 
-    def _predicate_spans(self, doc: Doc) -> list[Span]:
-        """Spans from a noun to its adjective where the two make a need label "adjective noun"
-        and only verbs and adverbs come between ("my throat is so dry"), labelled with the need."""
+    def _split_label_spans(self, doc: Doc) -> list[Span]:
+        """Spans of two-word need labels said with words between them (``_SPLIT_SPAN``), labelled
+        with the need: a noun and its adjective with only verbs and adverbs between ("my throat is
+        so dry"), or a verb and its particle with only adverbs between ("sleeping right through")."""
         found = []
-        for noun in doc:
-            if noun.pos_ not in {"NOUN", "PROPN"}:
+        for first in doc:
+            if first.pos_ in {"NOUN", "PROPN"}:
+                pairs, gap, links = self._predicates, PREDICATE_GAP, _PREDICATE_LINKS
+            elif first.pos_ == "VERB":
+                pairs, gap, links = self._particles, PARTICLE_GAP, frozenset({"RB"})
+            else:
                 continue
-            for adjective in doc[noun.i + 1:noun.i + 2 + PREDICATE_GAP]:
-                need = self._predicates.get((noun.lemma_.lower(), adjective.lemma_.lower()))
+            for second in doc[first.i + 1 : first.i + 2 + gap]:
+                need = pairs.get((first.lemma_.lower(), second.lemma_.lower() if pairs is self._predicates else second.lower_))
                 if need is not None:
-                    found.append(Span(doc, noun.i, adjective.i + 1, label=_PREDICATE_SPAN + need))
+                    found.append(Span(doc, first.i, second.i + 1, label=_SPLIT_SPAN + need))
                     break
-                if adjective.tag_ not in _PREDICATE_LINKS and adjective.lower_ not in {"all", "so", "as"}:
+                if second.tag_ not in links and not (pairs is self._predicates and second.lower_ in {"all", "so", "as"}):
                     break
         return found
 
@@ -280,8 +291,8 @@ class NeedReader:
         best = max(inside, key=lambda s: (len(s), -s.start))
         if best.label_.startswith(_LEXICON_SPAN):
             return best.text.lower(), best.label_[len(_LEXICON_SPAN):], LEXICON_SCORE
-        if best.label_.startswith(_PREDICATE_SPAN):
-            return best.text.lower(), best.label_[len(_PREDICATE_SPAN):], 1.0
+        if best.label_.startswith(_SPLIT_SPAN):
+            return best.text.lower(), best.label_[len(_SPLIT_SPAN):], 1.0
         hit = self._listed_need(best)
         if hit is None:
             grounding = self._grounder.resolve(best.text.lower(), ("need",))

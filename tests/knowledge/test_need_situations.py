@@ -90,9 +90,12 @@ def test_a_command_errand_cannot_do_is_still_refused_without_a_stated_need(parse
         ("been stacking bales since sunup and my throat's dry as chaff", "thirst"),
         ("the pup's chewed the cot and a screw's come loose", "fixing"),  # "loose screw"; 's is "is"
         ("my hands are wet", "drying"),
+        ("I keep sleeping right through milking time", "waking_up"),  # "sleep through", adverbs between
+        ("the eldest keeps sleeping straight through her bus every morning", "waking_up"),
+        ("she keeps scribbling on the walls, she needs something she's actually allowed to colour with", "drawing"),
     ],
 )
-def test_a_noun_and_its_predicate_adjective_make_a_two_word_label(parser: CommandParser, command: str, need: str) -> None:
+def test_two_word_labels_said_with_words_between(parser: CommandParser, command: str, need: str) -> None:
     request = parser.parse(command)
     assert request.level == 4 and request.need == need
 
