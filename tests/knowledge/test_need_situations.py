@@ -147,6 +147,7 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("so tired, want a nap", "sleeping"),  # a want with its subject left out, after a comma
      ("The grandkids are bored stiff and want to play a game", "playing"),
      ("I've got a dozen jars of jam for the street stall and no way to carry them all", "carrying"),  # "and no way to"
+     ("I need to fill in his care notes before I go", "writing"), ("We've to be up at six for the early bus", "waking_up"),
      ("Goodness, I'm as dry as a bone", "thirst"), ("I'm perished, the Aga's gone out", "keeping_warm"),  # idioms  # their want: its subject on "are"
      ("bored of screens, wanna read for a bit", "reading"),  # "wanna" is "want to" ("wanna/NNP" as tagged)
      ("wanna sketch my fave anime character", "drawing"),
