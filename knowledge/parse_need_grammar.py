@@ -311,8 +311,8 @@ def said_of_something(token: Token, clause: Span) -> bool:
     (but "the kids are *tired*" is said of people, as "I am tired" is)."""
     head = token.head if token.dep_ in {"acomp", "attr", "oprd"} else token
     subjects = [c for c in head.children if c.dep_ in {"nsubj", "nsubjpass"} and clause.start <= c.i < clause.end]
-    return bool(subjects) and not any(c.lower_ in HOUSEHOLD_PRONOUNS or c.lower_ in rejections.PEOPLE
-                                      for c in subjects)
+    return bool(subjects) and not any(of_the_household(c) or c.lower_ in rejections.PEOPLE
+                                      for c in subjects)  # (and "the little one", "the eldest")
 
 
 def speaker_needs(label: Span, clause: Span) -> bool:

@@ -53,6 +53,12 @@ from knowledge.verb_classes import THING_CLASSES, VerbClass, VerbClassifier
 
 _log = logging.getLogger(__name__)
 
+# How much a need the speaker says they want to act on outranks one read from another clause's
+# situation: "I'm building a birdhouse and need to cut the plywood sheet" is sawing, but "want to
+# order curtains but no idea how wide the window is" is measuring (0.80), not the weak 0.66 of
+# "order curtains" (drilling).
+ACTED_LEAD = 0.3
+
 Places = Mapping[str, tuple[str, str]]
 """Extra place names of a world: spoken name or id ("table_a") -> (kind "room"|"furniture", class)."""
 
@@ -214,9 +220,10 @@ class CommandParser:
                 continue
             need = self._needs.in_statement(clause.span, need_spans)
             # a need the speaker says they want to act on outranks one read from a situation
-            # ("I'm building a birdhouse and need to cut the plywood sheet": sawing, not hammering)
+            # ("I'm building a birdhouse and need to cut the plywood sheet": sawing, not hammering),
+            # by ACTED_LEAD
             acted = clause.span is not None and grammar.wanted_action(clause.span) is not None
-            if need is not None and (stated is None or (acted, need[2]) > (stated_acted, stated[2])):
+            if need is not None and (stated is None or need[2] + ACTED_LEAD * acted > stated[2] + ACTED_LEAD * stated_acted):
                 stated, stated_acted = need, acted
         if stated is not None:
             return self._needs.request(text, *stated)

@@ -147,6 +147,9 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("so tired, want a nap", "sleeping"),  # a want with its subject left out, after a comma
      ("The grandkids are bored stiff and want to play a game", "playing"),
      ("I've got a dozen jars of jam for the street stall and no way to carry them all", "carrying"),  # "and no way to"
+     ("oh dear, the little one has spilt her juice", "cleaning_spill"),  # "the little one" is a person: no override
+     ("want to order curtains but no idea how wide the window is", "measuring"),  # a clear situation > a weak want
+     ("I'm building a birdhouse and need to cut the plywood sheet into panels", "sawing"),  # a want > a situation
      ("I need to fill in his care notes before I go", "writing"), ("We've to be up at six for the early bus", "waking_up"),
      ("Goodness, I'm as dry as a bone", "thirst"), ("I'm perished, the Aga's gone out", "keeping_warm"),  # idioms  # their want: its subject on "are"
      ("bored of screens, wanna read for a bit", "reading"),  # "wanna" is "want to" ("wanna/NNP" as tagged)
