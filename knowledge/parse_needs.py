@@ -251,7 +251,7 @@ class NeedReader:
                 if need is not None:
                     found.append(Span(doc, first.i, second.i + 1, label=_SPLIT_SPAN + need))
                     break
-                if second.tag_ not in links and not (pairs is self._predicates and second.lower_ in {"all", "so", "as"}):
+                if second.tag_ not in links and not (pairs is self._predicates and second.lower_ in {"all", "so", "as", "bone"}):
                     break
         return found
 

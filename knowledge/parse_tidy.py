@@ -34,7 +34,7 @@ _SHORTHAND = {"teh": "the", "hte": "the", "u": "you", "ur": "your", "pls": "plea
               "thx": "thanks", "thanx": "thanks", "ty": "thanks", "n": "and", "adn": "and", "nad": "and", "r": "are",
               "im": "i'm", "gimme": "give me", "lemme": "let me", "ya": "you", "outta": "out of", "rn": "right now",
               "tho": "though", "u2": "you too", "urself": "yourself", "cn": "can", "cud": "could", "wud": "would",
-              "ye": "you", "wanna": "want to",  # ("wanna" the tokenizer keeps whole, and tags a name)
+              "ye": "you", "wanna": "want to", "gotta": "have to",  # (the tokenizer keeps "wanna" whole, a name)
               # contractions typed without the apostrophe, which the tokenizer splits as "have" + "nt"
               **{f"{w}nt": f"{w}n't" for w in "have has had do does did is are was were could would should".split()},
               "cant": "can't", "wont": "won't", "ive": "I've", "youre": "you're", "theyre": "they're",

@@ -147,6 +147,9 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("so tired, want a nap", "sleeping"),  # a want with its subject left out, after a comma
      ("The grandkids are bored stiff and want to play a game", "playing"),
      ("I've got a dozen jars of jam for the street stall and no way to carry them all", "carrying"),  # "and no way to"
+     ("Brr, I can see my breath in here.", "keeping_warm"),  # an idiom of cold, not of breath (brushing teeth)
+     ("I want to check if the new desk will fit in the alcove", "measuring"),
+     ("gotta leave a note for the landlord about the boiler", "writing"),  # "gotta" is "have to"
      ("oh dear, the little one has spilt her juice", "cleaning_spill"),  # "the little one" is a person: no override
      ("want to order curtains but no idea how wide the window is", "measuring"),  # a clear situation > a weak want
      ("I'm building a birdhouse and need to cut the plywood sheet into panels", "sawing"),  # a want > a situation
