@@ -59,7 +59,7 @@ PARTITIVES = frozenset("piece bit pair slice couple lot bunch handful some few s
                        # and parts of a thing, where to look: "down the side of the couch"
                        + "side top bottom back front corner end edge middle underside shelf foot".split())
 CONTAINERS = frozenset("glass cup bottle can box bag carton jar tin mug bowl plate packet pack tube roll bar "
-                       "pot kettle jug pitcher flask basket tray".split())
+                       "pot kettle jug pitcher flask basket tray ball sheet reel beaker tumbler".split())
 
 # Words naming a plural thing ("scissors"): kept plural instead of singularised.
 PLURALIA_TANTUM = frozenset(

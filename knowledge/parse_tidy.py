@@ -35,10 +35,14 @@ _SHORTHAND = {"teh": "the", "hte": "the", "u": "you", "ur": "your", "pls": "plea
               "im": "i'm", "gimme": "give me", "lemme": "let me", "ya": "you", "outta": "out of", "rn": "right now",
               "tho": "though", "u2": "you too", "urself": "yourself", "cn": "can", "cud": "could", "wud": "would",
               "ye": "you", "wanna": "want to", "gotta": "have to",  # (the tokenizer keeps "wanna" whole, a name)
+              "whens": "when's", "hows": "how's", "whos": "who's", "wots": "what's", "wot": "what",
               # contractions typed without the apostrophe, which the tokenizer splits as "have" + "nt"
               **{f"{w}nt": f"{w}n't" for w in "have has had do does did is are was were could would should".split()},
               "cant": "can't", "wont": "won't", "ive": "I've", "youre": "you're", "theyre": "they're",
               "thats": "that's", "whats": "what's", "wheres": "where's"}
+# "when's the landlord coming round?": the tokenizer's "when" + "'s" the tagger and clause reader
+# take apart; "when is" they read as the question it is.
+_WH_IS = re.compile(r"\b(when|where|what|who|how|why)'s\b", re.IGNORECASE)
 # A letter said three times or more is said once: "pleeease", "quiiick" (no English word has one).
 _ELONGATED = re.compile(r"([a-z])\1{2,}", re.IGNORECASE)
 _SHORTHAND_WORD = re.compile(r"(?<![\w'])(" + "|".join(_SHORTHAND) + r")(?![\w'])", re.IGNORECASE)
@@ -241,6 +245,7 @@ def strip_polite(text: str) -> str:
     body = _RESTART.sub("", body)
     body = _REPEATED_DETERMINER.sub(r"\1", _HESITATION.sub("", body)).strip()
     body = _THINKING_ALOUD.sub("", _REPEATED_WORDS.sub(r"\1", body))
+    body = _WH_IS.sub(r"\1 is", body)  # (after the hesitations: "the, um, what's it called, the tyre pump")
     body = _ONCE_DONE.sub(", then ", _REMEMBER_TO.sub("", correct_self(body)))
     body = _WHEN_LAST.sub("", _WHEN_FIRST.sub("", _READY_FIRST.sub("", body)))
     body = _HELP_ME_WALK.sub("take me ", _WHERE_TO_GO.sub(r"go to \1", body))

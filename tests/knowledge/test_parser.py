@@ -383,6 +383,7 @@ def test_a_state_of_someone_in_the_house_is_their_need(parser: CommandParser, co
         ("please go to the office, thank you so much", ["navigate:office"]),
         ("bring me the cup please, it's gone eight", ["search:cup", "approach:cup", "grasp_ready:cup", "return:user"]),
         ("go over to the kitchen, cariad", ["navigate:kitchen"]),  # a word of address, no second place
+        ("pick up the ball of wool", ["search:ball of wool", "approach:ball of wool", "grasp_ready:ball of wool"]),
         ("bring my sisters teddy to her bed", ["search:teddy", "approach:teddy", "grasp_ready:teddy", "return:bed"]),
         ("head along to the nurses station", ["navigate:nurses station"]),  # no possessor without "my"
         ("fetch the esky from the garage", ["navigate:garage", "search:esky", "approach:esky",  # tagged npadvmod,

@@ -95,6 +95,8 @@ def test_any_text_gives_a_request_or_a_rejection(parser: CommandParser, text: st
         ("we can't go to the kitchen", "NEGATION"),             # errand's own action: still not to be done
         ("darn my son's jumper", "UNKNOWN_ACTION"),             # tagged an interjection; his jumper, not him
         ("hoover my room pls", "UNKNOWN_ACTION"),               # tagged an interjection, no filler before "my room"
+        ("whens the landlord coming round?", "QUESTION"),        # "when's" is "when is"
+        ("wots the wifi password?", "QUESTION"),
         ("take the little one to the kitchen", "OUT_OF_SCOPE"), # a child, not "one" said before
         ("find the nine-year-old", "OUT_OF_SCOPE"),
         ("go and find Priya", "OUT_OF_SCOPE"),                   # a name said alone is a person
