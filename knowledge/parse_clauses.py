@@ -313,13 +313,18 @@ class ClauseReader:
             return True  # "then", "please", the "that" of "after that"
         if len(tokens) < 2:
             return False
-        if first.dep_ == "intj":  # but not a verb the tagger took for one before its object ("hoover my room")
-            return not (self._lexicon is not None and tokens[1].tag_ in {"PRP$", "DT"}
-                        and bool(self._lexicon.relatives(first.lower_, "v")))
+        if first.dep_ == "intj":  # but not a verb the tagger took for one ("hoover my room")
+            return not self._verb_before_its_object(tokens)
         return (self._lexicon is not None and first.is_alpha and not first.is_stop
                 and tokens[1].lower_ in _STATEMENT_OPENERS
                 and not self._lexicon.knows(first.lower_) and not self._lexicon.knows(first.lemma_.lower())
                 and not self._verbs.listed(first.lower_))  # ("spilt my drink": WordNet has only "spill")
+
+    def _verb_before_its_object(self, tokens: list[Token]) -> bool:
+        """Whether the first word, whatever its tag, is an English verb followed by its object
+        ("hoover the stairs", "darn my son's jumper")."""
+        return (self._lexicon is not None and len(tokens) > 1 and tokens[1].tag_ in {"DT", "PRP$"}
+                and bool(self._lexicon.relatives(tokens[0].lower_, "v")))
 
     def phrases(self, tokens: list[Token], label_at: dict[int, Span], vocabulary: Vocabulary) -> list[Phrase]:
         return self._phrases.read(tokens, label_at, vocabulary)
@@ -373,8 +378,7 @@ class ClauseReader:
                 and tokens[1].lower_ in rules.PLACE_PREPOSITIONS):
             said_as_verb = True  # "(I'd like you to) be in the dining room": be there
         if (listed is None and not said_as_verb and not negated and i == 0 and verb_tok.pos_ in {"NOUN", "PROPN", "INTJ"}
-                and len(tokens) > 1 and tokens[1].tag_ in {"DT", "PRP$"} and verb_tok.i not in label_at
-                and self._lexicon is not None and self._lexicon.relatives(verb_tok.lower_, "v")):
+                and verb_tok.i not in label_at and self._verb_before_its_object(tokens)):
             said_as_verb, verb = True, verb_tok.lower_  # "hoover the stairs", "darn the socks": a verb, though tagged a name
         main_verb = verb_tok.head if verb_tok.dep_ in {"aux", "auxpass"} and verb_tok.head.i > verb_tok.i else verb_tok
         if not negated and (_shares_a_subject(main_verb) or _continues_a_want(verb_tok)

@@ -78,11 +78,19 @@ def wanted_action(span: Span) -> tuple[Token, str] | None:
         kept = [t for t in tok.subtree if span.start <= t.i < span.end
                 and not _in_a_subordinate_clause(t, tok)
                 and t.dep_ != "aux" and not t.is_punct and not (t.dep_ == "nsubj" and t.head is tok)]
-        tool = bool(kept) and kept[-1].lower_ == "with"  # "something to eat it with": parse_needs._with_antecedent
-        words = [(None if tool else _antecedent(t, span)) or t.lower_ for t in kept if t.tag_ != "PRP$" and t.pos_ != "DET"]
-        if words:
-            return tok, " ".join(words)
+        kept = [t for t in kept if t.tag_ != "PRP$" and t.pos_ != "DET"]
+        said = " ".join(t.lower_ for t in kept)
+        if a_tool_for(said):
+            return tok, said  # its "it" is what a tool is used on: parse_needs._with_antecedent
+        if kept:
+            return tok, " ".join(_antecedent(t, span) or t.lower_ for t in kept)
     return needed_doing(span)
+
+
+def a_tool_for(action: str) -> bool:
+    """Whether a wanted action asks for a tool to do it with: "eat it with", "cut the tape with"."""
+    words = action.split()
+    return len(words) > 2 and words[-1] == "with"
 
 
 def _in_a_subordinate_clause(token: Token, verb: Token) -> bool:

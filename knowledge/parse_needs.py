@@ -127,6 +127,7 @@ _LEXICON_SPAN = "lexicon:"
 _SPLIT_SPAN = "split:"
 PREDICATE_GAP = 4  # words at most between the noun and its adjective
 _PREDICATE_LINKS = frozenset({"VBZ", "VBP", "VBD", "VBN", "VB", "POS", "RB", "MD"})
+_PREDICATE_LINK_WORDS = frozenset({"all", "so", "as", "bone"})  # "so dry", "as dry as", "bone dry"
 PARTICLE_GAP = 2  # adverbs at most between a verb and its particle
 _DRINK_WORDS = frozenset({"beverage", "drink", "alcohol", "alcoholic drink", "soft drink", "fruit drink", "liquid", "brew"})
 _FOOD_WORDS = frozenset({"food", "foodstuff", "food product", "dish", "dairy product", "legume", "condiment", "sauce",
@@ -240,18 +241,18 @@ class NeedReader:
         so dry"), or a verb and its particle with only adverbs between ("sleeping right through")."""
         found = []
         for first in doc:
-            if first.pos_ in {"NOUN", "PROPN"}:
-                pairs, gap, links = self._predicates, PREDICATE_GAP, _PREDICATE_LINKS
-            elif first.pos_ == "VERB":
-                pairs, gap, links = self._particles, PARTICLE_GAP, frozenset({"RB"})
+            if first.pos_ in {"NOUN", "PROPN"}:  # (the second word by its lemma: "my hands are *filthy*")
+                pairs, gap, word_of, links = self._predicates, PREDICATE_GAP, lambda t: t.lemma_.lower(), _links_a_predicate
+            elif first.pos_ == "VERB":  # (the particle as said)
+                pairs, gap, word_of, links = self._particles, PARTICLE_GAP, lambda t: t.lower_, lambda t: t.tag_ == "RB"
             else:
                 continue
             for second in doc[first.i + 1 : first.i + 2 + gap]:
-                need = pairs.get((first.lemma_.lower(), second.lemma_.lower() if pairs is self._predicates else second.lower_))
+                need = pairs.get((first.lemma_.lower(), word_of(second)))
                 if need is not None:
                     found.append(Span(doc, first.i, second.i + 1, label=_SPLIT_SPAN + need))
                     break
-                if second.tag_ not in links and not (pairs is self._predicates and second.lower_ in {"all", "so", "as", "bone"}):
+                if not links(second):
                     break
         return found
 
@@ -343,7 +344,7 @@ class NeedReader:
                                 or (score >= CLEAR_OVERRIDE_SIMILARITY and score - own >= CLEAR_OVERRIDE_MARGIN)):
                             return _said(span), other, round(score, 4)
                 wanted = self._wanted_readings(span)
-                if wanted is not None and _a_tool_for(wanted[1]):
+                if wanted is not None and grammar.a_tool_for(wanted[1]):
                     tool, _ = self.by_wanted_action(span)
                     if tool is not None:  # "something to eat it with" is for the soup: no food
                         return tool
@@ -443,7 +444,7 @@ class NeedReader:
         if action is None:
             return None
         verb, phrase = action
-        instrument = _a_tool_for(phrase)
+        instrument = grammar.a_tool_for(phrase)
         if instrument:
             phrase = _with_antecedent(span, phrase)
         readings = [phrase]
@@ -629,10 +630,9 @@ class NeedReader:
         return ParsedRequest(command=text, level=4, steps=steps, need=need, candidates=tuple(candidates))
 
 
-def _a_tool_for(action: str) -> bool:
-    """Whether a wanted action asks for a tool to do it with: "eat it with", "cut the tape with"."""
-    words = action.split()
-    return len(words) > 2 and words[-1] == "with"
+def _links_a_predicate(token: Token) -> bool:
+    """Whether a word may stand between a noun and its predicate adjective ("my throat is so dry")."""
+    return token.tag_ in _PREDICATE_LINKS or token.lower_ in _PREDICATE_LINK_WORDS
 
 
 def _with_antecedent(span: Span, phrase: str) -> str:
