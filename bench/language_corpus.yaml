@@ -7922,3 +7922,312 @@ commands:
   - {text: "Fetch me", reject: MISSING_TARGET, split: holdout71}
   - {text: "Could you please go to", reject: MISSING_TARGET, split: holdout71}
   - {text: "Now dear, when you have a moment, and there's no rush because my knees aren't what they used to be and the heat has me all in a tizz, I wonder whether you might possibly see your way clear to going out to the shed, the one behind the mango tree that my late husband built in nineteen seventy-two, and having a good look around for the old green watering can", reject: TOO_LONG, split: holdout71}
+# holdout72: written blind, an Irish mother of three in Cork with a shift-working husband and a granny at home; quick, warm Hiberno-English (the hot press, 'I'm after spilling', 'the young one'); 100 commands, 40 of them needs.
+# First look with b921f19 (this session's rules): L1 12/15, L2 13/15, L3 14/15, L4 39/40, rejections 14/15 (92/100); with e46704d (the session's start) L4 38/40: 91.
+# Then read.
+  - {text: "go on into the kitchen there, good man", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout72}
+  - {text: "go up to the box room", level: 1, steps: "nav box room", location: "box room", object: null, need: null, split: holdout72}
+  - {text: "pop out to the garden and then the shed", level: 1, steps: "nav garden, nav shed", location: "garden", object: null, need: null, split: holdout72}
+  - {text: "would you go into the utility room for me", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout72}
+  - {text: "make your way down to the hallway", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout72}
+  - {text: "go to the landing, then the bathroom", level: 1, steps: "nav landing, nav bathroom", location: "landing", object: null, need: null, split: holdout72}
+  - {text: "nip into the sitting room like a pet", level: 1, steps: "nav sitting room", location: "sitting room", object: null, need: null, split: holdout72}
+  - {text: "head out to the porch", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout72}
+  - {text: "go to the laundry room and then back to the kitchen", level: 1, steps: "nav laundry room, nav kitchen", location: "laundry room", object: null, need: null, split: holdout72}
+  - {text: "off you go up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout72}
+  - {text: "go over to the hot press", level: 1, steps: "nav hot press", location: "hot press", object: null, need: null, split: holdout72}
+  - {text: "head into the playroom so", level: 1, steps: "nav playroom", location: "playroom", object: null, need: null, split: holdout72}
+  - {text: "roll yourself into the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout72}
+  - {text: "go to the dining room, the kitchen and then the garage", level: 1, steps: "nav dining room, nav kitchen, nav garage", location: "dining room", object: null, need: null, split: holdout72}
+  - {text: "go down to the pantry please, love", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout72}
+  - {text: "go to the kitchen and bring me the tea towel", level: 2, steps: "nav kitchen, bring tea towel", location: "kitchen", object: "tea towel", need: null, split: holdout72}
+  - {text: "find the young one's school bag in the hall", level: 2, steps: "nav hall, find school bag", location: "hall", object: "school bag", need: null, split: holdout72}
+  - {text: "grab the lunchboxes off the kitchen counter", level: 2, steps: "nav kitchen counter, take lunchbox", location: "kitchen counter", object: "lunchbox", need: null, split: holdout72}
+  - {text: "get the granny's cardigan out of the bedroom", level: 2, steps: "nav bedroom, take cardigan", location: "bedroom", object: "cardigan", need: null, split: holdout72}
+  - {text: "go out to the shed and fetch the bike pump", level: 2, steps: "nav shed, bring bike pump", location: "shed", object: "bike pump", need: null, split: holdout72}
+  - {text: "look for the hurley in the garage", level: 2, steps: "nav garage, find hurley", location: "garage", object: "hurley", need: null, split: holdout72}
+  - {text: "go into the utility room and bring me the clothes pegs", level: 2, steps: "nav utility room, bring clothes peg", location: "utility room", object: "clothes peg", need: null, split: holdout72}
+  - {text: "pick up the football boots from the porch", level: 2, steps: "nav porch, take football boot", location: "porch", object: "football boot", need: null, split: holdout72}
+  - {text: "bring me a fresh towel from the hot press", level: 2, steps: "nav hot press, bring towel", location: "hot press", object: "towel", need: null, split: holdout72}
+  - {text: "find the car keys in the sitting room, I'm late for the school run", level: 2, steps: "nav sitting room, find car key", location: "sitting room", object: "car key", need: null, split: holdout72}
+  - {text: "go to the fridge and bring the milk", level: 2, steps: "nav fridge, bring milk", location: "fridge", object: "milk", need: null, split: holdout72}
+  - {text: "search the playroom for the remote control", level: 2, steps: "nav playroom, find remote control", location: "playroom", object: "remote control", need: null, split: holdout72}
+  - {text: "go into the pantry and fetch a tin of beans", level: 2, steps: "nav pantry, bring tin of beans", location: "pantry", object: "tin of beans", need: null, split: holdout72}
+  - {text: "take the colander out of the press", level: 2, steps: "nav press, take colander", location: "press", object: "colander", need: null, split: holdout72}
+  - {text: "go up to the bedroom and grab the hairdryer", level: 2, steps: "nav bedroom, take hairdryer", location: "bedroom", object: "hairdryer", need: null, split: holdout72}
+  - {text: "fetch me the kettle there", level: 3, steps: "bring kettle", location: null, object: "kettle", need: null, split: holdout72}
+  - {text: "find my phone, I've it lost again", level: 3, steps: "find phone", location: null, object: "phone", need: null, split: holdout72}
+  - {text: "hand me the hairbrush, pet", level: 3, steps: "bring hairbrush", location: null, object: "hairbrush", need: null, split: holdout72}
+  - {text: "pick up the young one's socks", level: 3, steps: "take sock", location: null, object: "sock", need: null, split: holdout72}
+  - {text: "bring the washing basket up to the bedroom", level: 3, steps: "bring washing basket > bedroom", location: null, object: "washing basket", need: null, split: holdout72}
+  - {text: "look for the baby's soother, he's roaring", level: 3, steps: "find soother", location: null, object: "soother", need: null, split: holdout72}
+  - {text: "could you grab my umbrella", level: 3, steps: "take umbrella", location: null, object: "umbrella", need: null, split: holdout72}
+  - {text: "fetch the schoolbags, we're going in five minutes", level: 3, steps: "bring schoolbag", location: null, object: "schoolbag", need: null, split: holdout72}
+  - {text: "bring the lasagne into the dining room", level: 3, steps: "bring lasagne > dining room", location: null, object: "lasagne", need: null, split: holdout72}
+  - {text: "find my glasses, would you", level: 3, steps: "find glasses", location: null, object: "glasses", need: null, split: holdout72}
+  - {text: "bring me the hoover", level: 3, steps: "bring hoover", location: null, object: "hoover", need: null, split: holdout72}
+  - {text: "search for the TV guide", level: 3, steps: "find tv guide", location: null, object: "tv guide", need: null, split: holdout72}
+  - {text: "grab the young fella's lunchbox before I forget it", level: 3, steps: "take lunchbox", location: null, object: "lunchbox", need: null, split: holdout72}
+  - {text: "bring the laundry basket out to the clothes line", level: 3, steps: "bring laundry basket > clothes line", location: null, object: "laundry basket", need: null, split: holdout72}
+  - {text: "hand me over the Calpol", level: 3, steps: "bring calpol", location: null, object: "calpol", need: null, split: holdout72}
+  - {text: "I'm parched after the school run", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout72}
+  - {text: "I'm starving, I could eat a horse", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout72}
+  - {text: "I want to have my breakfast before the school run", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout72}
+  - {text: "I want to eat my soup while it's hot", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout72}
+  - {text: "I have to get the dinner on before himself gets in from work", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout72}
+  - {text: "I'd love to make myself a coffee", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout72}
+  - {text: "I have to cut the labels out of the new school jumpers", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout72}
+  - {text: "I need to write a note for the teacher", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout72}
+  - {text: "I want to jot down a few things for the shopping", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout72}
+  - {text: "the small one wants to do a bit of colouring", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout72}
+  - {text: "I'd love to sit down and read for ten minutes", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout72}
+  - {text: "I need to staple the homework sheets together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout72}
+  - {text: "the cover is after coming off the young lad's copybook and I need to stick it back on", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout72}
+  - {text: "I'm after spilling the milk all over the table", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout72}
+  - {text: "my hands are manky after digging the spuds", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout72}
+  - {text: "the kids need to brush their teeth before bed", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout72}
+  - {text: "I'm after getting drenched walking back from the school", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout72}
+  - {text: "the young one is just out of the bath and she's dripping wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout72}
+  - {text: "I'm wrecked, I need a lie down", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout72}
+  - {text: "himself is after a night shift and wants a kip", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout72}
+  - {text: "I have to be up at six tomorrow for the early shift", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout72}
+  - {text: "I'm frozen, it's bitter out", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout72}
+  - {text: "the granny is shivering, poor thing", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout72}
+  - {text: "I can't see a thing, it's pitch dark", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout72}
+  - {text: "the kids are bored out of their minds with the rain", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout72}
+  - {text: "I want to listen to a few tunes while I'm peeling the spuds", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout72}
+  - {text: "I want to watch the hurling final", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout72}
+  - {text: "I need to ring my sister in Mallow", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout72}
+  - {text: "I have to phone the school, the young one is sick", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout72}
+  - {text: "I've to send an email to the childminder", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout72}
+  - {text: "the wheel is after coming loose on the buggy and I want to fix it", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout72}
+  - {text: "I want to knock a nail in to hang the calendar", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout72}
+  - {text: "I need to make a hole in the wall for the new shelf", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout72}
+  - {text: "I have to cut this length of timber in half", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout72}
+  - {text: "I want to see how wide the window is for the new curtains", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout72}
+  - {text: "I've loads of shopping to lug in and only two hands", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout72}
+  - {text: "we've visitors coming and I need to hand round the sandwiches", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout72}
+  - {text: "I'm gasping, I haven't had a drop all day", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout72}
+  - {text: "I'm peckish", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout72}
+  - {text: "I'm only dying for a cuppa before the school run", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout72}
+  - {text: "ehm...", reject: EMPTY, split: holdout72}
+  - {text: "?!", reject: EMPTY, split: holdout72}
+  - {text: "isn't it a fierce soft day", reject: NONSENSE, split: holdout72}
+  - {text: "jabba wockle fizzbang doo", reject: NONSENSE, split: holdout72}
+  - {text: "hang out the washing before the rain comes", reject: UNKNOWN_ACTION, split: holdout72}
+  - {text: "iron the school shirts", reject: UNKNOWN_ACTION, split: holdout72}
+  - {text: "is it going to rain today?", reject: QUESTION, split: holdout72}
+  - {text: "what time does the school bus come?", reject: QUESTION, split: holdout72}
+  - {text: "don't go into the kitchen, the floor is wet", reject: NEGATION, split: holdout72}
+  - {text: "don't bring the muddy boots inside", reject: NEGATION, split: holdout72}
+  - {text: "go and find the young one, she's hiding on me", reject: OUT_OF_SCOPE, split: holdout72}
+  - {text: "put the dishes in the dishwasher", reject: OUT_OF_SCOPE, split: holdout72}
+  - {text: "bring me over", reject: MISSING_TARGET, split: holdout72}
+  - {text: "go up to", reject: MISSING_TARGET, split: holdout72}
+  - {text: "right so listen, I'm only in the door from the school run and the young one has her homework spread all over the table and the granny wants her dinner early because she's off to the bingo and himself is asleep upstairs after the night shift so would you ever go into the kitchen and bring me the big pot from the press under the sink because I have to get the spuds on", reject: TOO_LONG, split: holdout72}
+# holdout73: written blind, a software developer working from home in Toronto with a partner and a toddler; North American English, dry and sarcastic; 100 commands, 40 of them needs.
+# First look with b921f19 (this session's rules): L1 15/15, L2 15/15, L3 14/15, L4 39/40, rejections 15/15 (98/100); with e46704d the same.
+# Then read.
+  - {text: "head over to the laundry room", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout73}
+  - {text: "can you roll into the nursery please", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout73}
+  - {text: "go to the hallway, then the basement", level: 1, steps: "nav hallway, nav basement", location: "hallway", object: null, need: null, split: holdout73}
+  - {text: "scoot over to my desk", level: 1, steps: "nav desk", location: "desk", object: null, need: null, split: holdout73}
+  - {text: "drive to the garage", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout73}
+  - {text: "move to the dining room and then the pantry", level: 1, steps: "nav dining room, nav pantry", location: "dining room", object: null, need: null, split: holdout73}
+  - {text: "please go to the mudroom", level: 1, steps: "nav mudroom", location: "mudroom", object: null, need: null, split: holdout73}
+  - {text: "make your way to the porch", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout73}
+  - {text: "go to the kitchen, the living room and then the bathroom", level: 1, steps: "nav kitchen, nav living room, nav bathroom", location: "kitchen", object: null, need: null, split: holdout73}
+  - {text: "wander over to the guest room when you get a sec", level: 1, steps: "nav guest room", location: "guest room", object: null, need: null, split: holdout73}
+  - {text: "go stand by the fridge", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout73}
+  - {text: "head upstairs to the bedroom", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout73}
+  - {text: "go to the office and after that the attic", level: 1, steps: "nav office, nav attic", location: "office", object: null, need: null, split: holdout73}
+  - {text: "Robot, go to the basement. Now.", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout73}
+  - {text: "please drive over to the couch", level: 1, steps: "nav couch", location: "couch", object: null, need: null, split: holdout73}
+  - {text: "grab the sippy cup from the nursery", level: 2, steps: "nav nursery, take sippy cup", location: "nursery", object: "sippy cup", need: null, split: holdout73}
+  - {text: "go to the pantry and bring me a can of chickpeas", level: 2, steps: "nav pantry, bring can of chickpeas", location: "pantry", object: "can of chickpeas", need: null, split: holdout73}
+  - {text: "look for my cell phone in the bedroom", level: 2, steps: "nav bedroom, find cell phone", location: "bedroom", object: "cell phone", need: null, split: holdout73}
+  - {text: "fetch my toque from the closet", level: 2, steps: "nav closet, bring toque", location: "closet", object: "toque", need: null, split: holdout73}
+  - {text: "go to the garage and get the snow shovel", level: 2, steps: "nav garage, take snow shovel", location: "garage", object: "snow shovel", need: null, split: holdout73}
+  - {text: "search the living room for the tv remote", level: 2, steps: "nav living room, find tv remote", location: "living room", object: "tv remote", need: null, split: holdout73}
+  - {text: "could you pick up the teddy bear in the playroom", level: 2, steps: "nav playroom, take teddy bear", location: "playroom", object: "teddy bear", need: null, split: holdout73}
+  - {text: "head to the basement and find the extension cord", level: 2, steps: "nav basement, find extension cord", location: "basement", object: "extension cord", need: null, split: holdout73}
+  - {text: "bring me the laptop charger from my desk", level: 2, steps: "nav desk, bring laptop charger", location: "desk", object: "laptop charger", need: null, split: holdout73}
+  - {text: "go to the kitchen counter and grab the spatula", level: 2, steps: "nav kitchen counter, take spatula", location: "kitchen counter", object: "spatula", need: null, split: holdout73}
+  - {text: "get the ice scraper out of the garage", level: 2, steps: "nav garage, take ice scraper", location: "garage", object: "ice scraper", need: null, split: holdout73}
+  - {text: "go into the bathroom and hand me the hairbrush", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout73}
+  - {text: "locate the oven mitts in the kitchen", level: 2, steps: "nav kitchen, find oven mitt", location: "kitchen", object: "oven mitt", need: null, split: holdout73}
+  - {text: "fetch the baby monitor from the guest room", level: 2, steps: "nav guest room, bring baby monitor", location: "guest room", object: "baby monitor", need: null, split: holdout73}
+  - {text: "go to the shed and look for the bike pump", level: 2, steps: "nav shed, find bike pump", location: "shed", object: "bike pump", need: null, split: holdout73}
+  - {text: "bring me a yogurt tube", level: 3, steps: "bring yogurt tube", location: null, object: "yogurt tube", need: null, split: holdout73}
+  - {text: "find the car keys, I'm already late", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout73}
+  - {text: "pick up the lego bricks before I step on one", level: 3, steps: "take lego brick", location: null, object: "lego brick", need: null, split: holdout73}
+  - {text: "hand me the whisk", level: 3, steps: "bring whisk", location: null, object: "whisk", need: null, split: holdout73}
+  - {text: "deliver the diaper bag to the hallway", level: 3, steps: "bring diaper bag > hallway", location: null, object: "diaper bag", need: null, split: holdout73}
+  - {text: "bring the mittens to the mudroom", level: 3, steps: "bring mitten > mudroom", location: null, object: "mitten", need: null, split: holdout73}
+  - {text: "could you fetch my reading glasses", level: 3, steps: "bring reading glasses", location: null, object: "reading glasses", need: null, split: holdout73}
+  - {text: "look for the pacifier, it's gone missing again", level: 3, steps: "find pacifier", location: null, object: "pacifier", need: null, split: holdout73}
+  - {text: "grab the thermos", level: 3, steps: "take thermos", location: null, object: "thermos", need: null, split: holdout73}
+  - {text: "give me the hand cream, my knuckles are cracking", level: 3, steps: "bring hand cream", location: null, object: "hand cream", need: null, split: holdout73}
+  - {text: "search for my slippers", level: 3, steps: "find slipper", location: null, object: "slipper", need: null, split: holdout73}
+  - {text: "bring the laundry basket to the bedroom", level: 3, steps: "bring laundry basket > bedroom", location: null, object: "laundry basket", need: null, split: holdout73}
+  - {text: "pick up the crayons", level: 3, steps: "take crayon", location: null, object: "crayon", need: null, split: holdout73}
+  - {text: "fetch the frying pan please", level: 3, steps: "bring frying pan", location: null, object: "frying pan", need: null, split: holdout73}
+  - {text: "find the usb stick with the demo on it", level: 3, steps: "find usb stick", location: null, object: "usb stick", need: null, split: holdout73}
+  - {text: "my mouth is like the Sahara after that two-hour standup", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout73}
+  - {text: "I'm parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout73}
+  - {text: "I skipped lunch for back-to-back meetings and my stomach is growling", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout73}
+  - {text: "I'm starving", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout73}
+  - {text: "it's 7am, the toddler's been up for two hours and I still haven't had breakfast", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout73}
+  - {text: "I ladled out a bowl of soup and have nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout73}
+  - {text: "I'm about to start making dinner and need some stuff to cook with", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout73}
+  - {text: "I want to make myself a coffee before the next call", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout73}
+  - {text: "this package is taped shut like a vault and I need to cut it open", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout73}
+  - {text: "I need to write down the grocery list before I forget", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout73}
+  - {text: "the kid wants to draw a snowman", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout73}
+  - {text: "I'd like to read something while the little one naps", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout73}
+  - {text: "these expense report pages need to be stapled together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout73}
+  - {text: "the toddler ripped a page out of her picture book and I need to tape it back in", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout73}
+  - {text: "oh great, apple juice all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout73}
+  - {text: "the toddler just dumped her milk everywhere", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout73}
+  - {text: "my hands are covered in finger paint", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout73}
+  - {text: "I need to brush my teeth, I had garlic at lunch", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout73}
+  - {text: "just got out of the shower and I'm dripping wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout73}
+  - {text: "I'm absolutely wiped, I need a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout73}
+  - {text: "I'm exhausted and just want to lie down for twenty minutes", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout73}
+  - {text: "I have to wake up at five tomorrow for the early deploy", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout73}
+  - {text: "it's minus thirty outside and I can't feel my toes", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout73}
+  - {text: "I'm so cold", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout73}
+  - {text: "the power flickered and now it's pitch black in here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout73}
+  - {text: "it's way too dark in here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout73}
+  - {text: "the toddler is bored out of her mind and climbing the walls", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout73}
+  - {text: "it's way too quiet while I code, I want some tunes", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout73}
+  - {text: "I want to listen to music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout73}
+  - {text: "I want to watch the hockey game tonight", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout73}
+  - {text: "I need to call my mom back", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout73}
+  - {text: "I need to answer a pile of emails", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout73}
+  - {text: "I have to push this code before the deadline", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout73}
+  - {text: "the cabinet door is hanging crooked, a screw came loose", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout73}
+  - {text: "I want to hang a picture and need to bang a nail into the wall", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout73}
+  - {text: "I need to make a hole in the wall to mount the baby gate", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout73}
+  - {text: "this plank of wood is a foot too long, I need to saw it down", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout73}
+  - {text: "I need to know how wide this doorway is", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout73}
+  - {text: "I've got way too many groceries to haul inside in one trip", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout73}
+  - {text: "the in-laws just showed up and I need to hand out drinks to everyone", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout73}
+  - {text: "...", reject: EMPTY, split: holdout73}
+  - {text: "uh, um", reject: EMPTY, split: holdout73}
+  - {text: "the Leafs lost again, of course", reject: NONSENSE, split: holdout73}
+  - {text: "qwpoe zxlkj mmmf", reject: NONSENSE, split: holdout73}
+  - {text: "shovel the driveway", reject: UNKNOWN_ACTION, split: holdout73}
+  - {text: "load the dishwasher", reject: UNKNOWN_ACTION, split: holdout73}
+  - {text: "what's the forecast for tomorrow?", reject: QUESTION, split: holdout73}
+  - {text: "where did I leave the stroller?", reject: QUESTION, split: holdout73}
+  - {text: "don't bring me any more coffee", reject: NEGATION, split: holdout73}
+  - {text: "do not go into the nursery, she's finally asleep", reject: NEGATION, split: holdout73}
+  - {text: "find my partner", reject: OUT_OF_SCOPE, split: holdout73}
+  - {text: "put the sippy cup on the high chair", reject: OUT_OF_SCOPE, split: holdout73}
+  - {text: "fetch me", reject: MISSING_TARGET, split: holdout73}
+  - {text: "head to", reject: MISSING_TARGET, split: holdout73}
+  - {text: "ok so here's the thing, I have a standup in five minutes and a planning meeting right after that, the toddler has been up since five yelling about her cup, and my partner is on a call in the other room, so if you could maybe go to the kitchen and find the cup, not the green one because she hates the green one, and then bring it upstairs to the nursery, that would honestly be amazing, thanks", reject: TOO_LONG, split: holdout73}
+# holdout74: written blind, a retired engineer in Manchester, keen DIYer and cook, with his wife and a dog; northern English (brew, nowt, summat, our lass), terse; 100 commands, 40 of them needs.
+# First look with b921f19 (this session's rules): L1 15/15, L2 11/15, L3 15/15, L4 39/40, rejections 15/15 (95/100); with e46704d L4 38/40: 94.
+# Then read.
+  - {text: "nip out to the shed, would you", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout74}
+  - {text: "head up to the attic", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout74}
+  - {text: "go through to the kitchen, lad", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout74}
+  - {text: "go to the garage and then the utility room", level: 1, steps: "nav garage, nav utility room", location: "garage", object: null, need: null, split: holdout74}
+  - {text: "pop into the box room", level: 1, steps: "nav box room", location: "box room", object: null, need: null, split: holdout74}
+  - {text: "trundle over to the conservatory", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout74}
+  - {text: "go down to the cellar, then the porch", level: 1, steps: "nav cellar, nav porch", location: "cellar", object: null, need: null, split: holdout74}
+  - {text: "make your way to the loo", level: 1, steps: "nav loo", location: "loo", object: null, need: null, split: holdout74}
+  - {text: "shift yourself to the dining room", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout74}
+  - {text: "go to the landing, then the bathroom, then the lounge", level: 1, steps: "nav landing, nav bathroom, nav lounge", location: "landing", object: null, need: null, split: holdout74}
+  - {text: "head over to my workbench", level: 1, steps: "nav workbench", location: "workbench", object: null, need: null, split: holdout74}
+  - {text: "get yourself over to the larder please", level: 1, steps: "nav larder", location: "larder", object: null, need: null, split: holdout74}
+  - {text: "go out to the greenhouse", level: 1, steps: "nav greenhouse", location: "greenhouse", object: null, need: null, split: holdout74}
+  - {text: "go into the study and after that the hallway", level: 1, steps: "nav study, nav hallway", location: "study", object: null, need: null, split: holdout74}
+  - {text: "move yourself over by the fireplace", level: 1, steps: "nav fireplace", location: "fireplace", object: null, need: null, split: holdout74}
+  - {text: "go to the shed and fetch my spirit level", level: 2, steps: "nav shed, bring spirit level", location: "shed", object: "spirit level", need: null, split: holdout74}
+  - {text: "find the tin opener in the pantry", level: 2, steps: "nav pantry, find tin opener", location: "pantry", object: "tin opener", need: null, split: holdout74}
+  - {text: "grab the oil can from the garage", level: 2, steps: "nav garage, take oil can", location: "garage", object: "oil can", need: null, split: holdout74}
+  - {text: "nip down the allotment and bring back a marrow", level: 2, steps: "nav allotment, bring marrow", location: "allotment", object: "marrow", need: null, split: holdout74}
+  - {text: "look for our lass's knitting needles in the lounge", level: 2, steps: "nav lounge, find knitting needle", location: "lounge", object: "knitting needle", need: null, split: holdout74}
+  - {text: "go to the utility room and get the dog's lead", level: 2, steps: "nav utility room, take lead", location: "utility room", object: "lead", need: null, split: holdout74}
+  - {text: "fetch the gravy boat from the sideboard", level: 2, steps: "nav sideboard, bring gravy boat", location: "sideboard", object: "gravy boat", need: null, split: holdout74}
+  - {text: "search the garage for the jump leads", level: 2, steps: "nav garage, find jump lead", location: "garage", object: "jump lead", need: null, split: holdout74}
+  - {text: "find the camping stove up in the loft", level: 2, steps: "nav loft, find camping stove", location: "loft", object: "camping stove", need: null, split: holdout74}
+  - {text: "pick up the secateurs from the greenhouse", level: 2, steps: "nav greenhouse, take secateurs", location: "greenhouse", object: "secateurs", need: null, split: holdout74}
+  - {text: "go to the fridge and bring me a bottle of stout", level: 2, steps: "nav fridge, bring bottle of stout", location: "fridge", object: "bottle of stout", need: null, split: holdout74}
+  - {text: "get the rubber mallet out of the shed", level: 2, steps: "nav shed, take mallet", location: "shed", object: "mallet", need: null, split: holdout74}
+  - {text: "nip into the kitchen and fetch the colander", level: 2, steps: "nav kitchen, bring colander", location: "kitchen", object: "colander", need: null, split: holdout74}
+  - {text: "find my walking stick in the porch", level: 2, steps: "nav porch, find walking stick", location: "porch", object: "walking stick", need: null, split: holdout74}
+  - {text: "go over to the bookshelf and hand me the road atlas", level: 2, steps: "nav bookshelf, bring road atlas", location: "bookshelf", object: "road atlas", need: null, split: holdout74}
+  - {text: "fetch us the biscuit tin", level: 3, steps: "bring biscuit tin", location: null, object: "biscuit tin", need: null, split: holdout74}
+  - {text: "find the telly remote, it's gone walkabout again", level: 3, steps: "find telly remote", location: null, object: "telly remote", need: null, split: holdout74}
+  - {text: "pick up that chew toy", level: 3, steps: "take chew toy", location: null, object: "chew toy", need: null, split: holdout74}
+  - {text: "bring the sandpaper to the shed", level: 3, steps: "bring sandpaper > shed", location: null, object: "sandpaper", need: null, split: holdout74}
+  - {text: "hand us the stanley knife", level: 3, steps: "bring stanley knife", location: null, object: "stanley knife", need: null, split: holdout74}
+  - {text: "grab the torch", level: 3, steps: "take torch", location: null, object: "torch", need: null, split: holdout74}
+  - {text: "could you fetch me the rolling pin", level: 3, steps: "bring rolling pin", location: null, object: "rolling pin", need: null, split: holdout74}
+  - {text: "locate the allen keys", level: 3, steps: "find allen key", location: null, object: "allen key", need: null, split: holdout74}
+  - {text: "bring the fruit bowl through to the lounge", level: 3, steps: "bring fruit bowl > lounge", location: null, object: "fruit bowl", need: null, split: holdout74}
+  - {text: "look for a spare fuse", level: 3, steps: "find fuse", location: null, object: "fuse", need: null, split: holdout74}
+  - {text: "bring me the big saucepan", level: 3, steps: "bring saucepan", location: null, object: "saucepan", need: null, split: holdout74}
+  - {text: "search for my old thermos", level: 3, steps: "find thermos", location: null, object: "thermos", need: null, split: holdout74}
+  - {text: "give us the pliers a minute", level: 3, steps: "bring pliers", location: null, object: "pliers", need: null, split: holdout74}
+  - {text: "grab hold of the green watering can", level: 3, steps: "take watering can", location: null, object: "watering can", need: null, split: holdout74}
+  - {text: "bring the toolbox up to the loft", level: 3, steps: "bring toolbox > loft", location: null, object: "toolbox", need: null, split: holdout74}
+  - {text: "I'm parched after mowing the lawn", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout74}
+  - {text: "me stomach's rumbling summat rotten", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout74}
+  - {text: "I fancy a bit of breakfast before I head out", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout74}
+  - {text: "our lass has made a pan of broth and I've nowt to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout74}
+  - {text: "I'm starting on the stew for tonight's dinner", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout74}
+  - {text: "I could murder a brew", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout74}
+  - {text: "I need to snip this bit of string", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout74}
+  - {text: "I want to jot down the footy scores", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout74}
+  - {text: "I want to sketch out some plans for a new potting bench", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout74}
+  - {text: "I fancy a good read this afternoon", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout74}
+  - {text: "these invoices want stapling together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout74}
+  - {text: "the label's come off the jam jar and I need to stick it back on", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout74}
+  - {text: "I've gone and knocked me pint over on the carpet", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout74}
+  - {text: "my hands are mucky from digging spuds", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout74}
+  - {text: "I want to clean my teeth before I turn in", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout74}
+  - {text: "I've just come in wet through from walking the dog in the rain", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout74}
+  - {text: "I'm cream crackered, I need a kip", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout74}
+  - {text: "I've got to be up at six for the away coach", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout74}
+  - {text: "it's bitter in here, I'm frozen stiff", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout74}
+  - {text: "it's pitch black out here, I can't see a thing", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout74}
+  - {text: "the grandkids are bored stiff and want a game of summat", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout74}
+  - {text: "I fancy a bit of music on while I potter about", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout74}
+  - {text: "I want to watch the derby tonight", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout74}
+  - {text: "I need to ring our kid about Sunday", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout74}
+  - {text: "I've got to send an email to the council about the bins", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout74}
+  - {text: "the hinge on the cupboard door has worked loose", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout74}
+  - {text: "I need to knock a nail into this fence post", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout74}
+  - {text: "I've got to put a couple of holes in the wall for a shelf", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout74}
+  - {text: "this plank of timber needs cutting down to size", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout74}
+  - {text: "I need to know how wide that alcove is", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout74}
+  - {text: "I've a load of spuds to bring in and nowt to put them in", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout74}
+  - {text: "the lads are round for the match and want drinks handing out", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout74}
+  - {text: "I'm proper thirsty", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout74}
+  - {text: "I'm a bit peckish", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout74}
+  - {text: "I'm chilly", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout74}
+  - {text: "I'm absolutely shattered", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout74}
+  - {text: "I'm after a cuppa", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout74}
+  - {text: "there's a wobbly leg on the kitchen chair that wants sorting", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout74}
+  - {text: "the dog's tipped his water bowl all over the lino", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout74}
+  - {text: "I need to write a note for the milkman", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout74}
+  - {text: "...", reject: EMPTY, split: holdout74}
+  - {text: "erm", reject: EMPTY, split: holdout74}
+  - {text: "grand day for it, eh", reject: NONSENSE, split: holdout74}
+  - {text: "blimey, City were rubbish on Saturday", reject: NONSENSE, split: holdout74}
+  - {text: "dig over the veg patch", reject: UNKNOWN_ACTION, split: holdout74}
+  - {text: "iron me work shirts", reject: UNKNOWN_ACTION, split: holdout74}
+  - {text: "what's the score in the United game?", reject: QUESTION, split: holdout74}
+  - {text: "where've you put my tape measure?", reject: QUESTION, split: holdout74}
+  - {text: "don't go in the shed", reject: NEGATION, split: holdout74}
+  - {text: "don't bother bringing me the paper today", reject: NEGATION, split: holdout74}
+  - {text: "walk me down to the allotment", reject: OUT_OF_SCOPE, split: holdout74}
+  - {text: "how many screws are left in that tin", reject: OUT_OF_SCOPE, split: holdout74}
+  - {text: "fetch us", reject: MISSING_TARGET, split: holdout74}
+  - {text: "go and find", reject: MISSING_TARGET, split: holdout74}
+  - {text: "right, so what I was thinking was that after you've had a look round the garage you might go through to the kitchen and see if our lass has left the oven on because she was baking earlier and then maybe nip out to the shed and check whether I left the vice open or the light on, and after all that come back and tell me", reject: TOO_LONG, split: holdout74}
