@@ -188,8 +188,10 @@ def _shares_a_subject(verb: Token) -> bool:
     if verb.dep_ != "conj" or verb.pos_ not in {"VERB", "AUX"}:
         return False
     doc = verb.doc
-    # (the tagger sometimes hangs the subject on the auxiliary: "the grandkids *are* bored stiff and want ...")
-    heads = [verb.head, *(c for c in verb.head.children if c.dep_ in {"aux", "auxpass"} and c.i < verb.head.i)]
+    # (the tagger sometimes hangs the subject on the auxiliary: "the grandkids *are* bored stiff and
+    # want ...", or the verb on the adjective: "I'm *exhausted* and just want to lie down")
+    heads = [verb.head, *(c for c in verb.head.children if c.dep_ in {"aux", "auxpass"} and c.i < verb.head.i),
+             *([verb.head.head] if verb.head.dep_ in {"acomp", "attr"} else [])]
     subjects = [c for h in heads for c in h.children if c.dep_ in {"nsubj", "nsubjpass", "expl"}
                 # not a "subject" the tagger found across a clause break: "head into the cellar, find ..."
                 and not any(t.lower_ in rules.CLAUSE_BREAKS for t in doc[min(c.i, verb.head.i) + 1 : max(c.i, verb.head.i)])]

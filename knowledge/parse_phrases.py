@@ -224,6 +224,10 @@ class PhraseReader:
             ) and tok.i not in label_at:
                 i += 1
                 continue
+            if (low in {"over", "back", "across", "up", "down"} and i > 0 and tokens[i - 1].lower_ in {"me", "us"}
+                    and i + 1 < n and tokens[i + 1].tag_ in {"DT", "PRP$"}):
+                i += 1  # a particle after whom it is for: "hand me *over* the Calpol"
+                continue
             to_a_label = low in rules.DESTINATION_PREPOSITIONS and i + 1 < n and tokens[i + 1].i in label_at
             if tok.i not in label_at and tok.i not in nounish and (
                     tok.pos_ in {"ADP", "SCONJ"} or (tok.dep_ == "prep" and tok.pos_ != "NOUN")

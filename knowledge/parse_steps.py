@@ -159,6 +159,8 @@ class StepBuilder:
                 # a thing named after it is the object: "look in the attic for the suitcase",
                 # "bring me from the cellar the bottle of water" (the attic and cellar unknown words)
                 named_later = any(q.role == "thing" and q.prep in {None, "for"} for q in clause.phrases[at + 1:])
+                if p.role == "anaphor" and obj is not None:
+                    continue  # what the thing has on it, no place: "the usb stick with the demo *on it*"
                 if source is None and obj is not None:
                     source = p
                 elif obj is None and not is_place and not named_later:

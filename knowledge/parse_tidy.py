@@ -139,12 +139,12 @@ _TRAIL = re.compile(
     r"(?:and )?thank you in advance|(?:and )?thanks in advance|thank you kindly|"
     r"many thanks|ta|real quick|no rush|no hurry|take your time|(?:and )?don't be (?:too )?long"
     r"|(?:as )?(?:quick|fast|soon) as you can|fast|on the double|(?:and )?be quick(?: about it)?|(?:and )?hurry(?: up)?"
-    r"|(?:and )?be careful(?: with it)?|chop chop)"
+    r"|(?:and )?be careful(?: with it)?|chop chop|like a (?:good )?(?:pet|dote|love|girl|boy|man|lad|lass))"  # (an Irish please)
     # a word of address only after a comma: "bring the jar of honey" keeps its honey
     r"|(?:,|(?<=please)|(?<=thanks))\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|"
     r"my good (?:fellow|man|chap|friend|robot|sir)|old (?:bean|chap|boy|girl|thing|son|fruit|friend)|"
     r"sunshine|darling|eh|alright|lad|lass|son|kiddo|hun|hon|babe|bro|dude|sir|madam|ma'am|young man|young lady|my dear"
-    r"|my love|sweetheart|lovey|whoopsie|hic|cariad|bach|petal|chuck|hen"
+    r"|my love|sweetheart|lovey|whoopsie|hic|cariad|bach|petal|chuck|hen|good (?:man|woman|lad|girl|boy)"
     # other languages' please, thanks and words of address: "por favor", "proszę", "jaldi jaldi", "beta"
     r"|por favor|porfa|gracias|proszę|prosze|dziękuję|dzięki|bitte|danke|merci|s'il (?:vous|te) pla[iî]t|grazie"
     r"|per favore|obrigad[oa]|xièxie|xiexie|xie xie|qǐng|jaldi(?: jaldi)?|beta|beti|ji|shukriya|dhanyavaad|habibi"

@@ -384,6 +384,9 @@ def test_a_state_of_someone_in_the_house_is_their_need(parser: CommandParser, co
         ("bring me the cup please, it's gone eight", ["search:cup", "approach:cup", "grasp_ready:cup", "return:user"]),
         ("go over to the kitchen, cariad", ["navigate:kitchen"]),  # a word of address, no second place
         ("pick up the ball of wool", ["search:ball of wool", "approach:ball of wool", "grasp_ready:ball of wool"]),
+        ("go on into the kitchen there, good man", ["navigate:kitchen"]), ("nip into the office like a pet", ["navigate:office"]),
+        ("hand me over the stapler", ["search:stapler", "approach:stapler", "grasp_ready:stapler", "return:user"]),
+        ("find the usb stick with the demo on it", ["search:usb stick", "approach:usb stick"]),  # "on it" is no place
         ("bring my sisters teddy to her bed", ["search:teddy", "approach:teddy", "grasp_ready:teddy", "return:bed"]),
         ("head along to the nurses station", ["navigate:nurses station"]),  # no possessor without "my"
         ("fetch the esky from the garage", ["navigate:garage", "search:esky", "approach:esky",  # tagged npadvmod,
