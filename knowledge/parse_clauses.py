@@ -445,6 +445,8 @@ class ClauseReader:
         if (len(rest) > 1 and (listed is None or rest[0].lower_ == "on") and rest[0].lower_ in rules.MOTION_PARTICLES
                 and rest[1].lower_ in rules.PATH_PREPOSITIONS):
             verb_class = VerbClass.NAVIGATE  # "shoot over to the rec room", "carry on to the landing"
+        if verb == "hang" and any(t.lower_ == "out" and t.dep_ in {"prt", "advmod"} for t in rest):
+            verb_class = VerbClass.CANNOT  # "hang out the washing" is a chore, not a placing of a thing
         if verb_class is not VerbClass.NAVIGATE:
             # "pick up the spoon", "bring over the tablet", "pick the pen up"
             rest = [t for t in rest if not (t.lower_ in rules.VERB_PARTICLES and (t.dep_ == "prt" or t is rest[0]

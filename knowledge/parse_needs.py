@@ -232,7 +232,7 @@ class NeedReader:
         by_lemma = [doc[s:e] for _, s, e in self._lemma(doc)]
         by_lemma = [s for s in by_lemma if not _a_state_of_a_verb_label(s)]
         spans = filter_spans(said + by_lemma)
-        spans = [s for s in spans if not self._ends_a_name(s)]
+        spans = [s for s in spans if not self._ends_a_name(s) and not _a_portion(s)]
         return filter_spans(spans + self._lexicon_spans(doc, spans) + self._split_label_spans(doc))
 
     def _split_label_spans(self, doc: Doc) -> list[Span]:
@@ -628,6 +628,14 @@ class NeedReader:
         candidates = [Candidate(term, "need", need, score)]
         candidates += [Candidate(cls, self._grounder.kind_of(cls), cls, s) for cls, s in objects]
         return ParsedRequest(command=text, level=4, steps=steps, need=need, candidates=tuple(candidates))
+
+
+def _a_portion(label: Span) -> bool:
+    """Whether a label "length of" names a portion, not a measure: "cut *this length of* timber",
+    "some *lengths of* twine" (but "the length of the table")."""
+    before = label.doc[label.start - 1] if label.start > 0 else None
+    return (len(label) == 2 and label[-1].lower_ == "of" and before is not None
+            and (before.tag_ == "CD" or (before.tag_ == "DT" and before.lower_ != "the")))
 
 
 def _links_a_predicate(token: Token) -> bool:

@@ -146,7 +146,8 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("I'm gasping for a cup of coffee", "making_tea"),  # a longing for the thing named
      ("so tired, want a nap", "sleeping"),  # a want with its subject left out, after a comma
      ("The grandkids are bored stiff and want to play a game", "playing"),
-     ("I'm exhausted and just want to lie down for twenty minutes", "sleeping"),  # "want" hung on "exhausted"
+     ("I'm exhausted and just want to lie down for twenty minutes", "sleeping"),
+     ("I have to cut this length of timber in half", "sawing"), ("I need to know the length of the table", "measuring"),  # "want" hung on "exhausted"
      ("I've got a dozen jars of jam for the street stall and no way to carry them all", "carrying"),  # "and no way to"
      ("Brr, I can see my breath in here.", "keeping_warm"),  # an idiom of cold, not of breath (brushing teeth)
      ("I want to check if the new desk will fit in the alcove", "measuring"),

@@ -96,6 +96,8 @@ def test_any_text_gives_a_request_or_a_rejection(parser: CommandParser, text: st
         ("darn my son's jumper", "UNKNOWN_ACTION"),             # tagged an interjection; his jumper, not him
         ("hoover my room pls", "UNKNOWN_ACTION"),               # tagged an interjection, no filler before "my room"
         ("whens the landlord coming round?", "QUESTION"),        # "when's" is "when is"
+        ("hang out the washing before the rain comes", "UNKNOWN_ACTION"),  # a chore, not placing
+        ("hang the picture on the wall", "OUT_OF_SCOPE"),
         ("wots the wifi password?", "QUESTION"),
         ("take the little one to the kitchen", "OUT_OF_SCOPE"), # a child, not "one" said before
         ("find the nine-year-old", "OUT_OF_SCOPE"),
