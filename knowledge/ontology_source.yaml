@@ -34,7 +34,7 @@ furniture:
   workbench: {labels: [workbench, work bench, work table], in: [workshop]}
   shelf: {labels: [shelf, shelves, shelving, rack], irregular_plural: shelves, in: [kitchen, workshop], also_in: [office, bathroom, playroom, hallway, living_room]}
   bookshelf: {labels: [bookshelf, bookcase, book shelf], irregular_plural: bookshelves, in: [living_room, office], also_in: [bedroom, playroom]}
-  cabinet: {labels: [cabinet, cupboard, sideboard, dresser, chest of drawers], in: [kitchen, dining_room], also_in: [living_room, bathroom, hallway, bedroom, office]}
+  cabinet: {labels: [cabinet, cupboard, sideboard, dresser, chest of drawers, airing cupboard, hot press], in: [kitchen, dining_room], also_in: [living_room, bathroom, hallway, bedroom, office]}
   tv_stand: {labels: [tv stand, tv table, television stand, media console, tv, television, telly], in: [living_room], also_in: [bedroom]}
   bed: {labels: [bed, double bed, single bed], in: [bedroom]}
   sofa: {labels: [sofa, couch, settee], in: [living_room], also_in: [playroom, office]}
