@@ -344,9 +344,11 @@ def speaker_needs(label: Span, clause: Span) -> bool:
     for ancestor in root.ancestors:
         if ancestor.i < clause.start or ancestor.i >= clause.end:
             break
-        if ancestor.lemma_.lower() in WANTING and ancestor.pos_ in {"VERB", "AUX"} and (
+        have_got = (ancestor.lower_ == "got" and any(c.dep_ == "aux" and c.lemma_ == "have" for c in ancestor.children)
+                    and any(c.dep_ == "xcomp" and any(g.lower_ == "to" for g in c.children) for c in ancestor.children))
+        if (ancestor.lemma_.lower() in WANTING or have_got) and ancestor.pos_ in {"VERB", "AUX"} and (
                 ancestor.lemma_.lower() not in rules.LIKING_VERBS or rules.wants(ancestor)):
-            return True  # "I want to read", "I could use a drink", "I have to take notes"
+            return True  # "I want to read", "I could use a drink", "I have to take notes", "I've got to ..."
         if ancestor.lemma_.lower() in LONGING:
             return True  # "begging for a kickabout", "time for a cuppa", "in the mood for some tunes"
         if ancestor.lemma_.lower() in LONGING_BY_HYPERBOLE and any(

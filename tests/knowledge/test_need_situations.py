@@ -147,6 +147,8 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("so tired, want a nap", "sleeping"),  # a want with its subject left out, after a comma
      ("The grandkids are bored stiff and want to play a game", "playing"),
      ("I'm exhausted and just want to lie down for twenty minutes", "sleeping"),
+     ("I've got to send an email to the council about the bins", "computing"),  # "I've got to" vouches the label
+     ("The twins are in their pyjamas but they've still got bits of toffee stuck in their teeth.", "brushing_teeth"),
      ("I have to cut this length of timber in half", "sawing"), ("I need to know the length of the table", "measuring"),  # "want" hung on "exhausted"
      ("I've got a dozen jars of jam for the street stall and no way to carry them all", "carrying"),  # "and no way to"
      ("Brr, I can see my breath in here.", "keeping_warm"),  # an idiom of cold, not of breath (brushing teeth)
