@@ -122,13 +122,13 @@ _LEXICON_SPAN = "lexicon:"
 # Two-word need labels said with words between them ("split" labels), in two shapes:
 # - "adjective noun" said as a predicate of the noun: "my *mouth's* so *dry*" is the label "dry
 #   mouth" (thirst), not the adjective alone ("dry": drying); "a *screw's* come *loose*";
-# - "verb particle" with adverbs between: "she keeps *sleeping* straight *through* her bus" is
-#   "sleep through" (waking up).
+# - "verb particle" with adverbs or an object pronoun between: "she keeps *sleeping* straight
+#   *through* her bus" is "sleep through" (waking up), "I've to *fill* it *in*" "fill in" (writing).
 _SPLIT_SPAN = "split:"
 PREDICATE_GAP = 4  # words at most between the noun and its adjective
 _PREDICATE_LINKS = frozenset({"VBZ", "VBP", "VBD", "VBN", "VB", "POS", "RB", "MD"})
 _PREDICATE_LINK_WORDS = frozenset({"all", "so", "as", "bone"})  # "so dry", "as dry as", "bone dry"
-PARTICLE_GAP = 2  # adverbs at most between a verb and its particle
+PARTICLE_GAP = 2  # words at most between a verb and its particle
 _DRINK_WORDS = frozenset({"beverage", "drink", "alcohol", "alcoholic drink", "soft drink", "fruit drink", "liquid", "brew"})
 _FOOD_WORDS = frozenset({"food", "foodstuff", "food product", "dish", "dairy product", "legume", "condiment", "sauce",
                          "pasta", "grain", "sweetener", "preserve", "conserve", "dessert", "vegetable", "edible fruit"})
@@ -238,13 +238,14 @@ class NeedReader:
     def _split_label_spans(self, doc: Doc) -> list[Span]:
         """Spans of two-word need labels said with words between them (``_SPLIT_SPAN``), labelled
         with the need: a noun and its adjective with only verbs and adverbs between ("my throat is
-        so dry"), or a verb and its particle with only adverbs between ("sleeping right through")."""
+        so dry"), or a verb and its particle with only adverbs or an object pronoun between
+        ("sleeping right through", "fill it in")."""
         found = []
         for first in doc:
             if first.pos_ in {"NOUN", "PROPN"}:  # (the second word by its lemma: "my hands are *filthy*")
                 pairs, gap, word_of, links = self._predicates, PREDICATE_GAP, lambda t: t.lemma_.lower(), _links_a_predicate
             elif first.pos_ == "VERB":  # (the particle as said)
-                pairs, gap, word_of, links = self._particles, PARTICLE_GAP, lambda t: t.lower_, lambda t: t.tag_ == "RB"
+                pairs, gap, word_of, links = self._particles, PARTICLE_GAP, lambda t: t.lower_, _links_a_particle
             else:
                 continue
             for second in doc[first.i + 1 : first.i + 2 + gap]:
@@ -641,6 +642,12 @@ def _a_portion(label: Span) -> bool:
 def _links_a_predicate(token: Token) -> bool:
     """Whether a word may stand between a noun and its predicate adjective ("my throat is so dry")."""
     return token.tag_ in _PREDICATE_LINKS or token.lower_ in _PREDICATE_LINK_WORDS
+
+
+def _links_a_particle(token: Token) -> bool:
+    """Whether a word may stand between a verb and its particle: an adverb ("sleeping right
+    through") or an object pronoun ("fill it in", "write them down")."""
+    return token.tag_ == "RB" or token.lower_ in {"it", "them", "this", "that"}
 
 
 def _with_antecedent(span: Span, phrase: str) -> str:
