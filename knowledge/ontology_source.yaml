@@ -65,8 +65,8 @@ categories:
   Electronics: {labels: [electronics, device, gadget, electronic device], in: [office, living_room], also_in: [bedroom], rests_on: [desk], also_rests_on: [coffee_table, tv_stand, bedside_table, table]}
   ComputerEquipment: {parent: Electronics, labels: [computer equipment, computer accessory], in: [office], also_in: [bedroom], rests_on: [desk], also_rests_on: [table], fulfills: [computing]}
   OfficeSupply: {labels: [office supply, stationery, office supplies], in: [office], also_in: [playroom, living_room], rests_on: [desk], also_rests_on: [table, shelf, bookshelf]}
-  WritingInstrument: {parent: OfficeSupply, labels: [writing instrument, something to write with, writing tool], in: [office], also_in: [playroom, bedroom, living_room], rests_on: [desk], also_rests_on: [table, bedside_table], fulfills: [writing]}
-  ReadingMaterial: {labels: [reading material, something to read], in: [living_room, office, bedroom], rests_on: [bookshelf], also_rests_on: [bedside_table, coffee_table, desk, shelf], fulfills: [reading]}
+  WritingInstrument: {parent: OfficeSupply, labels: [writing instrument, writing tool], in: [office], also_in: [playroom, bedroom, living_room], rests_on: [desk], also_rests_on: [table, bedside_table], fulfills: [writing]}
+  ReadingMaterial: {labels: [reading material], in: [living_room, office, bedroom], rests_on: [bookshelf], also_rests_on: [bedside_table, coffee_table, desk, shelf], fulfills: [reading]}
   Toy: {labels: [toy, toys, plaything, game], in: [playroom], also_in: [living_room, bedroom], rests_on: [shelf], also_rests_on: [table, coffee_table, bed, sofa], fulfills: [playing]}
   CleaningSupply: {labels: [cleaning supply, cleaning product, cleaning stuff], in: [kitchen, bathroom], also_in: [hallway], rests_on: [sink, cabinet], also_rests_on: [counter, shelf], fulfills: [cleaning_spill]}
   Toiletry: {labels: [toiletry, toiletries, bathroom stuff], in: [bathroom], rests_on: [sink], also_rests_on: [shelf, cabinet]}
