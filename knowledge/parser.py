@@ -178,7 +178,8 @@ class CommandParser:
                 return self._steps.request(text, fragment)
             raise hard
         if indefinite_need:
-            need = self._needs.need_in(indefinite_need[0].span, need_spans)
+            need = self._needs.need_in(indefinite_need[0].span, need_spans) or self._needs.by_similarity(
+                _what_it_is_for(indefinite_need[0]))  # "bring me something to listen to": music
             if need is None and len(statements) > 1:
                 self._needs.prefetch([c.span for c in statements], need_spans)
             for clause in statements:
@@ -475,6 +476,19 @@ def _guides_the_user(clause: Clause) -> bool:
     return (any(p.role == "user" and p.prep is None for p in phrases)
             and not any(p.role in {"thing", "anaphor", "indefinite"} and p.prep in {None, "for"} for p in phrases)
             and any(p.role == "thing" and p.prep in rules.DESTINATION_PREPOSITIONS for p in phrases))
+
+
+def _what_it_is_for(clause: Clause) -> Span | None:
+    """The infinitive said of the indefinite thing a command asks for: "something *to listen to*"."""
+    if clause.span is None:
+        return None
+    for tok in clause.span:
+        if tok.lower_ in rules.INDEFINITES:
+            verbs = [c for c in tok.children if c.dep_ in {"relcl", "acl"} and c.pos_ == "VERB"]
+            if verbs:
+                words = [t for t in verbs[0].subtree if not (t.dep_ == "aux" and t.lower_ == "to")]
+                return clause.span.doc[words[0].i : words[-1].i + 1]
+    return None
 
 
 def _wants_indefinite(clause: Clause) -> bool:
