@@ -10,7 +10,7 @@ from __future__ import annotations
 
 # Prepositions that introduce a place (source or destination) or an object.
 PLACE_PREPOSITIONS = frozenset(
-    "in on at from inside onto off under near by beside behind within outside below above".split()
+    "in on at from inside onto off under near by beside behind within outside below above down".split()
 )
 DESTINATION_PREPOSITIONS = frozenset({"to", "into", "towards", "toward", "onto"})
 MULTIWORD_PREPOSITIONS = {
