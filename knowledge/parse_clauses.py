@@ -455,7 +455,12 @@ class ClauseReader:
         if (verb_class is None or (verb_class is VerbClass.CANNOT and verb in rules.POSTURE_VERBS)) \
                 and _goes_to_a_place(phrases, posture=verb in rules.POSTURE_VERBS):
             verb_class = VerbClass.NAVIGATE  # "pop into the den", "go and stand by the cooker"
+        if verb_class is None and rest and all(t.lower_ in _DIRECTIONS for t in rest):
+            verb_class = VerbClass.NAVIGATE  # "nip upstairs (and grab my charger)": a way of going
         return Clause(verb, verb_class, phrases, negated=negated, kind="command", span=span)
+
+
+_DIRECTIONS = frozenset("upstairs downstairs outside inside indoors outdoors".split())
 
 
 def _leads_a_path(tokens: list[Token], i: int, label_at: dict[int, Span], *, label_ok: bool = False) -> bool:

@@ -389,6 +389,8 @@ def test_a_state_of_someone_in_the_house_is_their_need(parser: CommandParser, co
         ("find the usb stick with the demo on it", ["search:usb stick", "approach:usb stick"]),  # "on it" is no place
         ("grab the lunchboxes", ["search:lunchbox", "approach:lunchbox", "grasp_ready:lunchbox"]),  # tagger: "lunchboxe"
         ("look for the remote down the back of the sofa", ["navigate:sofa", "search:remote", "approach:remote"]),
+        ("nip upstairs and grab my phone charger", ["search:phone charger", "approach:phone charger",  # a way of
+                                                    "grasp_ready:phone charger", "return:user"]),      # going first
         ("bring my sisters teddy to her bed", ["search:teddy", "approach:teddy", "grasp_ready:teddy", "return:bed"]),
         ("head along to the nurses station", ["navigate:nurses station"]),  # no possessor without "my"
         ("fetch the esky from the garage", ["navigate:garage", "search:esky", "approach:esky",  # tagged npadvmod,
