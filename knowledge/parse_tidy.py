@@ -17,7 +17,7 @@ _LEAD = re.compile(
     # (first, an exclamation of one word after "oh": "oh flip, I've knocked ...", "oh bother, ...")
     r"^(?:(?:(?:oh|ah|aw|ooh|och) [a-z]+(?=[,!])|(?:hey|hi|hello)(?: there)?|ok|okay|oh|oops|so|um+|uh+|erm+|er|hmm+|well|alright|all right|right|now|yo|robot|errand|"
     r"buddy|bot|please|kindly|first(?: of all)?|and|then|also|just|quickly|actually|next|finally|y'all|you guys|"
-    r"dear robot|excuse me|sorry|thank you|thanks|cheers|ignore me|never ?mind|forget it|no worries|bruh|fam|bro|omg|lol"
+    r"dear robot|excuse me|sorry|thank you|thanks|cheers|ignore me|never ?mind(?=[,!.]|$|\s+what\b)|forget it|no worries|bruh|fam|bro|omg|lol"
     r"|welcome (?:to the family|home|back|aboard)|hurry(?: up)?|quick|take your time|chop chop|sure|wow|great|fine"
     r"|oya|abeg|ey|do the needful and|listen(?: to me)?(?: please)?(?=,)"
     r"|(?:hang|hold) on(?: a (?:sec|second|minute|mo|moment))?(?=[,!.])|wait a (?:sec|second|minute|mo|moment)(?=[,!.])"

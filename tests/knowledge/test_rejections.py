@@ -98,6 +98,7 @@ def test_any_text_gives_a_request_or_a_rejection(parser: CommandParser, text: st
         ("whens the landlord coming round?", "QUESTION"),        # "when's" is "when is"
         ("hang out the washing before the rain comes", "UNKNOWN_ACTION"),  # a chore, not placing
         ("hang the picture on the wall", "OUT_OF_SCOPE"),
+        ("never mind the shopping", "NEGATION"),                 # (not "the shopping" with "never mind" dropped)
         ("wots the wifi password?", "QUESTION"),
         ("take the little one to the kitchen", "OUT_OF_SCOPE"), # a child, not "one" said before
         ("find the nine-year-old", "OUT_OF_SCOPE"),
