@@ -360,7 +360,9 @@ def speaker_needs(label: Span, clause: Span) -> bool:
         # what keeps happening is a present state: "I keep *sleeping through* milking time" (a
         # one-word label after "keep" is as often a habit complained of: "she keeps *scribbling*
         # on the walls, she needs something she's allowed to colour with")
-        subjects = [c for c in root.head.children if c.dep_ == "nsubj"] if root.head.tag_ in PRESENT_TAGS else []
+        keeper = root.head  # (its subject may be the verb's it is coordinated with: "Grandad has been up ... and keeps")
+        subjects = [c for v in (keeper, *([keeper.head] if keeper.dep_ == "conj" else [])) for c in v.children
+                    if c.dep_ == "nsubj"][:1] if keeper.tag_ in PRESENT_TAGS else []
     if subjects and root.tag_ in PRESENT_TAGS and (all(c.lower_ in SPEAKER for c in subjects) or (
             root.tag_ == "VBG" and all(of_the_household(c) for c in subjects))):
         return True  # "I'm shivering", "we are starving", "my son is starving" (not "she goes to bed")

@@ -93,6 +93,7 @@ def test_a_command_errand_cannot_do_is_still_refused_without_a_stated_need(parse
         ("I keep sleeping right through milking time", "waking_up"),  # "sleep through", adverbs between
         ("the eldest keeps sleeping straight through her bus every morning", "waking_up"),
         ("The council sent a paper form and I've to fill it in by Friday", "writing"),  # "fill in", "it" between
+        ("Grandad has been up since four and keeps nodding off mid-sentence.", "sleeping"),  # "keeps" shares his
         ("she keeps scribbling on the walls, she needs something she's actually allowed to colour with", "drawing"),
     ],
 )
