@@ -8231,3 +8231,312 @@ commands:
   - {text: "fetch us", reject: MISSING_TARGET, split: holdout74}
   - {text: "go and find", reject: MISSING_TARGET, split: holdout74}
   - {text: "right, so what I was thinking was that after you've had a look round the garage you might go through to the kitchen and see if our lass has left the oven on because she was baking earlier and then maybe nip out to the shed and check whether I left the vice open or the light on, and after all that come back and tell me", reject: TOO_LONG, split: holdout74}
+# holdout75: written blind, a nurse in Johannesburg living with her teenage son and elderly father; South African English (just now, braai, stoep, lekker, 'shame'), calls the robot 'helper'; 100 commands, 40 of them needs.
+# First look with aacce34 (this session's rules): L1 14/15, L2 14/15, L3 15/15, L4 39/40, rejections 14/15 (96/100); with e46704d (the session's start) the same.
+# Then read.
+  - {text: "helper, go to the stoep", level: 1, steps: "nav stoep", location: "stoep", object: null, need: null, split: holdout75}
+  - {text: "please go through to the lounge", level: 1, steps: "nav lounge", location: "lounge", object: null, need: null, split: holdout75}
+  - {text: "go to the garage and then the kitchen", level: 1, steps: "nav garage, nav kitchen", location: "garage", object: null, need: null, split: holdout75}
+  - {text: "move to my dad's bedroom please", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout75}
+  - {text: "go to the scullery now now", level: 1, steps: "nav scullery", location: "scullery", object: null, need: null, split: holdout75}
+  - {text: "go to the front door", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout75}
+  - {text: "head over to the braai area", level: 1, steps: "nav braai area", location: "braai area", object: null, need: null, split: holdout75}
+  - {text: "go to the bathroom, then the passage, then the kitchen", level: 1, steps: "nav bathroom, nav passage, nav kitchen", location: "bathroom", object: null, need: null, split: holdout75}
+  - {text: "please go to the dining room just now", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout75}
+  - {text: "helper, off you go to the study", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout75}
+  - {text: "go to the carport and then come back to the lounge", level: 1, steps: "nav carport, nav lounge", location: "carport", object: null, need: null, split: holdout75}
+  - {text: "could you go to the guest room please", level: 1, steps: "nav guest room", location: "guest room", object: null, need: null, split: holdout75}
+  - {text: "pop into the pantry for me", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout75}
+  - {text: "go out to the garden", level: 1, steps: "nav garden", location: "garden", object: null, need: null, split: holdout75}
+  - {text: "go to the kitchen first and then to the balcony", level: 1, steps: "nav kitchen, nav balcony", location: "kitchen", object: null, need: null, split: holdout75}
+  - {text: "go to the kitchen and bring me the kettle", level: 2, steps: "nav kitchen, bring kettle", location: "kitchen", object: "kettle", need: null, split: holdout75}
+  - {text: "fetch my glasses from the bedroom", level: 2, steps: "nav bedroom, bring glasses", location: "bedroom", object: "glasses", need: null, split: holdout75}
+  - {text: "look for my keys on the stoep", level: 2, steps: "nav stoep, find key", location: "stoep", object: "key", need: null, split: holdout75}
+  - {text: "grab the tongs from the garage", level: 2, steps: "nav garage, take tongs", location: "garage", object: "tongs", need: null, split: holdout75}
+  - {text: "go to the garage and get the tyre pump", level: 2, steps: "nav garage, take tyre pump", location: "garage", object: "tyre pump", need: null, split: holdout75}
+  - {text: "please bring Dad's walking stick from the passage", level: 2, steps: "nav passage, bring walking stick", location: "passage", object: "walking stick", need: null, split: holdout75}
+  - {text: "find my stethoscope in the study", level: 2, steps: "nav study, find stethoscope", location: "study", object: "stethoscope", need: null, split: holdout75}
+  - {text: "pick up the rusks from the pantry", level: 2, steps: "nav pantry, take rusk", location: "pantry", object: "rusk", need: null, split: holdout75}
+  - {text: "go to the scullery and fetch the mop", level: 2, steps: "nav scullery, bring mop", location: "scullery", object: "mop", need: null, split: holdout75}
+  - {text: "search for my sunglasses in the carport", level: 2, steps: "nav carport, find sunglasses", location: "carport", object: "sunglasses", need: null, split: holdout75}
+  - {text: "get the remote off the couch", level: 2, steps: "nav couch, take remote", location: "couch", object: "remote", need: null, split: holdout75}
+  - {text: "hand me the cushion from the sofa, shame my back is sore", level: 2, steps: "nav sofa, bring cushion", location: "sofa", object: "cushion", need: null, split: holdout75}
+  - {text: "go to the bedroom and find his school bag", level: 2, steps: "nav bedroom, find school bag", location: "bedroom", object: "school bag", need: null, split: holdout75}
+  - {text: "fetch the umbrella from the stoep before I leave", level: 2, steps: "nav stoep, bring umbrella", location: "stoep", object: "umbrella", need: null, split: holdout75}
+  - {text: "go to the kitchen counter and take the lunch box", level: 2, steps: "nav kitchen counter, take lunch box", location: "kitchen counter", object: "lunch box", need: null, split: holdout75}
+  - {text: "bring me my slippers", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout75}
+  - {text: "hand me the phone charger please", level: 3, steps: "bring phone charger", location: null, object: "phone charger", need: null, split: holdout75}
+  - {text: "find Dad's hearing aid", level: 3, steps: "find hearing aid", location: null, object: "hearing aid", need: null, split: holdout75}
+  - {text: "pick up the dishcloth", level: 3, steps: "take dishcloth", location: null, object: "dishcloth", need: null, split: holdout75}
+  - {text: "please get my handbag", level: 3, steps: "take handbag", location: null, object: "handbag", need: null, split: holdout75}
+  - {text: "bring the laundry basket to the scullery", level: 3, steps: "bring laundry basket > scullery", location: null, object: "laundry basket", need: null, split: holdout75}
+  - {text: "bring the blanket to the lounge", level: 3, steps: "bring blanket > lounge", location: null, object: "blanket", need: null, split: holdout75}
+  - {text: "could you fetch my fob watch", level: 3, steps: "bring fob watch", location: null, object: "fob watch", need: null, split: holdout75}
+  - {text: "look for the tv remote", level: 3, steps: "find tv remote", location: null, object: "tv remote", need: null, split: holdout75}
+  - {text: "grab my name badge, I'm running late", level: 3, steps: "take name badge", location: null, object: "name badge", need: null, split: holdout75}
+  - {text: "give me the newspaper", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout75}
+  - {text: "find my cellphone", level: 3, steps: "find cellphone", location: null, object: "cellphone", need: null, split: holdout75}
+  - {text: "deliver the flask to the stoep", level: 3, steps: "bring flask > stoep", location: null, object: "flask", need: null, split: holdout75}
+  - {text: "get the biltong", level: 3, steps: "take biltong", location: null, object: "biltong", need: null, split: holdout75}
+  - {text: "bring two mugs to the dining room", level: 3, steps: "bring mug > dining room", location: null, object: "mug", need: null, split: holdout75}
+  - {text: "shame, my throat is so dry after that shift", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout75}
+  - {text: "I'm parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout75}
+  - {text: "it's so hot, I'm dying for something to drink", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout75}
+  - {text: "I haven't eaten a thing since yesterday lunchtime", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout75}
+  - {text: "my tummy is rumbling", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout75}
+  - {text: "I'm starving", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout75}
+  - {text: "I want to have my breakfast before I go to work", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout75}
+  - {text: "the soup is ready and I want to eat it", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout75}
+  - {text: "I need to start cooking supper", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout75}
+  - {text: "I want to make myself some rooibos", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout75}
+  - {text: "I need to cut open this parcel", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout75}
+  - {text: "I have to write a note for my son's teacher", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout75}
+  - {text: "my boy wants to sketch something for his art project", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout75}
+  - {text: "I'd like to read a bit before bed", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout75}
+  - {text: "I have to staple these rosters together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout75}
+  - {text: "the corner of this poster keeps peeling off, I need to stick it back", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout75}
+  - {text: "Dad spilt his tea all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout75}
+  - {text: "oops, I've knocked over my juice", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout75}
+  - {text: "my hands are all greasy from the braai", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout75}
+  - {text: "my mouth tastes awful, I must brush my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout75}
+  - {text: "I got soaked walking from the taxi rank", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout75}
+  - {text: "I've just come out of the shower and I'm dripping wet", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout75}
+  - {text: "I'm finished after the night shift, I need a lie down", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout75}
+  - {text: "I'm so sleepy", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout75}
+  - {text: "I must be up at five tomorrow for my shift", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout75}
+  - {text: "it's freezing in here this morning", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout75}
+  - {text: "Dad is feeling chilly", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout75}
+  - {text: "load shedding again and it's pitch dark in here", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout75}
+  - {text: "my son is bored and wants to play", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout75}
+  - {text: "I feel like listening to some music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout75}
+  - {text: "I want to watch my soapie", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout75}
+  - {text: "I need to phone my sister in Durban", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout75}
+  - {text: "I have to send an email to the hospital", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout75}
+  - {text: "the cupboard door is hanging loose and needs fixing", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout75}
+  - {text: "I need to bang a nail into the wall for Dad's calendar", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout75}
+  - {text: "I need to make a hole in the wall for the curtain rail", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout75}
+  - {text: "I need to saw the end off this plank", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout75}
+  - {text: "I must measure the doorway for Dad's wheelchair", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout75}
+  - {text: "I've got too many groceries to carry in from the bakkie", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout75}
+  - {text: "the neighbours are here and I need to serve the snacks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout75}
+  - {text: "...", reject: EMPTY, split: holdout75}
+  - {text: "uhm", reject: EMPTY, split: holdout75}
+  - {text: "lekker weather for a braai today", reject: NONSENSE, split: holdout75}
+  - {text: "sdfkj qwpo zzx", reject: NONSENSE, split: holdout75}
+  - {text: "please iron my uniform", reject: UNKNOWN_ACTION, split: holdout75}
+  - {text: "wash the bakkie", reject: UNKNOWN_ACTION, split: holdout75}
+  - {text: "what time does load shedding start?", reject: QUESTION, split: holdout75}
+  - {text: "is it going to rain today?", reject: QUESTION, split: holdout75}
+  - {text: "don't go into Dad's room while he's sleeping", reject: NEGATION, split: holdout75}
+  - {text: "please don't bring me any more coffee", reject: NEGATION, split: holdout75}
+  - {text: "go and find my son", reject: OUT_OF_SCOPE, split: holdout75}
+  - {text: "put the plates on the table", reject: OUT_OF_SCOPE, split: holdout75}
+  - {text: "fetch me", reject: MISSING_TARGET, split: holdout75}
+  - {text: "helper, go to", reject: MISSING_TARGET, split: holdout75}
+  - {text: "helper, listen, when you have a minute, and only if it is not too much trouble because I know you have been busy all morning with the cleaning and everything, I was wondering if you could maybe go through to the kitchen and have a look in the cupboard above the kettle, the one with the sticky door that never closes properly, and see whether there is still some rooibos left for my father", reject: TOO_LONG, split: holdout75}
+# holdout76: written blind, a sleep-deprived young couple with a new baby in an Edinburgh flat; half-sentences, interruptions, corrections; 100 commands, 40 of them needs.
+# First look with aacce34 (this session's rules): L1 15/15, L2 15/15, L3 15/15, L4 35/40, rejections 15/15 (95/100); with e46704d L4 34/40: 94.
+# Then read.
+  - {text: "go to the nursery, quick, she's stirring", level: 1, steps: "nav nursery", location: "nursery", object: null, need: null, split: holdout76}
+  - {text: "could you head through to the kitchen", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout76}
+  - {text: "go to the hallway and then the bathroom", level: 1, steps: "nav hallway, nav bathroom", location: "hallway", object: null, need: null, split: holdout76}
+  - {text: "shh, go to the bedroom, quietly", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout76}
+  - {text: "pop over to the changing table", level: 1, steps: "nav changing table", location: "changing table", object: null, need: null, split: holdout76}
+  - {text: "go to the box room then the kitchen, ta", level: 1, steps: "nav box room, nav kitchen", location: "box room", object: null, need: null, split: holdout76}
+  - {text: "move to the sofa please", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout76}
+  - {text: "roll over to the cot and then the wardrobe", level: 1, steps: "nav cot, nav wardrobe", location: "cot", object: null, need: null, split: holdout76}
+  - {text: "go to the utility room", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout76}
+  - {text: "go to the study, then the hall, then the bathroom", level: 1, steps: "nav study, nav hall, nav bathroom", location: "study", object: null, need: null, split: holdout76}
+  - {text: "robot, sorry, hands full, just go to the living room", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout76}
+  - {text: "head to the landing", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout76}
+  - {text: "go to the bathroom and after that the nursery", level: 1, steps: "nav bathroom, nav nursery", location: "bathroom", object: null, need: null, split: holdout76}
+  - {text: "make your way to the dining table", level: 1, steps: "nav dining table", location: "dining table", object: null, need: null, split: holdout76}
+  - {text: "just go to the kitchen counter for now", level: 1, steps: "nav kitchen counter", location: "kitchen counter", object: null, need: null, split: holdout76}
+  - {text: "go to the nursery and bring me a muslin", level: 2, steps: "nav nursery, bring muslin", location: "nursery", object: "muslin", need: null, split: holdout76}
+  - {text: "find the dummy in the bedroom, she's screaming for it", level: 2, steps: "nav bedroom, find dummy", location: "bedroom", object: "dummy", need: null, split: holdout76}
+  - {text: "grab the bottle steriliser from the kitchen", level: 2, steps: "nav kitchen, take bottle steriliser", location: "kitchen", object: "bottle steriliser", need: null, split: holdout76}
+  - {text: "go to the bathroom and fetch the nappy cream", level: 2, steps: "nav bathroom, bring nappy cream", location: "bathroom", object: "nappy cream", need: null, split: holdout76}
+  - {text: "look for the baby monitor in the living room", level: 2, steps: "nav living room, find baby monitor", location: "living room", object: "baby monitor", need: null, split: holdout76}
+  - {text: "get the takeaway menu from the kitchen drawer", level: 2, steps: "nav kitchen drawer, take takeaway menu", location: "kitchen drawer", object: "takeaway menu", need: null, split: holdout76}
+  - {text: "go to the hallway and pick up the car seat", level: 2, steps: "nav hallway, take car seat", location: "hallway", object: "car seat", need: null, split: holdout76}
+  - {text: "search for the tv remote on the sofa", level: 2, steps: "nav sofa, find tv remote", location: "sofa", object: "tv remote", need: null, split: holdout76}
+  - {text: "nip to the bedroom and bring back the burp cloth", level: 2, steps: "nav bedroom, bring burp cloth", location: "bedroom", object: "burp cloth", need: null, split: holdout76}
+  - {text: "fetch the bib from the high chair", level: 2, steps: "nav high chair, bring bib", location: "high chair", object: "bib", need: null, split: holdout76}
+  - {text: "take the thermometer out of the bathroom cabinet", level: 2, steps: "nav bathroom cabinet, take thermometer", location: "bathroom cabinet", object: "thermometer", need: null, split: holdout76}
+  - {text: "find my phone charger in the nursery, it's on 2 percent", level: 2, steps: "nav nursery, find phone charger", location: "nursery", object: "phone charger", need: null, split: holdout76}
+  - {text: "go into the kitchen and grab a clean bottle", level: 2, steps: "nav kitchen, take bottle", location: "kitchen", object: "bottle", need: null, split: holdout76}
+  - {text: "bring the swaddle from the cot", level: 2, steps: "nav cot, bring swaddle", location: "cot", object: "swaddle", need: null, split: holdout76}
+  - {text: "go to the box room and look for the breast pump", level: 2, steps: "nav box room, find breast pump", location: "box room", object: "breast pump", need: null, split: holdout76}
+  - {text: "bring me a muslin, she's just been sick down my front", level: 3, steps: "bring muslin", location: null, object: "muslin", need: null, split: holdout76}
+  - {text: "find the dummy, it's rolled off somewhere", level: 3, steps: "find dummy", location: null, object: "dummy", need: null, split: holdout76}
+  - {text: "hand me the packet of wipes", level: 3, steps: "bring packet of wipes", location: null, object: "packet of wipes", need: null, split: holdout76}
+  - {text: "pick up the rattle, he's chucked it again", level: 3, steps: "take rattle", location: null, object: "rattle", need: null, split: holdout76}
+  - {text: "grab my glasses, I can't see a thing", level: 3, steps: "take glasses", location: null, object: "glasses", need: null, split: holdout76}
+  - {text: "fetch the baby bath", level: 3, steps: "bring baby bath", location: null, object: "baby bath", need: null, split: holdout76}
+  - {text: "bring the bouncer to the living room", level: 3, steps: "bring bouncer > living room", location: null, object: "bouncer", need: null, split: holdout76}
+  - {text: "deliver the nappy bag to the hall", level: 3, steps: "bring nappy bag > hall", location: null, object: "nappy bag", need: null, split: holdout76}
+  - {text: "could you bring me the bottle warmer please", level: 3, steps: "bring bottle warmer", location: null, object: "bottle warmer", need: null, split: holdout76}
+  - {text: "look for my keys, we're late for the clinic", level: 3, steps: "find key", location: null, object: "key", need: null, split: holdout76}
+  - {text: "grab the sling, he wants carried", level: 3, steps: "take sling", location: null, object: "sling", need: null, split: holdout76}
+  - {text: "give me the cardigan, the wee grey one", level: 3, steps: "bring cardigan", location: null, object: "cardigan", need: null, split: holdout76}
+  - {text: "bring the moses basket through to the bedroom", level: 3, steps: "bring moses basket > bedroom", location: null, object: "moses basket", need: null, split: holdout76}
+  - {text: "find the thermometer, he feels awful hot", level: 3, steps: "find thermometer", location: null, object: "thermometer", need: null, split: holdout76}
+  - {text: "fetch me the takeaway leaflet, the curry one", level: 3, steps: "bring takeaway leaflet", location: null, object: "takeaway leaflet", need: null, split: holdout76}
+  - {text: "my mouth's like sandpaper after that feed", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout76}
+  - {text: "parched. absolutely parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout76}
+  - {text: "I've not eaten a thing since last night's takeaway", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout76}
+  - {text: "starving, and the chippy's shut", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout76}
+  - {text: "it's gone eleven and neither of us has had breakfast", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout76}
+  - {text: "granny dropped off a pot of soup and I've nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout76}
+  - {text: "I want to cook us a proper dinner for once", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout76}
+  - {text: "I'd kill for a cuppa right now", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout76}
+  - {text: "I need to cut the labels off these babygrows", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout76}
+  - {text: "I have to write down when she last fed", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout76}
+  - {text: "I want to sketch her wee feet before they grow", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout76}
+  - {text: "I want something to read while she's latched on", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout76}
+  - {text: "these hospital forms need stapling together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout76}
+  - {text: "the tab on this nappy's torn, I need to tape it shut", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout76}
+  - {text: "she's spat up milk all over the floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout76}
+  - {text: "the bottle's leaked everywhere, what a mess", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout76}
+  - {text: "that was a horrendous nappy, I need to wash my hands", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout76}
+  - {text: "I haven't brushed my teeth in two days, honestly", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout76}
+  - {text: "just got drenched pushing the pram home in the rain", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout76}
+  - {text: "I'm out the shower and dripping, nothing to dry off with", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout76}
+  - {text: "so tired I could sleep standing up", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout76}
+  - {text: "knackered. she's down, I want a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout76}
+  - {text: "make sure I'm up in time for the 6am feed", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout76}
+  - {text: "I've got to be up at five for the hospital appointment", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout76}
+  - {text: "it's baltic in this flat", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout76}
+  - {text: "her wee hands are freezing", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout76}
+  - {text: "it's too dark in here to see what I'm doing with this nappy", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout76}
+  - {text: "it's pitch black and I'm trying to change her", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout76}
+  - {text: "he's bored and grizzly, needs something to play with", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout76}
+  - {text: "she only settles if there's a bit of music on", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout76}
+  - {text: "we want to watch something on telly while she naps", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout76}
+  - {text: "I need to ring my mum about the rash", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout76}
+  - {text: "I have to email work about my paternity leave", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout76}
+  - {text: "a screw's come loose on the cot and it's wobbling", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout76}
+  - {text: "want to hang her name sign, need to knock a nail in", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout76}
+  - {text: "we need holes in the wall for the stair gate", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout76}
+  - {text: "this bit of timber for the nursery shelf is too long, it needs cutting down", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout76}
+  - {text: "I want to check how long she is now, she's shot up", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout76}
+  - {text: "too much stuff to carry down the stairs with the baby in my arms", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout76}
+  - {text: "the in-laws are here and someone needs to hand round the drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout76}
+  - {text: "...", reject: EMPTY, split: holdout76}
+  - {text: "erm", reject: EMPTY, split: holdout76}
+  - {text: "she's got your nose, you know", reject: NONSENSE, split: holdout76}
+  - {text: "hnnngh fwah blep", reject: NONSENSE, split: holdout76}
+  - {text: "rock the pram for a bit", reject: UNKNOWN_ACTION, split: holdout76}
+  - {text: "change the wee one's nappy", reject: UNKNOWN_ACTION, split: holdout76}
+  - {text: "when did she last have a feed?", reject: QUESTION, split: holdout76}
+  - {text: "has the takeaway arrived yet?", reject: QUESTION, split: holdout76}
+  - {text: "don't go into the nursery, she's finally asleep", reject: NEGATION, split: holdout76}
+  - {text: "do not bring the pram in here, it's covered in mud", reject: NEGATION, split: holdout76}
+  - {text: "go and say hi to the health visitor at the door", reject: OUT_OF_SCOPE, split: holdout76}
+  - {text: "put the bottle on the kitchen counter", reject: OUT_OF_SCOPE, split: holdout76}
+  - {text: "could you bring me", reject: MISSING_TARGET, split: holdout76}
+  - {text: "go to the, um", reject: MISSING_TARGET, split: holdout76}
+  - {text: "okay so the thing is she fed at two and then again at half three and I think she's due again soon but I can't remember which side I finished on and the takeaway is coming at seven and my mum is visiting tomorrow so if you could maybe go to the kitchen and bring me a bottle and also a muslin because everything is covered in milk again honestly", reject: TOO_LONG, split: holdout76}
+# holdout77: written blind, a retired music teacher in an old house in rural Vermont (wood stove, piano, cats, garden); wordy, gently humorous American English; 100 commands, 40 of them needs.
+# First look with aacce34 (this session's rules): L1 14/15, L2 15/15, L3 14/15, L4 37/40, rejections 15/15 (95/100); with e46704d L3 13/15: 94.
+# Then read.
+  - {text: "Would you be a dear and trundle over to the mudroom?", level: 1, steps: "nav mudroom", location: "mudroom", object: null, need: null, split: holdout77}
+  - {text: "Head on up to the attic, please.", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout77}
+  - {text: "Go down to the cellar and then swing by the pantry on your way back up.", level: 1, steps: "nav cellar, nav pantry", location: "cellar", object: null, need: null, split: holdout77}
+  - {text: "Kindly make your way to the den.", level: 1, steps: "nav den", location: "den", object: null, need: null, split: holdout77}
+  - {text: "Please pop out to the porch, and mind the icy step.", level: 1, steps: "nav porch", location: "porch", object: null, need: null, split: holdout77}
+  - {text: "Off you go to the music room, chop chop.", level: 1, steps: "nav music room", location: "music room", object: null, need: null, split: holdout77}
+  - {text: "Could you roll on over to the woodshed for me?", level: 1, steps: "nav woodshed", location: "woodshed", object: null, need: null, split: holdout77}
+  - {text: "Go to the guest bedroom, then the laundry room, and then come back to the kitchen.", level: 1, steps: "nav guest bedroom, nav laundry room, nav kitchen", location: "guest bedroom", object: null, need: null, split: holdout77}
+  - {text: "Trot along to the hallway, would you?", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout77}
+  - {text: "Go stand by the piano, there's a good robot.", level: 1, steps: "nav piano", location: "piano", object: null, need: null, split: holdout77}
+  - {text: "Wander into the dining room and after that the study.", level: 1, steps: "nav dining room, nav study", location: "dining room", object: null, need: null, split: holdout77}
+  - {text: "Make your way out to the garage, please.", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout77}
+  - {text: "Could you nip up to the sewing room?", level: 1, steps: "nav sewing room", location: "sewing room", object: null, need: null, split: holdout77}
+  - {text: "Scoot into the bathroom, if you'd be so kind.", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout77}
+  - {text: "Go out to the barn, then over to the greenhouse.", level: 1, steps: "nav barn, nav greenhouse", location: "barn", object: null, need: null, split: holdout77}
+  - {text: "Go to the pantry and fetch me the maple syrup.", level: 2, steps: "nav pantry, bring maple syrup", location: "pantry", object: "maple syrup", need: null, split: holdout77}
+  - {text: "Find my metronome in the music room, it's hiding again.", level: 2, steps: "nav music room, find metronome", location: "music room", object: "metronome", need: null, split: holdout77}
+  - {text: "Grab the snow shovel from the mudroom.", level: 2, steps: "nav mudroom, take snow shovel", location: "mudroom", object: "snow shovel", need: null, split: holdout77}
+  - {text: "Would you go out to the shed and bring back my trowel?", level: 2, steps: "nav shed, bring trowel", location: "shed", object: "trowel", need: null, split: holdout77}
+  - {text: "Look for the cat brush in the laundry room.", level: 2, steps: "nav laundry room, find cat brush", location: "laundry room", object: "cat brush", need: null, split: holdout77}
+  - {text: "Pick up the knitting basket from the sofa.", level: 2, steps: "nav sofa, take knitting basket", location: "sofa", object: "knitting basket", need: null, split: holdout77}
+  - {text: "Could you pop into the kitchen and bring me the kettle?", level: 2, steps: "nav kitchen, bring kettle", location: "kitchen", object: "kettle", need: null, split: holdout77}
+  - {text: "Go over to the bookshelf and get the hymnal.", level: 2, steps: "nav bookshelf, take hymnal", location: "bookshelf", object: "hymnal", need: null, split: holdout77}
+  - {text: "Search the attic for the old wooden sled.", level: 2, steps: "nav attic, find sled", location: "attic", object: "sled", need: null, split: holdout77}
+  - {text: "Fetch my cardigan from the bedroom, please.", level: 2, steps: "nav bedroom, bring cardigan", location: "bedroom", object: "cardigan", need: null, split: holdout77}
+  - {text: "Head down to the cellar and grab a jar of pickles.", level: 2, steps: "nav cellar, take jar of pickles", location: "cellar", object: "jar of pickles", need: null, split: holdout77}
+  - {text: "Go to the garage and find the ice scraper.", level: 2, steps: "nav garage, find ice scraper", location: "garage", object: "ice scraper", need: null, split: holdout77}
+  - {text: "Kindly bring me the sheet music from the piano bench.", level: 2, steps: "nav piano bench, bring sheet music", location: "piano bench", object: "sheet music", need: null, split: holdout77}
+  - {text: "Hand me the oven mitt from the kitchen counter, would you?", level: 2, steps: "nav kitchen counter, bring oven mitt", location: "kitchen counter", object: "oven mitt", need: null, split: holdout77}
+  - {text: "Go up to the study and locate my fountain pen.", level: 2, steps: "nav study, find fountain pen", location: "study", object: "fountain pen", need: null, split: holdout77}
+  - {text: "Fetch the cat food, Mittens is glaring at me.", level: 3, steps: "bring cat food", location: null, object: "cat food", need: null, split: holdout77}
+  - {text: "Could you find my slippers? I've misplaced them again.", level: 3, steps: "find slipper", location: null, object: "slipper", need: null, split: holdout77}
+  - {text: "Pick up that ball of yarn, would you?", level: 3, steps: "take ball of yarn", location: null, object: "ball of yarn", need: null, split: holdout77}
+  - {text: "Bring the pie plate to the dining room.", level: 3, steps: "bring pie plate > dining room", location: null, object: "pie plate", need: null, split: holdout77}
+  - {text: "Hand me my hearing aid, dear.", level: 3, steps: "bring hearing aid", location: null, object: "hearing aid", need: null, split: holdout77}
+  - {text: "Please locate the baton I used to conduct the school band with.", level: 3, steps: "find baton", location: null, object: "baton", need: null, split: holdout77}
+  - {text: "Grab the mail, please.", level: 3, steps: "take mail", location: null, object: "mail", need: null, split: holdout77}
+  - {text: "Deliver the seed catalog to the bedroom.", level: 3, steps: "bring seed catalog > bedroom", location: null, object: "seed catalog", need: null, split: holdout77}
+  - {text: "Fetch the watering can, there's a dear.", level: 3, steps: "bring watering can", location: null, object: "watering can", need: null, split: holdout77}
+  - {text: "Bring the snow boots to the mudroom before somebody trips over them.", level: 3, steps: "bring snow boot > mudroom", location: null, object: "snow boot", need: null, split: holdout77}
+  - {text: "Look for my crossword book, it seems to have wandered off.", level: 3, steps: "find crossword book", location: null, object: "crossword book", need: null, split: holdout77}
+  - {text: "Would you bring me the flashlight?", level: 3, steps: "bring flashlight", location: null, object: "flashlight", need: null, split: holdout77}
+  - {text: "Give me the tuning fork, please.", level: 3, steps: "bring tuning fork", location: null, object: "tuning fork", need: null, split: holdout77}
+  - {text: "Pick up that stray mitten, would you?", level: 3, steps: "take mitten", location: null, object: "mitten", need: null, split: holdout77}
+  - {text: "Bring the casserole dish to the kitchen.", level: 3, steps: "bring casserole dish > kitchen", location: null, object: "casserole dish", need: null, split: holdout77}
+  - {text: "My throat is dry as a January wind after all that singing.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout77}
+  - {text: "My stomach is grumbling louder than the wood stove.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout77}
+  - {text: "The sun's barely over the ridge and I haven't had a bite of breakfast.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout77}
+  - {text: "I've got pea soup warming on the stove and nothing to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout77}
+  - {text: "I want to cook up a batch of pancakes for the grandkids.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout77}
+  - {text: "I'd like to make myself some coffee before the snowplow comes by.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout77}
+  - {text: "I need to cut these coupons out of the newspaper.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout77}
+  - {text: "I ought to jot a thank-you note to my granddaughter.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout77}
+  - {text: "My grandson wants to sketch the cats while they nap.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout77}
+  - {text: "I've finished my mystery novel and have nothing new to read.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout77}
+  - {text: "These recital programs need fastening together at the corner.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout77}
+  - {text: "The spine of my hymnal has come loose and wants gluing back.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout77}
+  - {text: "Oh dear, I've tipped maple syrup all over the floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout77}
+  - {text: "My hands are caked with garden dirt.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout77}
+  - {text: "Time to scrub my teeth, I've had far too much fudge.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout77}
+  - {text: "I just came in from the sleet and I'm dripping wet.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout77}
+  - {text: "I'm fit to doze off right in the middle of a sentence.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout77}
+  - {text: "I have to be up at five tomorrow to tap the maple trees.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout77}
+  - {text: "The stove's gone out overnight and I'm chilled to the bone.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout77}
+  - {text: "The power's out and I can't see my hand in front of my face.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout77}
+  - {text: "The grandchildren are bored silly and itching for a game.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout77}
+  - {text: "I'd like to hear a little Chopin while I knit.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout77}
+  - {text: "I want to catch the evening news on the television.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout77}
+  - {text: "I need to ring my daughter down in Burlington.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout77}
+  - {text: "I have to answer a pile of emails from the church choir.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout77}
+  - {text: "The cupboard hinge is wobbly, one of the screws keeps backing out.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout77}
+  - {text: "There's a nail sticking up out of the porch step.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout77}
+  - {text: "I need to bore a hole in the fence post for the birdhouse.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout77}
+  - {text: "That fallen branch needs cutting into stove-length logs.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout77}
+  - {text: "I need to measure the parlor window for new curtains.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout77}
+  - {text: "I've a heap of tomatoes to haul in from the garden and only two hands.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout77}
+  - {text: "Company's coming for my little recital and I'll need to pass refreshments around.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout77}
+  - {text: "I'm absolutely parched.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout77}
+  - {text: "I'm feeling a bit peckish.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout77}
+  - {text: "I'm frozen stiff.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout77}
+  - {text: "I'm dead tired, I want a nap.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout77}
+  - {text: "It's awfully dim in here for these old eyes.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout77}
+  - {text: "I'm in the mood for some music.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout77}
+  - {text: "I feel like curling up and reading for a spell.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout77}
+  - {text: "I've been stacking firewood all afternoon and want to wash up before supper.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout77}
+  - {text: "...", reject: EMPTY, split: holdout77}
+  - {text: "Um, well, er...", reject: EMPTY, split: holdout77}
+  - {text: "The sugar maples are running early this year.", reject: NONSENSE, split: holdout77}
+  - {text: "flibber wonk glimmerdoo", reject: NONSENSE, split: holdout77}
+  - {text: "Stoke the wood stove, please.", reject: UNKNOWN_ACTION, split: holdout77}
+  - {text: "Tune the piano for me, the middle C is sour.", reject: UNKNOWN_ACTION, split: holdout77}
+  - {text: "What's the forecast for tonight's snow?", reject: QUESTION, split: holdout77}
+  - {text: "Where did I leave the sugar bowl?", reject: QUESTION, split: holdout77}
+  - {text: "Don't go into the music room while I'm practicing.", reject: NEGATION, split: holdout77}
+  - {text: "Please do not bring me any more fudge.", reject: NEGATION, split: holdout77}
+  - {text: "Go find my granddaughter Emily.", reject: OUT_OF_SCOPE, split: holdout77}
+  - {text: "Put the teapot on the stove.", reject: OUT_OF_SCOPE, split: holdout77}
+  - {text: "Please go to", reject: MISSING_TARGET, split: holdout77}
+  - {text: "Could you kindly bring me", reject: MISSING_TARGET, split: holdout77}
+  - {text: "Now, I know this is a lot to ask on a Tuesday, and the cats have been underfoot all morning, and the snow is coming down like it means business, but if you could possibly see your way clear to heading down to the pantry, past the jars of pickled beets my neighbor Doris gave me last autumn, and finding that tin of shortbread I hid from the grandchildren at Christmas, I would be ever so grateful.", reject: TOO_LONG, split: holdout77}
