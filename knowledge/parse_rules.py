@@ -78,7 +78,7 @@ DESCRIPTIVE_ADJECTIVES = frozenset(
     light dark tartan woolly woollen knitted fluffy soft striped spotty checked plaid velvet leather cotton
     wrong lace wool silk linen denim suede porcelain ceramic copper bamboo wicker cashmere satin tweed corduroy lost
     missing muddy dusty greasy grubby smelly soggy sandy filthy mucky damp stained torn ripped cracked chipped
-    wee yon gold thick thin""".split()
+    wee yon gold thick thin stray odd""".split()
 )
 # Words of how many, dropped from a name ("a few napkins", "half a dozen eggs"); alone, the thing
 # said before ("grab a couple").

@@ -15,7 +15,7 @@ import re
 
 _LEAD = re.compile(
     # (first, an exclamation of one word after "oh": "oh flip, I've knocked ...", "oh bother, ...")
-    r"^(?:(?:(?:oh|ah|aw|ooh|och) [a-z]+(?=[,!])|(?:hey|hi|hello)(?: there)?|ok|okay|oh|oops|so|um+|uh+|erm+|er|hmm+|well|alright|all right|right|now|yo|robot|errand|"
+    r"^(?:(?:(?:oh|ah|aw|ooh|och) [a-z]+(?=[,!])|(?:hey|hi|hello)(?: there)?|ok|okay|oh|oops|so|um+|uh+|erm+|er|hmm+|well|alright|all right|right|now|yo|robot|errand|helper|"
     r"buddy|bot|please|kindly|first(?: of all)?|and|then|also|just|quickly|actually|next|finally|y'all|you guys|"
     r"dear robot|excuse me|sorry|thank you|thanks|cheers|ignore me|never ?mind(?=[,!.]|$|\s+what\b)|forget it|no worries|bruh|fam|bro|omg|lol"
     r"|welcome (?:to the family|home|back|aboard)|hurry(?: up)?|quick|take your time|chop chop|sure|wow|great|fine"
@@ -139,7 +139,7 @@ _TRAIL = re.compile(
     r"(?:and )?thank you in advance|(?:and )?thanks in advance|thank you kindly|"
     r"many thanks|ta|real quick|no rush|no hurry|take your time|(?:and )?don't be (?:too )?long"
     r"|(?:as )?(?:quick|fast|soon) as you can|fast|on the double|(?:and )?be quick(?: about it)?|(?:and )?hurry(?: up)?"
-    r"|(?:and )?be careful(?: with it)?|chop chop|like a (?:good )?(?:pet|dote|love|girl|boy|man|lad|lass))"  # (an Irish please)
+    r"|(?:and )?be careful(?: with it)?|(?:and )?mind (?:the|that|your) (?:icy |wet |bottom |top )?(?:step|steps|stairs|cat|dog|ice)|chop chop|like a (?:good )?(?:pet|dote|love|girl|boy|man|lad|lass))"  # (an Irish please)
     # a word of address only after a comma: "bring the jar of honey" keeps its honey
     r"|(?:,|(?<=please)|(?<=thanks))\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|"
     r"my good (?:fellow|man|chap|friend|robot|sir)|old (?:bean|chap|boy|girl|thing|son|fruit|friend)|"

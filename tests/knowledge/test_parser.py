@@ -384,6 +384,8 @@ def test_a_state_of_someone_in_the_house_is_their_need(parser: CommandParser, co
         ("bring me the cup please, it's gone eight", ["search:cup", "approach:cup", "grasp_ready:cup", "return:user"]),
         ("go over to the kitchen, cariad", ["navigate:kitchen"]),  # a word of address, no second place
         ("pick up the ball of wool", ["search:ball of wool", "approach:ball of wool", "grasp_ready:ball of wool"]),
+        ("helper, off you go to the study", ["navigate:study"]),  # how one household addresses errand
+        ("please pop out to the porch, and mind the icy step", ["navigate:porch"]),  # advice, no second request
         ("go on into the kitchen there, good man", ["navigate:kitchen"]), ("nip into the office like a pet", ["navigate:office"]),
         ("hand me over the stapler", ["search:stapler", "approach:stapler", "grasp_ready:stapler", "return:user"]),
         ("find the usb stick with the demo on it", ["search:usb stick", "approach:usb stick"]),  # "on it" is no place
