@@ -58,6 +58,8 @@ def split_clauses(doc: Doc, label_at: dict[int, Span]) -> list[Span]:
             breaking = False  # "next to the sofa", "the next chapter"
         if tok.lower_ in _TIME_PREPOSITIONS and tok.dep_ == "prep" and _a_time_after(tok, label_at):
             breaking = False  # "before school", "since noon": when, not a clause of its own
+        if tok.lower_ in {"finally", "also"} and tok.i > start and doc[tok.i - 1].lower_ in _BE_AND_HAVE:
+            breaking = False  # "the baby is *finally* drowsy", "she's also tired": an adverb of the verb
         if tok.lower_ == "and" and 0 < tok.i and doc[tok.i - 1].lower_ in grammar.PRAISE and doc[tok.i - 1].pos_ == "ADJ":
             breaking = False  # "I'm nice and dry now", "lovely and warm": one state
         if not breaking and _request_unpunctuated(doc, tok, start):
@@ -75,6 +77,7 @@ def split_clauses(doc: Doc, label_at: dict[int, Span]) -> list[Span]:
 
 
 _TIME_PREPOSITIONS = frozenset({"before", "since"})  # not "until": "go until the front door"
+_BE_AND_HAVE = frozenset("am is are was were 'm 's 're has have had 've".split())
 
 
 def _a_time_after(prep: Token, label_at: dict[int, Span]) -> bool:
