@@ -197,7 +197,7 @@ class PhraseReader:
 
         def adverbial(t: Token) -> bool:
             of_the_verb = t.dep_ == "npadvmod" and t.head.pos_ in {"VERB", "AUX"} and not any(
-                c.dep_ == "det" for c in t.children)  # an adverb takes no determiner: "fetch *the esky* from ..."
+                c.dep_ in {"det", "nummod"} for c in t.children)  # an adverb takes no determiner: "fetch *the esky*", "one chocomel"
             if of_the_verb and t.lower_ in _DAYS_AND_TIMES:
                 return True
             return not lexicon.relatives(t.lower_, "n") and (of_the_verb or (t.pos_ == "VERB" and t.tag_ in {"VBN", "VBD"}))

@@ -395,6 +395,8 @@ def test_a_state_of_someone_in_the_house_is_their_need(parser: CommandParser, co
                                                     "grasp_ready:phone charger", "return:user"]),      # going first
         ("bring my sisters teddy to her bed", ["search:teddy", "approach:teddy", "grasp_ready:teddy", "return:bed"]),
         ("head along to the nurses station", ["navigate:nurses station"]),  # no possessor without "my"
+        ("get from the fridge one chocomel", ["navigate:fridge", "search:chocomel", "approach:chocomel",
+                                              "grasp_ready:chocomel"]),  # tagged npadvmod, but counted
         ("fetch the esky from the garage", ["navigate:garage", "search:esky", "approach:esky",  # tagged npadvmod,
                                             "grasp_ready:esky", "return:user"]),               # but "the" names it
     ],
