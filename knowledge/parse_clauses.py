@@ -60,6 +60,9 @@ def split_clauses(doc: Doc, label_at: dict[int, Span]) -> list[Span]:
             breaking = False  # "before school", "since noon": when, not a clause of its own
         if tok.lower_ in {"finally", "also"} and tok.i > start and doc[tok.i - 1].lower_ in _BE_AND_HAVE:
             breaking = False  # "the baby is *finally* drowsy", "she's also tired": an adverb of the verb
+        if (tok.lower_ == "and" and tok.i + 1 < len(doc) and doc[tok.i + 1].tag_ == "VBG" and doc[tok.i + 1].dep_ == "conj"
+                and doc[tok.i + 1].head.tag_ == "VBG" and doc[tok.i + 1].head.dep_ in {"pcomp", "xcomp"}):
+            breaking = False  # one want of two doings: "I feel like curling up and reading for a spell"
         if tok.lower_ == "and" and 0 < tok.i and doc[tok.i - 1].lower_ in grammar.PRAISE and doc[tok.i - 1].pos_ == "ADJ":
             breaking = False  # "I'm nice and dry now", "lovely and warm": one state
         if not breaking and _request_unpunctuated(doc, tok, start):

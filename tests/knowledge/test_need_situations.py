@@ -150,6 +150,7 @@ def test_needed_doing_antecedents_and_clear_situations(parser: CommandParser, co
      ("The grandkids are bored stiff and want to play a game", "playing"),
      ("I'm exhausted and just want to lie down for twenty minutes", "sleeping"),
      ("the baby is finally drowsy enough to settle down", "sleeping"),  # "is finally": no clause break
+     ("I feel like curling up and reading for a spell.", "reading"),  # one want of two doings, one clause
      ("bring me something to listen to", "music"), ("get me something to watch", "watching_tv"),  # by what it is for
      ("bring me something to read", "reading"), ("can you fetch me something to write with", "writing"),  # no category
      ("I've got to send an email to the council about the bins", "computing"),  # "I've got to" vouches the label
