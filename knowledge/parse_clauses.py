@@ -24,7 +24,7 @@ from knowledge import rejections
 from knowledge.lexicon import Lexicon
 from knowledge.parse_phrases import Phrase, PhraseReader, after_a_hyphen
 from knowledge.parse_vocabulary import Vocabulary
-from knowledge.verb_classes import ACTION_CLASSES, THING_CLASSES, VERB_LEXICON, VerbClass, VerbClassifier
+from knowledge.verb_classes import ACTION_CLASSES, PHRASAL_VERBS, THING_CLASSES, VERB_LEXICON, VerbClass, VerbClassifier
 
 _STATEMENT_OPENERS = frozenset({"i", "we", "i'm", "im", "my", "our", "it", "it's", "there", "everything", "oops", "ugh"})
 _ASKING_VERBS = frozenset({"tell", "know", "ask", "explain", "wonder"})
@@ -451,8 +451,8 @@ class ClauseReader:
         if (len(rest) > 1 and (listed is None or rest[0].lower_ == "on") and rest[0].lower_ in rules.MOTION_PARTICLES
                 and rest[1].lower_ in rules.PATH_PREPOSITIONS):
             verb_class = VerbClass.NAVIGATE  # "shoot over to the rec room", "carry on to the landing"
-        if verb == "hang" and any(t.lower_ == "out" and t.dep_ in {"prt", "advmod"} for t in rest):
-            verb_class = VerbClass.CANNOT  # "hang out the washing" is a chore, not a placing of a thing
+        verb_class = next((PHRASAL_VERBS[verb, t.lower_] for t in rest  # "hang out the washing"
+                           if t.dep_ in {"prt", "advmod"} and (verb, t.lower_) in PHRASAL_VERBS), verb_class)
         if verb_class is not VerbClass.NAVIGATE:
             # "pick up the spoon", "bring over the tablet", "pick the pen up"
             rest = [t for t in rest if not (t.lower_ in rules.VERB_PARTICLES and (t.dep_ == "prt" or t is rest[0]

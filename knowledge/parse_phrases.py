@@ -355,11 +355,12 @@ class PhraseReader:
             lemma = last.lemma_.lower()
             if self._lexicon is not None and self._lexicon.knows(last.lower_) and not self._lexicon.knows(lemma):
                 lemma = last.lower_  # "thermos", not the tagger's "thermo"
+            spelled = singular(last.lower_)
             if lemma == last.lower_ and (("-" in last.lower_) or after_a_hyphen(last)):
-                lemma = singular(last.lower_)  # "band-aids": the tagger keeps a hyphenated plural
-            if (self._lexicon is not None and not self._lexicon.knows(lemma) and lemma != singular(last.lower_)
-                    and self._two_words(singular(last.lower_))):
-                lemma = singular(last.lower_)  # "lunchboxes": the tagger's "lunchboxe" is no word
+                lemma = spelled  # "band-aids": the tagger keeps a hyphenated plural
+            if (self._lexicon is not None and not self._lexicon.knows(lemma) and lemma != spelled
+                    and self._two_words(spelled)):
+                lemma = spelled  # "lunchboxes": the tagger's "lunchboxe" is no word
             if (self._lexicon is not None and not self._lexicon.knows(last.lower_) and not self._lexicon.knows(lemma)
                     and vocabulary.get(lemma) is None
                     and (vocabulary.get(last.lower_) is not None or not self._two_words(lemma))):

@@ -362,7 +362,7 @@ def _a_wanter(subject: Token) -> bool:
     """Whether the subject of a want is one the robot serves: the speaker, or a person of the
     household (a pronoun, a word for a person, or a name)."""
     word = subject.lower_
-    return (word in {"i", "we", "he", "she", "they"} or subject.lemma_.lower() in rejections.PEOPLE
+    return (word in grammar.HOUSEHOLD_PRONOUNS or subject.lemma_.lower() in rejections.PEOPLE
             or subject.tag_ == "NNP")
 
 

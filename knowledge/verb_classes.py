@@ -55,6 +55,10 @@ VERB_LEXICON: dict[VerbClass, frozenset[str]] = {
     ),
 }
 
+# A verb whose particle gives it another class than its lemma's: "hang out the washing" is a
+# chore errand cannot do, where "hang the picture on the wall" is placing.
+PHRASAL_VERBS: dict[tuple[str, str], VerbClass] = {("hang", "out"): VerbClass.CANNOT}
+
 _PROTOTYPES: dict[VerbClass, tuple[str, ...]] = {
     VerbClass.NAVIGATE: ("go", "move", "drive"),
     VerbClass.FIND: ("find", "search", "locate"),
