@@ -104,16 +104,25 @@ def needed_doing(span: Span) -> tuple[Token, str] | None:
     *tightening*" (tighten nut), "a picture hook that needs *knocking* into the plaster" (knock
     picture hook into plaster); not of a person ("the grandkids need entertaining")."""
     for tok in span:
-        if tok.tag_ != "VBG":
+        passive = tok.tag_ == "VBN" and any(c.dep_ == "auxpass" for c in tok.children)
+        if tok.tag_ != "VBG" and not passive:
             continue
-        if tok.dep_ == "xcomp" and tok.head.lemma_.lower() in {"need", "want"}:
-            frame = tok.head
-        elif any(c.dep_ == "aux" and c.lower_ in {"need", "needs"} for c in tok.children):
+        if tok.dep_ == "xcomp" and tok.head.lemma_.lower() in ({"need", "have"} if passive else {"need", "want"}):
+            frame = tok.head  # "... it has to be cut shorter", "it needs to be sealed"
+        elif not passive and any(c.dep_ == "aux" and c.lower_ in {"need", "needs"} for c in tok.children):
             frame = tok  # "the nut needs tightening", parsed with "needs" as its auxiliary
+        elif passive and any(c.dep_ == "aux" and c.lower_ in {"must", "should"} for c in tok.children):
+            frame = tok  # "this one must be stapled"
         else:
             continue
         subject = next((c for c in [*frame.children, *(g for a in frame.children if a.dep_ == "aux" for g in a.children)]
-                        if c.dep_ == "nsubj"), None)
+                        if c.dep_ in {"nsubj", "nsubjpass"}), None)
+        if passive and subject is not None and subject.lower_ in {"it", "they"}:
+            named = _antecedent_of_subject(subject, span)
+            if named is not None:  # "this plank is too long for the rack, it has to be cut shorter"
+                return tok, " ".join([tok.lemma_.lower(), named, *(t.lower_ for t in tok.subtree if t.i > tok.i
+                                                                      and span.start <= t.i < span.end
+                                                                      and not t.is_punct and t.pos_ != "DET")])
         if subject is None and frame.dep_ == "conj":  # "this plank is too long and needs sawing"
             subject = next((c for c in frame.head.children if c.dep_ == "nsubj"), None)
         if subject is not None and subject.tag_ == "WDT" and frame.dep_ == "relcl":
@@ -128,6 +137,16 @@ def needed_doing(span: Span) -> tuple[Token, str] | None:
                 and not _in_a_subordinate_clause(t, tok)]
         return tok, " ".join([tok.lemma_.lower(), *(t.lower_ for t in thing), *(t.lower_ for t in rest)])
     return None
+
+
+def _antecedent_of_subject(pronoun: Token, span: Span) -> str | None:
+    """The thing "it"/"they" as the subject of a clause stands for: the subject of the clause
+    before ("this plank is too long, it has to be cut"), else its nearest noun."""
+    before = [t for t in span.doc[: span.start] if t.pos_ == "NOUN" and t.lower_ not in rejections.PEOPLE]
+    if not before:
+        return None
+    subjects = [t for t in before if t.dep_ in {"nsubj", "nsubjpass"}]
+    return (subjects or before)[-1].lower_
 
 
 def _antecedent(pronoun: Token, span: Span) -> str | None:

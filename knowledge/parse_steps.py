@@ -27,6 +27,9 @@ _GOAL_STAGE = {VerbClass.FIND: 2, VerbClass.TAKE: 3, VerbClass.BRING: 4}
 _NAVIGATION_PREPOSITIONS = frozenset({None, "to", "into", "towards", "toward", "in", "at", "inside", "onto", "on",
                                       "near", "by", "beside", "behind", "under", "outside", "for", "past",
                                       "down", "up", "through", "across"})  # "go down the cellar"
+# The way there, not the place to be, when a place "to" follows: "go up the stairs to the bedroom".
+_ON_THE_WAY = frozenset({"down", "up", "through", "across", "along", "past", "via"})
+_TO_A_PLACE = frozenset({"to", "into", "towards", "toward", "onto"})
 
 
 def as_object(phrase: Phrase) -> Phrase:
@@ -65,6 +68,8 @@ class StepBuilder:
                             continue  # "go into the nursery and stay there"
                         raise rejections.missing_target(clause.verb or "go", VerbClass.NAVIGATE)
                     target = targets[0]
+                    if target.prep in _ON_THE_WAY:
+                        target = next((p for p in targets if p.prep in _TO_A_PLACE), target)
                     if steps and steps[-1] == TaskStep("navigate", target.text):
                         continue  # said twice: "go to the shed! the SHED!"
                     steps.append(TaskStep("navigate", target.text))

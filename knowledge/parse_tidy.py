@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import re
 
+from knowledge.parse_dialect import standard_spelling
+
 _LEAD = re.compile(
     # (first, an exclamation of one word after "oh": "oh flip, I've knocked ...", "oh bother, ...")
     r"^(?:(?:(?:oh|ah|aw|ooh|och) [a-z]+(?=[,!])|(?:hey|hi|hello)(?: there)?|ok|okay|oh|oops|so|um+|uh+|erm+|er|hmm+|well|alright|all right|right|now|yo|robot|errand|helper|"
@@ -74,7 +76,7 @@ _RESTART = re.compile(r"^(?:[\w']+ ){0,4}?(?:uh+|um+|erm+|er)[,.]*\s+(?=(?:could
                       re.IGNORECASE)
 # Thinking aloud before the request: "let me think, go to the porch", "let's see ... bring me".
 _THINKING_ALOUD = re.compile(r"^(?:let me|let's|lets) (?:think|see)\b[,.!]*\s*(?=\w)", re.IGNORECASE)
-_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er+|uhm|ehm+|eh+|hm+|mm+|ah+|ahem|well)\b[\s,.!?;:-]*)+$",
+_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er+|uhm|ehm+|eh+|hm+|mm+|ah+|ahem|well|aye|och)\b[\s,.!?;:-]*)+$",
                               re.IGNORECASE)
 # A self-correction: "go to the kitchen, no, the dining room" -> "go to the dining room". The
 # correction must open with a determiner, so "a glass, no ice" is left alone.
@@ -145,6 +147,7 @@ _TRAIL = re.compile(
     r"my good (?:fellow|man|chap|friend|robot|sir)|old (?:bean|chap|boy|girl|thing|son|fruit|friend)|"
     r"sunshine|darling|eh|alright|lad|lass|son|kiddo|hun|hon|babe|bro|dude|sir|madam|ma'am|young man|young lady|my dear"
     r"|my love|sweetheart|lovey|whoopsie|hic|cariad|bach|petal|chuck|hen|good (?:man|woman|lad|girl|boy)"
+    r"|wee man|big man|wee yin|aye|doll"
     # other languages' please, thanks and words of address: "por favor", "proszę", "jaldi jaldi", "beta"
     r"|por favor|porfa|gracias|proszę|prosze|dziękuję|dzięki|bitte|danke|merci|s'il (?:vous|te) pla[iî]t|grazie"
     r"|per favore|obrigad[oa]|xièxie|xiexie|xie xie|qǐng|jaldi(?: jaldi)?|beta|beti|ji|shukriya|dhanyavaad|habibi"
@@ -159,10 +162,10 @@ _TRAIL = re.compile(
 )
 _MAKE_WAY = re.compile(r"\b(?:make (?:(?:your|my|its) way|yourself(?= to\b)|a (?:quick )?(?:trip|journey|dash|beeline|run)(?= to\b))"
                        r"|pay a (?:quick )?visit(?= to\b)|(?:move|get|shift) (?:your|ur) (?:butt|bum|behind|backside|self)"
-                       r"(?= (?:to|into|over|up|down)\b)|(?:take|get) yourself(?: off)?(?= (?:to|into|over|up|down)\b))",
+                       r"(?= (?:to|into|over|up|down)\b)|(?:take|get|shift) yourself(?: off| through| along| round)?(?= (?:to|into|over|up|down|through)\b))",
                        re.IGNORECASE)  # "take yourself off to the bedroom"
 # "start at the breakfast nook, then ...": the first place of a tour.
-_START_AT = re.compile(r"^(?:start|begin)(?: off)? (?:at|in|by|with) ", re.IGNORECASE)
+_START_AT = re.compile(r"^(?:start|begin)(?: off)? (?:at|in|by|with|from) ", re.IGNORECASE)
 # Who is speaking, said first: "Carer here, go to ...", "it's Mum here."
 _SPEAKER_HERE = re.compile(r"^(?:it's |this is )?(?:[A-Z][\w']* ){0,2}(?:[A-Z][\w']*|(?i:carer|nurse|mum|mom|dad|staff|"
                            r"doctor|grandma|grandpa|gran|nan|me)) here[,.!:;]+\s*(?=\w)")  # "make yourself to": a translation
@@ -173,8 +176,13 @@ _PLACE_FIRST = re.compile(r"^((?:in|from|on|at|inside|under|out of) (?:the |my |
 _MANNER_BEFORE_OBJECT = re.compile(r"\b(?:quick|quickly|fast|now|immediately)\s+(?=(?:the|a|an|my|your|our|some)\b)",
                                    re.IGNORECASE)
 # "have a look for my phone" is "look for my phone" (not a question opening with "have").
-_HAVE_A_LOOK = re.compile(r"\b(?:have|take) a (?:quick |good |little )?(look|peek|search|hunt|rummage)\b",
+_HAVE_A_LOOK = re.compile(r"\b(?:have|take) a (?:quick |good |little |wee )?(look|peek|search|hunt|rummage|rake|keek|nosey|scout)\b",
                           re.IGNORECASE)
+# "give the carpet a hoover" asks for the action its noun names: "hoover the carpet".
+_GIVE_IT_A = re.compile(r"(?:^|(?<=, ))give ((?:the|our|this|that) [\w' -]{1,30}?|it|them) a (?:wee |quick |good |proper |little )?"
+                        r"(hoover|clean|wash|dust|polish|wipe|scrub|tidy|sweep|mop|iron|vacuum|water|rinse)\b", re.IGNORECASE)
+# Soup is drunk in many Englishes ("I want to drink this pepper soup"); errand eats it, with a spoon.
+_DRINK_SOUP = re.compile(r"\bdrink(?= (?:[\w-]+ ){0,3}soup\b)", re.IGNORECASE)
 _SPACES = re.compile(r"\s+")
 # A word of address between commas: "go into the sitting room, dear, and then ...".
 _ADDRESS_BETWEEN_COMMAS = re.compile(r",\s*(?:dear|love|mate|darling|sweetie|pet|pal|lad|lass|hun|honey|buddy|sir|madam|"
@@ -230,7 +238,7 @@ _WHEN_LAST = re.compile(r",?\s+" + _WHEN + r"\s*[.!]*$", re.IGNORECASE)
 _NO_SUBJECT_WANT = re.compile(r"^(need|want|have|got) to\b", re.IGNORECASE)
 # "im knackered, want a nap": a want after a statement, its subject left out as in a text message
 # ("..., need to cut it down", "bored of screens, wanna read for a bit")
-_WANT_AFTER_COMMA = re.compile(r"(?<=, )(want|need|fancy) (?=(?:a|an|some|to)\b)", re.IGNORECASE)
+_WANT_AFTER_COMMA = re.compile(r"(?<=, )(want|need|fancy|(?:have|got)(?= to\b)) (?=(?:a|an|some|to)\b)", re.IGNORECASE)
 _CAN_WITHOUT_YOU = re.compile(r"^can (?=(?:go|help|bring|fetch|get|find|take|grab|pick|look)\b)", re.IGNORECASE)
 _HAPPEN_TO = re.compile(r"^((?:would|do|did|could) you) happen to\b", re.IGNORECASE)
 
@@ -239,6 +247,7 @@ def strip_polite(text: str) -> str:
     """The request without greetings, politeness frames and trailing 'please'; '?' is kept."""
     body = _SPACES.sub(" ", _PICTOGRAPHS.sub(" ", text).strip().replace("’", "'"))
     body = _SHORTHAND_WORD.sub(lambda m: _SHORTHAND[m.group(1).lower()], _ELONGATED.sub(r"\1", body))
+    body = standard_spelling(body)
     body = _DIGIT_WORD.sub(lambda m: "to" if m.group(1) == "2" else "for", body)
     body = _PLACEHOLDER.sub("", _ELLIPSIS.sub(_paused, _HESITATION_IN_PHRASE.sub(r"\1 ", body))).strip(" ,")
     body = _SOUNDALIKE.sub(_heard_as, body)
@@ -267,7 +276,7 @@ def strip_polite(text: str) -> str:
         if body == before:
             break
     return _HAVE_A_LOOK.sub(lambda m: "search" if m.group(1).lower() == "search" else "look",
-                            _MAKE_WAY.sub("go", body))
+                            _MAKE_WAY.sub("go", _DRINK_SOUP.sub("eat", _GIVE_IT_A.sub(r"\2 \1", body))))
 
 
 def _paused(match: re.Match[str]) -> str:

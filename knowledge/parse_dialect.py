@@ -1,0 +1,122 @@
+"""Dialect spellings in standard English, before the tagger sees them.
+
+The English pipeline was trained on standard written English: "fetch ma fly box fae the shed"
+tags "fae" as a noun and the object becomes "ma fly box fae". Word for word, the function words
+of Scots and of spoken northern English ("tae", "fae", "oot", "ma", "dinnae"), the dropped g of
+speech ("lyin'", "wantin'") and a few motion idioms are respelled here, so grammar and the
+ontology read the command as they would the standard one. Content words stay as said; the
+ontology's labels and the embeddings ground those ("drookit", "specs").
+"""
+
+from __future__ import annotations
+
+import re
+
+# Word for word, case-insensitive; only words that are not also standard English words (or, as
+# "ma" and "dug", only where the context below makes the dialect reading certain).
+_WORDS = {
+    "tae": "to", "fae": "from", "frae": "from", "oot": "out", "doon": "down", "ower": "over", "aff": "off",
+    "yer": "your", "yersel": "yourself", "yersell": "yourself", "masel": "myself", "oor": "our",
+    "wi": "with", "gie": "give", "gies": "give me", "o'": "of", "afore": "before", "efter": "after",
+    "aboot": "about", "roond": "round", "roon": "round", "hoose": "house", "gonnae": "going to",
+    "wantin": "wanting", "needin": "needing", "wean": "child", "weans": "children", "bairn": "child",
+    "bairns": "children", "grandweans": "grandchildren", "grandwean": "grandchild", "cowped": "knocked over",
+    "cowp": "knock over", "naw": "no", "dae": "do", "itsel": "itself", "hissel": "himself", "thegither": "together",
+    "windae": "window", "auld": "old", "awfy": "awful", "intae": "into", "ontae": "onto", "wid": "would",
+    "ye": "you", "gaun": "going", "haun": "hand", "hauns": "hands", "mooth": "mouth", "wa'": "wall", "a'": "all",
+    "flair": "floor", "flairboards": "floorboards", "hauf": "half", "yin": "one", "lecky": "electricity",
+    "fitba": "football", "hae": "have", "huv": "have", "gie's": "give me", "an'": "and", "wi'": "with",
+    "nae": "no", "oan": "on", "withoot": "without",
+    "somethin": "something", "nothin": "nothing", "everythin": "everything",
+    # the few content words of Scots the encoder cannot know: said in standard English, the
+    # ontology's situations and labels ground them
+    "drookit": "soaked", "thrapple": "throat", "mingin": "filthy", "minging": "filthy",
+    "boggin": "filthy", "bogging": "filthy",
+    "clatty": "dirty", "scunnered": "fed up", "peely-wally": "pale",
+    # the Scots negatives: "dinnae", "cannae", "didnae" ... are "don't", "can't", "didn't"
+    **{f"{stem}nae": f"{standard}n't" for stem, standard in (
+        ("din", "do"), ("dun", "do"), ("can", "ca"), ("did", "did"), ("wouldn", "would"), ("would", "would"),
+        ("could", "could"), ("should", "should"), ("is", "is"), ("was", "was"), ("will", "wo"), ("win", "wo"),
+        ("have", "have"), ("huv", "have"), ("does", "does"), ("are", "are"))},
+    "dinna": "don't", "canna": "can't", "didna": "didn't",
+}
+_WORD = re.compile(r"(?<![\w'])(" + "|".join(re.escape(w) for w in sorted(_WORDS, key=len, reverse=True))
+                   + r")(?![\w]|'(?!s\b))", re.IGNORECASE)
+# "ah" is "I" before a verb or a contraction ("ah need tae", "Ah'm starvin'"), not the "ah" of
+# "ah, there you are" or "ah well".
+_AH = re.compile(r"(?<![\w'])ah(?='(?:m|ve|d|ll)\b| (?!(?:well|right|no|yes|aye|ok|okay|there|man|god|sure|so|now|see|that|"
+                 r"the|a|ma|my|sorry|good|great|oh)\b)[a-z])", re.IGNORECASE)
+# Words that open a request only to call for attention ("Haw, robot", "Mon, away tae ...",
+# "Oya, go to ...", "Abeg bring ...", "Paiseh ah, can ...").
+_CALL = re.compile(r"^(?:eh|haw|mon|c'mon|oya|abeg|biko|chai|aiyoh|aiyo|aiya|alamak|wah|paiseh)(?: ah| o| lah)?\b[,!]*\s*",
+                   re.IGNORECASE)
+# Particles of Singlish and Nigerian English that end a phrase: "find my car keys leh, ...",
+# "bring me my handbag abeg", "go to the dining table jare", "the sun is hot o".
+_PARTICLE = re.compile(r"(?<=\w) (?:lah|leh|lor|loh|meh|sia|abeg|biko|jare|sef|o|na|small small|now now|well well)"
+                       r"(?=\s*(?:[,.!?;]|$))", re.IGNORECASE)
+# "..., can?" / "..., can or not?": asks whether the robot can, a request.
+_CAN_OR_NOT = re.compile(r"(?:,\s*can(?: anot| not)?|,?\s+can or not)\s*\?*\s*$", re.IGNORECASE)
+# Serial verbs of Pidgin and Singlish: "waka go the boys' quarters", "move go the balcony", "make you
+# go the laundry room", "carry yourself go to the study", "carry the plate go to the kitchen",
+# "bring my slippers come".
+_GO_THE = re.compile(r"^(?:make you |carry yourself |waka |move |walk |run )?go(?: to)?(?= the\b)", re.IGNORECASE)
+_CARRY_GO = re.compile(r"\b(bring|carry|take) ((?:\w+ ){1,5}?)go to\b", re.IGNORECASE)
+_BRING_COME = re.compile(r"(\b(?:bring|carry|fetch)\b[^,.!?]*?) come(?=\s*(?:[,.!?]|$))", re.IGNORECASE)
+# Pidgin "chop" is eat: "I need something to chop small"; "chop the onions" stays.
+_TO_CHOP = re.compile(r"\b(something|anything|nothing) to chop(?: small)?(?=\s*(?:[,.!?;]|$))", re.IGNORECASE)
+# Singlish family words and states: "ah ma" (grandmother), "sian" (bored, fed up).
+_SINGLISH = {"ah ma": "grandma", "ah gong": "grandpa", "sian": "bored", "jialat": "terrible"}
+_SINGLISH_WORD = re.compile(r"(?<![\w'])(ah ma|ah gong|sian|jialat)(?![\w'])", re.IGNORECASE)
+_MAKE_I = re.compile(r"\bmake I\b")
+# "the dug's greetin' for it": crying, not a greeting.
+_GREETING = re.compile(r"(\b(?:is|was|are|were|been|keeps|stop|start)|'s) greeting\b", re.IGNORECASE)
+# "ma" is "my" before the noun it owns ("fetch ma specs"), not "ma" the mother ("ask ma").
+_MA = re.compile(r"(?<![\w'])ma(?= (?!(?:and|is|was|says|said|wants|needs|has)\b)[a-z])", re.IGNORECASE)
+# "the dug" is the dog; "I dug the bed over" keeps its verb.
+_DUG = re.compile(r"\b(the|ma|my|our|his|her|yer|your) dug\b", re.IGNORECASE)
+# A dropped g: "lyin'", "soakin' wet", "diggin' they tatties".
+_DROPPED_G = re.compile(r"\b([a-z]{2,})in'(?![\w])", re.IGNORECASE)
+# "ben the kitchen" (through to the kitchen); lower case only, so the name Ben stays.
+_BEN = re.compile(r"(?<![\w'])ben(?= (?:to|tae)\b)")
+_BEN_THE = re.compile(r"(?<![\w'])ben(?= (?:the|my|ma)\b)")  # "nip ben the kitchen": through to it
+# "oot the garage" is "out of the garage".
+_OOT_THE = re.compile(r"(?<![\w'])oot(?= (?:the|ma|my|yer|your|that|this)\b)", re.IGNORECASE)
+# "I need tae ken how wide ..." (know); the name Ken is written with its capital.
+_KEN = re.compile(r"\b(to|tae|ye|you|i|I|we|dinnae|don't) ken\b")
+# "the now" is "now", "the night" "tonight", "the morn" "tomorrow", and "the day" at the end of a
+# clause "today" ("the mackerel I caught the day").
+_THE_NOW = re.compile(r"\bthe (now|morra|(?:night|morn|day)(?=\s*(?:[,.!?;]|$|(?:and|but|for|at|so)\b)))\b", re.IGNORECASE)
+_TODAY = {"now": "now", "morra": "tomorrow", "night": "tonight", "morn": "tomorrow", "day": "today"}
+# Motion idioms: "away oot tae the porch", "on ye go tae the greenhouse", "go till the main door"
+# (Indian and Scots "till" for "to" after a verb of going).
+_AWAY = re.compile(r"^away(?= (?:up|down|out|over|through|in|round|along|back|to)\b)", re.IGNORECASE)
+_ON_YOU_GO = re.compile(r"^on (?:you|ye) go\b", re.IGNORECASE)
+_GO_TILL = re.compile(r"\b(go|come|walk|run|head|move|drive|roll)( over| up| down| straight)? till(?= the\b)",
+                      re.IGNORECASE)
+# "gonnae get me a dram" opening a request asks "will you ..."; elsewhere it is "going to".
+_GONNAE_FIRST = re.compile(r"^gonnae(?= [a-z])", re.IGNORECASE)
+
+
+# "the wean's sittin' on the couch" is "the child is sitting" (respelled, "the child's sitting"
+# reads as a possessive).
+_CHILD_IS = re.compile(r"\b((?:the|my|our|his|her|your) (?:child|children|dog))'s (?=[a-z]+ing\b)", re.IGNORECASE)
+
+
+def standard_spelling(text: str) -> str:
+    """The text with dialect function words, dropped g's and motion idioms in standard English."""
+    text = _SINGLISH_WORD.sub(lambda m: _SINGLISH[m.group(1).lower()], _CALL.sub("", text))
+    text = _TO_CHOP.sub(r"\1 to eat", _CAN_OR_NOT.sub("", _PARTICLE.sub("", text)))
+    text = _MAKE_I.sub("let me", _BRING_COME.sub(r"\1", _CARRY_GO.sub(r"\1 \2to", _GO_THE.sub("go to", text))))
+    text = _DROPPED_G.sub(r"\1ing", _GONNAE_FIRST.sub("will you", _AH.sub("I", text)))
+    text = _DUG.sub(r"\1 dog", _MA.sub("my", text))
+    text = _KEN.sub(r"\1 know", _OOT_THE.sub("out of", _BEN_THE.sub("through to", _BEN.sub("through", text))))
+    text = _GREETING.sub(r"\1 crying", _WORD.sub(lambda m: _respelled(m.group(1)), text))
+    text = _CHILD_IS.sub(r"\1 is ", text)
+    text = _THE_NOW.sub(lambda m: _TODAY[m.group(1).lower()], text)
+    text = _GO_TILL.sub(lambda m: f"{m.group(1)}{m.group(2) or ''} to", text)
+    return _ON_YOU_GO.sub("go", _AWAY.sub("go", text))
+
+
+def _respelled(word: str) -> str:
+    standard = _WORDS[word.lower()]
+    return standard.capitalize() if word[0].isupper() else standard

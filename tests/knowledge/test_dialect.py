@@ -1,0 +1,106 @@
+"""Dialect respelling (knowledge/parse_dialect.py) and the commands it lets the parser read."""
+
+from __future__ import annotations
+
+import pytest
+
+from executive.errors import CommandError
+from knowledge.household_knowledge import HouseholdKnowledge
+from knowledge.parse_dialect import standard_spelling
+from knowledge.parser import CommandParser
+from tests.knowledge.fake_knowledge import FakeKnowledge
+
+FETCH = ["search:{0}", "approach:{0}", "grasp_ready:{0}", "return:user"]
+
+
+@pytest.mark.parametrize(
+    ("said", "standard"),
+    [
+        ("Ah need tae cut this string aff the parcel", "I need to cut this string off the parcel"),
+        ("Ah'm starvin', ah've no had a bite", "I'm starving, I've no had a bite"),
+        ("Ah, there you are", "Ah, there you are"),  # the exclamation stays
+        ("fetch ma specs fae the shed", "fetch my specs from the shed"),
+        ("ask ma and she'll tell you", "ask ma and she'll tell you"),  # "ma" the mother
+        ("Bring the wean's dummy ower here", "Bring the child's dummy over here"),
+        ("go an' stand next tae the press", "go and stand next to the press"),
+        ("nip ben the kitchen", "nip through to the kitchen"),
+        ("Ben wants his tea", "Ben wants his tea"),  # the name keeps its capital and its meaning
+        ("I dug the bed over", "I dug the bed over"),
+        ("walk the dug", "walk the dog"),
+        ("the dug's greetin' for it", "the dog is crying for it"),
+        ("the wean's sittin' on the couch", "the child is sitting on the couch"),
+        ("Ah'm on the early shift the morra", "I'm on the early shift tomorrow"),
+        ("Oya, go to the parlour abeg.", "go to the parlour."),
+        ("Biko, waka go the boys' quarters.", "go to the boys' quarters."),
+        ("Carry the plate go to the kitchen.", "Carry the plate to the kitchen."),
+        ("Abeg bring my bathroom slippers come.", "bring my bathroom slippers."),
+        ("I need something to chop small", "I need something to eat"),
+        ("chop the onions", "chop the onions"),
+        ("Find my car keys leh, I search everywhere already.", "Find my car keys, I search everywhere already."),
+        ("Go to the bomb shelter for me, can or not?", "go to the bomb shelter for me"),
+        ("grab the watering can", "grab the watering can"),  # a can that is a thing
+        ("Ah ma say she very hungry", "grandma say she very hungry"),
+    ],
+)
+def test_dialect_words_are_respelled_in_standard_english(said: str, standard: str) -> None:
+    assert standard_spelling(said) == standard
+
+
+@pytest.fixture(scope="module")
+def parser() -> CommandParser:
+    return CommandParser(FakeKnowledge())
+
+
+@pytest.mark.parametrize(
+    ("command", "steps"),
+    [
+        ("Gonnae nip ben the kitchen for us, pal.", ["navigate:kitchen"]),
+        ("Head ower tae the wardrobe, wee man.", ["navigate:wardrobe"]),  # a word of address, not a person
+        ("Go tae the office an' fetch us the mug, pal.", ["navigate:office"] + [s.format("mug") for s in FETCH]),
+        ("Bring ma mug an' ma keys.", [s.format("mug") for s in FETCH] + [s.format("key") for s in FETCH]),
+        ("Have a wee look in the office for the mug.", ["navigate:office", "search:mug", "approach:mug"]),
+        ("Oya, go to the office abeg.", ["navigate:office"]),
+        ("Find my mug in the office, can?", ["navigate:office", "search:mug", "approach:mug"]),
+        ("Carry the mug go to the kitchen.", ["search:mug", "approach:mug", "grasp_ready:mug", "return:kitchen"]),
+        ("go up the stairs to the bedroom", ["navigate:bedroom"]),  # the way there, then the place
+    ],
+)
+def test_commands_in_scots_pidgin_and_singlish(parser: CommandParser, command: str, steps: list[str]) -> None:
+    assert [f"{s.action}:{s.target}" for s in parser.parse(command).steps] == steps
+
+
+@pytest.mark.parametrize(
+    ("command", "code"),
+    [
+        ("Erm... aye... uh.", "EMPTY"),
+        ("Gie the living room carpet a wee hoover, it's mingin'.", "UNKNOWN_ACTION"),
+        ("Go and find the helper for me.", "OUT_OF_SCOPE"),  # the domestic helper is a person
+    ],
+)
+def test_dialect_commands_errand_cannot_do_are_refused(parser: CommandParser, command: str, code: str) -> None:
+    with pytest.raises(CommandError) as caught:
+        parser.parse(command)
+    assert caught.value.code == code
+
+
+@pytest.fixture(scope="module")
+def real_parser() -> CommandParser:
+    return CommandParser(HouseholdKnowledge.load())
+
+
+@pytest.mark.parametrize(
+    ("command", "need"),
+    [
+        ("Ah've just come in fae the rain an' ah'm absolutely drookit.", "drying"),
+        ("Ah need tae ken how wide the windae is for the new curtains.", "measuring"),
+        ("Ma hauns are manky efter changin' the oil on the motor.", "washing_hands"),
+        ("My stomach is rumbling sef, I need something to chop small.", "hunger"),
+        ("I want to drink this hot pepper soup but I have nothing to eat it with o.", "eating_soup"),
+        ("This plank too long for the shelf, need to saw off a bit.", "sawing"),
+        # passive obligations, "it" standing for the thing named before
+        ("this wooden plank is too long for the rack, it has to be cut shorter", "sawing"),
+        ("these papers need to be held together", "stapling"),
+    ],
+)
+def test_needs_said_in_dialect_or_in_the_passive(real_parser: CommandParser, command: str, need: str) -> None:
+    assert real_parser.parse(command).need == need
