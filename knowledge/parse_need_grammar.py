@@ -315,6 +315,31 @@ PRAISE = frozenset("""lovely delicious fine beautiful beautifully great spotless
     splendid smashing well stunning""".split())
 
 
+# What is watched as it is broadcast: "the snooker's about to start", "the big match is on the box".
+_SHOWS = frozenset("""game match final snooker cricket football footy soccer rugby derby race show episode film movie
+    news programme program series soap quiz documentary darts tennis golf boxing fight broadcast""".split())
+
+
+def a_show_starting(span: Span) -> bool:
+    """'the arsenal game starts in 5 mins', 'the final kicks off', 'the big match is on the box':
+    a programme beginning now or soon (not "the game started an hour ago")."""
+    words = list(span)
+    for k, show in enumerate(words):
+        if show.pos_ not in {"NOUN", "PROPN", "ADJ"} or (show.lower_ not in _SHOWS and show.lemma_.lower() not in _SHOWS):
+            continue
+        after = words[k + 1:k + 7]
+        for j, word in enumerate(after):
+            following = after[j + 1].lower_ if j + 1 < len(after) else ""
+            lemma = word.lemma_.lower()
+            if lemma in {"start", "begin"} and word.tag_ in {"VB", "VBZ", "VBP", "VBG"}:
+                return True
+            if (lemma, following) in {("kick", "off"), ("come", "on")} and word.tag_ not in {"VBD", "VBN"}:
+                return True
+            if word.lower_ in {"is", "'s", "are"} and following == "on":
+                return True
+    return False
+
+
 def a_liking(span: Span) -> bool:
     """'Grandma has always liked classical music', 'I love autumn': a taste, not a want (that
     needs "would": "I'd love some music")."""

@@ -65,6 +65,13 @@ CLASSIFIER_WEIGHT = 0.3
 # threshold is 0.53: over the read splits 0.50 let one more remark through, 0.56 lost a need.
 SITUATION_SIMILARITY = 0.53
 SITUATION_MARGIN = 0.15
+# Wood is cut with a saw: a cutting need of a plank, a branch or a board is sawing.
+_WOOD = re.compile(r"\b(?:planks?|timber|lumber|beams?|logs?|branch(?:es)?|boughs?|2x4s?|battens?|dowels?|floorboards?"
+                   r"|joists?|rafters?|stakes?|fence posts?|plywood|mdf|wood|wooden|(?<!chopping )(?<!cutting )(?<!notice )"
+                   r"(?<!bread )(?<!ironing )(?<!dart )boards?(?! games?))\b", re.IGNORECASE)
+# A programme said to be starting ("the snooker's about to start", 0.46 like watching TV but only
+# 0.11 above a no-need remark) is watching TV when that is the nearest need at all.
+SHOW_SITUATION_SIMILARITY = 0.4
 # Very like a need's situation, it may beat a no-need statement on the same topic by less: "the
 # match starts in five minutes" (0.73) against "the match ended in a draw" (0.59).
 STRONG_SITUATION_SIMILARITY = 0.65
@@ -501,7 +508,8 @@ class NeedReader:
         very_like = score >= STRONG_SITUATION_SIMILARITY and score - no_need >= STRONG_SITUATION_MARGIN  # on a shared topic
         of_the_speaker = (speaker_tier and score >= SPEAKER_SITUATION_SIMILARITY and score - no_need >= SPEAKER_SITUATION_MARGIN
                           and score - runner_up >= SPEAKER_SITUATION_LEAD and grammar.about_the_speaker(span))
-        return found if clearly or very_like or of_the_speaker or self._supported(span, need, score, no_need) else None
+        broadcast = need == "watching_tv" and score >= SHOW_SITUATION_SIMILARITY and grammar.a_show_starting(span)
+        return found if clearly or very_like or of_the_speaker or broadcast or self._supported(span, need, score, no_need) else None
 
     def _supported(self, span: Span, need: str, score: float, no_need: float) -> bool:
         """Whether SUPPORTING_SITUATIONS of ``need``'s situation sentences are each nearer to the
@@ -615,6 +623,8 @@ class NeedReader:
     def request(self, text: str, term: str, need: str, score: float, first: str | None = None) -> ParsedRequest:
         """The level-4 request for ``need``: fetch its best object, or ``first`` when the speaker
         named one that fulfils it ("I want an apple")."""
+        if need == "cutting" and _WOOD.search(text):
+            need = "sawing"  # "this plank is too long for my shelf, need to cut it down"
         objects = self._knowledge.objects_for_need(need)
         if first is not None:
             objects = sorted(objects, key=lambda o: o[0] != first)
