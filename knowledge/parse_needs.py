@@ -45,6 +45,7 @@ from executive.errors import CommandError
 from executive.protocols import Knowledge
 from executive.requests import Candidate, ParsedRequest, TaskStep
 from knowledge import parse_need_grammar as grammar
+from knowledge.parse_need_things import named_thing_need
 from knowledge import rejections
 from knowledge.lexicon import Lexicon
 from knowledge.need_classifier import NeedClassifier
@@ -65,15 +66,6 @@ CLASSIFIER_WEIGHT = 0.3
 # threshold is 0.53: over the read splits 0.50 let one more remark through, 0.56 lost a need.
 SITUATION_SIMILARITY = 0.53
 SITUATION_MARGIN = 0.15
-# Soup is eaten with a spoon from a bowl, what else the clause was nearer to (a warm drink, a meal,
-# a tooth out, a cold): a need of hunger, thirst, tea, teeth or warmth that names soup is eating soup.
-_SOUP = re.compile(r"\b(?:soups?|broth|brothy|minestrone|chowder|bisque|consomm[eé]|gazpacho|chicken noodle|ramen|pho)\b",
-                   re.IGNORECASE)
-_NOT_SOUP = frozenset({"hunger", "thirst", "making_tea", "brushing_teeth", "keeping_warm"})
-# Wood is cut with a saw: a cutting need of a plank, a branch or a board is sawing.
-_WOOD = re.compile(r"\b(?:planks?|timber|lumber|beams?|logs?|branch(?:es)?|boughs?|2x4s?|battens?|dowels?|floorboards?"
-                   r"|joists?|rafters?|stakes?|fence posts?|plywood|mdf|wood|wooden|(?<!chopping )(?<!cutting )(?<!notice )"
-                   r"(?<!bread )(?<!ironing )(?<!dart )boards?(?! games?))\b", re.IGNORECASE)
 # A programme said to be starting ("the snooker's about to start", 0.46 like watching TV but only
 # 0.11 above a no-need remark) is watching TV when that is the nearest need at all.
 SHOW_SITUATION_SIMILARITY = 0.4
@@ -628,10 +620,7 @@ class NeedReader:
     def request(self, text: str, term: str, need: str, score: float, first: str | None = None) -> ParsedRequest:
         """The level-4 request for ``need``: fetch its best object, or ``first`` when the speaker
         named one that fulfils it ("I want an apple")."""
-        if need == "cutting" and _WOOD.search(text):
-            need = "sawing"  # "this plank is too long for my shelf, need to cut it down"
-        elif need in _NOT_SOUP and _SOUP.search(text):
-            need = "eating_soup"  # "I've got a cold and just fancy something hot and brothy"
+        need = named_thing_need(text, need)
         objects = self._knowledge.objects_for_need(need)
         if first is not None:
             objects = sorted(objects, key=lambda o: o[0] != first)

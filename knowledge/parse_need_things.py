@@ -1,0 +1,47 @@
+"""What a named thing says about a need the clause was read as.
+
+The situation sentences place a clause by its whole meaning, and a clause that names soup, a
+novel or a plank leans, too, on everything else it says: "I've got a cold and fancy something hot
+and brothy" is nearest keeping warm, "I'm curled up on the sofa with a good novel" sleeping, "this
+plank is too long for my shelf, need to cut it down" cutting. The thing named settles it: soup is
+eaten with a spoon, a novel is read, wood is cut with a saw. Each rule moves only the needs listed
+with it, so "I want to cook a soup" stays cooking and "I need to write the next chapter" writing.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import NamedTuple
+
+
+class _ThingRule(NamedTuple):
+    things: re.Pattern[str]
+    moves: frozenset[str]  # the needs that the thing overrides
+    to: str
+    unless: re.Pattern[str] | None = None  # words that keep the need as read
+
+
+_RULES = (
+    _ThingRule(re.compile(r"\b(?:soups?|broth|brothy|minestrone|chowder|bisque|consomm[eé]|gazpacho|chicken noodle"
+                          r"|ramen|pho)\b", re.IGNORECASE),
+               frozenset({"hunger", "thirst", "making_tea", "brushing_teeth", "keeping_warm"}), "eating_soup"),
+    _ThingRule(re.compile(r"\b(?:novels?|thrillers?|page-turners?|paperbacks?|whodunn?its?|chapters?"
+                          r"|detective stor(?:y|ies))\b", re.IGNORECASE),
+               frozenset({"sleeping", "waking_up", "writing", "thirst", "carrying", "keeping_warm"}), "reading",
+               unless=re.compile(r"\b(?:writ(?:e|es|ing|ten)|wrote|jot|note|draft|scribble|sign|type|edit)\b",
+                                 re.IGNORECASE)),
+    _ThingRule(re.compile(r"\b(?:planks?|timber|lumber|beams?|logs?|branch(?:es)?|boughs?|2x4s?|battens?|dowels?"
+                          r"|floorboards?|joists?|rafters?|stakes?|fence posts?|plywood|mdf|wood|wooden"
+                          r"|(?<!chopping )(?<!cutting )(?<!notice )(?<!bread )(?<!ironing )(?<!dart )boards?(?! games?))\b",
+                          re.IGNORECASE),
+               frozenset({"cutting"}), "sawing"),
+)
+
+
+def named_thing_need(text: str, need: str) -> str:
+    """``need`` as the things ``text`` names settle it: "..., fancy a bowl of chicken noodle" is
+    eating soup whether the clause read as hunger or warmth."""
+    for rule in _RULES:
+        if need in rule.moves and rule.things.search(text) and not (rule.unless and rule.unless.search(text)):
+            return rule.to
+    return need

@@ -1,0 +1,45 @@
+"""A named thing settles the need a clause was read as (knowledge/parse_need_things.py), and a
+programme said to be starting is watching TV (parse_need_grammar.a_show_starting)."""
+
+from __future__ import annotations
+
+import pytest
+
+from executive.errors import CommandError
+from knowledge.household_knowledge import HouseholdKnowledge
+from knowledge.parse_need_things import named_thing_need
+from knowledge.parser import CommandParser
+
+
+@pytest.mark.parametrize(
+    ("text", "read_as", "need"),
+    [
+        ("I've got a cold and just fancy something hot and brothy for lunch", "keeping_warm", "eating_soup"),
+        ("I want to cook a big pot of soup", "cooking", "cooking"),  # cooking is not moved
+        ("my brother is starving", "hunger", "hunger"),  # "broth" only as a word
+        ("I'm curled up on the sofa and fancy getting lost in a good novel", "sleeping", "reading"),
+        ("I need to write the next chapter of my novel", "writing", "writing"),  # written, not read
+        ("this plank is too long for my shelf, need to cut it down", "cutting", "sawing"),
+        ("the chopping board is covered in string I need to cut", "cutting", "cutting"),
+        ("I want to cut out the pieces of the board game", "cutting", "cutting"),
+    ],
+)
+def test_a_named_thing_moves_only_the_needs_it_settles(text: str, read_as: str, need: str) -> None:
+    assert named_thing_need(text, read_as) == need
+
+
+@pytest.fixture(scope="module")
+def parser() -> CommandParser:
+    return CommandParser(HouseholdKnowledge.load())
+
+
+@pytest.mark.parametrize("command", ["The snooker's about to start.", "the arsenal game starts in 5 mins",
+                                     "the big match is on the box in five minutes"])
+def test_a_programme_starting_is_watching_tv(parser: CommandParser, command: str) -> None:
+    assert parser.parse(command).need == "watching_tv"
+
+
+def test_a_programme_that_has_started_is_no_need(parser: CommandParser) -> None:
+    with pytest.raises(CommandError) as caught:
+        parser.parse("the game started an hour ago")
+    assert caught.value.code == "NONSENSE"
