@@ -8540,3 +8540,312 @@ commands:
   - {text: "Please go to", reject: MISSING_TARGET, split: holdout77}
   - {text: "Could you kindly bring me", reject: MISSING_TARGET, split: holdout77}
   - {text: "Now, I know this is a lot to ask on a Tuesday, and the cats have been underfoot all morning, and the snow is coming down like it means business, but if you could possibly see your way clear to heading down to the pantry, past the jars of pickled beets my neighbor Doris gave me last autumn, and finding that tin of shortbread I hid from the grandchildren at Christmas, I would be ever so grateful.", reject: TOO_LONG, split: holdout77}
+# holdout78: written blind, a Glasgow bus driver in a tenement flat with his wife, a teenage daughter, a grandwean who stays over and a dog; broad Glaswegian Scots; 100 commands, 40 of them needs.
+# First look with f99d786: L1 0/15, L2 2/15, L3 3/15, L4 12/40, rejections 9/15 (26/100); with the dialect rules of the cut-off session before this one (uncommitted, read from three blind sets lost with its machine): L1 5/15, L2 6/15, L3 10/15, L4 21/40, rejections 13/15 (55/100).
+# Then read.
+  - {text: "Gonnae nip ben the kitchen for us, pal.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout78}
+  - {text: "Away through tae the living room, wee man.", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout78}
+  - {text: "Right, head doon the hall an' then intae the bathroom.", level: 1, steps: "nav hall, nav bathroom", location: "hall", object: null, need: null, split: holdout78}
+  - {text: "Get yersel intae the back bedroom, aye?", level: 1, steps: "nav back bedroom", location: "back bedroom", object: null, need: null, split: holdout78}
+  - {text: "Nip oot tae the close, wid ye.", level: 1, steps: "nav close", location: "close", object: null, need: null, split: holdout78}
+  - {text: "Haw, robot, away an' stand by the front door.", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout78}
+  - {text: "Go tae the kitchen, then the lobby, then back ben the living room.", level: 1, steps: "nav kitchen, nav lobby, nav living room", location: "kitchen", object: null, need: null, split: holdout78}
+  - {text: "Shift yersel ower tae the sofa, eh.", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout78}
+  - {text: "Could ye go intae the bathroom for us, ta.", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout78}
+  - {text: "Go an' stand next tae the press, son.", level: 1, steps: "nav press", location: "press", object: null, need: null, split: holdout78}
+  - {text: "Gonnae wheel yersel ower tae the dining table.", level: 1, steps: "nav dining table", location: "dining table", object: null, need: null, split: holdout78}
+  - {text: "Mon, away tae the front door an' then ben the living room.", level: 1, steps: "nav front door, nav living room", location: "front door", object: null, need: null, split: holdout78}
+  - {text: "Get intae the kitchen, quick, afore the wean wakes up.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout78}
+  - {text: "Away oot tae the back green.", level: 1, steps: "nav back green", location: "back green", object: null, need: null, split: holdout78}
+  - {text: "Head ower tae the wardrobe, wee man.", level: 1, steps: "nav wardrobe", location: "wardrobe", object: null, need: null, split: holdout78}
+  - {text: "Gonnae nip ben the kitchen an' bring us ma Celtic mug.", level: 2, steps: "nav kitchen, bring celtic mug", location: "kitchen", object: "celtic mug", need: null, split: holdout78}
+  - {text: "Have a wee look in the press for the tin opener.", level: 2, steps: "nav press, find tin opener", location: "press", object: "tin opener", need: null, split: holdout78}
+  - {text: "Go tae the bathroom an' fetch us the hairbrush, pal.", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout78}
+  - {text: "Grab the dug lead aff the coat hook.", level: 2, steps: "nav coat hook, take dug lead", location: "coat hook", object: "dug lead", need: null, split: holdout78}
+  - {text: "Find ma specs in the living room, ah cannae see a thing withoot them.", level: 2, steps: "nav living room, find specs", location: "living room", object: "specs", need: null, split: holdout78}
+  - {text: "In the back bedroom there's the wean's schoolbag, bring it here tae me.", level: 2, steps: "nav back bedroom, bring schoolbag", location: "back bedroom", object: "schoolbag", need: null, split: holdout78}
+  - {text: "Go oot tae the back green an' bring in the washing basket.", level: 2, steps: "nav back green, bring washing basket", location: "back green", object: "washing basket", need: null, split: holdout78}
+  - {text: "Look on the mantelpiece for the remote.", level: 2, steps: "nav mantelpiece, find remote", location: "mantelpiece", object: "remote", need: null, split: holdout78}
+  - {text: "Go tae the kitchen an' take the bin bag tae the front door.", level: 2, steps: "nav kitchen, bring bin bag > front door", location: "kitchen", object: "bin bag", need: null, split: holdout78}
+  - {text: "Hae a rake in the kitchen drawer for the batteries.", level: 2, steps: "nav kitchen drawer, find battery", location: "kitchen drawer", object: "battery", need: null, split: holdout78}
+  - {text: "Get us ma work jacket oot the wardrobe.", level: 2, steps: "nav wardrobe, bring work jacket", location: "wardrobe", object: "work jacket", need: null, split: holdout78}
+  - {text: "Away tae the fridge an' get us an Irn-Bru.", level: 2, steps: "nav fridge, bring irn-bru", location: "fridge", object: "irn-bru", need: null, split: holdout78}
+  - {text: "Check the bedside table for ma phone, ta.", level: 2, steps: "nav bedside table, find phone", location: "bedside table", object: "phone", need: null, split: holdout78}
+  - {text: "Away tae the hall press an' bring the hoover ben the living room.", level: 2, steps: "nav hall press, bring hoover > living room", location: "hall press", object: "hoover", need: null, split: holdout78}
+  - {text: "Grab ma piece aff the kitchen worktop.", level: 2, steps: "nav kitchen worktop, take piece", location: "kitchen worktop", object: "piece", need: null, split: holdout78}
+  - {text: "Fetch us ma reading glasses, pal.", level: 3, steps: "bring reading glasses", location: null, object: "reading glasses", need: null, split: holdout78}
+  - {text: "Find the wee squeaky ball, the dug's greetin' for it.", level: 3, steps: "find squeaky ball", location: null, object: "squeaky ball", need: null, split: holdout78}
+  - {text: "Get us ma slippers, ma feet are freezin'.", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout78}
+  - {text: "Grab the car keys.", level: 3, steps: "take car key", location: null, object: "car key", need: null, split: holdout78}
+  - {text: "Take this mug tae the kitchen sink.", level: 3, steps: "bring mug > kitchen sink", location: null, object: "mug", need: null, split: holdout78}
+  - {text: "Bring the wean's dummy ower here.", level: 3, steps: "bring dummy", location: null, object: "dummy", need: null, split: holdout78}
+  - {text: "Can ye find ma bus pass? Ah'm late for ma shift.", level: 3, steps: "find bus pass", location: null, object: "bus pass", need: null, split: holdout78}
+  - {text: "Pick up ma newspaper, wid ye.", level: 3, steps: "take newspaper", location: null, object: "newspaper", need: null, split: holdout78}
+  - {text: "See if ye can find the torch.", level: 3, steps: "find torch", location: null, object: "torch", need: null, split: holdout78}
+  - {text: "Bring ma wallet an' ma keys.", level: 3, steps: "bring wallet, bring key", location: null, object: "wallet", need: null, split: holdout78}
+  - {text: "Take ma boots tae the lobby.", level: 3, steps: "bring boot > lobby", location: null, object: "boot", need: null, split: holdout78}
+  - {text: "Gie's the hot water bottle, pal.", level: 3, steps: "bring hot water bottle", location: null, object: "hot water bottle", need: null, split: holdout78}
+  - {text: "Fetch the wean's teddy, she'll no settle withoot it.", level: 3, steps: "bring teddy", location: null, object: "teddy", need: null, split: holdout78}
+  - {text: "Find ma phone charger, it's somewhere aboot.", level: 3, steps: "find phone charger", location: null, object: "phone charger", need: null, split: holdout78}
+  - {text: "Gie us the brolly, it's chuckin' it doon oot there.", level: 3, steps: "bring brolly", location: null, object: "brolly", need: null, split: holdout78}
+  - {text: "Ah'm pure gaspin' here, pal.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout78}
+  - {text: "Ma mooth's like the bottom o' a budgie cage, ah need somethin' tae wet ma thrapple.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout78}
+  - {text: "Ah'm starvin', ah've no had a bite since ma piece at dinnertime.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout78}
+  - {text: "Ma belly's rumblin' like a 66 bus gaun up Maryhill Road.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout78}
+  - {text: "Ah need tae cut this string aff the parcel an' ah cannae get through it wi' ma teeth.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout78}
+  - {text: "The wife's shoutin' a phone number at me an' ah've nothin' tae write it doon wi'.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout78}
+  - {text: "Ah fancy a wee read afore ah turn in.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout78}
+  - {text: "The wean's wantin' me tae read her a story.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout78}
+  - {text: "The dug's couped his water bowl an' there's a puddle a' ower the kitchen flair.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout78}
+  - {text: "Ma hauns are manky efter changin' the oil on the motor.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout78}
+  - {text: "The wee yin's hauns are a' sticky wi' jam, she's touchin' everythin'.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout78}
+  - {text: "Ma breath's honkin' efter that curry, ah need tae dae ma teeth.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout78}
+  - {text: "Ah've just come in fae the rain an' ah'm absolutely drookit.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout78}
+  - {text: "The grandwean's bored oot her skull, she wants tae play at somethin'.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout78}
+  - {text: "Ah fancy stickin' some tunes on, pal.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout78}
+  - {text: "Ah'm wantin' a wee dance roon the kitchen tae some Frankie Miller.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout78}
+  - {text: "The lecky's went aff an' ah cannae see ma haun in front o' ma face.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout78}
+  - {text: "It's pure pitch black oot in the lobby, the bulb's blew.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout78}
+  - {text: "Ah'm freezin', it's Baltic in this flat.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout78}
+  - {text: "The wean's sittin' on the couch shiverin', she's perished.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout78}
+  - {text: "The handle on the press door's hingin' aff, there's a screw come loose.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout78}
+  - {text: "There's a nail stickin' up oot the flairboards, ah need tae bash it back doon.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout78}
+  - {text: "Ah need tae ken how wide the windae is for the new curtains.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout78}
+  - {text: "Ah'd better gie ma maw a bell the night.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout78}
+  - {text: "Ah've got tae send an email tae the depot aboot ma shifts.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout78}
+  - {text: "The fitba's startin' in five minutes an' ah want tae watch it on the box.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout78}
+  - {text: "The wife's made a big pot o' lentil soup an' ah've nothin' tae sup it wi'.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout78}
+  - {text: "Ah'm pure knackered efter a double shift, ah need a lie doon.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout78}
+  - {text: "Ma eyes are closin', ah could sleep on a washin' line.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout78}
+  - {text: "Ah'm dyin' for a cuppa, so ah am.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout78}
+  - {text: "Ah'm gonnae make a pot o' mince an' tatties for the tea.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout78}
+  - {text: "It's seven in the mornin' an' ah've no had ma breakfast yet.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout78}
+  - {text: "Ah'm on the early shift the morra, ah need tae be up at hauf four.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout78}
+  - {text: "The in-laws are comin' roon the night an' ah'll need tae hand oot drinks an' nibbles.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout78}
+  - {text: "Ah've got a load o' messages tae hump up three flights o' the close.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout78}
+  - {text: "This bit o' timber's a good six inch too long for the gap under the sink, it needs sawin' doon.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout78}
+  - {text: "Ah need tae put a hole in the wa' for the wee yin's mirror.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout78}
+  - {text: "Ah've got a pile o' timesheets here that need fastened thegither at the corner.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout78}
+  - {text: "The wean's broke her wee ornament an' ah need tae stick it back thegither.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout78}
+  - {text: "The grandwean wants tae draw a picture o' the dug.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout78}
+  - {text: "", reject: EMPTY, split: holdout78}
+  - {text: "Erm... aye... uh.", reject: EMPTY, split: holdout78}
+  - {text: "Tattie scone bahookie fizzle moonbeam.", reject: NONSENSE, split: holdout78}
+  - {text: "Jings crivvens purple wibble the the scooby.", reject: NONSENSE, split: holdout78}
+  - {text: "Gonnae iron ma work shirt for the morra.", reject: UNKNOWN_ACTION, split: holdout78}
+  - {text: "Gie the living room carpet a wee hoover, it's mingin'.", reject: UNKNOWN_ACTION, split: holdout78}
+  - {text: "Whit time's the last bus the night?", reject: QUESTION, split: holdout78}
+  - {text: "Here, did the wife leave the immersion on?", reject: QUESTION, split: holdout78}
+  - {text: "Don't you go near the wean's room, she's sleepin'.", reject: NEGATION, split: holdout78}
+  - {text: "Naw, dinnae touch ma bus pass, leave it where it is.", reject: NEGATION, split: holdout78}
+  - {text: "Go an' find the wife, she's doon the close somewhere blethering.", reject: OUT_OF_SCOPE, split: holdout78}
+  - {text: "Put the milk back in the fridge afore it goes aff.", reject: OUT_OF_SCOPE, split: holdout78}
+  - {text: "Gonnae fetch us the...", reject: MISSING_TARGET, split: holdout78}
+  - {text: "Away ben the.", reject: MISSING_TARGET, split: holdout78}
+  - {text: "Right pal, listen, here's the thing, the wife's away tae her sister's in Paisley, the wean's stayin' ower again the night, ma lassie's got her exams an' she's greetin' aboot it, an' the dug's been at the bins, so whit ah need ye tae dae is nip ben the kitchen, find the big roastin' tin in the press, bring it tae me, then go an' get the dug lead aff the hook an' then, och, ah dinnae ken, just dae whatever ye think's best, aye?", reject: TOO_LONG, split: holdout78}
+# holdout79: written blind, a Nigerian mother of three in a Lagos duplex (house help, generator, parlour, boys' quarters); Nigerian English with Pidgin touches; 100 commands, 40 of them needs.
+# First look with f99d786: L1 7/15, L2 11/15, L3 8/15, L4 33/40, rejections 15/15 (74/100); with the dialect rules of the cut-off session before this one (uncommitted, read from three blind sets lost with its machine): the same (74/100).
+# Then read.
+  - {text: "Oya, go to the parlour abeg.", level: 1, steps: "nav parlour", location: "parlour", object: null, need: null, split: holdout79}
+  - {text: "Abeg go to the kitchen first, then come back to the parlour.", level: 1, steps: "nav kitchen, nav parlour", location: "kitchen", object: null, need: null, split: holdout79}
+  - {text: "Biko, waka go the boys' quarters.", level: 1, steps: "nav boys' quarters", location: "boys' quarters", object: null, need: null, split: holdout79}
+  - {text: "Go to the store room first, then the dining room, then the master bedroom o.", level: 1, steps: "nav store room, nav dining room, nav master bedroom", location: "store room", object: null, need: null, split: holdout79}
+  - {text: "Move go the balcony small small.", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout79}
+  - {text: "Please go upstairs to the guest room.", level: 1, steps: "nav guest room", location: "guest room", object: null, need: null, split: holdout79}
+  - {text: "Go and stand by the generator house abeg.", level: 1, steps: "nav generator house", location: "generator house", object: null, need: null, split: holdout79}
+  - {text: "Oya start from the veranda, then go round to the backyard.", level: 1, steps: "nav veranda, nav backyard", location: "veranda", object: null, need: null, split: holdout79}
+  - {text: "Abeg go inside the guest toilet downstairs.", level: 1, steps: "nav guest toilet", location: "guest toilet", object: null, need: null, split: holdout79}
+  - {text: "Go to the dining table jare.", level: 1, steps: "nav dining table", location: "dining table", object: null, need: null, split: holdout79}
+  - {text: "Make you go the laundry room, after that the kitchen.", level: 1, steps: "nav laundry room, nav kitchen", location: "laundry room", object: null, need: null, split: holdout79}
+  - {text: "Robot, go to my bedroom now.", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout79}
+  - {text: "Go and wait for me by the front door.", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout79}
+  - {text: "Carry yourself go to the study now now.", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout79}
+  - {text: "Abeg go to the pantry, from there go to the parlour, then the staircase.", level: 1, steps: "nav pantry, nav parlour, nav staircase", location: "pantry", object: null, need: null, split: holdout79}
+  - {text: "Go to the kitchen and bring me the flask.", level: 2, steps: "nav kitchen, bring flask", location: "kitchen", object: "flask", need: null, split: holdout79}
+  - {text: "Abeg look for the garri in the store room.", level: 2, steps: "nav store room, find garri", location: "store room", object: "garri", need: null, split: holdout79}
+  - {text: "Go to the parlour and pick the remote control.", level: 2, steps: "nav parlour, take remote control", location: "parlour", object: "remote control", need: null, split: holdout79}
+  - {text: "Biko go to the fridge and bring me one pure water.", level: 2, steps: "nav fridge, bring pure water", location: "fridge", object: "pure water", need: null, split: holdout79}
+  - {text: "Go to the boys' quarters and bring the mop for me.", level: 2, steps: "nav boys' quarters, bring mop", location: "boys' quarters", object: "mop", need: null, split: holdout79}
+  - {text: "Abeg find my phone charger in the master bedroom.", level: 2, steps: "nav master bedroom, find phone charger", location: "master bedroom", object: "phone charger", need: null, split: holdout79}
+  - {text: "Go to my wardrobe and bring my wrapper.", level: 2, steps: "nav wardrobe, bring wrapper", location: "wardrobe", object: "wrapper", need: null, split: holdout79}
+  - {text: "Take the bucket from the bathroom.", level: 2, steps: "nav bathroom, take bucket", location: "bathroom", object: "bucket", need: null, split: holdout79}
+  - {text: "Oya go to the dining table, get the tray.", level: 2, steps: "nav dining table, take tray", location: "dining table", object: "tray", need: null, split: holdout79}
+  - {text: "Go to the balcony and fetch my slippers wey I drop there.", level: 2, steps: "nav balcony, bring slipper", location: "balcony", object: "slipper", need: null, split: holdout79}
+  - {text: "Check the kitchen cupboard for the Maggi cubes.", level: 2, steps: "nav kitchen cupboard, find maggi cube", location: "kitchen cupboard", object: "maggi cube", need: null, split: holdout79}
+  - {text: "Go to the generator house and bring the jerrycan.", level: 2, steps: "nav generator house, bring jerrycan", location: "generator house", object: "jerrycan", need: null, split: holdout79}
+  - {text: "Go to the study and bring my reading glasses come.", level: 2, steps: "nav study, bring reading glasses", location: "study", object: "reading glasses", need: null, split: holdout79}
+  - {text: "Go to the shoe rack by the door and bring my black sandals.", level: 2, steps: "nav shoe rack, bring black sandal", location: "shoe rack", object: "black sandal", need: null, split: holdout79}
+  - {text: "Abeg go to the kitchen, take the food flask and bring it to the dining table.", level: 2, steps: "nav kitchen, bring food flask > dining table", location: "kitchen", object: "food flask", need: null, split: holdout79}
+  - {text: "Bring me my handbag abeg.", level: 3, steps: "bring handbag", location: null, object: "handbag", need: null, split: holdout79}
+  - {text: "Fetch the torchlight for me.", level: 3, steps: "bring torchlight", location: null, object: "torchlight", need: null, split: holdout79}
+  - {text: "Find my car keys o, I don tire to search.", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout79}
+  - {text: "Abeg find the remote, these children have hidden it again.", level: 3, steps: "find remote", location: null, object: "remote", need: null, split: holdout79}
+  - {text: "Pick the broom.", level: 3, steps: "take broom", location: null, object: "broom", need: null, split: holdout79}
+  - {text: "Get me my glasses biko.", level: 3, steps: "bring glasses", location: null, object: "glasses", need: null, split: holdout79}
+  - {text: "Carry the plate go to the kitchen.", level: 3, steps: "bring plate > kitchen", location: null, object: "plate", need: null, split: holdout79}
+  - {text: "Take this cup to the sink.", level: 3, steps: "bring cup > sink", location: null, object: "cup", need: null, split: holdout79}
+  - {text: "Look for my gele, I need it for the owambe on Saturday.", level: 3, steps: "find gele", location: null, object: "gele", need: null, split: holdout79}
+  - {text: "Bring my Bible for me, service don almost start.", level: 3, steps: "bring bible", location: null, object: "bible", need: null, split: holdout79}
+  - {text: "Help me look for my wristwatch.", level: 3, steps: "find wristwatch", location: null, object: "wristwatch", need: null, split: holdout79}
+  - {text: "Give me that umbrella, rain wan fall.", level: 3, steps: "bring umbrella", location: null, object: "umbrella", need: null, split: holdout79}
+  - {text: "Grab the kettle.", level: 3, steps: "take kettle", location: null, object: "kettle", need: null, split: holdout79}
+  - {text: "Bring the laundry basket to the boys' quarters.", level: 3, steps: "bring laundry basket > boys' quarters", location: null, object: "laundry basket", need: null, split: holdout79}
+  - {text: "Abeg bring my bathroom slippers come.", level: 3, steps: "bring bathroom slipper", location: null, object: "bathroom slipper", need: null, split: holdout79}
+  - {text: "Abeg I'm thirsty die, this heat no be here.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout79}
+  - {text: "My throat is dry like sand o, I never drink anything since morning.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout79}
+  - {text: "I'm hungry die, I never chop anything since morning.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout79}
+  - {text: "My stomach is rumbling sef, I need something to chop small.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout79}
+  - {text: "I need to cut this Ankara fabric before I take it to the tailor.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout79}
+  - {text: "Let me write down this number before I forget it o.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout79}
+  - {text: "I want to read small before I sleep tonight.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout79}
+  - {text: "Oya, let me catch up on my reading this evening, the house is finally quiet.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout79}
+  - {text: "Chai! Tobi has poured Fanta all over the parlour floor!", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout79}
+  - {text: "My hands are sticky with palm oil o.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout79}
+  - {text: "I've been working in the garden and my hands are full of sand.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout79}
+  - {text: "My mouth is smelling from sleep, I need to brush my teeth before church.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout79}
+  - {text: "I just comot from the shower and I'm dripping wet.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout79}
+  - {text: "The children are bored, they're disturbing my life say they want to play.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout79}
+  - {text: "Abeg I want to listen to some Fela, this house is too quiet.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout79}
+  - {text: "I'm in the mood for some music jare, something to lift my spirit.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout79}
+  - {text: "NEPA has taken light and I can't see anything in this parlour.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout79}
+  - {text: "It's too dark in this corridor, I fit fall and break my leg.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout79}
+  - {text: "This harmattan cold is biting me well well.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout79}
+  - {text: "The AC is too cold in this room, I'm shivering.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout79}
+  - {text: "The handle of this cupboard is shaking, one screw don loose.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout79}
+  - {text: "There's a nail sticking out of the door, I want to knock it back in.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout79}
+  - {text: "I want to know how long this window is so I can buy curtain.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout79}
+  - {text: "Let me call my sister in Abuja, I never hear from her since.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout79}
+  - {text: "I need to type my report and send an email to my oga before night.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout79}
+  - {text: "I want to watch Africa Magic, my film is about to start.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout79}
+  - {text: "I want to drink this hot pepper soup but I have nothing to eat it with o.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout79}
+  - {text: "I'm so tired, my body is weak, I just want to lie down small.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout79}
+  - {text: "Sleep is doing me, I need a nap before the children come back from school.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout79}
+  - {text: "Abeg make I brew small tea, it's that time of the evening.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout79}
+  - {text: "I want to start cooking jollof rice for dinner.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout79}
+  - {text: "It's morning already and I've not taken breakfast o.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout79}
+  - {text: "I must wake up by five tomorrow for the early flight, I don't want to oversleep.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout79}
+  - {text: "My in-laws are at the gate, I need to serve them drinks and chin chin.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout79}
+  - {text: "I get plenty things to carry go the car and my hands are full.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout79}
+  - {text: "The carpenter left this plank and it's too long, I need to saw off one end.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout79}
+  - {text: "I want to hang this wall clock but I need to drill a hole first.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout79}
+  - {text: "I have all these school receipts to staple together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout79}
+  - {text: "The sole of my shoe has come off, I want to glue it back.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout79}
+  - {text: "My last born wants to draw and colour a picture for school.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout79}
+  - {text: "", reject: EMPTY, split: holdout79}
+  - {text: "Ehm... ehm...", reject: EMPTY, split: holdout79}
+  - {text: "Flobo gidigba shaki mango pepperless.", reject: NONSENSE, split: holdout79}
+  - {text: "Wahala banana cloud yesterday o.", reject: NONSENSE, split: holdout79}
+  - {text: "Abeg sweep the parlour.", reject: UNKNOWN_ACTION, split: holdout79}
+  - {text: "Iron my son's school uniform for tomorrow.", reject: UNKNOWN_ACTION, split: holdout79}
+  - {text: "Has NEPA brought light?", reject: QUESTION, split: holdout79}
+  - {text: "Is the generator still on?", reject: QUESTION, split: holdout79}
+  - {text: "Don't enter the boys' quarters o.", reject: NEGATION, split: holdout79}
+  - {text: "Abeg don't touch my handbag.", reject: NEGATION, split: holdout79}
+  - {text: "Put the flask on the dining table.", reject: OUT_OF_SCOPE, split: holdout79}
+  - {text: "Go and find Blessing the house help, tell her to come.", reject: OUT_OF_SCOPE, split: holdout79}
+  - {text: "Oya go to the", reject: MISSING_TARGET, split: holdout79}
+  - {text: "Abeg fetch me", reject: MISSING_TARGET, split: holdout79}
+  - {text: "Abeg when you have a chance, after the generator has warmed up small and the children have finished their homework, go to the kitchen, and if Blessing is not there check the store room, then look for the big cooler we used for my cousin's wedding last December, because I think my husband kept it somewhere near the deep freezer, and bring it come here quick quick o.", reject: TOO_LONG, split: holdout79}
+# holdout80: written blind, a Singaporean couple in an HDB flat with a toddler, a helper and a grandmother; Singlish-flavoured English; 100 commands, 40 of them needs.
+# First look with f99d786: L1 11/15, L2 14/15, L3 12/15, L4 35/40, rejections 11/15 (83/100); with the dialect rules of the cut-off session before this one (uncommitted, read from three blind sets lost with its machine): the same (83/100).
+# Then read.
+  - {text: "Eh robot, go to the kitchen lah.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout80}
+  - {text: "Go the service yard first, then come back to the living room, can?", level: 1, steps: "nav service yard, nav living room", location: "service yard", object: null, need: null, split: holdout80}
+  - {text: "Go to the bomb shelter for me, can or not?", level: 1, steps: "nav bomb shelter", location: "bomb shelter", object: null, need: null, split: holdout80}
+  - {text: "Aiyoh, go to the master bedroom please.", level: 1, steps: "nav master bedroom", location: "master bedroom", object: null, need: null, split: holdout80}
+  - {text: "Go to the toilet, after that go to the kitchen lor.", level: 1, steps: "nav toilet, nav kitchen", location: "toilet", object: null, need: null, split: holdout80}
+  - {text: "Walk over to the dining table lah.", level: 1, steps: "nav dining table", location: "dining table", object: null, need: null, split: holdout80}
+  - {text: "Go to the balcony, then the service yard, then the kitchen, okay?", level: 1, steps: "nav balcony, nav service yard, nav kitchen", location: "balcony", object: null, need: null, split: holdout80}
+  - {text: "Go to the study room quietly ah, baby sleeping.", level: 1, steps: "nav study room", location: "study room", object: null, need: null, split: holdout80}
+  - {text: "Robot ah, head to the living room leh.", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout80}
+  - {text: "Go and wait at the main door for me.", level: 1, steps: "nav main door", location: "main door", object: null, need: null, split: holdout80}
+  - {text: "Go to the sofa first, then go to the corridor outside.", level: 1, steps: "nav sofa, nav corridor", location: "sofa", object: null, need: null, split: holdout80}
+  - {text: "Paiseh ah, can go to the store room for me?", level: 1, steps: "nav store room", location: "store room", object: null, need: null, split: holdout80}
+  - {text: "Go to the second bedroom, then the common toilet.", level: 1, steps: "nav second bedroom, nav common toilet", location: "second bedroom", object: null, need: null, split: holdout80}
+  - {text: "Quick quick, go to the shoe cabinet.", level: 1, steps: "nav shoe cabinet", location: "shoe cabinet", object: null, need: null, split: holdout80}
+  - {text: "You go over to the TV console there lah.", level: 1, steps: "nav tv console", location: "tv console", object: null, need: null, split: holdout80}
+  - {text: "Go to the kitchen and bring me the kopi cup.", level: 2, steps: "nav kitchen, bring kopi cup", location: "kitchen", object: "kopi cup", need: null, split: holdout80}
+  - {text: "Go the service yard and take the pail.", level: 2, steps: "nav service yard, take pail", location: "service yard", object: "pail", need: null, split: holdout80}
+  - {text: "Find my handphone in the master bedroom, can?", level: 2, steps: "nav master bedroom, find handphone", location: "master bedroom", object: "handphone", need: null, split: holdout80}
+  - {text: "Go to the bomb shelter and get the foldable chair.", level: 2, steps: "nav bomb shelter, take foldable chair", location: "bomb shelter", object: "foldable chair", need: null, split: holdout80}
+  - {text: "Take the remote control from the sofa lah.", level: 2, steps: "nav sofa, take remote control", location: "sofa", object: "remote control", need: null, split: holdout80}
+  - {text: "Go to the living room, look for the baby's milk bottle.", level: 2, steps: "nav living room, find milk bottle", location: "living room", object: "milk bottle", need: null, split: holdout80}
+  - {text: "Can help me bring the tissue box from the dining table?", level: 2, steps: "nav dining table, bring tissue box", location: "dining table", object: "tissue box", need: null, split: holdout80}
+  - {text: "Go study room, bring me my laptop charger.", level: 2, steps: "nav study room, bring laptop charger", location: "study room", object: "laptop charger", need: null, split: holdout80}
+  - {text: "Go to the shoe cabinet and find my slippers leh.", level: 2, steps: "nav shoe cabinet, find slipper", location: "shoe cabinet", object: "slipper", need: null, split: holdout80}
+  - {text: "Go out to the balcony and bring me the umbrella.", level: 2, steps: "nav balcony, bring umbrella", location: "balcony", object: "umbrella", need: null, split: holdout80}
+  - {text: "At the corridor there, look for the baby shoes.", level: 2, steps: "nav corridor, find baby shoe", location: "corridor", object: "baby shoe", need: null, split: holdout80}
+  - {text: "Go to the toilet and bring me the toilet roll, fast ah!", level: 2, steps: "nav toilet, bring toilet roll", location: "toilet", object: "toilet roll", need: null, split: holdout80}
+  - {text: "Go to the store room and find the toolbox.", level: 2, steps: "nav store room, find toolbox", location: "store room", object: "toolbox", need: null, split: holdout80}
+  - {text: "From the bedside table, bring me ah ma's spectacles.", level: 2, steps: "nav bedside table, bring spectacles", location: "bedside table", object: "spectacles", need: null, split: holdout80}
+  - {text: "Go to the kitchen and bring the thermos flask to the living room.", level: 2, steps: "nav kitchen, bring thermos flask > living room", location: "kitchen", object: "thermos flask", need: null, split: holdout80}
+  - {text: "Bring me my spectacles lah.", level: 3, steps: "bring spectacles", location: null, object: "spectacles", need: null, split: holdout80}
+  - {text: "Fetch the diaper, quick quick!", level: 3, steps: "bring diaper", location: null, object: "diaper", need: null, split: holdout80}
+  - {text: "Grab the broom.", level: 3, steps: "take broom", location: null, object: "broom", need: null, split: holdout80}
+  - {text: "Find my car keys leh, I search everywhere already.", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout80}
+  - {text: "Pass me the newspaper lah.", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout80}
+  - {text: "Look for the toddler's pacifier, he crying already.", level: 3, steps: "find pacifier", location: null, object: "pacifier", need: null, split: holdout80}
+  - {text: "Bring the laundry basket to the service yard.", level: 3, steps: "bring laundry basket > service yard", location: null, object: "laundry basket", need: null, split: holdout80}
+  - {text: "Get me the tissue paper, please.", level: 3, steps: "bring tissue paper", location: null, object: "tissue paper", need: null, split: holdout80}
+  - {text: "Locate my EZ-Link card, I need to go out soon.", level: 3, steps: "find ez-link card", location: null, object: "ez-link card", need: null, split: holdout80}
+  - {text: "Take the tiffin carrier lah.", level: 3, steps: "take tiffin carrier", location: null, object: "tiffin carrier", need: null, split: holdout80}
+  - {text: "Bring the mosquito repellent to the master bedroom.", level: 3, steps: "bring mosquito repellent > master bedroom", location: null, object: "mosquito repellent", need: null, split: holdout80}
+  - {text: "Fetch me the baby wipes.", level: 3, steps: "bring baby wipe", location: null, object: "baby wipe", need: null, split: holdout80}
+  - {text: "Give me the fan remote, can?", level: 3, steps: "bring fan remote", location: null, object: "fan remote", need: null, split: holdout80}
+  - {text: "Help me find ah ma's walking stick.", level: 3, steps: "find walking stick", location: null, object: "walking stick", need: null, split: holdout80}
+  - {text: "Bring the toy car to the living room for the boy.", level: 3, steps: "bring toy car > living room", location: null, object: "toy car", need: null, split: holdout80}
+  - {text: "Wah, so hot today, my throat damn dry sia.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout80}
+  - {text: "Aiyoh, I thirsty until cannot tahan already.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout80}
+  - {text: "I haven't makan since morning, my stomach growling already.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout80}
+  - {text: "Ah ma say she very hungry leh, lunch still not ready.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout80}
+  - {text: "I need to cut this raffia string but got nothing sharp.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout80}
+  - {text: "Quick, I must jot down the plumber's number before I forget.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout80}
+  - {text: "Ah ma bored lah, she say she want to read something.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout80}
+  - {text: "I feel like reading a bit before I sleep, got anything or not?", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout80}
+  - {text: "Aiyoh, the toddler poured his Milo all over the floor, jialat.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout80}
+  - {text: "My hands all sticky and oily from eating the chicken wings.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout80}
+  - {text: "Just now I peeled the durian, now my fingers all sticky and smelly.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout80}
+  - {text: "Just woke up, my breath smelly, need to brush my teeth lah.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout80}
+  - {text: "Just now kena caught in the rain, I'm totally wet leh.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout80}
+  - {text: "The boy so sian, nothing to play with, keep whining the whole afternoon.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout80}
+  - {text: "So quiet here, I feel like listening to some Jay Chou songs.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout80}
+  - {text: "Ah ma wants to hear her old Hokkien songs leh.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout80}
+  - {text: "Power trip again, the whole flat pitch dark, cannot see anything.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout80}
+  - {text: "Aiyoh so dark here, I cannot see where I'm stepping.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout80}
+  - {text: "The aircon too cold lah, I'm shivering already.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout80}
+  - {text: "Ah ma says she feels very chilly tonight.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout80}
+  - {text: "The screw on the cabinet door loose already, I need to tighten it.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout80}
+  - {text: "I want to knock a nail into the wall for the new calendar.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout80}
+  - {text: "I want to know how wide the window is before I go buy curtains.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout80}
+  - {text: "I need to call the aircon servicing uncle now.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout80}
+  - {text: "My boss want me to email him the report tonight, sian.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout80}
+  - {text: "Later got the Channel 8 drama, I want to watch leh.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout80}
+  - {text: "The bak kut teh soup here already, but ah ma got nothing to scoop it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout80}
+  - {text: "Wah, so tired after work, I need a nap.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout80}
+  - {text: "The toddler keep yawning and rubbing his eyes, he want to sleep already.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout80}
+  - {text: "I feel like brewing a pot of hot tea lah.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout80}
+  - {text: "Tonight I want to cook chicken curry for the whole family.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout80}
+  - {text: "Morning already, time for breakfast lah.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout80}
+  - {text: "Tomorrow must wake up at five for the flight, scared I oversleep.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout80}
+  - {text: "My in-laws coming over soon, I need to serve them drinks and snacks.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout80}
+  - {text: "Bought so many groceries from NTUC, my two hands cannot carry all.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout80}
+  - {text: "This plank too long for the shelf, need to saw off a bit.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout80}
+  - {text: "I need to drill a hole in the wall for the new shelf.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout80}
+  - {text: "These worksheet pages keep coming apart, need to staple them together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout80}
+  - {text: "The carton box for the move still open, I need to seal it up.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout80}
+  - {text: "My toddler wants to draw and colour a picture of a cat.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout80}
+  - {text: "", reject: EMPTY, split: holdout80}
+  - {text: "erm... ah...", reject: EMPTY, split: holdout80}
+  - {text: "kopi sofa blinking upside banana lah", reject: NONSENSE, split: holdout80}
+  - {text: "wiggle potato seventeen lor purple sky", reject: NONSENSE, split: holdout80}
+  - {text: "Go iron my work shirts lah.", reject: UNKNOWN_ACTION, split: holdout80}
+  - {text: "Help me water ah ma's orchids at the corridor.", reject: UNKNOWN_ACTION, split: holdout80}
+  - {text: "Is the aircon in the master bedroom still on ah?", reject: QUESTION, split: holdout80}
+  - {text: "Where did the helper keep the baby's milk powder ah?", reject: QUESTION, split: holdout80}
+  - {text: "Don't go into ah ma's room, she sleeping.", reject: NEGATION, split: holdout80}
+  - {text: "Don't touch the things on the altar ah.", reject: NEGATION, split: holdout80}
+  - {text: "Put the kopi cup on the dining table.", reject: OUT_OF_SCOPE, split: holdout80}
+  - {text: "Go and find the helper for me.", reject: OUT_OF_SCOPE, split: holdout80}
+  - {text: "Eh robot, bring me the...", reject: MISSING_TARGET, split: holdout80}
+  - {text: "Go to the, er...", reject: MISSING_TARGET, split: holdout80}
+  - {text: "Eh robot ah, you know this morning right, ah ma wake up very early then say her leg pain, then the helper go market already, the toddler also crying non-stop, and I still got to rush to office, so can you go to the kitchen and bring me the kopi I tapau from the coffeeshop just now, then after that go check the service yard lor.", reject: TOO_LONG, split: holdout80}
