@@ -1,4 +1,4 @@
-"""Dialect spellings in standard English, before the tagger sees them.
+"""Dialect spellings in standard English, before the tagger sees them (Jamaican Patois in parse_patois).
 
 The English pipeline was trained on standard written English: "fetch ma fly box fae the shed"
 tags "fae" as a noun and the object becomes "ma fly box fae". Word for word, the function words
@@ -11,6 +11,8 @@ ontology's labels and the embeddings ground those ("drookit", "specs").
 from __future__ import annotations
 
 import re
+
+from knowledge.parse_patois import patois_in_standard
 
 # Word for word, case-insensitive; only words that are not also standard English words (or, as
 # "ma" and "dug", only where the context below makes the dialect reading certain).
@@ -48,8 +50,10 @@ _AH = re.compile(r"(?<![\w'])ah(?='(?:m|ve|d|ll)\b| (?!(?:well|right|no|yes|aye|
                  r"the|a|ma|my|sorry|good|great|oh)\b)[a-z])", re.IGNORECASE)
 # Words that open a request only to call for attention ("Haw, robot", "Mon, away tae ...",
 # "Oya, go to ...", "Abeg bring ...", "Paiseh ah, can ...").
-_CALL = re.compile(r"^(?:eh|haw|mon|c'mon|oya|abeg|biko|chai|aiyoh|aiyo|aiya|alamak|wah|paiseh)(?: ah| o| lah)?\b[,!]*\s*",
-                   re.IGNORECASE)
+_CALL = re.compile(r"^(?:eh|haw|mon|c'mon|oya|abeg|biko|chai|aiyoh|aiyo|aiya|alamak|wah gwaan|wah|paiseh|lawd)"
+                   r"(?: ah| o| lah)?\b(?:,? (?:likkle |little |mi )?robot)?[,!?]*\s*", re.IGNORECASE)
+# "an" before a consonant is "and", said short ("go in di shed an find di torch"); "an hour" stays.
+_AN_AND = re.compile(r"(?<=[\w,]) an(?= (?!(?:hour|honest|honour|honor|heir|herb)\w*\b)[b-df-hj-np-tv-z])")
 # Particles of Singlish and Nigerian English that end a phrase: "find my car keys leh, ...",
 # "bring me my handbag abeg", "go to the dining table jare", "the sun is hot o".
 _PARTICLE = re.compile(r"(?<=\w) (?:lah|leh|lor|loh|meh|sia|abeg|biko|jare|sef|o|na|small small|now now|well well)"
@@ -93,6 +97,19 @@ _AWAY = re.compile(r"^away(?= (?:up|down|out|over|through|in|round|along|back|to
 _ON_YOU_GO = re.compile(r"^on (?:you|ye) go\b", re.IGNORECASE)
 _GO_TILL = re.compile(r"\b(go|come|walk|run|head|move|drive|roll)( over| up| down| straight)? till(?= the\b)",
                       re.IGNORECASE)
+# Australian and Southern American turns: "reckon you could shoot up to ..." and "might could you
+# bring me ..." ask "could you ...", "chuck us the keys" is "give me the keys", "fixin' to" is
+# "about to", "soaked clean through" is soaked through, "read a spell" is read for a while.
+_RECKON_YOU_COULD = re.compile(r"^(?:I )?(?:reckon|figure) (?:you|ya) could\b|^might could (?:you|ya)\b", re.IGNORECASE)
+_RECKON_I = re.compile(r"(?:^|(?<=, ))(?:I )?reckon (?=(?:I|I'll|I'd|I'm|we|we'll|we'd)\b)", re.IGNORECASE)
+_MIGHT_COULD = re.compile(r"\bmight could\b", re.IGNORECASE)
+_CHUCK_US = re.compile(r"\b(?:chuck|toss|bung|flick) (?:us|me)\b", re.IGNORECASE)
+_FIXING_TO = re.compile(r"\bfixing to\b", re.IGNORECASE)
+_CLEAN_THROUGH = re.compile(r"\b(soaked|wet|drenched|frozen) clean through\b", re.IGNORECASE)
+_A_SPELL = re.compile(r"\b(read|reading|rest|resting|sit|sitting|nap|napping|relax|relaxing) a spell\b", re.IGNORECASE)
+# "look for me sunnies": "me" owning the thing, as in much British, Irish and Australian speech.
+_ME_MY = re.compile(r"\b(look for|looking for|find|search for|hunt for|where's|where are) me (?=[a-z]{3,} (?:on|in|from|off|at)\b)",
+                    re.IGNORECASE)
 # "gonnae get me a dram" opening a request asks "will you ..."; elsewhere it is "going to".
 _GONNAE_FIRST = re.compile(r"^gonnae(?= [a-z])", re.IGNORECASE)
 
@@ -104,7 +121,8 @@ _CHILD_IS = re.compile(r"\b((?:the|my|our|his|her|your) (?:child|children|dog))'
 
 def standard_spelling(text: str) -> str:
     """The text with dialect function words, dropped g's and motion idioms in standard English."""
-    text = _SINGLISH_WORD.sub(lambda m: _SINGLISH[m.group(1).lower()], _CALL.sub("", text))
+    text = patois_in_standard(_AN_AND.sub(" and", _CALL.sub("", text)))
+    text = _SINGLISH_WORD.sub(lambda m: _SINGLISH[m.group(1).lower()], text)
     text = _TO_CHOP.sub(r"\1 to eat", _CAN_OR_NOT.sub("", _PARTICLE.sub("", text)))
     text = _MAKE_I.sub("let me", _BRING_COME.sub(r"\1", _CARRY_GO.sub(r"\1 \2to", _GO_THE.sub("go to", text))))
     text = _DROPPED_G.sub(r"\1ing", _GONNAE_FIRST.sub("will you", _AH.sub("I", text)))
@@ -112,6 +130,10 @@ def standard_spelling(text: str) -> str:
     text = _KEN.sub(r"\1 know", _OOT_THE.sub("out of", _BEN_THE.sub("through to", _BEN.sub("through", text))))
     text = _GREETING.sub(r"\1 crying", _WORD.sub(lambda m: _respelled(m.group(1)), text))
     text = _CHILD_IS.sub(r"\1 is ", text)
+    text = _RECKON_I.sub("", _RECKON_YOU_COULD.sub("could you", text))
+    text = _CHUCK_US.sub("give me", _MIGHT_COULD.sub("could", text))
+    text = _FIXING_TO.sub("about to", _CLEAN_THROUGH.sub(r"\1 through", text))
+    text = _ME_MY.sub(r"\1 my ", _A_SPELL.sub(r"\1 for a while", text))
     text = _THE_NOW.sub(lambda m: _TODAY[m.group(1).lower()], text)
     text = _GO_TILL.sub(lambda m: f"{m.group(1)}{m.group(2) or ''} to", text)
     return _ON_YOU_GO.sub("go", _AWAY.sub("go", text))

@@ -147,7 +147,7 @@ _TRAIL = re.compile(
     r"my good (?:fellow|man|chap|friend|robot|sir)|old (?:bean|chap|boy|girl|thing|son|fruit|friend)|"
     r"sunshine|darling|eh|alright|lad|lass|son|kiddo|hun|hon|babe|bro|dude|sir|madam|ma'am|young man|young lady|my dear"
     r"|my love|sweetheart|lovey|whoopsie|hic|cariad|bach|petal|chuck|hen|good (?:man|woman|lad|girl|boy)"
-    r"|wee man|big man|wee yin|aye|doll"
+    r"|wee man|big man|wee yin|aye|doll|sugar|go on(?: now)?"
     # other languages' please, thanks and words of address: "por favor", "proszę", "jaldi jaldi", "beta"
     r"|por favor|porfa|gracias|proszę|prosze|dziękuję|dzięki|bitte|danke|merci|s'il (?:vous|te) pla[iî]t|grazie"
     r"|per favore|obrigad[oa]|xièxie|xiexie|xie xie|qǐng|jaldi(?: jaldi)?|beta|beti|ji|shukriya|dhanyavaad|habibi"
@@ -176,7 +176,8 @@ _PLACE_FIRST = re.compile(r"^((?:in|from|on|at|inside|under|out of) (?:the |my |
 _MANNER_BEFORE_OBJECT = re.compile(r"\b(?:quick|quickly|fast|now|immediately)\s+(?=(?:the|a|an|my|your|our|some)\b)",
                                    re.IGNORECASE)
 # "have a look for my phone" is "look for my phone" (not a question opening with "have").
-_HAVE_A_LOOK = re.compile(r"\b(?:have|take) a (?:quick |good |little |wee )?(look|peek|search|hunt|rummage|rake|keek|nosey|scout)\b",
+_HAVE_A_LOOK = re.compile(r"\b(?:have|take) a (?:quick |good |little |wee )?(look|peek|search|hunt|rummage|rake|keek|nosey|scout"
+                          r"|squiz|gander|dekko|shufti|butcher's)\b",
                           re.IGNORECASE)
 # "give the carpet a hoover" asks for the action its noun names: "hoover the carpet".
 _GIVE_IT_A = re.compile(r"(?:^|(?<=, ))give ((?:the|our|this|that) [\w' -]{1,30}?|it|them) a (?:wee |quick |good |proper |little )?"
@@ -236,6 +237,14 @@ _WHEN_LAST = re.compile(r",?\s+" + _WHEN + r"\s*[.!]*$", re.IGNORECASE)
 # Said without its subject or its "you": "need to bore a hole in this plank", "can go to the
 # balcony for me or not?" (as Singapore English asks).
 _NO_SUBJECT_WANT = re.compile(r"^(need|want|have|got) to\b", re.IGNORECASE)
+# "got nothin' to read on the dunny", "feel like listening to ...": a statement without its "I".
+_NO_SUBJECT_GOT = re.compile(r"^(?:got|gotten)(?= (?:a|an|nothing|no|some|heaps|loads|lots|the|this|these|my|too)\b)"
+                             r"|^(?=feel like\b)", re.IGNORECASE)
+# "I'd sure love to ...", "I sure could use ...": the "sure" of emphasis.
+_SURE = re.compile(r"\b(I'd|I would|we'd|I|we) sure(?= (?:love|like|could|would|need|want|am|do|appreciate)\b)", re.IGNORECASE)
+# "go water the plants", "go iron my shirts": a chore after "go", the chore is the verb.
+_GO_DO_A_CHORE = re.compile(r"^go (?=(?:iron|water|wash|clean|hoover|vacuum|sweep|mop|dust|feed|cook|tidy|fold|paint|mow|rake"
+                            r"|weed|polish|scrub|wipe)\b (?:the|my|our|them|those|these|his|her|all)\b)", re.IGNORECASE)
 # "im knackered, want a nap": a want after a statement, its subject left out as in a text message
 # ("..., need to cut it down", "bored of screens, wanna read for a bit")
 _WANT_AFTER_COMMA = re.compile(r"(?<=, )(want|need|fancy|(?:have|got)(?= to\b)) (?=(?:a|an|some|to)\b)", re.IGNORECASE)
@@ -262,6 +271,7 @@ def strip_polite(text: str) -> str:
     body = _COULD_DO_WITH.sub(r"\1 need", _AND_FANCY.sub(r"\1 would like", body))
     body = _ADDRESS_BETWEEN_COMMAS.sub(",", _WILL_HAVE.sub(r"\1 will need", _PLEASE_BEFORE_COMMA.sub("", body)))
     body = _DEGREE_FIRST.sub(r"it's \1", _NO_SUBJECT_WANT.sub(r"I \1 to", _CAN_WITHOUT_YOU.sub("", body)))
+    body = _GO_DO_A_CHORE.sub("", _SURE.sub(r"\1", _NO_SUBJECT_GOT.sub(lambda m: "I've got" if m.group(0) else "I ", body)))
     body = _WANT_AFTER_COMMA.sub(r"I \1 ", body)
     body = _YOU_BEFORE_VERB.sub(r"\1", _PLACE_THEN_GO.sub(r"go \1", _ME_FOR_I.sub(r"I \1", body)))
     body = _FROM_A_TIME.sub("", _AT_THE_END.sub("finally", body))
