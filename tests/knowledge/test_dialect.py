@@ -40,6 +40,23 @@ FETCH = ["search:{0}", "approach:{0}", "grasp_ready:{0}", "return:user"]
         ("Go to the bomb shelter for me, can or not?", "go to the bomb shelter for me"),
         ("grab the watering can", "grab the watering can"),  # a can that is a thing
         ("Ah ma say she very hungry", "grandma say she very hungry"),
+        # Jamaican Patois: "mi" opening a clause, before what is given, before a noun
+        ("Mi need fi ring mi sister inna Kingston.", "I need to ring my sister in Kingston."),
+        ("Pass mi di remote control, please.", "Pass me the remote control, please."),
+        ("Bring mi mi glasses dem, darlin'.", "Bring me my glasses, darling."),
+        ("Look fi mi house keys, mi cyaan find dem nowhere.", "Look for my house keys, I can't find them nowhere."),
+        ("Go to di spare room, den di bathroom", "go to the spare room, then the bathroom"),
+        ("go to the den", "go to the den"),  # the room
+        ("Fetch mi headscarf, nuh.", "Fetch my headscarf."),
+        ("Nuh go inna mi grandson bedroom", "don't go in my grandson bedroom"),
+        ("Go in di shed an find di torch.", "Go in the shed and find the torch."),
+        ("wait an hour", "wait an hour"),
+        # Australian and Southern American turns
+        ("Reckon you could shoot up to the main bedroom for me.", "could you shoot up to the main bedroom for me."),
+        ("Might could you bring me the heating pad?", "could you bring me the heating pad?"),
+        ("Chuck us the car keys, mate.", "give me the car keys, mate."),
+        ("The game's fixin' to come on", "The game's about to come on"),
+        ("Look for me sunnies on the kitchen bench", "Look for my sunnies on the kitchen bench"),
     ],
 )
 def test_dialect_words_are_respelled_in_standard_english(said: str, standard: str) -> None:
@@ -63,6 +80,11 @@ def parser() -> CommandParser:
         ("Find my mug in the office, can?", ["navigate:office", "search:mug", "approach:mug"]),
         ("Carry the mug go to the kitchen.", ["search:mug", "approach:mug", "grasp_ready:mug", "return:kitchen"]),
         ("go up the stairs to the bedroom", ["navigate:bedroom"]),  # the way there, then the place
+        ("Go inna di kitchen and bring mi di mug.", ["navigate:kitchen"] + [s.format("mug") for s in FETCH]),
+        ("Tek di mug to di office fi mi.", ["search:mug", "approach:mug", "grasp_ready:mug", "return:office"]),
+        ("Have a squiz for my keys, mate.", ["search:key", "approach:key"]),
+        ("Cart the mug out to the office, mate.", ["search:mug", "approach:mug", "grasp_ready:mug", "return:office"]),
+        ("Look for the mug in the office, sugar.", ["navigate:office", "search:mug", "approach:mug"]),
     ],
 )
 def test_commands_in_scots_pidgin_and_singlish(parser: CommandParser, command: str, steps: list[str]) -> None:
@@ -75,6 +97,9 @@ def test_commands_in_scots_pidgin_and_singlish(parser: CommandParser, command: s
         ("Erm... aye... uh.", "EMPTY"),
         ("Gie the living room carpet a wee hoover, it's mingin'.", "UNKNOWN_ACTION"),
         ("Go and find the helper for me.", "OUT_OF_SCOPE"),  # the domestic helper is a person
+        ("Go find the missus for me, she's out the back somewhere.", "OUT_OF_SCOPE"),
+        ("Go water them tomato plants out in the garden.", "UNKNOWN_ACTION"),
+        ("Bring mi di...", "MISSING_TARGET"),
     ],
 )
 def test_dialect_commands_errand_cannot_do_are_refused(parser: CommandParser, command: str, code: str) -> None:
@@ -100,6 +125,11 @@ def real_parser() -> CommandParser:
         # passive obligations, "it" standing for the thing named before
         ("this wooden plank is too long for the rack, it has to be cut shorter", "sawing"),
         ("these papers need to be held together", "stapling"),
+        ("Mi just come in from di rain an mi soaking wet.", "drying"),
+        ("Mi haffi jot down di doctor number before mi forget it.", "writing"),
+        ("Got nothin' to read on the dunny, mate.", "reading"),
+        ("The Cowboys game's fixin' to come on and I don't wanna miss kickoff.", "watching_tv"),
+        ("I just got caught in that rain out by the barn and I'm soaked clean through.", "drying"),
     ],
 )
 def test_needs_said_in_dialect_or_in_the_passive(real_parser: CommandParser, command: str, need: str) -> None:
