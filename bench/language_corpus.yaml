@@ -8849,3 +8849,312 @@ commands:
   - {text: "Eh robot, bring me the...", reject: MISSING_TARGET, split: holdout80}
   - {text: "Go to the, er...", reject: MISSING_TARGET, split: holdout80}
   - {text: "Eh robot ah, you know this morning right, ah ma wake up very early then say her leg pain, then the helper go market already, the toddler also crying non-stop, and I still got to rush to office, so can you go to the kitchen and bring me the kopi I tapau from the coffeeshop just now, then after that go check the service yard lor.", reject: TOO_LONG, split: holdout80}
+# holdout81: written blind, a Jamaican-born grandmother in a Birmingham terraced house with her son, a grandson and a budgie; British-Jamaican English with Patois; 100 commands, 40 of them needs.
+# First look with 6833eb6 (after the rules read from holdout78..80): L1 1/15, L2 0/15, L3 0/15, L4 24/40, rejections 9/15 (34/100); the same with f99d786.
+# Then read.
+  - {text: "Wah gwaan, likkle robot? Go inna di kitchen fi mi, nuh.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout81}
+  - {text: "Go up to di landing, darlin'.", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout81}
+  - {text: "Tek yuhself into di front room, mi soon come.", level: 1, steps: "nav front room", location: "front room", object: null, need: null, split: holdout81}
+  - {text: "Go out to di back garden, then come round to di kitchen.", level: 1, steps: "nav back garden, nav kitchen", location: "back garden", object: null, need: null, split: holdout81}
+  - {text: "Please, go to mi bedroom.", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout81}
+  - {text: "Go to di front door, mi dear.", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout81}
+  - {text: "Go up to di bathroom an then go in di box room.", level: 1, steps: "nav bathroom, nav box room", location: "bathroom", object: null, need: null, split: holdout81}
+  - {text: "Move yuhself to di conservatory, nuh.", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout81}
+  - {text: "Go stand by di dining table fi mi.", level: 1, steps: "nav dining table", location: "dining table", object: null, need: null, split: holdout81}
+  - {text: "Go to di spare room, den di bathroom, den back down to di front room.", level: 1, steps: "nav spare room, nav bathroom, nav front room", location: "spare room", object: null, need: null, split: holdout81}
+  - {text: "Nip out to di shed fi mi, sweetheart.", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout81}
+  - {text: "Go over by di budgie cage an wait deh.", level: 1, steps: "nav budgie cage", location: "budgie cage", object: null, need: null, split: holdout81}
+  - {text: "Go inna di utility room, yuh hear?", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout81}
+  - {text: "Come, go by di settee.", level: 1, steps: "nav settee", location: "settee", object: null, need: null, split: holdout81}
+  - {text: "Kindly go up inna di loft, then come down to di landing.", level: 1, steps: "nav loft, nav landing", location: "loft", object: null, need: null, split: holdout81}
+  - {text: "Go inna di kitchen and bring mi di dutchie.", level: 2, steps: "nav kitchen, bring dutchie", location: "kitchen", object: "dutchie", need: null, split: holdout81}
+  - {text: "Look fi mi reading glasses in di front room, nuh.", level: 2, steps: "nav front room, find reading glasses", location: "front room", object: "reading glasses", need: null, split: holdout81}
+  - {text: "Go to di bathroom and fetch mi hot water bottle, love.", level: 2, steps: "nav bathroom, bring hot water bottle", location: "bathroom", object: "hot water bottle", need: null, split: holdout81}
+  - {text: "Grab di remote off di settee.", level: 2, steps: "nav settee, take remote", location: "settee", object: "remote", need: null, split: holdout81}
+  - {text: "Go in di shed an find di torch.", level: 2, steps: "nav shed, find torch", location: "shed", object: "torch", need: null, split: holdout81}
+  - {text: "Bring mi handbag from di hallway, darlin'.", level: 2, steps: "nav hallway, bring handbag", location: "hallway", object: "handbag", need: null, split: holdout81}
+  - {text: "Go up to mi bedroom and get mi Bible.", level: 2, steps: "nav bedroom, take bible", location: "bedroom", object: "bible", need: null, split: holdout81}
+  - {text: "Pick up di budgie seed from di utility room.", level: 2, steps: "nav utility room, take budgie seed", location: "utility room", object: "budgie seed", need: null, split: holdout81}
+  - {text: "Mi slippers deh inna di front room, go bring dem come.", level: 2, steps: "nav front room, bring slipper", location: "front room", object: "slipper", need: null, split: holdout81}
+  - {text: "Go to di kitchen and find di hard dough bread.", level: 2, steps: "nav kitchen, find hard dough bread", location: "kitchen", object: "hard dough bread", need: null, split: holdout81}
+  - {text: "Find mi purse on di dining table, please.", level: 2, steps: "nav dining table, find purse", location: "dining table", object: "purse", need: null, split: holdout81}
+  - {text: "Go inna di conservatory and bring mi di watering can.", level: 2, steps: "nav conservatory, bring watering can", location: "conservatory", object: "watering can", need: null, split: holdout81}
+  - {text: "Tek di cushion off di armchair fi mi.", level: 2, steps: "nav armchair, take cushion", location: "armchair", object: "cushion", need: null, split: holdout81}
+  - {text: "Go down di cellar an look fi di extension lead.", level: 2, steps: "nav cellar, find extension lead", location: "cellar", object: "extension lead", need: null, split: holdout81}
+  - {text: "Run go inna di spare room an bring mi back mi cardigan, nuh.", level: 2, steps: "nav spare room, bring cardigan", location: "spare room", object: "cardigan", need: null, split: holdout81}
+  - {text: "Bring mi mi glasses dem, darlin'.", level: 3, steps: "bring glasses", location: null, object: "glasses", need: null, split: holdout81}
+  - {text: "Find mi walking stick, nuh.", level: 3, steps: "find walking stick", location: null, object: "walking stick", need: null, split: holdout81}
+  - {text: "Pass mi di remote control, please.", level: 3, steps: "bring remote control", location: null, object: "remote control", need: null, split: holdout81}
+  - {text: "Bring di biscuit tin come.", level: 3, steps: "bring biscuit tin", location: null, object: "biscuit tin", need: null, split: holdout81}
+  - {text: "Look fi mi house keys, mi cyaan find dem nowhere.", level: 3, steps: "find house key", location: null, object: "house key", need: null, split: holdout81}
+  - {text: "Tek up di newspaper.", level: 3, steps: "take newspaper", location: null, object: "newspaper", need: null, split: holdout81}
+  - {text: "Carry dis mug to di kitchen fi mi.", level: 3, steps: "bring mug > kitchen", location: null, object: "mug", need: null, split: holdout81}
+  - {text: "Gimme mi shawl, please.", level: 3, steps: "bring shawl", location: null, object: "shawl", need: null, split: holdout81}
+  - {text: "Locate mi pension book.", level: 3, steps: "find pension book", location: null, object: "pension book", need: null, split: holdout81}
+  - {text: "Pick up di pickney football.", level: 3, steps: "take football", location: null, object: "football", need: null, split: holdout81}
+  - {text: "Tek mi umbrella to di front door.", level: 3, steps: "bring umbrella > front door", location: null, object: "umbrella", need: null, split: holdout81}
+  - {text: "Fetch mi headscarf, nuh.", level: 3, steps: "bring headscarf", location: null, object: "headscarf", need: null, split: holdout81}
+  - {text: "Grab mi phone charger.", level: 3, steps: "take phone charger", location: null, object: "phone charger", need: null, split: holdout81}
+  - {text: "Bring mi mi cocoa butter, sweetheart.", level: 3, steps: "bring cocoa butter", location: null, object: "cocoa butter", need: null, split: holdout81}
+  - {text: "Find di TV guide, mi cyaan remember where mi put it.", level: 3, steps: "find tv guide", location: null, object: "tv guide", need: null, split: holdout81}
+  - {text: "Lawd, mi mout dry like desert, mi need something fi wet mi throat.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout81}
+  - {text: "Mi parched, yuh see, it hot today.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout81}
+  - {text: "Mi belly a grumble, mi nuh eat nutten since morning.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout81}
+  - {text: "Mi feel peckish, an tea time cyaan come quick enough.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout81}
+  - {text: "Mi need fi cut dis likkle piece of string off di parcel.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout81}
+  - {text: "Mi haffi jot down di doctor number before mi forget it.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout81}
+  - {text: "Mi feel like reading a likkle something dis afternoon.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout81}
+  - {text: "Di print pon dis letter too small fi mi old eyes fi read.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout81}
+  - {text: "Di pickney dem knock over di Ribena all over di kitchen floor!", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout81}
+  - {text: "Mi hands dem sticky sticky from di mango.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout81}
+  - {text: "Mi just finish season di chicken an mi hands dem mucky.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout81}
+  - {text: "Mi mout taste funny, mi need fi brush mi teeth.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout81}
+  - {text: "Mi just come in from di rain an mi soaking wet.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout81}
+  - {text: "Di grandson a bawl seh him bored, him want fi play someting.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout81}
+  - {text: "Mi feel like a likkle reggae fi lift mi spirit.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout81}
+  - {text: "It too quiet inna di house, mi want hear some Bob Marley tunes.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout81}
+  - {text: "Di lights gone, power cut again, mi cyaan see a ting.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout81}
+  - {text: "It dark dark inna di front room, mi cyaan see weh mi a go.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout81}
+  - {text: "Mi cold to mi bones, dis English weather nuh easy.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout81}
+  - {text: "Lawd, it chilly tonight, mi foot dem a freeze.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout81}
+  - {text: "Di screw pon di cupboard door come loose, it need tightening.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout81}
+  - {text: "Mi want fi knock a nail inna di wall fi hang mi picture.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout81}
+  - {text: "Mi want fi know how wide di window is fi di new curtains.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout81}
+  - {text: "Mi need fi ring mi sister inna Kingston.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout81}
+  - {text: "Mi need fi send an email to mi cousin in Toronto.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout81}
+  - {text: "Mi programme soon start, mi want fi watch mi soaps.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout81}
+  - {text: "Mi have mi pumpkin soup here but nutten fi eat it wid.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout81}
+  - {text: "Mi tired tired, mi eye dem a close.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout81}
+  - {text: "Mi could do wid a likkle nap after dinner.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout81}
+  - {text: "Mi fancy a nice cuppa tea, yuh know.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout81}
+  - {text: "Mi want fi cook some rice an peas fi Sunday dinner.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout81}
+  - {text: "Morning time now, an mi ready fi mi breakfast.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout81}
+  - {text: "Mi haffi get up early early tomorrow fi catch di coach to London, mi cyaan oversleep.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout81}
+  - {text: "Mi church sistren dem soon come, mi need fi serve dem some drinks an likkle snacks.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout81}
+  - {text: "Mi have all dese shopping fi carry an mi two hand cyaan manage.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout81}
+  - {text: "Dis plank too long fi di shelf, mi need fi saw off a piece.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout81}
+  - {text: "Mi son seh him need fi drill a hole inna di wall.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout81}
+  - {text: "Mi want fi staple dese pages from di pension office together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout81}
+  - {text: "Di handle break off mi favourite cup, mi want fi glue it back.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout81}
+  - {text: "Di pickney want fi draw an colour in a picture.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout81}
+  - {text: "", reject: EMPTY, split: holdout81}
+  - {text: "erm... um...", reject: EMPTY, split: holdout81}
+  - {text: "Bangarang flim flam wibbly budgie tumpa.", reject: NONSENSE, split: holdout81}
+  - {text: "Pickney mango cloud sideways Tuesday dumpling.", reject: NONSENSE, split: holdout81}
+  - {text: "Iron mi son shirt fi church, please.", reject: UNKNOWN_ACTION, split: holdout81}
+  - {text: "Wash up di dishes dem fi mi, nuh.", reject: UNKNOWN_ACTION, split: holdout81}
+  - {text: "Weh di remote deh?", reject: QUESTION, split: holdout81}
+  - {text: "Di kettle boil yet?", reject: QUESTION, split: holdout81}
+  - {text: "Nuh go inna mi grandson bedroom, him seh it private.", reject: NEGATION, split: holdout81}
+  - {text: "Don't touch di budgie cage, yuh hear?", reject: NEGATION, split: holdout81}
+  - {text: "Go find mi grandson an tell him fi come fi him dinner.", reject: OUT_OF_SCOPE, split: holdout81}
+  - {text: "Put di dutchie pon di cooker fi mi.", reject: OUT_OF_SCOPE, split: holdout81}
+  - {text: "Bring mi di...", reject: MISSING_TARGET, split: holdout81}
+  - {text: "Go inna di...", reject: MISSING_TARGET, split: holdout81}
+  - {text: "Well now, mi dear, mi did a tell mi son dis morning seh di front room need a likkle tidy before di church sistren dem come round Sunday, an di budgie a chirp chirp all day, an mi grandson lef him school bag inna di hallway again, so when yuh have a minute, go upstairs an bring mi di blue cardigan weh mi did leave pon di bed last night, yuh hear?", reject: TOO_LONG, split: holdout81}
+# holdout82: written blind, an electrician in suburban Perth with his partner, two young kids and a kelpie; broad Australian English; 100 commands, 40 of them needs.
+# First look with 6833eb6 (after the rules read from holdout78..80): L1 14/15, L2 12/15, L3 8/15, L4 33/40, rejections 13/15 (80/100); the same with f99d786.
+# Then read.
+  - {text: "Righto mate, head out to the shed for us.", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout82}
+  - {text: "Nip down to the laundry would ya.", level: 1, steps: "nav laundry", location: "laundry", object: null, need: null, split: holdout82}
+  - {text: "Pop into the rumpus room and then out onto the patio.", level: 1, steps: "nav rumpus room, nav patio", location: "rumpus room", object: null, need: null, split: holdout82}
+  - {text: "Oi, duck out to the carport real quick.", level: 1, steps: "nav carport", location: "carport", object: null, need: null, split: holdout82}
+  - {text: "Go on, off to the kitchen with ya.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout82}
+  - {text: "Can you head to the front verandah, then the hallway, then back to the lounge.", level: 1, steps: "nav front verandah, nav hallway, nav lounge", location: "front verandah", object: null, need: null, split: holdout82}
+  - {text: "Mosey on over to the workbench, mate.", level: 1, steps: "nav workbench", location: "workbench", object: null, need: null, split: holdout82}
+  - {text: "Reckon you could shoot up to the main bedroom for me.", level: 1, steps: "nav main bedroom", location: "main bedroom", object: null, need: null, split: holdout82}
+  - {text: "Get yourself out to the backyard, cheers.", level: 1, steps: "nav backyard", location: "backyard", object: null, need: null, split: holdout82}
+  - {text: "Whip into the ensuite for a sec, mate.", level: 1, steps: "nav ensuite", location: "ensuite", object: null, need: null, split: holdout82}
+  - {text: "Swing by the pantry first and then the dining room, ta.", level: 1, steps: "nav pantry, nav dining room", location: "pantry", object: null, need: null, split: holdout82}
+  - {text: "Scoot over to the couch, there's a good fella.", level: 1, steps: "nav couch", location: "couch", object: null, need: null, split: holdout82}
+  - {text: "Make your way to the front door, would ya.", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout82}
+  - {text: "Can ya wander down to the study and then the dunny, mate.", level: 1, steps: "nav study, nav dunny", location: "study", object: null, need: null, split: holdout82}
+  - {text: "Bugger off out to the granny flat for a bit, mate.", level: 1, steps: "nav granny flat", location: "granny flat", object: null, need: null, split: holdout82}
+  - {text: "Go out to the shed and grab us the cordless drill.", level: 2, steps: "nav shed, bring cordless drill", location: "shed", object: "cordless drill", need: null, split: holdout82}
+  - {text: "Have a look in the laundry for the peg basket, would ya.", level: 2, steps: "nav laundry, find peg basket", location: "laundry", object: "peg basket", need: null, split: holdout82}
+  - {text: "Duck into the kitchen and fetch me a stubby holder.", level: 2, steps: "nav kitchen, bring stubby holder", location: "kitchen", object: "stubby holder", need: null, split: holdout82}
+  - {text: "Nip out to the patio and pick up the kids' water bottles.", level: 2, steps: "nav patio, take water bottle", location: "patio", object: "water bottle", need: null, split: holdout82}
+  - {text: "Can you suss out where the remote's got to in the lounge.", level: 2, steps: "nav lounge, find remote", location: "lounge", object: "remote", need: null, split: holdout82}
+  - {text: "Grab the esky off the back of the ute and bring it here, mate.", level: 2, steps: "nav ute, bring esky", location: "ute", object: "esky", need: null, split: holdout82}
+  - {text: "Head to the rumpus room and find the Lego box.", level: 2, steps: "nav rumpus room, find lego box", location: "rumpus room", object: "lego box", need: null, split: holdout82}
+  - {text: "Go get the dog lead from the laundry, she's busting for a walk.", level: 2, steps: "nav laundry, take dog lead", location: "laundry", object: "dog lead", need: null, split: holdout82}
+  - {text: "Look for me sunnies on the kitchen bench, mate.", level: 2, steps: "nav kitchen bench, find sunnies", location: "kitchen bench", object: "sunnies", need: null, split: holdout82}
+  - {text: "Bring the tape measure in from the garage, cheers.", level: 2, steps: "nav garage, bring tape measure", location: "garage", object: "tape measure", need: null, split: holdout82}
+  - {text: "Wander into the pantry and grab us the Vegemite.", level: 2, steps: "nav pantry, bring vegemite", location: "pantry", object: "vegemite", need: null, split: holdout82}
+  - {text: "Check the main bedroom for my phone charger, mate.", level: 2, steps: "nav main bedroom, find phone charger", location: "main bedroom", object: "phone charger", need: null, split: holdout82}
+  - {text: "Go to the fridge and bring us back a stubby.", level: 2, steps: "nav fridge, bring stubby", location: "fridge", object: "stubby", need: null, split: holdout82}
+  - {text: "Shoot over to the workbench and pick up the multimeter.", level: 2, steps: "nav workbench, take multimeter", location: "workbench", object: "multimeter", need: null, split: holdout82}
+  - {text: "Out in the shed somewhere there's me fishing rod, find it for us would ya.", level: 2, steps: "nav shed, find fishing rod", location: "shed", object: "fishing rod", need: null, split: holdout82}
+  - {text: "Chuck us the car keys, mate.", level: 3, steps: "bring car key", location: null, object: "car key", need: null, split: holdout82}
+  - {text: "Can you find the dog's frisbee?", level: 3, steps: "find frisbee", location: null, object: "frisbee", need: null, split: holdout82}
+  - {text: "Grab my hi-vis vest.", level: 3, steps: "take hi-vis vest", location: null, object: "hi-vis vest", need: null, split: holdout82}
+  - {text: "Bring us me sunnies, would ya.", level: 3, steps: "bring sunnies", location: null, object: "sunnies", need: null, split: holdout82}
+  - {text: "Reckon you could track down the TV remote?", level: 3, steps: "find tv remote", location: null, object: "tv remote", need: null, split: holdout82}
+  - {text: "Fetch the nappy bag, quick smart.", level: 3, steps: "bring nappy bag", location: null, object: "nappy bag", need: null, split: holdout82}
+  - {text: "Take this plate to the kitchen, ta.", level: 3, steps: "bring plate > kitchen", location: null, object: "plate", need: null, split: holdout82}
+  - {text: "Give us the pliers, mate.", level: 3, steps: "bring pliers", location: null, object: "pliers", need: null, split: holdout82}
+  - {text: "Pick up the little one's dummy off the floor.", level: 3, steps: "take dummy", location: null, object: "dummy", need: null, split: holdout82}
+  - {text: "Locate me phone, I've gone and lost it again.", level: 3, steps: "find phone", location: null, object: "phone", need: null, split: holdout82}
+  - {text: "Cart the washing basket out to the clothesline, mate.", level: 3, steps: "bring washing basket > clothesline", location: null, object: "washing basket", need: null, split: holdout82}
+  - {text: "Can ya get me the wire strippers.", level: 3, steps: "bring wire strippers", location: null, object: "wire strippers", need: null, split: holdout82}
+  - {text: "Have a squiz for my wallet, mate.", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout82}
+  - {text: "Grab the footy, would ya.", level: 3, steps: "take footy", location: null, object: "footy", need: null, split: holdout82}
+  - {text: "Bring us the sunscreen, mate, the kids are heading outside.", level: 3, steps: "bring sunscreen", location: null, object: "sunscreen", need: null, split: holdout82}
+  - {text: "Strewth, I'm parched, been up in the roof all arvo.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout82}
+  - {text: "I'm dry as a dead dingo's donger, mate.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout82}
+  - {text: "I'm starvin', haven't had a feed all day.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout82}
+  - {text: "The kids are whinging they're hungry and dinner's ages off.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout82}
+  - {text: "Gotta snip these cable ties off the new trampoline box.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout82}
+  - {text: "I've gotta sign the young fella's school permission slip before the bus comes.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout82}
+  - {text: "Reckon I'll have a bit of a read on the patio this arvo.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout82}
+  - {text: "Got nothin' to read on the dunny, mate.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout82}
+  - {text: "Bugger, the little fella's knocked his juice all over the rumpus room floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout82}
+  - {text: "Me hands are filthy, been pulling cable through the ceiling all day.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout82}
+  - {text: "The kids' hands are all sticky from them icy poles.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout82}
+  - {text: "Kids gotta do their teeth before bed, mate.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout82}
+  - {text: "Just got drenched running in from the ute, I'm dripping wet.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout82}
+  - {text: "The kids are bored out of their brains, they need something to muck around with.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout82}
+  - {text: "Be good to have a few tunes going while I fire up the barbie.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout82}
+  - {text: "Feel like listening to a bit of Cold Chisel, mate.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout82}
+  - {text: "Power's gone out again, can't see a bloody thing.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout82}
+  - {text: "It's pitch black out in the shed, can't see what I'm doing.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout82}
+  - {text: "Struth it's freezing this morning, I'm cold as.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout82}
+  - {text: "The young one's shivering out on the patio, it's nippy out there.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout82}
+  - {text: "The hinge screw on the laundry cupboard's come loose, needs a tighten.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout82}
+  - {text: "Got a nail sticking out the back fence that needs knocking in.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout82}
+  - {text: "Need to work out how wide the gap is for the new fridge.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout82}
+  - {text: "I gotta ring me mum back, she's been trying to get hold of me all arvo.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout82}
+  - {text: "Gotta send a quote off to a client by email tonight.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout82}
+  - {text: "Footy's on in five minutes, wanna watch the Eagles, mate.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout82}
+  - {text: "The missus made pumpkin soup but I've got nothin' to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout82}
+  - {text: "I'm buggered, reckon I'll have a kip.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout82}
+  - {text: "Been up since four, I'm absolutely knackered and ready for bed.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout82}
+  - {text: "I'd kill for a cuppa right about now.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout82}
+  - {text: "Reckon I'll bake a batch of Anzac bikkies with the kids.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout82}
+  - {text: "It's brekkie time and the kids are up and about.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout82}
+  - {text: "Got an early start on site tomorrow, gotta be up at half four.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout82}
+  - {text: "The in-laws are rocking up any minute and I gotta hand round some drinks and nibbles.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout82}
+  - {text: "I've got heaps of gear to lug in from the ute, too much for me two hands.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout82}
+  - {text: "This plank's about a foot too long for the garden bed, gotta saw a bit off.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout82}
+  - {text: "Need to drill a couple of holes in the brickwork for the new power point.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout82}
+  - {text: "Got a pile of invoices here that need stapling together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout82}
+  - {text: "Gotta seal up this box to send back to Bunnings.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout82}
+  - {text: "The little one wants to colour in a picture of a kelpie.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout82}
+  - {text: "", reject: EMPTY, split: holdout82}
+  - {text: "um... er...", reject: EMPTY, split: holdout82}
+  - {text: "flamin' galah wobbly sprocket tumbleweed", reject: NONSENSE, split: holdout82}
+  - {text: "bonza dingo vroom vroom pavlova ding", reject: NONSENSE, split: holdout82}
+  - {text: "Mow the front lawn for us, mate.", reject: UNKNOWN_ACTION, split: holdout82}
+  - {text: "Give the ute a wash this arvo, would ya.", reject: UNKNOWN_ACTION, split: holdout82}
+  - {text: "What time's the footy on tonight?", reject: QUESTION, split: holdout82}
+  - {text: "Is the back gate locked?", reject: QUESTION, split: holdout82}
+  - {text: "Don't go in the baby's room, she's asleep.", reject: NEGATION, split: holdout82}
+  - {text: "Don't touch me tools in the shed, mate.", reject: NEGATION, split: holdout82}
+  - {text: "Go find the missus for me, she's out the back somewhere.", reject: OUT_OF_SCOPE, split: holdout82}
+  - {text: "Put the tomato sauce back on the top shelf of the fridge.", reject: OUT_OF_SCOPE, split: holdout82}
+  - {text: "Oi, fetch us the...", reject: MISSING_TARGET, split: holdout82}
+  - {text: "Head out to the, um.", reject: MISSING_TARGET, split: holdout82}
+  - {text: "Right mate so what I need you to do is head out to the shed, and you know the shelf up the back near where the old fridge used to be before we moved it into the garage, well there's a blue tub up there with all me fishing gear and somewhere in there I reckon there's a reel, grab that and bring it in, but mind the kelpie 'cause she'll be under your feet the whole time, cheers.", reject: TOO_LONG, split: holdout82}
+# holdout83: written blind, a Texas ranch wife outside Abilene with her husband, three kids, her father-in-law and two dogs; Southern American English; 100 commands, 40 of them needs.
+# First look with 6833eb6 (after the rules read from holdout78..80): L1 10/15, L2 14/15, L3 14/15, L4 35/40, rejections 14/15 (87/100); with f99d786 L1 9/15, L4 34/40 (85/100).
+# Then read.
+  - {text: "Honey, head on over to the kitchen for me.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout83}
+  - {text: "Go on out to the barn.", level: 1, steps: "nav barn", location: "barn", object: null, need: null, split: holdout83}
+  - {text: "Scoot on into the den, would ya?", level: 1, steps: "nav den", location: "den", object: null, need: null, split: holdout83}
+  - {text: "Run out to the tack room real quick.", level: 1, steps: "nav tack room", location: "tack room", object: null, need: null, split: holdout83}
+  - {text: "Go to the mudroom and then on out to the porch.", level: 1, steps: "nav mudroom, nav porch", location: "mudroom", object: null, need: null, split: holdout83}
+  - {text: "Mosey on out to the back porch, sugar.", level: 1, steps: "nav back porch", location: "back porch", object: null, need: null, split: holdout83}
+  - {text: "I need you in the laundry room, go on now.", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout83}
+  - {text: "Swing by the pantry, then the garage, and then on out to the carport.", level: 1, steps: "nav pantry, nav garage, nav carport", location: "pantry", object: null, need: null, split: holdout83}
+  - {text: "Get on into the guest room, hon.", level: 1, steps: "nav guest room", location: "guest room", object: null, need: null, split: holdout83}
+  - {text: "Reckon you could go on over yonder to the workshop?", level: 1, steps: "nav workshop", location: "workshop", object: null, need: null, split: holdout83}
+  - {text: "I'm fixin' to need you in the master bedroom, so head on up there.", level: 1, steps: "nav master bedroom", location: "master bedroom", object: null, need: null, split: holdout83}
+  - {text: "Go by the dining room first and then out to the front porch.", level: 1, steps: "nav dining room, nav front porch", location: "dining room", object: null, need: null, split: holdout83}
+  - {text: "Hop on over to the sunroom for me, darlin'.", level: 1, steps: "nav sunroom", location: "sunroom", object: null, need: null, split: holdout83}
+  - {text: "Get yourself out to the chicken coop, go on.", level: 1, steps: "nav chicken coop", location: "chicken coop", object: null, need: null, split: holdout83}
+  - {text: "Would you mind runnin' to the utility room and then the garage for me?", level: 1, steps: "nav utility room, nav garage", location: "utility room", object: null, need: null, split: holdout83}
+  - {text: "Go out to the tack room and fetch me that curry comb.", level: 2, steps: "nav tack room, bring curry comb", location: "tack room", object: "curry comb", need: null, split: holdout83}
+  - {text: "Run to the kitchen and grab the big cast iron skillet.", level: 2, steps: "nav kitchen, take cast iron skillet", location: "kitchen", object: "cast iron skillet", need: null, split: holdout83}
+  - {text: "Look in the den for the TV remote, I can't find it nowhere.", level: 2, steps: "nav den, find tv remote", location: "den", object: "tv remote", need: null, split: holdout83}
+  - {text: "Go on out to the barn and bring me the baling twine.", level: 2, steps: "nav barn, bring baling twine", location: "barn", object: "baling twine", need: null, split: holdout83}
+  - {text: "Find my work gloves in the mudroom, would you?", level: 2, steps: "nav mudroom, find work glove", location: "mudroom", object: "work glove", need: null, split: holdout83}
+  - {text: "Hon, get my truck keys off the kitchen counter.", level: 2, steps: "nav kitchen counter, take truck key", location: "kitchen counter", object: "truck key", need: null, split: holdout83}
+  - {text: "Bring me the fly swatter from the back porch, there's a wasp in here.", level: 2, steps: "nav back porch, bring fly swatter", location: "back porch", object: "fly swatter", need: null, split: holdout83}
+  - {text: "Mosey on over to the pantry and find the pecans.", level: 2, steps: "nav pantry, find pecan", location: "pantry", object: "pecan", need: null, split: holdout83}
+  - {text: "Go up to the master bedroom and fetch my reading glasses.", level: 2, steps: "nav master bedroom, bring reading glasses", location: "master bedroom", object: "reading glasses", need: null, split: holdout83}
+  - {text: "Go to the garage and grab the jumper cables, the truck's dead again.", level: 2, steps: "nav garage, take jumper cable", location: "garage", object: "jumper cable", need: null, split: holdout83}
+  - {text: "Look for the dog leash in the laundry room, sugar.", level: 2, steps: "nav laundry room, find dog leash", location: "laundry room", object: "dog leash", need: null, split: holdout83}
+  - {text: "Go to the porch and bring the cooler on in to the kitchen.", level: 2, steps: "nav porch, bring cooler > kitchen", location: "porch", object: "cooler", need: null, split: holdout83}
+  - {text: "Fetch me a coke out of the garage fridge, would ya?", level: 2, steps: "nav garage fridge, bring coke", location: "garage fridge", object: "coke", need: null, split: holdout83}
+  - {text: "Head to the sunroom and find my knitting basket.", level: 2, steps: "nav sunroom, find knitting basket", location: "sunroom", object: "knitting basket", need: null, split: holdout83}
+  - {text: "Get on out to the chicken coop and bring me the egg basket.", level: 2, steps: "nav chicken coop, bring egg basket", location: "chicken coop", object: "egg basket", need: null, split: holdout83}
+  - {text: "Fetch me my boots, hon.", level: 3, steps: "bring boot", location: null, object: "boot", need: null, split: holdout83}
+  - {text: "Hand me the sweet tea pitcher.", level: 3, steps: "bring sweet tea pitcher", location: null, object: "sweet tea pitcher", need: null, split: holdout83}
+  - {text: "Find Bubba's leash, he's fixin' to go for a walk.", level: 3, steps: "find leash", location: null, object: "leash", need: null, split: holdout83}
+  - {text: "Grab the cowboy hat.", level: 3, steps: "take cowboy hat", location: null, object: "cowboy hat", need: null, split: holdout83}
+  - {text: "Take the laundry basket on back to the laundry room.", level: 3, steps: "bring laundry basket > laundry room", location: null, object: "laundry basket", need: null, split: holdout83}
+  - {text: "Locate my cell phone, I done lost it again.", level: 3, steps: "find cell phone", location: null, object: "cell phone", need: null, split: holdout83}
+  - {text: "Might could you bring me the heating pad?", level: 3, steps: "bring heating pad", location: null, object: "heating pad", need: null, split: holdout83}
+  - {text: "Get me a coke, darlin'.", level: 3, steps: "bring coke", location: null, object: "coke", need: null, split: holdout83}
+  - {text: "Go find the TV remote for me.", level: 3, steps: "find tv remote", location: null, object: "tv remote", need: null, split: holdout83}
+  - {text: "Fetch my purse, please ma'am.", level: 3, steps: "bring purse", location: null, object: "purse", need: null, split: holdout83}
+  - {text: "Carry the ice chest out to the porch.", level: 3, steps: "bring ice chest > porch", location: null, object: "ice chest", need: null, split: holdout83}
+  - {text: "Grab the broom, would ya.", level: 3, steps: "take broom", location: null, object: "broom", need: null, split: holdout83}
+  - {text: "Look for my car keys, I'm runnin' late.", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout83}
+  - {text: "Give me the bug spray, them mosquitoes are eatin' me alive.", level: 3, steps: "bring bug spray", location: null, object: "bug spray", need: null, split: holdout83}
+  - {text: "Carry the mail over to the kitchen table.", level: 3, steps: "bring mail > kitchen table", location: null, object: "mail", need: null, split: holdout83}
+  - {text: "Lord have mercy, I'm parched, it's hotter'n blue blazes out there.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout83}
+  - {text: "Whew, I could drink a whole stock tank dry after haulin' that hay.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout83}
+  - {text: "My stomach's growlin' somethin' fierce.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout83}
+  - {text: "I'm hungry enough to eat a horse, saddle and all.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout83}
+  - {text: "I gotta cut this here baling twine off the bale and I ain't got nothin' to do it with.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout83}
+  - {text: "The vet's fixin' to call back with a number and I need to jot it down.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout83}
+  - {text: "I'd like to sit out on the porch and read a spell before supper.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout83}
+  - {text: "Paw-Paw's wantin' somethin' to read while he sits in his recliner.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout83}
+  - {text: "Oh shoot, the baby just tumped her juice over all across the kitchen floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout83}
+  - {text: "My hands are just filthy from workin' on that tractor all mornin'.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout83}
+  - {text: "The kids' hands are sticky as all get out from them popsicles.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout83}
+  - {text: "I need to brush my teeth before we head off to church.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout83}
+  - {text: "I just got caught in that rain out by the barn and I'm soaked clean through.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout83}
+  - {text: "The young'uns are bored stiff and whinin' they ain't got nothin' to play with.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout83}
+  - {text: "I sure would love to hear a little George Strait while I fold laundry.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout83}
+  - {text: "It's awful quiet in this house, I need me some music to work by.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout83}
+  - {text: "The power done went out again and I can't see my hand in front of my face.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout83}
+  - {text: "It's dark as pitch out in the barn, I can't see a blessed thing.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout83}
+  - {text: "Brr, that norther blew in and I'm plumb freezin' in the den.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout83}
+  - {text: "Paw-Paw says he's chilled to the bone sittin' out on the porch.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout83}
+  - {text: "There's a loose screw in the cabinet door hinge and it's fixin' to fall plumb off.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout83}
+  - {text: "There's a nail stickin' up out of the porch boards that needs knockin' back in.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout83}
+  - {text: "I need to know how wide this window is before I order them curtains.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout83}
+  - {text: "I gotta call the feed store before they close up for the day.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout83}
+  - {text: "I have to send an email to the school about Tanner's grades tonight.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout83}
+  - {text: "The Cowboys game's fixin' to come on and I don't wanna miss kickoff.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout83}
+  - {text: "I got a big ol' bowl of chicken soup right here and nothin' to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout83}
+  - {text: "I'm plumb tuckered out, I need to go lie down a spell.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout83}
+  - {text: "I'm so tired I could sleep standin' up like a horse.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout83}
+  - {text: "I'd sure love to brew up a fresh pitcher of sweet tea.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout83}
+  - {text: "I wanna bake a pecan pie for the church potluck Sunday.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout83}
+  - {text: "I'm fixin' to eat my breakfast before I go feed the cattle.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout83}
+  - {text: "I gotta be up at four in the mornin' to feed cattle and I'm scared I'll oversleep.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout83}
+  - {text: "The neighbors are comin' over directly and I need to serve 'em some cokes and chips.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout83}
+  - {text: "I got a whole mess of groceries to haul in from the truck.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout83}
+  - {text: "This two-by-four's too long to fit, it needs sawin' down some.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout83}
+  - {text: "I need to drill a hole in this fence post for the gate latch.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout83}
+  - {text: "I got a stack of these permission slips that need stapling together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout83}
+  - {text: "This box needs sealin' up before I mail it off to my sister in Lubbock.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout83}
+  - {text: "Our youngest wants to color a picture for her Mamaw.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout83}
+  - {text: "", reject: EMPTY, split: holdout83}
+  - {text: "um, uh...", reject: EMPTY, split: holdout83}
+  - {text: "biscuit tractor yonder gravy boot flapjack", reject: NONSENSE, split: holdout83}
+  - {text: "hootenanny wobble dee jiggy fiddle sprocket", reject: NONSENSE, split: holdout83}
+  - {text: "Iron Travis's church shirt for me, would ya?", reject: UNKNOWN_ACTION, split: holdout83}
+  - {text: "Go water them tomato plants out in the garden.", reject: UNKNOWN_ACTION, split: holdout83}
+  - {text: "Is the oven still on?", reject: QUESTION, split: holdout83}
+  - {text: "What time does the feed store close today?", reject: QUESTION, split: holdout83}
+  - {text: "Don't you go in the barn, the dogs'll get after you.", reject: NEGATION, split: holdout83}
+  - {text: "Don't go messin' with Paw-Paw's tackle box.", reject: NEGATION, split: holdout83}
+  - {text: "Set that casserole dish on the counter, sugar.", reject: OUT_OF_SCOPE, split: holdout83}
+  - {text: "Go find my husband out in the barn and fetch him in for supper.", reject: OUT_OF_SCOPE, split: holdout83}
+  - {text: "Bring me the...", reject: MISSING_TARGET, split: holdout83}
+  - {text: "Go on over to the", reject: MISSING_TARGET, split: holdout83}
+  - {text: "Well now, I tell you what, I was out yonder in the barn all mornin' with that feller from the co-op and the dogs was runnin' around like crazy and Paw-Paw kept hollerin' from the porch about his dang hearin' aids, so when you get a minute, after all that mess, if it ain't too much trouble, go on and fetch me my good work gloves from the tack room, bless your heart.", reject: TOO_LONG, split: holdout83}
