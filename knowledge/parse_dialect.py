@@ -34,7 +34,7 @@ _WORDS = {
     # ontology's situations and labels ground them
     "drookit": "soaked", "thrapple": "throat", "mingin": "filthy", "minging": "filthy",
     "boggin": "filthy", "bogging": "filthy",
-    "clatty": "dirty", "scunnered": "fed up", "peely-wally": "pale",
+    "clatty": "dirty", "gnashers": "teeth", "scunnered": "fed up", "peely-wally": "pale",
     # the Scots negatives: "dinnae", "cannae", "didnae" ... are "don't", "can't", "didn't"
     **{f"{stem}nae": f"{standard}n't" for stem, standard in (
         ("din", "do"), ("dun", "do"), ("can", "ca"), ("did", "did"), ("wouldn", "would"), ("would", "would"),

@@ -4,7 +4,9 @@ The situation sentences place a clause by its whole meaning, and a clause that n
 novel or a plank leans, too, on everything else it says: "I've got a cold and fancy something hot
 and brothy" is nearest keeping warm, "I'm curled up on the sofa with a good novel" sleeping, "this
 plank is too long for my shelf, need to cut it down" cutting. The thing named settles it: soup is
-eaten with a spoon, a novel is read, wood is cut with a saw. Each rule moves only the needs listed
+eaten with a spoon, a novel is read, wood is cut with a saw, a collage is glued, bad breath is
+brushed away. Over the corpus each of these words goes with the need it names here in every need
+command but a few the rule does not move (a breath seen in the cold is warmth). Each rule moves only the needs listed
 with it, so "I want to cook a soup" stays cooking and "I need to write the next chapter" writing.
 """
 
@@ -30,6 +32,22 @@ _RULES = (
                frozenset({"sleeping", "waking_up", "writing", "thirst", "carrying", "keeping_warm"}), "reading",
                unless=re.compile(r"\b(?:writ(?:e|es|ing|ten)|wrote|jot|note|draft|scribble|sign|type|edit)\b",
                                  re.IGNORECASE)),
+    _ThingRule(re.compile(r"(?<!since )(?<!after )(?<!until )(?<!till )\b(?:breakfast|brekkie|cornflakes|cereal|porridge|muesli|granola|first meal of the day)\b",
+                          re.IGNORECASE),
+               frozenset({"hunger", "eating_soup", "waking_up", "cooking"}), "eating_breakfast"),
+    # a collage is stuck, a torn page taped: "the cut-out flowers won't stay put", "... ripped down the middle"
+    _ThingRule(re.compile(r"\b(?:collages?|paste[ds]?|pasting|glue[ds]?|ripped|torn|tore)\b", re.IGNORECASE),
+               frozenset({"writing", "reading", "calling", "fixing", "drawing"}), "sticking"),
+    _ThingRule(re.compile(r"\bbreath\b", re.IGNORECASE),
+               frozenset({"serving", "cooking", "hunger", "washing_hands"}), "brushing_teeth"),
+    # "I've only got two hands", "can't manage it all in my arms": too much to carry
+    _ThingRule(re.compile(r"\b(?:in my arms|only (?:got|have) two hands)\b", re.IGNORECASE),
+               frozenset({"washing_hands"}), "carrying"),
+    # a programme about to start, whatever else the want says ("... and I don't want to miss the first over")
+    _ThingRule(re.compile(r"\b(?:game|match|final|snooker|cricket|football|rugby|derby|race|show|episode|film|movie|news"
+                          r"|programme|series|soap|quiz|documentary|darts|tennis|golf|boxing)\b.{0,40}\b(?:start|starts"
+                          r"|starting|kicks? off|about to|comes? on|is on|'s on)\b", re.IGNORECASE),
+               frozenset({"reading", "playing"}), "watching_tv"),
     _ThingRule(re.compile(r"\b(?:planks?|timber|lumber|beams?|logs?|branch(?:es)?|boughs?|2x4s?|battens?|dowels?"
                           r"|floorboards?|joists?|rafters?|stakes?|fence posts?|plywood|mdf|wood|wooden"
                           r"|(?<!chopping )(?<!cutting )(?<!notice )(?<!bread )(?<!ironing )(?<!dart )boards?(?! games?))\b",

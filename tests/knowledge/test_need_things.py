@@ -22,6 +22,14 @@ from knowledge.parser import CommandParser
         ("this plank is too long for my shelf, need to cut it down", "cutting", "sawing"),
         ("the chopping board is covered in string I need to cut", "cutting", "cutting"),
         ("I want to cut out the pieces of the board game", "cutting", "cutting"),
+        ("the kids are at the table waiting for their cornflakes", "eating_soup", "eating_breakfast"),
+        ("they haven't eaten a thing since breakfast", "hunger", "hunger"),  # a time, not the meal
+        ("my son's school collage needs all these cut-outs pasted onto the card", "reading", "sticking"),
+        ("my daughter's making a collage and needs shapes cut out", "cutting", "cutting"),
+        ("my breath reeks of garlic and the guests are arriving", "serving", "brushing_teeth"),
+        ("it's so cold I can see my breath", "keeping_warm", "keeping_warm"),
+        ("I'm doing the big shop and I've only got two hands", "washing_hands", "carrying"),
+        ("The cricket's about to start and I don't want to miss the first over", "reading", "watching_tv"),
     ],
 )
 def test_a_named_thing_moves_only_the_needs_it_settles(text: str, read_as: str, need: str) -> None:
