@@ -16,7 +16,7 @@ rooms:
   kitchen: {labels: [kitchen, kitchenette, cooking area]}
   office: {labels: [office, study, home office, study room, workroom]}
   bedroom: {labels: [bedroom, bed room, sleeping room, master bedroom]}
-  living_room: {labels: [living room, lounge, sitting room, family room, tv room, den]}
+  living_room: {labels: [living room, lounge, sitting room, family room, tv room, den, sala, parlour, parlor, front room]}
   dining_room: {labels: [dining room, dining area]}
   bathroom: {labels: [bathroom, washroom, restroom, toilet, loo, lavatory]}
   hallway: {labels: [hallway, hall, corridor, entrance, entryway, foyer, entrance hall]}

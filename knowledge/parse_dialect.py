@@ -50,13 +50,15 @@ _AH = re.compile(r"(?<![\w'])ah(?='(?:m|ve|d|ll)\b| (?!(?:well|right|no|yes|aye|
                  r"the|a|ma|my|sorry|good|great|oh)\b)[a-z])", re.IGNORECASE)
 # Words that open a request only to call for attention ("Haw, robot", "Mon, away tae ...",
 # "Oya, go to ...", "Abeg bring ...", "Paiseh ah, can ...").
-_CALL = re.compile(r"^(?:eh|haw|mon|c'mon|oya|abeg|biko|chai|aiyoh|aiyo|aiya|alamak|wah gwaan|wah|paiseh|lawd)"
+_CALL = re.compile(r"^(?:eh|haw|mon|c'mon|oya|abeg|biko|chai|aiyoh|aiyo|aiya|alamak|wah gwaan|wah|paiseh|lawd|sasa|ebu|pole"
+                   r"|ay naku|hay naku|naku|grabe|ayy?|wh(?:at are you|addaya|atcha) waitin[g']? for)"
                    r"(?: ah| o| lah)?\b(?:,? (?:likkle |little |mi )?robot)?[,!?]*\s*", re.IGNORECASE)
 # "an" before a consonant is "and", said short ("go in di shed an find di torch"); "an hour" stays.
 _AN_AND = re.compile(r"(?<=[\w,]) an(?= (?!(?:hour|honest|honour|honor|heir|herb)\w*\b)[b-df-hj-np-tv-z])")
 # Particles of Singlish and Nigerian English that end a phrase: "find my car keys leh, ...",
 # "bring me my handbag abeg", "go to the dining table jare", "the sun is hot o".
-_PARTICLE = re.compile(r"(?<=\w) (?:lah|leh|lor|loh|meh|sia|abeg|biko|jare|sef|o|na|small small|now now|well well)"
+_PARTICLE = re.compile(r"(?<=[\w,]) (?:lah|leh|lor|loh|meh|sia|abeg|biko|jare|sef|o|na|small small|now now|well well"
+                       r"|haraka(?: haraka)?|po|naman|sige(?: na)?|dali|ebu)"
                        r"(?=\s*(?:[,.!?;]|$))", re.IGNORECASE)
 # "..., can?" / "..., can or not?": asks whether the robot can, a request.
 _CAN_OR_NOT = re.compile(r"(?:,\s*can(?: anot| not)?|,?\s+can or not)\s*\?*\s*$", re.IGNORECASE)
@@ -69,8 +71,12 @@ _BRING_COME = re.compile(r"(\b(?:bring|carry|fetch)\b[^,.!?]*?) come(?=\s*(?:[,.
 # Pidgin "chop" is eat: "I need something to chop small"; "chop the onions" stays.
 _TO_CHOP = re.compile(r"\b(something|anything|nothing) to chop(?: small)?(?=\s*(?:[,.!?;]|$))", re.IGNORECASE)
 # Singlish family words and states: "ah ma" (grandmother), "sian" (bored, fed up).
-_SINGLISH = {"ah ma": "grandma", "ah gong": "grandpa", "sian": "bored", "jialat": "terrible"}
-_SINGLISH_WORD = re.compile(r"(?<![\w'])(ah ma|ah gong|sian|jialat)(?![\w'])", re.IGNORECASE)
+_SINGLISH = {"ah ma": "grandma", "ah gong": "grandpa", "sian": "bored", "jialat": "terrible",
+             # Swahili verbs of a Kenyan request, Tagalog states and kin of a Filipino one
+             "leta": "bring", "pita": "go to", "gutom": "hungry", "uhaw": "thirsty",
+             "nilalamig": "cold", "antok": "sleepy", "inaantok": "sleepy", "sabaw": "soup", "bunso": "the youngest"}
+_SINGLISH_WORD = re.compile(r"(?<![\w'])(" + "|".join(sorted(_SINGLISH, key=len, reverse=True)) + r")(?![\w'])",
+                            re.IGNORECASE)
 _MAKE_I = re.compile(r"\bmake I\b")
 # "the dug's greetin' for it": crying, not a greeting.
 _GREETING = re.compile(r"(\b(?:is|was|are|were|been|keeps|stop|start)|'s) greeting\b", re.IGNORECASE)
@@ -121,7 +127,7 @@ _CHILD_IS = re.compile(r"\b((?:the|my|our|his|her|your) (?:child|children|dog))'
 
 def standard_spelling(text: str) -> str:
     """The text with dialect function words, dropped g's and motion idioms in standard English."""
-    text = patois_in_standard(_AN_AND.sub(" and", _CALL.sub("", text)))
+    text = patois_in_standard(_AN_AND.sub(" and", _CALL.sub("", _CALL.sub("", text))))  # ("Sasa, ebu go ...")
     text = _SINGLISH_WORD.sub(lambda m: _SINGLISH[m.group(1).lower()], text)
     text = _TO_CHOP.sub(r"\1 to eat", _CAN_OR_NOT.sub("", _PARTICLE.sub("", text)))
     text = _MAKE_I.sub("let me", _BRING_COME.sub(r"\1", _CARRY_GO.sub(r"\1 \2to", _GO_THE.sub("go to", text))))

@@ -57,6 +57,15 @@ FETCH = ["search:{0}", "approach:{0}", "grasp_ready:{0}", "return:user"]
         ("Chuck us the car keys, mate.", "give me the car keys, mate."),
         ("The game's fixin' to come on", "The game's about to come on"),
         ("Look for me sunnies on the kitchen bench", "Look for my sunnies on the kitchen bench"),
+        # Kenyan, Filipino and New York turns
+        ("Sasa, ebu go to the kitchen haraka haraka.", "go to the kitchen."),
+        ("In the master bedroom there's my handbag, leta it here.",
+         "In the master bedroom there's my handbag, bring it here."),
+        ("Robot, go to the kitchen po.", "Robot, go to the kitchen."),
+        ("Give me the aircon remote naman.", "Give me the aircon remote."),
+        ("I'm so gutom", "I'm so hungry"),
+        ("Ay naku, bunso spilled his Milo", "the youngest spilled his Milo"),
+        ("Whaddaya waitin' for, get in the kitchen already.", "get in the kitchen already."),
     ],
 )
 def test_dialect_words_are_respelled_in_standard_english(said: str, standard: str) -> None:
@@ -85,6 +94,9 @@ def parser() -> CommandParser:
         ("Have a squiz for my keys, mate.", ["search:key", "approach:key"]),
         ("Cart the mug out to the office, mate.", ["search:mug", "approach:mug", "grasp_ready:mug", "return:office"]),
         ("Look for the mug in the office, sugar.", ["navigate:office", "search:mug", "approach:mug"]),
+        ("Whaddaya waitin' for, get in the kitchen already.", ["navigate:kitchen"]),
+        ("Take a walk over to the office, then the kitchen.", ["navigate:office", "navigate:kitchen"]),
+        ("Get yourself over to the office, c'mon, I ain't got all day.", ["navigate:office"]),
     ],
 )
 def test_commands_in_scots_pidgin_and_singlish(parser: CommandParser, command: str, steps: list[str]) -> None:
@@ -100,6 +112,9 @@ def test_commands_in_scots_pidgin_and_singlish(parser: CommandParser, command: s
         ("Go find the missus for me, she's out the back somewhere.", "OUT_OF_SCOPE"),
         ("Go water them tomato plants out in the garden.", "UNKNOWN_ACTION"),
         ("Bring mi di...", "MISSING_TARGET"),
+        ("Bring me po.", "MISSING_TARGET"),
+        ("Uhm... ano...", "EMPTY"),
+        ("Find the yaya and tell her to come here.", "OUT_OF_SCOPE"),
     ],
 )
 def test_dialect_commands_errand_cannot_do_are_refused(parser: CommandParser, command: str, code: str) -> None:
