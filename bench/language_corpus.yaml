@@ -9158,3 +9158,312 @@ commands:
   - {text: "Bring me the...", reject: MISSING_TARGET, split: holdout83}
   - {text: "Go on over to the", reject: MISSING_TARGET, split: holdout83}
   - {text: "Well now, I tell you what, I was out yonder in the barn all mornin' with that feller from the co-op and the dogs was runnin' around like crazy and Paw-Paw kept hollerin' from the porch about his dang hearin' aids, so when you get a minute, after all that mess, if it ain't too much trouble, go on and fetch me my good work gloves from the tack room, bless your heart.", reject: TOO_LONG, split: holdout83}
+# holdout84: written blind, a Kenyan family in a Nairobi maisonette (a matatu owner, a teacher, two teenagers, a house help, a cat); Kenyan English with Swahili and Sheng; 100 commands, 40 of them needs.
+# First look with 8dcaaf8 (after the rules read from holdout78..83): L1 12/15, L2 11/15, L3 12/15, L4 39/40, rejections 11/15 (85/100); with f99d786 L4 38/40 (84/100).
+# Then read.
+  - {text: "Sasa, ebu go to the kitchen haraka haraka.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout84}
+  - {text: "Kindly go to the sitting room.", level: 1, steps: "nav sitting room", location: "sitting room", object: null, need: null, split: holdout84}
+  - {text: "Go to the DSQ then come back to the sitting room.", level: 1, steps: "nav dsq, nav sitting room", location: "dsq", object: null, need: null, split: holdout84}
+  - {text: "Ebu pita the dining room, then go up to the master bedroom.", level: 1, steps: "nav dining room, nav master bedroom", location: "dining room", object: null, need: null, split: holdout84}
+  - {text: "Niaje robot, go to the balcony.", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout84}
+  - {text: "Kindly move to the study, it's upstairs on the left.", level: 1, steps: "nav study", location: "study", object: null, need: null, split: holdout84}
+  - {text: "Go to the bathroom, sawa?", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout84}
+  - {text: "Shika the stairs and go down to the laundry area.", level: 1, steps: "nav laundry area", location: "laundry area", object: null, need: null, split: holdout84}
+  - {text: "Please go to the garage.", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout84}
+  - {text: "First go to the store, then the kitchen, then the veranda.", level: 1, steps: "nav store, nav kitchen, nav veranda", location: "store", object: null, need: null, split: holdout84}
+  - {text: "Nenda to the backyard kindly.", level: 1, steps: "nav backyard", location: "backyard", object: null, need: null, split: holdout84}
+  - {text: "Ebu go to the guest toilet for me.", level: 1, steps: "nav guest toilet", location: "guest toilet", object: null, need: null, split: holdout84}
+  - {text: "Robot, go and stand by the fridge.", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout84}
+  - {text: "Sasa wewe, go over to the TV stand.", level: 1, steps: "nav tv stand", location: "tv stand", object: null, need: null, split: holdout84}
+  - {text: "Haraka, go to the main bedroom then the balcony.", level: 1, steps: "nav main bedroom, nav balcony", location: "main bedroom", object: null, need: null, split: holdout84}
+  - {text: "Go to the kitchen and bring me the thermos flask.", level: 2, steps: "nav kitchen, bring thermos flask", location: "kitchen", object: "thermos flask", need: null, split: holdout84}
+  - {text: "Ebu look for my phone in the sitting room.", level: 2, steps: "nav sitting room, find phone", location: "sitting room", object: "phone", need: null, split: holdout84}
+  - {text: "Kindly go to the DSQ and get the big sufuria.", level: 2, steps: "nav dsq, take big sufuria", location: "dsq", object: "big sufuria", need: null, split: holdout84}
+  - {text: "Pick the remote from the coffee table.", level: 2, steps: "nav coffee table, take remote", location: "coffee table", object: "remote", need: null, split: holdout84}
+  - {text: "Go to the study and fetch my red pen.", level: 2, steps: "nav study, bring red pen", location: "study", object: "red pen", need: null, split: holdout84}
+  - {text: "In the master bedroom there's my handbag, leta it here.", level: 2, steps: "nav master bedroom, bring handbag", location: "master bedroom", object: "handbag", need: null, split: holdout84}
+  - {text: "Find the matatu keys on the shoe rack.", level: 2, steps: "nav shoe rack, find matatu key", location: "shoe rack", object: "matatu key", need: null, split: holdout84}
+  - {text: "Sasa, go to the store and bring the jerrycan.", level: 2, steps: "nav store, bring jerrycan", location: "store", object: "jerrycan", need: null, split: holdout84}
+  - {text: "Grab the kettle off the counter.", level: 2, steps: "nav counter, take kettle", location: "counter", object: "kettle", need: null, split: holdout84}
+  - {text: "Nenda to the veranda and look for the cat food.", level: 2, steps: "nav veranda, find cat food", location: "veranda", object: "cat food", need: null, split: holdout84}
+  - {text: "Kindly get the exercise books from the dining table.", level: 2, steps: "nav dining table, take exercise book", location: "dining table", object: "exercise book", need: null, split: holdout84}
+  - {text: "Go upstairs to the bathroom and bring me the lotion.", level: 2, steps: "nav bathroom, bring lotion", location: "bathroom", object: "lotion", need: null, split: holdout84}
+  - {text: "Ebu search the garage for the spanner.", level: 2, steps: "nav garage, find spanner", location: "garage", object: "spanner", need: null, split: holdout84}
+  - {text: "Bring me the mandazi from the kitchen, I beg.", level: 2, steps: "nav kitchen, bring mandazi", location: "kitchen", object: "mandazi", need: null, split: holdout84}
+  - {text: "Go to the laundry area and take the basin.", level: 2, steps: "nav laundry area, take basin", location: "laundry area", object: "basin", need: null, split: holdout84}
+  - {text: "Leta my glasses.", level: 3, steps: "bring glasses", location: null, object: "glasses", need: null, split: holdout84}
+  - {text: "Bring me the newspaper, kindly.", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout84}
+  - {text: "Ebu find my car keys.", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout84}
+  - {text: "Get the umbrella.", level: 3, steps: "take umbrella", location: null, object: "umbrella", need: null, split: holdout84}
+  - {text: "Take the sufuria to the kitchen.", level: 3, steps: "bring sufuria > kitchen", location: null, object: "sufuria", need: null, split: holdout84}
+  - {text: "Fetch my slippers haraka.", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout84}
+  - {text: "Shika the remote and bring it to me.", level: 3, steps: "bring remote", location: null, object: "remote", need: null, split: holdout84}
+  - {text: "Look for the phone charger, sawa?", level: 3, steps: "find phone charger", location: null, object: "phone charger", need: null, split: holdout84}
+  - {text: "Kindly bring me the kiondo.", level: 3, steps: "bring kiondo", location: null, object: "kiondo", need: null, split: holdout84}
+  - {text: "Take these school shoes to the DSQ.", level: 3, steps: "bring school shoe > dsq", location: null, object: "school shoe", need: null, split: holdout84}
+  - {text: "Pick up that cushion.", level: 3, steps: "take cushion", location: null, object: "cushion", need: null, split: holdout84}
+  - {text: "Locate my wallet please.", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout84}
+  - {text: "Bring me the scissors.", level: 3, steps: "bring scissors", location: null, object: "scissors", need: null, split: holdout84}
+  - {text: "Grab the matchbox.", level: 3, steps: "take matchbox", location: null, object: "matchbox", need: null, split: holdout84}
+  - {text: "Take the thermos to the dining room.", level: 3, steps: "bring thermos > dining room", location: null, object: "thermos", need: null, split: holdout84}
+  - {text: "Sasa, my throat is so dry, I've been shouting at the touts the whole day.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout84}
+  - {text: "Eish, it's too hot today and I'm feeling thirsty.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout84}
+  - {text: "I'm feeling hungry kindly, sijakula since morning.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout84}
+  - {text: "Ebu, my stomach is making noises, I haven't eaten anything since lunch.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout84}
+  - {text: "I want to cut out this article from the newspaper for my class.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout84}
+  - {text: "Kindly, I need to jot down a customer's number before I forget it.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout84}
+  - {text: "I'd like to read something while I wait for the conductor to bring the day's money.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout84}
+  - {text: "I've finished my marking, now I want to read a novel this evening.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout84}
+  - {text: "Pole, the chai has poured all over the sitting room floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout84}
+  - {text: "My hands are all sticky from kneading the mandazi dough.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout84}
+  - {text: "Eish, my hands are full of grease from checking the matatu engine.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout84}
+  - {text: "I've just eaten omena and my mouth is smelling, I need to brush my teeth.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout84}
+  - {text: "I've just come out of the shower and I'm dripping wet.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout84}
+  - {text: "The teenagers are bored, they're saying they want a game to play.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout84}
+  - {text: "I'm feeling to listen to some Benga music.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout84}
+  - {text: "Ebu, this house is too quiet, let's have some music.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout84}
+  - {text: "Power has gone and I can't see anything in here.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout84}
+  - {text: "It's too dark in the DSQ, I can't even see where I'm stepping.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout84}
+  - {text: "This July cold in Nairobi is too much, I'm shivering.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout84}
+  - {text: "Brr, it's so chilly in the sitting room tonight.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout84}
+  - {text: "The cupboard handle has a loose screw, I need to tighten it.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout84}
+  - {text: "There's a nail sticking out of the door, I want to knock it in.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout84}
+  - {text: "I want to know how wide this window is for the new curtains.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout84}
+  - {text: "I need to call my driver and ask about today's collection.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout84}
+  - {text: "I have to type the end-term reports for my class tonight.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout84}
+  - {text: "Sasa the news is starting, I want to watch TV.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout84}
+  - {text: "The soup is ready but I have nothing to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout84}
+  - {text: "I'm feeling to sleep, I'm so tired.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout84}
+  - {text: "Ai, I'm exhausted from the whole day at school, I need a nap.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout84}
+  - {text: "I want to make chai for everyone.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout84}
+  - {text: "I want to cook ugali for supper.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout84}
+  - {text: "It's breakfast time and the kids have to eat before school.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout84}
+  - {text: "I have to wake up at four tomorrow to open the stage, I can't oversleep.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout84}
+  - {text: "Visitors are arriving any minute, I need to serve them sodas and snacks.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout84}
+  - {text: "I have so many things from the market to carry upstairs, I need something to put them in.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout84}
+  - {text: "This plank is too long for the shelf, I need to saw it.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout84}
+  - {text: "I need to drill a hole in the wall to hang the family photo.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout84}
+  - {text: "These exam papers need to be stapled together before tomorrow.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout84}
+  - {text: "The box for the parcel is open, I need to seal it.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout84}
+  - {text: "My daughter wants to draw and colour a poster for art class.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout84}
+  - {text: "", reject: EMPTY, split: holdout84}
+  - {text: "ehh... mmh", reject: EMPTY, split: holdout84}
+  - {text: "kalamu zigzag banana wiper fiti fiti", reject: NONSENSE, split: holdout84}
+  - {text: "blue matatu sings the ugali sideways", reject: NONSENSE, split: holdout84}
+  - {text: "Kindly iron my school uniform shirt.", reject: UNKNOWN_ACTION, split: holdout84}
+  - {text: "Ebu water the sukuma wiki in the garden.", reject: UNKNOWN_ACTION, split: holdout84}
+  - {text: "Niaje, is the gas cylinder finished?", reject: QUESTION, split: holdout84}
+  - {text: "Where is the remote?", reject: QUESTION, split: holdout84}
+  - {text: "Don't go into the DSQ, the house help is resting.", reject: NEGATION, split: holdout84}
+  - {text: "Please don't touch my matatu logbook.", reject: NEGATION, split: holdout84}
+  - {text: "Put the sufuria on the jiko.", reject: OUT_OF_SCOPE, split: holdout84}
+  - {text: "Go and find the house help for me.", reject: OUT_OF_SCOPE, split: holdout84}
+  - {text: "Kindly bring me the", reject: MISSING_TARGET, split: holdout84}
+  - {text: "Sasa go to the", reject: MISSING_TARGET, split: holdout84}
+  - {text: "Sasa robot, listen, you know today the conductor called saying the matatu has a puncture near Githurai and the teenagers are making noise upstairs and the house help is at the market and the cat has been crying since morning, so ebu haraka haraka go to the kitchen and bring me my phone because I need to sort this thing out quickly before the evening rush starts.", reject: TOO_LONG, split: holdout84}
+# holdout85: written blind, an Italian-American family in a Brooklyn brownstone (a retired firefighter, a cook, a son, a nonna upstairs, a dog); New York English; 100 commands, 40 of them needs.
+# First look with 8dcaaf8 (after the rules read from holdout78..83): L1 9/15, L2 14/15, L3 13/15, L4 38/40, rejections 14/15 (88/100); the same with f99d786.
+# Then read.
+  - {text: "Ay, go down the basement for me, would ya?", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout85}
+  - {text: "Do me a favor, run up to the attic.", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout85}
+  - {text: "Go out on the stoop and then come back in the parlor.", level: 1, steps: "nav stoop, nav parlor", location: "stoop", object: null, need: null, split: holdout85}
+  - {text: "Whaddaya waitin' for, get in the kitchen already.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout85}
+  - {text: "Gimme a hand here, go on into the dining room.", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout85}
+  - {text: "Take a walk over to the laundry room, then the boiler room.", level: 1, steps: "nav laundry room, nav boiler room", location: "laundry room", object: null, need: null, split: holdout85}
+  - {text: "Go on out to the backyard, go ahead.", level: 1, steps: "nav backyard", location: "backyard", object: null, need: null, split: holdout85}
+  - {text: "Swing by the upstairs bathroom for me, hon.", level: 1, steps: "nav upstairs bathroom", location: "upstairs bathroom", object: null, need: null, split: holdout85}
+  - {text: "Get yourself over to the garage, c'mon, I ain't got all day.", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout85}
+  - {text: "Go to the front hall, then the parlor, then the kitchen.", level: 1, steps: "nav front hall, nav parlor, nav kitchen", location: "front hall", object: null, need: null, split: holdout85}
+  - {text: "Scoot on over by the couch there.", level: 1, steps: "nav couch", location: "couch", object: null, need: null, split: holdout85}
+  - {text: "Head on up to the master bedroom, would ya.", level: 1, steps: "nav master bedroom", location: "master bedroom", object: null, need: null, split: holdout85}
+  - {text: "Go stand by the fridge a minute.", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout85}
+  - {text: "Ay robot, get down the basement and then go by the washing machine.", level: 1, steps: "nav basement, nav washing machine", location: "basement", object: null, need: null, split: holdout85}
+  - {text: "Go on into the den, the Yankees game's on in there.", level: 1, steps: "nav den", location: "den", object: null, need: null, split: holdout85}
+  - {text: "Go down the basement and bring me the flashlight.", level: 2, steps: "nav basement, bring flashlight", location: "basement", object: "flashlight", need: null, split: holdout85}
+  - {text: "Look for my reading glasses in the parlor, will ya?", level: 2, steps: "nav parlor, find reading glasses", location: "parlor", object: "reading glasses", need: null, split: holdout85}
+  - {text: "Grab the leash off the coat rack, the dog's gotta go out.", level: 2, steps: "nav coat rack, take leash", location: "coat rack", object: "leash", need: null, split: holdout85}
+  - {text: "Go in the kitchen and get me the wooden spoon.", level: 2, steps: "nav kitchen, bring wooden spoon", location: "kitchen", object: "wooden spoon", need: null, split: holdout85}
+  - {text: "Find the remote on the couch, it's always down in the cushions.", level: 2, steps: "nav couch, find remote", location: "couch", object: "remote", need: null, split: holdout85}
+  - {text: "Ay, go out on the stoop and bring me in the newspaper.", level: 2, steps: "nav stoop, bring newspaper", location: "stoop", object: "newspaper", need: null, split: holdout85}
+  - {text: "Run upstairs to the bedroom and fetch my rosary.", level: 2, steps: "nav bedroom, bring rosary", location: "bedroom", object: "rosary", need: null, split: holdout85}
+  - {text: "There's a toolbox out in the garage, go get it for me.", level: 2, steps: "nav garage, bring toolbox", location: "garage", object: "toolbox", need: null, split: holdout85}
+  - {text: "Go to the dining room and look for the good tablecloth.", level: 2, steps: "nav dining room, find tablecloth", location: "dining room", object: "tablecloth", need: null, split: holdout85}
+  - {text: "In the laundry room there's a basket, grab it.", level: 2, steps: "nav laundry room, take basket", location: "laundry room", object: "basket", need: null, split: holdout85}
+  - {text: "Gimme the pizza box from the kitchen counter.", level: 2, steps: "nav kitchen counter, bring pizza box", location: "kitchen counter", object: "pizza box", need: null, split: holdout85}
+  - {text: "Go to the basement and take the wrench, then bring it up to the kitchen.", level: 2, steps: "nav basement, take wrench, bring wrench > kitchen", location: "basement", object: "wrench", need: null, split: holdout85}
+  - {text: "Locate the tennis ball out in the backyard, the dog's been lookin' for it.", level: 2, steps: "nav backyard, find tennis ball", location: "backyard", object: "tennis ball", need: null, split: holdout85}
+  - {text: "Go by the sink and get me my pills, hon.", level: 2, steps: "nav sink, bring pill", location: "sink", object: "pill", need: null, split: holdout85}
+  - {text: "Head to the den and bring the Yankees cap back here.", level: 2, steps: "nav den, bring yankees cap", location: "den", object: "yankees cap", need: null, split: holdout85}
+  - {text: "Gimme my mug, the one with the FDNY on it.", level: 3, steps: "bring mug", location: null, object: "mug", need: null, split: holdout85}
+  - {text: "Fetch my slippers, my feet are killin' me.", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout85}
+  - {text: "Find the car keys, I'm gonna be late for the thing.", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout85}
+  - {text: "Grab the remote.", level: 3, steps: "take remote", location: null, object: "remote", need: null, split: holdout85}
+  - {text: "Bring me the TV Guide, ay.", level: 3, steps: "bring tv guide", location: null, object: "tv guide", need: null, split: holdout85}
+  - {text: "Take this plate to the kitchen, I'm done.", level: 3, steps: "bring plate > kitchen", location: null, object: "plate", need: null, split: holdout85}
+  - {text: "Bring the dog's leash over to the front door.", level: 3, steps: "bring leash > front door", location: null, object: "leash", need: null, split: holdout85}
+  - {text: "Look for my wallet, I musta left it around here someplace.", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout85}
+  - {text: "Get me the pliers, quick.", level: 3, steps: "bring pliers", location: null, object: "pliers", need: null, split: holdout85}
+  - {text: "Pick up the dog bowl, he's done eatin'.", level: 3, steps: "take dog bowl", location: null, object: "dog bowl", need: null, split: holdout85}
+  - {text: "Bring the laundry basket down the basement.", level: 3, steps: "bring laundry basket > basement", location: null, object: "laundry basket", need: null, split: holdout85}
+  - {text: "Locate nonna's hearing aid, she's been lookin' all mornin'.", level: 3, steps: "find hearing aid", location: null, object: "hearing aid", need: null, split: holdout85}
+  - {text: "Could ya bring me my sunglasses?", level: 3, steps: "bring sunglasses", location: null, object: "sunglasses", need: null, split: holdout85}
+  - {text: "Hand me the grated cheese, hon.", level: 3, steps: "bring grated cheese", location: null, object: "grated cheese", need: null, split: holdout85}
+  - {text: "Bring the towels up to the bathroom.", level: 3, steps: "bring towel > bathroom", location: null, object: "towel", need: null, split: holdout85}
+  - {text: "Ay, I'm parched over here, I'm dyin'.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout85}
+  - {text: "After that schlep up from the subway I'm so thirsty I could drink the Gowanus.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout85}
+  - {text: "I'm starvin' here, my stomach's growlin' like the dog.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout85}
+  - {text: "I ain't ate nothin' since this mornin', I'm famished.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout85}
+  - {text: "I wanna read a little before bed, ya know?", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout85}
+  - {text: "Nonna's bored stiff upstairs and she wants somethin' to read.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout85}
+  - {text: "It's too quiet in here, I feel like listenin' to some Sinatra.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout85}
+  - {text: "I'm in the mood for some music while I'm stirrin' the gravy.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout85}
+  - {text: "The lights just went out, I can't see my hand in front of my face.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout85}
+  - {text: "It's pitch black in here, fuhgeddaboudit, I can't see nothin'.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout85}
+  - {text: "I'm freezin' my tail off, the boiler's on the fritz again.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout85}
+  - {text: "Nonna's sittin' there shiverin', she says she's chilled to the bone.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout85}
+  - {text: "I'm beat, I just wanna lie down and take a nap.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout85}
+  - {text: "My eyes are closin' on me, I'm wiped out, I gotta get some shut-eye.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout85}
+  - {text: "My hands are all sticky from rollin' the meatballs.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout85}
+  - {text: "I got motor oil all over my hands, they're filthy.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout85}
+  - {text: "I gotta cut this string for tyin' up the tomato plants.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout85}
+  - {text: "I need to jot down the plumber's number before I forget it.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout85}
+  - {text: "Ay, the dog knocked his water over, it's all over the kitchen floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout85}
+  - {text: "I just ate a whole plate of garlic bread, I gotta brush my teeth.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout85}
+  - {text: "I got caught in the rain comin' back from the bodega, I'm soakin' wet.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout85}
+  - {text: "The grandkids are bored outta their minds, they wanna play somethin'.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout85}
+  - {text: "The handle on the cabinet's loose, there's a screw that needs tightenin'.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout85}
+  - {text: "There's a nail stickin' up outta the step, I gotta knock it back in.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout85}
+  - {text: "I gotta figure out how long this couch is, see if it fits through the door.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout85}
+  - {text: "I gotta call my sister out in Staten Island.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout85}
+  - {text: "My son says I gotta type up an email to the pension office.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout85}
+  - {text: "The Yankees game's startin' and I wanna watch it on the TV.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout85}
+  - {text: "Ma just put the minestrone in front of me and I got nothin' to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout85}
+  - {text: "Nonna wants to brew herself a nice cup of tea before bed.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout85}
+  - {text: "I'm gonna make the Sunday gravy, I gotta start cookin'.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout85}
+  - {text: "It's mornin' and I ain't had my breakfast yet.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout85}
+  - {text: "I gotta get up at five tomorrow for the parade, I can't oversleep.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout85}
+  - {text: "The guests are gonna be here any minute and I gotta pass around the drinks.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout85}
+  - {text: "I got all this stuff to schlep down the basement and only two hands.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout85}
+  - {text: "This plank's too long for the shelf, it needs sawin' down.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout85}
+  - {text: "I gotta drill a hole in the wall to hang my FDNY plaque.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout85}
+  - {text: "I got these pension papers that need to be stapled together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout85}
+  - {text: "I gotta seal up this box before I mail it to my cousin.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout85}
+  - {text: "My little nephew wants to color a picture of the dog.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout85}
+  - {text: "", reject: EMPTY, split: holdout85}
+  - {text: "uh... um...", reject: EMPTY, split: holdout85}
+  - {text: "Bada wazoo flappa bing the noodle purple.", reject: NONSENSE, split: holdout85}
+  - {text: "Stoop spaghetti tuesday wibble fizzy ay.", reject: NONSENSE, split: holdout85}
+  - {text: "Iron my good shirt for Mass, would ya.", reject: UNKNOWN_ACTION, split: holdout85}
+  - {text: "Water nonna's tomato plants out back.", reject: UNKNOWN_ACTION, split: holdout85}
+  - {text: "Ay, what time's the Yankees game on tonight?", reject: QUESTION, split: holdout85}
+  - {text: "Is the oven still on in the kitchen?", reject: QUESTION, split: holdout85}
+  - {text: "Don't go down the basement, the floor's all wet.", reject: NEGATION, split: holdout85}
+  - {text: "Don't you touch my Sunday gravy, ya hear me?", reject: NEGATION, split: holdout85}
+  - {text: "Put the cannoli on the dining room table.", reject: OUT_OF_SCOPE, split: holdout85}
+  - {text: "Go find my son Vinny and tell him dinner's ready.", reject: OUT_OF_SCOPE, split: holdout85}
+  - {text: "Go get me the, uh,", reject: MISSING_TARGET, split: holdout85}
+  - {text: "Go over to the.", reject: MISSING_TARGET, split: holdout85}
+  - {text: "Ay, listen, so here's the thing, my wife's been on me all mornin' about the gravy and the meatballs, and nonna's upstairs yellin' about her programs, and the dog's barkin' at the mailman again, so what I need is for you to go down the basement, and I mean all the way down by the boiler, and find that old toolbox my father left me, and bring it up to the kitchen for me, capisce?", reject: TOO_LONG, split: holdout85}
+# holdout86: written blind, a Filipino household in a Quezon City townhouse (a night-shift call-centre agent, her husband, two kids, a lola, a yaya); Philippine English with Taglish; 100 commands, 40 of them needs.
+# First look with 8dcaaf8 (after the rules read from holdout78..83): L1 6/15, L2 13/15, L3 11/15, L4 35/40, rejections 12/15 (77/100); the same with f99d786.
+# Then read.
+  - {text: "Robot, go to the kitchen po.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout86}
+  - {text: "Go up to the master bedroom naman.", level: 1, steps: "nav master bedroom", location: "master bedroom", object: null, need: null, split: holdout86}
+  - {text: "Can you go to the sala po?", level: 1, steps: "nav sala", location: "sala", object: null, need: null, split: holdout86}
+  - {text: "Go to the CR first, then the laundry area.", level: 1, steps: "nav cr, nav laundry area", location: "cr", object: null, need: null, split: holdout86}
+  - {text: "Kindly proceed to the dirty kitchen.", level: 1, steps: "nav dirty kitchen", location: "dirty kitchen", object: null, need: null, split: holdout86}
+  - {text: "Go to the garage, then the garden, then back to the sala, okay?", level: 1, steps: "nav garage, nav garden, nav sala", location: "garage", object: null, need: null, split: holdout86}
+  - {text: "Pls go to the playroom naman, sige.", level: 1, steps: "nav playroom", location: "playroom", object: null, need: null, split: holdout86}
+  - {text: "Go to the terrace na.", level: 1, steps: "nav terrace", location: "terrace", object: null, need: null, split: holdout86}
+  - {text: "Go downstairs to the dining area po.", level: 1, steps: "nav dining area", location: "dining area", object: null, need: null, split: holdout86}
+  - {text: "Go to the balcony po, after that the guest room.", level: 1, steps: "nav balcony, nav guest room", location: "balcony", object: null, need: null, split: holdout86}
+  - {text: "Go to the bodega under the stairs.", level: 1, steps: "nav bodega", location: "bodega", object: null, need: null, split: holdout86}
+  - {text: "Ay, go to the kitchen, then the sala, then the CR, sige na.", level: 1, steps: "nav kitchen, nav sala, nav cr", location: "kitchen", object: null, need: null, split: holdout86}
+  - {text: "Please go near the ref.", level: 1, steps: "nav ref", location: "ref", object: null, need: null, split: holdout86}
+  - {text: "Go to the front door, then the carport.", level: 1, steps: "nav front door, nav carport", location: "front door", object: null, need: null, split: holdout86}
+  - {text: "Move over to the dining table, dali.", level: 1, steps: "nav dining table", location: "dining table", object: null, need: null, split: holdout86}
+  - {text: "Go to the kitchen and get the rice cooker.", level: 2, steps: "nav kitchen, take rice cooker", location: "kitchen", object: "rice cooker", need: null, split: holdout86}
+  - {text: "Look for the remote in the sala po.", level: 2, steps: "nav sala, find remote", location: "sala", object: "remote", need: null, split: holdout86}
+  - {text: "Bring me the tabo from the CR.", level: 2, steps: "nav cr, bring tabo", location: "cr", object: "tabo", need: null, split: holdout86}
+  - {text: "Get my cellphone charger from the bedroom.", level: 2, steps: "nav bedroom, take cellphone charger", location: "bedroom", object: "cellphone charger", need: null, split: holdout86}
+  - {text: "Go to the ref and bring me the ulam from last night.", level: 2, steps: "nav ref, bring ulam", location: "ref", object: "ulam", need: null, split: holdout86}
+  - {text: "Find my headset in the sala, the one I use for work.", level: 2, steps: "nav sala, find headset", location: "sala", object: "headset", need: null, split: holdout86}
+  - {text: "Go to the garage and fetch the umbrella, it's about to rain na.", level: 2, steps: "nav garage, bring umbrella", location: "garage", object: "umbrella", need: null, split: holdout86}
+  - {text: "In the dirty kitchen there's the walis, bring it here po.", level: 2, steps: "nav dirty kitchen, bring walis", location: "dirty kitchen", object: "walis", need: null, split: holdout86}
+  - {text: "Grab the electric fan from the guest room.", level: 2, steps: "nav guest room, take electric fan", location: "guest room", object: "electric fan", need: null, split: holdout86}
+  - {text: "Go to the laundry area and look for the hanger.", level: 2, steps: "nav laundry area, find hanger", location: "laundry area", object: "hanger", need: null, split: holdout86}
+  - {text: "Get the feeding bottle from the kitchen and bring it to the bedroom.", level: 2, steps: "nav kitchen, bring feeding bottle > bedroom", location: "kitchen", object: "feeding bottle", need: null, split: holdout86}
+  - {text: "Bring me my wallet from the dining table, kasi the delivery is here.", level: 2, steps: "nav dining table, bring wallet", location: "dining table", object: "wallet", need: null, split: holdout86}
+  - {text: "Go to the altar and get the rosary.", level: 2, steps: "nav altar, take rosary", location: "altar", object: "rosary", need: null, split: holdout86}
+  - {text: "Go up to the master bedroom and find the baby monitor.", level: 2, steps: "nav master bedroom, find baby monitor", location: "master bedroom", object: "baby monitor", need: null, split: holdout86}
+  - {text: "Could you find my tsinelas in the terrace?", level: 2, steps: "nav terrace, find tsinelas", location: "terrace", object: "tsinelas", need: null, split: holdout86}
+  - {text: "Bring me my headset po, I'm logging in na.", level: 3, steps: "bring headset", location: null, object: "headset", need: null, split: holdout86}
+  - {text: "Fetch the remote.", level: 3, steps: "bring remote", location: null, object: "remote", need: null, split: holdout86}
+  - {text: "Get the tabo.", level: 3, steps: "take tabo", location: null, object: "tabo", need: null, split: holdout86}
+  - {text: "Find my eyeglasses, I can't see the screen.", level: 3, steps: "find eyeglasses", location: null, object: "eyeglasses", need: null, split: holdout86}
+  - {text: "Give me the aircon remote naman.", level: 3, steps: "bring aircon remote", location: null, object: "aircon remote", need: null, split: holdout86}
+  - {text: "Take the plates to the kitchen.", level: 3, steps: "bring plate > kitchen", location: null, object: "plate", need: null, split: holdout86}
+  - {text: "Bring the laundry basket to the laundry area po.", level: 3, steps: "bring laundry basket > laundry area", location: null, object: "laundry basket", need: null, split: holdout86}
+  - {text: "Look for the baby's pacifier, he's crying na.", level: 3, steps: "find pacifier", location: null, object: "pacifier", need: null, split: holdout86}
+  - {text: "Bring me my payong.", level: 3, steps: "bring payong", location: null, object: "payong", need: null, split: holdout86}
+  - {text: "Get the Tupperware.", level: 3, steps: "take tupperware", location: null, object: "tupperware", need: null, split: holdout86}
+  - {text: "Fetch the kids' water bottles, they're leaving for school.", level: 3, steps: "bring water bottle", location: null, object: "water bottle", need: null, split: holdout86}
+  - {text: "Bring my lanyard, I'll be late for shift.", level: 3, steps: "bring lanyard", location: null, object: "lanyard", need: null, split: holdout86}
+  - {text: "Find the car keys, kasi my husband is leaving na.", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout86}
+  - {text: "Bring the walis tingting to the garden.", level: 3, steps: "bring walis tingting > garden", location: null, object: "walis tingting", need: null, split: holdout86}
+  - {text: "Locate my cellphone, I don't know where I left it.", level: 3, steps: "find cellphone", location: null, object: "cellphone", need: null, split: holdout86}
+  - {text: "Grabe the init today, my throat is so dry na.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout86}
+  - {text: "The kids just came in from playing outside and they're so thirsty po.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout86}
+  - {text: "I'm so gutom, I haven't eaten anything since my shift.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout86}
+  - {text: "Lola says she's hungry na, her tummy is growling.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout86}
+  - {text: "I need to cut this packing tape, it won't tear by hand.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout86}
+  - {text: "I have to sign the kids' report cards before they go to school.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout86}
+  - {text: "Lola's so bored, she wants something to read po.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout86}
+  - {text: "While waiting for my login, I want to read for a bit.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout86}
+  - {text: "Ay naku, bunso spilled his Milo all over the sala floor!", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout86}
+  - {text: "My hands are so malagkit from peeling the mangga.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout86}
+  - {text: "The kids' hands are all dirty from the garden and they're about to eat na.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout86}
+  - {text: "I just ate tuyo and my breath is so bad, I need to brush my teeth.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout86}
+  - {text: "I just got out of the shower and I'm basang-basa pa.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout86}
+  - {text: "The kids are so bored na, they want to play something.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout86}
+  - {text: "I want to listen to some OPM while I fold the laundry.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout86}
+  - {text: "Lola wants to hear her old kundiman songs, she misses them.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout86}
+  - {text: "Brownout na naman! I can't see anything.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout86}
+  - {text: "It's so dark in the bodega, I can't see where I'm going.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout86}
+  - {text: "The aircon is too strong, I'm so nilalamig na.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout86}
+  - {text: "Lola is shivering, it's so chilly tonight because of the rain.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout86}
+  - {text: "The screw on the cabinet door is loose na, it's about to fall off.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout86}
+  - {text: "There's a nail sticking out of the wall, I need to knock it in so I can hang the calendar.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout86}
+  - {text: "I want to know how wide the window is for the new kurtina.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout86}
+  - {text: "I need to call the landlord about the rent, sige, now na.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout86}
+  - {text: "I have to send an email to my TL before my shift starts.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout86}
+  - {text: "I want to watch the teleserye, it's starting na.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout86}
+  - {text: "I have my sinigang here but nothing to sip the sabaw with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout86}
+  - {text: "Antok na ako, I just came home from night shift.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout86}
+  - {text: "I'm so pagod, I want to take a nap before I log in.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout86}
+  - {text: "I feel like brewing some tea po, for my sore throat.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout86}
+  - {text: "I want to cook adobo for dinner tonight.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout86}
+  - {text: "It's breakfast time na, the kids have to eat their almusal before school.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout86}
+  - {text: "I need to wake up at four in the afternoon for my shift, I always oversleep kasi.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout86}
+  - {text: "My officemates are coming over, I need to serve them merienda and drinks.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout86}
+  - {text: "I have so many groceries to bring in from the car, I can't carry them all.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout86}
+  - {text: "This plank is too long for the shelf, I need to saw it shorter.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout86}
+  - {text: "I need to drill a hole in the concrete wall for the aircon bracket.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout86}
+  - {text: "I need to staple together the kids' school papers.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout86}
+  - {text: "The balikbayan box needs to be sealed na, it's getting picked up later.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout86}
+  - {text: "My bunso wants to draw and color a picture of lola.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout86}
+  - {text: "", reject: EMPTY, split: holdout86}
+  - {text: "Uhm... ano...", reject: EMPTY, split: holdout86}
+  - {text: "Chuchu bibo lalala wapak merengue.", reject: NONSENSE, split: holdout86}
+  - {text: "Banana sky tsinelas purple jumping kilig.", reject: NONSENSE, split: holdout86}
+  - {text: "Iron my uniform for my shift tonight po.", reject: UNKNOWN_ACTION, split: holdout86}
+  - {text: "Wash the dishes in the lababo naman.", reject: UNKNOWN_ACTION, split: holdout86}
+  - {text: "Is there still rice in the rice cooker?", reject: QUESTION, split: holdout86}
+  - {text: "What time is the brownout later ba?", reject: QUESTION, split: holdout86}
+  - {text: "Don't go in the master bedroom, I'm sleeping pa.", reject: NEGATION, split: holdout86}
+  - {text: "Don't touch the things on the altar po.", reject: NEGATION, split: holdout86}
+  - {text: "Put the plates on the dining table.", reject: OUT_OF_SCOPE, split: holdout86}
+  - {text: "Find the yaya and tell her to come here.", reject: OUT_OF_SCOPE, split: holdout86}
+  - {text: "Bring me po.", reject: MISSING_TARGET, split: holdout86}
+  - {text: "Go to the, uh.", reject: MISSING_TARGET, split: holdout86}
+  - {text: "Okay so robot, listen ha, I just came home from my shift and antok na antok na ako, and the kids are already awake, and lola is asking about the merienda, and the yaya is busy with the laundry, so can you please go to the kitchen and bring me the rice cooker because I want to check if there's still rice for the ulam later, sige?", reject: TOO_LONG, split: holdout86}
