@@ -2,17 +2,20 @@
 
 The English pipeline was trained on standard written English: "fetch ma fly box fae the shed"
 tags "fae" as a noun and the object becomes "ma fly box fae". Word for word, the function words
-of Scots and of spoken northern English ("tae", "fae", "oot", "ma", "dinnae"), the dropped g of
-speech ("lyin'", "wantin'") and a few motion idioms are respelled here, so grammar and the
-ontology read the command as they would the standard one. Content words stay as said; the
-ontology's labels and the embeddings ground those ("drookit", "specs").
+of Scots and of spoken northern English ("tae", "fae", "oot", "ma", "ah", "dinnae"), the dropped
+g of speech ("lyin'", "wantin'"), the particles and call words of Singlish, Nigerian, Kenyan and
+Philippine English ("leh", "abeg", "ebu", "po") and a few idioms of motion and asking ("away ben
+the kitchen", "carry the plate go to the kitchen", "reckon you could", "might could") are
+respelled here, so grammar and the ontology read the command as they would the standard one.
+Content words stay as said, the ontology's labels and the embeddings ground them ("specs",
+"sufuria"), except the few an English encoder cannot know ("drookit", "gutom").
 """
 
 from __future__ import annotations
 
 import re
 
-from knowledge.parse_patois import patois_in_standard
+from knowledge.parse_patois import patois_in_standard, respelled
 
 # Word for word, case-insensitive; only words that are not also standard English words (or, as
 # "ma" and "dug", only where the context below makes the dialect reading certain).
@@ -50,7 +53,7 @@ _AH = re.compile(r"(?<![\w'])ah(?='(?:m|ve|d|ll)\b| (?!(?:well|right|no|yes|aye|
                  r"the|a|ma|my|sorry|good|great|oh)\b)[a-z])", re.IGNORECASE)
 # Words that open a request only to call for attention ("Haw, robot", "Mon, away tae ...",
 # "Oya, go to ...", "Abeg bring ...", "Paiseh ah, can ...").
-_CALL = re.compile(r"^(?:eh|haw|mon|c'mon|oya|abeg|biko|chai|aiyoh|aiyo|aiya|alamak|wah gwaan|wah|paiseh|lawd|sasa|ebu|pole"
+_CALL = re.compile(r"^(?:eh|haw|mon|c'mon|oya|abeg|biko|chai(?=!)|aiyoh|aiyo|aiya|alamak|wah gwaan|wah|paiseh|lawd|sasa|ebu|pole"
                    r"|ay naku|hay naku|naku|grabe|ayy?|wh(?:at are you|addaya|atcha) waitin[g']? for)"
                    r"(?: ah| o| lah)?\b(?:,? (?:likkle |little |mi )?robot)?[,!?]*\s*", re.IGNORECASE)
 # "an" before a consonant is "and", said short ("go in di shed an find di torch"); "an hour" stays.
@@ -134,7 +137,7 @@ def standard_spelling(text: str) -> str:
     text = _DROPPED_G.sub(r"\1ing", _GONNAE_FIRST.sub("will you", _AH.sub("I", text)))
     text = _DUG.sub(r"\1 dog", _MA.sub("my", text))
     text = _KEN.sub(r"\1 know", _OOT_THE.sub("out of", _BEN_THE.sub("through to", _BEN.sub("through", text))))
-    text = _GREETING.sub(r"\1 crying", _WORD.sub(lambda m: _respelled(m.group(1)), text))
+    text = _GREETING.sub(r"\1 crying", _WORD.sub(lambda m: respelled(m.group(1), _WORDS), text))
     text = _CHILD_IS.sub(r"\1 is ", text)
     text = _RECKON_I.sub("", _RECKON_YOU_COULD.sub("could you", text))
     text = _CHUCK_US.sub("give me", _MIGHT_COULD.sub("could", text))
@@ -144,7 +147,3 @@ def standard_spelling(text: str) -> str:
     text = _GO_TILL.sub(lambda m: f"{m.group(1)}{m.group(2) or ''} to", text)
     return _ON_YOU_GO.sub("go", _AWAY.sub("go", text))
 
-
-def _respelled(word: str) -> str:
-    standard = _WORDS[word.lower()]
-    return standard.capitalize() if word[0].isupper() else standard

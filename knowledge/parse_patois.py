@@ -61,9 +61,10 @@ def patois_in_standard(text: str) -> str:
     text = _FI_TO.sub("to", _FI_FOR.sub("for", text))
     text = _MI_MY.sub("my", _MI_ME.sub("me", _MI_SUBJECT.sub("I", _MI_STATE.sub("I am", text))))
     text = _YUH_ELSE.sub("you", _YUH.sub("your", text))
-    return _WORD.sub(lambda m: _respelled(m.group(1)), text)
+    return _WORD.sub(lambda m: respelled(m.group(1), _WORDS), text)
 
 
-def _respelled(word: str) -> str:
-    standard = _WORDS[word.lower()]
+def respelled(word: str, table: dict[str, str]) -> str:
+    """``word``'s standard spelling from ``table``, capitalised as said."""
+    standard = table[word.lower()]
     return standard.capitalize() if word[0].isupper() else standard
