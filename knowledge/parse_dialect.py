@@ -37,7 +37,8 @@ _WORDS = {
     # ontology's situations and labels ground them
     "drookit": "soaked", "thrapple": "throat", "mingin": "filthy", "minging": "filthy",
     "boggin": "filthy", "bogging": "filthy",
-    "clatty": "dirty", "gnashers": "teeth", "scunnered": "fed up", "peely-wally": "pale",
+    "clatty": "dirty", "gnashers": "teeth", "nithered": "frozen", "mithering": "whining", "'un": "one",
+    "puku": "tummy", "lug": "carry", "lugging": "carrying", "scunnered": "fed up", "peely-wally": "pale",
     # the Scots negatives: "dinnae", "cannae", "didnae" ... are "don't", "can't", "didn't"
     **{f"{stem}nae": f"{standard}n't" for stem, standard in (
         ("din", "do"), ("dun", "do"), ("can", "ca"), ("did", "did"), ("wouldn", "would"), ("would", "would"),
@@ -54,7 +55,7 @@ _AH = re.compile(r"(?<![\w'])ah(?='(?:m|ve|d|ll)\b| (?!(?:well|right|no|yes|aye|
 # Words that open a request only to call for attention ("Haw, robot", "Mon, away tae ...",
 # "Oya, go to ...", "Abeg bring ...", "Paiseh ah, can ...").
 _CALL = re.compile(r"^(?:eh|haw|mon|c'mon|oya|abeg|biko|chai(?=!)|aiyoh|aiyo|aiya|alamak|wah gwaan|wah|paiseh|lawd|sasa|ebu|pole"
-                   r"|ay naku|hay naku|naku|grabe|ayy?|wh(?:at are you|addaya|atcha) waitin[g']? for)"
+                   r"|ay naku|hay naku|naku|grabe|ayy?|chur|kia ora|wh(?:at are you|addaya|atcha) waitin[g']? for)"
                    r"(?: ah| o| lah)?\b(?:,? (?:likkle |little |mi )?robot)?[,!?]*\s*", re.IGNORECASE)
 # "an" before a consonant is "and", said short ("go in di shed an find di torch"); "an hour" stays.
 _AN_AND = re.compile(r"(?<=[\w,]) an(?= (?!(?:hour|honest|honour|honor|heir|herb)\w*\b)[b-df-hj-np-tv-z])")
@@ -110,7 +111,7 @@ _GO_TILL = re.compile(r"\b(go|come|walk|run|head|move|drive|roll)( over| up| dow
 # bring me ..." ask "could you ...", "chuck us the keys" is "give me the keys", "fixin' to" is
 # "about to", "soaked clean through" is soaked through, "read a spell" is read for a while.
 _RECKON_YOU_COULD = re.compile(r"^(?:I )?(?:reckon|figure) (?:you|ya) could\b|^might could (?:you|ya)\b", re.IGNORECASE)
-_RECKON_I = re.compile(r"(?:^|(?<=, ))(?:I )?reckon (?=(?:I|I'll|I'd|I'm|we|we'll|we'd)\b)", re.IGNORECASE)
+_RECKON_I = re.compile(r"(?:^|(?<=, ))(?:I )?reckon (?=(?:I|I'll|I'd|I'm|we|we'll|we'd|it's|it is|there's)\b)", re.IGNORECASE)
 _MIGHT_COULD = re.compile(r"\bmight could\b", re.IGNORECASE)
 _CHUCK_US = re.compile(r"\b(?:chuck|toss|bung|flick) (?:us|me)\b", re.IGNORECASE)
 _FIXING_TO = re.compile(r"\bfixing to\b", re.IGNORECASE)

@@ -65,7 +65,7 @@ CONTAINERS = frozenset("glass cup bottle can box bag carton jar tin mug bowl pla
 PLURALIA_TANTUM = frozenset(
     """scissors pliers headphones earphones earbuds sunglasses binoculars tongs tweezers trousers jeans pants
     shorts pajamas pyjamas clothes chips crisps dice lego goggles tights leggings shears clippers glasses_case stairs
-    specs spectacles eyeglasses strippers
+    specs spectacles eyeglasses strippers togs
     cutlery news""".split()
 )
 

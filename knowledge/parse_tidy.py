@@ -147,7 +147,7 @@ _TRAIL = re.compile(
     r"my good (?:fellow|man|chap|friend|robot|sir)|old (?:bean|chap|boy|girl|thing|son|fruit|friend)|"
     r"sunshine|darling|eh|alright|lad|lass|son|kiddo|hun|hon|babe|bro|dude|sir|madam|ma'am|young man|young lady|my dear"
     r"|my love|sweetheart|lovey|whoopsie|hic|cariad|bach|petal|chuck|hen|good (?:man|woman|lad|girl|boy)"
-    r"|wee man|big man|wee yin|aye|doll|sugar|go on(?: now)?|go ahead|ay|already|(?:c'mon,? )?I (?:ain't|haven't) got all day"
+    r"|wee man|big man|wee yin|aye|doll|sugar|go on(?: now)?|go ahead|ay|already|chur|e hoa|jee|(?:c'mon,? )?I (?:ain't|haven't) got all day"
     # other languages' please, thanks and words of address: "por favor", "proszę", "jaldi jaldi", "beta"
     r"|por favor|porfa|gracias|proszę|prosze|dziękuję|dzięki|bitte|danke|merci|s'il (?:vous|te) pla[iî]t|grazie"
     r"|per favore|obrigad[oa]|xièxie|xiexie|xie xie|qǐng|jaldi(?: jaldi)?|beta|beti|ji|shukriya|dhanyavaad|habibi"
@@ -184,10 +184,16 @@ _GIVE_IT_A = re.compile(r"(?:^|(?<=, ))give ((?:the|our|this|that) [\w' -]{1,30}
                         r"(hoover|clean|wash|dust|polish|wipe|scrub|tidy|sweep|mop|iron|vacuum|water|rinse)\b", re.IGNORECASE)
 # Soup is drunk in many Englishes ("I want to drink this pepper soup"); errand eats it, with a spoon.
 _DRINK_SOUP = re.compile(r"\bdrink(?= (?:[\w-]+ ){0,3}soup\b)", re.IGNORECASE)
+# Idioms of starting something: "let's get some tunes going" (play music), "get a brew on" and
+# "put the jug on" (make tea), "whip up a batch of perogies" (cook).
+_GET_GOING = re.compile(r"\b(?:get|put|stick) ((?:some|a few|a bit of|the) (?:tunes|music|beats|songs|records|radio))"
+                        r" (?:going|on)\b", re.IGNORECASE)
+_BREW_ON = re.compile(r"\b(?:get|put|stick) (?:a|the) (?:brew|kettle|jug) on\b", re.IGNORECASE)
+_WHIP_UP = re.compile(r"\b(?:whip|rustle) up\b", re.IGNORECASE)
 _SPACES = re.compile(r"\s+")
 # A word of address between commas: "go into the sitting room, dear, and then ...".
 _ADDRESS_BETWEEN_COMMAS = re.compile(r",\s*(?:dear|love|mate|darling|sweetie|pet|pal|lad|lass|hun|honey|buddy|sir|madam|"
-                                     r"ma'am|dude|bro|c'mon|come on|sige)\s*,", re.IGNORECASE)
+                                     r"ma'am|dude|bro|c'mon|come on|sige|jaldi|jee|ji|beta|chur|e hoa)\s*,", re.IGNORECASE)
 # "bring me my pills please, it's gone eight": a "please" before a comma inside the command.
 _PLEASE_BEFORE_COMMA = re.compile(r"\s+please(?=\s*,)", re.IGNORECASE)
 # "I could do with a coffee": a want said as an idiom.
@@ -286,7 +292,12 @@ def strip_polite(text: str) -> str:
         if body == before:
             break
     return _HAVE_A_LOOK.sub(lambda m: "search" if m.group(1).lower() == "search" else "look",
-                            _MAKE_WAY.sub("go", _DRINK_SOUP.sub("eat", _GIVE_IT_A.sub(r"\2 \1", body))))
+                            _MAKE_WAY.sub("go", _DRINK_SOUP.sub("eat", _GIVE_IT_A.sub(r"\2 \1", _starting_idioms(body)))))
+
+
+def _starting_idioms(body: str) -> str:
+    body = _GET_GOING.sub(r"play \1", body)
+    return _WHIP_UP.sub("cook", _BREW_ON.sub("make a cup of tea", body))
 
 
 def _paused(match: re.Match[str]) -> str:

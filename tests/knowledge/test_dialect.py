@@ -97,6 +97,8 @@ def parser() -> CommandParser:
         ("Whaddaya waitin' for, get in the kitchen already.", ["navigate:kitchen"]),
         ("Take a walk over to the office, then the kitchen.", ["navigate:office", "navigate:kitchen"]),
         ("Get yourself over to the office, c'mon, I ain't got all day.", ["navigate:office"]),
+        ("Get me my mug, jaldi, I'm late for my shift.", [s.format("mug") for s in FETCH]),  # not a person
+        ("Bring us the mug, chur.", [s.format("mug") for s in FETCH]),
     ],
 )
 def test_commands_in_scots_pidgin_and_singlish(parser: CommandParser, command: str, steps: list[str]) -> None:
@@ -144,6 +146,12 @@ def real_parser() -> CommandParser:
         ("Mi haffi jot down di doctor number before mi forget it.", "writing"),
         ("Got nothin' to read on the dunny, mate.", "reading"),
         ("The Cowboys game's fixin' to come on and I don't wanna miss kickoff.", "watching_tv"),
+        ("My puku's rumbling something fierce.", "hunger"),
+        ("Reckon it's time to put the jug on and have a cuppa.", "making_tea"),
+        ("I'm dying for a cuppa, love, let's get a brew on.", "making_tea"),
+        ("It's way too quiet in here, let's get some tunes going, eh.", "music"),
+        ("I wanna whip up a batch of perogies for supper.", "cooking"),
+        ("I've got heaps of groceries from town to lug in from the ute.", "carrying"),
         ("I just got caught in that rain out by the barn and I'm soaked clean through.", "drying"),
     ],
 )
