@@ -9467,3 +9467,312 @@ commands:
   - {text: "Bring me po.", reject: MISSING_TARGET, split: holdout86}
   - {text: "Go to the, uh.", reject: MISSING_TARGET, split: holdout86}
   - {text: "Okay so robot, listen ha, I just came home from my shift and antok na antok na ako, and the kids are already awake, and lola is asking about the merienda, and the yaya is busy with the laundry, so can you please go to the kitchen and bring me the rice cooker because I want to check if there's still rice for the ulam later, sige?", reject: TOO_LONG, split: holdout86}
+# holdout87: written blind, a hockey dad in a Winnipeg bungalow with his wife, two hockey-playing kids, a basement rec room and a husky; Canadian English; 100 commands, 40 of them needs.
+# First look with 44efb1f (after the rules read from holdout78..86): L1 15/15, L2 15/15, L3 15/15, L4 37/40, rejections 14/15 (96/100); with f99d786 L4 36/40 (95/100).
+# Then read.
+  - {text: "Head on down to the rec room for me, eh.", level: 1, steps: "nav rec room", location: "rec room", object: null, need: null, split: holdout87}
+  - {text: "Buddy, go on out to the garage.", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout87}
+  - {text: "Can you scoot over to the front hall, please?", level: 1, steps: "nav front hall", location: "front hall", object: null, need: null, split: holdout87}
+  - {text: "Go check the basement, then swing by the laundry room after.", level: 1, steps: "nav basement, nav laundry room", location: "basement", object: null, need: null, split: holdout87}
+  - {text: "Head to the kitchen and then out onto the back deck.", level: 1, steps: "nav kitchen, nav back deck", location: "kitchen", object: null, need: null, split: holdout87}
+  - {text: "Zip down to the mud room, would ya?", level: 1, steps: "nav mud room", location: "mud room", object: null, need: null, split: holdout87}
+  - {text: "Okay so go on over to the chesterfield there.", level: 1, steps: "nav chesterfield", location: "chesterfield", object: null, need: null, split: holdout87}
+  - {text: "Off you go to the master bedroom, buddy.", level: 1, steps: "nav master bedroom", location: "master bedroom", object: null, need: null, split: holdout87}
+  - {text: "Roll on over to the washroom, eh.", level: 1, steps: "nav washroom", location: "washroom", object: null, need: null, split: holdout87}
+  - {text: "Head over to the furnace room, then the garage, then come back to the kitchen.", level: 1, steps: "nav furnace room, nav garage, nav kitchen", location: "furnace room", object: null, need: null, split: holdout87}
+  - {text: "Get yourself over to the workbench, buddy.", level: 1, steps: "nav workbench", location: "workbench", object: null, need: null, split: holdout87}
+  - {text: "Could you go to the dining room please, thanks.", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout87}
+  - {text: "Mosey on out to the front porch, eh.", level: 1, steps: "nav front porch", location: "front porch", object: null, need: null, split: holdout87}
+  - {text: "Go to the hall closet first and then the rec room.", level: 1, steps: "nav hall closet, nav rec room", location: "hall closet", object: null, need: null, split: holdout87}
+  - {text: "Just pop out to the backyard for a sec.", level: 1, steps: "nav backyard", location: "backyard", object: null, need: null, split: holdout87}
+  - {text: "Go down to the garage and grab my hockey stick.", level: 2, steps: "nav garage, take hockey stick", location: "garage", object: "hockey stick", need: null, split: holdout87}
+  - {text: "Buddy, head to the rec room and bring me the remote.", level: 2, steps: "nav rec room, bring remote", location: "rec room", object: "remote", need: null, split: holdout87}
+  - {text: "Look for the dog leash in the mud room, eh.", level: 2, steps: "nav mud room, find dog leash", location: "mud room", object: "dog leash", need: null, split: holdout87}
+  - {text: "Can you fetch my toque from the front hall closet?", level: 2, steps: "nav front hall closet, bring toque", location: "front hall closet", object: "toque", need: null, split: holdout87}
+  - {text: "Go to the kitchen and bring me my travel mug, the Timmies one.", level: 2, steps: "nav kitchen, bring travel mug", location: "kitchen", object: "travel mug", need: null, split: holdout87}
+  - {text: "Find the puck bag down in the basement.", level: 2, steps: "nav basement, find puck bag", location: "basement", object: "puck bag", need: null, split: holdout87}
+  - {text: "Grab the skate guards off the workbench.", level: 2, steps: "nav workbench, take skate guard", location: "workbench", object: "skate guard", need: null, split: holdout87}
+  - {text: "In the laundry room there's a pair of shin pads, could you bring 'em up to me?", level: 2, steps: "nav laundry room, bring shin pad", location: "laundry room", object: "shin pad", need: null, split: holdout87}
+  - {text: "Head up to the master bedroom and find my reading glasses, would ya.", level: 2, steps: "nav master bedroom, find reading glasses", location: "master bedroom", object: "reading glasses", need: null, split: holdout87}
+  - {text: "Go out to the garage and take the snow shovel.", level: 2, steps: "nav garage, take snow shovel", location: "garage", object: "snow shovel", need: null, split: holdout87}
+  - {text: "Could ya bring me the dog brush from the back porch?", level: 2, steps: "nav back porch, bring dog brush", location: "back porch", object: "dog brush", need: null, split: holdout87}
+  - {text: "Nip down to the rec room and look for the Xbox controller.", level: 2, steps: "nav rec room, find xbox controller", location: "rec room", object: "xbox controller", need: null, split: holdout87}
+  - {text: "Go to the garage and get me the jumper cables, the truck won't start, it's minus forty out.", level: 2, steps: "nav garage, bring jumper cable", location: "garage", object: "jumper cable", need: null, split: holdout87}
+  - {text: "Go to the dining room and fetch my wallet, eh.", level: 2, steps: "nav dining room, bring wallet", location: "dining room", object: "wallet", need: null, split: holdout87}
+  - {text: "Check the chesterfield for my phone, would ya?", level: 2, steps: "nav chesterfield, find phone", location: "chesterfield", object: "phone", need: null, split: holdout87}
+  - {text: "Fetch my toque, eh.", level: 3, steps: "bring toque", location: null, object: "toque", need: null, split: holdout87}
+  - {text: "Grab the hockey tape.", level: 3, steps: "take hockey tape", location: null, object: "hockey tape", need: null, split: holdout87}
+  - {text: "Bring me my mitts, please.", level: 3, steps: "bring mitt", location: null, object: "mitt", need: null, split: holdout87}
+  - {text: "Can you find the car keys?", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout87}
+  - {text: "Find my runners, buddy.", level: 3, steps: "find runner", location: null, object: "runner", need: null, split: holdout87}
+  - {text: "Take this water bottle to the garage.", level: 3, steps: "bring water bottle > garage", location: null, object: "water bottle", need: null, split: holdout87}
+  - {text: "Bring me the remote, the hockey game's starting.", level: 3, steps: "bring remote", location: null, object: "remote", need: null, split: holdout87}
+  - {text: "Look for the leash, would ya.", level: 3, steps: "find leash", location: null, object: "leash", need: null, split: holdout87}
+  - {text: "Get me my coffee mug, eh.", level: 3, steps: "bring coffee mug", location: null, object: "coffee mug", need: null, split: holdout87}
+  - {text: "Grab my wallet.", level: 3, steps: "take wallet", location: null, object: "wallet", need: null, split: holdout87}
+  - {text: "Bring the hockey bag to the mud room.", level: 3, steps: "bring hockey bag > mud room", location: null, object: "hockey bag", need: null, split: holdout87}
+  - {text: "Fetch me the ice scraper, the windshield's all frosted over.", level: 3, steps: "bring ice scraper", location: null, object: "ice scraper", need: null, split: holdout87}
+  - {text: "Could you locate my sunglasses?", level: 3, steps: "find sunglasses", location: null, object: "sunglasses", need: null, split: holdout87}
+  - {text: "Take the skates to the basement, please.", level: 3, steps: "bring skate > basement", location: null, object: "skate", need: null, split: holdout87}
+  - {text: "Hand me the newspaper, buddy.", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout87}
+  - {text: "Holy, I'm parched after that game, eh.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout87}
+  - {text: "My mouth's dry as a bone from shovelling the driveway.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout87}
+  - {text: "I'm starving, I haven't eaten a thing since before the early practice.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout87}
+  - {text: "The kids are hungry as bears after hockey, eh.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout87}
+  - {text: "I need to snip the tags off the boy's new hockey sweater.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout87}
+  - {text: "I gotta jot down the coach's phone number real quick before I forget.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout87}
+  - {text: "I'd love to sit and read a bit while the kids are at the rink.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout87}
+  - {text: "I can't make out the fine print on this registration form, my eyes aren't what they used to be.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout87}
+  - {text: "Oh jeez, the wee guy just knocked his chocolate milk all over the rec room floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout87}
+  - {text: "My hands are all greasy from fixing the snowblower.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout87}
+  - {text: "The kids got their hands all sticky from the maple taffy.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout87}
+  - {text: "I wanna brush my teeth before we head out to the rink.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout87}
+  - {text: "Just got outta the shower and I'm dripping all over the place.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout87}
+  - {text: "The kids are bored stiff and it's too cold to go play outside.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout87}
+  - {text: "I'd love to listen to some Tragically Hip right about now.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout87}
+  - {text: "It's way too quiet in here, let's get some tunes going, eh.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout87}
+  - {text: "The hydro's out and I can't see a darn thing.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout87}
+  - {text: "It's pitch black down in the furnace room, I can't see where I'm going.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout87}
+  - {text: "Brr, it's minus forty out and I'm freezing here on the chesterfield.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout87}
+  - {text: "I'm chilled right to the bone after sitting at the rink all morning.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout87}
+  - {text: "There's a loose screw on the cage of my kid's helmet, I need to tighten it up.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout87}
+  - {text: "There's a nail sticking up outta the deck that I gotta knock back in.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout87}
+  - {text: "I wanna figure out how wide the garage door is before I buy the new net.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout87}
+  - {text: "I gotta give my brother in Brandon a ring.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout87}
+  - {text: "I need to send an email to the coach about the tournament this weekend.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout87}
+  - {text: "The Jets game's about to start and I wanna watch it.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout87}
+  - {text: "I've got a bowl of hot pea soup here but nothing to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout87}
+  - {text: "I'm bagged, buddy, I could really use a nap.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout87}
+  - {text: "The little one's yawning like crazy, she's ready for bed.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout87}
+  - {text: "I feel like brewing myself a nice cup of tea.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout87}
+  - {text: "I wanna whip up a batch of perogies for supper.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout87}
+  - {text: "It's breakfast time and we gotta eat before the six a.m. practice.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout87}
+  - {text: "I gotta be up at five for the early game tomorrow and I always sleep right through.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout87}
+  - {text: "The hockey parents are coming over after the game and I need to serve them some drinks.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout87}
+  - {text: "I've got way too much gear to haul out to the truck in one go.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout87}
+  - {text: "This plank's a foot too long, I need to saw it down.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout87}
+  - {text: "I need to drill a hole in the wall to hang the kids' team photo.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout87}
+  - {text: "I've got these tournament forms here that need stapling together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout87}
+  - {text: "The blade snapped off the boy's mini stick and I wanna glue it back together.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout87}
+  - {text: "My daughter wants to colour a picture of the Jets logo.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout87}
+  - {text: "", reject: EMPTY, split: holdout87}
+  - {text: "um... uh...", reject: EMPTY, split: holdout87}
+  - {text: "flibber puck toaster wobble moose", reject: NONSENSE, split: holdout87}
+  - {text: "snoo garble hoser blip zamboni", reject: NONSENSE, split: holdout87}
+  - {text: "Sharpen the kids' skates for me, eh.", reject: UNKNOWN_ACTION, split: holdout87}
+  - {text: "Shovel the driveway before the plow comes by.", reject: UNKNOWN_ACTION, split: holdout87}
+  - {text: "What time's the Jets game on tonight?", reject: QUESTION, split: holdout87}
+  - {text: "Is the furnace still running?", reject: QUESTION, split: holdout87}
+  - {text: "Don't go in the garage, buddy, the floor's all icy.", reject: NEGATION, split: holdout87}
+  - {text: "Do not touch my hockey stick.", reject: NEGATION, split: holdout87}
+  - {text: "Put the wet mitts on the rad to dry.", reject: OUT_OF_SCOPE, split: holdout87}
+  - {text: "Go find my wife, she's somewhere downstairs.", reject: OUT_OF_SCOPE, split: holdout87}
+  - {text: "Bring me", reject: MISSING_TARGET, split: holdout87}
+  - {text: "Go to the, um", reject: MISSING_TARGET, split: holdout87}
+  - {text: "Okay so buddy listen, the boys got practice at six and then the girl's got her game at the other rink across town, and I was thinking maybe before all that you could head down to the basement and dig around for the spare hockey bag and then also maybe check the garage for the snow brush and then bring both up here, eh?", reject: TOO_LONG, split: holdout87}
+# holdout88: written blind, a British-Pakistani family in a Bradford terraced house (a taxi driver, a seamstress, three children, a dadi); Yorkshire English with Urdu/Punjabi; 100 commands, 40 of them needs.
+# First look with 44efb1f (after the rules read from holdout78..86): L1 14/15, L2 11/15, L3 13/15, L4 36/40, rejections 14/15 (88/100); with f99d786 L1 13/15 (87/100).
+# Then read.
+  - {text: "Nip into the back kitchen for us, love.", level: 1, steps: "nav back kitchen", location: "back kitchen", object: null, need: null, split: holdout88}
+  - {text: "Go up to the loft, will you, beta.", level: 1, steps: "nav loft", location: "loft", object: null, need: null, split: holdout88}
+  - {text: "Pop through to the front room, ta.", level: 1, steps: "nav front room", location: "front room", object: null, need: null, split: holdout88}
+  - {text: "Go to the box room and then the landing.", level: 1, steps: "nav box room, nav landing", location: "box room", object: null, need: null, split: holdout88}
+  - {text: "Jaldi jaldi, get yourself into the bathroom.", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout88}
+  - {text: "Can you go out to the back yard, love?", level: 1, steps: "nav back yard", location: "back yard", object: null, need: null, split: holdout88}
+  - {text: "Head up to the landing, then the big bedroom, then come back down to the kitchen.", level: 1, steps: "nav landing, nav big bedroom, nav kitchen", location: "landing", object: null, need: null, split: holdout88}
+  - {text: "Off you go to the cellar, there's a good lad.", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout88}
+  - {text: "Go over to the sewing table, jee.", level: 1, steps: "nav sewing table", location: "sewing table", object: null, need: null, split: holdout88}
+  - {text: "Right, get yourself to the dining room first and then the utility room.", level: 1, steps: "nav dining room, nav utility room", location: "dining room", object: null, need: null, split: holdout88}
+  - {text: "Nip out to the shed for me, ta.", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout88}
+  - {text: "Get yourself to the front door, love.", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout88}
+  - {text: "Can you go to the bedroom, then the bathroom, and then the stairs, love?", level: 1, steps: "nav bedroom, nav bathroom, nav stairs", location: "bedroom", object: null, need: null, split: holdout88}
+  - {text: "Go and stand by the settee, will you.", level: 1, steps: "nav settee", location: "settee", object: null, need: null, split: holdout88}
+  - {text: "Shift yourself into the back bedroom, go on.", level: 1, steps: "nav back bedroom", location: "back bedroom", object: null, need: null, split: holdout88}
+  - {text: "Go in the back kitchen and fetch me the degchi, love.", level: 2, steps: "nav back kitchen, bring degchi", location: "back kitchen", object: "degchi", need: null, split: holdout88}
+  - {text: "Have a look in the front room for my tape measure, beta.", level: 2, steps: "nav front room, find tape measure", location: "front room", object: "tape measure", need: null, split: holdout88}
+  - {text: "Grab the remote off the settee.", level: 2, steps: "nav settee, take remote", location: "settee", object: "remote", need: null, split: holdout88}
+  - {text: "Go up to the loft and bring us down the suitcase, ta.", level: 2, steps: "nav loft, bring suitcase", location: "loft", object: "suitcase", need: null, split: holdout88}
+  - {text: "Look for my car keys in the hall, I'm late for my shift.", level: 2, steps: "nav hall, find car key", location: "hall", object: "car key", need: null, split: holdout88}
+  - {text: "Pick up the atta bag in the cellar, jee.", level: 2, steps: "nav cellar, take atta bag", location: "cellar", object: "atta bag", need: null, split: holdout88}
+  - {text: "Go to the sewing table and find the pinking shears.", level: 2, steps: "nav sewing table, find pinking shears", location: "sewing table", object: "pinking shears", need: null, split: holdout88}
+  - {text: "Bring me Abbu's flask from the kitchen, love.", level: 2, steps: "nav kitchen, bring flask", location: "kitchen", object: "flask", need: null, split: holdout88}
+  - {text: "Go out to the shed and grab the spade.", level: 2, steps: "nav shed, take spade", location: "shed", object: "spade", need: null, split: holdout88}
+  - {text: "Fetch the first aid box from the bathroom, quick, our Bilal's cut his knee.", level: 2, steps: "nav bathroom, bring first aid box", location: "bathroom", object: "first aid box", need: null, split: holdout88}
+  - {text: "Find the little 'un's school bag in the dining room, she's late as it is.", level: 2, steps: "nav dining room, find school bag", location: "dining room", object: "school bag", need: null, split: holdout88}
+  - {text: "Get down the cellar and bring me up the step ladder, jee.", level: 2, steps: "nav cellar, bring step ladder", location: "cellar", object: "step ladder", need: null, split: holdout88}
+  - {text: "In the utility room, pick up the washing basket.", level: 2, steps: "nav utility room, take washing basket", location: "utility room", object: "washing basket", need: null, split: holdout88}
+  - {text: "Look on the mantelpiece for me reading glasses, love.", level: 2, steps: "nav mantelpiece, find reading glasses", location: "mantelpiece", object: "reading glasses", need: null, split: holdout88}
+  - {text: "Go up to the big bedroom and fetch Dadi's walking stick, she's wanting to go out.", level: 2, steps: "nav big bedroom, bring walking stick", location: "big bedroom", object: "walking stick", need: null, split: holdout88}
+  - {text: "Fetch me slippers, love.", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout88}
+  - {text: "Bring us the telly remote, ta.", level: 3, steps: "bring telly remote", location: null, object: "telly remote", need: null, split: holdout88}
+  - {text: "Find Abbu's phone charger, he's been mithering about it all morning.", level: 3, steps: "find phone charger", location: null, object: "phone charger", need: null, split: holdout88}
+  - {text: "Pick up that pin cushion, will you.", level: 3, steps: "take pin cushion", location: null, object: "pin cushion", need: null, split: holdout88}
+  - {text: "Take these mugs through to the back kitchen.", level: 3, steps: "bring mug > back kitchen", location: null, object: "mug", need: null, split: holdout88}
+  - {text: "Can you fetch the thread box, beta?", level: 3, steps: "bring thread box", location: null, object: "thread box", need: null, split: holdout88}
+  - {text: "Locate me other earring, I've lost it somewhere.", level: 3, steps: "find earring", location: null, object: "earring", need: null, split: holdout88}
+  - {text: "Take the ironing board through to the front room.", level: 3, steps: "bring ironing board > front room", location: null, object: "ironing board", need: null, split: holdout88}
+  - {text: "Give us the scissors, love.", level: 3, steps: "bring scissors", location: null, object: "scissors", need: null, split: holdout88}
+  - {text: "Look for the baby's dummy, she's gone right mardy without it.", level: 3, steps: "find dummy", location: null, object: "dummy", need: null, split: holdout88}
+  - {text: "Fetch Dadi's prayer mat, it's nearly time for namaz.", level: 3, steps: "bring prayer mat", location: null, object: "prayer mat", need: null, split: holdout88}
+  - {text: "Find the hoover for us, will you.", level: 3, steps: "find hoover", location: null, object: "hoover", need: null, split: holdout88}
+  - {text: "Get me my taxi badge, jaldi, I'm late for my shift.", level: 3, steps: "bring taxi badge", location: null, object: "taxi badge", need: null, split: holdout88}
+  - {text: "Take the roti basket to the dining room.", level: 3, steps: "bring roti basket > dining room", location: null, object: "roti basket", need: null, split: holdout88}
+  - {text: "Bring me the button tin, love.", level: 3, steps: "bring button tin", location: null, object: "button tin", need: null, split: holdout88}
+  - {text: "Ooh, I'm parched, love, me mouth's like sandpaper.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout88}
+  - {text: "Dadi's been coughing and she says her throat's as dry as owt.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout88}
+  - {text: "I'm starving, I've had nowt since this morning.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout88}
+  - {text: "The kids are mithering, they say their bellies are rumbling.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout88}
+  - {text: "I need to snip this loose thread off the hem before the customer comes back.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout88}
+  - {text: "Abbu's got a booking on the phone, he needs to write the address down, jaldi.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout88}
+  - {text: "I fancy a good read before bed, love.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout88}
+  - {text: "Dadi's bored stiff, she says she wants summat to read.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout88}
+  - {text: "Oh no, the little 'un's knocked the chai all over the kitchen floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout88}
+  - {text: "Me hands are all sticky from them jalebis.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout88}
+  - {text: "I've got engine oil all over me hands from fiddling with the taxi.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout88}
+  - {text: "I need to brush me teeth before I go to the mosque, love.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout88}
+  - {text: "I've just come in from the rain and I'm wet through.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout88}
+  - {text: "The kids are bored out of their heads, they want summat to play with.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout88}
+  - {text: "I fancy a bit of music while I'm on the sewing machine.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout88}
+  - {text: "It's dead quiet in here, I'd love to listen to some qawwali.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout88}
+  - {text: "It's pitch black down the cellar, I can't see a thing.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout88}
+  - {text: "The power's gone off again, love, the whole street's in the dark.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout88}
+  - {text: "Brr, I'm freezing, the heating's packed in again.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout88}
+  - {text: "Dadi's shivering in her chair, she says she's proper nithered.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout88}
+  - {text: "The handle on the kitchen cupboard's gone wobbly, that screw needs tightening.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout88}
+  - {text: "There's a nail sticking out of the skirting board, it wants knocking in.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout88}
+  - {text: "I need to know how wide the front room window is for the new curtains.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout88}
+  - {text: "I've got to ring me sister in Lahore before it gets too late over there.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout88}
+  - {text: "I've got to send an email to the council about the bins.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout88}
+  - {text: "The cricket's on, Pakistan versus England, and I want to watch it.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout88}
+  - {text: "Ammi's made yakhni soup but I've got nowt to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout88}
+  - {text: "I'm knackered after a twelve-hour shift, I could do with a kip.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout88}
+  - {text: "Eeh, I'm that tired I could sleep on a clothesline.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout88}
+  - {text: "I'm dying for a cuppa, love, let's get a brew on.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout88}
+  - {text: "I want to cook a chicken curry for dinner tonight.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout88}
+  - {text: "It's gone seven and the kids haven't had their breakfast yet.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout88}
+  - {text: "I've an early shift at five tomorrow and I always oversleep.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout88}
+  - {text: "Me cousins from Dewsbury will be here in ten minutes and I need to hand round the drinks and samosas.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout88}
+  - {text: "I've got all these fabric offcuts to cart upstairs and only two hands.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout88}
+  - {text: "This plank's too long for the shelf, it needs sawing down a bit.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout88}
+  - {text: "I need to drill a hole in the wall for the new curtain rail.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout88}
+  - {text: "I've got these invoices for the sewing business to staple together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout88}
+  - {text: "This parcel for me customer needs sealing up before the courier comes.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout88}
+  - {text: "Our Aisha wants to colour in a picture for her Dadi.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout88}
+  - {text: "", reject: EMPTY, split: holdout88}
+  - {text: "er, um...", reject: EMPTY, split: holdout88}
+  - {text: "flibber chai wobble ginnel sprocket", reject: NONSENSE, split: holdout88}
+  - {text: "nowt summat owt jee tiddle pop", reject: NONSENSE, split: holdout88}
+  - {text: "Iron Abbu's white shirt for tonight, love.", reject: UNKNOWN_ACTION, split: holdout88}
+  - {text: "Hem these trousers for me, jaldi.", reject: UNKNOWN_ACTION, split: holdout88}
+  - {text: "Is the kettle on, love?", reject: QUESTION, split: holdout88}
+  - {text: "What time does Abbu's shift finish tonight?", reject: QUESTION, split: holdout88}
+  - {text: "Don't go in the front room, Ammi's got customers in.", reject: NEGATION, split: holdout88}
+  - {text: "Don't touch the sewing machine, beta.", reject: NEGATION, split: holdout88}
+  - {text: "Put the degchi on the cooker for us.", reject: OUT_OF_SCOPE, split: holdout88}
+  - {text: "Go and fetch Dadi down from upstairs, tea's ready.", reject: OUT_OF_SCOPE, split: holdout88}
+  - {text: "Go to the", reject: MISSING_TARGET, split: holdout88}
+  - {text: "Bring us", reject: MISSING_TARGET, split: holdout88}
+  - {text: "Right love, listen, Abbu's on his way back from the airport run and Ammi's got three customers coming for fittings, and Dadi wants her chai, so can you go up to the loft and find that big blue suitcase with the Eid decorations in it, the one with the broken zip, not the other one, and then bring it down to the front room before the relatives from Dewsbury turn up at six.", reject: TOO_LONG, split: holdout88}
+# holdout89: written blind, a sheep farmer's partner in Canterbury, New Zealand, with three kids, a farm dog and a woolshed; Kiwi English; 100 commands, 40 of them needs.
+# First look with 44efb1f (after the rules read from holdout78..86): L1 13/15, L2 10/15, L3 13/15, L4 37/40, rejections 15/15 (88/100); with f99d786 L1 12/15, L2 9/15, L4 36/40 (85/100).
+# Then read.
+  - {text: "Chur, head out to the woolshed for us would ya.", level: 1, steps: "nav woolshed", location: "woolshed", object: null, need: null, split: holdout89}
+  - {text: "Nip down to the mudroom, e hoa.", level: 1, steps: "nav mudroom", location: "mudroom", object: null, need: null, split: holdout89}
+  - {text: "Go through to the lounge and then pop into the kitchen.", level: 1, steps: "nav lounge, nav kitchen", location: "lounge", object: null, need: null, split: holdout89}
+  - {text: "Yeah, can you take yourself off to the laundry please.", level: 1, steps: "nav laundry", location: "laundry", object: null, need: null, split: holdout89}
+  - {text: "Right bro, go to the front porch and then the garage.", level: 1, steps: "nav front porch, nav garage", location: "front porch", object: null, need: null, split: holdout89}
+  - {text: "Could you head over by the wood burner, sweet as.", level: 1, steps: "nav wood burner", location: "wood burner", object: null, need: null, split: holdout89}
+  - {text: "Off you go to the hallway, then the dining room, then back to the kitchen.", level: 1, steps: "nav hallway, nav dining room, nav kitchen", location: "hallway", object: null, need: null, split: holdout89}
+  - {text: "Scoot over to the pantry for me, chur.", level: 1, steps: "nav pantry", location: "pantry", object: null, need: null, split: holdout89}
+  - {text: "Take a wander down to the shearing shed and then round to the implement shed.", level: 1, steps: "nav shearing shed, nav implement shed", location: "shearing shed", object: null, need: null, split: holdout89}
+  - {text: "Go to the master bedroom please.", level: 1, steps: "nav master bedroom", location: "master bedroom", object: null, need: null, split: holdout89}
+  - {text: "Hard out, get yourself along to the office.", level: 1, steps: "nav office", location: "office", object: null, need: null, split: holdout89}
+  - {text: "Trundle over to the sleepout would you, bro.", level: 1, steps: "nav sleepout", location: "sleepout", object: null, need: null, split: holdout89}
+  - {text: "Head out onto the deck, then round to the veggie garden.", level: 1, steps: "nav deck, nav veggie garden", location: "deck", object: null, need: null, split: holdout89}
+  - {text: "Um, yeah, just pop up to the bathroom for me eh.", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout89}
+  - {text: "Can you make your way to the spare room and then the back door.", level: 1, steps: "nav spare room, nav back door", location: "spare room", object: null, need: null, split: holdout89}
+  - {text: "Go out to the woolshed and grab the hand shears.", level: 2, steps: "nav woolshed, take hand shears", location: "woolshed", object: "hand shears", need: null, split: holdout89}
+  - {text: "Pop into the mudroom and bring me my gumboots, would ya.", level: 2, steps: "nav mudroom, bring gumboot", location: "mudroom", object: "gumboot", need: null, split: holdout89}
+  - {text: "Can you find the chilly bin in the garage, chur.", level: 2, steps: "nav garage, find chilly bin", location: "garage", object: "chilly bin", need: null, split: holdout89}
+  - {text: "Have a look in the lounge for the remote, bro.", level: 2, steps: "nav lounge, find remote", location: "lounge", object: "remote", need: null, split: holdout89}
+  - {text: "Grab the kindling basket from beside the wood burner.", level: 2, steps: "nav wood burner, take kindling basket", location: "wood burner", object: "kindling basket", need: null, split: holdout89}
+  - {text: "Head to the laundry and fetch the kids' togs, we're off to the river.", level: 2, steps: "nav laundry, bring togs", location: "laundry", object: "togs", need: null, split: holdout89}
+  - {text: "Go through to the kitchen and get me the tea towel.", level: 2, steps: "nav kitchen, bring tea towel", location: "kitchen", object: "tea towel", need: null, split: holdout89}
+  - {text: "My jandals are in the hallway somewhere, find them for us, chur.", level: 2, steps: "nav hallway, find jandal", location: "hallway", object: "jandal", need: null, split: holdout89}
+  - {text: "There's a hairbrush in the bathroom, bring it here would ya.", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout89}
+  - {text: "Nip out to the shed and bring back the drench gun for me.", level: 2, steps: "nav shed, bring drench gun", location: "shed", object: "drench gun", need: null, split: holdout89}
+  - {text: "Go to the pantry and pick up the Milo.", level: 2, steps: "nav pantry, take milo", location: "pantry", object: "milo", need: null, split: holdout89}
+  - {text: "Have a squiz in the mudroom for the dog lead.", level: 2, steps: "nav mudroom, find dog lead", location: "mudroom", object: "dog lead", need: null, split: holdout89}
+  - {text: "Head to the office and bring me the farm diary, it's on the desk I think.", level: 2, steps: "nav office, bring farm diary", location: "office", object: "farm diary", need: null, split: holdout89}
+  - {text: "Grab the egg basket off the kitchen bench.", level: 2, steps: "nav kitchen bench, take egg basket", location: "kitchen bench", object: "egg basket", need: null, split: holdout89}
+  - {text: "Go to the garage and take the torch out to the woolshed.", level: 2, steps: "nav garage, bring torch > woolshed", location: "garage", object: "torch", need: null, split: holdout89}
+  - {text: "Bring us the ute keys, chur.", level: 3, steps: "bring ute key", location: null, object: "ute key", need: null, split: holdout89}
+  - {text: "Can you find my phone, I've lost it again, typical.", level: 3, steps: "find phone", location: null, object: "phone", need: null, split: holdout89}
+  - {text: "Grab the newspaper would ya.", level: 3, steps: "take newspaper", location: null, object: "newspaper", need: null, split: holdout89}
+  - {text: "Bring me my woolly hat, e hoa.", level: 3, steps: "bring woolly hat", location: null, object: "woolly hat", need: null, split: holdout89}
+  - {text: "Take the chilly bin out to the ute.", level: 3, steps: "bring chilly bin > ute", location: null, object: "chilly bin", need: null, split: holdout89}
+  - {text: "Look for Sam's rugby boots, he's got training.", level: 3, steps: "find rugby boot", location: null, object: "rugby boot", need: null, split: holdout89}
+  - {text: "Fetch the fly swat, bro, quick.", level: 3, steps: "bring fly swat", location: null, object: "fly swat", need: null, split: holdout89}
+  - {text: "Give us the tomato sauce eh.", level: 3, steps: "bring tomato sauce", location: null, object: "tomato sauce", need: null, split: holdout89}
+  - {text: "Locate the gate key for me please.", level: 3, steps: "find gate key", location: null, object: "gate key", need: null, split: holdout89}
+  - {text: "Pick up the kids' lunchboxes.", level: 3, steps: "take lunchbox", location: null, object: "lunchbox", need: null, split: holdout89}
+  - {text: "Bring the washing basket to the laundry.", level: 3, steps: "bring washing basket > laundry", location: null, object: "washing basket", need: null, split: holdout89}
+  - {text: "Can you fetch my sunnies, they're about somewhere.", level: 3, steps: "bring sunnies", location: null, object: "sunnies", need: null, split: holdout89}
+  - {text: "Grab the pliers, sweet as.", level: 3, steps: "take pliers", location: null, object: "pliers", need: null, split: holdout89}
+  - {text: "Take the dog bowl out to the mudroom.", level: 3, steps: "bring dog bowl > mudroom", location: null, object: "dog bowl", need: null, split: holdout89}
+  - {text: "Find the baby's dummy, quick as.", level: 3, steps: "find dummy", location: null, object: "dummy", need: null, split: holdout89}
+  - {text: "Phew, I'm absolutely parched after being out in the paddock all morning.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout89}
+  - {text: "Been drafting sheep since smoko and my mouth's dry as.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout89}
+  - {text: "I'm starving, bro, and tea's ages away yet.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout89}
+  - {text: "My puku's rumbling something fierce.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout89}
+  - {text: "I need to cut this baling twine off the hay bales.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout89}
+  - {text: "Gotta jot down the stock agent's number before I forget it.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout89}
+  - {text: "I feel like doing a bit of reading before bed.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout89}
+  - {text: "Got a spare hour, reckon I'll have a good read while the kids are at school.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout89}
+  - {text: "Oh no, the wee one's just tipped her milk all over the kitchen floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout89}
+  - {text: "My hands are filthy after crutching, they're covered in muck.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout89}
+  - {text: "Ugh, the kids' hands are all sticky from the ice blocks.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout89}
+  - {text: "Time for the kids to do their teeth before bed.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout89}
+  - {text: "I've just hopped out of the shower and I'm dripping wet.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout89}
+  - {text: "The kids are bored stiff, it's been raining all day and they want to play something.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout89}
+  - {text: "It's dead quiet in here, I feel like some tunes.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout89}
+  - {text: "Reckon I'd like to listen to a bit of music while I fold the washing.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout89}
+  - {text: "Power's gone out again, it's pitch black in the whare.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout89}
+  - {text: "I can't see a flippin' thing in here, it's way too dark.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout89}
+  - {text: "I'm chilly as, e hoa, can't stop shivering.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout89}
+  - {text: "There's a southerly blowing in and I'm frozen to the bone.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout89}
+  - {text: "The handle on the back door's gone loose, there's a screw needs tightening.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout89}
+  - {text: "There's a nail sticking up out of the deck that needs knocking back in.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout89}
+  - {text: "I need to know how wide the mudroom doorway is for the new shoe rack.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout89}
+  - {text: "I've got to ring the vet about that lame ewe.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout89}
+  - {text: "I need to send an email to the shearing contractor tonight.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout89}
+  - {text: "The All Blacks are on soon and I wanna watch the game on telly.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout89}
+  - {text: "I've got my pumpkin soup here but nothing to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout89}
+  - {text: "I'm knackered, reckon I'll have a wee kip.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout89}
+  - {text: "Been up since four with the lambing, I'm dead on my feet and need a lie down.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout89}
+  - {text: "Reckon it's time to put the jug on and have a cuppa.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout89}
+  - {text: "I'm gonna whip up a mince and cheese pie for tea tonight.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout89}
+  - {text: "Morning! Time for brekkie before we head out to the paddock.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout89}
+  - {text: "I need to be up at half four tomorrow for the muster.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout89}
+  - {text: "The neighbours are coming round for drinks and I've got to hand round the nibbles.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout89}
+  - {text: "I've got heaps of groceries from town to lug in from the ute.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout89}
+  - {text: "This plank for the dog kennel is too long, I'll have to saw a bit off it.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout89}
+  - {text: "Gotta drill a hole in the gatepost for the new latch.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout89}
+  - {text: "I've got all these stock record pages that need stapling together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout89}
+  - {text: "I need to seal up this box of wool samples before the courier comes.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout89}
+  - {text: "Our youngest wants to colour in a picture for Nana.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout89}
+  - {text: "", reject: EMPTY, split: holdout89}
+  - {text: "um... er...", reject: EMPTY, split: holdout89}
+  - {text: "munted jandal wibble sprocket hooley", reject: NONSENSE, split: holdout89}
+  - {text: "flurb paddock gloop sweet wonky blah", reject: NONSENSE, split: holdout89}
+  - {text: "Go and feed the chooks, would ya.", reject: UNKNOWN_ACTION, split: holdout89}
+  - {text: "Mow the lawns out front, bro.", reject: UNKNOWN_ACTION, split: holdout89}
+  - {text: "Is the wood burner still going?", reject: QUESTION, split: holdout89}
+  - {text: "What time's the school bus due?", reject: QUESTION, split: holdout89}
+  - {text: "Don't go in the woolshed while they're shearing.", reject: NEGATION, split: holdout89}
+  - {text: "Yeah nah, don't bring the dog inside.", reject: NEGATION, split: holdout89}
+  - {text: "Put the chilly bin on the back of the ute.", reject: OUT_OF_SCOPE, split: holdout89}
+  - {text: "Go find my husband out in the paddock and bring him in for tea.", reject: OUT_OF_SCOPE, split: holdout89}
+  - {text: "Bring me the...", reject: MISSING_TARGET, split: holdout89}
+  - {text: "Go to the, um", reject: MISSING_TARGET, split: holdout89}
+  - {text: "Right so yeah nah what I was thinking was, since the kids are off to school and the shearers are due at the woolshed after smoko and the dog's been rolling in something munted again, maybe you could sort of head out past the sleepout and round the back and then on the way grab the chilly bin and the togs and the jandals and then also see if the ute's got petrol, chur.", reject: TOO_LONG, split: holdout89}
