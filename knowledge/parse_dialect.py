@@ -55,14 +55,15 @@ _AH = re.compile(r"(?<![\w'])ah(?='(?:m|ve|d|ll)\b| (?!(?:well|right|no|yes|aye|
 # Words that open a request only to call for attention ("Haw, robot", "Mon, away tae ...",
 # "Oya, go to ...", "Abeg bring ...", "Paiseh ah, can ...").
 _CALL = re.compile(r"^(?:eh|haw|mon|c'mon|oya|abeg|biko|chai(?=!)|aiyoh|aiyo|aiya|alamak|wah gwaan|wah|paiseh|lawd|sasa|ebu|pole"
-                   r"|ay naku|hay naku|naku|grabe|ayy?|chur|kia ora|wh(?:at are you|addaya|atcha) waitin[g']? for)"
+                   r"|ay naku|hay naku|naku|grabe|ayy?|chur|kia ora|arre|jaldi(?: jaldi)?|(?:lowkey|highkey)(?= (?:go|bring|get|find|grab|take|fetch|come|pick|look|starving|hungry|famished|tired|exhausted|thirsty|parched|bored|freezing|cold|sleepy)\b)|do one thing(?:,? just)?|wh(?:at are you|addaya|atcha) waitin[g']? for)"
                    r"(?: ah| o| lah)?\b(?:,? (?:likkle |little |mi )?robot)?[,!?]*\s*", re.IGNORECASE)
 # "an" before a consonant is "and", said short ("go in di shed an find di torch"); "an hour" stays.
 _AN_AND = re.compile(r"(?<=[\w,]) an(?= (?!(?:hour|honest|honour|honor|heir|herb)\w*\b)[b-df-hj-np-tv-z])")
 # Particles of Singlish and Nigerian English that end a phrase: "find my car keys leh, ...",
 # "bring me my handbag abeg", "go to the dining table jare", "the sun is hot o".
 _PARTICLE = re.compile(r"(?<=[\w,]) (?:lah|leh|lor|loh|meh|sia|abeg|biko|jare|sef|o|na|small small|now now|well well"
-                       r"|haraka(?: haraka)?|po|naman|sige(?: na)?|dali|ebu)"
+                       r"|haraka(?: haraka)?|po|naman|sige(?: na)?|dali|ebu|yaar|bhaiya|wor|ga|ah|fr|ngl|deadass|bet|bestie|ong"
+                       r"|no cap|rn|tbh|(?:can )?already)"
                        r"(?=\s*(?:[,.!?;]|$))", re.IGNORECASE)
 # "..., can?" / "..., can or not?": asks whether the robot can, a request.
 _CAN_OR_NOT = re.compile(r"(?:,\s*can(?: anot| not)?|,?\s+can or not)\s*\?*\s*$", re.IGNORECASE)
@@ -78,7 +79,7 @@ _TO_CHOP = re.compile(r"\b(something|anything|nothing) to chop(?: small)?(?=\s*(
 _SINGLISH = {"ah ma": "grandma", "ah gong": "grandpa", "sian": "bored", "jialat": "terrible",
              # Swahili verbs of a Kenyan request, Tagalog states and kin of a Filipino one
              "leta": "bring", "pita": "go to", "gutom": "hungry", "uhaw": "thirsty",
-             "nilalamig": "cold", "antok": "sleepy", "inaantok": "sleepy", "sabaw": "soup", "bunso": "the youngest"}
+             "nilalamig": "cold", "antok": "sleepy", "inaantok": "sleepy", "sabaw": "soup", "bunso": "the youngest", "nashta": "breakfast"}
 _SINGLISH_WORD = re.compile(r"(?<![\w'])(" + "|".join(sorted(_SINGLISH, key=len, reverse=True)) + r")(?![\w'])",
                             re.IGNORECASE)
 _MAKE_I = re.compile(r"\bmake I\b")

@@ -76,7 +76,7 @@ _RESTART = re.compile(r"^(?:[\w']+ ){0,4}?(?:uh+|um+|erm+|er)[,.]*\s+(?=(?:could
                       re.IGNORECASE)
 # Thinking aloud before the request: "let me think, go to the porch", "let's see ... bring me".
 _THINKING_ALOUD = re.compile(r"^(?:let me|let's|lets) (?:think|see)\b[,.!]*\s*(?=\w)", re.IGNORECASE)
-_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er+|uhm|ehm+|eh+|hm+|mm+h?|mhm|ah+|ahem|well|aye|och|ano)\b[\s,.!?;:-]*)+$",
+_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er+|uhm|ehm+|eh+|hm+|mm+h?|mhm|ah+|ahem|well|aye|och|ano|arre)\b[\s,.!?;:-]*)+$",
                               re.IGNORECASE)
 # A self-correction: "go to the kitchen, no, the dining room" -> "go to the dining room". The
 # correction must open with a determiner, so "a glass, no ice" is left alone.
@@ -190,6 +190,7 @@ _GET_GOING = re.compile(r"\b(?:get|put|stick) ((?:some|a few|a bit of|the) (?:tu
                         r" (?:going|on)\b", re.IGNORECASE)
 _BREW_ON = re.compile(r"\b(?:get|put|stick) (?:a|the) (?:brew|kettle|jug) on\b", re.IGNORECASE)
 _WHIP_UP = re.compile(r"\b(?:whip|rustle) up\b", re.IGNORECASE)
+_JAM_OUT = re.compile(r"\b(?:jam|vibe|rock) out(?= to\b)", re.IGNORECASE)  # "i wanna jam out to some taylor swift"
 _SPACES = re.compile(r"\s+")
 # A word of address between commas: "go into the sitting room, dear, and then ...".
 _ADDRESS_BETWEEN_COMMAS = re.compile(r",\s*(?:dear|love|mate|darling|sweetie|pet|pal|lad|lass|hun|honey|buddy|sir|madam|"
@@ -297,6 +298,7 @@ def strip_polite(text: str) -> str:
 
 def _starting_idioms(body: str) -> str:
     body = _GET_GOING.sub(r"play \1", body)
+    body = _JAM_OUT.sub("listen", body)
     return _WHIP_UP.sub("cook", _BREW_ON.sub("make a cup of tea", body))
 
 

@@ -29,7 +29,7 @@ PEOPLE = frozenset(
     somebody someone anybody anyone guy aunt uncle cousin partner boyfriend girlfriend visitor
     visitors doctor nurse patient cat dog puppy kitten pet roommate flatmate family grandson granddaughter
     grandchild grandchildren grandkid grandkids nephew niece toddler teenager teen hubby nan nana nanna
-    gran grandad granddad auntie husband sibling twin lodger babysitter nanny helper maid housekeeper carer missus missis yaya lola lolo""".split()
+    gran grandad granddad auntie husband sibling twin lodger babysitter nanny helper maid housekeeper carer missus missis yaya lola lolo driver bhaiya didi""".split()
 )
 ANIMALS = frozenset("cat dog puppy kitten pet".split())  # in PEOPLE; feeding one is an action errand lacks
 # Verbs whose object, when a name, is a person: "tell Sarah", "wake Tom".

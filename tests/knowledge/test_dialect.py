@@ -36,7 +36,7 @@ FETCH = ["search:{0}", "approach:{0}", "grasp_ready:{0}", "return:user"]
         ("Abeg bring my bathroom slippers come.", "bring my bathroom slippers."),
         ("I need something to chop small", "I need something to eat"),
         ("chop the onions", "chop the onions"),
-        ("Find my car keys leh, I search everywhere already.", "Find my car keys, I search everywhere already."),
+        ("Find my car keys leh, I search everywhere already.", "Find my car keys, I search everywhere."),
         ("Go to the bomb shelter for me, can or not?", "go to the bomb shelter for me"),
         ("grab the watering can", "grab the watering can"),  # a can that is a thing
         ("Ah ma say she very hungry", "grandma say she very hungry"),
@@ -65,7 +65,7 @@ FETCH = ["search:{0}", "approach:{0}", "grasp_ready:{0}", "return:user"]
         ("Give me the aircon remote naman.", "Give me the aircon remote."),
         ("I'm so gutom", "I'm so hungry"),
         ("Ay naku, bunso spilled his Milo", "the youngest spilled his Milo"),
-        ("Whaddaya waitin' for, get in the kitchen already.", "get in the kitchen already."),
+        ("Whaddaya waitin' for, get in the kitchen already.", "get in the kitchen."),
     ],
 )
 def test_dialect_words_are_respelled_in_standard_english(said: str, standard: str) -> None:
@@ -99,6 +99,11 @@ def parser() -> CommandParser:
         ("Get yourself over to the office, c'mon, I ain't got all day.", ["navigate:office"]),
         ("Get me my mug, jaldi, I'm late for my shift.", [s.format("mug") for s in FETCH]),  # not a person
         ("Bring us the mug, chur.", [s.format("mug") for s in FETCH]),
+        ("Do one thing, just go to the office only.", ["navigate:office"]),
+        ("Arre jaldi jaldi go to the office yaar.", ["navigate:office"]),
+        ("go to my office and then the kitchen bet", ["navigate:office", "navigate:kitchen"]),
+        ("get me the mug fr", [s.format("mug") for s in FETCH]),
+        ("Go stand next to the fridge can already.", ["navigate:fridge"]),
     ],
 )
 def test_commands_in_scots_pidgin_and_singlish(parser: CommandParser, command: str, steps: list[str]) -> None:
@@ -117,6 +122,8 @@ def test_commands_in_scots_pidgin_and_singlish(parser: CommandParser, command: s
         ("Bring me po.", "MISSING_TARGET"),
         ("Uhm... ano...", "EMPTY"),
         ("Find the yaya and tell her to come here.", "OUT_OF_SCOPE"),
+        ("Go find the driver and bring him here.", "OUT_OF_SCOPE"),
+        ("umm... arre... uh", "EMPTY"),
     ],
 )
 def test_dialect_commands_errand_cannot_do_are_refused(parser: CommandParser, command: str, code: str) -> None:
@@ -151,6 +158,9 @@ def real_parser() -> CommandParser:
         ("I'm dying for a cuppa, love, let's get a brew on.", "making_tea"),
         ("It's way too quiet in here, let's get some tunes going, eh.", "music"),
         ("I wanna whip up a batch of perogies for supper.", "cooking"),
+        ("i wanna jam out to some taylor swift while i get ready", "music"),
+        ("lowkey starving ngl", "hunger"),
+        ("It is already eight in the morning and nobody has had their nashta.", "eating_breakfast"),
         ("I've got heaps of groceries from town to lug in from the ute.", "carrying"),
         ("I just got caught in that rain out by the barn and I'm soaked clean through.", "drying"),
     ],
