@@ -9776,3 +9776,312 @@ commands:
   - {text: "Bring me the...", reject: MISSING_TARGET, split: holdout89}
   - {text: "Go to the, um", reject: MISSING_TARGET, split: holdout89}
   - {text: "Right so yeah nah what I was thinking was, since the kids are off to school and the shearers are due at the woolshed after smoko and the dog's been rolling in something munted again, maybe you could sort of head out past the sleepout and round the back and then on the way grab the chilly bin and the togs and the jandals and then also see if the ute's got petrol, chur.", reject: TOO_LONG, split: holdout89}
+# holdout90: written blind, a joint family in a South Delhi house (a businessman, his wife, two college students, grandparents, a cook, a driver); Indian English with Hinglish; 100 commands, 40 of them needs.
+# First look with 6a857b7 (after the rules read from holdout78..89): L1 11/15, L2 12/15, L3 13/15, L4 35/40, rejections 12/15 (83/100); with f99d786 L2 11/15, L3 12/15 (81/100).
+# Then read.
+  - {text: "Arre, go to the pooja room na.", level: 1, steps: "nav pooja room", location: "pooja room", object: null, need: null, split: holdout90}
+  - {text: "Bhaiya, jaldi go up to the terrace.", level: 1, steps: "nav terrace", location: "terrace", object: null, need: null, split: holdout90}
+  - {text: "Kindly go to the drawing room first and then to the kitchen.", level: 1, steps: "nav drawing room, nav kitchen", location: "drawing room", object: null, need: null, split: holdout90}
+  - {text: "Do one thing, just go to the store room only.", level: 1, steps: "nav store room", location: "store room", object: null, need: null, split: holdout90}
+  - {text: "Chalo, move to the balcony.", level: 1, steps: "nav balcony", location: "balcony", object: null, need: null, split: holdout90}
+  - {text: "First go to the garage, then come to the drawing room, then go up to the terrace.", level: 1, steps: "nav garage, nav drawing room, nav terrace", location: "garage", object: null, need: null, split: holdout90}
+  - {text: "Go near the almirah, ji.", level: 1, steps: "nav almirah", location: "almirah", object: null, need: null, split: holdout90}
+  - {text: "Go downstairs to the dining room.", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout90}
+  - {text: "Can you go to the servant quarter, bhaiya?", level: 1, steps: "nav servant quarter", location: "servant quarter", object: null, need: null, split: holdout90}
+  - {text: "Arre jaldi jaldi go to the lobby yaar.", level: 1, steps: "nav lobby", location: "lobby", object: null, need: null, split: holdout90}
+  - {text: "Kindly proceed to the study room.", level: 1, steps: "nav study room", location: "study room", object: null, need: null, split: holdout90}
+  - {text: "Go to the shoe rack, na.", level: 1, steps: "nav shoe rack", location: "shoe rack", object: null, need: null, split: holdout90}
+  - {text: "Go first to the kitchen, then the store room.", level: 1, steps: "nav kitchen, nav store room", location: "kitchen", object: null, need: null, split: holdout90}
+  - {text: "Take yourself to the dining table, thoda fast.", level: 1, steps: "nav dining table", location: "dining table", object: null, need: null, split: holdout90}
+  - {text: "Go to the guest room and after that the washroom, yaar.", level: 1, steps: "nav guest room, nav washroom", location: "guest room", object: null, need: null, split: holdout90}
+  - {text: "Go to the kitchen and bring me the pressure cooker lid.", level: 2, steps: "nav kitchen, bring pressure cooker lid", location: "kitchen", object: "pressure cooker lid", need: null, split: holdout90}
+  - {text: "Arre, look for my spectacles in the drawing room na.", level: 2, steps: "nav drawing room, find spectacles", location: "drawing room", object: "spectacles", need: null, split: holdout90}
+  - {text: "Bhaiya, go to the pooja room and get the matchbox.", level: 2, steps: "nav pooja room, take matchbox", location: "pooja room", object: "matchbox", need: null, split: holdout90}
+  - {text: "Kindly fetch the remote from the bedroom.", level: 2, steps: "nav bedroom, bring remote", location: "bedroom", object: "remote", need: null, split: holdout90}
+  - {text: "Go up to the terrace and find the walking stick, Dadaji left it there.", level: 2, steps: "nav terrace, find walking stick", location: "terrace", object: "walking stick", need: null, split: holdout90}
+  - {text: "Do one thing, go to the store room and bring the steel bucket.", level: 2, steps: "nav store room, bring steel bucket", location: "store room", object: "steel bucket", need: null, split: holdout90}
+  - {text: "Grab the car keys from the shoe rack, jaldi, driver bhaiya is waiting.", level: 2, steps: "nav shoe rack, take car key", location: "shoe rack", object: "car key", need: null, split: holdout90}
+  - {text: "On the dining table my phone is there, bring it to me na.", level: 2, steps: "nav dining table, bring phone", location: "dining table", object: "phone", need: null, split: holdout90}
+  - {text: "Find the newspaper in the lobby.", level: 2, steps: "nav lobby, find newspaper", location: "lobby", object: "newspaper", need: null, split: holdout90}
+  - {text: "Go to the kitchen and pick up the tiffin box.", level: 2, steps: "nav kitchen, take tiffin box", location: "kitchen", object: "tiffin box", need: null, split: holdout90}
+  - {text: "Bring my laptop charger from the study room, yaar.", level: 2, steps: "nav study room, bring laptop charger", location: "study room", object: "laptop charger", need: null, split: holdout90}
+  - {text: "Ji, please go to the garage and get the car duster.", level: 2, steps: "nav garage, take car duster", location: "garage", object: "car duster", need: null, split: holdout90}
+  - {text: "Go to the guest room and take the pillow to the drawing room.", level: 2, steps: "nav guest room, bring pillow > drawing room", location: "guest room", object: "pillow", need: null, split: holdout90}
+  - {text: "Locate the TV remote on the sofa.", level: 2, steps: "nav sofa, find tv remote", location: "sofa", object: "tv remote", need: null, split: holdout90}
+  - {text: "Arre, go to the balcony and bring the cricket bat, Rohan left it there only.", level: 2, steps: "nav balcony, bring cricket bat", location: "balcony", object: "cricket bat", need: null, split: holdout90}
+  - {text: "Bring me my reading glasses, ji.", level: 3, steps: "bring reading glasses", location: null, object: "reading glasses", need: null, split: holdout90}
+  - {text: "Fetch the TV remote jaldi.", level: 3, steps: "bring tv remote", location: null, object: "tv remote", need: null, split: holdout90}
+  - {text: "Arre, find my mobile na, I have kept it somewhere.", level: 3, steps: "find mobile", location: null, object: "mobile", need: null, split: holdout90}
+  - {text: "Kindly get me the newspaper.", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout90}
+  - {text: "Pick up the steel glass, yaar.", level: 3, steps: "take steel glass", location: null, object: "steel glass", need: null, split: holdout90}
+  - {text: "Take this tiffin to the kitchen.", level: 3, steps: "bring tiffin > kitchen", location: null, object: "tiffin", need: null, split: holdout90}
+  - {text: "Look for the car keys, driver bhaiya cannot find them.", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout90}
+  - {text: "Bring my slippers, bhaiya.", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout90}
+  - {text: "Grab the umbrella, it is about to rain.", level: 3, steps: "take umbrella", location: null, object: "umbrella", need: null, split: holdout90}
+  - {text: "Do one thing, bring the shawl to the guest room.", level: 3, steps: "bring shawl > guest room", location: null, object: "shawl", need: null, split: holdout90}
+  - {text: "Take the laptop bag to the garage.", level: 3, steps: "bring laptop bag > garage", location: null, object: "laptop bag", need: null, split: holdout90}
+  - {text: "Locate my wallet, I am getting late.", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout90}
+  - {text: "Give me the water bottle.", level: 3, steps: "bring water bottle", location: null, object: "water bottle", need: null, split: holdout90}
+  - {text: "Please pick up the scissors.", level: 3, steps: "take scissors", location: null, object: "scissors", need: null, split: holdout90}
+  - {text: "Fetch my jeans na, jaldi.", level: 3, steps: "bring jeans", location: null, object: "jeans", need: null, split: holdout90}
+  - {text: "Arre, my throat is totally dry yaar, after that spicy chaat.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout90}
+  - {text: "I am so thirsty only, it is 45 degrees outside.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout90}
+  - {text: "My stomach is growling and lunch is still not ready.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout90}
+  - {text: "The kids have come back from college and they are starving.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout90}
+  - {text: "I need to cut this rakhi thread, it is too long.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout90}
+  - {text: "Quickly, I need to note down the plumber's number before I forget.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout90}
+  - {text: "Dadaji wants something to read after his lunch.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout90}
+  - {text: "I cannot read the small print on this medicine strip, the letters are too tiny.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout90}
+  - {text: "Arre, the chai has spilled all over the dining table!", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout90}
+  - {text: "My hands are full of haldi, they are all yellow and sticky.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout90}
+  - {text: "I just ate biryani with my hands and now they are so oily, yaar.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout90}
+  - {text: "I just woke up and my mouth tastes bad, I need to brush.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout90}
+  - {text: "I got completely drenched in the rain coming back from the market.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout90}
+  - {text: "The cousins are so bored, they want to play some game.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout90}
+  - {text: "I want to listen to some old Kishore Kumar songs.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout90}
+  - {text: "Dadi is missing her bhajans, she wants to hear some music.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout90}
+  - {text: "Light has gone and the inverter is also not working, it is pitch dark.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout90}
+  - {text: "It is too dark in the store room, I cannot see anything.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout90}
+  - {text: "It is so chilly this December, I am shivering.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout90}
+  - {text: "Dadi is feeling cold, her feet are freezing.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout90}
+  - {text: "The handle of the almirah is loose, one screw needs tightening.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout90}
+  - {text: "I want to hang the calendar but first a nail has to be knocked into the wall.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout90}
+  - {text: "I need to know how wide this window is for the new curtains.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout90}
+  - {text: "I have to phone the electrician right now, the geyser is not working.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout90}
+  - {text: "I need to send an urgent email to my client, kindly help.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout90}
+  - {text: "The India-Pakistan match is starting, I want to watch it.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout90}
+  - {text: "Cook has made tomato soup but there is no spoon on the table.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout90}
+  - {text: "I am dead tired after office, I want to take a nap.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout90}
+  - {text: "Grandpa is dozing off in his chair, he needs a proper rest in bed.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout90}
+  - {text: "It is chai time, I want to make some chai.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout90}
+  - {text: "I want to make aloo parathas for everyone today.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout90}
+  - {text: "It is already eight in the morning and nobody has had their nashta.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout90}
+  - {text: "I have a 6 am flight tomorrow, I cannot oversleep.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout90}
+  - {text: "Guests are coming in ten minutes and I have to serve them cold drinks.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout90}
+  - {text: "I have so many shopping bags to take upstairs, I cannot carry them all.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout90}
+  - {text: "This plank is too long for the shelf, I have to saw it a bit shorter.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout90}
+  - {text: "I have to drill a hole in the wall for the AC bracket.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout90}
+  - {text: "These fee receipts need to be stapled together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout90}
+  - {text: "The handle of my cup has broken off, I want to stick it back.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout90}
+  - {text: "My little niece wants to colour a picture of a peacock.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout90}
+  - {text: "", reject: EMPTY, split: holdout90}
+  - {text: "umm... arre... uh", reject: EMPTY, split: holdout90}
+  - {text: "jhoom jhoom banana telephone purple", reject: NONSENSE, split: holdout90}
+  - {text: "ki ka ko baingan sky wala", reject: NONSENSE, split: holdout90}
+  - {text: "Iron my white kurta for the function.", reject: UNKNOWN_ACTION, split: holdout90}
+  - {text: "Water the tulsi plant on the terrace.", reject: UNKNOWN_ACTION, split: holdout90}
+  - {text: "Is the geyser switched on?", reject: QUESTION, split: holdout90}
+  - {text: "Where is the inverter battery kept?", reject: QUESTION, split: holdout90}
+  - {text: "Don't go into the pooja room with those wheels, na.", reject: NEGATION, split: holdout90}
+  - {text: "Do not touch Dadaji's medicines.", reject: NEGATION, split: holdout90}
+  - {text: "Put the fruit bowl on the dining table.", reject: OUT_OF_SCOPE, split: holdout90}
+  - {text: "Go find the driver and bring him here.", reject: OUT_OF_SCOPE, split: holdout90}
+  - {text: "Bring me the", reject: MISSING_TARGET, split: holdout90}
+  - {text: "Go to the", reject: MISSING_TARGET, split: holdout90}
+  - {text: "Arre listen na, do one thing, first go down to the kitchen and see if cook bhaiya has kept the milk, then go up to the terrace because Dadi said the papad are drying there, and after that come to the drawing room because the guests are coming at seven only and I am having a headache, and also check the geyser in the bathroom and then bring my phone from the study.", reject: TOO_LONG, split: holdout90}
+# holdout91: written blind, a 17-year-old in a Los Angeles house with a mom, a little brother, a pool and a bulldog, texting; Gen-Z American slang; 100 commands, 40 of them needs.
+# First look with 6a857b7 (after the rules read from holdout78..89): L1 9/15, L2 13/15, L3 13/15, L4 37/40, rejections 15/15 (87/100); the same with f99d786.
+# Then read.
+  - {text: "yo go to the kitchen rn", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout91}
+  - {text: "bruh head out to the backyard real quick", level: 1, steps: "nav backyard", location: "backyard", object: null, need: null, split: holdout91}
+  - {text: "can u roll over to the garage for me", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout91}
+  - {text: "go to my bedroom and then the bathroom bet", level: 1, steps: "nav bedroom, nav bathroom", location: "bedroom", object: null, need: null, split: holdout91}
+  - {text: "lowkey need u out by the pool go there fr", level: 1, steps: "nav pool", location: "pool", object: null, need: null, split: holdout91}
+  - {text: "head to the living room then the kitchen then the patio ok", level: 1, steps: "nav living room, nav kitchen, nav patio", location: "living room", object: null, need: null, split: holdout91}
+  - {text: "slide over to the couch no cap", level: 1, steps: "nav couch", location: "couch", object: null, need: null, split: holdout91}
+  - {text: "pull up to the hallway bestie", level: 1, steps: "nav hallway", location: "hallway", object: null, need: null, split: holdout91}
+  - {text: "go to the laundry room real quick pls", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout91}
+  - {text: "ok main character moment go stand by the front door", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout91}
+  - {text: "go to the dining room and after that the garage fr", level: 1, steps: "nav dining room, nav garage", location: "dining room", object: null, need: null, split: holdout91}
+  - {text: "can u pls go to the office ngl", level: 1, steps: "nav office", location: "office", object: null, need: null, split: holdout91}
+  - {text: "yo pop over to the pool house deadass", level: 1, steps: "nav pool house", location: "pool house", object: null, need: null, split: holdout91}
+  - {text: "move to the fridge bruh", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout91}
+  - {text: "go out on the balcony then come back to the living room", level: 1, steps: "nav balcony, nav living room", location: "balcony", object: null, need: null, split: holdout91}
+  - {text: "go to the kitchen and bring me a la croix", level: 2, steps: "nav kitchen, bring la croix", location: "kitchen", object: "la croix", need: null, split: holdout91}
+  - {text: "look for my phone charger in the living room", level: 2, steps: "nav living room, find phone charger", location: "living room", object: "phone charger", need: null, split: holdout91}
+  - {text: "grab the pool noodle from the backyard", level: 2, steps: "nav backyard, take pool noodle", location: "backyard", object: "pool noodle", need: null, split: holdout91}
+  - {text: "go to the garage and find my skateboard fr", level: 2, steps: "nav garage, find skateboard", location: "garage", object: "skateboard", need: null, split: holdout91}
+  - {text: "yo get the dog leash from the hallway", level: 2, steps: "nav hallway, take dog leash", location: "hallway", object: "dog leash", need: null, split: holdout91}
+  - {text: "bring me my hoodie from my bedroom no cap", level: 2, steps: "nav bedroom, bring hoodie", location: "bedroom", object: "hoodie", need: null, split: holdout91}
+  - {text: "go to the bathroom and grab my hair straightener", level: 2, steps: "nav bathroom, take hair straightener", location: "bathroom", object: "hair straightener", need: null, split: holdout91}
+  - {text: "can u find the tv remote on the couch", level: 2, steps: "nav couch, find tv remote", location: "couch", object: "tv remote", need: null, split: holdout91}
+  - {text: "go out to the pool and bring me the sunscreen", level: 2, steps: "nav pool, bring sunscreen", location: "pool", object: "sunscreen", need: null, split: holdout91}
+  - {text: "fetch the bulldog's chew toy from the patio", level: 2, steps: "nav patio, bring chew toy", location: "patio", object: "chew toy", need: null, split: holdout91}
+  - {text: "lowkey go to the fridge and take out the boba", level: 2, steps: "nav fridge, take boba", location: "fridge", object: "boba", need: null, split: holdout91}
+  - {text: "go to the laundry room and bring my jeans to my bedroom", level: 2, steps: "nav laundry room, bring jeans > bedroom", location: "laundry room", object: "jeans", need: null, split: holdout91}
+  - {text: "find my car keys in the kitchen rn mom's waiting", level: 2, steps: "nav kitchen, find car key", location: "kitchen", object: "car key", need: null, split: holdout91}
+  - {text: "head to the pantry and bring me the popcorn", level: 2, steps: "nav pantry, bring popcorn", location: "pantry", object: "popcorn", need: null, split: holdout91}
+  - {text: "go to the game room and find my switch controller he def took it", level: 2, steps: "nav game room, find switch controller", location: "game room", object: "switch controller", need: null, split: holdout91}
+  - {text: "bring me my phone bestie", level: 3, steps: "bring phone", location: null, object: "phone", need: null, split: holdout91}
+  - {text: "find my sunglasses pls", level: 3, steps: "find sunglasses", location: null, object: "sunglasses", need: null, split: holdout91}
+  - {text: "grab the charger", level: 3, steps: "take charger", location: null, object: "charger", need: null, split: holdout91}
+  - {text: "can u fetch my slides", level: 3, steps: "bring slide", location: null, object: "slide", need: null, split: holdout91}
+  - {text: "look for the dog leash", level: 3, steps: "find dog leash", location: null, object: "dog leash", need: null, split: holdout91}
+  - {text: "bring me my hydro flask", level: 3, steps: "bring hydro flask", location: null, object: "hydro flask", need: null, split: holdout91}
+  - {text: "take my backpack to my bedroom", level: 3, steps: "bring backpack > bedroom", location: null, object: "backpack", need: null, split: holdout91}
+  - {text: "get me the lip gloss fr", level: 3, steps: "bring lip gloss", location: null, object: "lip gloss", need: null, split: holdout91}
+  - {text: "locate the tv remote ong it's always missing", level: 3, steps: "find tv remote", location: null, object: "tv remote", need: null, split: holdout91}
+  - {text: "give me the hairbrush", level: 3, steps: "bring hairbrush", location: null, object: "hairbrush", need: null, split: holdout91}
+  - {text: "grab my skateboard", level: 3, steps: "take skateboard", location: null, object: "skateboard", need: null, split: holdout91}
+  - {text: "bring the pool towel to the patio", level: 3, steps: "bring pool towel > patio", location: null, object: "pool towel", need: null, split: holdout91}
+  - {text: "fetch my laptop real quick", level: 3, steps: "bring laptop", location: null, object: "laptop", need: null, split: holdout91}
+  - {text: "can u find my retainer i lowkey lost it", level: 3, steps: "find retainer", location: null, object: "retainer", need: null, split: holdout91}
+  - {text: "bring my little brother's nintendo switch to the living room", level: 3, steps: "bring nintendo switch > living room", location: null, object: "nintendo switch", need: null, split: holdout91}
+  - {text: "bruh i'm so thirsty rn my throat is literally the sahara", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout91}
+  - {text: "just got back from basketball practice and i'm highkey dehydrated fr", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout91}
+  - {text: "i'm starving ong my stomach is growling so loud", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout91}
+  - {text: "lowkey i haven't eaten since lunch and i'm hangry", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout91}
+  - {text: "i gotta cut this poster paper for my project and i got nothing sharp", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout91}
+  - {text: "need to jot down my friend's number before i forget it", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout91}
+  - {text: "i gotta do my reading for english lit tonight ngl", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout91}
+  - {text: "bruh i can't read the tiny print on this at all", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout91}
+  - {text: "the bulldog knocked over his water bowl and it's all over the kitchen floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout91}
+  - {text: "my hands are sticky af from the popsicle", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout91}
+  - {text: "just finished the bbq and my hands are greasy fr ew", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout91}
+  - {text: "my breath is giving garlic rn and i need to brush my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout91}
+  - {text: "just hopped out the pool and i'm dripping wet everywhere", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout91}
+  - {text: "my little brother is bored out of his mind and wants to play something", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout91}
+  - {text: "it's way too quiet in here i need some tunes fr", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout91}
+  - {text: "i wanna jam out to some taylor swift while i get ready", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout91}
+  - {text: "the power just went out and i can't see a thing bruh", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout91}
+  - {text: "it's lowkey pitch black in the garage i can't see where i'm going", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout91}
+  - {text: "ngl it's freezing in here the ac is on blast and i'm shivering", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout91}
+  - {text: "i'm so cold rn even tho it's supposed to be summer", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout91}
+  - {text: "the screw on my closet door handle is loose and it keeps wobbling", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout91}
+  - {text: "mom wants to hang a picture and there's a nail that needs knocking into the wall", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout91}
+  - {text: "i need to know how wide my desk is before i order this monitor stand", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout91}
+  - {text: "i gotta call my mom she's not answering my texts", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout91}
+  - {text: "i have to type up my history essay tonight it's due at midnight", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout91}
+  - {text: "i wanna watch the lakers game tonight it's gonna be lit", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout91}
+  - {text: "mom made chicken soup and i got nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout91}
+  - {text: "i'm so tired i could literally pass out rn", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout91}
+  - {text: "highkey need a nap after that chem test i'm dead", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout91}
+  - {text: "i wanna brew some tea to chill out", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout91}
+  - {text: "i wanna bake cookies for my bestie's birthday", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout91}
+  - {text: "it's breakfast time and i'm tryna eat before school", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout91}
+  - {text: "i gotta be up at 6 tomorrow and i always oversleep", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout91}
+  - {text: "my friends are pulling up in like 10 min and i need to serve them drinks and snacks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout91}
+  - {text: "i got so much stuff to carry out to the car for the beach trip", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout91}
+  - {text: "this plank for the treehouse is way too long and needs sawing", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout91}
+  - {text: "i need to drill a hole in the wall to mount my ring light", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout91}
+  - {text: "gotta staple my essay pages together before school", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout91}
+  - {text: "my phone case cracked and i need to glue it back together", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout91}
+  - {text: "my little brother wants to draw a picture of our bulldog", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout91}
+  - {text: "", reject: EMPTY, split: holdout91}
+  - {text: "um...", reject: EMPTY, split: holdout91}
+  - {text: "purple sus wobble potato vibes skrrt", reject: NONSENSE, split: holdout91}
+  - {text: "blip blop noodle cactus yeet", reject: NONSENSE, split: holdout91}
+  - {text: "iron my prom dress for tonight", reject: UNKNOWN_ACTION, split: holdout91}
+  - {text: "fold my laundry real quick", reject: UNKNOWN_ACTION, split: holdout91}
+  - {text: "yo is the pool heater on?", reject: QUESTION, split: holdout91}
+  - {text: "what time is mom getting home?", reject: QUESTION, split: holdout91}
+  - {text: "don't go in my room bro it's private", reject: NEGATION, split: holdout91}
+  - {text: "do not go near the pool ok", reject: NEGATION, split: holdout91}
+  - {text: "put my phone on the nightstand", reject: OUT_OF_SCOPE, split: holdout91}
+  - {text: "go find my little brother and bring him to the kitchen", reject: OUT_OF_SCOPE, split: holdout91}
+  - {text: "bring me the", reject: MISSING_TARGET, split: holdout91}
+  - {text: "yo go to the", reject: MISSING_TARGET, split: holdout91}
+  - {text: "ok so like mom said people are coming over later and the bulldog is being hella sus and my little brother keeps screaming about his switch and ngl i need you to go to the kitchen and then the garage and then find the pool skimmer and also grab my hoodie and bring the snacks outside and idk just handle everything fr no cap bestie", reject: TOO_LONG, split: holdout91}
+# holdout92: written blind, a family in a Hong Kong high-rise flat (two working parents, a son, a grandmother, a domestic helper); Hong Kong English with Cantonese; 100 commands, 40 of them needs.
+# First look with 6a857b7 (after the rules read from holdout78..89): L1 9/15, L2 12/15, L3 14/15, L4 38/40, rejections 15/15 (88/100); with f99d786 L3 13/15 (87/100).
+# Then read.
+  - {text: "Go to the kitchen lah.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout92}
+  - {text: "Aiya, can you go to the balcony first, then the living room?", level: 1, steps: "nav balcony, nav living room", location: "balcony", object: null, need: null, split: holdout92}
+  - {text: "Help me go to the small bedroom ah, the one my son sleeps in.", level: 1, steps: "nav small bedroom", location: "small bedroom", object: null, need: null, split: holdout92}
+  - {text: "Go to the study desk, after that come to the dining table.", level: 1, steps: "nav study desk, nav dining table", location: "study desk", object: null, need: null, split: holdout92}
+  - {text: "Can you move to the bathroom please?", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout92}
+  - {text: "Go over to the sofa lah, quick quick.", level: 1, steps: "nav sofa", location: "sofa", object: null, need: null, split: holdout92}
+  - {text: "Walk to the shoe cabinet near the front door ah.", level: 1, steps: "nav shoe cabinet", location: "shoe cabinet", object: null, need: null, split: holdout92}
+  - {text: "First go to the kitchen, then the balcony, then back to the living room.", level: 1, steps: "nav kitchen, nav balcony, nav living room", location: "kitchen", object: null, need: null, split: holdout92}
+  - {text: "Go to the master bedroom, thank you ah.", level: 1, steps: "nav master bedroom", location: "master bedroom", object: null, need: null, split: holdout92}
+  - {text: "Please go into the storeroom wor.", level: 1, steps: "nav storeroom", location: "storeroom", object: null, need: null, split: holdout92}
+  - {text: "Go stand next to the rice cooker can already.", level: 1, steps: "nav rice cooker", location: "rice cooker", object: null, need: null, split: holdout92}
+  - {text: "Go to the corridor lah.", level: 1, steps: "nav corridor", location: "corridor", object: null, need: null, split: holdout92}
+  - {text: "You go to the TV cabinet first, after that the bunk bed.", level: 1, steps: "nav tv cabinet, nav bunk bed", location: "tv cabinet", object: null, need: null, split: holdout92}
+  - {text: "Go to the altar table ah, then the kitchen.", level: 1, steps: "nav altar table, nav kitchen", location: "altar table", object: null, need: null, split: holdout92}
+  - {text: "Can you help me go to the washing machine?", level: 1, steps: "nav washing machine", location: "washing machine", object: null, need: null, split: holdout92}
+  - {text: "Go to the kitchen, take the thermos flask and bring it to the dining table.", level: 2, steps: "nav kitchen, bring thermos flask > dining table", location: "kitchen", object: "thermos flask", need: null, split: holdout92}
+  - {text: "Can you help me find my Octopus card in the living room ah?", level: 2, steps: "nav living room, find octopus card", location: "living room", object: "octopus card", need: null, split: holdout92}
+  - {text: "Go to the study desk, take my son's pencil case.", level: 2, steps: "nav study desk, take pencil case", location: "study desk", object: "pencil case", need: null, split: holdout92}
+  - {text: "Help me take the umbrella from the shoe cabinet and give me lah, raining already.", level: 2, steps: "nav shoe cabinet, bring umbrella", location: "shoe cabinet", object: "umbrella", need: null, split: holdout92}
+  - {text: "Look for the remote control on the sofa ah, I cannot find it.", level: 2, steps: "nav sofa, find remote control", location: "sofa", object: "remote control", need: null, split: holdout92}
+  - {text: "Go to the master bedroom and get my reading glasses.", level: 2, steps: "nav master bedroom, take reading glasses", location: "master bedroom", object: "reading glasses", need: null, split: holdout92}
+  - {text: "Go to the balcony and find the desk fan.", level: 2, steps: "nav balcony, find desk fan", location: "balcony", object: "desk fan", need: null, split: holdout92}
+  - {text: "Fetch the soy sauce from the kitchen, thank you ah.", level: 2, steps: "nav kitchen, bring soy sauce", location: "kitchen", object: "soy sauce", need: null, split: holdout92}
+  - {text: "Go to the dining table, bring the chopsticks to me.", level: 2, steps: "nav dining table, bring chopstick", location: "dining table", object: "chopstick", need: null, split: holdout92}
+  - {text: "Can you grab the school bag from the bunk bed?", level: 2, steps: "nav bunk bed, take school bag", location: "bunk bed", object: "school bag", need: null, split: holdout92}
+  - {text: "Go to the storeroom find the folding chair lah.", level: 2, steps: "nav storeroom, find folding chair", location: "storeroom", object: "folding chair", need: null, split: holdout92}
+  - {text: "Bring me the siu mai from the fridge ah, the leftover one.", level: 2, steps: "nav fridge, bring siu mai", location: "fridge", object: "siu mai", need: null, split: holdout92}
+  - {text: "At the TV cabinet got a tissue box, bring it here please.", level: 2, steps: "nav tv cabinet, bring tissue box", location: "tv cabinet", object: "tissue box", need: null, split: holdout92}
+  - {text: "Go to the bathroom and take the hair dryer.", level: 2, steps: "nav bathroom, take hair dryer", location: "bathroom", object: "hair dryer", need: null, split: holdout92}
+  - {text: "Help me find the mahjong tiles in the storeroom, grandma wants to play tonight.", level: 2, steps: "nav storeroom, find mahjong tile", location: "storeroom", object: "mahjong tile", need: null, split: holdout92}
+  - {text: "Bring me my phone charger lah.", level: 3, steps: "bring phone charger", location: null, object: "phone charger", need: null, split: holdout92}
+  - {text: "Can you help me find grandma's walking stick?", level: 3, steps: "find walking stick", location: null, object: "walking stick", need: null, split: holdout92}
+  - {text: "Fetch my slippers ah.", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout92}
+  - {text: "Take the rice bowl to the kitchen.", level: 3, steps: "bring rice bowl > kitchen", location: null, object: "rice bowl", need: null, split: holdout92}
+  - {text: "Help me look for my staff card ah, late for the MTR already.", level: 3, steps: "find staff card", location: null, object: "staff card", need: null, split: holdout92}
+  - {text: "Grab the umbrella lah.", level: 3, steps: "take umbrella", location: null, object: "umbrella", need: null, split: holdout92}
+  - {text: "Give me the Chinese newspaper please.", level: 3, steps: "bring chinese newspaper", location: null, object: "chinese newspaper", need: null, split: holdout92}
+  - {text: "Bring the lunch box to the study desk.", level: 3, steps: "bring lunch box > study desk", location: null, object: "lunch box", need: null, split: holdout92}
+  - {text: "Can you help me find my wallet? The helper sure put it somewhere ga.", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout92}
+  - {text: "Get me the mosquito spray ah.", level: 3, steps: "bring mosquito spray", location: null, object: "mosquito spray", need: null, split: holdout92}
+  - {text: "Pass me the aircon remote lah, so hot.", level: 3, steps: "bring aircon remote", location: null, object: "aircon remote", need: null, split: holdout92}
+  - {text: "Locate my house keys, very urgent.", level: 3, steps: "find house key", location: null, object: "house key", need: null, split: holdout92}
+  - {text: "Pick up the toy car.", level: 3, steps: "take toy car", location: null, object: "toy car", need: null, split: holdout92}
+  - {text: "Take the tissue box to the master bedroom.", level: 3, steps: "bring tissue box > master bedroom", location: null, object: "tissue box", need: null, split: holdout92}
+  - {text: "Find my son's homework folder, he lost it again.", level: 3, steps: "find homework folder", location: null, object: "homework folder", need: null, split: holdout92}
+  - {text: "Aiya, so hot today, my throat very dry ah.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout92}
+  - {text: "Grandma say she is thirsty, want something to drink.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout92}
+  - {text: "I'm so hungry lah, haven't eaten anything since lunch.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout92}
+  - {text: "My son just came back from school, he says his stomach growling already.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout92}
+  - {text: "Need to cut the ribbon for my son's craft project, help me ah.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout92}
+  - {text: "Teacher wants me to sign the homework notice but I got nothing to write with.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout92}
+  - {text: "Grandma wants to read her newspaper but her eyes not so good, the words all blurry.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout92}
+  - {text: "I'm bored lah, want something to read while sitting on the sofa.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout92}
+  - {text: "Aiya, my son knocked over the milk tea, all over the floor!", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout92}
+  - {text: "My hands all sticky from eating mango, so disgusting.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout92}
+  - {text: "Just finished peeling the prawns, my fingers very dirty and smelly.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout92}
+  - {text: "Just ate durian, my mouth smell so bad, need to brush my teeth.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout92}
+  - {text: "Just finished my shower, whole body still dripping wet, need to dry myself.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout92}
+  - {text: "My son keeps saying he's bored, nothing to play with at home.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout92}
+  - {text: "So quiet at home, I want to listen to some Canto-pop lah.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout92}
+  - {text: "Grandma wants to hear her Cantonese opera songs this evening.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout92}
+  - {text: "Power cut again! Everything dark, I cannot see anything.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout92}
+  - {text: "The corridor too dark lah, I can't see where I'm walking.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout92}
+  - {text: "Aiya, the aircon too strong, I'm freezing already.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout92}
+  - {text: "Grandma says she feels chilly, this winter so damp and cold.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout92}
+  - {text: "The study desk got a loose screw, very wobbly, need to tighten it.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout92}
+  - {text: "Want to hang the lunar calendar, but need to knock a nail into the wall first.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout92}
+  - {text: "I want to know how wide the window is before buying the new curtain.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout92}
+  - {text: "I need to call the management office about the water leak, now now.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout92}
+  - {text: "Boss asked me to send an email tonight and finish typing the report.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout92}
+  - {text: "The TVB drama starting soon, I want to watch it.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout92}
+  - {text: "The helper made lotus root soup but on the table got nothing to drink it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout92}
+  - {text: "Very tired already, I want to take a nap lah.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout92}
+  - {text: "My son keeps yawning and rubbing his eyes, he needs to sleep.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout92}
+  - {text: "I feel like brewing some pu-erh tea, like in the cha chaan teng.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout92}
+  - {text: "Tonight I want to cook steamed fish for the family dinner.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout92}
+  - {text: "Morning already, time for breakfast before I catch the MTR.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout92}
+  - {text: "Tomorrow I need to get up at six for the early flight, scared I will oversleep.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout92}
+  - {text: "My relatives coming over for Chinese New Year, need to serve them drinks and snacks.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout92}
+  - {text: "So many groceries from the wet market, I cannot carry all by hand.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout92}
+  - {text: "This wooden board too long for the shelf, need to saw it shorter.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout92}
+  - {text: "Need to drill a hole in the wall for the new shelf.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout92}
+  - {text: "These worksheets all loose pages, need to staple them together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout92}
+  - {text: "The parcel box need to seal up before the courier comes.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout92}
+  - {text: "My son wants to draw and colour a picture for his art homework.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout92}
+  - {text: "", reject: EMPTY, split: holdout92}
+  - {text: "er... um...", reject: EMPTY, split: holdout92}
+  - {text: "gloo pang dim dim wobble sky.", reject: NONSENSE, split: holdout92}
+  - {text: "Purple Tuesday noodle jumping umbrella cloud.", reject: NONSENSE, split: holdout92}
+  - {text: "Help me iron my son's school uniform lah.", reject: UNKNOWN_ACTION, split: holdout92}
+  - {text: "Can you water grandma's orchids on the balcony?", reject: UNKNOWN_ACTION, split: holdout92}
+  - {text: "Is the rice cooker still on ah?", reject: QUESTION, split: holdout92}
+  - {text: "What time does the last MTR leave tonight?", reject: QUESTION, split: holdout92}
+  - {text: "Don't go into grandma's room, she's sleeping.", reject: NEGATION, split: holdout92}
+  - {text: "No need to go to the kitchen lah, don't go there.", reject: NEGATION, split: holdout92}
+  - {text: "Put the siu mai on the dining table.", reject: OUT_OF_SCOPE, split: holdout92}
+  - {text: "Go find my son, I think he is hiding somewhere.", reject: OUT_OF_SCOPE, split: holdout92}
+  - {text: "Can you help me find", reject: MISSING_TARGET, split: holdout92}
+  - {text: "Go to the", reject: MISSING_TARGET, split: holdout92}
+  - {text: "Aiya okay listen ah, today very busy, I just came back from work and the MTR so crowded, the helper went to buy vegetables at the wet market, grandma is watching TV in the living room, so can you go to the kitchen first, then look for the thermos flask near the rice cooker, then bring it to the dining table because my son wants his soup warm, thank you ah.", reject: TOO_LONG, split: holdout92}
