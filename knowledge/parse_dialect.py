@@ -21,7 +21,7 @@ from knowledge.parse_patois import patois_in_standard, respelled
 # "ma" and "dug", only where the context below makes the dialect reading certain).
 _WORDS = {
     "tae": "to", "fae": "from", "frae": "from", "oot": "out", "doon": "down", "ower": "over", "aff": "off",
-    "yer": "your", "yersel": "yourself", "yersell": "yourself", "masel": "myself", "oor": "our",
+    "yer": "your", "yersel": "yourself", "yersell": "yourself", "yerself": "yourself", "masel": "myself", "meself": "myself", "oor": "our",
     "wi": "with", "gie": "give", "gies": "give me", "o'": "of", "afore": "before", "efter": "after",
     "aboot": "about", "roond": "round", "roon": "round", "hoose": "house", "gonnae": "going to",
     "wantin": "wanting", "needin": "needing", "wean": "child", "weans": "children", "bairn": "child",
@@ -31,7 +31,7 @@ _WORDS = {
     "ye": "you", "gaun": "going", "haun": "hand", "hauns": "hands", "mooth": "mouth", "wa'": "wall", "a'": "all",
     "flair": "floor", "flairboards": "floorboards", "hauf": "half", "yin": "one", "lecky": "electricity",
     "fitba": "football", "hae": "have", "huv": "have", "gie's": "give me", "an'": "and", "wi'": "with",
-    "nae": "no", "oan": "on", "withoot": "without",
+    "nae": "no", "oan": "on", "withoot": "without", "'ee": "you", "'tis": "it's",
     "somethin": "something", "nothin": "nothing", "everythin": "everything",
     # the few content words of Scots the encoder cannot know: said in standard English, the
     # ontology's situations and labels ground them
@@ -55,7 +55,7 @@ _AH = re.compile(r"(?<![\w'])ah(?='(?:m|ve|d|ll)\b| (?!(?:well|right|no|yes|aye|
 # Words that open a request only to call for attention ("Haw, robot", "Mon, away tae ...",
 # "Oya, go to ...", "Abeg bring ...", "Paiseh ah, can ...").
 _CALL = re.compile(r"^(?:eh|haw|mon|c'mon|oya|abeg|biko|chai(?=!)|aiyoh|aiyo|aiya|alamak|wah gwaan|wah|paiseh|lawd|sasa|ebu|pole"
-                   r"|ay naku|hay naku|naku|grabe|ayy?|chur|kia ora|arre|jaldi(?: jaldi)?|(?:lowkey|highkey)(?= (?:go|bring|get|find|grab|take|fetch|come|pick|look|starving|hungry|famished|tired|exhausted|thirsty|parched|bored|freezing|cold|sleepy)\b)|do one thing(?:,? just)?|wh(?:at are you|addaya|atcha) waitin[g']? for)"
+                   r"|ay naku|hay naku|naku|grabe|ayy?|chur|kia ora|mais|allons|brr|right then|arre|jaldi(?: jaldi)?|(?:lowkey|highkey)(?= (?:go|bring|get|find|grab|take|fetch|come|pick|look|starving|hungry|famished|tired|exhausted|thirsty|parched|bored|freezing|cold|sleepy)\b)|do one thing(?:,? just)?|wh(?:at are you|addaya|atcha) waitin[g']? for)"
                    r"(?: ah| o| lah)?\b(?:,? (?:likkle |little |mi )?robot)?[,!?]*\s*", re.IGNORECASE)
 # "an" before a consonant is "and", said short ("go in di shed an find di torch"); "an hour" stays.
 _AN_AND = re.compile(r"(?<=[\w,]) an(?= (?!(?:hour|honest|honour|honor|heir|herb)\w*\b)[b-df-hj-np-tv-z])")
@@ -121,6 +121,19 @@ _A_SPELL = re.compile(r"\b(read|reading|rest|resting|sit|sitting|nap|napping|rel
 # "look for me sunnies": "me" owning the thing, as in much British, Irish and Australian speech.
 _ME_MY = re.compile(r"\b(look for|looking for|find|search for|hunt for|where's|where are) me (?=[a-z]{3,} (?:on|in|from|off|at)\b)",
                     re.IGNORECASE)
+# Going "up the attic", "out the garden shed", "nip up the net loft": the "to" left out, as in the
+# West Country and much British speech (not when a place "to" follows: "go up the stairs to bed").
+_UP_THE = re.compile(r"\b(go|nip|pop|head(?: on)?|run|trot|wander|come|shift yourself|take yourself)( up| down| out| over| round)"
+                     r"(?= the\b)(?![^,.;!?]*\bto\b)", re.IGNORECASE)
+_GET_DOWN_THE = re.compile(r"^get (down|up|out|over)(?= the (?:cellar|basement|attic|loft|garden|yard|shed|garage|stairs|landing)\b)",
+                           re.IGNORECASE)
+# "pass by the kitchen" is going there on the way.
+_PASS_BY = re.compile(r"^pass by(?= (?:the|my|our)\b)", re.IGNORECASE)
+# "fetch me pipe", "locate me walking stick": "me" owning the thing ("fetch me my pipe").
+_ME_THING = re.compile(r"\b(fetch|get|bring|find|grab|locate|pass|hand) me (?!(?:a|an|the|some|my|your|that|this|those|these"
+                       r"|one|two|up|down|back|in|out|over|please|now|too|and|or|something|anything)\b)(?=[a-z])", re.IGNORECASE)
+# "pick up them marbles": "them" as a determiner is "those".
+_THEM_THINGS = re.compile(r"\b(pick up|bring|fetch|get|grab|take|find|carry|move) them (?=[a-z]+(?:s|ies)\b)", re.IGNORECASE)
 # "gonnae get me a dram" opening a request asks "will you ..."; elsewhere it is "going to".
 _GONNAE_FIRST = re.compile(r"^gonnae(?= [a-z])", re.IGNORECASE)
 
@@ -147,5 +160,7 @@ def standard_spelling(text: str) -> str:
     text = _ME_MY.sub(r"\1 my ", _A_SPELL.sub(r"\1 for a while", text))
     text = _THE_NOW.sub(lambda m: _TODAY[m.group(1).lower()], text)
     text = _GO_TILL.sub(lambda m: f"{m.group(1)}{m.group(2) or ''} to", text)
+    text = _GET_DOWN_THE.sub(r"go \1 to", _PASS_BY.sub("go to", _THEM_THINGS.sub(r"\1 those ", text)))
+    text = _UP_THE.sub(r"\1\2 to", _ME_THING.sub(r"\1 me my ", text))
     return _ON_YOU_GO.sub("go", _AWAY.sub("go", text))
 

@@ -32,6 +32,14 @@ _RULES = (
                frozenset({"sleeping", "waking_up", "writing", "thirst", "carrying", "keeping_warm"}), "reading",
                unless=re.compile(r"\b(?:writ(?:e|es|ing|ten)|wrote|jot|note|draft|scribble|sign|type|edit)\b",
                                  re.IGNORECASE)),
+    # print too small to read is for reading glasses, not a lamp or the stapler of a contract
+    _ThingRule(re.compile(r"\b(?:(?:small|tiny|fine) print|print (?:on [\w ]+ )?(?:is |'s )?(?:so |too )?(?:small|tiny))\b",
+                          re.IGNORECASE),
+               frozenset({"light", "stapling", "writing"}), "reading"),
+    # hands black with oil are washed, whatever made them so ("repairing the bicycle")
+    _ThingRule(re.compile(r"\bhands (?:are|'re) (?:all |so |really |completely |absolutely )?(?:black|filthy|dirty|greasy|grimy"
+                          r"|grubby|covered|sticky|oily|mucky|manky)\b", re.IGNORECASE),
+               frozenset({"fixing", "hunger", "cooking", "drawing", "sticking"}), "washing_hands"),
     _ThingRule(re.compile(r"(?<!since )(?<!after )(?<!until )(?<!till )\b(?:breakfast|brekkie|cornflakes|cereal|porridge|muesli|granola|first meal of the day)\b",
                           re.IGNORECASE),
                frozenset({"hunger", "eating_soup", "waking_up", "cooking"}), "eating_breakfast"),
@@ -41,7 +49,7 @@ _RULES = (
     _ThingRule(re.compile(r"\bbreath\b", re.IGNORECASE),
                frozenset({"serving", "cooking", "hunger", "washing_hands"}), "brushing_teeth"),
     # "I've only got two hands", "can't manage it all in my arms": too much to carry
-    _ThingRule(re.compile(r"\b(?:in my arms|only (?:got|have) two hands)\b", re.IGNORECASE),
+    _ThingRule(re.compile(r"\b(?:in my arms|only (?:got|have) two hands|for two hands)\b", re.IGNORECASE),
                frozenset({"washing_hands"}), "carrying"),
     # a programme about to start, whatever else the want says ("... and I don't want to miss the first over")
     _ThingRule(re.compile(r"\b(?:game|match|final|snooker|cricket|football|rugby|derby|race|show|episode|film|movie|news"

@@ -104,6 +104,13 @@ def parser() -> CommandParser:
         ("go to my office and then the kitchen bet", ["navigate:office", "navigate:kitchen"]),
         ("get me the mug fr", [s.format("mug") for s in FETCH]),
         ("Go stand next to the fridge can already.", ["navigate:fridge"]),
+        ("Nip up the landing for us, my 'ansum.", ["navigate:landing"]),  # the West Country's "to" left out
+        ("Go out the office, then come back in to the kitchen.", ["navigate:office", "navigate:kitchen"]),
+        ("Pass by the kitchen, yeah.", ["navigate:kitchen"]),
+        ("Get down the cellar and find the mug.", ["navigate:cellar", "search:mug", "approach:mug"]),
+        ("Fetch me mug, would 'ee.", [s.format("mug") for s in FETCH]),
+        ("Find my mug, cher, I done lost it again.", ["search:mug", "approach:mug"]),
+        ("Shift yerself out the back of the office dreckly.", ["navigate:office"]),
     ],
 )
 def test_commands_in_scots_pidgin_and_singlish(parser: CommandParser, command: str, steps: list[str]) -> None:
@@ -124,6 +131,7 @@ def test_commands_in_scots_pidgin_and_singlish(parser: CommandParser, command: s
         ("Find the yaya and tell her to come here.", "OUT_OF_SCOPE"),
         ("Go find the driver and bring him here.", "OUT_OF_SCOPE"),
         ("umm... arre... uh", "EMPTY"),
+        ("ähm ... äh", "EMPTY"),
     ],
 )
 def test_dialect_commands_errand_cannot_do_are_refused(parser: CommandParser, command: str, code: str) -> None:

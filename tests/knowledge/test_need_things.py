@@ -30,6 +30,9 @@ from knowledge.parser import CommandParser
         ("it's so cold I can see my breath", "keeping_warm", "keeping_warm"),
         ("I'm doing the big shop and I've only got two hands", "washing_hands", "carrying"),
         ("The cricket's about to start and I don't want to miss the first over", "reading", "watching_tv"),
+        ("The print on this contract is so small, I cannot read it.", "stapling", "reading"),
+        ("I was repairing the bicycle, my hands are black from the chain oil.", "fixing", "washing_hands"),
+        ("all this shopping to lug up the hill, it's too much for two hands", "washing_hands", "carrying"),
     ],
 )
 def test_a_named_thing_moves_only_the_needs_it_settles(text: str, read_as: str, need: str) -> None:
