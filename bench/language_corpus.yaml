@@ -10085,3 +10085,312 @@ commands:
   - {text: "Can you help me find", reject: MISSING_TARGET, split: holdout92}
   - {text: "Go to the", reject: MISSING_TARGET, split: holdout92}
   - {text: "Aiya okay listen ah, today very busy, I just came back from work and the MTR so crowded, the helper went to buy vegetables at the wet market, grandma is watching TV in the living room, so can you go to the kitchen first, then look for the thermos flask near the rice cooker, then bring it to the dining table because my son wants his soup warm, thank you ah.", reject: TOO_LONG, split: holdout92}
+# holdout93: written blind, a Cajun family in a raised house in the Louisiana bayou (a shrimper, his wife, a teenage daughter, a French-speaking grandmother, a hound); Cajun English; 100 commands, 40 of them needs.
+# First look with 678f239 (after the rules read from holdout78..92): L1 11/15, L2 12/15, L3 11/15, L4 38/40, rejections 14/15 (86/100); with f99d786 L1 10/15 (85/100).
+# Then read.
+  - {text: "Mais, go on out to the gallery for me, cher.", level: 1, steps: "nav gallery", location: "gallery", object: null, need: null, split: holdout93}
+  - {text: "Pass by the kitchen, yeah.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout93}
+  - {text: "Go on down to the boat house, cher.", level: 1, steps: "nav boat house", location: "boat house", object: null, need: null, split: holdout93}
+  - {text: "Head out to the shed and then come on back to the kitchen.", level: 1, steps: "nav shed, nav kitchen", location: "shed", object: null, need: null, split: holdout93}
+  - {text: "Go sit yourself out on the screened porch a minute.", level: 1, steps: "nav screened porch", location: "screened porch", object: null, need: null, split: holdout93}
+  - {text: "Run to the back bedroom real quick, yeah.", level: 1, steps: "nav back bedroom", location: "back bedroom", object: null, need: null, split: holdout93}
+  - {text: "Go in the laundry room, cher.", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout93}
+  - {text: "Go to the den, then the hallway, then out on the gallery.", level: 1, steps: "nav den, nav hallway, nav gallery", location: "den", object: null, need: null, split: holdout93}
+  - {text: "Allons, go to the bathroom, mon petit robot.", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout93}
+  - {text: "Go on under the house to the carport.", level: 1, steps: "nav carport", location: "carport", object: null, need: null, split: holdout93}
+  - {text: "Go stand by the frigidaire, yeah.", level: 1, steps: "nav frigidaire", location: "frigidaire", object: null, need: null, split: holdout93}
+  - {text: "Take yourself to the dining room, cher.", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout93}
+  - {text: "Mais, go up them stairs to the attic.", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout93}
+  - {text: "Pass by the living room first and then go out to the front gallery.", level: 1, steps: "nav living room, nav front gallery", location: "living room", object: null, need: null, split: holdout93}
+  - {text: "Yeah you right, go out to the boat house, then the shed, then come back to the porch.", level: 1, steps: "nav boat house, nav shed, nav porch", location: "boat house", object: null, need: null, split: holdout93}
+  - {text: "Go in the kitchen and bring me the coffee pot, cher.", level: 2, steps: "nav kitchen, bring coffee pot", location: "kitchen", object: "coffee pot", need: null, split: holdout93}
+  - {text: "Look for my rosary in the back bedroom, yeah.", level: 2, steps: "nav back bedroom, find rosary", location: "back bedroom", object: "rosary", need: null, split: holdout93}
+  - {text: "Go down to the boat house and grab the cast net.", level: 2, steps: "nav boat house, take cast net", location: "boat house", object: "cast net", need: null, split: holdout93}
+  - {text: "Pass by the shed and bring me that crab trap, cher.", level: 2, steps: "nav shed, bring crab trap", location: "shed", object: "crab trap", need: null, split: holdout93}
+  - {text: "Get the ice chest off the gallery and bring it here to me.", level: 2, steps: "nav gallery, bring ice chest", location: "gallery", object: "ice chest", need: null, split: holdout93}
+  - {text: "There's some boudin in the frigidaire, mais go get it and bring it to me.", level: 2, steps: "nav frigidaire, bring boudin", location: "frigidaire", object: "boudin", need: null, split: holdout93}
+  - {text: "Find my rubber boots on the screened porch.", level: 2, steps: "nav screened porch, find rubber boot", location: "screened porch", object: "rubber boot", need: null, split: holdout93}
+  - {text: "Go to the laundry room and fetch me the clothespins, please.", level: 2, steps: "nav laundry room, bring clothespin", location: "laundry room", object: "clothespin", need: null, split: holdout93}
+  - {text: "Grab the flyswatter off the kitchen counter, yeah.", level: 2, steps: "nav kitchen counter, take flyswatter", location: "kitchen counter", object: "flyswatter", need: null, split: holdout93}
+  - {text: "Go out to the shed and look for the gas can, cher.", level: 2, steps: "nav shed, find gas can", location: "shed", object: "gas can", need: null, split: holdout93}
+  - {text: "Bring me the dog leash from the back porch, the hound wants to go walk.", level: 2, steps: "nav back porch, bring dog leash", location: "back porch", object: "dog leash", need: null, split: holdout93}
+  - {text: "Mais, go to the living room and get the TV remote.", level: 2, steps: "nav living room, take tv remote", location: "living room", object: "tv remote", need: null, split: holdout93}
+  - {text: "Fetch the hot sauce from the pantry, cher.", level: 2, steps: "nav pantry, bring hot sauce", location: "pantry", object: "hot sauce", need: null, split: holdout93}
+  - {text: "Take the gumbo pot off the stove and carry it to the sink.", level: 2, steps: "nav stove, bring gumbo pot > sink", location: "stove", object: "gumbo pot", need: null, split: holdout93}
+  - {text: "Go in the boat house and find the life jackets, we going out.", level: 2, steps: "nav boat house, find life jacket", location: "boat house", object: "life jacket", need: null, split: holdout93}
+  - {text: "Bring me my reading glasses, cher.", level: 3, steps: "bring reading glasses", location: null, object: "reading glasses", need: null, split: holdout93}
+  - {text: "Fetch the flashlight, yeah.", level: 3, steps: "bring flashlight", location: null, object: "flashlight", need: null, split: holdout93}
+  - {text: "Find the dog leash, cher.", level: 3, steps: "find dog leash", location: null, object: "dog leash", need: null, split: holdout93}
+  - {text: "Mais, bring me a cold beer, yeah.", level: 3, steps: "bring beer", location: null, object: "beer", need: null, split: holdout93}
+  - {text: "Get the crawfish pot.", level: 3, steps: "take crawfish pot", location: null, object: "crawfish pot", need: null, split: holdout93}
+  - {text: "Look for my car keys, I can't find them nowhere.", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout93}
+  - {text: "Take the rice pot to the kitchen, cher.", level: 3, steps: "bring rice pot > kitchen", location: null, object: "rice pot", need: null, split: holdout93}
+  - {text: "Mais, give me that fly swatter.", level: 3, steps: "bring fly swatter", location: null, object: "fly swatter", need: null, split: holdout93}
+  - {text: "Find my phone, cher, I done lost it again.", level: 3, steps: "find phone", location: null, object: "phone", need: null, split: holdout93}
+  - {text: "Carry the ice chest out to the boat house.", level: 3, steps: "bring ice chest > boat house", location: null, object: "ice chest", need: null, split: holdout93}
+  - {text: "Bring me the mosquito spray, them skeeters are eating me alive.", level: 3, steps: "bring mosquito spray", location: null, object: "mosquito spray", need: null, split: holdout93}
+  - {text: "Pick up the dog bowl.", level: 3, steps: "take dog bowl", location: null, object: "dog bowl", need: null, split: holdout93}
+  - {text: "Locate my good scissors, yeah.", level: 3, steps: "find scissors", location: null, object: "scissors", need: null, split: holdout93}
+  - {text: "Take the coffee cups to the sink, cher.", level: 3, steps: "bring coffee cup > sink", location: null, object: "coffee cup", need: null, split: holdout93}
+  - {text: "Fetch me the tackle box, I'm going fishing.", level: 3, steps: "bring tackle box", location: null, object: "tackle box", need: null, split: holdout93}
+  - {text: "Mais, I'm dry as a bone, cher, it was hot hot out there on that boat.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout93}
+  - {text: "Whoo, my mouth is parched after heading all them shrimp.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout93}
+  - {text: "I'm so hungry I could eat the hind leg off a mule, yeah.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout93}
+  - {text: "Chère, j'ai faim, my belly's growling, I ain't ate nothing since this morning.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout93}
+  - {text: "I got to cut this string off the package Tante Marie sent and I ain't got nothing sharp.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout93}
+  - {text: "I need to jot down a list before we go make groceries.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout93}
+  - {text: "I got a little time on the gallery, me, I'd like something to read.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout93}
+  - {text: "Mais, I wanna sit down and read a little bit before bed, cher.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout93}
+  - {text: "That hound knocked his water bowl over and it's all over the kitchen floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout93}
+  - {text: "My hands are all sticky from peeling crawfish, yeah.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout93}
+  - {text: "I been working on that boat motor and my hands is black with grease.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout93}
+  - {text: "I need to brush my teeth before we go to Mass, cher.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout93}
+  - {text: "Got caught in the rain coming up from the boat house and I'm soaked to the bone.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout93}
+  - {text: "The cousins are bored stiff out on the gallery, they want to play a game.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout93}
+  - {text: "Mais, it's too quiet in here, I'd like to hear me some Cajun music.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout93}
+  - {text: "Mamère wants to listen to her old French songs, ça la rend heureuse.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout93}
+  - {text: "The power done went out from the storm and it's black as pitch in here.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout93}
+  - {text: "It's too dark out on the gallery, cher, I can't see my own hand.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout93}
+  - {text: "Mon Dieu, it's cold cold this morning, I'm froze.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout93}
+  - {text: "Mamère's shivering in her chair, the house got real chilly tonight.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout93}
+  - {text: "A screw on the screen door done worked itself loose and I need to tighten it.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout93}
+  - {text: "There's a nail sticking up out the gallery floor, I gotta knock it back down.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout93}
+  - {text: "I got to find out how wide this window is for the new curtains, cher.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout93}
+  - {text: "I need to call my brother about the shrimp prices before he goes out.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout93}
+  - {text: "I gotta type up an email to the shrimp buyer tonight.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout93}
+  - {text: "The Saints game is fixing to come on and I wanna watch it, me.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout93}
+  - {text: "Mamère ladled me some gumbo but I ain't got nothing to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout93}
+  - {text: "Mais, I'm wore out, cher, I need to lay down a while.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout93}
+  - {text: "I been up since three o'clock on the boat, I could sleep for a week.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout93}
+  - {text: "Mamère wants to brew herself a cup of tea for her stomach.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout93}
+  - {text: "I want to cook a big pot of jambalaya for Sunday dinner.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout93}
+  - {text: "Sun's coming up, cher, it's time for breakfast.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout93}
+  - {text: "I got to be up at four to go run my trawl, and I always oversleep.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout93}
+  - {text: "Company's coming over for the fais do-do and I need to serve them drinks.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout93}
+  - {text: "I got all these groceries to haul up the stairs from the truck.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout93}
+  - {text: "This plank for the boat house dock is a foot too long, I gotta saw it down.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout93}
+  - {text: "I need to bore a hole through the shed wall to run a wire.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout93}
+  - {text: "I got all these shrimp receipts I need to staple together for the accountant.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout93}
+  - {text: "I need to seal up this box of frozen shrimp to mail to my cousin in Houston.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout93}
+  - {text: "My daughter wants to draw a picture of the bayou for her art class.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout93}
+  - {text: "   ", reject: EMPTY, split: holdout93}
+  - {text: "uh... euh...", reject: EMPTY, split: holdout93}
+  - {text: "zibbity flooble wump wump crawfish sideways", reject: NONSENSE, split: holdout93}
+  - {text: "banana tuesday la la purple moon swimming", reject: NONSENSE, split: holdout93}
+  - {text: "Peel all them shrimp for me, cher.", reject: UNKNOWN_ACTION, split: holdout93}
+  - {text: "Iron my church shirt, please.", reject: UNKNOWN_ACTION, split: holdout93}
+  - {text: "Mais, where the hound went at?", reject: QUESTION, split: holdout93}
+  - {text: "Is it gonna rain today, cher?", reject: QUESTION, split: holdout93}
+  - {text: "Don't you go in the boat house, no.", reject: NEGATION, split: holdout93}
+  - {text: "Don't touch Mamère's rosary, cher.", reject: NEGATION, split: holdout93}
+  - {text: "Put the milk back in the frigidaire.", reject: OUT_OF_SCOPE, split: holdout93}
+  - {text: "Go find Mamère and bring her to the table for supper.", reject: OUT_OF_SCOPE, split: holdout93}
+  - {text: "Bring me, cher.", reject: MISSING_TARGET, split: holdout93}
+  - {text: "Go on over to the...", reject: MISSING_TARGET, split: holdout93}
+  - {text: "Mais cher, listen, I need you to go out to the shed, and while you're out there look for that red gas can my brother-in-law left last Easter, then pass by the boat house and see if the cast net is still hanging on that nail, then come back up to the kitchen and get me the boudin out the frigidaire and the hot sauce too, yeah, and some crackers for lagniappe.", reject: TOO_LONG, split: holdout93}
+# holdout94: written blind, a retired fisherman and his wife in a Cornish fishing-village cottage, with visiting grandchildren and a cat; West Country English; 100 commands, 40 of them needs.
+# First look with 678f239 (after the rules read from holdout78..92): L1 3/15, L2 5/15, L3 8/15, L4 35/40, rejections 15/15 (66/100); with f99d786 L1 2/15, L4 34/40 (64/100).
+# Then read.
+  - {text: "Nip up the net loft for us, my 'ansum.", level: 1, steps: "nav net loft", location: "net loft", object: null, need: null, split: holdout94}
+  - {text: "Geddon out to the scullery, there's a good robot.", level: 1, steps: "nav scullery", location: "scullery", object: null, need: null, split: holdout94}
+  - {text: "Go on through to the front room, will 'ee?", level: 1, steps: "nav front room", location: "front room", object: null, need: null, split: holdout94}
+  - {text: "Shift yerself out the back yard dreckly.", level: 1, steps: "nav back yard", location: "back yard", object: null, need: null, split: holdout94}
+  - {text: "Pop up to the landing and then on to the bathroom, me lover.", level: 1, steps: "nav landing, nav bathroom", location: "landing", object: null, need: null, split: holdout94}
+  - {text: "Get along to the kitchen first, then out to the porch after.", level: 1, steps: "nav kitchen, nav porch", location: "kitchen", object: null, need: null, split: holdout94}
+  - {text: "Wander over by the Rayburn for us, proper job.", level: 1, steps: "nav rayburn", location: "rayburn", object: null, need: null, split: holdout94}
+  - {text: "Head on up the spare bedroom where the grandchildren are sleeping to.", level: 1, steps: "nav spare bedroom", location: "spare bedroom", object: null, need: null, split: holdout94}
+  - {text: "Go out the garden shed, then come back in to the hall.", level: 1, steps: "nav garden shed, nav hall", location: "garden shed", object: null, need: null, split: holdout94}
+  - {text: "Right then, take yerself off to the utility room.", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout94}
+  - {text: "Off you go to the conservatory, my 'ansum, go on.", level: 1, steps: "nav conservatory", location: "conservatory", object: null, need: null, split: holdout94}
+  - {text: "Go and stand by the front door, would 'ee.", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout94}
+  - {text: "Scullery first, then the pantry, then back to the front room, dreckly like.", level: 1, steps: "nav scullery, nav pantry, nav front room", location: "scullery", object: null, need: null, split: holdout94}
+  - {text: "Trot along to the dining room, me bird.", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout94}
+  - {text: "Could 'ee go up the attic for us, my lover?", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: holdout94}
+  - {text: "Go in the scullery and fetch us the tea towel.", level: 2, steps: "nav scullery, bring tea towel", location: "scullery", object: "tea towel", need: null, split: holdout94}
+  - {text: "Have a look up the net loft for me old oilskins, would 'ee.", level: 2, steps: "nav net loft, find oilskin", location: "net loft", object: "oilskin", need: null, split: holdout94}
+  - {text: "Grab the biscuit tin off the pantry shelf, the little 'uns won't reach it.", level: 2, steps: "nav pantry shelf, take biscuit tin", location: "pantry shelf", object: "biscuit tin", need: null, split: holdout94}
+  - {text: "Pop out to the shed and bring me the crab pot, my 'ansum.", level: 2, steps: "nav shed, bring crab pot", location: "shed", object: "crab pot", need: null, split: holdout94}
+  - {text: "Find the remote in the front room, 'tis gone walkabout again.", level: 2, steps: "nav front room, find remote", location: "front room", object: "remote", need: null, split: holdout94}
+  - {text: "Fetch me cardigan down from the bedroom, would 'ee.", level: 2, steps: "nav bedroom, bring cardigan", location: "bedroom", object: "cardigan", need: null, split: holdout94}
+  - {text: "Look on the kitchen windowsill for me reading glasses, I'm blind as a bat without 'em.", level: 2, steps: "nav kitchen windowsill, find reading glasses", location: "kitchen windowsill", object: "reading glasses", need: null, split: holdout94}
+  - {text: "Get down the cellar and locate the Christmas lights for us.", level: 2, steps: "nav cellar, find christmas light", location: "cellar", object: "christmas light", need: null, split: holdout94}
+  - {text: "Go to the porch and pick up them wellies, there's mud all over.", level: 2, steps: "nav porch, take welly", location: "porch", object: "welly", need: null, split: holdout94}
+  - {text: "Out the back garden and bring us in the washing basket before the mizzle comes.", level: 2, steps: "nav back garden, bring washing basket", location: "back garden", object: "washing basket", need: null, split: holdout94}
+  - {text: "Go over by the armchair and fetch me knitting bag, my lover.", level: 2, steps: "nav armchair, bring knitting bag", location: "armchair", object: "knitting bag", need: null, split: holdout94}
+  - {text: "Nip up the landing cupboard and grab a clean pillowcase.", level: 2, steps: "nav landing cupboard, take pillowcase", location: "landing cupboard", object: "pillowcase", need: null, split: holdout94}
+  - {text: "Head out to the garage and find the tide tables, there's a good 'un.", level: 2, steps: "nav garage, find tide table", location: "garage", object: "tide table", need: null, split: holdout94}
+  - {text: "Go in the kitchen and take the cat bowl through to the scullery.", level: 2, steps: "nav kitchen, bring cat bowl > scullery", location: "kitchen", object: "cat bowl", need: null, split: holdout94}
+  - {text: "Go in the bathroom and look for the hot water bottle, 'tis in there somewhere.", level: 2, steps: "nav bathroom, find hot water bottle", location: "bathroom", object: "hot water bottle", need: null, split: holdout94}
+  - {text: "Fetch me pipe, would 'ee, my 'ansum.", level: 3, steps: "bring pipe", location: null, object: "pipe", need: null, split: holdout94}
+  - {text: "Bring us the newspaper dreckly, when you're passing.", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout94}
+  - {text: "Find me hearing aid, I've gone and lost 'en again.", level: 3, steps: "find hearing aid", location: null, object: "hearing aid", need: null, split: holdout94}
+  - {text: "Grab the car keys, me bird.", level: 3, steps: "take car key", location: null, object: "car key", need: null, split: holdout94}
+  - {text: "Take this mug back out to the scullery for us.", level: 3, steps: "bring mug > scullery", location: null, object: "mug", need: null, split: holdout94}
+  - {text: "Give us the remote, my lover.", level: 3, steps: "bring remote", location: null, object: "remote", need: null, split: holdout94}
+  - {text: "Pick up them marbles the little 'uns left lying about.", level: 3, steps: "take marble", location: null, object: "marble", need: null, split: holdout94}
+  - {text: "Fetch me binoculars, quick, I want to see which boats are coming in.", level: 3, steps: "bring binoculars", location: null, object: "binoculars", need: null, split: holdout94}
+  - {text: "Locate me walking stick, wherever 'tis to.", level: 3, steps: "find walking stick", location: null, object: "walking stick", need: null, split: holdout94}
+  - {text: "Carry the empty milk bottles out to the porch, ready for the milkman.", level: 3, steps: "bring milk bottle > porch", location: null, object: "milk bottle", need: null, split: holdout94}
+  - {text: "Bring that pasty over here, 'tis going cold.", level: 3, steps: "bring pasty", location: null, object: "pasty", need: null, split: holdout94}
+  - {text: "Look for the flea comb, the cat's scratching something terrible.", level: 3, steps: "find flea comb", location: null, object: "flea comb", need: null, split: holdout94}
+  - {text: "Get the scissors, my 'ansum.", level: 3, steps: "take scissors", location: null, object: "scissors", need: null, split: holdout94}
+  - {text: "Bring the crabbing line to the front door, the kiddies are off down the quay.", level: 3, steps: "bring crabbing line > front door", location: null, object: "crabbing line", need: null, split: holdout94}
+  - {text: "Fetch me slippers, there's a good 'un.", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout94}
+  - {text: "Me mouth's dry as a bone after all that digging.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout94}
+  - {text: "Us is proper parched, been sat out on the harbour wall in the sun all morning.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout94}
+  - {text: "Me belly's rumbling something awful, 'tis ages since dinner.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout94}
+  - {text: "The grandchildren are starving and 'tis hours yet till tea.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout94}
+  - {text: "This here twine wants cutting before I can tie up the runner beans.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout94}
+  - {text: "I want to jot down the tide times off the radio before I forget 'em.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout94}
+  - {text: "I'd like to read a bit by the Rayburn before I nod off.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout94}
+  - {text: "Can't make out the small print on this pill packet, me eyes aren't what they were.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout94}
+  - {text: "Oh my life, the cat's knocked the milk jug over and 'tis all across the scullery floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout94}
+  - {text: "Me hands are black as the ace of spades from mending the outboard.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout94}
+  - {text: "The little 'un's got jam all over his fingers, proper sticky they are.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout94}
+  - {text: "The grandchildren still need to do their teeth before bed.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout94}
+  - {text: "I'm soaked through, got caught in the mizzle coming up from the harbour.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout94}
+  - {text: "The young 'uns are teasy as adders, bored stiff with all this rain and nothing to play with.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout94}
+  - {text: "'Tis too quiet in here, I'd like a bit of a tune on.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout94}
+  - {text: "I fancy listening to some sea shanties this evening, my 'ansum.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout94}
+  - {text: "'Tis pitch black up here, can't see me hand in front of me face.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout94}
+  - {text: "Power's gone off again, the whole village is in the dark.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout94}
+  - {text: "Brr, me feet are perished, 'tis some cold in here tonight.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout94}
+  - {text: "The Rayburn's gone out and the missus is sat there shivering.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout94}
+  - {text: "The handle on the scullery door's gone wobbly, the screw wants tightening up.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout94}
+  - {text: "There's a nail sticking up out the landing floorboards, needs knocking back in before someone trips.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout94}
+  - {text: "I want to know how wide the front room window is for the new curtains.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout94}
+  - {text: "I ought to give our Jenny a ring, tell her the kiddies got here safe.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout94}
+  - {text: "I've got to type up the minutes for the lifeboat committee and email 'em off tonight.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout94}
+  - {text: "The rugby's on in a minute and I want to watch it on the telly.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout94}
+  - {text: "The missus has made a pan of leek soup but there's nothing to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout94}
+  - {text: "I'm fair wore out, could do with forty winks.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout94}
+  - {text: "The little maid's yawning her head off, 'tis well past her bedtime.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout94}
+  - {text: "Time for a proper cup of tea, I reckon, let's get a brew on.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout94}
+  - {text: "I'm going to bake a batch of saffron buns for the chapel tea.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout94}
+  - {text: "Morning! Time us had our breakfast before the boats come in.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout94}
+  - {text: "I've got to be up half four tomorrow for the fish market and I mustn't oversleep.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout94}
+  - {text: "The neighbours are coming round dreckly and I've got drinks and nibbles to hand round.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout94}
+  - {text: "I've got all this shopping from the Co-op to lug up the hill, 'tis too much for two hands.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout94}
+  - {text: "This plank for the boat's a good foot too long, needs sawing down.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout94}
+  - {text: "I want to make a hole in the wall to hang the new barometer.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout94}
+  - {text: "These parish newsletter pages keep coming apart, I want 'em fastened together at the corner.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout94}
+  - {text: "Little Morwenna's broke the handle off her mug and it wants sticking back on.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout94}
+  - {text: "Our Kerensa wants to colour in a picture of the lighthouse.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout94}
+  - {text: "", reject: EMPTY, split: holdout94}
+  - {text: "er... um...", reject: EMPTY, split: holdout94}
+  - {text: "gurt kettle moon spinning proper gull Tuesday", reject: NONSENSE, split: holdout94}
+  - {text: "wasson pilchard dreckly blue flannel over the wibble", reject: NONSENSE, split: holdout94}
+  - {text: "Iron me Sunday shirt for chapel, my 'ansum.", reject: UNKNOWN_ACTION, split: holdout94}
+  - {text: "Gut them mackerel for us before the missus gets back.", reject: UNKNOWN_ACTION, split: holdout94}
+  - {text: "Is it still mizzling out there?", reject: QUESTION, split: holdout94}
+  - {text: "What time's high water today, d'you know?", reject: QUESTION, split: holdout94}
+  - {text: "Don't 'ee go up the net loft, the floor's rotten.", reject: NEGATION, split: holdout94}
+  - {text: "Don't touch them pasties on the Rayburn, they're for the grandchildren.", reject: NEGATION, split: holdout94}
+  - {text: "Put the teapot up on the dresser for us.", reject: OUT_OF_SCOPE, split: holdout94}
+  - {text: "Go and find Grandad, he's down the harbour somewhere chatting.", reject: OUT_OF_SCOPE, split: holdout94}
+  - {text: "Fetch us the...", reject: MISSING_TARGET, split: holdout94}
+  - {text: "Nip down to the, um.", reject: MISSING_TARGET, split: holdout94}
+  - {text: "Now then my 'ansum, when you've a minute, and there's no rush mind, dreckly will do, I was thinking that seeing as the grandchildren are down from up-country and the emmets are all over the harbour and it's been mizzling since Tuesday, you might go and have a look about the place for that old tin of humbugs I had hid somewhere, if 'tis still there.", reject: TOO_LONG, split: holdout94}
+# holdout95: written blind, a German software architect with her husband and a toddler in a Munich flat; precise, slightly non-native English; 100 commands, 40 of them needs.
+# First look with 678f239 (after the rules read from holdout78..92): L1 14/15, L2 15/15, L3 15/15, L4 37/40, rejections 14/15 (95/100); the same with f99d786.
+# Then read.
+  - {text: "Go please to the cellar.", level: 1, steps: "nav cellar", location: "cellar", object: null, need: null, split: holdout95}
+  - {text: "Drive first to the balcony and then to the kitchen.", level: 1, steps: "nav balcony, nav kitchen", location: "balcony", object: null, need: null, split: holdout95}
+  - {text: "So, you go now in the home office, I need you there.", level: 1, steps: "nav home office", location: "home office", object: null, need: null, split: holdout95}
+  - {text: "Go to the WC.", level: 1, steps: "nav wc", location: "wc", object: null, need: null, split: holdout95}
+  - {text: "First the bedroom, then the bathroom and after that back to the hall.", level: 1, steps: "nav bedroom, nav bathroom, nav hall", location: "bedroom", object: null, need: null, split: holdout95}
+  - {text: "Go in the kids room, quick quick.", level: 1, steps: "nav kids room", location: "kids room", object: null, need: null, split: holdout95}
+  - {text: "Move yourself to the wardrobe.", level: 1, steps: "nav wardrobe", location: "wardrobe", object: null, need: null, split: holdout95}
+  - {text: "Okay robot, go to the fridge.", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout95}
+  - {text: "Can you go in the living room please.", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout95}
+  - {text: "Please drive to the radiator.", level: 1, steps: "nav radiator", location: "radiator", object: null, need: null, split: holdout95}
+  - {text: "Go to the front door and then further to the stairwell.", level: 1, steps: "nav front door, nav stairwell", location: "front door", object: null, need: null, split: holdout95}
+  - {text: "Ja, go to the dining table.", level: 1, steps: "nav dining table", location: "dining table", object: null, need: null, split: holdout95}
+  - {text: "Go first on the balcony and after that down in the cellar.", level: 1, steps: "nav balcony, nav cellar", location: "balcony", object: null, need: null, split: holdout95}
+  - {text: "You go now to the shoe cabinet, thanks.", level: 1, steps: "nav shoe cabinet", location: "shoe cabinet", object: null, need: null, split: holdout95}
+  - {text: "Go to the laundry room, then to the kitchen and then to the home office.", level: 1, steps: "nav laundry room, nav kitchen, nav home office", location: "laundry room", object: null, need: null, split: holdout95}
+  - {text: "Go down in the cellar and bring me please the toolbox.", level: 2, steps: "nav cellar, bring toolbox", location: "cellar", object: "toolbox", need: null, split: holdout95}
+  - {text: "Look in the home office for my laptop charger.", level: 2, steps: "nav home office, find laptop charger", location: "home office", object: "laptop charger", need: null, split: holdout95}
+  - {text: "Bring me please the remote control from the sofa.", level: 2, steps: "nav sofa, bring remote control", location: "sofa", object: "remote control", need: null, split: holdout95}
+  - {text: "Go to the balcony and get the watering can.", level: 2, steps: "nav balcony, take watering can", location: "balcony", object: "watering can", need: null, split: holdout95}
+  - {text: "In the bathroom is my hairbrush, fetch it for me.", level: 2, steps: "nav bathroom, bring hairbrush", location: "bathroom", object: "hairbrush", need: null, split: holdout95}
+  - {text: "Search in the kitchen for the bottle opener.", level: 2, steps: "nav kitchen, find bottle opener", location: "kitchen", object: "bottle opener", need: null, split: holdout95}
+  - {text: "Grab my car keys from the shoe cabinet.", level: 2, steps: "nav shoe cabinet, take car key", location: "shoe cabinet", object: "car key", need: null, split: holdout95}
+  - {text: "Go to the wardrobe and find my scarf.", level: 2, steps: "nav wardrobe, find scarf", location: "wardrobe", object: "scarf", need: null, split: holdout95}
+  - {text: "Go in the kids room and bring me the teddy bear, she does not sleep without it.", level: 2, steps: "nav kids room, bring teddy bear", location: "kids room", object: "teddy bear", need: null, split: holdout95}
+  - {text: "Locate the pacifier in the bedroom, the little one is screaming already since ten minutes.", level: 2, steps: "nav bedroom, find pacifier", location: "bedroom", object: "pacifier", need: null, split: holdout95}
+  - {text: "Bring me a beer from the fridge, it is Feierabend.", level: 2, steps: "nav fridge, bring beer", location: "fridge", object: "beer", need: null, split: holdout95}
+  - {text: "Take the laundry basket from the bathroom to the balcony.", level: 2, steps: "nav bathroom, bring laundry basket > balcony", location: "bathroom", object: "laundry basket", need: null, split: holdout95}
+  - {text: "Go to the dining table and pick up the baby bottle.", level: 2, steps: "nav dining table, take baby bottle", location: "dining table", object: "baby bottle", need: null, split: holdout95}
+  - {text: "On my desk lies my mobile phone, bring it to me please.", level: 2, steps: "nav desk, bring mobile phone", location: "desk", object: "mobile phone", need: null, split: holdout95}
+  - {text: "Go to the hall and look for my umbrella.", level: 2, steps: "nav hall, find umbrella", location: "hall", object: "umbrella", need: null, split: holdout95}
+  - {text: "Bring me please the remote control.", level: 3, steps: "bring remote control", location: null, object: "remote control", need: null, split: holdout95}
+  - {text: "I need urgently my reading glasses, bring them.", level: 3, steps: "bring reading glasses", location: null, object: "reading glasses", need: null, split: holdout95}
+  - {text: "Find the car keys, I am already late.", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout95}
+  - {text: "Pick up the toy car, somebody will fall over it.", level: 3, steps: "take toy car", location: null, object: "toy car", need: null, split: holdout95}
+  - {text: "Bring the coffee cup to the kitchen.", level: 3, steps: "bring coffee cup > kitchen", location: null, object: "coffee cup", need: null, split: holdout95}
+  - {text: "Search my wallet, I cannot find it anywhere.", level: 3, steps: "find wallet", location: null, object: "wallet", need: null, split: holdout95}
+  - {text: "Bring me my lunch box for the Brotzeit.", level: 3, steps: "bring lunch box", location: null, object: "lunch box", need: null, split: holdout95}
+  - {text: "Grab a diaper, quick.", level: 3, steps: "take diaper", location: null, object: "diaper", need: null, split: holdout95}
+  - {text: "Bring the baby monitor to the bedroom.", level: 3, steps: "bring baby monitor > bedroom", location: null, object: "baby monitor", need: null, split: holdout95}
+  - {text: "Locate my headset, the call starts in two minutes.", level: 3, steps: "find headset", location: null, object: "headset", need: null, split: holdout95}
+  - {text: "Give me please the pacifier.", level: 3, steps: "bring pacifier", location: null, object: "pacifier", need: null, split: holdout95}
+  - {text: "Fetch me the newspaper.", level: 3, steps: "bring newspaper", location: null, object: "newspaper", need: null, split: holdout95}
+  - {text: "Take the umbrella to the front door.", level: 3, steps: "bring umbrella > front door", location: null, object: "umbrella", need: null, split: holdout95}
+  - {text: "Look for the charging cable.", level: 3, steps: "find charging cable", location: null, object: "charging cable", need: null, split: holdout95}
+  - {text: "Bring me my jeans, I must leave in five minutes.", level: 3, steps: "bring jeans", location: null, object: "jeans", need: null, split: holdout95}
+  - {text: "My mouth is totally dry, I am dying of thirst.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout95}
+  - {text: "After the jogging I must drink something, I am so thirsty.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout95}
+  - {text: "My stomach is making noises, I had no lunch today.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout95}
+  - {text: "I am hungry like a wolf, I have eaten nothing since the morning.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout95}
+  - {text: "I must cut this string for the parcel and I have nothing sharp here.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout95}
+  - {text: "I must quickly write down the number from the Kita, hurry.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout95}
+  - {text: "Finally the little one sleeps, now I have time to read something.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout95}
+  - {text: "The print on this contract is so small, I cannot read it.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout95}
+  - {text: "The kleine has tipped over her milk, now everything on the floor is a mess.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout95}
+  - {text: "My hands are all sticky from the honey.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout95}
+  - {text: "I was repairing the bicycle, my hands are black from the chain oil.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout95}
+  - {text: "I want to brush my teeth before the meeting, I had garlic.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout95}
+  - {text: "I come just out of the shower and I am completely wet.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout95}
+  - {text: "The kleine is bored, she wants to play something.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout95}
+  - {text: "It is so quiet here, I want to hear some music.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout95}
+  - {text: "For Feierabend I would like to listen to a bit of music.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout95}
+  - {text: "It is too dark here, I see nothing.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout95}
+  - {text: "The power is gone, the whole flat is dark.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout95}
+  - {text: "It is cold in the flat, the radiator is not working again.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout95}
+  - {text: "Brr, I am freezing, my feet are like ice.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout95}
+  - {text: "The handle of the wardrobe door is loose, a screw must be tightened.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout95}
+  - {text: "I want to hang up the picture, there is a nail that must go in the wall.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout95}
+  - {text: "I must know how wide the window is for the new curtains.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout95}
+  - {text: "I must call my mother urgently, she is waiting.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout95}
+  - {text: "I need to send an email to my boss still today.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout95}
+  - {text: "The Bayern match starts now, I want to watch it.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout95}
+  - {text: "The soup is on the table but I have nothing to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout95}
+  - {text: "I am so tired, I need to lie down for a little nap.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout95}
+  - {text: "I am dead tired, I work already since six o'clock in the morning.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout95}
+  - {text: "I would like to make me a peppermint tea.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout95}
+  - {text: "I want to bake a cake for the birthday of my husband.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout95}
+  - {text: "It is seven o'clock, time for breakfast.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout95}
+  - {text: "Tomorrow my flight is at six and I am afraid I will oversleep.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout95}
+  - {text: "My colleagues come in ten minutes, I must serve them something to drink.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout95}
+  - {text: "I have so many things to carry down to the car, I cannot hold them all.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout95}
+  - {text: "This board is too long for the shelf, I must saw it shorter.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout95}
+  - {text: "I need to make a hole in the wall for the new lamp.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout95}
+  - {text: "These pages of the report must be stapled together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout95}
+  - {text: "The moving box must be sealed shut before the truck comes.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout95}
+  - {text: "The kleine wants to colour a picture of our cat.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout95}
+  - {text: "   ", reject: EMPTY, split: holdout95}
+  - {text: "ähm ... äh", reject: EMPTY, split: holdout95}
+  - {text: "Kartoffel blue yesterday window singing", reject: NONSENSE, split: holdout95}
+  - {text: "the the banana Feierabend nine purple", reject: NONSENSE, split: holdout95}
+  - {text: "Iron please my blouse for tomorrow.", reject: UNKNOWN_ACTION, split: holdout95}
+  - {text: "Vacuum the living room, it is full of crumbs.", reject: UNKNOWN_ACTION, split: holdout95}
+  - {text: "Is the balcony door still open?", reject: QUESTION, split: holdout95}
+  - {text: "How warm is it outside today?", reject: QUESTION, split: holdout95}
+  - {text: "Do not go in the home office, I have a video call.", reject: NEGATION, split: holdout95}
+  - {text: "Don't touch my laptop, never.", reject: NEGATION, split: holdout95}
+  - {text: "Put the milk back in the fridge.", reject: OUT_OF_SCOPE, split: holdout95}
+  - {text: "Go find my husband, he is somewhere in the cellar.", reject: OUT_OF_SCOPE, split: holdout95}
+  - {text: "Bring me please the...", reject: MISSING_TARGET, split: holdout95}
+  - {text: "Go to the", reject: MISSING_TARGET, split: holdout95}
+  - {text: "So, listen, today was a catastrophe, the Kita called because the little one has fever, my husband is in Hamburg until Friday, the meeting with the client took already since one hour longer than planned, and now I sit here in the home office and I do not even know anymore what I wanted from you, maybe something from the kitchen or the cellar, I think.", reject: TOO_LONG, split: holdout95}
