@@ -54,9 +54,14 @@ _AH = re.compile(r"(?<![\w'])ah(?='(?:m|ve|d|ll)\b| (?!(?:well|right|no|yes|aye|
                  r"the|a|ma|my|sorry|good|great|oh)\b)[a-z])", re.IGNORECASE)
 # Words that open a request only to call for attention ("Haw, robot", "Mon, away tae ...",
 # "Oya, go to ...", "Abeg bring ...", "Paiseh ah, can ...").
-_CALL = re.compile(r"^(?:eh|haw|mon|c'mon|oya|abeg|biko|chai(?=!)|aiyoh|aiyo|aiya|alamak|wah gwaan|wah|paiseh|lawd|sasa|ebu|pole"
-                   r"|ay naku|hay naku|naku|grabe|ayy?|chur|kia ora|mais|allons|brr|right then|arre|jaldi(?: jaldi)?|(?:lowkey|highkey)(?= (?:go|bring|get|find|grab|take|fetch|come|pick|look|starving|hungry|famished|tired|exhausted|thirsty|parched|bored|freezing|cold|sleepy)\b)|do one thing(?:,? just)?|wh(?:at are you|addaya|atcha) waitin[g']? for)"
-                   r"(?: ah| o| lah)?\b(?:,? (?:likkle |little |mi )?robot)?[,!?]*\s*", re.IGNORECASE)
+_CALL = re.compile(
+    r"^(?:eh|haw|mon|c'mon|oya|abeg|biko|chai(?=!)|aiyoh|aiyo|aiya|alamak|wah gwaan|wah|paiseh|lawd|sasa|ebu|pole"
+    r"|ay naku|hay naku|naku|grabe|ayy?|chur|kia ora|mais|allons|brr|right then|arre|jaldi(?: jaldi)?"
+    r"|do one thing(?:,? just)?|wh(?:at are you|addaya|atcha) waitin[g']? for"
+    # "lowkey" before a request or a state ("lowkey go to the fridge", "lowkey starving"), not "lowkey need a nap"
+    r"|(?:lowkey|highkey)(?= (?:go|bring|get|find|grab|take|fetch|come|pick|look|starving|hungry|famished|tired"
+    r"|exhausted|thirsty|parched|bored|freezing|cold|sleepy)\b))"
+    r"(?: ah| o| lah)?\b(?:,? (?:likkle |little |mi )?robot)?[,!?]*\s*", re.IGNORECASE)
 # "an" before a consonant is "and", said short ("go in di shed an find di torch"); "an hour" stays.
 _AN_AND = re.compile(r"(?<=[\w,]) an(?= (?!(?:hour|honest|honour|honor|heir|herb)\w*\b)[b-df-hj-np-tv-z])")
 # Particles of Singlish and Nigerian English that end a phrase: "find my car keys leh, ...",

@@ -40,8 +40,8 @@ _RULES = (
     _ThingRule(re.compile(r"\bhands (?:are|'re) (?:all |so |really |completely |absolutely )?(?:black|filthy|dirty|greasy|grimy"
                           r"|grubby|covered|sticky|oily|mucky|manky)\b", re.IGNORECASE),
                frozenset({"fixing", "hunger", "cooking", "drawing", "sticking"}), "washing_hands"),
-    _ThingRule(re.compile(r"(?<!since )(?<!after )(?<!until )(?<!till )\b(?:breakfast|brekkie|cornflakes|cereal|porridge|muesli|granola|first meal of the day)\b",
-                          re.IGNORECASE),
+    _ThingRule(re.compile(r"(?<!since )(?<!after )(?<!until )(?<!till )\b(?:breakfast|brekkie|cornflakes|cereal|porridge"
+                          r"|muesli|granola|first meal of the day)\b", re.IGNORECASE),
                frozenset({"hunger", "eating_soup", "waking_up", "cooking"}), "eating_breakfast"),
     # a collage is stuck, a torn page taped: "the cut-out flowers won't stay put", "... ripped down the middle"
     _ThingRule(re.compile(r"\b(?:collages?|paste[ds]?|pasting|glue[ds]?|ripped|torn|tore)\b", re.IGNORECASE),

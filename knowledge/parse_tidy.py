@@ -76,8 +76,8 @@ _RESTART = re.compile(r"^(?:[\w']+ ){0,4}?(?:uh+|um+|erm+|er)[,.]*\s+(?=(?:could
                       re.IGNORECASE)
 # Thinking aloud before the request: "let me think, go to the porch", "let's see ... bring me".
 _THINKING_ALOUD = re.compile(r"^(?:let me|let's|lets) (?:think|see)\b[,.!]*\s*(?=\w)", re.IGNORECASE)
-_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er+|uhm|ehm+|eh+|hm+|mm+h?|mhm|ah+|ahem|well|aye|och|ano|arre|euh+|ähm+|äh+|öhm+)\b[\s,.!?;:-]*)+$",
-                              re.IGNORECASE)
+_ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er+|uhm|ehm+|eh+|hm+|mm+h?|mhm|ah+|ahem|well|aye|och"
+                              r"|ano|arre|euh+|ähm+|äh+|öhm+)\b[\s,.!?;:-]*)+$", re.IGNORECASE)
 # A self-correction: "go to the kitchen, no, the dining room" -> "go to the dining room". The
 # correction must open with a determiner, so "a glass, no ice" is left alone.
 _CORRECTION = re.compile(
@@ -147,8 +147,10 @@ _TRAIL = re.compile(
     r"my good (?:fellow|man|chap|friend|robot|sir)|old (?:bean|chap|boy|girl|thing|son|fruit|friend)|"
     r"sunshine|darling|eh|alright|lad|lass|son|kiddo|hun|hon|babe|bro|dude|sir|madam|ma'am|young man|young lady|my dear"
     r"|my love|sweetheart|lovey|whoopsie|hic|cariad|bach|petal|chuck|hen|good (?:man|woman|lad|girl|boy)"
-    r"|wee man|big man|wee yin|aye|doll|sugar|go on(?: now)?|go ahead|ay|already|chur|e hoa|jee|ch[eè]re?|my 'ansum|my 'andsome"
-    r"|m[ey] lover|m[ey] bird|mon (?:petit )?(?:robot|ami|cher)|there's a good (?:'un|one)|proper job|dreckly(?: like)?|(?:c'mon,? )?I (?:ain't|haven't) got all day"
+    # the words of address and asides of Scots, Southern, Kiwi, Urdu, Cajun and West Country speech
+    r"|wee man|big man|wee yin|aye|doll|sugar|go on(?: now)?|go ahead|ay|already|chur|e hoa|jee|ch[eè]re?"
+    r"|my 'ansum|my 'andsome|m[ey] lover|m[ey] bird|mon (?:petit )?(?:robot|ami|cher)|there's a good (?:'un|one)"
+    r"|proper job|dreckly(?: like)?|(?:c'mon,? )?I (?:ain't|haven't) got all day"
     # other languages' please, thanks and words of address: "por favor", "proszę", "jaldi jaldi", "beta"
     r"|por favor|porfa|gracias|proszę|prosze|dziękuję|dzięki|bitte|danke|merci|s'il (?:vous|te) pla[iî]t|grazie"
     r"|per favore|obrigad[oa]|xièxie|xiexie|xie xie|qǐng|jaldi(?: jaldi)?|beta|beti|ji|shukriya|dhanyavaad|habibi"
@@ -162,8 +164,10 @@ _TRAIL = re.compile(
     re.IGNORECASE,
 )
 _MAKE_WAY = re.compile(r"\b(?:make (?:(?:your|my|its) way|yourself(?= to\b)|a (?:quick )?(?:trip|journey|dash|beeline|run)(?= to\b))"
-                       r"|pay a (?:quick )?visit(?= to\b)|^get(?= (?:in|into|inside) the\b)|take a (?:quick )?(?:walk|stroll|wander)(?= (?:over |down |up |out |back )?(?:to|into)\b)|(?:move|get|shift) (?:your|ur) (?:butt|bum|behind|backside|self)"
-                       r"(?= (?:to|into|over|up|down)\b)|(?:take|get|shift) yourself(?: off| through| along| round| out)?(?= (?:to|into|over|up|down|through)\b))",
+                       r"|pay a (?:quick )?visit(?= to\b)|^get(?= (?:in|into|inside) the\b)"
+                       r"|take a (?:quick )?(?:walk|stroll|wander)(?= (?:over |down |up |out |back )?(?:to|into)\b)"
+                       r"|(?:move|get|shift) (?:your|ur) (?:butt|bum|behind|backside|self)(?= (?:to|into|over|up|down)\b)"
+                       r"|(?:take|get|shift) yourself(?: off| through| along| round| out)?(?= (?:to|into|over|up|down|through)\b))",
                        re.IGNORECASE)  # "take yourself off to the bedroom"
 # "start at the breakfast nook, then ...": the first place of a tour.
 _START_AT = re.compile(r"^(?:start|begin)(?: off)? (?:at|in|by|with|from) ", re.IGNORECASE)
@@ -195,7 +199,8 @@ _JAM_OUT = re.compile(r"\b(?:jam|vibe|rock) out(?= to\b)", re.IGNORECASE)  # "i 
 _SPACES = re.compile(r"\s+")
 # A word of address between commas: "go into the sitting room, dear, and then ...".
 _ADDRESS_BETWEEN_COMMAS = re.compile(r",\s*(?:dear|love|mate|darling|sweetie|pet|pal|lad|lass|hun|honey|buddy|sir|madam|"
-                                     r"ma'am|dude|bro|c'mon|come on|sige|jaldi|jee|ji|beta|chur|e hoa|ch[eè]re?|my lover|me bird|my 'ansum)\s*,", re.IGNORECASE)
+                                     r"ma'am|dude|bro|c'mon|come on|sige|jaldi|jee|ji|beta|chur|e hoa|ch[eè]re?|my lover"
+                                     r"|me bird|my 'ansum)\s*,", re.IGNORECASE)
 # "bring me my pills please, it's gone eight": a "please" before a comma inside the command.
 _PLEASE_BEFORE_COMMA = re.compile(r"\s+please(?=\s*,)", re.IGNORECASE)
 # "I could do with a coffee": a want said as an idiom.
