@@ -56,7 +56,7 @@ _AH = re.compile(r"(?<![\w'])ah(?='(?:m|ve|d|ll)\b| (?!(?:well|right|no|yes|aye|
 # "Oya, go to ...", "Abeg bring ...", "Paiseh ah, can ...").
 _CALL = re.compile(
     r"^(?:eh|haw|mon|c'mon|oya|abeg|biko|chai(?=!)|aiyoh|aiyo|aiya|alamak|wah gwaan|wah|paiseh|lawd|sasa|ebu|pole"
-    r"|ay naku|hay naku|naku|grabe|ayy?|chur|kia ora|mais|allons|brr|right then|arre|jaldi(?: jaldi)?"
+    r"|ay naku|hay naku|naku|grabe|ayy?|chur|kia ora|mais|allons|brr|right then|ag|ja nee|ja|nee|you know what(?:,? just)?|arre|jaldi(?: jaldi)?"
     r"|do one thing(?:,? just)?|wh(?:at are you|addaya|atcha) waitin[g']? for"
     # "lowkey" before a request or a state ("lowkey go to the fridge", "lowkey starving"), not "lowkey need a nap"
     r"|(?:lowkey|highkey)(?= (?:go|bring|get|find|grab|take|fetch|come|pick|look|starving|hungry|famished|tired"
@@ -68,7 +68,7 @@ _AN_AND = re.compile(r"(?<=[\w,]) an(?= (?!(?:hour|honest|honour|honor|heir|herb
 # "bring me my handbag abeg", "go to the dining table jare", "the sun is hot o".
 _PARTICLE = re.compile(r"(?<=[\w,]) (?:lah|leh|lor|loh|meh|sia|abeg|biko|jare|sef|o|na|small small|now now|well well"
                        r"|haraka(?: haraka)?|po|naman|sige(?: na)?|dali|ebu|yaar|bhaiya|wor|ga|ah|fr|ngl|deadass|bet|bestie|ong"
-                       r"|no cap|rn|tbh|(?:can )?already)"
+                       r"|no cap|rn|tbh|(?:can )?already|quick-quick)"
                        r"(?=\s*(?:[,.!?;]|$))", re.IGNORECASE)
 # "..., can?" / "..., can or not?": asks whether the robot can, a request.
 _CAN_OR_NOT = re.compile(r"(?:,\s*can(?: anot| not)?|,?\s+can or not)\s*\?*\s*$", re.IGNORECASE)

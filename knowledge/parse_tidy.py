@@ -77,7 +77,7 @@ _RESTART = re.compile(r"^(?:[\w']+ ){0,4}?(?:uh+|um+|erm+|er)[,.]*\s+(?=(?:could
 # Thinking aloud before the request: "let me think, go to the porch", "let's see ... bring me".
 _THINKING_ALOUD = re.compile(r"^(?:let me|let's|lets) (?:think|see)\b[,.!]*\s*(?=\w)", re.IGNORECASE)
 _ONLY_HESITATION = re.compile(r"^[\s,.!?;:-]*(?:(?:uh+|um+|erm+|er+|uhm|ehm+|eh+|hm+|mm+h?|mhm|ah+|ahem|well|aye|och"
-                              r"|ano|arre|euh+|ähm+|äh+|öhm+)\b[\s,.!?;:-]*)+$", re.IGNORECASE)
+                              r"|ano|arre|euh+|ähm+|äh+|öhm+|em+)\b[\s,.!?;:-]*)+$", re.IGNORECASE)
 # A self-correction: "go to the kitchen, no, the dining room" -> "go to the dining room". The
 # correction must open with a determiner, so "a glass, no ice" is left alone.
 _CORRECTION = re.compile(
@@ -93,6 +93,13 @@ _RESTARTED = re.compile(r",\s*(?:no|sorry|oops|wait|actually|i mean)(?:[\s,]+i m
 # it called, the tyre pump".
 _HESITATION_IN_PHRASE = re.compile(r"\b(the|a|an|my|your|our|some),\s*(?:er+|um+|uh+|erm+|ehm+)"
                                    r"(?:,\s*what'?s it called)?,\s*(?:the\s+)?", re.IGNORECASE)
+# The same, as a speech recogniser writes it: "bring me a uh whats it called a toothpick".
+_WHATS_IT_CALLED = re.compile(r"(?:\b(?:uh+|um+|er+|erm+)\s+)?\bwhat'?s it called\s+(?:(?:the|a|an|my|your|our)\s+)?",
+                              re.IGNORECASE)
+# "id like to hear ...": "I'd", its apostrophe lost.
+_ID_LIKE = re.compile(r"^id (?=(?:like|love|rather|prefer)\b)", re.IGNORECASE)
+# "root around in the toy box for the teddy": a search.
+_ROOT_AROUND = re.compile(r"\b(?:root|rummage|poke|ferret|scrabble) (?:around|about|round)\b", re.IGNORECASE)
 # A wish that is a request: "it'd be great if you ...", "I'd love it if you ...".
 _WISH = (r"(?:it(?:'d| would)? be (?:great|brilliant|lovely|nice|good|amazing|awesome|wonderful|fab|fantastic|handy|"
          r"helpful|super|ace|grand|perfect|a big help|a help)|i(?:'d| would) (?:love|like|appreciate) it"
@@ -150,7 +157,7 @@ _TRAIL = re.compile(
     # the words of address and asides of Scots, Southern, Kiwi, Urdu, Cajun and West Country speech
     r"|wee man|big man|wee yin|aye|doll|sugar|go on(?: now)?|go ahead|ay|already|chur|e hoa|jee|ch[eè]re?"
     r"|my 'ansum|my 'andsome|m[ey] lover|m[ey] bird|mon (?:petit )?(?:robot|ami|cher)|there's a good (?:'un|one)"
-    r"|proper job|dreckly(?: like)?|(?:c'mon,? )?I (?:ain't|haven't) got all day"
+    r"|proper job|dreckly(?: like)?|(?:c'mon,? )?I (?:ain't|haven't) got all day|man|boet|(?:my )?bru|ja|sound"
     # other languages' please, thanks and words of address: "por favor", "proszę", "jaldi jaldi", "beta"
     r"|por favor|porfa|gracias|proszę|prosze|dziękuję|dzięki|bitte|danke|merci|s'il (?:vous|te) pla[iî]t|grazie"
     r"|per favore|obrigad[oa]|xièxie|xiexie|xie xie|qǐng|jaldi(?: jaldi)?|beta|beti|ji|shukriya|dhanyavaad|habibi"
@@ -276,7 +283,8 @@ def strip_polite(text: str) -> str:
     body = _RESTART.sub("", body)
     body = _REPEATED_DETERMINER.sub(r"\1", _HESITATION.sub("", body)).strip()
     body = _THINKING_ALOUD.sub("", _REPEATED_WORDS.sub(r"\1", body))
-    body = _WH_IS.sub(r"\1 is", body)  # (after the hesitations: "the, um, what's it called, the tyre pump")
+    body = _WH_IS.sub(r"\1 is", _WHATS_IT_CALLED.sub("", body))  # (after the hesitations: "the, um, what's it called, the tyre pump")
+    body = _ROOT_AROUND.sub("look", _ID_LIKE.sub("I'd ", body))
     body = _ONCE_DONE.sub(", then ", _REMEMBER_TO.sub("", correct_self(body)))
     body = _WHEN_LAST.sub("", _WHEN_FIRST.sub("", _READY_FIRST.sub("", body)))
     body = _HELP_ME_WALK.sub("take me ", _WHERE_TO_GO.sub(r"go to \1", body))

@@ -111,6 +111,13 @@ def parser() -> CommandParser:
         ("Fetch me mug, would 'ee.", [s.format("mug") for s in FETCH]),
         ("Find my mug, cher, I done lost it again.", ["search:mug", "approach:mug"]),
         ("Shift yerself out the back of the office dreckly.", ["navigate:office"]),
+        ("Ag, go through to the kitchen quickly, man.", ["navigate:kitchen"]),  # "man" addressed, no person
+        ("Ja nee, off you go to the office.", ["navigate:office"]),
+        ("Fetch the mug from the office, boet.", ["navigate:office"] + [s.format("mug") for s in FETCH]),
+        ("Get yourself to the office quick-quick.", ["navigate:office"]),
+        ("you know what just go on in the office", ["navigate:office"]),
+        ("bring me a uh whats it called a mug", [s.format("mug") for s in FETCH]),  # a recogniser's transcript
+        ("Would you root around in the office for the mug.", ["navigate:office", "search:mug", "approach:mug"]),
     ],
 )
 def test_commands_in_scots_pidgin_and_singlish(parser: CommandParser, command: str, steps: list[str]) -> None:
@@ -132,6 +139,8 @@ def test_commands_in_scots_pidgin_and_singlish(parser: CommandParser, command: s
         ("Go find the driver and bring him here.", "OUT_OF_SCOPE"),
         ("umm... arre... uh", "EMPTY"),
         ("ähm ... äh", "EMPTY"),
+        ("ehm... em...", "EMPTY"),
+        ("Ag, bring me", "MISSING_TARGET"),
     ],
 )
 def test_dialect_commands_errand_cannot_do_are_refused(parser: CommandParser, command: str, code: str) -> None:
