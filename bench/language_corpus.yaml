@@ -10394,3 +10394,312 @@ commands:
   - {text: "Bring me please the...", reject: MISSING_TARGET, split: holdout95}
   - {text: "Go to the", reject: MISSING_TARGET, split: holdout95}
   - {text: "So, listen, today was a catastrophe, the Kita called because the little one has fever, my husband is in Hamburg until Friday, the meeting with the client took already since one hour longer than planned, and now I sit here in the home office and I do not even know anymore what I wanted from you, maybe something from the kitchen or the cellar, I think.", reject: TOO_LONG, split: holdout95}
+# holdout96: written blind, a 79-year-old retired mail carrier in an Ohio ranch house with his wife and a beagle, as a speech recogniser transcribes him (lower case, no punctuation, fillers, a few misheard words); 100 commands, 40 of them needs.
+# First look with cc31fb4 (after the rules read from holdout78..95): L1 10/15, L2 12/15, L3 13/15, L4 39/40, rejections 13/15 (87/100); with f99d786 L4 36/40 (84/100).
+# Then read.
+  - {text: "uh head on down to the basement for me would ya", level: 1, steps: "nav basement", location: "basement", object: null, need: null, split: holdout96}
+  - {text: "go on out to the son room", level: 1, steps: "nav sunroom", location: "sunroom", object: null, need: null, split: holdout96}
+  - {text: "you know what just go on in the den", level: 1, steps: "nav den", location: "den", object: null, need: null, split: holdout96}
+  - {text: "go to the kitchen and uh then after that the garage", level: 1, steps: "nav kitchen, nav garage", location: "kitchen", object: null, need: null, split: holdout96}
+  - {text: "why dont you mosey on over to the front porch", level: 1, steps: "nav front porch", location: "front porch", object: null, need: null, split: holdout96}
+  - {text: "go to the uh whats it called the laundry room", level: 1, steps: "nav laundry room", location: "laundry room", object: null, need: null, split: holdout96}
+  - {text: "go to the bath uh no the bedroom i mean the bedroom", level: 1, steps: "nav bedroom", location: "bedroom", object: null, need: null, split: holdout96}
+  - {text: "go on out to the end of the driveway there", level: 1, steps: "nav driveway", location: "driveway", object: null, need: null, split: holdout96}
+  - {text: "go into the dining room then the sunroom then uh come on back to the den", level: 1, steps: "nav dining room, nav sunroom, nav den", location: "dining room", object: null, need: null, split: holdout96}
+  - {text: "get yourself over by my recliner", level: 1, steps: "nav recliner", location: "recliner", object: null, need: null, split: holdout96}
+  - {text: "go down the basement and uh over to the workbench", level: 1, steps: "nav basement, nav workbench", location: "basement", object: null, need: null, split: holdout96}
+  - {text: "go stand by the uh hall closet", level: 1, steps: "nav hall closet", location: "hall closet", object: null, need: null, split: holdout96}
+  - {text: "head on back to the spare bedroom would you", level: 1, steps: "nav spare bedroom", location: "spare bedroom", object: null, need: null, split: holdout96}
+  - {text: "uh go over to the back door you know the one by the kitchen", level: 1, steps: "nav back door", location: "back door", object: null, need: null, split: holdout96}
+  - {text: "go to the giving room", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout96}
+  - {text: "go down to the workshop and bring me the uh flashlight", level: 2, steps: "nav workshop, bring flashlight", location: "workshop", object: "flashlight", need: null, split: holdout96}
+  - {text: "look for the pruning shears out in the uh garage", level: 2, steps: "nav garage, find pruning shears", location: "garage", object: "pruning shears", need: null, split: holdout96}
+  - {text: "go in the kitchen and fetch me a coffee mug", level: 2, steps: "nav kitchen, bring coffee mug", location: "kitchen", object: "coffee mug", need: null, split: holdout96}
+  - {text: "uh in the den theres my whats it called my hearing aid batteries bring em here", level: 2, steps: "nav den, bring hearing aid battery", location: "den", object: "hearing aid battery", need: null, split: holdout96}
+  - {text: "pick up the tv remove off the coffee table", level: 2, steps: "nav coffee table, take tv remote", location: "coffee table", object: "tv remote", need: null, split: holdout96}
+  - {text: "go out to the sunroom and find the uh the crossword book", level: 2, steps: "nav sunroom, find crossword book", location: "sunroom", object: "crossword book", need: null, split: holdout96}
+  - {text: "go to the garage and get the uh the ice scraper", level: 2, steps: "nav garage, take ice scraper", location: "garage", object: "ice scraper", need: null, split: holdout96}
+  - {text: "go by the kitchen think and bring me the dish rag", level: 2, steps: "nav kitchen sink, bring dish rag", location: "kitchen sink", object: "dish rag", need: null, split: holdout96}
+  - {text: "bring me the dog leash from the uh laundry room", level: 2, steps: "nav laundry room, bring dog leash", location: "laundry room", object: "dog leash", need: null, split: holdout96}
+  - {text: "go to the den and take the newspaper on out to the kitchen", level: 2, steps: "nav den, bring newspaper > kitchen", location: "den", object: "newspaper", need: null, split: holdout96}
+  - {text: "go out to the mailbox and uh bring me the mail", level: 2, steps: "nav mailbox, bring mail", location: "mailbox", object: "mail", need: null, split: holdout96}
+  - {text: "take the coffee cup off the nightstand there", level: 2, steps: "nav nightstand, take coffee cup", location: "nightstand", object: "coffee cup", need: null, split: holdout96}
+  - {text: "go down to the workbench and locate the uh socket wrench", level: 2, steps: "nav workbench, find socket wrench", location: "workbench", object: "socket wrench", need: null, split: holdout96}
+  - {text: "in the sunroom there oughta be a watering can go on and grab it", level: 2, steps: "nav sunroom, take watering can", location: "sunroom", object: "watering can", need: null, split: holdout96}
+  - {text: "go to the bathroom and bring me my uh pill bottle the orange one", level: 2, steps: "nav bathroom, bring pill bottle", location: "bathroom", object: "pill bottle", need: null, split: holdout96}
+  - {text: "fetch my slippers would ya", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: holdout96}
+  - {text: "bring me my uh my reading glasses", level: 3, steps: "bring reading glasses", location: null, object: "reading glasses", need: null, split: holdout96}
+  - {text: "find the car keys", level: 3, steps: "find car key", location: null, object: "car key", need: null, split: holdout96}
+  - {text: "bring me a uh whats it called a toothpick", level: 3, steps: "bring toothpick", location: null, object: "toothpick", need: null, split: holdout96}
+  - {text: "grab the uh the ball the tennis ball", level: 3, steps: "take tennis ball", location: null, object: "tennis ball", need: null, split: holdout96}
+  - {text: "look for my hearing aid i took it out somewhere", level: 3, steps: "find hearing aid", location: null, object: "hearing aid", need: null, split: holdout96}
+  - {text: "take this plate on back to the kitchen", level: 3, steps: "bring plate > kitchen", location: null, object: "plate", need: null, split: holdout96}
+  - {text: "pick up that dog toy", level: 3, steps: "take dog toy", location: null, object: "dog toy", need: null, split: holdout96}
+  - {text: "uh fetch me my cane", level: 3, steps: "bring cane", location: null, object: "cane", need: null, split: holdout96}
+  - {text: "could you bring me the tv guide", level: 3, steps: "bring tv guide", location: null, object: "tv guide", need: null, split: holdout96}
+  - {text: "locate my uh my checkbook", level: 3, steps: "find checkbook", location: null, object: "checkbook", need: null, split: holdout96}
+  - {text: "take the laundry basket down to the basement", level: 3, steps: "bring laundry basket > basement", location: null, object: "laundry basket", need: null, split: holdout96}
+  - {text: "bring me my ball cap you know the red one", level: 3, steps: "bring ball cap", location: null, object: "ball cap", need: null, split: holdout96}
+  - {text: "go find the clicker for the tv", level: 3, steps: "find clicker", location: null, object: "clicker", need: null, split: holdout96}
+  - {text: "get the uh pliers", level: 3, steps: "take pliers", location: null, object: "pliers", need: null, split: holdout96}
+  - {text: "boy my mouth is dry as a bone", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout96}
+  - {text: "i been out raking leaves all afternoon and uh im just parched", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout96}
+  - {text: "my stomachs growling its been hours since lunch", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout96}
+  - {text: "i could uh i could eat a horse right about now", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout96}
+  - {text: "i need to cut the coupons out of the sunday paper", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout96}
+  - {text: "the wife wants me to uh jot down the grocery list before i forget", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout96}
+  - {text: "my eyes aint what they used to be i cant make out the fine print on this letter", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout96}
+  - {text: "i feel like reading a good western before bed you know", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout96}
+  - {text: "aw shoot i knocked my coffee over all over the kitchen floor", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout96}
+  - {text: "my hands are all greasy from the uh the lawnmower", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout96}
+  - {text: "i got pine tar all over my fingers theyre sticky as heck", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout96}
+  - {text: "my breath smells like onions i oughta brush my teeth", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout96}
+  - {text: "i just got caught in the rain walking the dog and im soaked clean through", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout96}
+  - {text: "the grandkids are here and theyre bored stiff they wanna play something", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout96}
+  - {text: "id like to hear some of that old uh big band music", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout96}
+  - {text: "its awful quiet in the den i could go for some tunes", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout96}
+  - {text: "the power went out and its pitch black down here in the basement", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout96}
+  - {text: "i cant see a darn thing in this closet its so dark", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout96}
+  - {text: "brr im freezing out here in the sunroom", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout96}
+  - {text: "my feet are like ice cubes and i got the uh the chills", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout96}
+  - {text: "the handle on the kitchen drawer is loose theres a screw needs tightening", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout96}
+  - {text: "theres a nail sticking up out of the deck board i gotta knock it back in", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout96}
+  - {text: "i wanna know how wide this doorway is for the new recliner", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout96}
+  - {text: "i gotta call my brother down in columbus", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout96}
+  - {text: "the grandson says i gotta send him an email with the uh the pictures", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout96}
+  - {text: "the buckeyes game starts in five minutes and i wanna watch it", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout96}
+  - {text: "the wife made chicken noodle soup but i got nothing to eat it with", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout96}
+  - {text: "im plumb tuckered out i need a nap", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout96}
+  - {text: "i can barely keep my eyes open im ready to hit the hay", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout96}
+  - {text: "i sure could go for a hot cup of tea right about now", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout96}
+  - {text: "i wanna bake my mothers uh apple pie recipe for the church supper", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout96}
+  - {text: "its uh breakfast time and i aint had a bite this morning", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout96}
+  - {text: "i gotta be up at five tomorrow for the doctor and i always oversleep", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout96}
+  - {text: "the neighbors are coming over for cards and i need to serve em some drinks", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout96}
+  - {text: "i got all these groceries in the car to haul in and only uh two hands", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout96}
+  - {text: "this boards too long for the shelf i need to saw a foot off of it", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout96}
+  - {text: "i gotta drill a hole in the porch post for the bird feeder", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout96}
+  - {text: "i got these uh pension papers that need stapling together", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout96}
+  - {text: "the handle broke off the wifes coffee mug and i wanna glue it back on", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout96}
+  - {text: "the granddaughter wants to color a picture of the dog", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout96}
+  - {text: "", reject: EMPTY, split: holdout96}
+  - {text: "uh um uh", reject: EMPTY, split: holdout96}
+  - {text: "blue fender marmalade uh tuesday pickle", reject: NONSENSE, split: holdout96}
+  - {text: "the the uh frog shingle button sideways", reject: NONSENSE, split: holdout96}
+  - {text: "mow the front lawn would ya", reject: UNKNOWN_ACTION, split: holdout96}
+  - {text: "fold the uh the laundry for me", reject: UNKNOWN_ACTION, split: holdout96}
+  - {text: "what time does the mail come today", reject: QUESTION, split: holdout96}
+  - {text: "is the uh back door locked", reject: QUESTION, split: holdout96}
+  - {text: "dont go down in the basement the stairs are wet", reject: NEGATION, split: holdout96}
+  - {text: "dont you touch my uh my fishing tackle box", reject: NEGATION, split: holdout96}
+  - {text: "go find my wife shes out in the garden somewhere", reject: OUT_OF_SCOPE, split: holdout96}
+  - {text: "put the coffee mug on the uh on the counter", reject: OUT_OF_SCOPE, split: holdout96}
+  - {text: "uh go over to the", reject: MISSING_TARGET, split: holdout96}
+  - {text: "bring me the uh whats it called", reject: MISSING_TARGET, split: holdout96}
+  - {text: "well uh you know back when i was carrying mail on my route over on elm street we had this old beagle kinda like ours that would follow me every single day and anyway what i was getting at is i think i left my uh my good pocket knife somewhere maybe in the den or the sunroom or heck maybe down the basement so if you could uh go look around for it", reject: TOO_LONG, split: holdout96}
+# holdout97: written blind, a Dublin mother of four in a semi-detached house in Finglas; Dublin English; 100 commands, 40 of them needs.
+# First look with cc31fb4 (after the rules read from holdout78..95): L1 12/15, L2 11/15, L3 15/15, L4 36/40, rejections 11/15 (85/100); with f99d786 L1 11/15 (84/100).
+# Then read.
+  - {text: "Would you ever nip into the kitchen for me, love.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout97}
+  - {text: "Go on up to the landing there.", level: 1, steps: "nav landing", location: "landing", object: null, need: null, split: holdout97}
+  - {text: "C'mere, head out to the shed and then come back into the kitchen.", level: 1, steps: "nav shed, nav kitchen", location: "shed", object: null, need: null, split: holdout97}
+  - {text: "Go into the front room, good robot.", level: 1, steps: "nav front room", location: "front room", object: null, need: null, split: holdout97}
+  - {text: "Away out to the back garden with you now.", level: 1, steps: "nav back garden", location: "back garden", object: null, need: null, split: holdout97}
+  - {text: "Pop up to the box room, then the nursery, then the bathroom.", level: 1, steps: "nav box room, nav nursery, nav bathroom", location: "box room", object: null, need: null, split: holdout97}
+  - {text: "Go in to the jacks there a minute.", level: 1, steps: "nav jacks", location: "jacks", object: null, need: null, split: holdout97}
+  - {text: "Head into the utility room there, sound.", level: 1, steps: "nav utility room", location: "utility room", object: null, need: null, split: holdout97}
+  - {text: "Go out to the hall and then over to the front door.", level: 1, steps: "nav hall, nav front door", location: "hall", object: null, need: null, split: holdout97}
+  - {text: "Would you go up the stairs to the master bedroom for me.", level: 1, steps: "nav master bedroom", location: "master bedroom", object: null, need: null, split: holdout97}
+  - {text: "Get yourself into the dining room, quick, before the dog follows you.", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout97}
+  - {text: "Off you go to the garage and then round to the shed after.", level: 1, steps: "nav garage, nav shed", location: "garage", object: null, need: null, split: holdout97}
+  - {text: "Go over to the couch.", level: 1, steps: "nav couch", location: "couch", object: null, need: null, split: holdout97}
+  - {text: "Mosey on over to the kitchen table there, would you.", level: 1, steps: "nav kitchen table", location: "kitchen table", object: null, need: null, split: holdout97}
+  - {text: "Go to the conservatory, then the kitchen, and then back into the sitting room.", level: 1, steps: "nav conservatory, nav kitchen, nav sitting room", location: "conservatory", object: null, need: null, split: holdout97}
+  - {text: "Bring me down a towel from the hot press.", level: 2, steps: "nav hot press, bring towel", location: "hot press", object: "towel", need: null, split: holdout97}
+  - {text: "Would you ever have a look in the press for the bleach.", level: 2, steps: "nav press, find bleach", location: "press", object: "bleach", need: null, split: holdout97}
+  - {text: "Go out to the shed and get the hedge clippers.", level: 2, steps: "nav shed, take hedge clippers", location: "shed", object: "hedge clippers", need: null, split: holdout97}
+  - {text: "C'mere, go into the kitchen and fetch me the baby bottle.", level: 2, steps: "nav kitchen, bring baby bottle", location: "kitchen", object: "baby bottle", need: null, split: holdout97}
+  - {text: "Find the dog lead in the hall, would you, he's dying for his walk.", level: 2, steps: "nav hall, find dog lead", location: "hall", object: "dog lead", need: null, split: holdout97}
+  - {text: "Grab the remote off the arm of the couch.", level: 2, steps: "nav couch, take remote", location: "couch", object: "remote", need: null, split: holdout97}
+  - {text: "Go up to the bathroom and bring me down the Calpol, the baby's teething something fierce.", level: 2, steps: "nav bathroom, bring calpol", location: "bathroom", object: "calpol", need: null, split: holdout97}
+  - {text: "Have a look on the kitchen counter for my phone, I'm after leaving it somewhere.", level: 2, steps: "nav kitchen counter, find phone", location: "kitchen counter", object: "phone", need: null, split: holdout97}
+  - {text: "Go into the sitting room and pick up the soother off the floor.", level: 2, steps: "nav sitting room, take soother", location: "sitting room", object: "soother", need: null, split: holdout97}
+  - {text: "Bring the washing basket from the utility room out to the back garden.", level: 2, steps: "nav utility room, bring washing basket > back garden", location: "utility room", object: "washing basket", need: null, split: holdout97}
+  - {text: "Go to the fridge and get me a yogurt for the twins.", level: 2, steps: "nav fridge, bring yogurt", location: "fridge", object: "yogurt", need: null, split: holdout97}
+  - {text: "Nip out to the driveway and bring in my handbag, it's in the car.", level: 2, steps: "nav driveway, bring handbag", location: "driveway", object: "handbag", need: null, split: holdout97}
+  - {text: "Look in the shoe rack for the football boots, he has training at six.", level: 2, steps: "nav shoe rack, find football boot", location: "shoe rack", object: "football boot", need: null, split: holdout97}
+  - {text: "Would you root around in the toy box for the teddy.", level: 2, steps: "nav toy box, find teddy", location: "toy box", object: "teddy", need: null, split: holdout97}
+  - {text: "Go into the master bedroom and take my dressing gown off the back of the door.", level: 2, steps: "nav master bedroom, take dressing gown", location: "master bedroom", object: "dressing gown", need: null, split: holdout97}
+  - {text: "Fetch me the car keys, there's a good robot.", level: 3, steps: "bring car key", location: null, object: "car key", need: null, split: holdout97}
+  - {text: "Find the dodie, the baby's after flinging it somewhere.", level: 3, steps: "find dodie", location: null, object: "dodie", need: null, split: holdout97}
+  - {text: "Grab the tin opener.", level: 3, steps: "take tin opener", location: null, object: "tin opener", need: null, split: holdout97}
+  - {text: "Bring us over the remote, would you, love.", level: 3, steps: "bring remote", location: null, object: "remote", need: null, split: holdout97}
+  - {text: "Take the bottle back into the kitchen for me.", level: 3, steps: "bring bottle > kitchen", location: null, object: "bottle", need: null, split: holdout97}
+  - {text: "Would you ever find my glasses, I've put them down somewhere and I can't for the life of me remember where.", level: 3, steps: "find glasses", location: null, object: "glasses", need: null, split: holdout97}
+  - {text: "Get me the baby wipes, quick, quick.", level: 3, steps: "bring baby wipe", location: null, object: "baby wipe", need: null, split: holdout97}
+  - {text: "Bring the laundry basket up to the landing.", level: 3, steps: "bring laundry basket > landing", location: null, object: "laundry basket", need: null, split: holdout97}
+  - {text: "Locate the Hoover for me, would you.", level: 3, steps: "find hoover", location: null, object: "hoover", need: null, split: holdout97}
+  - {text: "Fetch my runners, I'm heading down to the shops for the messages.", level: 3, steps: "bring runner", location: null, object: "runner", need: null, split: holdout97}
+  - {text: "Go and find the school bags, the bus is coming in five minutes.", level: 3, steps: "find school bag", location: null, object: "school bag", need: null, split: holdout97}
+  - {text: "Pick up the dog bowl there.", level: 3, steps: "take dog bowl", location: null, object: "dog bowl", need: null, split: holdout97}
+  - {text: "Fetch me the hi-vis jacket, himself is on nights tonight.", level: 3, steps: "bring hi-vis jacket", location: null, object: "hi-vis jacket", need: null, split: holdout97}
+  - {text: "Give us the phone charger, me battery's nearly dead.", level: 3, steps: "bring phone charger", location: null, object: "phone charger", need: null, split: holdout97}
+  - {text: "Take the baby monitor into the kitchen for me.", level: 3, steps: "bring baby monitor > kitchen", location: null, object: "baby monitor", need: null, split: holdout97}
+  - {text: "I'm bleedin' parched, so I am.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout97}
+  - {text: "Me mouth is as dry as a bone after hanging out all that washing.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout97}
+  - {text: "I'm starving, I haven't had a bite since the school run.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout97}
+  - {text: "The twins are moaning that they're hungry and the dinner's not for ages yet.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout97}
+  - {text: "I need to cut the tag off this new school jumper before he puts it on.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout97}
+  - {text: "C'mere, I need to jot down the plumber's number before I forget it.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout97}
+  - {text: "I'd love a bit of a read while the baby's down for his nap.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout97}
+  - {text: "I can't make out the small print on this letter from the school at all.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout97}
+  - {text: "Ah no, the twins are after spilling the Ribena all over the kitchen floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout97}
+  - {text: "Me hands are filthy from digging out the back garden.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout97}
+  - {text: "The twins' hands are all sticky from the ice pops, they're getting it on everything.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout97}
+  - {text: "Me breath is minging after that garlic bread, I need to do me teeth.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout97}
+  - {text: "I'm only after getting in from the rain and I'm drenched to the skin.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout97}
+  - {text: "The twins are bored out of their minds and driving me up the wall.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout97}
+  - {text: "I'd love a bit of music on while I'm doing the ironing.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout97}
+  - {text: "It's too quiet in this gaff, I want to have a sing-along to a few tunes.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout97}
+  - {text: "The power's gone and I can't see me hand in front of me face.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout97}
+  - {text: "It's pitch dark out the back and I need to check on the shed.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout97}
+  - {text: "I'm frozen, the heating's gone off again.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout97}
+  - {text: "The baby's cold, her little hands are like ice.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout97}
+  - {text: "The handle on the press door is hanging off, there's a screw after working loose.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout97}
+  - {text: "There's a nail sticking up out of the floorboard on the landing, I need to knock it back in.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout97}
+  - {text: "I need to know how wide the window is for the new curtains.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout97}
+  - {text: "I have to ring me mam and see can she mind the kids Saturday.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout97}
+  - {text: "I have to send an email to the school about the twins' lunch money.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout97}
+  - {text: "I want to put me feet up and watch the soaps on the telly.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout97}
+  - {text: "I've me soup poured and nothing to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout97}
+  - {text: "I'm wrecked, I was up all night with the baby.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout97}
+  - {text: "I'd kill for a nap before himself gets home from his shift.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout97}
+  - {text: "I'm dying for a cuppa.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout97}
+  - {text: "I want to make a shepherd's pie for the dinner tonight.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout97}
+  - {text: "It's half seven and the kids still haven't had their breakfast before school.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout97}
+  - {text: "I've to be up at six for the hospital appointment and I'll never wake on me own.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout97}
+  - {text: "The neighbours are calling in for a drink and I need something to carry the glasses round on.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout97}
+  - {text: "I've all the messages to bring in from the car and only the two hands.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout97}
+  - {text: "This bit of timber for the shed is a foot too long, it needs sawing down.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout97}
+  - {text: "I need to drill a hole in the wall for the new shelf in the box room.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout97}
+  - {text: "I need to staple the pages of this form together before I post it.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout97}
+  - {text: "The handle's after coming off the twins' mug and I want to glue it back on.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout97}
+  - {text: "Our Aoife wants to colour in a picture for her granny.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout97}
+  - {text: "", reject: EMPTY, split: holdout97}
+  - {text: "ehm... em...", reject: EMPTY, split: holdout97}
+  - {text: "Sausages banjo flip the wibbly purple Tuesday.", reject: NONSENSE, split: holdout97}
+  - {text: "Brrrm flibber jibber gaff wonky noodle.", reject: NONSENSE, split: holdout97}
+  - {text: "Would you ever hoover the stairs for me.", reject: UNKNOWN_ACTION, split: holdout97}
+  - {text: "Change the baby's nappy there, love.", reject: UNKNOWN_ACTION, split: holdout97}
+  - {text: "Is the immersion on?", reject: QUESTION, split: holdout97}
+  - {text: "What time is himself finishing his shift?", reject: QUESTION, split: holdout97}
+  - {text: "Don't go into the baby's room, she's only after going down.", reject: NEGATION, split: holdout97}
+  - {text: "Don't be touching the dog's dinner.", reject: NEGATION, split: holdout97}
+  - {text: "Put the milk back in the fridge.", reject: OUT_OF_SCOPE, split: holdout97}
+  - {text: "Go and find our Darren, he's somewhere upstairs.", reject: OUT_OF_SCOPE, split: holdout97}
+  - {text: "Would you ever bring me the...", reject: MISSING_TARGET, split: holdout97}
+  - {text: "Go into the.", reject: MISSING_TARGET, split: holdout97}
+  - {text: "C'mere, would you ever go out to the shed, and mind the dog doesn't get out when you open the back door because he's a divil for running off, and have a look for the green watering can that himself was using last week, I think it's behind the lawnmower or under the bags of compost, and bring it back in to me in the kitchen, amn't I the fierce nuisance.", reject: TOO_LONG, split: holdout97}
+# holdout98: written blind, an Afrikaans-speaking sheep farmer and his wife on a Karoo farm with two children home from school; South African English with Afrikaans; 100 commands, 40 of them needs.
+# First look with cc31fb4 (after the rules read from holdout78..95): L1 11/15, L2 13/15, L3 10/15, L4 40/40, rejections 14/15 (88/100); with f99d786 L4 39/40 (87/100).
+# Then read.
+  - {text: "Ag, go through to the spens quickly, man.", level: 1, steps: "nav spens", location: "spens", object: null, need: null, split: holdout98}
+  - {text: "Ja, go wait on the stoep for me, hey.", level: 1, steps: "nav stoep", location: "stoep", object: null, need: null, split: holdout98}
+  - {text: "Go to the farm office and then to the kitchen, please.", level: 1, steps: "nav farm office, nav kitchen", location: "farm office", object: null, need: null, split: holdout98}
+  - {text: "Nip out to the braai area quickly, boet.", level: 1, steps: "nav braai area", location: "braai area", object: null, need: null, split: holdout98}
+  - {text: "Go through to the garage where the bakkie is parked.", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout98}
+  - {text: "Shame man, just go to the spare room now now.", level: 1, steps: "nav spare room", location: "spare room", object: null, need: null, split: holdout98}
+  - {text: "First go to the laundry, then the scullery, then come back to the lounge.", level: 1, steps: "nav laundry, nav scullery, nav lounge", location: "laundry", object: null, need: null, split: holdout98}
+  - {text: "Take yourself off to the main bedroom, my bru.", level: 1, steps: "nav main bedroom", location: "main bedroom", object: null, need: null, split: holdout98}
+  - {text: "Ja nee, off you go to the dining room.", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout98}
+  - {text: "Could you pop into the guest bathroom for me, please?", level: 1, steps: "nav guest bathroom", location: "guest bathroom", object: null, need: null, split: holdout98}
+  - {text: "Go stand by the front door, ja.", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout98}
+  - {text: "Move to the lounge and wait by the fireplace.", level: 1, steps: "nav lounge, nav fireplace", location: "lounge", object: null, need: null, split: holdout98}
+  - {text: "Eish, go to the farm office, then the stoep.", level: 1, steps: "nav farm office, nav stoep", location: "farm office", object: null, need: null, split: holdout98}
+  - {text: "Head over to the shearing shed, please.", level: 1, steps: "nav shearing shed", location: "shearing shed", object: null, need: null, split: holdout98}
+  - {text: "Get yourself to the kitchen table quick-quick.", level: 1, steps: "nav kitchen table", location: "kitchen table", object: null, need: null, split: holdout98}
+  - {text: "Go to the spens and bring me the rusks.", level: 2, steps: "nav spens, bring rusk", location: "spens", object: "rusk", need: null, split: holdout98}
+  - {text: "Look for my reading glasses in the farm office, ja.", level: 2, steps: "nav farm office, find reading glasses", location: "farm office", object: "reading glasses", need: null, split: holdout98}
+  - {text: "Go out to the braai area and fetch the tongs.", level: 2, steps: "nav braai area, bring tongs", location: "braai area", object: "tongs", need: null, split: holdout98}
+  - {text: "Grab the koeksisters off the kitchen counter, man.", level: 2, steps: "nav kitchen counter, take koeksister", location: "kitchen counter", object: "koeksister", need: null, split: holdout98}
+  - {text: "Go to the bakkie and get my hat.", level: 2, steps: "nav bakkie, take hat", location: "bakkie", object: "hat", need: null, split: holdout98}
+  - {text: "Ag, pop into the garage and find the jumper cables.", level: 2, steps: "nav garage, find jumper cable", location: "garage", object: "jumper cable", need: null, split: holdout98}
+  - {text: "Go to the stoep and bring me my coffee mug, please.", level: 2, steps: "nav stoep, bring coffee mug", location: "stoep", object: "coffee mug", need: null, split: holdout98}
+  - {text: "In the main bedroom there's a blanket on the bed, bring it to me.", level: 2, steps: "nav main bedroom, bring blanket", location: "main bedroom", object: "blanket", need: null, split: holdout98}
+  - {text: "Go through to the lounge and look for the remote, the kids hid it again.", level: 2, steps: "nav lounge, find remote", location: "lounge", object: "remote", need: null, split: holdout98}
+  - {text: "Fetch the biltong from the spens, boet.", level: 2, steps: "nav spens, bring biltong", location: "spens", object: "biltong", need: null, split: holdout98}
+  - {text: "Go to the farm office and pick up the stock register.", level: 2, steps: "nav farm office, take stock register", location: "farm office", object: "stock register", need: null, split: holdout98}
+  - {text: "Find the dog leads in the laundry.", level: 2, steps: "nav laundry, find dog lead", location: "laundry", object: "dog lead", need: null, split: holdout98}
+  - {text: "Ja, go to the kitchen and bring my cell phone.", level: 2, steps: "nav kitchen, bring cell phone", location: "kitchen", object: "cell phone", need: null, split: holdout98}
+  - {text: "Go to the shearing shed and fetch the shears for me.", level: 2, steps: "nav shearing shed, bring shears", location: "shearing shed", object: "shears", need: null, split: holdout98}
+  - {text: "Go to the kitchen drawer and get me the bottle opener.", level: 2, steps: "nav kitchen drawer, bring bottle opener", location: "kitchen drawer", object: "bottle opener", need: null, split: holdout98}
+  - {text: "Fetch my veldskoene, please.", level: 3, steps: "bring veldskoen", location: null, object: "veldskoen", need: null, split: holdout98}
+  - {text: "Bring me the bakkie keys, ja.", level: 3, steps: "bring bakkie key", location: null, object: "bakkie key", need: null, split: holdout98}
+  - {text: "Take the cooler box to the braai area.", level: 3, steps: "bring cooler box > braai area", location: null, object: "cooler box", need: null, split: holdout98}
+  - {text: "Ag, find my sunglasses for me, they're lying somewhere.", level: 3, steps: "find sunglasses", location: null, object: "sunglasses", need: null, split: holdout98}
+  - {text: "Just grab the torch quickly, hey.", level: 3, steps: "take torch", location: null, object: "torch", need: null, split: holdout98}
+  - {text: "Locate the tennis ball.", level: 3, steps: "find tennis ball", location: null, object: "tennis ball", need: null, split: holdout98}
+  - {text: "Bring me the koeksisters, my bru.", level: 3, steps: "bring koeksister", location: null, object: "koeksister", need: null, split: holdout98}
+  - {text: "Could you fetch my hat, please?", level: 3, steps: "bring hat", location: null, object: "hat", need: null, split: holdout98}
+  - {text: "Pass me the Landbouweekblad, ja.", level: 3, steps: "bring landbouweekblad", location: null, object: "landbouweekblad", need: null, split: holdout98}
+  - {text: "Take the rusks to the stoep.", level: 3, steps: "bring rusk > stoep", location: null, object: "rusk", need: null, split: holdout98}
+  - {text: "Get the braai tongs.", level: 3, steps: "take braai tongs", location: null, object: "braai tongs", need: null, split: holdout98}
+  - {text: "Fetch my cap, man.", level: 3, steps: "bring cap", location: null, object: "cap", need: null, split: holdout98}
+  - {text: "Find the TV remote, the kids lost it again.", level: 3, steps: "find tv remote", location: null, object: "tv remote", need: null, split: holdout98}
+  - {text: "Ag, take the fly swatter to the kitchen.", level: 3, steps: "bring fly swatter > kitchen", location: null, object: "fly swatter", need: null, split: holdout98}
+  - {text: "Bring the water bowl to the stoep for the dogs.", level: 3, steps: "bring water bowl > stoep", location: null, object: "water bowl", need: null, split: holdout98}
+  - {text: "Eish, I'm dying of thirst after checking the sheep all morning.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout98}
+  - {text: "Ag, my mouth is as dry as the Karoo, man.", level: 4, steps: "need thirst", location: null, object: null, need: thirst, split: holdout98}
+  - {text: "I'm starving, boet, and lunch is only just now.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout98}
+  - {text: "Ja, my stomach is growling like anything.", level: 4, steps: "need hunger", location: null, object: null, need: hunger, split: holdout98}
+  - {text: "I need to cut this baling twine, ja.", level: 4, steps: "need cutting", location: null, object: null, need: cutting, split: holdout98}
+  - {text: "I must write down the vet's number quickly before I forget.", level: 4, steps: "need writing", location: null, object: null, need: writing, split: holdout98}
+  - {text: "Shame, I've got nothing to read on this long afternoon.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout98}
+  - {text: "I want to sit and read a bit on the stoep, hey.", level: 4, steps: "need reading", location: null, object: null, need: reading, split: holdout98}
+  - {text: "Eish, the dog knocked the milk all over the kitchen floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: cleaning_spill, split: holdout98}
+  - {text: "My hands are full of grease from working on the bakkie.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout98}
+  - {text: "Ag, my fingers are all sticky from the koeksisters.", level: 4, steps: "need washing_hands", location: null, object: null, need: washing_hands, split: holdout98}
+  - {text: "Ja, I must still brush my teeth, hey.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: brushing_teeth, split: holdout98}
+  - {text: "I'm sopping wet, I got caught in the storm down by the dam.", level: 4, steps: "need drying", location: null, object: null, need: drying, split: holdout98}
+  - {text: "The kids are bored stiff, they want to play something.", level: 4, steps: "need playing", location: null, object: null, need: playing, split: holdout98}
+  - {text: "Ag, it's too quiet in here, I feel like listening to some music.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout98}
+  - {text: "Let's have some lekker sokkie music going for the braai tonight.", level: 4, steps: "need music", location: null, object: null, need: music, split: holdout98}
+  - {text: "Eish, load-shedding again and I can't see a thing.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout98}
+  - {text: "It's so dark in here, man, I can't find my way.", level: 4, steps: "need light", location: null, object: null, need: light, split: holdout98}
+  - {text: "Brrr, it's freezing tonight, this Karoo winter is no joke.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout98}
+  - {text: "I'm shivering, man, that wind is ice cold.", level: 4, steps: "need keeping_warm", location: null, object: null, need: keeping_warm, split: holdout98}
+  - {text: "There's a loose screw on the kitchen cupboard door, I must tighten it.", level: 4, steps: "need fixing", location: null, object: null, need: fixing, split: holdout98}
+  - {text: "I need to knock a nail into the wall for the wedding photo.", level: 4, steps: "need hammering", location: null, object: null, need: hammering, split: holdout98}
+  - {text: "I need to know how wide the doorway is for the new deep freeze.", level: 4, steps: "need measuring", location: null, object: null, need: measuring, split: holdout98}
+  - {text: "I must phone the co-op about the feed order.", level: 4, steps: "need calling", location: null, object: null, need: calling, split: holdout98}
+  - {text: "I have to send an email to the wool buyer and type up the report.", level: 4, steps: "need computing", location: null, object: null, need: computing, split: holdout98}
+  - {text: "The Bokke are playing tonight, I want to watch the rugby.", level: 4, steps: "need watching_tv", location: null, object: null, need: watching_tv, split: holdout98}
+  - {text: "Ja, the butternut soup is ready but I've got nothing to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: eating_soup, split: holdout98}
+  - {text: "Eish, I'm dead tired, I need a nap.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout98}
+  - {text: "I'm going to lie down for a bit, I'm finished.", level: 4, steps: "need sleeping", location: null, object: null, need: sleeping, split: holdout98}
+  - {text: "I'm in the mood to brew a pot of rooibos.", level: 4, steps: "need making_tea", location: null, object: null, need: making_tea, split: holdout98}
+  - {text: "I want to bake a melktert for Sunday.", level: 4, steps: "need cooking", location: null, object: null, need: cooking, split: holdout98}
+  - {text: "Ja, it's seven o'clock, time for breakfast.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: eating_breakfast, split: holdout98}
+  - {text: "I must get up at four tomorrow for the shearing, I can't oversleep.", level: 4, steps: "need waking_up", location: null, object: null, need: waking_up, split: holdout98}
+  - {text: "The neighbours are coming over for drinks now now, we must serve them something.", level: 4, steps: "need serving", location: null, object: null, need: serving, split: holdout98}
+  - {text: "I've got a whole lot of groceries to carry in from the bakkie.", level: 4, steps: "need carrying", location: null, object: null, need: carrying, split: holdout98}
+  - {text: "This plank is too long for the kraal gate, I must saw it shorter.", level: 4, steps: "need sawing", location: null, object: null, need: sawing, split: holdout98}
+  - {text: "I need to drill a hole in the wall of the farm office.", level: 4, steps: "need drilling", location: null, object: null, need: drilling, split: holdout98}
+  - {text: "I must staple these invoices together.", level: 4, steps: "need stapling", location: null, object: null, need: stapling, split: holdout98}
+  - {text: "I need to seal this box before it goes to the post office.", level: 4, steps: "need sticking", location: null, object: null, need: sticking, split: holdout98}
+  - {text: "Our youngest wants to draw a picture of the sheep.", level: 4, steps: "need drawing", location: null, object: null, need: drawing, split: holdout98}
+  - {text: "", reject: EMPTY, split: holdout98}
+  - {text: "uh, er...", reject: EMPTY, split: holdout98}
+  - {text: "wollie flap kraal boontjie sprinkaan", reject: NONSENSE, split: holdout98}
+  - {text: "blikkie moon sommer pudding windpomp flop", reject: NONSENSE, split: holdout98}
+  - {text: "Shear the sheep in the back camp for me.", reject: UNKNOWN_ACTION, split: holdout98}
+  - {text: "Iron the kids' school shirts for tomorrow, please.", reject: UNKNOWN_ACTION, split: holdout98}
+  - {text: "Is the geyser on?", reject: QUESTION, split: holdout98}
+  - {text: "Ag, what time is load-shedding today?", reject: QUESTION, split: holdout98}
+  - {text: "Don't go into the farm office, hey.", reject: NEGATION, split: holdout98}
+  - {text: "Nee, don't touch the braai, it's still hot.", reject: NEGATION, split: holdout98}
+  - {text: "Put the rusks in the tin on the kitchen counter.", reject: OUT_OF_SCOPE, split: holdout98}
+  - {text: "Count how many sheep are in the kraal.", reject: OUT_OF_SCOPE, split: holdout98}
+  - {text: "Ag, bring me", reject: MISSING_TARGET, split: holdout98}
+  - {text: "Go to the", reject: MISSING_TARGET, split: holdout98}
+  - {text: "Ag, listen, boet, the kids are home from boarding school and the whole house is upside down, and the dogs were in the spens again, and the geyser is acting up, and with load-shedding tonight I don't know, so before the wife gets back from town with the bakkie could you go to the stoep and bring me that old coffee mug I left by the chair there, ja?", reject: TOO_LONG, split: holdout98}
