@@ -57,7 +57,7 @@ INDEFINITES = frozenset({"something", "anything", "stuff", "things", "thing", "w
 # "a piece of paper" names paper; "a glass of water" names a glass of water.
 PARTITIVES = frozenset("piece bit pair slice couple lot bunch handful some few set drop".split()
                        # and parts of a thing, where to look: "down the side of the couch"
-                       + "side top bottom back front corner end edge middle underside shelf foot".split())
+                       + "side top bottom back front corner end edge middle underside shelf foot arm seat surface".split())
 CONTAINERS = frozenset("glass cup bottle can box bag carton jar tin mug bowl plate packet pack tube roll bar "
                        "pot kettle jug pitcher flask basket tray ball sheet reel beaker tumbler".split())
 

@@ -715,6 +715,7 @@ def test_steps_that_end_before_the_next_and_say_it_there_and_me_once(parser: Com
         ("carry the mug round to the kitchen", ["search:mug", "approach:mug", "grasp_ready:mug", "return:kitchen"]),
         ("go and park yourself beside the sofa", ["navigate:sofa"]),
         ("go and wait at the bottom of the stairs", ["navigate:stairs"]),
+        ("grab the mug off the arm of the sofa", ["navigate:sofa", "search:mug", "approach:mug", "grasp_ready:mug"]),
     ],
 )
 def test_quantities_new_ones_materials_and_parts_of_places(parser: CommandParser, command: str, steps: list[str]) -> None:
