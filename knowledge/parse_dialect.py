@@ -15,7 +15,8 @@ from __future__ import annotations
 
 import re
 
-from knowledge.parse_patois import patois_in_standard, respelled
+from knowledge.parse_patois import patois_in_standard
+from knowledge.word_table import WordTable
 
 # Word for word, case-insensitive; only words that are not also standard English words (or, as
 # "ma" and "dug", only where the context below makes the dialect reading certain).
@@ -46,8 +47,7 @@ _WORDS = {
         ("have", "have"), ("huv", "have"), ("does", "does"), ("are", "are"))},
     "dinna": "don't", "canna": "can't", "didna": "didn't",
 }
-_WORD = re.compile(r"(?<![\w'])(" + "|".join(re.escape(w) for w in sorted(_WORDS, key=len, reverse=True))
-                   + r")(?![\w]|'(?!s\b))", re.IGNORECASE)
+_RESPELL = WordTable(_WORDS, before_s=True)
 # "ah" is "I" before a verb or a contraction ("ah need tae", "Ah'm starvin'"), not the "ah" of
 # "ah, there you are" or "ah well".
 _AH = re.compile(r"(?<![\w'])ah(?='(?:m|ve|d|ll)\b| (?!(?:well|right|no|yes|aye|ok|okay|there|man|god|sure|so|now|see|that|"
@@ -85,8 +85,7 @@ _SINGLISH = {"ah ma": "grandma", "ah gong": "grandpa", "sian": "bored", "jialat"
              # Swahili verbs of a Kenyan request, Tagalog states and kin of a Filipino one
              "leta": "bring", "pita": "go to", "gutom": "hungry", "uhaw": "thirsty",
              "nilalamig": "cold", "antok": "sleepy", "inaantok": "sleepy", "sabaw": "soup", "bunso": "the youngest", "nashta": "breakfast"}
-_SINGLISH_WORD = re.compile(r"(?<![\w'])(" + "|".join(sorted(_SINGLISH, key=len, reverse=True)) + r")(?![\w'])",
-                            re.IGNORECASE)
+_RESPELL_SINGLISH = WordTable(_SINGLISH, keep_capital=False)
 _MAKE_I = re.compile(r"\bmake I\b")
 # "the dug's greetin' for it": crying, not a greeting.
 _GREETING = re.compile(r"(\b(?:is|was|are|were|been|keeps|stop|start)|'s) greeting\b", re.IGNORECASE)
@@ -116,7 +115,7 @@ _GO_TILL = re.compile(r"\b(go|come|walk|run|head|move|drive|roll)( over| up| dow
 # Australian and Southern American turns: "reckon you could shoot up to ..." and "might could you
 # bring me ..." ask "could you ...", "chuck us the keys" is "give me the keys", "fixin' to" is
 # "about to", "soaked clean through" is soaked through, "read a spell" is read for a while.
-_RECKON_YOU_COULD = re.compile(r"^(?:I )?(?:reckon|figure) (?:you|ya) could\b|^might could (?:you|ya)\b", re.IGNORECASE)
+_RECKON_YOU_COULD = re.compile(r"^(?:I )?(?:reckon|figure) (?:you|ya) could\b", re.IGNORECASE)
 _RECKON_I = re.compile(r"(?:^|(?<=, ))(?:I )?reckon (?=(?:I|I'll|I'd|I'm|we|we'll|we'd|it's|it is|there's)\b)", re.IGNORECASE)
 _MIGHT_COULD = re.compile(r"\bmight could\b", re.IGNORECASE)
 _CHUCK_US = re.compile(r"\b(?:chuck|toss|bung|flick) (?:us|me)\b", re.IGNORECASE)
@@ -141,8 +140,6 @@ _ME_THING = re.compile(r"\b(fetch|get|bring|find|grab|locate|pass|hand) me (?!(?
 _THEM_THINGS = re.compile(r"\b(pick up|bring|fetch|get|grab|take|find|carry|move) them (?=[a-z]+(?:s|ies)\b)", re.IGNORECASE)
 # "gonnae get me a dram" opening a request asks "will you ..."; elsewhere it is "going to".
 _GONNAE_FIRST = re.compile(r"^gonnae(?= [a-z])", re.IGNORECASE)
-
-
 # "the wean's sittin' on the couch" is "the child is sitting" (respelled, "the child's sitting"
 # reads as a possessive).
 _CHILD_IS = re.compile(r"\b((?:the|my|our|his|her|your) (?:child|children|dog))'s (?=[a-z]+ing\b)", re.IGNORECASE)
@@ -151,13 +148,13 @@ _CHILD_IS = re.compile(r"\b((?:the|my|our|his|her|your) (?:child|children|dog))'
 def standard_spelling(text: str) -> str:
     """The text with dialect function words, dropped g's and motion idioms in standard English."""
     text = patois_in_standard(_AN_AND.sub(" and", _CALL.sub("", _CALL.sub("", text))))  # ("Sasa, ebu go ...")
-    text = _SINGLISH_WORD.sub(lambda m: _SINGLISH[m.group(1).lower()], text)
+    text = _RESPELL_SINGLISH(text)
     text = _TO_CHOP.sub(r"\1 to eat", _CAN_OR_NOT.sub("", _PARTICLE.sub("", text)))
     text = _MAKE_I.sub("let me", _BRING_COME.sub(r"\1", _CARRY_GO.sub(r"\1 \2to", _GO_THE.sub("go to", text))))
     text = _DROPPED_G.sub(r"\1ing", _GONNAE_FIRST.sub("will you", _AH.sub("I", text)))
     text = _DUG.sub(r"\1 dog", _MA.sub("my", text))
     text = _KEN.sub(r"\1 know", _OOT_THE.sub("out of", _BEN_THE.sub("through to", _BEN.sub("through", text))))
-    text = _GREETING.sub(r"\1 crying", _WORD.sub(lambda m: respelled(m.group(1), _WORDS), text))
+    text = _GREETING.sub(r"\1 crying", _RESPELL(text))
     text = _CHILD_IS.sub(r"\1 is ", text)
     text = _RECKON_I.sub("", _RECKON_YOU_COULD.sub("could you", text))
     text = _CHUCK_US.sub("give me", _MIGHT_COULD.sub("could", text))
@@ -168,4 +165,3 @@ def standard_spelling(text: str) -> str:
     text = _GET_DOWN_THE.sub(r"go \1 to", _PASS_BY.sub("go to", _THEM_THINGS.sub(r"\1 those ", text)))
     text = _UP_THE.sub(r"\1\2 to", _ME_THING.sub(r"\1 me my ", text))
     return _ON_YOU_GO.sub("go", _AWAY.sub("go", text))
-

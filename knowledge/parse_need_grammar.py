@@ -117,12 +117,13 @@ def needed_doing(span: Span) -> tuple[Token, str] | None:
             continue
         subject = next((c for c in [*frame.children, *(g for a in frame.children if a.dep_ == "aux" for g in a.children)]
                         if c.dep_ in {"nsubj", "nsubjpass"}), None)
+        rest = [t.lower_ for t in tok.subtree if t.i > tok.i and span.start <= t.i < span.end and not t.is_punct
+                and t.pos_ != "DET" and t.tag_ != "PRP$"
+                and not _in_a_subordinate_clause(t, tok)]
         if passive and subject is not None and subject.lower_ in {"it", "they"}:
             named = _antecedent_of_subject(subject, span)
             if named is not None:  # "this plank is too long for the rack, it has to be cut shorter"
-                return tok, " ".join([tok.lemma_.lower(), named, *(t.lower_ for t in tok.subtree if t.i > tok.i
-                                                                      and span.start <= t.i < span.end
-                                                                      and not t.is_punct and t.pos_ != "DET")])
+                return tok, " ".join([tok.lemma_.lower(), named, *rest])
         if subject is None and frame.dep_ == "conj":  # "this plank is too long and needs sawing"
             subject = next((c for c in frame.head.children if c.dep_ == "nsubj"), None)
         if subject is not None and subject.tag_ == "WDT" and frame.dep_ == "relcl":
@@ -132,10 +133,7 @@ def needed_doing(span: Span) -> tuple[Token, str] | None:
         clause = {t.i for t in frame.subtree} if frame.dep_ == "relcl" else set()
         thing = [t for t in subject.subtree if t.i not in clause and t.pos_ != "DET" and t.tag_ != "PRP$"
                  and not t.is_punct]
-        rest = [t for t in tok.subtree if t.i > tok.i and span.start <= t.i < span.end and not t.is_punct
-                and t.pos_ != "DET" and t.tag_ != "PRP$"
-                and not _in_a_subordinate_clause(t, tok)]
-        return tok, " ".join([tok.lemma_.lower(), *(t.lower_ for t in thing), *(t.lower_ for t in rest)])
+        return tok, " ".join([tok.lemma_.lower(), *(t.lower_ for t in thing), *rest])
     return None
 
 

@@ -13,13 +13,15 @@ from __future__ import annotations
 
 import re
 
+from knowledge.word_table import WordTable
+
 _WORDS = {
     "di": "the", "dis": "this", "dat": "that", "dese": "these", "dose": "those", "inna": "in", "pon": "on",
     "tek": "take", "yuhself": "yourself", "haffi": "have to", "cyaan": "can't", "nutten": "nothing",
     "mout": "mouth", "weh": "where", "seh": "say", "likkle": "little", "deh": "there", "pickney": "child",
     "gwaan": "go on",
 }
-_WORD = re.compile(r"(?<![\w'])(" + "|".join(sorted(_WORDS, key=len, reverse=True)) + r")(?![\w'])", re.IGNORECASE)
+_RESPELL = WordTable(_WORDS)
 # "yuh" is "your" before a noun it owns, else "you" ("yuh hear?", "yuh know").
 _YUH = re.compile(r"(?<![\w'])yuh(?= (?!(?:hear|know|see|mus|fi|a|nuh|cyaan|can|want|need|go|come)\b)[a-z])", re.IGNORECASE)
 _YUH_ELSE = re.compile(r"(?<![\w'])yuh(?![\w'])", re.IGNORECASE)
@@ -61,10 +63,4 @@ def patois_in_standard(text: str) -> str:
     text = _FI_TO.sub("to", _FI_FOR.sub("for", text))
     text = _MI_MY.sub("my", _MI_ME.sub("me", _MI_SUBJECT.sub("I", _MI_STATE.sub("I am", text))))
     text = _YUH_ELSE.sub("you", _YUH.sub("your", text))
-    return _WORD.sub(lambda m: respelled(m.group(1), _WORDS), text)
-
-
-def respelled(word: str, table: dict[str, str]) -> str:
-    """``word``'s standard spelling from ``table``, capitalised as said."""
-    standard = table[word.lower()]
-    return standard.capitalize() if word[0].isupper() else standard
+    return _RESPELL(text)

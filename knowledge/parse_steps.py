@@ -29,7 +29,6 @@ _NAVIGATION_PREPOSITIONS = frozenset({None, "to", "into", "towards", "toward", "
                                       "down", "up", "through", "across"})  # "go down the cellar"
 # The way there, not the place to be, when a place "to" follows: "go up the stairs to the bedroom".
 _ON_THE_WAY = frozenset({"down", "up", "through", "across", "along", "past", "via"})
-_TO_A_PLACE = frozenset({"to", "into", "towards", "toward", "onto"})
 
 
 def as_object(phrase: Phrase) -> Phrase:
@@ -69,7 +68,7 @@ class StepBuilder:
                         raise rejections.missing_target(clause.verb or "go", VerbClass.NAVIGATE)
                     target = targets[0]
                     if target.prep in _ON_THE_WAY:
-                        target = next((p for p in targets if p.prep in _TO_A_PLACE), target)
+                        target = next((p for p in targets if p.prep in rules.DESTINATION_PREPOSITIONS), target)
                     if steps and steps[-1] == TaskStep("navigate", target.text):
                         continue  # said twice: "go to the shed! the SHED!"
                     steps.append(TaskStep("navigate", target.text))
