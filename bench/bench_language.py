@@ -3,6 +3,7 @@
     python bench/bench_language.py                      # the real knowledge (knowledge/)
     python bench/bench_language.py --fake               # tests/knowledge/fake_knowledge.py
     python bench/bench_language.py --split dev --show-failures
+    python bench/bench_language.py --runs 3             # latency also as the best of 3 cold runs
 
 A command counts as right when level, steps, object, location and need all match the corpus
 (bench/language_corpus.yaml); a bad command when it is rejected with the expected code. Failures
@@ -10,13 +11,21 @@ are listed for the splits asked for with --show-failures (the holdout splits are
 holdout2 was written before the need-situation reading was tuned; holdout3 to holdout10 were
 written blind by other authors and measured before their failures were studied, see the corpus
 comments). --split takes one split, a comma-separated list ("dev,holdout") or "all".
+
+Latency is of each command's first parse after load (nothing about it cached). A busy virtual
+machine adds pauses of tens of milliseconds to a few commands of any run; --runs N repeats the
+timing in N - 1 fresh processes, one after the other, and also reports each command's best of
+the N cold parses, which keeps what the command costs and drops most of what the machine did.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import statistics
+import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -71,6 +80,43 @@ def check(entry: dict, result: ParsedRequest | CommandError, knowledge) -> str |
     return "; ".join(problems) or None
 
 
+def timed_parses(parser, entries: list[dict], knowledge) -> tuple[list[str | None], list[float]]:
+    """Each command parsed once, after a warm-up parse: what was wrong with each (``check``) and
+    its milliseconds. Checked as it goes, so that ten thousand parse results do not pile up in
+    memory for a full garbage collection to walk in the middle of a later parse (20-45 ms: the
+    bench's garbage, not the parser's)."""
+    parser.parse("warm up the pipeline: go to the kitchen")
+    latencies: list[float] = []
+    problems: list[str | None] = []
+    for entry in entries:
+        t0 = time.perf_counter()
+        try:
+            result: ParsedRequest | CommandError = parser.parse(entry["text"])
+        except CommandError as error:
+            result = error
+        latencies.append((time.perf_counter() - t0) * 1000.0)
+        problems.append(check(entry, result, knowledge))
+    return problems, latencies
+
+
+def extra_run(args: argparse.Namespace) -> list[float]:
+    """The latencies of one more cold run, in a fresh process of this script."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "latencies.json"
+        command = [sys.executable, __file__, "--corpus", str(args.corpus), "--split", args.split, "--latencies-to", str(out)]
+        subprocess.run(command + (["--fake"] if args.fake else []), check=True)
+        return json.loads(out.read_text())
+
+
+def report_latency(title: str, latencies: list[float], entries: list[dict]) -> None:
+    lat = sorted(latencies)
+    p95 = lat[min(len(lat) - 1, int(0.95 * len(lat)))]
+    print(f"{title}: median {statistics.median(lat):.1f} ms, p95 {p95:.1f} ms, max {lat[-1]:.1f} ms "
+          f"({len(lat)} commands; {sum(t < 20.0 for t in lat) / len(lat):.1%} under 20 ms)")
+    slowest = sorted(zip(latencies, (e["text"] for e in entries)), reverse=True)[:5]
+    print("slowest: " + "; ".join(f"{t:.0f} ms {text!r}" for t, text in slowest))
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--corpus", type=Path, default=ROOT / "bench" / "language_corpus.yaml")
@@ -78,7 +124,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--split", default="all", help="dev, holdout, holdout2, a comma-separated list, or all")
     ap.add_argument("--show-failures", default="dev",
                     help="none, all, or the split(s) whose failures to list (comma-separated)")
+    ap.add_argument("--runs", type=int, default=1, help="cold timing runs, each extra one in a fresh process")
+    ap.add_argument("--latencies-to", type=Path, help=argparse.SUPPRESS)  # an extra run: time, write, exit
     args = ap.parse_args(argv)
+    if args.runs < 1:
+        ap.error("--runs must be at least 1")
 
     started = time.perf_counter()
     if args.fake:
@@ -103,23 +153,16 @@ def main(argv: list[str] | None = None) -> int:
         ap.error(f"unknown split(s) {unknown}; the corpus has {known_splits}")
     entries = [e for e in entries if e["split"] in wanted]
     show = set(known_splits) if args.show_failures == "all" else {s.strip() for s in args.show_failures.split(",")}
-    parser.parse("warm up the pipeline: go to the kitchen")
-    latencies: list[float] = []
-    results = []
-    for entry in entries:
-        t0 = time.perf_counter()
-        try:
-            result: ParsedRequest | CommandError = parser.parse(entry["text"])
-        except CommandError as error:
-            result = error
-        latencies.append((time.perf_counter() - t0) * 1000.0)
-        results.append(result)
+    problems, latencies = timed_parses(parser, entries, knowledge)
+    if args.latencies_to is not None:
+        args.latencies_to.write_text(json.dumps(latencies))
+        return 0
+    runs = [latencies] + [extra_run(args) for _ in range(args.runs - 1)]
 
     table: dict[tuple[str, str], list[int]] = {}
     failures: list[tuple[str, dict, str]] = []
-    for entry, result in zip(entries, results):
+    for entry, problem in zip(entries, problems):
         group = "reject" if "reject" in entry else f"L{entry['level']}"
-        problem = check(entry, result, knowledge)
         for split in (entry["split"], "all"):
             cell = table.setdefault((group, split), [0, 0])
             cell[0] += problem is None
@@ -135,12 +178,10 @@ def main(argv: list[str] | None = None) -> int:
             ok, n = table.get((group, split), [0, 0])
             row += f"{ok:>6}/{n:<4}{(100.0 * ok / n if n else 0):6.1f}%" if n else f"{'-':>18}"
         print(row)
-    lat = sorted(latencies)
-    p95 = lat[min(len(lat) - 1, int(0.95 * len(lat)))]
-    print(f"\nparse latency: median {statistics.median(lat):.1f} ms, p95 {p95:.1f} ms, max {lat[-1]:.1f} ms "
-          f"({len(lat)} commands; {sum(t < 20.0 for t in lat) / len(lat):.1%} under 20 ms)")
-    slowest = sorted(zip(latencies, (e["text"] for e in entries)), reverse=True)[:5]
-    print("slowest: " + "; ".join(f"{t:.0f} ms {text!r}" for t, text in slowest))
+    print()
+    report_latency("parse latency", latencies, entries)
+    if len(runs) > 1:
+        report_latency(f"best of {len(runs)} cold runs", [min(times) for times in zip(*runs)], entries)
     print(f"load: knowledge {knowledge_s:.2f} s, knowledge + parser {load_s:.2f} s")
     shown = [f for f in failures if f[0] in show]
     if shown:

@@ -1,8 +1,12 @@
 """Build step: ``ontology_source.yaml`` -> ``household.owl`` (RDF/XML) + ``label_vectors.npz``
-+ ``need_prototypes.npz``.
++ ``need_prototypes.npz`` + ``encoder_ranges.npz``.
 
-    python -m knowledge.build_ontology            # regenerate the three next to this file
+    python -m knowledge.build_ontology            # regenerate the four next to this file
     python -m knowledge.build_ontology --check    # fail if the shipped files are out of date
+
+``encoder_ranges.npz`` calibrates the int8 encoder (``knowledge.encoder_ranges``): measured
+first, in float32, over the labels and the sentences below; the vectors of both are then made
+with the int8 encoder that parsing uses.
 
 ``need_prototypes.npz`` holds the embedded situation sentences of the needs (``situations`` in
 the table; ``need`` = the need's name) and the table's ``statements`` (``need`` = ""), the
@@ -37,12 +41,13 @@ import tempfile
 import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import yaml
 
-from knowledge import need_classifier
+from knowledge import encoder_ranges, need_classifier
+from knowledge.encoder_ranges import RANGES_FILE
 from knowledge.ontology import (
     ONTOLOGY_FILE,
     ONTOLOGY_IRI,
@@ -54,6 +59,9 @@ from knowledge.ontology import (
     clean,
     pluralise,
 )
+
+if TYPE_CHECKING:
+    from knowledge.embeddings import MiniLMEncoder
 
 _log = logging.getLogger(__name__)
 
@@ -287,18 +295,20 @@ def label_texts(classes: list[SourceClass]) -> list[str]:
     return list(dict.fromkeys(label for cls in classes for label in (*cls.labels, *cls.plurals)))
 
 
-def compute_vectors(texts: list[str], batch_size: int = 64) -> np.ndarray:
-    from knowledge.embeddings import MiniLMEncoder
-
-    encoder = MiniLMEncoder.load()
+def compute_vectors(encoder: MiniLMEncoder, texts: list[str], batch_size: int = 64) -> np.ndarray:
     rows = [encoder.encode(texts[i : i + batch_size]) for i in range(0, len(texts), batch_size)]
     return np.concatenate(rows, axis=0).astype(np.float32)
 
 
 def vectors_npz(texts: list[str], vectors: np.ndarray, extra: dict[str, np.ndarray] | None = None) -> bytes:
+    """The texts and their vectors (and ``extra`` arrays) as a byte-stable .npz."""
+    return npz_bytes({"labels": np.array(texts, dtype=np.str_), "vectors": vectors, **(extra or {})})
+
+
+def npz_bytes(named_arrays: dict[str, np.ndarray]) -> bytes:
     """An .npz readable by numpy.load, with fixed timestamps so that it is byte-stable."""
     buffer = io.BytesIO()
-    arrays = [("labels", np.array(texts, dtype=np.str_)), ("vectors", vectors), *(extra or {}).items()]
+    arrays = list(named_arrays.items())
     with zipfile.ZipFile(buffer, "w", compression=zipfile.ZIP_DEFLATED) as archive:
         for name, array in arrays:
             member = io.BytesIO()
@@ -310,31 +320,39 @@ def vectors_npz(texts: list[str], vectors: np.ndarray, extra: dict[str, np.ndarr
     return buffer.getvalue()
 
 
-# Arrays compared with a tolerance by --check: the vectors, and the classifier fitted to them,
-# whose weights (of magnitude up to about 10) move with a last-bit change of its inputs.
-_TOLERANCES = {"vectors": 1e-5, "classifier_weights": 1e-2, "classifier_bias": 1e-2}
+# Arrays compared with a tolerance by --check: the vectors (1e-3: a last-bit difference of the
+# float32 arithmetic can round one token's int8 level the other way), the classifier fitted to
+# them, whose weights (of magnitude up to about 10) move with its inputs, and the ranges (given
+# relative to their magnitude, up to about 30).
+_TOLERANCES = {"vectors": 1e-3, "classifier_weights": 1e-2, "classifier_bias": 1e-2}
+_RANGE_TOLERANCE = 1e-4
 
 
-def build(source: Path, out_dir: Path) -> tuple[Path, Path, Path]:
+def build(source: Path, out_dir: Path) -> tuple[Path, Path, Path, Path]:
+    from knowledge.embeddings import MiniLMEncoder
+
     classes = read_source(source)
     owl_bytes = build_owl(classes)
     texts = label_texts(classes)
-    npz_bytes = vectors_npz(texts, compute_vectors(texts))
     sentences, owners = prototype_rows(classes, read_statements(source))
-    sentence_vectors = compute_vectors(sentences)
+    ranges = MiniLMEncoder.load(backend="numpy").dense_input_ranges(texts + sentences)
+    encoder = MiniLMEncoder.load(backend="int8", input_ranges=ranges)
+    labels_bytes = vectors_npz(texts, compute_vectors(encoder, texts))
+    sentence_vectors = compute_vectors(encoder, sentences)
     classifier_needs, weights, bias = need_classifier.train(sentence_vectors, owners)
     prototypes_bytes = vectors_npz(sentences, sentence_vectors,
                                    {"needs": np.array(owners, dtype=np.str_),
                                     "classifier_needs": np.array(classifier_needs, dtype=np.str_),
                                     "classifier_weights": weights, "classifier_bias": bias})
     owl_path, npz_path = out_dir / ONTOLOGY_FILE, out_dir / VECTORS_FILE
-    prototypes_path = out_dir / PROTOTYPES_FILE
-    for path, payload in ((owl_path, owl_bytes), (npz_path, npz_bytes), (prototypes_path, prototypes_bytes)):
+    prototypes_path, ranges_path = out_dir / PROTOTYPES_FILE, out_dir / RANGES_FILE
+    for path, payload in ((owl_path, owl_bytes), (npz_path, labels_bytes), (prototypes_path, prototypes_bytes),
+                          (ranges_path, npz_bytes(ranges))):
         with tempfile.NamedTemporaryFile(dir=out_dir, delete=False, suffix=".tmp") as handle:
             handle.write(payload)
         Path(handle.name).chmod(0o644)
         Path(handle.name).replace(path)
-    return owl_path, npz_path, prototypes_path
+    return owl_path, npz_path, prototypes_path, ranges_path
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -346,7 +364,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.check:
             with tempfile.TemporaryDirectory() as tmp:
-                owl_path, npz_path, prototypes_path = build(args.source, Path(tmp))
+                owl_path, npz_path, prototypes_path, ranges_path = build(args.source, Path(tmp))
                 stale = []
                 if owl_path.read_bytes() != (args.out_dir / ONTOLOGY_FILE).read_bytes():
                     stale.append(ONTOLOGY_FILE)
@@ -363,20 +381,26 @@ def main(argv: list[str] | None = None) -> int:
                         ) or not all(np.allclose(fresh[k], shipped[k], atol=atol)
                                      for k, atol in _TOLERANCES.items() if k in fresh.files):
                             stale.append(name)
+                shipped_ranges = encoder_ranges.load(args.out_dir / RANGES_FILE)
+                fresh_ranges = encoder_ranges.load(ranges_path)
+                if shipped_ranges is None or fresh_ranges is None or set(shipped_ranges) != set(fresh_ranges) or not all(
+                    np.allclose(fresh_ranges[k], shipped_ranges[k], rtol=_RANGE_TOLERANCE) for k in fresh_ranges
+                ):
+                    stale.append(RANGES_FILE)
             if stale:
                 print(f"out of date: {', '.join(stale)}; run python -m knowledge.build_ontology", file=sys.stderr)
                 return 1
-            print(f"{ONTOLOGY_FILE}, {VECTORS_FILE} and {PROTOTYPES_FILE} are up to date")
+            print(f"{ONTOLOGY_FILE}, {VECTORS_FILE}, {PROTOTYPES_FILE} and {RANGES_FILE} are up to date")
             return 0
         classes = read_source(args.source)
-        owl_path, npz_path, prototypes_path = build(args.source, args.out_dir)
+        owl_path, npz_path, prototypes_path, ranges_path = build(args.source, args.out_dir)
     except SourceError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
     kinds = {kind: sum(1 for c in classes if c.kind == kind) for kind in _SECTIONS.values()}
     prototypes = len(prototype_rows(classes, read_statements(args.source))[0])
-    print(f"wrote {owl_path} ({kinds}), {npz_path} ({len(label_texts(classes))} labels) and "
-          f"{prototypes_path} ({prototypes} prototype sentences)")
+    print(f"wrote {owl_path} ({kinds}), {npz_path} ({len(label_texts(classes))} labels), "
+          f"{prototypes_path} ({prototypes} prototype sentences) and {ranges_path}")
     return 0
 
 

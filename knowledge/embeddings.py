@@ -5,7 +5,10 @@ model folder's ``model.safetensors`` and ``tokenizer.json``: token + position + 
 six post-LayerNorm encoder layers, mean pooling over the attention mask, L2 normalisation.
 The six layers run in onnxruntime (``encoder_graph``, about twice as fast) or, without it, in
 plain numpy here; the two agree to a cosine of 1 - 1e-6. sentence-transformers stays the
-reference (tests hold the encoder to cosine >= 0.999).
+reference (tests hold the float32 encoder to cosine >= 0.999). By default onnxruntime runs
+them in int8, calibrated by the shipped dense-input ranges (``encoder_ranges``): a third
+faster again, within a cosine of about 0.99 of float32; the shipped label vectors are made
+with it.
 
     encoder = MiniLMEncoder.load()
     vectors = encoder.encode(["a glass", "a cup"])   # (2, 384) float32, unit rows
@@ -24,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
+from knowledge import encoder_ranges
 from knowledge.encoder_graph import OnnxEncoderLayers, layer_prefixes
 
 _log = logging.getLogger(__name__)
@@ -116,17 +120,24 @@ def _blas_limit() -> Callable[[int], contextlib.AbstractContextManager[object]]:
     return lambda threads: controller.limit(limits=threads, user_api="blas")
 
 
-def _onnx_layers(weights: Mapping[str, np.ndarray], num_heads: int, backend: str) -> OnnxEncoderLayers | None:
-    """The onnxruntime layers for ``backend`` "onnx" or "auto", None for "numpy" (or for "auto"
-    without onnxruntime)."""
-    if backend not in ("auto", "onnx", "numpy"):
-        raise ValueError(f"unknown encoder backend {backend!r}: use 'auto', 'onnx' or 'numpy'")
+BACKENDS = ("auto", "int8", "onnx", "numpy")
+
+
+def _onnx_layers(weights: Mapping[str, np.ndarray], num_heads: int, backend: str,
+                 input_ranges: Mapping[str, np.ndarray] | None) -> OnnxEncoderLayers | None:
+    """The onnxruntime layers: int8 for "int8", float32 for "onnx", int8 when ``input_ranges``
+    are given else float32 for "auto"; None for "numpy" (or for "auto" without onnxruntime)."""
+    if backend not in BACKENDS:
+        raise ValueError(f"unknown encoder backend {backend!r}: use one of {', '.join(BACKENDS)}")
     if backend == "numpy":
         return None
+    if backend == "int8" and input_ranges is None:
+        raise ValueError(f"the int8 encoder needs the dense-input ranges ({encoder_ranges.RANGES_FILE}); "
+                         "rebuild them with python -m knowledge.build_ontology")
     try:
-        return OnnxEncoderLayers(weights, num_heads=num_heads)
+        return OnnxEncoderLayers(weights, num_heads=num_heads, input_ranges=None if backend == "onnx" else input_ranges)
     except ImportError:
-        if backend == "onnx":
+        if backend in ("onnx", "int8"):
             raise
         _log.info("onnxruntime is not installed; the encoder runs in numpy (about half as fast)")
         return None
@@ -136,7 +147,7 @@ class MiniLMEncoder:
     """The BERT encoder of all-MiniLM-L6-v2 with mean pooling and L2 normalisation."""
 
     def __init__(self, *, weights: Mapping[str, np.ndarray], tokenizer: object, num_heads: int = 12,
-                 backend: str = "auto") -> None:
+                 backend: str = "auto", input_ranges: Mapping[str, np.ndarray] | None = None) -> None:
         self._tokenizer = tokenizer
         self._num_heads = num_heads
         self._word = weights["embeddings.word_embeddings.weight"]
@@ -144,7 +155,8 @@ class MiniLMEncoder:
         self._token_type = weights["embeddings.token_type_embeddings.weight"][0]
         self._emb_ln_w = weights["embeddings.LayerNorm.weight"]
         self._emb_ln_b = weights["embeddings.LayerNorm.bias"]
-        self._onnx = _onnx_layers(weights, num_heads, backend)
+        self._onnx = _onnx_layers(weights, num_heads, backend, input_ranges)
+        self._int8 = self._onnx is not None and backend != "onnx" and input_ranges is not None
         layers = []
         for p in layer_prefixes(weights) if self._onnx is None else ():
             attn = p + "attention.self."
@@ -173,13 +185,16 @@ class MiniLMEncoder:
 
     @property
     def backend(self) -> str:
-        """"onnx" or "numpy": what runs the encoder layers."""
-        return "numpy" if self._onnx is None else "onnx"
+        """"int8", "onnx" (float32 onnxruntime) or "numpy": what runs the encoder layers."""
+        return "numpy" if self._onnx is None else "int8" if self._int8 else "onnx"
 
     @classmethod
-    def load(cls, model_path: Path | None = None, *, backend: str = "auto") -> MiniLMEncoder:
+    def load(cls, model_path: Path | None = None, *, backend: str = "auto",
+             input_ranges: Mapping[str, np.ndarray] | None = None) -> MiniLMEncoder:
         """Load weights and tokenizer from ``model_path`` (default: the offline MiniLM package).
-        ``backend``: "onnx", "numpy", or "auto" (onnxruntime when installed)."""
+        ``backend``: "int8", "onnx", "numpy", or "auto" (int8 onnxruntime when installed and the
+        dense-input ranges are shipped, else float32). ``input_ranges`` default to the shipped
+        ones (``encoder_ranges.load``)."""
         started = time.perf_counter()
         path = Path(model_path) if model_path is not None else default_model_path()
         from safetensors.numpy import load_file
@@ -193,7 +208,14 @@ class MiniLMEncoder:
         tokenizer = Tokenizer.from_file(str(tokenizer_file))
         tokenizer.no_padding()
         tokenizer.enable_truncation(max_length=MAX_SEQ_LENGTH)
-        encoder = cls(weights=load_file(str(weights_file)), tokenizer=tokenizer, backend=backend)
+        if input_ranges is None and backend in ("auto", "int8"):
+            input_ranges = encoder_ranges.load()
+            if input_ranges is None and backend == "auto":
+                _log.warning("%s is missing: the encoder runs in float32, which the shipped label vectors "
+                             "were not made with; rebuild with python -m knowledge.build_ontology",
+                             encoder_ranges.RANGES_FILE)
+        encoder = cls(weights=load_file(str(weights_file)), tokenizer=tokenizer, backend=backend,
+                      input_ranges=input_ranges)
         encoder.encode(["warm up"])  # the first pass pays for page faults and BLAS start-up
         _log.debug("MiniLM encoder (%s) loaded from %s in %.3f s", encoder.backend, path, time.perf_counter() - started)
         return encoder
@@ -202,6 +224,19 @@ class MiniLMEncoder:
         """Unit-norm embeddings, shape (len(texts), 384), float32."""
         if not texts:
             return np.zeros((0, EMBEDDING_DIM), dtype=np.float32)
+        x, apart, starts, lengths = self._embedded(texts)
+        if self._onnx is not None:
+            hidden = self._onnx(x, apart)
+        else:
+            with self._blas(_threads_for_a_pass()):
+                hidden = self._forward(x, apart)
+        pooled = np.add.reduceat(hidden, starts, axis=0) / lengths[:, None].astype(np.float32)
+        norms = np.linalg.norm(pooled, axis=1, keepdims=True)
+        return (pooled / np.maximum(norms, 1e-12)).astype(np.float32)
+
+    def _embedded(self, texts: Sequence[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The texts' embedded tokens packed end to end (tokens, 384), the attention mask that
+        keeps them apart, and each text's first token and token count."""
         encodings = self._tokenizer.encode_batch(list(texts))  # type: ignore[attr-defined]
         lengths = np.asarray([len(e.ids) for e in encodings], dtype=np.int64)
         ids = np.concatenate([np.asarray(e.ids, dtype=np.int64) for e in encodings])
@@ -212,28 +247,43 @@ class MiniLMEncoder:
         # block-diagonal score matrix instead of a loop over the texts.
         text_of = np.repeat(np.arange(len(lengths)), lengths)
         apart = np.where(text_of[:, None] == text_of[None, :], np.float32(0.0), np.float32(-1e9))
-        if self._onnx is not None:
-            hidden = self._onnx(x, apart)
-        else:
-            with self._blas(_threads_for_a_pass()):
-                hidden = self._forward(x, apart)
-        pooled = np.add.reduceat(hidden, starts, axis=0) / lengths[:, None].astype(np.float32)
-        norms = np.linalg.norm(pooled, axis=1, keepdims=True)
-        return (pooled / np.maximum(norms, 1e-12)).astype(np.float32)
+        return x, apart, starts, lengths
 
-    def _forward(self, x: np.ndarray, apart: np.ndarray) -> np.ndarray:
+    def dense_input_ranges(self, texts: Sequence[str], *, batch_size: int = 64) -> dict[str, np.ndarray]:
+        """The largest magnitude of each input channel of every dense layer over ``texts``, keyed
+        layer prefix + ``encoder_graph.DENSE_INPUTS`` value: what the int8 layers are calibrated
+        with. Needs the numpy layers (``backend="numpy"``)."""
+        if self._onnx is not None:
+            raise ValueError("dense-input ranges are measured with the numpy layers: load with backend='numpy'")
+        ranges: dict[str, np.ndarray] = {}
+
+        def observe(key: str, values: np.ndarray) -> None:
+            largest = np.abs(values).max(axis=0)
+            ranges[key] = np.maximum(ranges[key], largest) if key in ranges else largest
+
+        for i in range(0, len(texts), batch_size):
+            x, apart, _, _ = self._embedded(texts[i : i + batch_size])
+            with self._blas(1):  # one thread: the same sums, to the last bit, on every build
+                self._forward(x, apart, observe)
+        return {key: value.astype(np.float32) for key, value in ranges.items()}
+
+    def _forward(self, x: np.ndarray, apart: np.ndarray,
+                 observe: Callable[[str, np.ndarray], None] | None = None) -> np.ndarray:
         """The numpy encoder layers over the texts' embedded tokens packed end to end, (tokens,
         384); ``apart`` is the additive mask that keeps attention within each text.
 
         Packing instead of padding: the dense layers, nearly all of the cost, see only real
         tokens, as one matrix (a phrase is a few tokens; a parse batches a handful of phrases
-        of unequal length).
+        of unequal length). ``observe(key, input)`` sees each dense layer's input.
         """
+        seen = observe if observe is not None else lambda key, values: None
         heads = self._num_heads
         tokens, dim = x.shape
         head_dim = dim // heads
         scale = np.float32(1.0 / np.sqrt(head_dim))
-        for layer in self._layers:
+        for index, layer in enumerate(self._layers):
+            prefix = f"encoder.layer.{index}."
+            seen(prefix + "attention.self", x)
             qkv = _dense(x, layer.qkv_w, layer.qkv_b).reshape(tokens, 3, heads, head_dim)
             q, k, v = (qkv[:, i].transpose(1, 0, 2) for i in range(3))  # (heads, tokens, head_dim)
             scores = (q @ k.transpose(0, 2, 1)) * scale + apart
@@ -241,8 +291,11 @@ class MiniLMEncoder:
             weights = np.exp(scores)
             weights /= weights.sum(axis=-1, keepdims=True)
             context = (weights @ v).transpose(1, 0, 2).reshape(tokens, dim)
+            seen(prefix + "attention.output.dense", context)
             x = _layer_norm(_dense(context, layer.out_w, layer.out_b) + x, layer.ln1_w, layer.ln1_b)
+            seen(prefix + "intermediate.dense", x)
             inner = _gelu(_dense(x, layer.inter_w, layer.inter_b))
+            seen(prefix + "output.dense", inner)
             x = _layer_norm(_dense(inner, layer.output_w, layer.output_b) + x, layer.ln2_w, layer.ln2_b)
         return x
 

@@ -1,5 +1,5 @@
-"""The MiniLM encoder (onnxruntime and numpy layers) against sentence-transformers, and the lazy
-cached embedder."""
+"""The MiniLM encoder (int8 and float32 onnxruntime layers, numpy layers) against
+sentence-transformers, and the lazy cached embedder."""
 
 from __future__ import annotations
 
@@ -8,6 +8,7 @@ import os
 import numpy as np
 import pytest
 
+from knowledge import encoder_ranges
 from knowledge.embeddings import CachedEmbedder, MiniLMEncoder, default_model_path
 from knowledge.household_knowledge import HouseholdKnowledge
 
@@ -27,23 +28,58 @@ def encoder() -> MiniLMEncoder:
     return MiniLMEncoder.load()
 
 
-def test_encoder_matches_sentence_transformers(encoder: MiniLMEncoder) -> None:
+@pytest.fixture(scope="module")
+def float_encoder() -> MiniLMEncoder:
+    return MiniLMEncoder.load(backend="onnx")
+
+
+def test_encoder_matches_sentence_transformers(encoder: MiniLMEncoder, float_encoder: MiniLMEncoder) -> None:
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
     sentence_transformers = pytest.importorskip("sentence_transformers")
     reference = sentence_transformers.SentenceTransformer(str(default_model_path()), device="cpu")
     expected = reference.encode(PHRASES, normalize_embeddings=True, convert_to_numpy=True)
-    ours = encoder.encode(PHRASES)
-    cosine = (ours * expected).sum(axis=1)
+    cosine = (float_encoder.encode(PHRASES) * expected).sum(axis=1)
     assert cosine.min() >= 0.999, dict(zip(PHRASES, cosine.round(5)))
+    cosine = (encoder.encode(PHRASES) * expected).sum(axis=1)
+    assert cosine.min() >= 0.98 and np.median(cosine) >= 0.995, dict(zip(PHRASES, cosine.round(4)))
 
 
-def test_onnx_layers_are_the_default_and_agree_with_numpy(encoder: MiniLMEncoder) -> None:
+def test_int8_layers_are_the_default_and_float_onnx_agrees_with_numpy(encoder: MiniLMEncoder,
+                                                                       float_encoder: MiniLMEncoder) -> None:
     pytest.importorskip("onnxruntime")
-    assert encoder.backend == "onnx"
+    assert encoder.backend == "int8" and float_encoder.backend == "onnx"
     numpy_encoder = MiniLMEncoder.load(backend="numpy")
     assert numpy_encoder.backend == "numpy"
-    cosine = (encoder.encode(PHRASES) * numpy_encoder.encode(PHRASES)).sum(axis=1)
+    cosine = (float_encoder.encode(PHRASES) * numpy_encoder.encode(PHRASES)).sum(axis=1)
     assert cosine.min() >= 0.99999, dict(zip(PHRASES, cosine.round(6)))
+
+
+def test_an_int8_vector_does_not_depend_on_its_batch(encoder: MiniLMEncoder) -> None:
+    """Each token's activations are scaled on their own, so a phrase encodes the same alone or
+    beside a long sentence, to float32 rounding of matrices of another shape (a batch-wide
+    scale moved it by about 1e-3)."""
+    alone = encoder.encode(["a cup"])[0]
+    beside = encoder.encode(["a very long sentence about the weather and many other things", "a cup"])[1]
+    np.testing.assert_allclose(alone, beside, atol=1e-6)
+
+
+def test_the_shipped_ranges_cover_every_dense_input() -> None:
+    ranges = encoder_ranges.load()
+    assert ranges is not None, f"{encoder_ranges.RANGES_FILE} is missing: run python -m knowledge.build_ontology"
+    for layer in range(6):
+        p = f"encoder.layer.{layer}."
+        sizes = {key: ranges[p + key].shape for key in ("attention.self", "attention.output.dense", "intermediate.dense", "output.dense")}
+        assert sizes == {"attention.self": (384,), "attention.output.dense": (384,), "intermediate.dense": (384,),
+                         "output.dense": (1536,)}
+    assert all((value > 0).all() for value in ranges.values())
+
+
+def test_int8_needs_ranges_and_ranges_need_the_numpy_layers(encoder: MiniLMEncoder) -> None:
+    pytest.importorskip("onnxruntime")
+    with pytest.raises(ValueError, match="int8 encoder needs the dense-input ranges"):
+        MiniLMEncoder(weights=_small_bert(np.random.default_rng(0)), tokenizer=None, num_heads=2, backend="int8")
+    with pytest.raises(ValueError, match="measured with the numpy layers"):
+        encoder.dense_input_ranges(["a cup"])
 
 
 def _small_bert(rng: np.random.Generator, *, dim: int = 8, layers: int = 2, inner: int = 16) -> dict[str, np.ndarray]:
@@ -77,6 +113,31 @@ def test_the_written_onnx_graph_computes_the_numpy_layers() -> None:
     apart[:2, :2] = apart[2:, 2:] = 0.0
     reference = MiniLMEncoder(weights=weights, tokenizer=None, num_heads=2, backend="numpy")._forward(x, apart)
     np.testing.assert_allclose(OnnxEncoderLayers(weights, num_heads=2)(x, apart), reference, atol=1e-4)
+
+
+def test_the_int8_graph_stays_near_the_numpy_layers() -> None:
+    """The int8 graph (smoothing, per-token levels, 7-bit weights) on the tiny BERT, calibrated
+    with the numpy layers' own dense inputs: each token's hidden state within a cosine of 0.99,
+    where a wrong scale or a transposed weight lands far off."""
+    pytest.importorskip("onnxruntime")
+    from knowledge.encoder_graph import OnnxEncoderLayers
+
+    rng = np.random.default_rng(7)
+    weights = _small_bert(rng)
+    x = rng.normal(0.0, 1.0, (5, 8)).astype(np.float32)
+    apart = np.full((5, 5), -1e9, dtype=np.float32)
+    apart[:2, :2] = apart[2:, 2:] = 0.0
+    ranges: dict[str, np.ndarray] = {}
+
+    def observe(key: str, values: np.ndarray) -> None:
+        ranges[key] = np.abs(values).max(axis=0)
+
+    reference = MiniLMEncoder(weights=weights, tokenizer=None, num_heads=2, backend="numpy")._forward(x, apart, observe)
+    assert len(ranges) == 8  # two layers, four dense inputs each
+    hidden = OnnxEncoderLayers(weights, num_heads=2, input_ranges=ranges)(x, apart)
+    cosine = (hidden * reference).sum(axis=1) / np.linalg.norm(hidden, axis=1) / np.linalg.norm(reference, axis=1)
+    assert cosine.min() >= 0.99, cosine
+    assert not np.allclose(hidden, reference, atol=1e-4)  # it did run in int8
 
 
 def test_an_unknown_backend_is_refused() -> None:
