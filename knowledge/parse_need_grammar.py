@@ -313,17 +313,12 @@ PRAISE = frozenset("""lovely delicious fine beautiful beautifully great spotless
     splendid smashing well stunning""".split())
 
 
-# What is watched as it is broadcast: "the snooker's about to start", "the big match is on the box".
-_SHOWS = frozenset("""game match final snooker cricket football footy soccer rugby derby race show episode film movie
-    news programme program series soap quiz documentary darts tennis golf boxing fight broadcast""".split())
-
-
 def a_show_starting(span: Span) -> bool:
     """'the arsenal game starts in 5 mins', 'the final kicks off', 'the big match is on the box':
     a programme beginning now or soon (not "the game started an hour ago")."""
     words = list(span)
     for k, show in enumerate(words):
-        if show.pos_ not in {"NOUN", "PROPN", "ADJ"} or (show.lower_ not in _SHOWS and show.lemma_.lower() not in _SHOWS):
+        if show.pos_ not in {"NOUN", "PROPN", "ADJ"} or (show.lower_ not in rules.SHOWS and show.lemma_.lower() not in rules.SHOWS):
             continue
         after = words[k + 1:k + 7]
         for j, word in enumerate(after):

@@ -15,6 +15,8 @@ from __future__ import annotations
 import re
 from typing import NamedTuple
 
+from knowledge.parse_rules import SHOWS
+
 
 class _ThingRule(NamedTuple):
     things: re.Pattern[str]
@@ -52,8 +54,7 @@ _RULES = (
     _ThingRule(re.compile(r"\b(?:in my arms|only (?:got|have) two hands|for two hands)\b", re.IGNORECASE),
                frozenset({"washing_hands"}), "carrying"),
     # a programme about to start, whatever else the want says ("... and I don't want to miss the first over")
-    _ThingRule(re.compile(r"\b(?:game|match|final|snooker|cricket|football|rugby|derby|race|show|episode|film|movie|news"
-                          r"|programme|series|soap|quiz|documentary|darts|tennis|golf|boxing)\b.{0,40}\b(?:start|starts"
+    _ThingRule(re.compile(r"\b(?:" + "|".join(sorted(SHOWS)) + r")\b.{0,40}\b(?:start|starts"
                           r"|starting|kicks? off|about to|comes? on|is on|'s on)\b", re.IGNORECASE),
                frozenset({"reading", "playing"}), "watching_tv"),
     _ThingRule(re.compile(r"\b(?:planks?|timber|lumber|beams?|logs?|branch(?:es)?|boughs?|2x4s?|battens?|dowels?"

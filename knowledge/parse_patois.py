@@ -22,6 +22,11 @@ _WORDS = {
     "gwaan": "go on",
 }
 _RESPELL = WordTable(_WORDS)
+# Words that alone show a command is said in Patois, so that the rules below run: not "dose",
+# "den" or "dat", which English has too and which are respelled only beside these.
+_MARKERS = ("mi", "di", "fi", "inna", "dem", "tek", "yuh", "yuhself", "nuh", "dis", "dese", "pon", "haffi", "cyaan",
+            "nutten", "likkle", "pickney", "gwaan", "weh", "deh", "seh")
+_PATOIS = re.compile(r"(?<![\w'])(?:" + "|".join(_MARKERS) + r")(?![\w'])", re.IGNORECASE)
 # "yuh" is "your" before a noun it owns, else "you" ("yuh hear?", "yuh know").
 _YUH = re.compile(r"(?<![\w'])yuh(?= (?!(?:hear|know|see|mus|fi|a|nuh|cyaan|can|want|need|go|come)\b)[a-z])", re.IGNORECASE)
 _YUH_ELSE = re.compile(r"(?<![\w'])yuh(?![\w'])", re.IGNORECASE)
@@ -55,7 +60,7 @@ _NUH = re.compile(r"(?<![\w'])nuh(?![\w'])", re.IGNORECASE)
 
 def patois_in_standard(text: str) -> str:
     """``text`` with the function words of Jamaican Patois in standard English."""
-    if not re.search(r"(?<![\w'])(?:mi|di|fi|inna|dem|tek|yuh|nuh|dis|pon|haffi|cyaan)(?![\w'])", text, re.IGNORECASE):
+    if not _PATOIS.search(text):
         return text  # (most commands: nothing to do)
     text = _NUH.sub("not", _NUH_FIRST.sub("don't", _NUH_END.sub("", text)))
     text = _DEM_PLURAL.sub("", _DEM_THEM.sub(lambda m: f"{m.group(1)}{m.group(2) or ''} them", text))

@@ -89,6 +89,11 @@ WANT_VERBS = frozenset("want need like love use fancy crave desire require prefe
 # Verbs of liking state a want only with "would": "I'd like a tea", not "I like the new curtains".
 LIKING_VERBS = frozenset("like love prefer enjoy".split())
 
+# What is watched as it is broadcast ("the snooker's about to start", "the big match is on the
+# box"): parse_need_grammar.a_show_starting and parse_need_things' watching-TV rule.
+SHOWS = frozenset("""game match final snooker cricket football footy soccer rugby derby race show episode film movie
+    news programme program series soap quiz documentary darts tennis golf boxing fight broadcast""".split())
+
 
 def wants(verb) -> bool:
     """Whether a token is a verb of wanting here: want, need, fancy ..., or like/love with would."""

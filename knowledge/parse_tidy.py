@@ -14,6 +14,7 @@ from __future__ import annotations
 import re
 
 from knowledge.parse_dialect import standard_spelling
+from knowledge.verb_classes import VERB_LEXICON, VerbClass
 
 _LEAD = re.compile(
     # (first, an exclamation of one word after "oh": "oh flip, I've knocked ...", "oh bother, ...")
@@ -262,9 +263,11 @@ _NO_SUBJECT_GOT = re.compile(r"^(?:got|gotten)(?= (?:a|an|nothing|no|some|heaps|
                              r"|^(?=feel like\b)", re.IGNORECASE)
 # "I'd sure love to ...", "I sure could use ...": the "sure" of emphasis.
 _SURE = re.compile(r"\b(I'd|I would|we'd|I|we) sure(?= (?:love|like|could|would|need|want|am|do|appreciate)\b)", re.IGNORECASE)
-# "go water the plants", "go iron my shirts": a chore after "go", the chore is the verb.
-_GO_DO_A_CHORE = re.compile(r"^go (?=(?:iron|water|wash|clean|hoover|vacuum|sweep|mop|dust|feed|cook|tidy|fold|paint|mow|rake"
-                            r"|weed|polish|scrub|wipe)\b (?:the|my|our|them|those|these|his|her|all)\b)", re.IGNORECASE)
+# "go water the plants", "go iron my shirts": something errand cannot do after "go" is what is
+# asked (the verbs errand has no skill for, and the chores WordNet would only find it out for).
+_CHORES = sorted(v for v in VERB_LEXICON[VerbClass.CANNOT] if "_" not in v) + "hoover mow rake weed polish scrub wipe".split()
+_GO_DO_A_CHORE = re.compile(r"^go (?=(?:" + "|".join(_CHORES) + r")\b (?:the|my|our|them|those|these|his|her|all)\b)",
+                            re.IGNORECASE)
 # "im knackered, want a nap": a want after a statement, its subject left out as in a text message
 # ("..., need to cut it down", "bored of screens, wanna read for a bit")
 _WANT_AFTER_COMMA = re.compile(r"(?<=, )(want|need|fancy|(?:have|got)(?= to\b)) (?=(?:a|an|some|to)\b)", re.IGNORECASE)
