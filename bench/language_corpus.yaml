@@ -10703,3 +10703,312 @@ commands:
   - {text: "Ag, bring me", reject: MISSING_TARGET, split: holdout98}
   - {text: "Go to the", reject: MISSING_TARGET, split: holdout98}
   - {text: "Ag, listen, boet, the kids are home from boarding school and the whole house is upside down, and the dogs were in the spens again, and the geyser is acting up, and with load-shedding tonight I don't know, so before the wife gets back from town with the bakkie could you go to the stoep and bring me that old coffee mug I left by the chair there, ja?", reject: TOO_LONG, split: holdout98}
+# holdout99: written blind, a family in a Newcastle upon Tyne terraced house (a retired shipyard worker, his wife, their daughter on shifts, two grandchildren, a whippet); Geordie English; 100 commands, 40 of them needs.
+# First look with 2851409 (the int8 encoder, after the rules read from holdout78..98): L1 9/15, L2 13/15, L3 14/15, L4 39/40, rejections 10/15 (85/100); with 23959ac (the float32 encoder) the same.
+# Then read.
+  - {text: "Howay, nip up to the loft for us, will ye.", level: 1, steps: "nav loft", location: "loft", object: null, need: null, split: holdout99}
+  - {text: "Gan to the front door, hinny.", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout99}
+  - {text: "Away oot to the back yard, there's a canny lad.", level: 1, steps: "nav back yard", location: "back yard", object: null, need: null, split: holdout99}
+  - {text: "Gan into the front room first, then through to the kitchen, pet.", level: 1, steps: "nav front room, nav kitchen", location: "front room", object: null, need: null, split: holdout99}
+  - {text: "Nip up to the back bedroom for us, hinny.", level: 1, steps: "nav back bedroom", location: "back bedroom", object: null, need: null, split: holdout99}
+  - {text: "Get yersel to the bathroom sharpish, man.", level: 1, steps: "nav bathroom", location: "bathroom", object: null, need: null, split: holdout99}
+  - {text: "Wey aye, off ye gan to the scullery then.", level: 1, steps: "nav scullery", location: "scullery", object: null, need: null, split: holdout99}
+  - {text: "Can ye gan to the landing, then the loft, then back doon to the kitchen?", level: 1, steps: "nav landing, nav loft, nav kitchen", location: "landing", object: null, need: null, split: holdout99}
+  - {text: "Head oot to the shed at the bottom of the yard, like.", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: holdout99}
+  - {text: "Gan ower to the settee, bonny lad.", level: 1, steps: "nav settee", location: "settee", object: null, need: null, split: holdout99}
+  - {text: "Away to the coal house for us, pet.", level: 1, steps: "nav coal house", location: "coal house", object: null, need: null, split: holdout99}
+  - {text: "First the dining room, then the conservatory, ta very much.", level: 1, steps: "nav dining room, nav conservatory", location: "dining room", object: null, need: null, split: holdout99}
+  - {text: "Howay robot, shift yersel into the sewing room.", level: 1, steps: "nav sewing room", location: "sewing room", object: null, need: null, split: holdout99}
+  - {text: "Gan and stand by the back door, pet, that's it.", level: 1, steps: "nav back door", location: "back door", object: null, need: null, split: holdout99}
+  - {text: "Pop through to the utility room, then the garage, there's a good lad.", level: 1, steps: "nav utility room, nav garage", location: "utility room", object: null, need: null, split: holdout99}
+  - {text: "Gan to the kitchen and fetch us me bait box, hinny.", level: 2, steps: "nav kitchen, bring bait box", location: "kitchen", object: "bait box", need: null, split: holdout99}
+  - {text: "Have a look in the front room for the telly remote, pet.", level: 2, steps: "nav front room, find telly remote", location: "front room", object: "telly remote", need: null, split: holdout99}
+  - {text: "Grab the dog lead from the passage, Nelly's wanting oot.", level: 2, steps: "nav passage, take dog lead", location: "passage", object: "dog lead", need: null, split: holdout99}
+  - {text: "Howay up the stairs to the bedroom and bring us me slippers doon.", level: 2, steps: "nav bedroom, bring slipper", location: "bedroom", object: "slipper", need: null, split: holdout99}
+  - {text: "Away oot to the shed and pick up the spade.", level: 2, steps: "nav shed, take spade", location: "shed", object: "spade", need: null, split: holdout99}
+  - {text: "Find me glasses on the mantelpiece, hinny, I cannit see a thing without them.", level: 2, steps: "nav mantelpiece, find glasses", location: "mantelpiece", object: "glasses", need: null, split: holdout99}
+  - {text: "Fetch us the newspaper off the kitchen table, pet.", level: 2, steps: "nav kitchen table, bring newspaper", location: "kitchen table", object: "newspaper", need: null, split: holdout99}
+  - {text: "Gan into the bathroom and look for the bairn's toothbrush.", level: 2, steps: "nav bathroom, find toothbrush", location: "bathroom", object: "toothbrush", need: null, split: holdout99}
+  - {text: "Bring us the paint tin from the garage, will ye.", level: 2, steps: "nav garage, bring paint tin", location: "garage", object: "paint tin", need: null, split: holdout99}
+  - {text: "Can ye find Nelly's tennis ball oot in the back yard?", level: 2, steps: "nav back yard, find tennis ball", location: "back yard", object: "tennis ball", need: null, split: holdout99}
+  - {text: "Gan to the fridge and bring us the milk, hinny.", level: 2, steps: "nav fridge, bring milk", location: "fridge", object: "milk", need: null, split: holdout99}
+  - {text: "Look in the understairs cupboard for the hoover, pet.", level: 2, steps: "nav understairs cupboard, find hoover", location: "understairs cupboard", object: "hoover", need: null, split: holdout99}
+  - {text: "Take the mug from the front room through to the kitchen.", level: 2, steps: "nav front room, bring mug > kitchen", location: "front room", object: "mug", need: null, split: holdout99}
+  - {text: "Away up to the loft and fetch doon the big suitcase, we're off to Whitley Bay.", level: 2, steps: "nav loft, bring suitcase", location: "loft", object: "suitcase", need: null, split: holdout99}
+  - {text: "Grab me tablets off the kitchen windowsill, hinny.", level: 2, steps: "nav kitchen windowsill, take tablet", location: "kitchen windowsill", object: "tablet", need: null, split: holdout99}
+  - {text: "Fetch us me cardigan, hinny.", level: 3, steps: "bring cardigan", location: null, object: "cardigan", need: null, split: holdout99}
+  - {text: "Bring us the crossword book, will ye, pet.", level: 3, steps: "bring crossword book", location: null, object: "crossword book", need: null, split: holdout99}
+  - {text: "Howay, find Nelly's lead, she's desperate for her walk.", level: 3, steps: "find lead", location: null, object: "lead", need: null, split: holdout99}
+  - {text: "Grab the car keys, pet.", level: 3, steps: "take car key", location: null, object: "car key", need: null, split: holdout99}
+  - {text: "Give us the bottle opener, hinny.", level: 3, steps: "bring bottle opener", location: null, object: "bottle opener", need: null, split: holdout99}
+  - {text: "Hoy us that cushion ower, bonny lad.", level: 3, steps: "bring cushion", location: null, object: "cushion", need: null, split: holdout99}
+  - {text: "Can ye fetch me pipe, pet?", level: 3, steps: "bring pipe", location: null, object: "pipe", need: null, split: holdout99}
+  - {text: "Look for the bairn's dummy, she's screaming blue murder.", level: 3, steps: "find dummy", location: null, object: "dummy", need: null, split: holdout99}
+  - {text: "Take me flat cap to the passage.", level: 3, steps: "bring flat cap > passage", location: null, object: "flat cap", need: null, split: holdout99}
+  - {text: "Fetch the biscuit tin ower here, there's a good lad.", level: 3, steps: "bring biscuit tin", location: null, object: "biscuit tin", need: null, split: holdout99}
+  - {text: "Locate me mobile phone, I've gone and lost it again.", level: 3, steps: "find mobile phone", location: null, object: "mobile phone", need: null, split: holdout99}
+  - {text: "Pick up the bairn's teddy, would ye.", level: 3, steps: "take teddy", location: null, object: "teddy", need: null, split: holdout99}
+  - {text: "Take them empty bottles to the kitchen, pet.", level: 3, steps: "bring bottle > kitchen", location: null, object: "bottle", need: null, split: holdout99}
+  - {text: "Bring us wor Kelly's work badge, she's late for her shift.", level: 3, steps: "bring work badge", location: null, object: "work badge", need: null, split: holdout99}
+  - {text: "Find me hearing aid, pet, I cannit hear a blessed thing.", level: 3, steps: "find hearing aid", location: null, object: "hearing aid", need: null, split: holdout99}
+  - {text: "Eeh, me throat's like sandpaper, I'm proper clammin'.", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout99}
+  - {text: "Howay pet, I've been on the allotment in the sun all day and I'm parched.", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout99}
+  - {text: "Me belly thinks me throat's been cut, I'm that hungry.", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout99}
+  - {text: "The bairns are starvin' and wor tea's not ready for ages yet.", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout99}
+  - {text: "I need to snip this bit of string off the parcel, hinny.", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout99}
+  - {text: "I want to jot doon wor Kelly's new shift times afore I forget them.", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout99}
+  - {text: "I fancy a good long read in me chair this afternoon.", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout99}
+  - {text: "I cannit make oot the small print on this letter, me eyes are gannin'.", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout99}
+  - {text: "Oh heck, the bairn's gone and knocked his pop all ower the kitchen floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout99}
+  - {text: "Me hands are black wi' oil off the bike chain.", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout99}
+  - {text: "The bairns have been plodgin' in the clarts and their hands are aal hacky.", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout99}
+  - {text: "I want to give me teeth a good scrub afore I gan to bed.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout99}
+  - {text: "I got caught in a right doonpour on the way yem and I'm wet through.", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout99}
+  - {text: "The bairns are bored stiff, they want summat to play wi'.", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout99}
+  - {text: "I fancy a bit of music, summat I can sing along to.", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout99}
+  - {text: "Howay, let's have a tune on, it's ower quiet in here.", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout99}
+  - {text: "The power's gone off and it's pitch black in the passage, man.", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout99}
+  - {text: "It's that dark in the coal house I cannit see me hand in front of me face.", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout99}
+  - {text: "Eeh, it's baltic in here, I'm absolutely nithered.", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout99}
+  - {text: "Me feet are like blocks of ice, pet, and the heating's on the blink.", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout99}
+  - {text: "The handle on the kitchen cupboard's hanging off, there's a screw come loose.", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout99}
+  - {text: "There's a nail sticking oot the skirting board that wants knocking back in.", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout99}
+  - {text: "I want to know how wide the alcove is afore I gan and buy that bookcase.", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout99}
+  - {text: "I need to ring wor Kelly at work and tell her the bairn's poorly.", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout99}
+  - {text: "I've got to send an email to the council aboot the bins, pet.", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout99}
+  - {text: "The Toon kick off in five minutes and I want to watch the match.", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout99}
+  - {text: "Wor lass has made a canny pan of broth and I've nowt to sup it wi'.", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout99}
+  - {text: "I'm dead on me feet after that night shift, I need a kip.", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout99}
+  - {text: "The little 'un can hardly keep her eyes open, she's shattered.", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout99}
+  - {text: "Howay, I'm gagging for a cuppa, let's get a brew on.", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout99}
+  - {text: "I want to bake a batch of singin' hinnies for the bairns.", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout99}
+  - {text: "It's gone seven, hinny, time for wor breakfast.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout99}
+  - {text: "I've got to be up at five for me shift the morra and I always sleep through.", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout99}
+  - {text: "Wor Kelly's marras are coming roond any minute and I need to hand the drinks oot.", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout99}
+  - {text: "I've got aal this shopping to lug in from the car and only the one pair of hands.", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout99}
+  - {text: "This plank's a good foot too long for the pigeon cree, it wants sawing doon.", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout99}
+  - {text: "I need to make a hole in the wall to put the bairn's shelf up.", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout99}
+  - {text: "These pages of the club newsletter need stapling together at the corner.", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout99}
+  - {text: "The bairn's snapped the wheel off his toy car and I want to stick it back on.", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout99}
+  - {text: "Wor little 'un wants to colour in a picture of Nelly the whippet.", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout99}
+  - {text: "", reject: EMPTY, split: holdout99}
+  - {text: "er... um...", reject: EMPTY, split: holdout99}
+  - {text: "wibble plodge sprocket yonder flapjack", reject: NONSENSE, split: holdout99}
+  - {text: "teapot Tuesday backwards cloud lino", reject: NONSENSE, split: holdout99}
+  - {text: "Iron wor Kelly's work shirt for the morning, pet.", reject: UNKNOWN_ACTION, split: holdout99}
+  - {text: "Peg the washing oot on the line afore it rains, hinny.", reject: UNKNOWN_ACTION, split: holdout99}
+  - {text: "Where's wor lass put the car keys?", reject: QUESTION, split: holdout99}
+  - {text: "What time's the Toon match on the day?", reject: QUESTION, split: holdout99}
+  - {text: "Divvent gan in the bairns' room, they're fast asleep.", reject: NEGATION, split: holdout99}
+  - {text: "Divvent touch me pigeon baskets, mind.", reject: NEGATION, split: holdout99}
+  - {text: "Gan and fetch wor Kelly from upstairs, her tea's on the table.", reject: OUT_OF_SCOPE, split: holdout99}
+  - {text: "Put me flat cap on the hook by the door, pet.", reject: OUT_OF_SCOPE, split: holdout99}
+  - {text: "Fetch us the, erm...", reject: MISSING_TARGET, split: holdout99}
+  - {text: "Gan to the", reject: MISSING_TARGET, split: holdout99}
+  - {text: "Right pet, now listen, I want ye to gan up the stairs, mind the loose bit of carpet on the landing, then gan into wor Kelly's room quiet like so ye divvent wake the bairn, then have a look for me good shoes, the black ones I wear to the club of a Friday, and if they're not there try the loft, and then bring them doon to the passage.", reject: TOO_LONG, split: holdout99}
+# holdout100: written blind, a family in a house in San Fernando, Trinidad (a mother who runs a roti shop, her husband, a teenage son, a little girl, a granny, a pot-hound); Trinidadian English; 100 commands, 40 of them needs.
+# First look with 2851409 (the int8 encoder, after the rules read from holdout78..98): L1 7/15, L2 8/15, L3 11/15, L4 36/40, rejections 12/15 (74/100); with 23959ac (the float32 encoder) L4 37/40 (75/100).
+# Then read.
+  - {text: "Robot, go out in the gallery nah.", level: 1, steps: "nav gallery", location: "gallery", object: null, need: null, split: holdout100}
+  - {text: "Ey, go downstairs for me quick-quick.", level: 1, steps: "nav downstairs", location: "downstairs", object: null, need: null, split: holdout100}
+  - {text: "Gwan in the kitchen, eh.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout100}
+  - {text: "Go in the back bedroom and then pass by the bathroom.", level: 1, steps: "nav back bedroom, nav bathroom", location: "back bedroom", object: null, need: null, split: holdout100}
+  - {text: "Head out by the garage nah, leh we see if you could reach.", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: holdout100}
+  - {text: "Go round by the shop front for me, darling.", level: 1, steps: "nav shop front", location: "shop front", object: null, need: null, split: holdout100}
+  - {text: "Robot, go upstairs, then the gallery, then come back in the kitchen.", level: 1, steps: "nav upstairs, nav gallery, nav kitchen", location: "upstairs", object: null, need: null, split: holdout100}
+  - {text: "Go by the mango tree, nah.", level: 1, steps: "nav mango tree", location: "mango tree", object: null, need: null, split: holdout100}
+  - {text: "Mih son, go in the living room for Granny, eh.", level: 1, steps: "nav living room", location: "living room", object: null, need: null, split: holdout100}
+  - {text: "Go in the toilet first, then out by the wash-sink.", level: 1, steps: "nav toilet, nav wash-sink", location: "toilet", object: null, need: null, split: holdout100}
+  - {text: "Eh-eh, robot, reach by the front door nah.", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: holdout100}
+  - {text: "Go and stand up by the fridge, eh.", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: holdout100}
+  - {text: "Boy, go in the spare room by the stairs.", level: 1, steps: "nav spare room", location: "spare room", object: null, need: null, split: holdout100}
+  - {text: "First go by the carport, then the gallery, and after that downstairs.", level: 1, steps: "nav carport, nav gallery, nav downstairs", location: "carport", object: null, need: null, split: holdout100}
+  - {text: "Go in the dining room and hold on there till I come.", level: 1, steps: "nav dining room", location: "dining room", object: null, need: null, split: holdout100}
+  - {text: "Go in the kitchen and bring the pepper sauce for me.", level: 2, steps: "nav kitchen, bring pepper sauce", location: "kitchen", object: "pepper sauce", need: null, split: holdout100}
+  - {text: "Look for mih reading glasses in the gallery nah.", level: 2, steps: "nav gallery, find reading glasses", location: "gallery", object: "reading glasses", need: null, split: holdout100}
+  - {text: "Grab the cutlass off the back step.", level: 2, steps: "nav back step, take cutlass", location: "back step", object: "cutlass", need: null, split: holdout100}
+  - {text: "Go downstairs and bring up the tawa for me, eh.", level: 2, steps: "nav downstairs, bring tawa", location: "downstairs", object: "tawa", need: null, split: holdout100}
+  - {text: "Find the remote in the living room, the thing does always get lost in them cushions.", level: 2, steps: "nav living room, find remote", location: "living room", object: "remote", need: null, split: holdout100}
+  - {text: "Pass in the roti shop and bring me the apron.", level: 2, steps: "nav roti shop, bring apron", location: "roti shop", object: "apron", need: null, split: holdout100}
+  - {text: "In the back bedroom, look for Granny rosary, nah.", level: 2, steps: "nav back bedroom, find rosary", location: "back bedroom", object: "rosary", need: null, split: holdout100}
+  - {text: "Go by the fridge and bring me the mauby, nah.", level: 2, steps: "nav fridge, bring mauby", location: "fridge", object: "mauby", need: null, split: holdout100}
+  - {text: "Go out in the yard and get the dog bowl.", level: 2, steps: "nav yard, take dog bowl", location: "yard", object: "dog bowl", need: null, split: holdout100}
+  - {text: "Check in the drawing room for the baby doll, the little one bawling for it.", level: 2, steps: "nav drawing room, find baby doll", location: "drawing room", object: "baby doll", need: null, split: holdout100}
+  - {text: "Go upstairs and fetch down the umbrella, rain coming.", level: 2, steps: "nav upstairs, bring umbrella", location: "upstairs", object: "umbrella", need: null, split: holdout100}
+  - {text: "Go in the garage and pick up the cooler.", level: 2, steps: "nav garage, take cooler", location: "garage", object: "cooler", need: null, split: holdout100}
+  - {text: "Find the car keys on the dining table.", level: 2, steps: "nav dining table, find car key", location: "dining table", object: "car key", need: null, split: holdout100}
+  - {text: "Go out in the gallery and bring me the newspaper, nah.", level: 2, steps: "nav gallery, bring newspaper", location: "gallery", object: "newspaper", need: null, split: holdout100}
+  - {text: "Grab mih slippers by the front door.", level: 2, steps: "nav front door, take slipper", location: "front door", object: "slipper", need: null, split: holdout100}
+  - {text: "Bring me the phone, nah.", level: 3, steps: "bring phone", location: null, object: "phone", need: null, split: holdout100}
+  - {text: "Fetch mih purse, eh.", level: 3, steps: "bring purse", location: null, object: "purse", need: null, split: holdout100}
+  - {text: "Look for the pot spoon, I cyah find it nowhere.", level: 3, steps: "find pot spoon", location: null, object: "pot spoon", need: null, split: holdout100}
+  - {text: "Take the plate to the kitchen.", level: 3, steps: "bring plate > kitchen", location: null, object: "plate", need: null, split: holdout100}
+  - {text: "Find the dog chain, the pothound loose again.", level: 3, steps: "find dog chain", location: null, object: "dog chain", need: null, split: holdout100}
+  - {text: "Grab the broom.", level: 3, steps: "take broom", location: null, object: "broom", need: null, split: holdout100}
+  - {text: "Bring the sweetbread for the little one.", level: 3, steps: "bring sweetbread", location: null, object: "sweetbread", need: null, split: holdout100}
+  - {text: "Carry the laundry basket to the gallery.", level: 3, steps: "bring laundry basket > gallery", location: null, object: "laundry basket", need: null, split: holdout100}
+  - {text: "Get the scissors for me, please.", level: 3, steps: "bring scissors", location: null, object: "scissors", need: null, split: holdout100}
+  - {text: "Locate the TV remote, eh.", level: 3, steps: "find tv remote", location: null, object: "tv remote", need: null, split: holdout100}
+  - {text: "Pick up the ball.", level: 3, steps: "take ball", location: null, object: "ball", need: null, split: holdout100}
+  - {text: "Give me the hand towel.", level: 3, steps: "bring hand towel", location: null, object: "hand towel", need: null, split: holdout100}
+  - {text: "Bring the cutlass by the back door.", level: 3, steps: "bring cutlass > back door", location: null, object: "cutlass", need: null, split: holdout100}
+  - {text: "Find mih spectacles, I put them down somewhere.", level: 3, steps: "find spectacles", location: null, object: "spectacles", need: null, split: holdout100}
+  - {text: "Pass me the salt, darling.", level: 3, steps: "bring salt", location: null, object: "salt", need: null, split: holdout100}
+  - {text: "Lawd, mih throat dry like the savannah in dry season.", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout100}
+  - {text: "Boy, I now come in from the sun and I dying for something cold to drink.", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout100}
+  - {text: "Robot, mih belly grumbling, I ain't eat nothing since morning.", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout100}
+  - {text: "The little one saying she hungry and she cyah wait till dinner.", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout100}
+  - {text: "I need to cut this string off the parcel that come from Miami.", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout100}
+  - {text: "Hold on, I need to jot down this customer order before I forget it.", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout100}
+  - {text: "Granny saying she want to read she Bible a little while.", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout100}
+  - {text: "I feel like reading a little something while I lime in the hammock.", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout100}
+  - {text: "Oh gosh, the baby throw she Milo all over the floor!", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout100}
+  - {text: "Mih hands sticky-sticky from the julie mango, I need to wash them.", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout100}
+  - {text: "My hands full up with curry from the shop, I have to wash them off.", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout100}
+  - {text: "I just wake up and mih mouth tasting stale, I have to brush mih teeth.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout100}
+  - {text: "I get ketch in the rain coming from the market and I soaking wet.", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout100}
+  - {text: "The little girl bored bad, she want something to play with.", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout100}
+  - {text: "I feel for some soca to lift mih spirits.", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout100}
+  - {text: "Carnival coming and this house too quiet, I want to hear some music.", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout100}
+  - {text: "Current gone again, T&TEC take out the power and I cyah see a thing.", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout100}
+  - {text: "It dark like pitch downstairs, I cyah see mih hand in front mih face.", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout100}
+  - {text: "Granny shivering, the AC too cold for she.", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout100}
+  - {text: "Rainy season night and I feeling chilly bad.", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout100}
+  - {text: "The screw on the gallery chair loose and the whole thing wobbling.", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout100}
+  - {text: "It have a nail sticking up out the floorboard, I need to knock it back in.", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout100}
+  - {text: "I want to know how wide the window is for the new curtain.", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout100}
+  - {text: "I need to call mih sister in Chaguanas and tell she the bacchanal.", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout100}
+  - {text: "Kevin have to type up his SBA for school tonight.", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout100}
+  - {text: "The cricket starting just now and I want to watch the Windies match.", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout100}
+  - {text: "Granny make corn soup but I ain't have nothing to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout100}
+  - {text: "Boy, I tired tired, I could sleep right here so.", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout100}
+  - {text: "After that lime last night, I need a nap bad.", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout100}
+  - {text: "I want to brew a nice cup of bush tea.", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout100}
+  - {text: "I want to cook a pelau for Sunday lunch.", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout100}
+  - {text: "Morning reach, time for breakfast before work.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout100}
+  - {text: "I have to get up four o'clock to open the roti shop and I does oversleep.", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout100}
+  - {text: "Family coming from Port of Spain just now and I need to serve them some drinks.", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout100}
+  - {text: "I have a whole set of groceries from the market to carry inside.", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout100}
+  - {text: "This plank too long for the shelf, it need sawing.", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout100}
+  - {text: "I need to drill a hole in the wall to hang up the picture.", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout100}
+  - {text: "I have all these receipts from the shop to staple together.", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout100}
+  - {text: "The little girl tear she school book cover, I need to glue it back.", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout100}
+  - {text: "Mih daughter want to colour a picture of a hummingbird.", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout100}
+  - {text: "", reject: EMPTY, split: holdout100}
+  - {text: "eh... ehm...", reject: EMPTY, split: holdout100}
+  - {text: "callaloo zigzag bim bam pong", reject: NONSENSE, split: holdout100}
+  - {text: "flim flam soucouyant tumble-tumble wah dey", reject: NONSENSE, split: holdout100}
+  - {text: "Iron Kevin school shirt for tomorrow.", reject: UNKNOWN_ACTION, split: holdout100}
+  - {text: "Sweep out the gallery, nah.", reject: UNKNOWN_ACTION, split: holdout100}
+  - {text: "Wha time it is now?", reject: QUESTION, split: holdout100}
+  - {text: "Ent it going to rain today?", reject: QUESTION, split: holdout100}
+  - {text: "Doh go in the shop, the floor wet.", reject: NEGATION, split: holdout100}
+  - {text: "Doh touch Granny medicine, you hear?", reject: NEGATION, split: holdout100}
+  - {text: "Go and find Kevin and tell him come for dinner.", reject: OUT_OF_SCOPE, split: holdout100}
+  - {text: "Put the dhal pot on the stove.", reject: OUT_OF_SCOPE, split: holdout100}
+  - {text: "Bring me the", reject: MISSING_TARGET, split: holdout100}
+  - {text: "Robot, go by the", reject: MISSING_TARGET, split: holdout100}
+  - {text: "Robot, listen, I know you busy but when you get a chance, and doh take all day eh, because the shop opening just now and customers does start lining up from six, I want you to go downstairs by the big freezer and look behind the bag of channa and them tins of Carnation milk, and find the plastic container with the chadon beni I grind up yesterday evening, and bring it up for me in the kitchen.", reject: TOO_LONG, split: holdout100}
+# holdout101: written blind, a family in an eastern Kentucky farmhouse (a coal-miner's widow, her son who farms, his wife, two young kids, a coonhound); Appalachian English; 100 commands, 40 of them needs.
+# First look with 2851409 (the int8 encoder, after the rules read from holdout78..98): L1 12/15, L2 12/15, L3 9/15, L4 33/40, rejections 13/15 (79/100); with 23959ac (the float32 encoder) the same.
+# Then read.
+  - {text: "Go on out to the smokehouse for me, would ye?", level: 1, steps: "nav smokehouse", location: "smokehouse", object: null, need: null, split: holdout101}
+  - {text: "Run down to the spring house and then come on back up to the kitchen.", level: 1, steps: "nav spring house, nav kitchen", location: "spring house", object: null, need: null, split: holdout101}
+  - {text: "Hon, mosey on out yonder to the barn.", level: 1, steps: "nav barn", location: "barn", object: null, need: null, split: holdout101}
+  - {text: "Git on up to the loft.", level: 1, steps: "nav loft", location: "loft", object: null, need: null, split: holdout101}
+  - {text: "Head out to the front porch, then on over to the corn crib.", level: 1, steps: "nav front porch, nav corn crib", location: "front porch", object: null, need: null, split: holdout101}
+  - {text: "Tote yourself on down to the root cellar, hear?", level: 1, steps: "nav root cellar", location: "root cellar", object: null, need: null, split: holdout101}
+  - {text: "Go on in the front room, honey.", level: 1, steps: "nav front room", location: "front room", object: null, need: null, split: holdout101}
+  - {text: "I need you to get over to the chicken house directly.", level: 1, steps: "nav chicken house", location: "chicken house", object: null, need: null, split: holdout101}
+  - {text: "Mosey down to the garden, then the spring house, then on back to the back porch.", level: 1, steps: "nav garden, nav spring house, nav back porch", location: "garden", object: null, need: null, split: holdout101}
+  - {text: "Go on back to the back bedroom now.", level: 1, steps: "nav back bedroom", location: "back bedroom", object: null, need: null, split: holdout101}
+  - {text: "Ease on out to the tobacco barn, if you don't mind.", level: 1, steps: "nav tobacco barn", location: "tobacco barn", object: null, need: null, split: holdout101}
+  - {text: "Scoot over to the woodshed and then swing by the smokehouse.", level: 1, steps: "nav woodshed, nav smokehouse", location: "woodshed", object: null, need: null, split: holdout101}
+  - {text: "Go on down the holler to the mailbox.", level: 1, steps: "nav mailbox", location: "mailbox", object: null, need: null, split: holdout101}
+  - {text: "Get yourself in the kitchen, I'm a-fixin' to need you.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: holdout101}
+  - {text: "Well, head to the washhouse first and then over yonder to the clothesline.", level: 1, steps: "nav washhouse, nav clothesline", location: "washhouse", object: null, need: null, split: holdout101}
+  - {text: "Go out to the smokehouse and fetch me a ham.", level: 2, steps: "nav smokehouse, bring ham", location: "smokehouse", object: "ham", need: null, split: holdout101}
+  - {text: "Look in the spring house for the buttermilk.", level: 2, steps: "nav spring house, find buttermilk", location: "spring house", object: "buttermilk", need: null, split: holdout101}
+  - {text: "Run out to the barn and tote me back the pitchfork.", level: 2, steps: "nav barn, bring pitchfork", location: "barn", object: "pitchfork", need: null, split: holdout101}
+  - {text: "Get the Mason jar off the kitchen shelf.", level: 2, steps: "nav kitchen shelf, take mason jar", location: "kitchen shelf", object: "mason jar", need: null, split: holdout101}
+  - {text: "Go down in the root cellar and see can you find the taters.", level: 2, steps: "nav root cellar, find tater", location: "root cellar", object: "tater", need: null, split: holdout101}
+  - {text: "Fetch Mamaw's quilt from the back bedroom, she's a-freezin'.", level: 2, steps: "nav back bedroom, bring quilt", location: "back bedroom", object: "quilt", need: null, split: holdout101}
+  - {text: "Go in the front room and pick up the Bible.", level: 2, steps: "nav front room, take bible", location: "front room", object: "bible", need: null, split: holdout101}
+  - {text: "Out on the front porch there's a fly swatter, bring it here to me.", level: 2, steps: "nav front porch, bring fly swatter", location: "front porch", object: "fly swatter", need: null, split: holdout101}
+  - {text: "Head on to the woodshed and grab the hatchet.", level: 2, steps: "nav woodshed, take hatchet", location: "woodshed", object: "hatchet", need: null, split: holdout101}
+  - {text: "Locate the coal bucket down in the cellar.", level: 2, steps: "nav cellar, find coal bucket", location: "cellar", object: "coal bucket", need: null, split: holdout101}
+  - {text: "Bring the egg basket from the chicken house, would you, sugar?", level: 2, steps: "nav chicken house, bring egg basket", location: "chicken house", object: "egg basket", need: null, split: holdout101}
+  - {text: "Go to the mudroom and hunt up Blue's leash.", level: 2, steps: "nav mudroom, find leash", location: "mudroom", object: "leash", need: null, split: holdout101}
+  - {text: "Go in the kitchen and tote the cornbread out to the front porch.", level: 2, steps: "nav kitchen, bring cornbread > front porch", location: "kitchen", object: "cornbread", need: null, split: holdout101}
+  - {text: "In the spring house, find me the butter churn.", level: 2, steps: "nav spring house, find butter churn", location: "spring house", object: "butter churn", need: null, split: holdout101}
+  - {text: "Go up in the loft and fetch me down my banjo.", level: 2, steps: "nav loft, bring banjo", location: "loft", object: "banjo", need: null, split: holdout101}
+  - {text: "Fetch my readin' glasses, hon.", level: 3, steps: "bring reading glasses", location: null, object: "reading glasses", need: null, split: holdout101}
+  - {text: "Hand me that there poke.", level: 3, steps: "bring poke", location: null, object: "poke", need: null, split: holdout101}
+  - {text: "Tote the slop bucket out to the hog pen.", level: 3, steps: "bring slop bucket > hog pen", location: null, object: "slop bucket", need: null, split: holdout101}
+  - {text: "Find my snuff can.", level: 3, steps: "find snuff can", location: null, object: "snuff can", need: null, split: holdout101}
+  - {text: "Get ahold of the broom.", level: 3, steps: "take broom", location: null, object: "broom", need: null, split: holdout101}
+  - {text: "Fetch the young'uns' mittens.", level: 3, steps: "bring mitten", location: null, object: "mitten", need: null, split: holdout101}
+  - {text: "I've done lost my pocketknife, look for it, would ye?", level: 3, steps: "find pocketknife", location: null, object: "pocketknife", need: null, split: holdout101}
+  - {text: "Fetch me my walkin' stick.", level: 3, steps: "bring walking stick", location: null, object: "walking stick", need: null, split: holdout101}
+  - {text: "Take the dishpan to the kitchen.", level: 3, steps: "bring dishpan > kitchen", location: null, object: "dishpan", need: null, split: holdout101}
+  - {text: "Grab the apple butter.", level: 3, steps: "take apple butter", location: null, object: "apple butter", need: null, split: holdout101}
+  - {text: "Can you fetch me my overalls?", level: 3, steps: "bring overalls", location: null, object: "overalls", need: null, split: holdout101}
+  - {text: "Go find Blue's collar.", level: 3, steps: "find collar", location: null, object: "collar", need: null, split: holdout101}
+  - {text: "Carry these here work gloves out to the barn.", level: 3, steps: "bring work glove > barn", location: null, object: "work glove", need: null, split: holdout101}
+  - {text: "Bring me that mess of green beans.", level: 3, steps: "bring green bean", location: null, object: "green bean", need: null, split: holdout101}
+  - {text: "Hand me them pliers, please.", level: 3, steps: "bring pliers", location: null, object: "pliers", need: null, split: holdout101}
+  - {text: "Lordy, my mouth's dry as a bone from hoein' them rows.", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout101}
+  - {text: "I'm plumb parched, been out in the tobacco all mornin'.", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: holdout101}
+  - {text: "My belly's a-growlin' somethin' fierce.", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout101}
+  - {text: "I ain't et a bite all day, I'm plumb starved.", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: holdout101}
+  - {text: "I need to cut this here twine for the tomater stakes.", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: holdout101}
+  - {text: "I gotta jot down the feed store's phone number 'fore I forget it.", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: holdout101}
+  - {text: "I'd like to set a spell after supper and read awhile.", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout101}
+  - {text: "Them little letters on this seed packet are too small for my old eyes to read.", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: holdout101}
+  - {text: "Lord have mercy, the baby done knocked the buttermilk all over the kitchen floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: holdout101}
+  - {text: "My hands is black as coal from workin' on the tractor.", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout101}
+  - {text: "The young'uns' hands is all sticky from them molasses.", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: holdout101}
+  - {text: "I got sorghum stuck in my teeth and I want to brush 'em 'fore bed.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: holdout101}
+  - {text: "I got caught out in the rain and I'm soaked plumb through.", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: holdout101}
+  - {text: "The young'uns are bored stiff and a-pesterin' me for somethin' to play with.", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: holdout101}
+  - {text: "I've got a hankerin' to pick a little bluegrass out on the porch.", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout101}
+  - {text: "It's too quiet in this holler tonight, I'd like to hear some music.", level: 4, steps: "need music", location: null, object: null, need: "music", split: holdout101}
+  - {text: "The power's done gone out again and it's black as pitch in here.", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout101}
+  - {text: "It's gettin' too dark to see a blessed thing in the smokehouse.", level: 4, steps: "need light", location: null, object: null, need: "light", split: holdout101}
+  - {text: "I'm a-shiverin', this old farmhouse is cold as a wedge tonight.", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout101}
+  - {text: "The young'uns is chilly, the wood stove's done gone out.", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: holdout101}
+  - {text: "The hinge on the screen door's come loose, there's a screw needs tightenin'.", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: holdout101}
+  - {text: "There's a nail a-stickin' up out of the porch boards that needs knockin' in.", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: holdout101}
+  - {text: "I need to know how wide that window is 'fore I go to town for curtains.", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: holdout101}
+  - {text: "I need to ring up my sister over in Hazard.", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: holdout101}
+  - {text: "I gotta send an email to the extension office about them soil tests.", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: holdout101}
+  - {text: "The UK ballgame's about to come on and I aim to watch it.", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: holdout101}
+  - {text: "Mamaw's got her a bowl of soup beans but ain't got nothin' to eat 'em with.", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: holdout101}
+  - {text: "I'm plumb wore out, I need to lay down a spell.", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout101}
+  - {text: "The baby's a-rubbin' her eyes, she's ready for her nap.", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: holdout101}
+  - {text: "I'm a-fixin' to brew up a pot of tea.", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: holdout101}
+  - {text: "I'm a-fixin' to bake a mess of biscuits for supper.", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: holdout101}
+  - {text: "Sun's up, reckon it's time we had our breakfast.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: holdout101}
+  - {text: "I gotta be up 'fore daylight to milk, and I'm scared I'll oversleep.", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: holdout101}
+  - {text: "Company's a-comin' up the road and I need somethin' to carry the drinks out to 'em on.", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: holdout101}
+  - {text: "I got all these jars of beans to tote down to the cellar and only two hands.", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: holdout101}
+  - {text: "This here board's a foot too long for the chicken coop.", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: holdout101}
+  - {text: "I need to bore a hole in this fence post for the gate latch.", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: holdout101}
+  - {text: "I got these pages of the 4-H report that need stapled together.", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: holdout101}
+  - {text: "The handle broke off Mamaw's teacup and I want to glue it back on.", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: holdout101}
+  - {text: "Little Sissy wants to color a picture of ol' Blue.", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: holdout101}
+  - {text: "", reject: EMPTY, split: holdout101}
+  - {text: "uh, um...", reject: EMPTY, split: holdout101}
+  - {text: "flibber jabber coonskin wobble gee-haw", reject: NONSENSE, split: holdout101}
+  - {text: "biscuit yonder sideways plumb the the moonshine", reject: NONSENSE, split: holdout101}
+  - {text: "Milk ol' Bessie for me, would ye?", reject: UNKNOWN_ACTION, split: holdout101}
+  - {text: "Shuck that corn for me 'fore supper.", reject: UNKNOWN_ACTION, split: holdout101}
+  - {text: "Is it fixin' to rain, you reckon?", reject: QUESTION, split: holdout101}
+  - {text: "Where'd that coonhound run off to?", reject: QUESTION, split: holdout101}
+  - {text: "Don't you go in that smokehouse, hear?", reject: NEGATION, split: holdout101}
+  - {text: "Don't tote nothin' out of the spring house.", reject: NEGATION, split: holdout101}
+  - {text: "Put the milk crock on the top shelf in the spring house.", reject: OUT_OF_SCOPE, split: holdout101}
+  - {text: "Go find Daddy out in the tobacco field and bring him home for supper.", reject: OUT_OF_SCOPE, split: holdout101}
+  - {text: "Fetch me the...", reject: MISSING_TARGET, split: holdout101}
+  - {text: "Go on out to the", reject: MISSING_TARGET, split: holdout101}
+  - {text: "Now listen here, I want you to go on out to the smokehouse, and mind the step 'cause it's rotted plumb through, and when you get there look up on the rafters past them hams Daddy cured last winter before the mine took him, God rest him, and somewheres behind the salt box there's a poke of seed corn I been a-lookin' for since Easter, so fetch it.", reject: TOO_LONG, split: holdout101}

@@ -446,7 +446,9 @@ class ClauseReader:
                 if following is VerbClass.TAKE:
                     following = VerbClass.BRING
                 verb, verb_class, rest = rest[0].lemma_.lower(), following, rest[1:]
-        if verb == "get" and rest and (rest[0].lower_ in {"to", "into", "back", "over"} or _particles_then_a_path(rest)):
+        reflexive = len(rest) < len(tokens) - i - 1  # "get yourself in the kitchen": go there
+        if verb == "get" and rest and (rest[0].lower_ in {"to", "into", "back", "over"} or _particles_then_a_path(rest)
+                                       or (reflexive and rest[0].lower_ in {"in", "inside", "out", "up", "down"})):
             verb_class = VerbClass.NAVIGATE  # "get (yourself) down to the cellar", "get on up to the attic"
         if (len(rest) > 1 and (listed is None or rest[0].lower_ == "on") and rest[0].lower_ in rules.MOTION_PARTICLES
                 and rest[1].lower_ in rules.PATH_PREPOSITIONS):
@@ -461,12 +463,19 @@ class ClauseReader:
         if (verb_class is None or (verb_class is VerbClass.CANNOT and verb in rules.POSTURE_VERBS)) \
                 and _goes_to_a_place(phrases, posture=verb in rules.POSTURE_VERBS):
             verb_class = VerbClass.NAVIGATE  # "pop into the den", "go and stand by the cooker"
+        floor = next((t for t in rest if t.lower_ in _FLOORS), None)
+        if verb_class is VerbClass.NAVIGATE and floor is not None and all(p.role != "thing" for p in phrases):
+            # "go downstairs for me", "go upstairs, then the gallery": a floor is where a verb of
+            # going goes when nothing else is named ("go upstairs to the landing" goes to the
+            # landing; "nip upstairs and grab my charger", below, is a way of fetching)
+            phrases = [Phrase(floor.lower_, None, floor.i, floor.i + 1, place_like=True, head_pos="ADV"), *phrases]
         if verb_class is None and rest and all(t.lower_ in _DIRECTIONS for t in rest):
             verb_class = VerbClass.NAVIGATE  # "nip upstairs (and grab my charger)": a way of going
         return Clause(verb, verb_class, phrases, negated=negated, kind="command", span=span)
 
 
 _DIRECTIONS = frozenset("upstairs downstairs outside inside indoors outdoors".split())
+_FLOORS = frozenset({"upstairs", "downstairs"})
 
 
 def _leads_a_path(tokens: list[Token], i: int, label_at: dict[int, Span], *, label_ok: bool = False) -> bool:

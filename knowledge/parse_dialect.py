@@ -34,6 +34,10 @@ _WORDS = {
     "fitba": "football", "hae": "have", "huv": "have", "gie's": "give me", "an'": "and", "wi'": "with",
     "nae": "no", "oan": "on", "withoot": "without", "'ee": "you", "'tis": "it's",
     "somethin": "something", "nothin": "nothing", "everythin": "everything",
+    # Geordie, Trinidadian and Appalachian function words: "gan ower to the settee", "divvent
+    # touch it", "fetch mih purse", "doh go in there", "get ahold of the broom"
+    "gan": "go", "gannin": "going", "ganning": "going", "divvent": "don't", "divn't": "don't", "aal": "all",
+    "mih": "my", "doh": "don't", "cannit": "can't", "wha": "what", "gwan": "go on", "ahold": "hold", "mosey": "go",
     # the few content words of Scots the encoder cannot know: said in standard English, the
     # ontology's situations and labels ground them
     "drookit": "soaked", "thrapple": "throat", "mingin": "filthy", "minging": "filthy",
@@ -57,7 +61,7 @@ _AH = re.compile(r"(?<![\w'])ah(?='(?:m|ve|d|ll)\b| (?!(?:well|right|no|yes|aye|
 _CALL = re.compile(
     r"^(?:eh|haw|mon|c'mon|oya|abeg|biko|chai(?=!)|aiyoh|aiyo|aiya|alamak|wah gwaan|wah|paiseh|lawd|sasa|ebu|pole"
     r"|ay naku|hay naku|naku|grabe|ayy?|chur|kia ora|mais|allons|brr|right then|ag|ja nee|ja|nee|you know what(?:,? just)?|arre|jaldi(?: jaldi)?"
-    r"|do one thing(?:,? just)?|wh(?:at are you|addaya|atcha) waitin[g']? for"
+    r"|do one thing(?:,? just)?|wh(?:at are you|addaya|atcha) waitin[g']? for|howay(?: man)?(?! (?:up|down|out|over|through|in|round|along|back|to)\b)|wey aye(?: man)?|hon|lord have mercy"
     # "lowkey" before a request or a state ("lowkey go to the fridge", "lowkey starving"), not "lowkey need a nap"
     r"|(?:lowkey|highkey)(?= (?:go|bring|get|find|grab|take|fetch|come|pick|look|starving|hungry|famished|tired"
     r"|exhausted|thirsty|parched|bored|freezing|cold|sleepy)\b))"
@@ -99,7 +103,7 @@ _DROPPED_G = re.compile(r"\b([a-z]{2,})in'(?![\w])", re.IGNORECASE)
 _BEN = re.compile(r"(?<![\w'])ben(?= (?:to|tae)\b)")
 _BEN_THE = re.compile(r"(?<![\w'])ben(?= (?:the|my|ma)\b)")  # "nip ben the kitchen": through to it
 # "oot the garage" is "out of the garage".
-_OOT_THE = re.compile(r"(?<![\w'])oot(?= (?:the|ma|my|yer|your|that|this)\b)", re.IGNORECASE)
+_OOT_THE = re.compile(r"(?<![\w'])(?<!make )(?<!made )(?<!making )oot(?= (?:the|ma|my|yer|your|that|this)\b)", re.IGNORECASE)
 # "I need tae ken how wide ..." (know); the name Ken is written with its capital.
 _KEN = re.compile(r"\b(to|tae|ye|you|i|I|we|dinnae|don't) ken\b")
 # "the now" is "now", "the night" "tonight", "the morn" "tomorrow", and "the day" at the end of a
@@ -108,8 +112,8 @@ _THE_NOW = re.compile(r"\bthe (now|morra|(?:night|morn|day)(?=\s*(?:[,.!?;]|$|(?
 _TODAY = {"now": "now", "morra": "tomorrow", "night": "tonight", "morn": "tomorrow", "day": "today"}
 # Motion idioms: "away oot tae the porch", "on ye go tae the greenhouse", "go till the main door"
 # (Indian and Scots "till" for "to" after a verb of going).
-_AWAY = re.compile(r"^away(?= (?:up|down|out|over|through|in|round|along|back|to)\b)", re.IGNORECASE)
-_ON_YOU_GO = re.compile(r"^on (?:you|ye) go\b", re.IGNORECASE)
+_AWAY = re.compile(r"^(?:away|howay)(?= (?:up|down|out|over|through|in|round|along|back|to)\b)", re.IGNORECASE)
+_ON_YOU_GO = re.compile(r"^(?:on|off) (?:you|ye) (?:go|gan)\b", re.IGNORECASE)
 _GO_TILL = re.compile(r"\b(go|come|walk|run|head|move|drive|roll)( over| up| down| straight)? till(?= the\b)",
                       re.IGNORECASE)
 # Australian and Southern American turns: "reckon you could shoot up to ..." and "might could you
@@ -118,10 +122,25 @@ _GO_TILL = re.compile(r"\b(go|come|walk|run|head|move|drive|roll)( over| up| dow
 _RECKON_YOU_COULD = re.compile(r"^(?:I )?(?:reckon|figure) (?:you|ya) could\b", re.IGNORECASE)
 _RECKON_I = re.compile(r"(?:^|(?<=, ))(?:I )?reckon (?=(?:I|I'll|I'd|I'm|we|we'll|we'd|it's|it is|there's)\b)", re.IGNORECASE)
 _MIGHT_COULD = re.compile(r"\bmight could\b", re.IGNORECASE)
-_CHUCK_US = re.compile(r"\b(?:chuck|toss|bung|flick) (?:us|me)\b", re.IGNORECASE)
+_CHUCK_US = re.compile(r"\b(?:chuck|toss|bung|flick|hoy) (?:us|me)\b", re.IGNORECASE)
+# Appalachian: "see can you find the taters" asks whether; "that there poke", "these here
+# gloves" point; "a-fixin' to", "a-comin'" prefix a verb; "the baby done knocked" has done it;
+# "a mess of beans" is a lot of them; "out yonder to the barn" is out to it; "tote yourself on
+# down to" is going.
+_SEE_CAN_YOU = re.compile(r"\bsee (?:can|could) (you|ye)\b", re.IGNORECASE)
+_THAT_THERE = re.compile(r"\b(that|this|these|those|them) (?:there|here)(?= (?!(?:is|are|was|and|or|on|in|at|by|for|to|now)\b)[a-z])",
+                         re.IGNORECASE)
+_A_VERBING = re.compile(r"(?<![\w'-])a-(?=[a-z]+(?:ing|in')(?![\w]))", re.IGNORECASE)
+_DONE_DID = re.compile(r"(?<=[a-z]) done (?=[a-z]+ed\b)", re.IGNORECASE)
+_A_MESS_OF = re.compile(r"\b(a|that|this) mess of (?=(?:[a-z]+ )?[a-z]+s\b)", re.IGNORECASE)  # "a mess of green beans": a lot
+_YONDER_TO = re.compile(r"(?<![\w'])yonder (?=to\b)", re.IGNORECASE)
+_TOTE_YOURSELF = re.compile(r"^(?:tote|carry|haul|drag) yourself\b", re.IGNORECASE)
 _FIXING_TO = re.compile(r"\bfixing to\b", re.IGNORECASE)
 _CLEAN_THROUGH = re.compile(r"\b(soaked|wet|drenched|frozen) clean through\b", re.IGNORECASE)
-_A_SPELL = re.compile(r"\b(read|reading|rest|resting|sit|sitting|nap|napping|relax|relaxing) a spell\b", re.IGNORECASE)
+_A_SPELL = re.compile(r"\b(read|reading|rest|resting|sit|sitting|set|setting|nap|napping|relax|relaxing) a spell\b", re.IGNORECASE)
+_SET_SIT = {"set": "sit", "setting": "sitting"}  # "set a spell": the Southern sit
+# "Them little letters are too small": "them" pointing, as "those", opening a clause
+_THEM_THOSE = re.compile(r"(?:^|(?<=[,.;] ))[Tt]hem(?= (?:[a-z]+ )?[a-z]{3,}s\b)")
 # "look for me sunnies": "me" owning the thing, as in much British, Irish and Australian speech.
 _ME_MY = re.compile(r"\b(look for|looking for|find|search for|hunt for|where's|where are) me (?=[a-z]{3,} (?:on|in|from|off|at)\b)",
                     re.IGNORECASE)
@@ -151,7 +170,7 @@ def standard_spelling(text: str) -> str:
     text = _RESPELL_SINGLISH(text)
     text = _TO_CHOP.sub(r"\1 to eat", _CAN_OR_NOT.sub("", _PARTICLE.sub("", text)))
     text = _MAKE_I.sub("let me", _BRING_COME.sub(r"\1", _CARRY_GO.sub(r"\1 \2to", _GO_THE.sub("go to", text))))
-    text = _DROPPED_G.sub(r"\1ing", _GONNAE_FIRST.sub("will you", _AH.sub("I", text)))
+    text = _DROPPED_G.sub(r"\1ing", _GONNAE_FIRST.sub("will you", _AH.sub("I", _A_VERBING.sub("", text))))
     text = _DUG.sub(r"\1 dog", _MA.sub("my", text))
     text = _KEN.sub(r"\1 know", _OOT_THE.sub("out of", _BEN_THE.sub("through to", _BEN.sub("through", text))))
     text = _GREETING.sub(r"\1 crying", _RESPELL(text))
@@ -159,7 +178,9 @@ def standard_spelling(text: str) -> str:
     text = _RECKON_I.sub("", _RECKON_YOU_COULD.sub("could you", text))
     text = _CHUCK_US.sub("give me", _MIGHT_COULD.sub("could", text))
     text = _FIXING_TO.sub("about to", _CLEAN_THROUGH.sub(r"\1 through", text))
-    text = _ME_MY.sub(r"\1 my ", _A_SPELL.sub(r"\1 for a while", text))
+    text = _THAT_THERE.sub(r"\1", _SEE_CAN_YOU.sub(r"see if \1 can", text))
+    text = _TOTE_YOURSELF.sub("go", _YONDER_TO.sub("", _DONE_DID.sub(" has ", _A_MESS_OF.sub(r"\1 lot of ", text))))
+    text = _ME_MY.sub(r"\1 my ", _A_SPELL.sub(lambda m: f"{_SET_SIT.get(m.group(1).lower(), m.group(1))} for a while", _THEM_THOSE.sub("those", text)))
     text = _THE_NOW.sub(lambda m: _TODAY[m.group(1).lower()], text)
     text = _GO_TILL.sub(lambda m: f"{m.group(1)}{m.group(2) or ''} to", text)
     text = _GET_DOWN_THE.sub(r"go \1 to", _PASS_BY.sub("go to", _THEM_THINGS.sub(r"\1 those ", text)))

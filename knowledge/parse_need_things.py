@@ -61,7 +61,10 @@ _RULES = (
                           r"|floorboards?|joists?|rafters?|stakes?|fence posts?|plywood|mdf|wood|wooden"
                           r"|(?<!chopping )(?<!cutting )(?<!notice )(?<!bread )(?<!ironing )(?<!dart )boards?(?! games?))\b",
                           re.IGNORECASE),
-               frozenset({"cutting"}), "sawing"),
+               frozenset({"cutting"}), "sawing",
+               # string and paper are cut with scissors whatever they tie or wrap: "cut this twine for the stakes"
+               unless=re.compile(r"\b(?:string|twine|rope|cord|thread|ribbon|tape|paper|card|wire|tags?|labels?|zip ties?"
+                                 r"|cable ties?)\b", re.IGNORECASE)),
 )
 
 

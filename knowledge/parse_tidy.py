@@ -148,7 +148,7 @@ _TRAIL = re.compile(
     r"i think|i reckon|i guess|innit|cheers|thank you so much|thank you very much|thanks so much|thanks a lot|"
     r"(?:and )?thank you in advance|(?:and )?thanks in advance|thank you kindly|"
     r"many thanks|ta|real quick|no rush|no hurry|take your time|(?:and )?don't be (?:too )?long"
-    r"|(?:as )?(?:quick|fast|soon) as you can|fast|on the double|(?:and )?be quick(?: about it)?|(?:and )?hurry(?: up)?"
+    r"|(?:as )?(?:quick|fast|soon) as you can|fast|sharpish|on the double|(?:and )?be quick(?: about it)?|(?:and )?hurry(?: up)?"
     r"|(?:and )?be careful(?: with it)?|(?:and )?mind (?:the|that|your) (?:icy |wet |bottom |top )?(?:step|steps|stairs|cat|dog|ice)|chop chop|like a (?:good )?(?:pet|dote|love|girl|boy|man|lad|lass))"  # (an Irish please)
     # a word of address only after a comma: "bring the jar of honey" keeps its honey
     r"|(?:,|(?<=please)|(?<=thanks))\s*(?:love|dear|mate|pet|sweetie|honey|buddy|yes|right|pal|partner|chief|boss|"
@@ -159,6 +159,8 @@ _TRAIL = re.compile(
     r"|wee man|big man|wee yin|aye|doll|sugar|go on(?: now)?|go ahead|ay|already|chur|e hoa|jee|ch[eè]re?"
     r"|my 'ansum|my 'andsome|m[ey] lover|m[ey] bird|mon (?:petit )?(?:robot|ami|cher)|there's a good (?:'un|one)"
     r"|proper job|dreckly(?: like)?|(?:c'mon,? )?I (?:ain't|haven't) got all day|man|boet|(?:my )?bru|ja|sound"
+    # and of Geordie, Trinidadian and Appalachian speech
+    r"|hinny|bonny (?:lad|lass)|mind|that's it|ta very much|nah|(?:you )?hear|darlin'?"
     # other languages' please, thanks and words of address: "por favor", "proszę", "jaldi jaldi", "beta"
     r"|por favor|porfa|gracias|proszę|prosze|dziękuję|dzięki|bitte|danke|merci|s'il (?:vous|te) pla[iî]t|grazie"
     r"|per favore|obrigad[oa]|xièxie|xiexie|xie xie|qǐng|jaldi(?: jaldi)?|beta|beti|ji|shukriya|dhanyavaad|habibi"

@@ -42,7 +42,7 @@ VERB_LEXICON: dict[VerbClass, frozenset[str]] = {
     ),
     VerbClass.FIND: frozenset("find locate look search seek spot hunt track scan check detect discover".split()),
     VerbClass.TAKE: frozenset("take get grab grasp pick collect hold lift seize snatch obtain acquire gather remove".split()),
-    VerbClass.BRING: frozenset("bring fetch deliver give hand pass carry retrieve transport cart ferry".split()),
+    VerbClass.BRING: frozenset("bring fetch deliver give hand pass carry retrieve transport cart ferry tote".split()),
     VerbClass.OUT_OF_SCOPE: frozenset(
         "put place set lay drop leave throw toss stack arrange hang store insert stow follow guide lead "
         "escort accompany show count tally greet meet introduce remind push".split()

@@ -66,6 +66,23 @@ FETCH = ["search:{0}", "approach:{0}", "grasp_ready:{0}", "return:user"]
         ("I'm so gutom", "I'm so hungry"),
         ("Ay naku, bunso spilled his Milo", "the youngest spilled his Milo"),
         ("Whaddaya waitin' for, get in the kitchen already.", "get in the kitchen."),
+        # Geordie, Trinidadian and Appalachian
+        ("Divvent gan in the bairns' room", "Don't go in the bairns' room"),
+        ("Wey aye, off ye gan to the scullery then.", "go to the scullery then."),
+        ("Howay up the stairs to the bedroom", "go up the stairs to the bedroom"),
+        ("Hoy us that cushion ower", "give me that cushion over"),
+        ("Fetch mih purse", "Fetch my purse"),
+        ("Doh go in the shop", "Don't go in the shop"),
+        ("Go down in the root cellar and see can you find the taters.",
+         "Go down in the root cellar and see if you can find the taters."),
+        ("Hand me that there poke.", "Hand me that poke."),
+        ("put that there on the shelf", "put that there on the shelf"),  # "there" the place stays
+        ("I'm a-fixin' to bake a mess of biscuits", "I'm about to bake a lot of biscuits"),
+        ("the dog made a mess of the kitchen", "the dog made a mess of the kitchen"),  # a mess stays one
+        ("the baby done knocked the milk over", "the baby has knocked the milk over"),
+        ("Hon, mosey on out yonder to the barn.", "go on out to the barn."),
+        ("Tote yourself on down to the root cellar", "go on down to the root cellar"),
+        ("I cannit make oot the small print", "I can't make out the small print"),
     ],
 )
 def test_dialect_words_are_respelled_in_standard_english(said: str, standard: str) -> None:
@@ -118,6 +135,16 @@ def parser() -> CommandParser:
         ("you know what just go on in the office", ["navigate:office"]),
         ("bring me a uh whats it called a mug", [s.format("mug") for s in FETCH]),  # a recogniser's transcript
         ("Would you root around in the office for the mug.", ["navigate:office", "search:mug", "approach:mug"]),
+        ("Gan ower to the office, bonny lad.", ["navigate:office"]),
+        ("Get yersel to the office sharpish, man.", ["navigate:office"]),
+        ("Gwan in the kitchen, eh.", ["navigate:kitchen"]),
+        ("Look for mih mug in the office nah.", ["navigate:office", "search:mug", "approach:mug"]),
+        ("Run out to the office and tote me back the mug.", ["navigate:office"] + [s.format("mug") for s in FETCH]),
+        ("Tote yourself on down to the office, hear?", ["navigate:office"]),
+        # a floor is where to go when no place is named after it
+        ("Ey, go downstairs for me quick-quick.", ["navigate:downstairs"]),
+        ("go upstairs, then the office", ["navigate:upstairs", "navigate:office"]),
+        ("go upstairs to the office", ["navigate:office"]),
     ],
 )
 def test_commands_in_scots_pidgin_and_singlish(parser: CommandParser, command: str, steps: list[str]) -> None:
@@ -141,6 +168,9 @@ def test_commands_in_scots_pidgin_and_singlish(parser: CommandParser, command: s
         ("ähm ... äh", "EMPTY"),
         ("ehm... em...", "EMPTY"),
         ("Ag, bring me", "MISSING_TARGET"),
+        ("Divvent gan in the office, the bairns are asleep.", "NEGATION"),
+        ("Doh touch the mug, you hear?", "NEGATION"),
+        ("Wha time it is now?", "QUESTION"),
     ],
 )
 def test_dialect_commands_errand_cannot_do_are_refused(parser: CommandParser, command: str, code: str) -> None:
