@@ -100,17 +100,24 @@ def _small_bert(rng: np.random.Generator, *, dim: int = 8, layers: int = 2, inne
     return weights
 
 
+def _two_packed_texts() -> tuple[dict[str, np.ndarray], np.ndarray, np.ndarray]:
+    """The tiny random BERT and the embedded tokens of two texts (2 and 3 tokens) packed together
+    with the mask that keeps them apart."""
+    rng = np.random.default_rng(7)
+    weights = _small_bert(rng)
+    x = rng.normal(0.0, 1.0, (5, 8)).astype(np.float32)
+    apart = np.full((5, 5), -1e9, dtype=np.float32)
+    apart[:2, :2] = apart[2:, 2:] = 0.0
+    return weights, x, apart
+
+
 def test_the_written_onnx_graph_computes_the_numpy_layers() -> None:
     """Any slip in the hand-written protobuf (a field number, a transpose) shows here on a tiny
     random BERT with two heads and two texts packed together."""
     pytest.importorskip("onnxruntime")
     from knowledge.encoder_graph import OnnxEncoderLayers
 
-    rng = np.random.default_rng(7)
-    weights = _small_bert(rng)
-    x = rng.normal(0.0, 1.0, (5, 8)).astype(np.float32)
-    apart = np.full((5, 5), -1e9, dtype=np.float32)
-    apart[:2, :2] = apart[2:, 2:] = 0.0
+    weights, x, apart = _two_packed_texts()
     reference = MiniLMEncoder(weights=weights, tokenizer=None, num_heads=2, backend="numpy")._forward(x, apart)
     np.testing.assert_allclose(OnnxEncoderLayers(weights, num_heads=2)(x, apart), reference, atol=1e-4)
 
@@ -122,11 +129,7 @@ def test_the_int8_graph_stays_near_the_numpy_layers() -> None:
     pytest.importorskip("onnxruntime")
     from knowledge.encoder_graph import OnnxEncoderLayers
 
-    rng = np.random.default_rng(7)
-    weights = _small_bert(rng)
-    x = rng.normal(0.0, 1.0, (5, 8)).astype(np.float32)
-    apart = np.full((5, 5), -1e9, dtype=np.float32)
-    apart[:2, :2] = apart[2:, 2:] = 0.0
+    weights, x, apart = _two_packed_texts()
     ranges: dict[str, np.ndarray] = {}
 
     def observe(key: str, values: np.ndarray) -> None:

@@ -1,0 +1,313 @@
+# errand's blind held-out commands: written by helpers who read nothing of the project, from the
+# brief the corpus' holdout78..104 were written from, and, unlike those, never read: no failure
+# of this file has been looked at, so it measures what the parser does with speech nobody tuned
+# it for. Same format and macros as language_corpus.yaml. Keep it unread; add new blind rounds
+# to the corpus instead once their failures are read.
+#   python bench/bench_language.py --corpus bench/language_blind.yaml --show-failures none
+# Measured when written (2026-12-25) with 0b44ff8: L1 31/45, L2 36/45, L3 37/45, L4 107/120,
+# rejections 42/45 (253/300); with 23959ac (the float32 encoder) L4 108/120 (254/300).
+schema: errand/language-corpus/v1
+commands:
+  # blind1: a family in East Legon, Accra (a civil-servant father, a market-trader mother, two teenagers, a grandmother, a house help, a dog); Ghanaian English with Pidgin and Twi; 100 commands, 40 of them needs.
+  - {text: "Robot, please go to the kitchen for me.", level: 1, steps: "nav kitchen", location: "kitchen", object: null, need: null, split: blind1}
+  - {text: "Chale, go to the boys' quarters small small.", level: 1, steps: "nav boys' quarters", location: "boys' quarters", object: null, need: null, split: blind1}
+  - {text: "Ei robot, move to the veranda now now.", level: 1, steps: "nav veranda", location: "veranda", object: null, need: null, split: blind1}
+  - {text: "Go to the hall, then pass by the dining room.", level: 1, steps: "nav hall, nav dining room", location: "hall", object: null, need: null, split: blind1}
+  - {text: "Abeg, go to the store room.", level: 1, steps: "nav store room", location: "store room", object: null, need: null, split: blind1}
+  - {text: "Chale, waka go the compound for me.", level: 1, steps: "nav compound", location: "compound", object: null, need: null, split: blind1}
+  - {text: "Move to the garage, then the gate, then come and stand on the veranda.", level: 1, steps: "nav garage, nav gate, nav veranda", location: "garage", object: null, need: null, split: blind1}
+  - {text: "Ei, please go upstairs to the master bedroom.", level: 1, steps: "nav master bedroom", location: "master bedroom", object: null, need: null, split: blind1}
+  - {text: "Please go to the kitchen first, then the washroom.", level: 1, steps: "nav kitchen, nav washroom", location: "kitchen", object: null, need: null, split: blind1}
+  - {text: "Go and stand by the fridge.", level: 1, steps: "nav fridge", location: "fridge", object: null, need: null, split: blind1}
+  - {text: "Go straight to the study, by force.", level: 1, steps: "nav study", location: "study", object: null, need: null, split: blind1}
+  - {text: "Please head to the laundry area behind the house.", level: 1, steps: "nav laundry area", location: "laundry area", object: null, need: null, split: blind1}
+  - {text: "Go to the dining table and after that the TV stand.", level: 1, steps: "nav dining table, nav tv stand", location: "dining table", object: null, need: null, split: blind1}
+  - {text: "Small small, go to the kids' room and then the garden.", level: 1, steps: "nav kids' room, nav garden", location: "kids' room", object: null, need: null, split: blind1}
+  - {text: "Oya, go to the guest room, then come back to the hall.", level: 1, steps: "nav guest room, nav hall", location: "guest room", object: null, need: null, split: blind1}
+  - {text: "Please go to the kitchen and bring me the ladle.", level: 2, steps: "nav kitchen, bring ladle", location: "kitchen", object: "ladle", need: null, split: blind1}
+  - {text: "Look for my phone in the hall, chale.", level: 2, steps: "nav hall, find phone", location: "hall", object: "phone", need: null, split: blind1}
+  - {text: "Go to the compound and take the broom.", level: 2, steps: "nav compound, take broom", location: "compound", object: "broom", need: null, split: blind1}
+  - {text: "Ei, my car keys! Go to the master bedroom and fetch them for me.", level: 2, steps: "nav master bedroom, bring car key", location: "master bedroom", object: "car key", need: null, split: blind1}
+  - {text: "Please come, go to the store room and bring the gari.", level: 2, steps: "nav store room, bring gari", location: "store room", object: "gari", need: null, split: blind1}
+  - {text: "Search the boys' quarters for the cutlass.", level: 2, steps: "nav boys' quarters, find cutlass", location: "boys' quarters", object: "cutlass", need: null, split: blind1}
+  - {text: "Go to the fridge and bring me the sobolo.", level: 2, steps: "nav fridge, bring sobolo", location: "fridge", object: "sobolo", need: null, split: blind1}
+  - {text: "Grab the remote off the TV stand.", level: 2, steps: "nav tv stand, take remote", location: "tv stand", object: "remote", need: null, split: blind1}
+  - {text: "Go to the back room and bring Grandma's walking stick to the hall.", level: 2, steps: "nav back room, bring walking stick > hall", location: "back room", object: "walking stick", need: null, split: blind1}
+  - {text: "Find the dog chain in the garage.", level: 2, steps: "nav garage, find dog chain", location: "garage", object: "dog chain", need: null, split: blind1}
+  - {text: "Go to the dining room and pick up the standing fan.", level: 2, steps: "nav dining room, take standing fan", location: "dining room", object: "standing fan", need: null, split: blind1}
+  - {text: "Bring me the asanka from the kitchen, please.", level: 2, steps: "nav kitchen, bring asanka", location: "kitchen", object: "asanka", need: null, split: blind1}
+  - {text: "Go to the study and look for the stapler.", level: 2, steps: "nav study, find stapler", location: "study", object: "stapler", need: null, split: blind1}
+  - {text: "Ebei, the school bag! Go to the kids' room and bring it.", level: 2, steps: "nav kids' room, bring school bag", location: "kids' room", object: "school bag", need: null, split: blind1}
+  - {text: "Go to the veranda and bring the cooler box to the kitchen.", level: 2, steps: "nav veranda, bring cooler box > kitchen", location: "veranda", object: "cooler box", need: null, split: blind1}
+  - {text: "Fetch my reading glasses, please.", level: 3, steps: "bring reading glasses", location: null, object: "reading glasses", need: null, split: blind1}
+  - {text: "Bring me the TV remote, abeg.", level: 3, steps: "bring tv remote", location: null, object: "tv remote", need: null, split: blind1}
+  - {text: "Find my phone for me, chale.", level: 3, steps: "find phone", location: null, object: "phone", need: null, split: blind1}
+  - {text: "Please come and pick up the plates.", level: 3, steps: "take plate", location: null, object: "plate", need: null, split: blind1}
+  - {text: "Bring the kenkey to the dining table.", level: 3, steps: "bring kenkey > dining table", location: null, object: "kenkey", need: null, split: blind1}
+  - {text: "Give me the hand fan.", level: 3, steps: "bring hand fan", location: null, object: "hand fan", need: null, split: blind1}
+  - {text: "Abeg, look for my slippers, I no see them.", level: 3, steps: "find slipper", location: null, object: "slipper", need: null, split: blind1}
+  - {text: "Grab the torchlight.", level: 3, steps: "take torchlight", location: null, object: "torchlight", need: null, split: blind1}
+  - {text: "Take the water bottles to the kitchen.", level: 3, steps: "bring water bottle > kitchen", location: null, object: "water bottle", need: null, split: blind1}
+  - {text: "Locate my ID card, I'm running late for the office.", level: 3, steps: "find id card", location: null, object: "id card", need: null, split: blind1}
+  - {text: "Bring me my handkerchief.", level: 3, steps: "bring handkerchief", location: null, object: "handkerchief", need: null, split: blind1}
+  - {text: "Ei, bring me the waakye paa, I beg.", level: 3, steps: "bring waakye", location: null, object: "waakye", need: null, split: blind1}
+  - {text: "Pick up the dog bowl.", level: 3, steps: "take dog bowl", location: null, object: "dog bowl", need: null, split: blind1}
+  - {text: "Take the laundry basket to the boys' quarters.", level: 3, steps: "bring laundry basket > boys' quarters", location: null, object: "laundry basket", need: null, split: blind1}
+  - {text: "Chale, bring my phone charger come.", level: 3, steps: "bring phone charger", location: null, object: "phone charger", need: null, split: blind1}
+  - {text: "Ei, the sun is hot paa, my throat is dry like chalk.", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: blind1}
+  - {text: "I just came back from Makola and I'm so thirsty, chale.", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: blind1}
+  - {text: "My stomach is making noise, I haven't eaten anything since morning.", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: blind1}
+  - {text: "Ebei, hunger is killing me, I beg.", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: blind1}
+  - {text: "I need to cut this string for the tomato basket.", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: blind1}
+  - {text: "Please, I want to write down the plumber's number before I forget.", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: blind1}
+  - {text: "I feel like reading something this afternoon on the veranda.", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: blind1}
+  - {text: "Ei, I have small free time, let me read a bit.", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: blind1}
+  - {text: "Ebei, Kofi has spilled Fanta all over the tiles in the hall!", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: blind1}
+  - {text: "My hands are sticky from the kelewele oil.", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: blind1}
+  - {text: "I just finished eating fufu and my fingers are oily, I have to wash them.", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: blind1}
+  - {text: "I've just woken up and my mouth is not fresh, I want to brush my teeth.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: blind1}
+  - {text: "The rain has beaten me proper, I'm wet from head to toe.", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: blind1}
+  - {text: "The children are bored paa, they want something to play with.", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: blind1}
+  - {text: "Chale, the house is too quiet, I want to hear some highlife.", level: 4, steps: "need music", location: null, object: null, need: "music", split: blind1}
+  - {text: "I feel like dancing small, I need some music.", level: 4, steps: "need music", location: null, object: null, need: "music", split: blind1}
+  - {text: "Ei, dumsor again! The light is off and I can't see anything.", level: 4, steps: "need light", location: null, object: null, need: "light", split: blind1}
+  - {text: "The corridor is too dark, I can't see where I'm going.", level: 4, steps: "need light", location: null, object: null, need: "light", split: blind1}
+  - {text: "This harmattan cold is biting me paa.", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: blind1}
+  - {text: "Ei, the AC is too much, I'm feeling chilly.", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: blind1}
+  - {text: "The screw on the door handle is loose, I want to tighten it.", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: blind1}
+  - {text: "There's a nail sticking out of the bench on the veranda, I want to knock it in.", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: blind1}
+  - {text: "I want to know how wide the window is before I buy curtain at Makola.", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: blind1}
+  - {text: "I need to call my sister in Kumasi right now.", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: blind1}
+  - {text: "My boss wants the report by email today, I have to type it now.", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: blind1}
+  - {text: "The Black Stars match is starting, I want to watch it.", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: blind1}
+  - {text: "The light soup is ready but I have nothing to eat it with.", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: blind1}
+  - {text: "Chale, I'm tired paa, I need to lie down small.", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: blind1}
+  - {text: "Ebei, my eyes are closing, I want to take a nap.", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: blind1}
+  - {text: "I want to brew some tea for myself this evening.", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: blind1}
+  - {text: "I want to prepare jollof for the family this evening.", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: blind1}
+  - {text: "It's already morning and I haven't had my breakfast yet.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: blind1}
+  - {text: "I have to wake up at four tomorrow to go to Makola, I don't want to oversleep.", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: blind1}
+  - {text: "Our visitors from church are arriving soon, I need to serve them drinks.", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: blind1}
+  - {text: "I have plenty things from Makola to carry inside, the load is too much.", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: blind1}
+  - {text: "This plank is too long for the shelf, I need to saw it.", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: blind1}
+  - {text: "I need to drill a hole in the wall for the clock.", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: blind1}
+  - {text: "These exam papers are scattered, I want to staple them together.", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: blind1}
+  - {text: "The box I'm sending to my brother in London is still open, I want to seal it.", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: blind1}
+  - {text: "Ama wants to draw and colour a picture of the dog.", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: blind1}
+  - {text: "   ", reject: EMPTY, split: blind1}
+  - {text: "ehh, em...", reject: EMPTY, split: blind1}
+  - {text: "tinka tonko kwekwe blaa shito", reject: NONSENSE, split: blind1}
+  - {text: "yoo blim blam koko sugar wobble", reject: NONSENSE, split: blind1}
+  - {text: "Please iron my school uniform for Monday.", reject: UNKNOWN_ACTION, split: blind1}
+  - {text: "Chale, water Mummy's flowers on the veranda.", reject: UNKNOWN_ACTION, split: blind1}
+  - {text: "Has Daddy come back from work?", reject: QUESTION, split: blind1}
+  - {text: "Ei, is the gas finished?", reject: QUESTION, split: blind1}
+  - {text: "Don't enter the boys' quarters, the dog is sleeping there.", reject: NEGATION, split: blind1}
+  - {text: "Please don't touch Grandma's medicine.", reject: NEGATION, split: blind1}
+  - {text: "Put the kenkey on the dining table.", reject: OUT_OF_SCOPE, split: blind1}
+  - {text: "Go and find Auntie Akos and bring her to the hall.", reject: OUT_OF_SCOPE, split: blind1}
+  - {text: "Please bring me the...", reject: MISSING_TARGET, split: blind1}
+  - {text: "Chale, go to the", reject: MISSING_TARGET, split: blind1}
+  - {text: "Ei robot, listen, this morning before I left for Makola I told the house help to sweep the hall and wash the plates, but when I came back the place was still dirty and the dog had scattered everything on the veranda, so please when you have time, go round the whole house, check the kitchen, the boys' quarters and the garden, and bring me my market bag and my purse too.", reject: TOO_LONG, split: blind1}
+  # blind2: an elderly couple in a Rhondda valley terrace with a visiting grandson and a sheepdog; Wenglish (South Wales Valleys English); 100 commands, 40 of them needs.
+  - {text: "Go through to the back kitchen now in a minute, love.", level: 1, steps: "nav back kitchen", location: "back kitchen", object: null, need: null, split: blind2}
+  - {text: "Nip up the stairs to the front bedroom for me, bach.", level: 1, steps: "nav front bedroom", location: "front bedroom", object: null, need: null, split: blind2}
+  - {text: "Pop out to the coal shed, there's a good boy.", level: 1, steps: "nav coal shed", location: "coal shed", object: null, need: null, split: blind2}
+  - {text: "Go in the middle room first and then through to the back kitchen, isn't it.", level: 1, steps: "nav middle room, nav back kitchen", location: "middle room", object: null, need: null, split: blind2}
+  - {text: "Get yourself in the cwtch under the stairs, mun.", level: 1, steps: "nav cwtch under the stairs", location: "cwtch under the stairs", object: null, need: null, split: blind2}
+  - {text: "Away you go out the back to the shed, cariad.", level: 1, steps: "nav shed", location: "shed", object: null, need: null, split: blind2}
+  - {text: "Go to the bathroom, then the landing, then back down to the front room for me.", level: 1, steps: "nav bathroom, nav landing, nav front room", location: "bathroom", object: null, need: null, split: blind2}
+  - {text: "Take yourself out to the yard now, tidy.", level: 1, steps: "nav yard", location: "yard", object: null, need: null, split: blind2}
+  - {text: "Go up the loft for me, bach, there's a love.", level: 1, steps: "nav loft", location: "loft", object: null, need: null, split: blind2}
+  - {text: "Go and stand by the front door for me, love.", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: blind2}
+  - {text: "Go over by the Welsh dresser, bach.", level: 1, steps: "nav welsh dresser", location: "welsh dresser", object: null, need: null, split: blind2}
+  - {text: "Right then, up to the box room and then on to the bathroom, there's a good robot.", level: 1, steps: "nav box room, nav bathroom", location: "box room", object: null, need: null, split: blind2}
+  - {text: "Go out the lean-to for me now in a minute.", level: 1, steps: "nav lean-to", location: "lean-to", object: null, need: null, split: blind2}
+  - {text: "Duw, go to the pantry and then come back by here to the back kitchen.", level: 1, steps: "nav pantry, nav back kitchen", location: "pantry", object: null, need: null, split: blind2}
+  - {text: "Go over to the fireplace, cariad.", level: 1, steps: "nav fireplace", location: "fireplace", object: null, need: null, split: blind2}
+  - {text: "Go in the back kitchen and fetch me the tea caddy, bach.", level: 2, steps: "nav back kitchen, bring tea caddy", location: "back kitchen", object: "tea caddy", need: null, split: blind2}
+  - {text: "Have a look in the middle room for Dai's pipe, will you?", level: 2, steps: "nav middle room, find pipe", location: "middle room", object: "pipe", need: null, split: blind2}
+  - {text: "Go to the pantry and fetch the bara brith, love, it's lush.", level: 2, steps: "nav pantry, bring bara brith", location: "pantry", object: "bara brith", need: null, split: blind2}
+  - {text: "Grab Fly's lead from the passage, bach, she's desperate for her walk.", level: 2, steps: "nav passage, take lead", location: "passage", object: "lead", need: null, split: blind2}
+  - {text: "Go up to the bathroom and get my hairbrush, cariad.", level: 2, steps: "nav bathroom, take hairbrush", location: "bathroom", object: "hairbrush", need: null, split: blind2}
+  - {text: "Look in the cwtch under the stairs for the torch, mun.", level: 2, steps: "nav cwtch under the stairs, find torch", location: "cwtch under the stairs", object: "torch", need: null, split: blind2}
+  - {text: "Fetch my walking stick from the front room, there's a love.", level: 2, steps: "nav front room, bring walking stick", location: "front room", object: "walking stick", need: null, split: blind2}
+  - {text: "Go out to the coal shed and bring the coal scuttle in for me, bach.", level: 2, steps: "nav coal shed, bring coal scuttle", location: "coal shed", object: "coal scuttle", need: null, split: blind2}
+  - {text: "Find the remote in the middle room, I've lost it again, twp I am.", level: 2, steps: "nav middle room, find remote", location: "middle room", object: "remote", need: null, split: blind2}
+  - {text: "Get the teapot off the dresser, careful now mind.", level: 2, steps: "nav dresser, take teapot", location: "dresser", object: "teapot", need: null, split: blind2}
+  - {text: "Nip upstairs to the back bedroom and bring me my cardigan, the blue one.", level: 2, steps: "nav back bedroom, bring cardigan", location: "back bedroom", object: "cardigan", need: null, split: blind2}
+  - {text: "Go down the shed and find our Rhys's football, he's only gone and lost it again.", level: 2, steps: "nav shed, find football", location: "shed", object: "football", need: null, split: blind2}
+  - {text: "Bring me the Welsh cakes from the back kitchen, bach.", level: 2, steps: "nav back kitchen, bring welsh cake", location: "back kitchen", object: "welsh cake", need: null, split: blind2}
+  - {text: "Go up the loft and look for the big suitcase, we're off to Porthcawl Saturday.", level: 2, steps: "nav loft, find suitcase", location: "loft", object: "suitcase", need: null, split: blind2}
+  - {text: "Pick up the paper off the windowsill for me, bach.", level: 2, steps: "nav windowsill, take paper", location: "windowsill", object: "paper", need: null, split: blind2}
+  - {text: "Fetch my reading glasses, bach, I've had them a minute ago.", level: 3, steps: "bring reading glasses", location: null, object: "reading glasses", need: null, split: blind2}
+  - {text: "Bring us the Radio Times, love.", level: 3, steps: "bring radio times", location: null, object: "radio times", need: null, split: blind2}
+  - {text: "Bring my slippers by here, cariad.", level: 3, steps: "bring slipper", location: null, object: "slipper", need: null, split: blind2}
+  - {text: "Find Fly's ball, she's whining for it something terrible.", level: 3, steps: "find ball", location: null, object: "ball", need: null, split: blind2}
+  - {text: "Take this mug back to the back kitchen, there's a good boy.", level: 3, steps: "bring mug > back kitchen", location: null, object: "mug", need: null, split: blind2}
+  - {text: "Pick up the dog bowl, mun, before somebody trips.", level: 3, steps: "take dog bowl", location: null, object: "dog bowl", need: null, split: blind2}
+  - {text: "Give us the remote, bach.", level: 3, steps: "bring remote", location: null, object: "remote", need: null, split: blind2}
+  - {text: "Look for my purse, I've put it down somewhere, twp I am.", level: 3, steps: "find purse", location: null, object: "purse", need: null, split: blind2}
+  - {text: "Fetch Dai's pipe and his baccy tin, there's a love.", level: 3, steps: "bring pipe, bring baccy tin", location: null, object: "pipe", need: null, split: blind2}
+  - {text: "Can you fetch me the biscuit tin, love?", level: 3, steps: "bring biscuit tin", location: null, object: "biscuit tin", need: null, split: blind2}
+  - {text: "Grab the car keys, we're going down Porth now in a minute.", level: 3, steps: "take car key", location: null, object: "car key", need: null, split: blind2}
+  - {text: "Take our Rhys's trainers up to the box room, mun.", level: 3, steps: "bring trainer > box room", location: null, object: "trainer", need: null, split: blind2}
+  - {text: "Bring the hot water bottle by here, cariad.", level: 3, steps: "bring hot water bottle", location: null, object: "hot water bottle", need: null, split: blind2}
+  - {text: "Find my hearing aid, there's a love, I can't hear nothing without it.", level: 3, steps: "find hearing aid", location: null, object: "hearing aid", need: null, split: blind2}
+  - {text: "Take the milk bottles out to the front step, bach.", level: 3, steps: "bring milk bottle > front step", location: null, object: "milk bottle", need: null, split: blind2}
+  - {text: "Duw, I'm parched, mun, my mouth's like the bottom of a birdcage.", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: blind2}
+  - {text: "I'm that dry after walking up the hill from the square, I am.", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: blind2}
+  - {text: "I'm starving, bach, I haven't had nothing since dinner time.", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: blind2}
+  - {text: "My belly's rumbling something awful, I could eat a scabby horse.", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: blind2}
+  - {text: "I got to cut the string off this parcel from our Gwen and I can't get the knot undone.", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: blind2}
+  - {text: "I want to jot down the number for the chapel minister before I forget it.", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: blind2}
+  - {text: "I fancy a bit of a read in my chair, isn't it.", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: blind2}
+  - {text: "I want to see what's been going on in the valley this week, I haven't read the news yet.", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: blind2}
+  - {text: "Oh Duw, Fly's knocked her water all over the back kitchen floor, it's swimming by there.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: blind2}
+  - {text: "My hands are black from the coal, mun, I got to wash them.", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: blind2}
+  - {text: "Our Rhys has got jam all over his fingers, sticky as anything he is.", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: blind2}
+  - {text: "I want to do my teeth before chapel, they feel all furry.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: blind2}
+  - {text: "I'm soaked to the skin, it's been pouring down all the way up from the Co-op.", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: blind2}
+  - {text: "Our Rhys is bored out of his mind, bless him, he wants a game of something.", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: blind2}
+  - {text: "I'd love a bit of Tom Jones on to cheer me up, isn't it.", level: 4, steps: "need music", location: null, object: null, need: "music", split: blind2}
+  - {text: "I fancy a sing-along with the Treorchy Male Voice Choir, love.", level: 4, steps: "need music", location: null, object: null, need: "music", split: blind2}
+  - {text: "It's pitch black in the cwtch under the stairs, I can't see my hand in front of my face.", level: 4, steps: "need light", location: null, object: null, need: "light", split: blind2}
+  - {text: "The electric's gone off again, mun, the whole street's in the dark.", level: 4, steps: "need light", location: null, object: null, need: "light", split: blind2}
+  - {text: "Duw, it's perishing in this middle room, I'm shivering, mun.", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: blind2}
+  - {text: "My feet are like two blocks of ice, cariad.", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: blind2}
+  - {text: "The handle on the back kitchen door is wobbling, the little screw's come loose.", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: blind2}
+  - {text: "There's a nail sticking up out of the stair carpet, I need to bang it back in.", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: blind2}
+  - {text: "I want to know how wide the front room window is for the new nets.", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: blind2}
+  - {text: "I got to ring our Gwen in Pontypridd to tell her about the funeral.", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: blind2}
+  - {text: "I got to send an email to the council about the bins, Rhys showed me how.", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: blind2}
+  - {text: "The rugby's starting now in a minute, Wales against England, I don't want to miss it.", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: blind2}
+  - {text: "I've dished up the cawl but I got nothing to eat it with, mun.", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: blind2}
+  - {text: "I'm cream crackered, bach, I could do with a little nap.", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: blind2}
+  - {text: "I'm that tired I can hardly keep my eyes open, I'll be off up to bed soon.", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: blind2}
+  - {text: "I fancy a cuppa, mun, a nice strong brew.", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: blind2}
+  - {text: "I want to bake a batch of Welsh cakes for when the grandson comes Sunday.", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: blind2}
+  - {text: "It's gone eight, cariad, time for my breakfast, isn't it.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: blind2}
+  - {text: "I got to be up at six tomorrow for the bus to Cardiff and I'll never wake on my own.", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: blind2}
+  - {text: "The ladies from chapel are coming round now in a minute and I got to serve the drinks.", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: blind2}
+  - {text: "I've got all this shopping from the Co-op to get up the stairs and only two hands, mun.", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: blind2}
+  - {text: "This old board for the shed is too long by half, it needs sawing down.", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: blind2}
+  - {text: "I need to drill a hole in the bricks for the new shelf bracket.", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: blind2}
+  - {text: "I got all these chapel newsletter pages and they want stapling together.", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: blind2}
+  - {text: "The handle's come off Mam's best cup, I want to glue it back on.", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: blind2}
+  - {text: "Rhys wants to colour in a picture of Fly for his Nan.", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: blind2}
+  - {text: "", reject: EMPTY, split: blind2}
+  - {text: "er... um...", reject: EMPTY, split: blind2}
+  - {text: "wibble tump splodge tidy fandango", reject: NONSENSE, split: blind2}
+  - {text: "purple chapel sideways gravy mun", reject: NONSENSE, split: blind2}
+  - {text: "Iron Dai's white shirt for chapel Sunday, bach.", reject: UNKNOWN_ACTION, split: blind2}
+  - {text: "Peel the spuds for dinner, cariad.", reject: UNKNOWN_ACTION, split: blind2}
+  - {text: "Where to is the back kitchen, bach?", reject: QUESTION, split: blind2}
+  - {text: "Is it raining out the back, love?", reject: QUESTION, split: blind2}
+  - {text: "Don't you go in the middle room now, mun, the floor's still wet.", reject: NEGATION, split: blind2}
+  - {text: "Don't bring that muddy ball in by here, bach.", reject: NEGATION, split: blind2}
+  - {text: "Put the teapot on the table, love.", reject: OUT_OF_SCOPE, split: blind2}
+  - {text: "Go and find our Rhys, he's out the back somewhere.", reject: OUT_OF_SCOPE, split: blind2}
+  - {text: "Go to the...", reject: MISSING_TARGET, split: blind2}
+  - {text: "Bring me, bach.", reject: MISSING_TARGET, split: blind2}
+  - {text: "Now then bach, listen, when you got a minute, and there's no rush mind, I want you to go up the stairs and have a look in the back bedroom because I think I left my cardigan by there, or it might be in the middle room, I can't remember, and then bring it down to me in the back kitchen, and mind Fly on the landing, she's sleeping, tidy?", reject: TOO_LONG, split: blind2}
+  # blind3: a family in a Liverpool semi (a taxi-driver dad, a nurse mum, a teenage daughter, a lad of ten, a nan, a staffie); Scouse English; 100 commands, 40 of them needs.
+  - {text: "Nip up to the box room for us, la.", level: 1, steps: "nav box room", location: "box room", object: null, need: null, split: blind3}
+  - {text: "Go 'ed into the parlour, lad.", level: 1, steps: "nav parlour", location: "parlour", object: null, need: null, split: blind3}
+  - {text: "Can yer go in the back kitchen for me, ta.", level: 1, steps: "nav back kitchen", location: "back kitchen", object: null, need: null, split: blind3}
+  - {text: "Get yerself up on the landing and then into the back bedroom.", level: 1, steps: "nav landing, nav back bedroom", location: "landing", object: null, need: null, split: blind3}
+  - {text: "Nip out to the yard, will yer.", level: 1, steps: "nav yard", location: "yard", object: null, need: null, split: blind3}
+  - {text: "Head down the hall, then the parlour, then back in the kitchen, sound.", level: 1, steps: "nav hall, nav parlour, nav kitchen", location: "hall", object: null, need: null, split: blind3}
+  - {text: "Go up the loft for me, boss.", level: 1, steps: "nav loft", location: "loft", object: null, need: null, split: blind3}
+  - {text: "Mosey on over to the front door, lad.", level: 1, steps: "nav front door", location: "front door", object: null, need: null, split: blind3}
+  - {text: "Go in the bathroom, la, then come back out to the landing.", level: 1, steps: "nav bathroom, nav landing", location: "bathroom", object: null, need: null, split: blind3}
+  - {text: "Ey robot, get yerself in the garage, go 'ed.", level: 1, steps: "nav garage", location: "garage", object: null, need: null, split: blind3}
+  - {text: "Shift yerself out to the back garden, will yer, ta.", level: 1, steps: "nav back garden", location: "back garden", object: null, need: null, split: blind3}
+  - {text: "Right, take yerself into the front room.", level: 1, steps: "nav front room", location: "front room", object: null, need: null, split: blind3}
+  - {text: "Go and stand over by the telly, la.", level: 1, steps: "nav telly", location: "telly", object: null, need: null, split: blind3}
+  - {text: "Go to the dining room first and then the utility room, sound.", level: 1, steps: "nav dining room, nav utility room", location: "dining room", object: null, need: null, split: blind3}
+  - {text: "Leg it up to the attic, proper quick like.", level: 1, steps: "nav attic", location: "attic", object: null, need: null, split: blind3}
+  - {text: "Go the back kitchen and gizza the bread knife, lad.", level: 2, steps: "nav back kitchen, bring bread knife", location: "back kitchen", object: "bread knife", need: null, split: blind3}
+  - {text: "Have a look in the parlour for me nan's glasses, she's lost 'em again.", level: 2, steps: "nav parlour, find glasses", location: "parlour", object: "glasses", need: null, split: blind3}
+  - {text: "Grab the dog lead off the coat hook, la.", level: 2, steps: "nav coat hook, take dog lead", location: "coat hook", object: "dog lead", need: null, split: blind3}
+  - {text: "Nip up to the box room and fetch our Kayleigh's hair straighteners, she's doing me head in.", level: 2, steps: "nav box room, bring hair straightener", location: "box room", object: "hair straightener", need: null, split: blind3}
+  - {text: "Go in the garage and find me dad's toolbox.", level: 2, steps: "nav garage, find toolbox", location: "garage", object: "toolbox", need: null, split: blind3}
+  - {text: "Get the remote off the sofa, la.", level: 2, steps: "nav sofa, take remote", location: "sofa", object: "remote", need: null, split: blind3}
+  - {text: "Go the kitchen and bring us the biscuit tin, lad, there's a good robot.", level: 2, steps: "nav kitchen, bring biscuit tin", location: "kitchen", object: "biscuit tin", need: null, split: blind3}
+  - {text: "Look in the front room for me car keys, I'm gonna be late for me shift.", level: 2, steps: "nav front room, find car key", location: "front room", object: "car key", need: null, split: blind3}
+  - {text: "Go up the loft and see if yer can find the Christmas decorations.", level: 2, steps: "nav loft, find christmas decoration", location: "loft", object: "christmas decoration", need: null, split: blind3}
+  - {text: "Pick up the Everton scarf from the back bedroom, our kid's left it on the floor.", level: 2, steps: "nav back bedroom, take everton scarf", location: "back bedroom", object: "everton scarf", need: null, split: blind3}
+  - {text: "Nip to the utility room and fetch me the dog bowl, Tyson's waiting.", level: 2, steps: "nav utility room, bring dog bowl", location: "utility room", object: "dog bowl", need: null, split: blind3}
+  - {text: "In the bathroom there's me nan's pills, gizza them here, love.", level: 2, steps: "nav bathroom, bring pill", location: "bathroom", object: "pill", need: null, split: blind3}
+  - {text: "Go out the yard and find the football, our Liam's lost it again.", level: 2, steps: "nav yard, find football", location: "yard", object: "football", need: null, split: blind3}
+  - {text: "Get down the cellar and grab the big bottle of pop.", level: 2, steps: "nav cellar, take bottle of pop", location: "cellar", object: "bottle of pop", need: null, split: blind3}
+  - {text: "Off the dining table, bring us the brown sauce, la.", level: 2, steps: "nav dining table, bring brown sauce", location: "dining table", object: "brown sauce", need: null, split: blind3}
+  - {text: "Fetch me reading glasses, lad.", level: 3, steps: "bring reading glasses", location: null, object: "reading glasses", need: null, split: blind3}
+  - {text: "Gizza the remote, ta.", level: 3, steps: "bring remote", location: null, object: "remote", need: null, split: blind3}
+  - {text: "Find me phone, la, I've only gone and lost it again.", level: 3, steps: "find phone", location: null, object: "phone", need: null, split: blind3}
+  - {text: "Grab me work fleece, will yer.", level: 3, steps: "take work fleece", location: null, object: "work fleece", need: null, split: blind3}
+  - {text: "Bring the big pan over here, boss.", level: 3, steps: "bring big pan", location: null, object: "big pan", need: null, split: blind3}
+  - {text: "Take this mug back to the back kitchen, ta.", level: 3, steps: "bring mug > back kitchen", location: null, object: "mug", need: null, split: blind3}
+  - {text: "Can yer look for Tyson's lead, he's bursting for a walk.", level: 3, steps: "find lead", location: null, object: "lead", need: null, split: blind3}
+  - {text: "Fetch me car keys, I've got a fare waiting.", level: 3, steps: "bring car key", location: null, object: "car key", need: null, split: blind3}
+  - {text: "Locate the tin opener for us, la.", level: 3, steps: "find tin opener", location: null, object: "tin opener", need: null, split: blind3}
+  - {text: "Take the bin bags out to the yard, sound.", level: 3, steps: "bring bin bag > yard", location: null, object: "bin bag", need: null, split: blind3}
+  - {text: "Pass us the ketchup, ta, love.", level: 3, steps: "bring ketchup", location: null, object: "ketchup", need: null, split: blind3}
+  - {text: "Find our Kayleigh's school tie before the bus comes.", level: 3, steps: "find school tie", location: null, object: "school tie", need: null, split: blind3}
+  - {text: "Pick up the dog's chew toy, I nearly went flying on it.", level: 3, steps: "take chew toy", location: null, object: "chew toy", need: null, split: blind3}
+  - {text: "Bring the scissors to the parlour, lad.", level: 3, steps: "bring scissors > parlour", location: null, object: "scissors", need: null, split: blind3}
+  - {text: "Grab the brolly, it's chucking it down.", level: 3, steps: "take brolly", location: null, object: "brolly", need: null, split: blind3}
+  - {text: "I'm proper parched, la, me throat's like sandpaper.", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: blind3}
+  - {text: "Been sat on the rank all day in this heat, I'm gagging for summat to drink.", level: 4, steps: "need thirst", location: null, object: null, need: "thirst", split: blind3}
+  - {text: "I'm starvin', lad, me belly's rumbling like mad.", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: blind3}
+  - {text: "Our kid's back from footy and he's moaning he's famished.", level: 4, steps: "need hunger", location: null, object: null, need: "hunger", split: blind3}
+  - {text: "I need to cut the string off this parcel, it's tied in knots.", level: 4, steps: "need cutting", location: null, object: null, need: "cutting", split: blind3}
+  - {text: "Quick, I gotta jot down this fella's number before I forget it.", level: 4, steps: "need writing", location: null, object: null, need: "writing", split: blind3}
+  - {text: "I fancy a bit of a read before me shift starts.", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: blind3}
+  - {text: "Me nan wants summat to read while she's sat in her chair.", level: 4, steps: "need reading", location: null, object: null, need: "reading", split: blind3}
+  - {text: "Ah no, the lad's knocked his Vimto all over the kitchen floor.", level: 4, steps: "need cleaning_spill", location: null, object: null, need: "cleaning_spill", split: blind3}
+  - {text: "Me hands are proper mucky from messing with the cab engine.", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: blind3}
+  - {text: "The little fella's got jam all over his hands, they're dead sticky.", level: 4, steps: "need washing_hands", location: null, object: null, need: "washing_hands", split: blind3}
+  - {text: "I need to brush me teeth before bed, la.", level: 4, steps: "need brushing_teeth", location: null, object: null, need: "brushing_teeth", split: blind3}
+  - {text: "I'm just out the shower and I'm dripping wet, la.", level: 4, steps: "need drying", location: null, object: null, need: "drying", split: blind3}
+  - {text: "The lad's bored out his head, he wants to play a game.", level: 4, steps: "need playing", location: null, object: null, need: "playing", split: blind3}
+  - {text: "I fancy listening to some music while I'm doing the ironing.", level: 4, steps: "need music", location: null, object: null, need: "music", split: blind3}
+  - {text: "Our Kayleigh wants to have a boogie to some Beatles songs.", level: 4, steps: "need music", location: null, object: null, need: "music", split: blind3}
+  - {text: "It's pitch black in the box room, I can't see a flamin' thing.", level: 4, steps: "need light", location: null, object: null, need: "light", split: blind3}
+  - {text: "The lecky's gone off, there's been a power cut down the whole street.", level: 4, steps: "need light", location: null, object: null, need: "light", split: blind3}
+  - {text: "I'm freezin', la, it's brass monkeys in here.", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: blind3}
+  - {text: "Me nan's proper shivering in the parlour, she's chilled to the bone.", level: 4, steps: "need keeping_warm", location: null, object: null, need: "keeping_warm", split: blind3}
+  - {text: "The handle on the back kitchen door's wobbling, there's a loose screw.", level: 4, steps: "need fixing", location: null, object: null, need: "fixing", split: blind3}
+  - {text: "There's a nail sticking out the skirting board, it wants knocking in.", level: 4, steps: "need hammering", location: null, object: null, need: "hammering", split: blind3}
+  - {text: "I wanna know how wide the box room window is for the new curtains.", level: 4, steps: "need measuring", location: null, object: null, need: "measuring", split: blind3}
+  - {text: "I need to ring the ozzy to check what time me shift is.", level: 4, steps: "need calling", location: null, object: null, need: "calling", split: blind3}
+  - {text: "I've got to type up me report for work and send an email to me manager.", level: 4, steps: "need computing", location: null, object: null, need: "computing", split: blind3}
+  - {text: "The Reds are on in five minutes, I wanna watch the match on the box.", level: 4, steps: "need watching_tv", location: null, object: null, need: "watching_tv", split: blind3}
+  - {text: "I've warmed me soup up but there's no spoon out, la.", level: 4, steps: "need eating_soup", location: null, object: null, need: "eating_soup", split: blind3}
+  - {text: "I'm cream crackered after a double shift, I need a kip.", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: blind3}
+  - {text: "Me eyes are going, lad, I'm dead on me feet and ready for a lie down.", level: 4, steps: "need sleeping", location: null, object: null, need: "sleeping", split: blind3}
+  - {text: "Me nan's dying for a cuppa, can we get a brew on.", level: 4, steps: "need making_tea", location: null, object: null, need: "making_tea", split: blind3}
+  - {text: "I'm gonna bake a cake for our Kayleigh's birthday.", level: 4, steps: "need cooking", location: null, object: null, need: "cooking", split: blind3}
+  - {text: "It's brekkie time and the kids need their breakfast before school.", level: 4, steps: "need eating_breakfast", location: null, object: null, need: "eating_breakfast", split: blind3}
+  - {text: "I've gotta be up at five for an airport run and I always sleep through.", level: 4, steps: "need waking_up", location: null, object: null, need: "waking_up", split: blind3}
+  - {text: "Me ma's mates are coming round any minute, we need to serve the drinks and nibbles.", level: 4, steps: "need serving", location: null, object: null, need: "serving", split: blind3}
+  - {text: "I've got loads of shopping to carry in from the cab, la.", level: 4, steps: "need carrying", location: null, object: null, need: "carrying", split: blind3}
+  - {text: "This plank's too long for the shed, it needs sawing down a bit.", level: 4, steps: "need sawing", location: null, object: null, need: "sawing", split: blind3}
+  - {text: "I need to drill a hole in the wall for me nan's shelf.", level: 4, steps: "need drilling", location: null, object: null, need: "drilling", split: blind3}
+  - {text: "Me coursework sheets are all loose, they need stapling together.", level: 4, steps: "need stapling", location: null, object: null, need: "stapling", split: blind3}
+  - {text: "Me nan's vase is broke in two, it needs gluing back together.", level: 4, steps: "need sticking", location: null, object: null, need: "sticking", split: blind3}
+  - {text: "The lad wants to colour in a picture for his nan.", level: 4, steps: "need drawing", location: null, object: null, need: "drawing", split: blind3}
+  - {text: "", reject: EMPTY, split: blind3}
+  - {text: "er... um...", reject: EMPTY, split: blind3}
+  - {text: "wibble scran plop sideways la la", reject: NONSENSE, split: blind3}
+  - {text: "Ozzy sausage flippin' purple wardrobe dancing.", reject: NONSENSE, split: blind3}
+  - {text: "Iron me work uniform for tomorrow, lad.", reject: UNKNOWN_ACTION, split: blind3}
+  - {text: "Hoover the stairs for us, la.", reject: UNKNOWN_ACTION, split: blind3}
+  - {text: "Is the chippy still open, la?", reject: QUESTION, split: blind3}
+  - {text: "What time's the Reds match on tonight?", reject: QUESTION, split: blind3}
+  - {text: "Don't go in our Kayleigh's room, she'll kill yer.", reject: NEGATION, split: blind3}
+  - {text: "Don't touch me nan's ornaments, la.", reject: NEGATION, split: blind3}
+  - {text: "Put the plates on the dining table, ta.", reject: OUT_OF_SCOPE, split: blind3}
+  - {text: "Go and find me ma, she's somewhere upstairs.", reject: OUT_OF_SCOPE, split: blind3}
+  - {text: "Fetch us the", reject: MISSING_TARGET, split: blind3}
+  - {text: "Go up to the", reject: MISSING_TARGET, split: blind3}
+  - {text: "Right lad, listen, I've just got in off a twelve hour shift on the cab and me back's killing me, and our Kayleigh's been on at me about her phone all day, and me nan's had the telly on full blast, so what I want yer to do is go in the back kitchen and fetch me the biscuit tin, proper quick like, ta.", reject: TOO_LONG, split: blind3}
