@@ -7,8 +7,8 @@ The six layers run in onnxruntime (``encoder_graph``, about twice as fast) or, w
 plain numpy here; the two agree to a cosine of 1 - 1e-6. sentence-transformers stays the
 reference (tests hold the float32 encoder to cosine >= 0.999). By default onnxruntime runs
 them in int8, calibrated by the shipped dense-input ranges (``encoder_ranges``): a third
-faster again, within a cosine of about 0.99 of float32; the shipped label vectors are made
-with it.
+faster again, within a cosine of 0.986 of float32 (median 0.997); the shipped label vectors
+are made with it.
 
     encoder = MiniLMEncoder.load()
     vectors = encoder.encode(["a glass", "a cup"])   # (2, 384) float32, unit rows

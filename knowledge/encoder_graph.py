@@ -12,10 +12,10 @@ quantisation scales the whole batch at once, which moved a word's vector by a co
 with its batch-mates); the weights get 7 bits per output channel, so that AVX2's saturating
 u8 x s8 pair sums (VPMADDUBSW) cannot overflow and every CPU sums the same integers; and the
 activation outliers a few channels carry are moved into the weights first (SmoothQuant:
-``x W^T = (x / s)(W s)^T``, ``s_j = range_j^a / max|W_:j|^(1-a)`` rounded to a power of two). Over 1 500 phrases of the
-benchmark the int8 vectors stay within a cosine of 0.988 of the float32 ones (median 0.998);
-the label vectors are built with the same int8 layers, so a label and a phrase are compared
-in one arithmetic.
+``x W^T = (x / s)(W s)^T``, ``s_j = range_j^a / max|W_:j|^(1-a)`` rounded to a power of
+two). Over 1 500 phrases of the benchmark the int8 vectors stay within a cosine of 0.986 of
+the float32 ones (median 0.997); the label vectors are built with the same int8 layers, so a
+label and a phrase are compared in one arithmetic.
 
 The model is built in memory from the safetensors weights at load. Writing the few protobuf
 messages here keeps the ``onnx`` package (a second import of over a second) out of the process
