@@ -26,6 +26,9 @@ class _ThingRule(NamedTuple):
 
 
 _RULES = (
+    # nothing eaten since the morning is hunger now, not breakfast: "I ain't ate nothin' since this mornin'"
+    _ThingRule(re.compile(r"\bsince (?:[\w']+ ){0,3}?(?:morning|mornin'?|breakfast|dawn)\b", re.IGNORECASE),
+               frozenset({"eating_breakfast"}), "hunger"),
     _ThingRule(re.compile(r"\b(?:soups?|broth|brothy|minestrone|chowder|bisque|consomm[eé]|gazpacho|chicken noodle"
                           r"|ramen|pho)\b", re.IGNORECASE),
                frozenset({"hunger", "thirst", "making_tea", "brushing_teeth", "keeping_warm"}), "eating_soup"),

@@ -33,6 +33,11 @@ from knowledge.parser import CommandParser
         ("The print on this contract is so small, I cannot read it.", "stapling", "reading"),
         ("I was repairing the bicycle, my hands are black from the chain oil.", "fixing", "washing_hands"),
         ("all this shopping to lug up the hill, it's too much for two hands", "washing_hands", "carrying"),
+        ("I ain't ate nothin' since this mornin', I'm famished.", "eating_breakfast", "hunger"),  # hungry now
+        ("I haven't eaten since six this morning", "eating_breakfast", "hunger"),
+        ("it's seven and I want my breakfast before the school bus", "eating_breakfast", "eating_breakfast"),
+        ("I've been up since four this morning and can't keep my eyes open", "sleeping", "sleeping"),
+        ("I need to cut this twine for the tomato stakes", "cutting", "cutting"),  # string, whatever it ties
     ],
 )
 def test_a_named_thing_moves_only_the_needs_it_settles(text: str, read_as: str, need: str) -> None:
