@@ -53,6 +53,13 @@ _RULES = (
                frozenset({"writing", "reading", "calling", "fixing", "drawing"}), "sticking"),
     _ThingRule(re.compile(r"\bbreath\b", re.IGNORECASE),
                frozenset({"serving", "cooking", "hunger", "washing_hands"}), "brushing_teeth"),
+    # a parcel taped or tied up too tight to open is cut open, not taped: "... so tight I can't get into it"
+    _ThingRule(re.compile(r"\b(?:taped|sealed|wrapped|tied|glued)(?: up| shut)?\b.{0,40}\b(?:can'?t|cannot|won't|unable to)\b"
+                          r".{0,20}\b(?:open|into)\b", re.IGNORECASE),
+               frozenset({"sticking"}), "cutting"),
+    # something to carry the drinks *on* is a tray (carried *in* is a bag or a basket)
+    _ThingRule(re.compile(r"\bsomethin[g']? to carry\b[^,.!?]{1,40}\bon\s*[.!?]*$", re.IGNORECASE),
+               frozenset({"carrying"}), "serving"),
     # "I've only got two hands", "can't manage it all in my arms": too much to carry
     _ThingRule(re.compile(r"\b(?:in my arms|only (?:got|have) two hands|for two hands)\b", re.IGNORECASE),
                frozenset({"washing_hands"}), "carrying"),

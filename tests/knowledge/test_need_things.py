@@ -38,6 +38,10 @@ from knowledge.parser import CommandParser
         ("it's seven and I want my breakfast before the school bus", "eating_breakfast", "eating_breakfast"),
         ("I've been up since four this morning and can't keep my eyes open", "sleeping", "sleeping"),
         ("I need to cut this twine for the tomato stakes", "cutting", "cutting"),  # string, whatever it ties
+        ("I need something to carry the glasses round on.", "carrying", "serving"),  # a tray
+        ("I need something to carry the glasses in", "carrying", "carrying"),  # a basket
+        ("this parcel is taped up so tight I can't get into it", "sticking", "cutting"),  # cut open
+        ("the moving box must be taped shut before the van comes", "sticking", "sticking"),
     ],
 )
 def test_a_named_thing_moves_only_the_needs_it_settles(text: str, read_as: str, need: str) -> None:
