@@ -15,6 +15,7 @@ from __future__ import annotations
 import re
 from typing import NamedTuple
 
+from knowledge.parse_dialect import standard_spelling
 from knowledge.parse_rules import SHOWS
 
 
@@ -80,8 +81,11 @@ _RULES = (
 
 def named_thing_need(text: str, need: str) -> str:
     """``need`` as the things ``text`` names settle it: "..., fancy a bowl of chicken noodle" is
-    eating soup whether the clause read as hunger or warmth."""
+    eating soup whether the clause read as hunger or warmth. Read as said and in standard
+    spelling ("di print pon dis letter too small" names small print too)."""
+    forms = dict.fromkeys((text, standard_spelling(text)))
     for rule in _RULES:
-        if need in rule.moves and rule.things.search(text) and not (rule.unless and rule.unless.search(text)):
+        if need in rule.moves and any(rule.things.search(form) and not (rule.unless and rule.unless.search(form))
+                                      for form in forms):
             return rule.to
     return need

@@ -42,6 +42,7 @@ from knowledge.parser import CommandParser
         ("I need something to carry the glasses in", "carrying", "carrying"),  # a basket
         ("this parcel is taped up so tight I can't get into it", "sticking", "cutting"),  # cut open
         ("the moving box must be taped shut before the van comes", "sticking", "sticking"),
+        ("Di print pon dis letter too small fi mi old eyes fi read.", "light", "reading"),  # in Patois
     ],
 )
 def test_a_named_thing_moves_only_the_needs_it_settles(text: str, read_as: str, need: str) -> None:
