@@ -446,9 +446,7 @@ class ClauseReader:
                 if following is VerbClass.TAKE:
                     following = VerbClass.BRING
                 verb, verb_class, rest = rest[0].lemma_.lower(), following, rest[1:]
-        reflexive = len(rest) < len(tokens) - i - 1  # "get yourself in the kitchen": go there
-        if verb == "get" and rest and (rest[0].lower_ in {"to", "into", "back", "over"} or _particles_then_a_path(rest)
-                                       or (reflexive and rest[0].lower_ in {"in", "inside", "out", "up", "down"})):
+        if verb == "get" and rest and (rest[0].lower_ in {"to", "into", "back", "over"} or _particles_then_a_path(rest)):
             verb_class = VerbClass.NAVIGATE  # "get (yourself) down to the cellar", "get on up to the attic"
         if (len(rest) > 1 and (listed is None or rest[0].lower_ == "on") and rest[0].lower_ in rules.MOTION_PARTICLES
                 and rest[1].lower_ in rules.PATH_PREPOSITIONS):

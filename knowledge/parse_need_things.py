@@ -15,7 +15,6 @@ from __future__ import annotations
 import re
 from typing import NamedTuple
 
-from knowledge.parse_dialect import standard_spelling
 from knowledge.parse_rules import SHOWS
 
 
@@ -79,11 +78,12 @@ _RULES = (
 )
 
 
-def named_thing_need(text: str, need: str) -> str:
+def named_thing_need(text: str, need: str, *, tidied: str | None = None) -> str:
     """``need`` as the things ``text`` names settle it: "..., fancy a bowl of chicken noodle" is
-    eating soup whether the clause read as hunger or warmth. Read as said and in standard
-    spelling ("di print pon dis letter too small" names small print too)."""
-    forms = dict.fromkeys((text, standard_spelling(text)))
+    eating soup whether the clause read as hunger or warmth. Read as said and as the parser
+    tidied it (``tidied``, in standard spelling: "di print pon dis letter too small" names small
+    print too)."""
+    forms = dict.fromkeys((text, tidied if tidied is not None else text))
     for rule in _RULES:
         if need in rule.moves and any(rule.things.search(form) and not (rule.unless and rule.unless.search(form))
                                       for form in forms):

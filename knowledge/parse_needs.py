@@ -617,10 +617,11 @@ class NeedReader:
             return phrase, grounding.nearest[0][0], grounding.nearest[0][1]
         return None
 
-    def request(self, text: str, term: str, need: str, score: float, first: str | None = None) -> ParsedRequest:
+    def request(self, text: str, term: str, need: str, score: float, first: str | None = None, *,
+                tidied: str | None = None) -> ParsedRequest:
         """The level-4 request for ``need``: fetch its best object, or ``first`` when the speaker
-        named one that fulfils it ("I want an apple")."""
-        need = named_thing_need(text, need)
+        named one that fulfils it ("I want an apple"). ``tidied``: the text as the parser read it."""
+        need = named_thing_need(text, need, tidied=tidied)
         objects = self._knowledge.objects_for_need(need)
         if first is not None:
             objects = sorted(objects, key=lambda o: o[0] != first)

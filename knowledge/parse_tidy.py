@@ -177,7 +177,7 @@ _MAKE_WAY = re.compile(r"\b(?:make (?:(?:your|my|its) way|yourself(?= to\b)|a (?
                        r"|pay a (?:quick )?visit(?= to\b)|^get(?= (?:in|into|inside) the\b)"
                        r"|take a (?:quick )?(?:walk|stroll|wander)(?= (?:over |down |up |out |back )?(?:to|into)\b)"
                        r"|(?:move|get|shift) (?:your|ur) (?:butt|bum|behind|backside|self)(?= (?:to|into|over|up|down)\b)"
-                       r"|(?:take|get|shift) yourself(?: off| through| along| round| out)?(?= (?:to|into|over|up|down|through)\b))",
+                       r"|(?:take|get|shift) yourself(?: off| through| along| round| out)?(?= (?:to|into|over|up|down|through|in|inside|out)\b))",
                        re.IGNORECASE)  # "take yourself off to the bedroom"
 # "start at the breakfast nook, then ...": the first place of a tour.
 _START_AT = re.compile(r"^(?:start|begin)(?: off)? (?:at|in|by|with|from) ", re.IGNORECASE)

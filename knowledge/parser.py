@@ -172,7 +172,7 @@ class CommandParser:
         if hard is not None:
             served = self._need_behind(hard, hard_clause, statements, need_spans)
             if served is not None:
-                return self._needs.request(text, *served)
+                return self._needs.request(text, *served, tidied=doc.text)
             fragment = self._misread_fragment(hard, hard_clause, clauses, label_at, vocabulary) if not commands else None
             if fragment is not None:  # "towel from the bathroom", "wallet, study": no verbs at all
                 return self._steps.request(text, fragment)
@@ -185,7 +185,7 @@ class CommandParser:
             for clause in statements:
                 need = need or self._needs.in_statement(clause.span, need_spans)
             if need is not None:
-                return self._needs.request(text, *need)
+                return self._needs.request(text, *need, tidied=doc.text)
             raise rejections.missing_target(indefinite_need[0].verb or "bring", indefinite_need[0].verb_class,
                                             needs="name an object or say what you need")
         if commands:
@@ -206,7 +206,7 @@ class CommandParser:
             converted = self._want_as_command(clause, need_spans, vocabulary)
             eaten = self._eaten_or_drunk(converted, vocabulary) if converted is not None else None
             if eaten is not None:
-                return self._needs.request(text, *eaten)
+                return self._needs.request(text, *eaten, tidied=doc.text)
             if converted is not None and any(p.kind is not None for p in converted.phrases if p.role == "thing"):
                 return self._steps.request(text, [converted])
             if converted is not None:
@@ -227,7 +227,7 @@ class CommandParser:
             if need is not None and (stated is None or need[2] + ACTED_LEAD * acted > stated[2] + ACTED_LEAD * stated_acted):
                 stated, stated_acted = need, acted
         if stated is not None:
-            return self._needs.request(text, *stated)
+            return self._needs.request(text, *stated, tidied=doc.text)
         if wanted is not None:
             return self._steps.request(text, [wanted])
         if not questions:  # "the scissors?" asks for them, as "the scissors, please" does
@@ -242,7 +242,7 @@ class CommandParser:
             if not statements and all(c.kind == "command" and c.verb is None for c in clauses):
                 remark = self._needs.by_fragment(doc[:])  # "filthy hands", "brr, like an icebox in here"
                 if remark is not None:
-                    return self._needs.request(text, *remark)
+                    return self._needs.request(text, *remark, tidied=doc.text)
         if questions or text.strip().endswith("?"):
             raise rejections.question(text.strip())
         raise rejections.nonsense(text.strip())

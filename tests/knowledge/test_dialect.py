@@ -141,6 +141,7 @@ def parser() -> CommandParser:
         ("Look for mih mug in the office nah.", ["navigate:office", "search:mug", "approach:mug"]),
         ("Run out to the office and tote me back the mug.", ["navigate:office"] + [s.format("mug") for s in FETCH]),
         ("Tote yourself on down to the office, hear?", ["navigate:office"]),
+        ("Get yourself in the office, I'm a-fixin' to need you.", ["navigate:office"]),
         # a floor is where to go when no place is named after it
         ("Ey, go downstairs for me quick-quick.", ["navigate:downstairs"]),
         ("go upstairs, then the office", ["navigate:upstairs", "navigate:office"]),

@@ -42,11 +42,16 @@ from knowledge.parser import CommandParser
         ("I need something to carry the glasses in", "carrying", "carrying"),  # a basket
         ("this parcel is taped up so tight I can't get into it", "sticking", "cutting"),  # cut open
         ("the moving box must be taped shut before the van comes", "sticking", "sticking"),
-        ("Di print pon dis letter too small fi mi old eyes fi read.", "light", "reading"),  # in Patois
     ],
 )
 def test_a_named_thing_moves_only_the_needs_it_settles(text: str, read_as: str, need: str) -> None:
     assert named_thing_need(text, read_as) == need
+
+
+def test_a_thing_named_in_dialect_is_read_as_the_parser_tidied_it() -> None:
+    said = "Di print pon dis letter too small fi mi old eyes fi read."
+    assert named_thing_need(said, "light") == "light"  # as said: no "print ... too small"
+    assert named_thing_need(said, "light", tidied="the print on this letter too small for my old eyes to read") == "reading"
 
 
 @pytest.fixture(scope="module")
@@ -58,6 +63,10 @@ def parser() -> CommandParser:
                                      "the big match is on the box in five minutes"])
 def test_a_programme_starting_is_watching_tv(parser: CommandParser, command: str) -> None:
     assert parser.parse(command).need == "watching_tv"
+
+
+def test_small_print_said_in_patois_is_reading(parser: CommandParser) -> None:
+    assert parser.parse("Di print pon dis letter too small fi mi old eyes fi read.").need == "reading"
 
 
 def test_a_programme_that_has_started_is_no_need(parser: CommandParser) -> None:
