@@ -167,16 +167,16 @@ def encoder_model(weights: Mapping[str, np.ndarray], *, num_heads: int = 12,
                       "levels": np.asarray(127.0, dtype=np.float32), "offset": np.asarray(128.0, dtype=np.float32),
                       "zero_point": np.asarray(128, dtype=np.uint8)}
     used: list[str] = []
-    made: dict[str, np.ndarray] = {}
-    quantised_inputs: dict[str, tuple[str, str]] = {}
+    made: dict[str, np.ndarray] = {}  # the int8 layers' initialisers
+    quantised_inputs: dict[str, tuple[str, str, np.ndarray]] = {}
 
     def weight(name: str) -> str:
         used.append(name)
         return name
 
-    def quantised_input(x: str, key: str, sharers: list[str]) -> tuple[str, str]:
+    def quantised_input(x: str, key: str, sharers: list[str]) -> tuple[str, str, np.ndarray]:
         """``x``, the input of the dense layers ``sharers``, smoothed and as uint8 levels around
-        128 with one scale per token: (levels, scale)."""
+        128 with one scale per token: (levels, scale, the smoothing the weights take on)."""
         if key not in quantised_inputs:
             weight_range = np.max([np.abs(weights[n + ".weight"]).max(axis=0) for n in sharers], axis=0)
             smoothing = (np.maximum(input_ranges[key], 1e-5) ** SMOOTHING
@@ -184,12 +184,11 @@ def encoder_model(weights: Mapping[str, np.ndarray], *, num_heads: int = 12,
             # Powers of two: exact to multiply by, and a range measured a last bit differently
             # (another BLAS thread count) gives the same weights instead of other rounding.
             smoothing = np.exp2(np.round(np.log2(smoothing))).astype(np.float32)
-            made[key + ".smoothing"] = smoothing
             made[key + ".unsmoothing"] = (1.0 / smoothing).astype(np.float32)
             smoothed = g("Mul", x, key + ".unsmoothing")
             token_scale = g("Div", g("Max", g("ReduceMax", g("Abs", smoothed), "last_axis", keepdims=1), "tiny"), "levels")
             levels = g("Cast", g("Add", g("Round", g("Div", smoothed, token_scale)), "offset"), to=_UINT8)
-            quantised_inputs[key] = (levels, token_scale)
+            quantised_inputs[key] = (levels, token_scale, smoothing)
         return quantised_inputs[key]
 
     def dense(x: str, prefix: str, name: str) -> str:  # torch's (out, in) layout: x @ W.T + b
@@ -197,9 +196,9 @@ def encoder_model(weights: Mapping[str, np.ndarray], *, num_heads: int = 12,
         if input_ranges is None:
             return g("Gemm", x, weight(full + ".weight"), weight(full + ".bias"), transB=1)
         shared = DENSE_INPUTS[name]
-        levels, token_scale = quantised_input(x, prefix + shared, [prefix + n for n, k in DENSE_INPUTS.items() if k == shared])
-        made[full + ".levels"], made[full + ".scale"] = _quantised_weight(weights[full + ".weight"],
-                                                                          made[prefix + shared + ".smoothing"])
+        levels, token_scale, smoothing = quantised_input(x, prefix + shared,
+                                                         [prefix + n for n, k in DENSE_INPUTS.items() if k == shared])
+        made[full + ".levels"], made[full + ".scale"] = _quantised_weight(weights[full + ".weight"], smoothing)
         sums = g("Cast", g("MatMulInteger", levels, full + ".levels", "zero_point"), to=_FLOAT)
         return g("Add", g("Mul", g("Mul", sums, token_scale), full + ".scale"), weight(full + ".bias"))
 
@@ -221,8 +220,7 @@ def encoder_model(weights: Mapping[str, np.ndarray], *, num_heads: int = 12,
     g.nodes.append(_node("Identity", [x], "hidden"))
 
     graph: list[bytes | memoryview] = [_bytes_field(1, n) for n in g.nodes] + [_bytes_field(2, "minilm_encoder")]
-    initialisers = {**constants, **{name: weights[name] for name in used},
-                    **{name: value for name, value in made.items() if not name.endswith(".smoothing")}}
+    initialisers = {**constants, **{name: weights[name] for name in used}, **made}
     for name, value in initialisers.items():
         graph += _tensor_field(5, name, value)
     graph += [_bytes_field(11, _value_info("x", ("tokens", dim))), _bytes_field(11, _value_info("mask", ("tokens", "tokens"))),
